@@ -1,0 +1,433 @@
+"""Compiled time-stepping solver (numba). Reads coefficient rows built by :mod:`.packing`.
+
+Each step solves the thesis system of section 4.5 (eqs 4.7, 4.13-4.15, 4.17, 4.22, 4.27 and the
+passage law 4.39/4.45/4.47) for the circuit of the stroke direction. The seven unknowns are reduced
+to one by closed-form elimination, in one of three valve regimes chosen exactly:
+
+    CLOSED  (y = 0)           unknown: bleed flow Q_b; bleed drop s = Q_b |Q_b| / C_b^2
+    OPEN    (0 < y < y_max)   unknown: lift y; valve drop from the force balance (eq 4.22)
+                              s(y) = (k y + F_p) / (A_v + BETA y^2), then Q_v, Q_b explicit
+    ON_STOP (y = y_max)       unknown: circuit flow (series) or valve flow (parallel)
+
+Given the regime's unknown, every other thesis unknown (Q_v, Q_b, Q_lp, y, P_v, P_t and the solved
+chamber pressure) follows explicitly, and the volume balance (eq 4.7 in the form of PHYSICS.md)
+
+    r = Q_ext + Q_lp - A_flow |v| = 0,    Q_lp = LEAK_P (P_up - P_down) + LEAK_C |v|  (eq 4.27)
+
+is a continuous scalar equation with an analytic derivative. The regime is the one whose interval
+brackets the root: r is evaluated at the valve's crack point (s A_v = F_p, y = 0) and at the stop
+(y = y_max); both branches meet there with equal flows, so the switch is exact and cannot chatter.
+Newton's method runs inside that bracket, warm-started from the previous step, with a bisection
+step whenever Newton would leave it (globalisation): a valid damper therefore converges at every
+step. Fluid inertia makes each step depend on the previous passage flow, so configurations run in
+parallel while time is marched in order.
+
+Deviation from the thesis: section 4.5 iterates Newton on all six or seven unknowns in a
+closed-valve and an open-valve loop; the reduction solves the same equations with one unknown,
+which is what makes the batch fast, and `thesis_system` keeps the full form for verification.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .packing import (
+    A_C,
+    A_FLOW,
+    A_R,
+    A_ROD,
+    A_V,
+    BETA,
+    C_B,
+    C_O,
+    C_V,
+    CIRCUIT_BASE,
+    CIRCUIT_SIZE,
+    F_PRELOAD,
+    FRIC_C,
+    FRIC_R,
+    GAS_INERTIA,
+    GAS_N,
+    GAS_P_REF_ABS,
+    GAS_V_REF,
+    GAS_X_REF,
+    K_SPRING,
+    LEAK_C,
+    LEAK_P,
+    MASS,
+    P_VAP_GAUGE,
+    PASS_INERTANCE,
+    PASS_K_TURB,
+    PASS_R_LAM,
+    PASS_RE_PER_Q,
+    STATIC_FORCE_REF,
+    TOPOLOGY,
+    TWIN,
+    Y_MAX,
+)
+from .parameters import ATMOSPHERIC_PRESSURE_PA
+
+CLOSED, OPEN, ON_STOP = 0, 1, 2
+
+# Per-step output columns.
+(
+    O_FORCE,
+    O_FORCE_NET,
+    O_P_C,
+    O_P_R,
+    O_P_GAS,
+    O_P_V,
+    O_P_T,
+    O_Q_V,
+    O_Q_B,
+    O_Q_LEAK,
+    O_Q_TOTAL,
+    O_LIFT,
+    O_OPEN,
+    O_CAVITATION,
+    O_ITERATIONS,
+    O_RESIDUAL,
+    O_REGIME,
+    O_Q_PASSAGE,
+    O_REYNOLDS,
+    O_MARGIN,
+    O_DP_PASSAGE,
+) = range(21)
+N_OUT = 21
+
+# Per-configuration summary columns (accumulated while marching).
+(
+    S_PEAK_COMP,
+    S_PEAK_REB,
+    S_WORK,
+    S_MAX_ITER,
+    S_SUM_ITER,
+    S_MIN_MARGIN,
+    S_CAV_STEPS,
+    S_OPEN_COMP,
+    S_OPEN_REB,
+    S_MAX_DP_PASSAGE,
+    S_MAX_RE,
+    S_MAX_LIFT_COMP,
+    S_MAX_LIFT_REB,
+    S_STEPS_COMP,
+    S_STEPS_REB,
+    S_MAX_RESIDUAL_REL,
+) = range(16)
+N_SUM = 16
+
+# Failure record columns: step (-1 = none), residual, tolerance, iterations.
+F_STEP, F_RESIDUAL, F_TOLERANCE, F_ITERATIONS = range(4)
+N_FAIL = 4
+
+
+@njit(cache=True)
+def circuit_state(p, b, regime, th):
+    """Circuit quantities for the regime's unknown ``th``.
+
+    Returns (Q_ext, dQ_ext/dth, drop, d drop/dth, s, Q_v, Q_b, y) where Q_ext leaves the circuit
+    [m^3/s], drop = P_in - P_out across the valving [Pa] and s = P_v - P_out, the valve (and, in
+    series, bleed) pressure difference [Pa].
+    """
+    c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
+    a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
+    series = p[b + TOPOLOGY] < 0.5
+    if regime == CLOSED:
+        q_b, q_v, y = th, 0.0, 0.0
+        s = th * abs(th) / (c_b * c_b)  # eq 4.13 inverted, signed
+        ds = 2.0 * abs(th) / (c_b * c_b)
+        q, dq = th, 1.0
+        if series:
+            d_o = q * abs(q) / (c_o * c_o)  # eq 4.15: the orifice carries the bleed flow too
+            dd_o = 2.0 * abs(q) / (c_o * c_o)
+        else:
+            d_o, dd_o = 0.0, 0.0  # no valve flow, so no orifice drop: P_v = P_in
+        return q, dq, s + d_o, ds + dd_o, s, q_v, q_b, y
+    if regime == OPEN:
+        y = th
+        den = a_v + beta * y * y
+        num = k * y + f_p
+        s = num / den  # eq 4.22 with F_m = BETA y^2 s (eqs 4.17, 4.21)
+        ds = (k * den - num * 2.0 * beta * y) / (den * den)
+        rs = math.sqrt(s)
+        q_v = c_v * y * rs  # eq 4.17
+        dq_v = c_v * rs + c_v * y * ds / (2.0 * rs)
+        if series:
+            q_b = c_b * rs
+            q = q_v + q_b
+            dq = dq_v + c_b * ds / (2.0 * rs)
+            d_o = q * q / (c_o * c_o)
+            dd_o = 2.0 * q * dq / (c_o * c_o)
+            return q, dq, s + d_o, ds + dd_o, s, q_v, q_b, y
+        d_o = q_v * q_v / (c_o * c_o)  # eq 4.14
+        dd_o = 2.0 * q_v * dq_v / (c_o * c_o)
+        drop = s + d_o
+        rd = math.sqrt(drop)
+        q_b = c_b * rd  # eq 4.13 across the whole circuit
+        dq_b = c_b * (ds + dd_o) / (2.0 * rd)
+        return q_v + q_b, dq_v + dq_b, drop, ds + dd_o, s, q_v, q_b, y
+    # ON_STOP: the stop takes the force the spring cannot.
+    y = y_max
+    if series:
+        g = c_v * y_max + c_b
+        rs = th / g
+        s, ds = rs * rs, 2.0 * rs / g
+        q_v, q_b = c_v * y_max * rs, c_b * rs
+        d_o, dd_o = th * th / (c_o * c_o), 2.0 * th / (c_o * c_o)
+        return th, 1.0, s + d_o, ds + dd_o, s, q_v, q_b, y
+    g = c_v * y_max
+    s, ds = (th / g) ** 2, 2.0 * th / (g * g)
+    d_o, dd_o = th * th / (c_o * c_o), 2.0 * th / (c_o * c_o)
+    drop = s + d_o
+    rd = math.sqrt(drop)
+    q_b = c_b * rd
+    dq_b = c_b * (ds + dd_o) / (2.0 * rd)
+    return th + q_b, 1.0 + dq_b, drop, ds + dd_o, s, th, q_b, y
+
+
+@njit(cache=True)
+def passage_drop(p, q, q_prev, dt, inertia_on):
+    """Pressure drop over the external passage for circuit flow q [m^3/s] and its derivative.
+
+    Viscous: laminar R q (eq 4.44 or the annulus law), or Blasius when that is larger (annulus);
+    inertia: (rho L / A) (q - q_prev) / dt (eqs 4.37-4.38). Zero coefficients switch terms off.
+    """
+    r_lam, k_t = p[PASS_R_LAM], p[PASS_K_TURB]
+    aq = abs(q)
+    visc, dvisc = r_lam * aq, r_lam
+    if k_t > 0.0 and aq > 0.0:
+        turb = k_t * aq**1.75
+        if turb > visc:
+            visc, dvisc = turb, 1.75 * k_t * aq**0.75
+    dp = visc if q >= 0.0 else -visc
+    ddp = dvisc
+    inertance = p[PASS_INERTANCE]
+    if inertia_on and inertance > 0.0:
+        dp += inertance * (q - q_prev) / dt
+        ddp += inertance / dt
+    return dp, ddp
+
+
+@njit(cache=True)
+def volume_residual(p, b, regime, th, absv, q_prev, dt, inertia_on):
+    """Volume balance r [m^3/s] and dr/dth for the regime's unknown."""
+    q, dq, drop, ddrop, s, q_v, q_b, y = circuit_state(p, b, regime, th)
+    dp, ddp = passage_drop(p, q, q_prev, dt, inertia_on)
+    leak_p = p[LEAK_P]
+    r = q + leak_p * (drop + dp) + p[LEAK_C] * absv - p[b + A_FLOW] * absv
+    dr = dq * (1.0 + leak_p * ddp) + leak_p * ddrop
+    return r, dr
+
+
+@njit(cache=True)
+def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, delta, max_it):
+    """One step: returns (regime, unknown, iterations, residual, tolerance, converged)."""
+    inertia = inertia_on and p[PASS_INERTANCE] > 0.0
+    a_flow = p[b + A_FLOW]
+    q_scale = a_flow * absv + abs(q_prev)
+    tol_r = delta * q_scale
+    th_crack = p[b + C_B] * math.sqrt(p[b + F_PRELOAD] / p[b + A_V])
+    r_crack, _ = volume_residual(p, b, CLOSED, th_crack, absv, q_prev, dt, inertia)
+    y_max = p[b + Y_MAX]
+    if r_crack >= 0.0:
+        regime, lo, hi, x_scale = CLOSED, (-abs(q_prev) if inertia else 0.0), th_crack, q_scale
+        x0 = (a_flow - p[LEAK_C]) * absv
+    else:
+        r_stop, _ = volume_residual(p, b, OPEN, y_max, absv, q_prev, dt, inertia)
+        if r_stop >= 0.0:
+            regime, lo, hi, x_scale = OPEN, 0.0, y_max, y_max
+            x0 = y_max * (-r_crack) / (r_stop - r_crack)
+        else:
+            q_stop, _, _, _, _, q_v_stop, _, _ = circuit_state(p, b, OPEN, y_max)
+            lo = q_stop if p[b + TOPOLOGY] < 0.5 else q_v_stop
+            hi = max(a_flow * absv + abs(q_prev), lo)
+            regime, x_scale = ON_STOP, q_scale
+            x0 = (a_flow - p[LEAK_C]) * absv
+    x = guess if (guess_regime == regime and lo <= guess <= hi) else min(max(x0, lo), hi)
+    r = 0.0
+    for it in range(1, max_it + 1):
+        r, dr = volume_residual(p, b, regime, x, absv, q_prev, dt, inertia)
+        if abs(r) <= tol_r:  # eq 4.51 (on the residual itself)
+            return regime, x, it, r, tol_r, True
+        if r < 0.0:
+            lo = x
+        else:
+            hi = x
+        xn = x - r / dr if dr > 0.0 else lo - 1.0
+        if not (lo < xn < hi):
+            xn = 0.5 * (lo + hi)
+        if abs(xn - x) <= eps * x_scale:  # eq 4.50
+            r, _ = volume_residual(p, b, regime, xn, absv, q_prev, dt, inertia)
+            return regime, xn, it, r, tol_r, True
+        x = xn
+    return regime, x, max_it, r, tol_r, False
+
+
+@njit(cache=True)
+def gas_pressure(p, x):
+    """Gas pressure, gauge [Pa], at rod position x (eq 4.31 on absolute pressure, polytropic)."""
+    v_ref = p[GAS_V_REF]
+    volume = v_ref - p[A_ROD] * (x - p[GAS_X_REF])
+    return p[GAS_P_REF_ABS] * (v_ref / volume) ** p[GAS_N] - ATMOSPHERIC_PRESSURE_PA
+
+
+@njit(cache=True)
+def fill_outputs(p, b, dirn, regime, th, v, x, a, q_prev, dt, inertia_on, o):
+    """Write one step's physical outputs into the row ``o`` (signed: + = compression)."""
+    q, _, drop, _, s, q_v, q_b, y = circuit_state(p, b, regime, th)
+    dp, _ = passage_drop(p, q, q_prev, dt, inertia_on)
+    dpist = drop + dp
+    absv = abs(v)
+    q_leak = p[LEAK_P] * dpist + p[LEAK_C] * absv
+    p_gas = gas_pressure(p, x)
+    p_known = p_gas + p[GAS_INERTIA] * a  # eqs 4.34 / 4.35
+    twin = p[TWIN] > 0.5
+    if twin and dirn > 0:
+        p_r = p_known
+        p_c = p_r + dpist
+    else:
+        p_c = p_known
+        p_r = p_c - dirn * dpist
+    p_up = p_c if dirn > 0 else p_r
+    d_o = drop - s
+    if twin and dirn < 0:  # rebound: passage between rebound chamber and valves
+        p_t = p_up - dp
+        p_v = p_t - d_o
+    else:
+        p_v = p_up - d_o
+        p_t = p_v - s
+    if v > 0.0:
+        friction = p[FRIC_C]
+    elif v < 0.0:
+        friction = -p[FRIC_R]
+    else:
+        friction = 0.0
+    force = p_c * p[A_C] - p_r * p[A_R] + friction + p[MASS] * a  # eq 4.3
+    lowest = min(min(p_c, p_r), min(p_v, p_t))
+    o[O_FORCE] = force
+    o[O_FORCE_NET] = force - p[STATIC_FORCE_REF]
+    o[O_P_C] = p_c
+    o[O_P_R] = p_r
+    o[O_P_GAS] = p_gas
+    o[O_P_V] = p_v
+    o[O_P_T] = p_t
+    o[O_Q_V] = dirn * q_v
+    o[O_Q_B] = dirn * q_b
+    o[O_Q_LEAK] = dirn * q_leak
+    o[O_Q_TOTAL] = dirn * p[b + A_FLOW] * absv
+    o[O_LIFT] = y
+    o[O_OPEN] = 1.0 if y > 0.0 else 0.0
+    o[O_CAVITATION] = 1.0 if lowest < p[P_VAP_GAUGE] else 0.0
+    o[O_REGIME] = regime
+    o[O_Q_PASSAGE] = dirn * q
+    o[O_REYNOLDS] = p[PASS_RE_PER_Q] * abs(q)
+    o[O_MARGIN] = lowest - p[P_VAP_GAUGE]
+    o[O_DP_PASSAGE] = dp
+
+
+@njit(cache=True)
+def _init_summary(summ):
+    summ[:] = 0.0
+    summ[S_PEAK_COMP] = -np.inf
+    summ[S_PEAK_REB] = np.inf
+    summ[S_MIN_MARGIN] = np.inf
+    summ[S_MAX_DP_PASSAGE] = 0.0
+
+
+@njit(cache=True)
+def _accumulate(summ, o, v, work):
+    f_net = o[O_FORCE_NET]
+    if v > 0.0:
+        summ[S_PEAK_COMP] = max(summ[S_PEAK_COMP], f_net)
+        summ[S_STEPS_COMP] += 1.0
+        summ[S_OPEN_COMP] += o[O_OPEN]
+        summ[S_MAX_LIFT_COMP] = max(summ[S_MAX_LIFT_COMP], o[O_LIFT])
+    elif v < 0.0:
+        summ[S_PEAK_REB] = min(summ[S_PEAK_REB], f_net)
+        summ[S_STEPS_REB] += 1.0
+        summ[S_OPEN_REB] += o[O_OPEN]
+        summ[S_MAX_LIFT_REB] = max(summ[S_MAX_LIFT_REB], o[O_LIFT])
+    summ[S_WORK] += work
+    summ[S_MAX_ITER] = max(summ[S_MAX_ITER], o[O_ITERATIONS])
+    summ[S_SUM_ITER] += o[O_ITERATIONS]
+    summ[S_MIN_MARGIN] = min(summ[S_MIN_MARGIN], o[O_MARGIN])
+    summ[S_CAV_STEPS] += o[O_CAVITATION]
+    summ[S_MAX_DP_PASSAGE] = max(summ[S_MAX_DP_PASSAGE], abs(o[O_DP_PASSAGE]))
+    summ[S_MAX_RE] = max(summ[S_MAX_RE], o[O_REYNOLDS])
+
+
+@njit(cache=True)
+def march(p, t, x, v, a, periodic, start, stop, eps, delta, max_it, store, out, summ, fail):
+    """March steps [start, stop) of one configuration; write rows of ``out`` when ``store``."""
+    n = t.shape[0]
+    o = np.empty(N_OUT)
+    _init_summary(summ)
+    fail[F_STEP] = -1.0
+    q_prev = 0.0  # signed passage flow of the previous step, + = compression direction
+    regime_prev, th_prev, dir_prev = -1, 0.0, 0.0
+    for k in range(start, stop):
+        vk = v[k]
+        if vk > 0.0:
+            dirn = 1.0
+        elif vk < 0.0:
+            dirn = -1.0
+        else:
+            dirn = 1.0 if q_prev >= 0.0 else -1.0
+        b = CIRCUIT_BASE if dirn > 0.0 else CIRCUIT_BASE + CIRCUIT_SIZE
+        dt = (t[k] - t[k - 1]) if k > 0 else (t[1] - t[0])
+        inertia_on = k > start  # the first step starts from steady flow (dQ/dt = 0)
+        q_prev_dir = dirn * q_prev
+        guess_regime = regime_prev if dirn == dir_prev else -1
+        regime, th, iters, res, tol, ok = solve_step(
+            p, b, abs(vk), q_prev_dir, dt, inertia_on, guess_regime, th_prev, eps, delta, max_it
+        )
+        if not ok:
+            fail[F_STEP] = k
+            fail[F_RESIDUAL] = res
+            fail[F_TOLERANCE] = tol
+            fail[F_ITERATIONS] = iters
+            return
+        fill_outputs(p, b, dirn, regime, th, vk, x[k], a[k], q_prev_dir, dt, inertia_on, o)
+        o[O_ITERATIONS] = iters
+        o[O_RESIDUAL] = res
+        if tol > 0.0:  # relative to the flow scale the tolerance was set on
+            summ[S_MAX_RESIDUAL_REL] = max(summ[S_MAX_RESIDUAL_REL], abs(res) * delta / tol)
+        if periodic:
+            dx = 0.5 * (x[(k + 1) % n] - x[(k - 1) % n])
+        elif k == 0:
+            dx = 0.5 * (x[1] - x[0])
+        elif k == n - 1:
+            dx = 0.5 * (x[n - 1] - x[n - 2])
+        else:
+            dx = 0.5 * (x[k + 1] - x[k - 1])
+        _accumulate(summ, o, vk, o[O_FORCE] * dx)
+        if store:
+            out[k, :] = o
+        q_prev = o[O_Q_PASSAGE]
+        regime_prev, th_prev, dir_prev = regime, th, dirn
+
+
+@njit(cache=True, parallel=True)
+def solve_batch(params, t, x, v, a, periodic, chunks, eps, delta, max_it, store, out, summ, fail):
+    """Solve every configuration row of ``params`` over its motion row (or the shared row 0).
+
+    Work items are (configuration, time chunk); ``chunks`` > 1 only when no step couples to the
+    previous one, so time is parallel too. ``summ`` and ``fail`` have one row per work item.
+    """
+    n_cfg = params.shape[0]
+    n_steps = t.shape[1]
+    shared_motion = t.shape[0] == 1
+    for item in prange(n_cfg * chunks):
+        i = item // chunks
+        c = item % chunks
+        m = 0 if shared_motion else i
+        start = c * n_steps // chunks
+        stop = (c + 1) * n_steps // chunks
+        row = i if store else 0
+        march(
+            params[i], t[m], x[m], v[m], a[m], periodic, start, stop, eps, delta, max_it, store,
+            out[row], summ[item], fail[item],
+        )

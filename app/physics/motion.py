@@ -1,0 +1,123 @@
+"""Rod motions: sinusoidal dyno tests, peak-velocity series and measured displacement histories.
+
+Sign convention (PHYSICS.md, thesis section 2.3): x > 0 is rod inserted, v > 0 is compression.
+Dyno motion x = A sin(2 pi f t) (eqs 5.1-5.3) starts at midstroke, at peak compression velocity.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import Field, PositiveFloat, PositiveInt, model_validator
+
+from .parameters import _Strict
+
+
+@dataclass(frozen=True)
+class MotionArrays:
+    """Sampled motion: time [s], displacement [m], velocity [m/s], acceleration [m/s^2].
+
+    ``periodic`` marks a whole number of cycles, so the work integral may close the loop;
+    ``cycles`` is that number (1 for a non-periodic history)."""
+
+    t_s: np.ndarray
+    x_m: np.ndarray
+    v_m_s: np.ndarray
+    a_m_s2: np.ndarray
+    periodic: bool
+    cycles: float
+
+    @property
+    def steps(self) -> int:
+        return int(self.t_s.shape[-1])
+
+
+class SineMotion(_Strict):
+    """Sinusoidal dyno test, x = A sin(2 pi f t), sampled at steps_per_cycle points a cycle."""
+
+    kind: Literal["sine"] = "sine"
+    amplitude_m: PositiveFloat = Field(description="Displacement amplitude A [m].")
+    frequency_hz: PositiveFloat = Field(description="Frequency f [Hz].")
+    cycles: PositiveInt = Field(1, description="Whole cycles [-].")
+    steps_per_cycle: Annotated[int, Field(ge=8, le=1_000_000)] = Field(1000, description="Samples per cycle [-].")
+
+    @property
+    def peak_velocity_m_s(self) -> float:
+        return 2 * math.pi * self.frequency_hz * self.amplitude_m
+
+    def sample(self) -> MotionArrays:
+        n = self.cycles * self.steps_per_cycle
+        t = np.arange(n, dtype=float) / (self.frequency_hz * self.steps_per_cycle)
+        w = 2 * math.pi * self.frequency_hz
+        phase = w * t
+        return MotionArrays(
+            t_s=t,
+            x_m=self.amplitude_m * np.sin(phase),
+            v_m_s=w * self.amplitude_m * np.cos(phase),
+            a_m_s2=-(w**2) * self.amplitude_m * np.sin(phase),
+            periodic=True,
+            cycles=float(self.cycles),
+        )
+
+
+class PeakVelocitySeries(_Strict):
+    """Several sine tests (amplitude, frequency pairs) for a peak-velocity diagram (section 2.3)."""
+
+    kind: Literal["peak_velocity_series"] = "peak_velocity_series"
+    amplitudes_m: list[PositiveFloat] = Field(min_length=1, description="Amplitude of each test [m].")
+    frequencies_hz: list[PositiveFloat] = Field(min_length=1, description="Frequency of each test [Hz].")
+    cycles: PositiveInt = Field(1, description="Cycles per test [-].")
+    steps_per_cycle: Annotated[int, Field(ge=8, le=1_000_000)] = Field(400, description="Samples per cycle [-].")
+
+    @model_validator(mode="after")
+    def _pairs(self) -> PeakVelocitySeries:
+        if len(self.amplitudes_m) != len(self.frequencies_hz):
+            raise ValueError("amplitudes_m and frequencies_hz must have the same length")
+        return self
+
+    def tests(self) -> list[SineMotion]:
+        return [
+            SineMotion(amplitude_m=a, frequency_hz=f, cycles=self.cycles, steps_per_cycle=self.steps_per_cycle)
+            for a, f in zip(self.amplitudes_m, self.frequencies_hz)
+        ]
+
+
+class DisplacementHistory(_Strict):
+    """A measured or designed displacement history x(t).
+
+    Velocity and acceleration come from ``scheme``: ``central`` uses second-order finite
+    differences on the (possibly uneven) time base (numpy.gradient with edge_order=2);
+    ``spline`` differentiates a cubic smoothing-free interpolating spline (scipy CubicSpline).
+    """
+
+    kind: Literal["history"] = "history"
+    t_s: list[float] = Field(min_length=3, description="Sample times, strictly increasing [s].")
+    x_m: list[float] = Field(min_length=3, description="Displacement at each time [m].")
+    scheme: Literal["central", "spline"] = Field("central", description="Differentiation scheme.")
+
+    @model_validator(mode="after")
+    def _consistent(self) -> DisplacementHistory:
+        if len(self.t_s) != len(self.x_m):
+            raise ValueError("t_s and x_m must have the same length")
+        if np.any(np.diff(np.asarray(self.t_s)) <= 0):
+            raise ValueError("t_s must be strictly increasing")
+        return self
+
+    def sample(self) -> MotionArrays:
+        t = np.asarray(self.t_s, dtype=float)
+        x = np.asarray(self.x_m, dtype=float)
+        if self.scheme == "spline":
+            from scipy.interpolate import CubicSpline
+
+            spline = CubicSpline(t, x)
+            v, a = spline(t, 1), spline(t, 2)
+        else:
+            v = np.gradient(x, t, edge_order=2)
+            a = np.gradient(v, t, edge_order=2)
+        return MotionArrays(t_s=t, x_m=x, v_m_s=v, a_m_s2=a, periodic=False, cycles=1.0)
+
+
+Motion = Annotated[SineMotion | DisplacementHistory, Field(discriminator="kind")]

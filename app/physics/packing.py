@@ -1,0 +1,149 @@
+"""Turn validated parameters and settings into the flat coefficient row the compiled solver reads.
+
+All derived coefficients are SI. Orifice laws Q = C_d A sqrt(2 dP / rho) (eq 4.12) are folded into
+one conductance-like constant per orifice, C = C_d A sqrt(2 / rho) [m^3/s per sqrt(Pa)], so that
+Q = C sqrt(dP). Effects that are switched off, and the passage of a monotube, become zero
+coefficients: the compiled code has no flags for them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .parameters import (
+    ATMOSPHERIC_PRESSURE_PA,
+    AdjusterSettings,
+    DamperParameters,
+    Effects,
+    ValveCircuit,
+    check_settings,
+)
+
+# Global coefficients.
+A_C, A_R, A_ROD = 0, 1, 2
+LEAK_P = 3  # pi D_p b^3 / (12 mu l)  [m^3/s per Pa]  (eq 4.25)
+LEAK_C = 4  # pi D_p b / 2            [m^2]            (eq 4.26)
+MASS = 5  # m_rp [kg]
+FRIC_C, FRIC_R = 6, 7  # [N]
+RHO = 8  # [kg/m^3]
+P_VAP_GAUGE = 9  # vapour pressure expressed as gauge [Pa]
+GAS_P_REF_ABS, GAS_V_REF, GAS_X_REF, GAS_N, GAS_INERTIA = 10, 11, 12, 13, 14
+TWIN = 15  # 1.0 for a twin tube
+PASS_R_LAM = 16  # laminar resistance [Pa s/m^3]
+PASS_INERTANCE = 17  # rho L / A [Pa s^2/m^3]       (eq 4.37)
+PASS_K_TURB = 18  # Blasius: dP = K |Q|^1.75       [Pa (s/m^3)^1.75]
+PASS_RE_PER_Q = 19  # Reynolds number per unit flow [s/m^3]
+STATIC_FORCE_REF = 20  # P_g(x = 0) A_rod [N], subtracted for force_net
+# Circuit blocks: compression at CIRCUIT_BASE, rebound at CIRCUIT_BASE + CIRCUIT_SIZE.
+CIRCUIT_BASE = 21
+TOPOLOGY, C_O, C_B, C_V, A_V, K_SPRING, F_PRELOAD, Y_MAX, BETA, A_FLOW = range(10)
+CIRCUIT_SIZE = 10
+ROW_SIZE = CIRCUIT_BASE + 2 * CIRCUIT_SIZE
+
+SERIES, PARALLEL = 0.0, 1.0
+
+
+def gas_pressure_pa_gauge(damper: DamperParameters, x_m: np.ndarray | float) -> np.ndarray | float:
+    """Gas pressure at rod position x, gauge [Pa] (eq 4.31, polytropic).
+
+    Deviation: eq 4.31 scales the gauge charge; an ideal gas obeys P V^n = const in absolute
+    pressure, so the law is applied to gauge + atmospheric and converted back.
+    """
+    gas = damper.gas
+    v_ref = gas.volume_at_charge_m3
+    volume = v_ref - damper.rod_area_m2 * (np.asarray(x_m) - gas.charge_position_m)
+    p_abs = (gas.charge_pressure_pa_gauge + ATMOSPHERIC_PRESSURE_PA) * (v_ref / volume) ** gas.polytropic_exponent
+    return p_abs - ATMOSPHERIC_PRESSURE_PA
+
+
+def static_force_n(damper: DamperParameters, x_m: float = 0.0) -> float:
+    """Static gas force F_s = P_g A_rod at rod position x [N] (eq 4.2)."""
+    return float(gas_pressure_pa_gauge(damper, x_m)) * damper.rod_area_m2
+
+
+def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> np.ndarray:
+    """The coefficient row for one configuration (checks the settings against the adjusters)."""
+    check_settings(damper, settings)
+    row = np.zeros(ROW_SIZE)
+    fluid, gas = damper.fluid, damper.gas
+    mu, rho = fluid.dynamic_viscosity_pa_s, fluid.density_kg_m3
+    d_p, gap = damper.piston_diameter_m, damper.piston_leakage_gap_m
+    row[A_C], row[A_R], row[A_ROD] = damper.compression_area_m2, damper.rebound_area_m2, damper.rod_area_m2
+    row[LEAK_P] = math.pi * d_p * gap**3 / (12.0 * mu * damper.piston_length_m)
+    row[LEAK_C] = math.pi * d_p * gap / 2.0
+    row[MASS] = damper.rod_piston_mass_kg
+    row[FRIC_C], row[FRIC_R] = damper.friction_compression_n, damper.friction_rebound_n
+    row[RHO] = rho
+    row[P_VAP_GAUGE] = fluid.vapour_pressure_pa_abs - ATMOSPHERIC_PRESSURE_PA
+    row[GAS_P_REF_ABS] = gas.charge_pressure_pa_gauge + ATMOSPHERIC_PRESSURE_PA
+    row[GAS_V_REF] = gas.volume_at_charge_m3
+    row[GAS_X_REF] = gas.charge_position_m
+    row[GAS_N] = gas.polytropic_exponent
+    row[GAS_INERTIA] = damper.rod_area_m2 * gas.floating_piston_mass_kg / gas.floating_piston_area_m2**2
+    twin = damper.architecture == "twin_tube"
+    row[TWIN] = 1.0 if twin else 0.0
+    _pack_passage(row, damper, effects, active=twin)
+    row[STATIC_FORCE_REF] = static_force_n(damper, 0.0)
+    flow_areas = {
+        "compression": damper.compression_area_m2 if twin else damper.rebound_area_m2,
+        "rebound": damper.rebound_area_m2,
+    }
+    for i, direction in enumerate(("compression", "rebound")):
+        circuit: ValveCircuit = getattr(damper.valves, direction)
+        clicks = getattr(settings, f"ls_{direction}_clicks")
+        turns = getattr(settings, f"hs_{direction}_turns")
+        _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
+    return row
+
+
+def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
+    passage = damper.passage
+    if not active or passage.model == "none":
+        return
+    mu, rho = damper.fluid.dynamic_viscosity_pa_s, damper.fluid.density_kg_m3
+    b, length, d_m = passage.width_m, passage.length_m, passage.mean_diameter_m
+    area = passage.area_m2
+    d_h = 2.0 * b  # eq 4.43
+    row[PASS_RE_PER_Q] = rho * d_h / (mu * area)  # eq 4.41 with V = Q / A
+    if effects.viscous:
+        if passage.model == "thesis":
+            row[PASS_R_LAM] = 8.0 * mu * length / (math.pi * b**4)  # eq 4.44 (pipe of diameter 2 b_t)
+        else:
+            row[PASS_R_LAM] = 12.0 * mu * length / (math.pi * d_m * b**3)  # thin annulus
+            # Blasius f = 0.316 Re^-0.25 in Darcy-Weisbach dP = f (L / D_H) rho V^2 / 2.
+            row[PASS_K_TURB] = 0.158 * length * rho**0.75 * mu**0.25 * d_h**-1.25 * area**-1.75
+    if effects.inertia:
+        row[PASS_INERTANCE] = rho * length / area  # eq 4.37
+
+
+def _pack_circuit(
+    row: np.ndarray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
+) -> None:
+    root = math.sqrt(2.0 / rho)
+    bleed_area = circuit.low_speed_adjuster.area_m2(clicks)
+    c_v = circuit.valve_discharge_coefficient * circuit.flow_correction_alpha * math.pi * circuit.valve_diameter_m * root
+    row[base + TOPOLOGY] = SERIES if circuit.topology == "series" else PARALLEL
+    row[base + C_O] = circuit.orifice_discharge_coefficient * circuit.orifice_area_m2 * root
+    row[base + C_B] = circuit.bleed_discharge_coefficient * bleed_area * root
+    row[base + C_V] = c_v
+    row[base + A_V] = circuit.pressure_area_m2
+    row[base + K_SPRING] = circuit.spring_stiffness_n_m
+    row[base + F_PRELOAD] = circuit.high_speed_adjuster.preload_n(turns, circuit.spring_stiffness_n_m)
+    row[base + Y_MAX] = circuit.max_lift_m
+    # F_m = rho C_f Q_v^2 / A_o (eq 4.21) with Q_v = C_v y sqrt(s): F_m = BETA y^2 s.
+    row[base + BETA] = rho * circuit.momentum_coefficient * c_v**2 / circuit.orifice_area_m2
+    row[base + A_FLOW] = flow_area
+
+
+def bleed_area_m2(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> float:
+    """Bleed area of one direction at the given settings [m^2]."""
+    circuit: ValveCircuit = getattr(damper.valves, direction)
+    return circuit.low_speed_adjuster.area_m2(getattr(settings, f"ls_{direction}_clicks"))
+
+
+def preload_n(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> float:
+    """Valve preload of one direction at the given settings [N]."""
+    circuit: ValveCircuit = getattr(damper.valves, direction)
+    return circuit.high_speed_adjuster.preload_n(getattr(settings, f"hs_{direction}_turns"), circuit.spring_stiffness_n_m)

@@ -1,0 +1,375 @@
+"""The one definition of a damper's parameters, its adjuster settings, the effects and solver options.
+
+Every physical field carries its SI unit in its name (``_m``, ``_m2``, ``_pa_gauge``, ``_n_m`` ...).
+The JSON form of :class:`DamperParameters` (``model_dump(mode="json")``) is exactly what
+``damper show`` prints and ``damper solve --damper FILE.json`` reads back.
+
+Geometry symbols follow the thesis (section 4.2): A_c = pi D_p^2 / 4, A_rod = pi D_rod^2 / 4,
+A_r = A_c - A_rod.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    NonNegativeFloat,
+    PositiveFloat,
+    PositiveInt,
+    ValidationError,
+    model_validator,
+)
+
+from .errors import DamperInputError
+
+ATMOSPHERIC_PRESSURE_PA = 101_325.0
+"""Absolute pressure of the atmosphere [Pa]; gauge + this = absolute."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+class FluidProperties(_Strict):
+    """Damper oil at the test temperature."""
+
+    density_kg_m3: PositiveFloat = Field(description="Fluid density [kg/m^3].")
+    dynamic_viscosity_pa_s: PositiveFloat = Field(description="Dynamic viscosity [Pa s].")
+    vapour_pressure_pa_abs: NonNegativeFloat = Field(
+        description="Vapour pressure, absolute [Pa]; a node below it is flagged as cavitating."
+    )
+
+
+class GasChamber(_Strict):
+    """Gas spring behind the floating piston (thesis section 4.2.7, eqs 4.28-4.34).
+
+    Give the chamber either by ``volume_m3`` or by ``length_m`` (gas column length, so that the
+    volume is the floating-piston area times it), both at ``charge_position_m``.
+    """
+
+    charge_pressure_pa_gauge: NonNegativeFloat = Field(
+        description="Gas charge, gauge [Pa], at the rod position charge_position_m."
+    )
+    charge_position_m: float = Field(
+        0.0, description="Rod position at which the charge is stated [m]; 0 = midstroke, + = rod inserted."
+    )
+    floating_piston_diameter_m: PositiveFloat = Field(description="Floating (gas) piston diameter [m].")
+    volume_m3: PositiveFloat | None = Field(None, description="Gas volume at the charge position [m^3].")
+    length_m: PositiveFloat | None = Field(None, description="Gas column length at the charge position [m].")
+    polytropic_exponent: Annotated[float, Field(ge=1.0, le=1.67)] = Field(
+        1.0, description="Polytropic exponent n of P V^n = const [-]; 1 = isothermal (thesis eq 4.28)."
+    )
+    floating_piston_mass_kg: NonNegativeFloat = Field(0.0, description="Floating piston mass [kg] (eq 4.34).")
+
+    @model_validator(mode="after")
+    def _one_size(self) -> GasChamber:
+        if (self.volume_m3 is None) == (self.length_m is None):
+            raise ValueError("give exactly one of volume_m3 and length_m")
+        return self
+
+    @property
+    def floating_piston_area_m2(self) -> float:
+        """A_gp [m^2]."""
+        return math.pi * self.floating_piston_diameter_m**2 / 4.0
+
+    @property
+    def volume_at_charge_m3(self) -> float:
+        """V0 = A_gp L_g (eq 4.29) or the volume given [m^3]."""
+        if self.volume_m3 is not None:
+            return self.volume_m3
+        return self.floating_piston_area_m2 * float(self.length_m)
+
+
+class Passage(_Strict):
+    """External annular passage of a modern twin tube (thesis section 4.4); ignored for a monotube.
+
+    ``model``: ``none`` (no passage loss), ``thesis`` (eq 4.44: circular-pipe Hagen-Poiseuille with
+    D = 2 b_t, laminar only, to reproduce chapter 6), ``annulus`` (thin-annulus laminar law
+    Q = pi D_m b_t^3 dP / (12 mu L) with a Blasius turbulent branch above Re ~ 2000).
+    """
+
+    model: Literal["none", "thesis", "annulus"] = Field(description="Viscous loss law of the passage.")
+    width_m: PositiveFloat = Field(description="Radial gap b_t of the annulus [m].")
+    length_m: PositiveFloat = Field(description="Passage length L [m].")
+    mean_diameter_m: PositiveFloat = Field(description="Mean diameter D_m of the annulus [m].")
+
+    @property
+    def area_m2(self) -> float:
+        """Flow cross-section pi D_m b_t [m^2] (used by the inertia term, eq 4.37)."""
+        return math.pi * self.mean_diameter_m * self.width_m
+
+
+class NeedleBleedAdjuster(_Strict):
+    """Low-speed adjuster: a conical needle in a sharp-edged bleed orifice (section 5.2).
+
+    Clicks count out from fully closed: click 0 is full stiff. The needle's retraction from the
+    sealing position is h = closed_lift_m + clicks * thread_pitch_m / clicks_per_turn; the open
+    area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
+    orifice area.
+    """
+
+    kind: Literal["needle"] = "needle"
+    orifice_diameter_m: PositiveFloat = Field(description="Bleed orifice diameter d_o [m].")
+    needle_half_angle_deg: Annotated[float, Field(gt=0.0, lt=90.0)] = Field(
+        description="Half-angle phi of the needle cone [deg]."
+    )
+    thread_pitch_m: PositiveFloat = Field(description="Needle thread pitch [m per turn].")
+    clicks_per_turn: PositiveInt = Field(description="Detent clicks per turn [-].")
+    click_range: PositiveInt = Field(description="Clicks from fully closed to fully open [-].")
+    closed_lift_m: PositiveFloat = Field(
+        description="Needle retraction at click 0 [m]; > 0 because the needle never seals the bleed."
+    )
+
+    @property
+    def max_clicks(self) -> int:
+        return self.click_range
+
+    def area_m2(self, clicks: float) -> float:
+        """Bleed area at a click setting [m^2]."""
+        h = self.closed_lift_m + clicks * self.thread_pitch_m / self.clicks_per_turn
+        phi = math.radians(self.needle_half_angle_deg)
+        gap = h * math.sin(phi)
+        area = math.pi * gap * (self.orifice_diameter_m - gap * math.cos(phi))
+        return min(area, math.pi * self.orifice_diameter_m**2 / 4.0)
+
+
+class TableBleedAdjuster(_Strict):
+    """Low-speed adjuster given as a measured table: areas_m2[i] is the bleed area at click i."""
+
+    kind: Literal["table"] = "table"
+    areas_m2: list[PositiveFloat] = Field(min_length=1, description="Bleed area per click from 0 [m^2].")
+
+    @property
+    def max_clicks(self) -> int:
+        return len(self.areas_m2) - 1
+
+    def area_m2(self, clicks: float) -> float:
+        """Bleed area at a click setting [m^2] (integer clicks; fractional ones interpolated)."""
+        index = range(len(self.areas_m2))
+        return float(_interp(clicks, list(index), self.areas_m2))
+
+
+class ThreadPreloadAdjuster(_Strict):
+    """High-speed adjuster: a threaded spring seat; F_p = base + k * pitch * turns (section 6.1.3)."""
+
+    kind: Literal["thread"] = "thread"
+    base_preload_n: NonNegativeFloat = Field(description="Spring preload at 0 turns [N].")
+    thread_pitch_m: PositiveFloat = Field(description="Adjuster thread pitch [m per turn].")
+    max_turns: PositiveFloat = Field(description="Turns of adjustment from 0 [-].")
+
+    def preload_n(self, turns: float, spring_stiffness_n_m: float) -> float:
+        """Valve preload at a turn setting [N]."""
+        return self.base_preload_n + spring_stiffness_n_m * self.thread_pitch_m * turns
+
+
+class TablePreloadAdjuster(_Strict):
+    """High-speed adjuster given as a table of (turns, preload) points, linearly interpolated."""
+
+    kind: Literal["table"] = "table"
+    turns: list[NonNegativeFloat] = Field(min_length=2, description="Turn settings, increasing [-].")
+    preloads_n: list[NonNegativeFloat] = Field(min_length=2, description="Preload at each setting [N].")
+
+    @model_validator(mode="after")
+    def _matched(self) -> TablePreloadAdjuster:
+        if len(self.turns) != len(self.preloads_n):
+            raise ValueError("turns and preloads_n must have the same length")
+        if any(b <= a for a, b in zip(self.turns, self.turns[1:])):
+            raise ValueError("turns must be strictly increasing")
+        return self
+
+    @property
+    def max_turns(self) -> float:
+        return self.turns[-1]
+
+    def preload_n(self, turns: float, spring_stiffness_n_m: float) -> float:
+        return float(_interp(turns, self.turns, self.preloads_n))
+
+
+LowSpeedAdjuster = Annotated[NeedleBleedAdjuster | TableBleedAdjuster, Field(discriminator="kind")]
+HighSpeedAdjuster = Annotated[ThreadPreloadAdjuster | TablePreloadAdjuster, Field(discriminator="kind")]
+
+
+class ValveCircuit(_Strict):
+    """One direction's valving (thesis sections 4.2.3-4.2.5, eqs 4.13-4.22).
+
+    ``series`` (eq 4.15, Cane Creek): orifice first, then valve and bleed side by side.
+    ``parallel`` (eq 4.14): bleed beside the orifice-then-valve branch.
+    """
+
+    topology: Literal["series", "parallel"] = Field(description="Bleed/valve layout.")
+    bleed_discharge_coefficient: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        description="C_Db of the bleed orifice [-] (eq 4.13)."
+    )
+    low_speed_adjuster: LowSpeedAdjuster = Field(description="Clicks -> bleed area A_b.")
+    orifice_area_m2: PositiveFloat = Field(description="Valve orifice area A_o [m^2] (eq 4.14).")
+    orifice_discharge_coefficient: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        description="C_Do of the valve orifice [-]."
+    )
+    valve_diameter_m: PositiveFloat = Field(description="Valve diameter D_v [m] (eq 4.16).")
+    flow_correction_alpha: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        description="Area flow correction alpha [-] (eq 4.16)."
+    )
+    valve_discharge_coefficient: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        description="C_Dv of the valve curtain [-] (eq 4.17)."
+    )
+    pressure_area_m2: PositiveFloat = Field(description="Area A_v the valve pressure acts on [m^2] (eq 4.18).")
+    spring_stiffness_n_m: PositiveFloat = Field(description="Valve spring rate k [N/m].")
+    high_speed_adjuster: HighSpeedAdjuster = Field(description="Turns -> preload F_p.")
+    momentum_coefficient: NonNegativeFloat = Field(description="C_f of the jet momentum force [-] (eq 4.21).")
+    max_lift_m: PositiveFloat = Field(description="Valve travel to its stop y_max [m].")
+
+
+class Valves(_Strict):
+    compression: ValveCircuit
+    rebound: ValveCircuit
+
+
+class DamperParameters(_Strict):
+    """A damper: geometry, fluid, gas, friction, passage and both valve circuits."""
+
+    name: str = Field("custom", description="Free-text name.")
+    architecture: Literal["monotube", "twin_tube"] = Field(description="Where the valving and gas act.")
+    piston_diameter_m: PositiveFloat = Field(description="Main piston diameter D_p [m].")
+    rod_diameter_m: PositiveFloat = Field(description="Rod diameter D_rod [m].")
+    piston_length_m: PositiveFloat = Field(description="Length l of the piston leakage gap [m] (eq 4.23).")
+    piston_leakage_gap_m: PositiveFloat = Field(description="Radial clearance b of the piston [m] (eq 4.23).")
+    stroke_m: PositiveFloat = Field(description="Total stroke [m]; x spans -stroke/2 .. +stroke/2.")
+    rod_piston_mass_kg: NonNegativeFloat = Field(description="Moving mass m_rp of rod and piston [kg] (eq 4.3).")
+    friction_compression_n: NonNegativeFloat = Field(description="Coulomb friction in compression F_fc [N].")
+    friction_rebound_n: NonNegativeFloat = Field(description="Coulomb friction in rebound F_fr [N].")
+    fluid: FluidProperties
+    gas: GasChamber
+    passage: Passage
+    valves: Valves
+    provenance: dict[str, str] = Field(
+        default_factory=dict, description="Where values come from, by dotted path (thesis section or estimate)."
+    )
+
+    @model_validator(mode="after")
+    def _physical(self) -> DamperParameters:
+        if self.rod_diameter_m >= self.piston_diameter_m:
+            raise _Constraint("rod_diameter_m", self.rod_diameter_m, "must be smaller than piston_diameter_m")
+        swept = self.rod_area_m2 * self.stroke_m
+        if self.gas.volume_at_charge_m3 <= swept:
+            field = "gas.volume_m3" if self.gas.volume_m3 is not None else "gas.length_m"
+            raise _Constraint(
+                field,
+                self.gas.volume_m3 if self.gas.volume_m3 is not None else self.gas.length_m,
+                f"gas volume must be larger than the rod volume swept over the stroke ({swept:.4g} m^3)",
+            )
+        if abs(self.gas.charge_position_m) > self.stroke_m / 2:
+            raise _Constraint("gas.charge_position_m", self.gas.charge_position_m, "must lie within +-stroke_m/2")
+        couette = math.pi * self.piston_diameter_m * self.piston_leakage_gap_m / 2
+        if couette >= self.rebound_area_m2:
+            raise _Constraint("piston_leakage_gap_m", self.piston_leakage_gap_m, "gap too wide for the piston")
+        return self
+
+    @property
+    def compression_area_m2(self) -> float:
+        """A_c = pi D_p^2 / 4 [m^2]."""
+        return math.pi * self.piston_diameter_m**2 / 4.0
+
+    @property
+    def rod_area_m2(self) -> float:
+        """A_rod = pi D_rod^2 / 4 [m^2]."""
+        return math.pi * self.rod_diameter_m**2 / 4.0
+
+    @property
+    def rebound_area_m2(self) -> float:
+        """A_r = A_c - A_rod [m^2]."""
+        return self.compression_area_m2 - self.rod_area_m2
+
+
+class _Constraint(ValueError):
+    """Raised inside validators so that the field path survives pydantic's wrapping."""
+
+    def __init__(self, field: str, value: object, constraint: str) -> None:
+        self.field, self.value, self.constraint = field, value, constraint
+        super().__init__(f"{field}: {constraint}")
+
+
+class AdjusterSettings(_Strict):
+    """The four external adjusters (section 5.2). Clicks count out from fully closed (0 = full stiff);
+    turns count in from the softest preload (0 = softest)."""
+
+    ls_compression_clicks: Annotated[int, Field(ge=0)] = Field(12, description="Low-speed compression [clicks].")
+    hs_compression_turns: NonNegativeFloat = Field(2.0, description="High-speed compression [turns].")
+    ls_rebound_clicks: Annotated[int, Field(ge=0)] = Field(12, description="Low-speed rebound [clicks].")
+    hs_rebound_turns: NonNegativeFloat = Field(2.0, description="High-speed rebound [turns].")
+
+
+class Effects(_Strict):
+    """Which passage effects of section 4.4 are included (twin tube only)."""
+
+    viscous: bool = Field(True, description="Viscous pressure drop in the external passage (eq 4.44/4.45).")
+    inertia: bool = Field(True, description="Fluid inertia in the external passage (eqs 4.38-4.39).")
+
+
+class SolverOptions(_Strict):
+    """Convergence criteria of eqs 4.50-4.51 and the iteration cap.
+
+    ``step_tolerance`` (epsilon, eq 4.50) is relative to the scale of the unknown; ``residual_tolerance``
+    (delta, eq 4.51) is relative to the flow the piston displaces. Deviation: eq 4.51 tests the change
+    of the residual between iterations; here the residual itself must fall below delta, because a
+    stalled iteration would otherwise pass.
+    """
+
+    step_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = 1e-13
+    residual_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = 1e-11
+    max_iterations: Annotated[int, Field(ge=5, le=500)] = 100
+
+
+def _interp(x: float, xs: list[float], ys: list[float]) -> float:
+    if x <= xs[0]:
+        return ys[0]
+    for (x0, y0), (x1, y1) in zip(zip(xs, ys), zip(xs[1:], ys[1:])):
+        if x <= x1:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return ys[-1]
+
+
+def parse_damper(data: object) -> DamperParameters:
+    """Validate a damper from JSON-like data, raising :class:`DamperInputError` naming the field."""
+    return _parse(DamperParameters, data, prefix="")
+
+
+def parse_settings(data: object) -> AdjusterSettings:
+    return _parse(AdjusterSettings, data, prefix="settings.")
+
+
+def _parse(model: type[BaseModel], data: object, prefix: str):
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise _as_input_error(exc, prefix) from None
+
+
+def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
+    error = exc.errors(include_url=False)[0]
+    ctx_error = (error.get("ctx") or {}).get("error")
+    if isinstance(ctx_error, _Constraint):
+        return DamperInputError(prefix + ctx_error.field, ctx_error.value, ctx_error.constraint)
+    loc = [str(part) for part in error["loc"] if not str(part) in ("needle", "table", "thread")]
+    field = prefix + ".".join(loc) if loc else prefix.rstrip(".") or "damper"
+    message = error["msg"].removeprefix("Value error, ")
+    return DamperInputError(field, error.get("input"), message)
+
+
+def check_settings(damper: DamperParameters, settings: AdjusterSettings) -> None:
+    """Check each setting against its adjuster's range (raises :class:`DamperInputError`)."""
+    for direction in ("compression", "rebound"):
+        circuit: ValveCircuit = getattr(damper.valves, direction)
+        clicks = getattr(settings, f"ls_{direction}_clicks")
+        turns = getattr(settings, f"hs_{direction}_turns")
+        top = circuit.low_speed_adjuster.max_clicks
+        if clicks > top:
+            raise DamperInputError(f"settings.ls_{direction}_clicks", clicks, f"must be between 0 and {top} clicks")
+        top_turns = circuit.high_speed_adjuster.max_turns
+        if turns > top_turns + 1e-12:
+            raise DamperInputError(
+                f"settings.hs_{direction}_turns", turns, f"must be between 0 and {top_turns:g} turns"
+            )

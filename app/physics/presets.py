@@ -1,0 +1,160 @@
+"""Named parameter sets. Every value records where it comes from (thesis section, or estimate).
+
+``cane-creek-double-barrel`` is the damper of the thesis (sections 5.2 and 6.1). Values the thesis
+does not give are estimates, marked so in ``provenance`` and calibrated with
+``bench/calibrate_preset.py`` against the chapter 6 figures listed in PHYSICS.md (the script prints
+target against achieved). ``cane-creek-double-barrel-monotube`` is the same inputs built as a
+monotube (section 6.3).
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+from .errors import unknown_name_error
+from .parameters import DamperParameters, parse_damper
+
+_ESTIMATE = "estimate"
+_CALIBRATED = "estimate, calibrated to chapter 6 (bench/calibrate_preset.py)"
+
+
+def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict:
+    return {
+        "topology": "series",
+        "bleed_discharge_coefficient": bleed_cd,
+        "low_speed_adjuster": {
+            "kind": "needle",
+            "orifice_diameter_m": 1.5e-3,
+            "needle_half_angle_deg": 6.0,
+            "thread_pitch_m": 0.5e-3,
+            "clicks_per_turn": 6,
+            "click_range": 24,
+            "closed_lift_m": 0.25e-3,
+        },
+        "orifice_area_m2": math.pi * (3.0e-3) ** 2 / 4,
+        "orifice_discharge_coefficient": 0.68,
+        "valve_diameter_m": 10.0e-3,
+        "flow_correction_alpha": 1.0,
+        "valve_discharge_coefficient": 0.70,
+        "pressure_area_m2": 1.0e-4,
+        "spring_stiffness_n_m": 20_000.0,
+        "high_speed_adjuster": {
+            "kind": "thread",
+            "base_preload_n": base_preload_n,
+            "thread_pitch_m": 0.75e-3,
+            "max_turns": 4.0,
+        },
+        "momentum_coefficient": 0.3,
+        "max_lift_m": 1.5e-3,
+    }
+
+
+def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: str) -> dict[str, str]:
+    p = f"valves.{direction}."
+    needle = p + "low_speed_adjuster."
+    return {
+        p + "topology": "thesis 5.2 (valve and bleed in series)",
+        p + "bleed_discharge_coefficient": bleed_cd_source,
+        needle + "orifice_diameter_m": "thesis 5.2 (1.5 mm bleed orifice)",
+        needle + "needle_half_angle_deg": _ESTIMATE,
+        needle + "thread_pitch_m": _ESTIMATE,
+        needle + "clicks_per_turn": "thesis 5.2 (one click = 1/6 turn)",
+        needle + "click_range": "thesis 5.2 (24 clicks)",
+        needle + "closed_lift_m": _CALIBRATED + " (the needle always covers part of the orifice, 5.2)",
+        p + "orifice_area_m2": "estimate: 3.0 mm, the middle of the 2.0-4.0 mm study of 6.4.2",
+        p + "orifice_discharge_coefficient": "thesis 6.1.4 (0.68)",
+        p + "valve_diameter_m": "thesis 5.2 (about 10 mm)",
+        p + "flow_correction_alpha": "estimate: a coil-spring poppet lifts all round (4.2.5: alpha = 1)",
+        p + "valve_discharge_coefficient": _CALIBRATED,
+        p + "pressure_area_m2": _CALIBRATED,
+        p + "spring_stiffness_n_m": "thesis 6.1.3 (20 N/mm)",
+        p + "high_speed_adjuster.base_preload_n": preload_source,
+        p + "high_speed_adjuster.thread_pitch_m": "thesis 6.1.3 (0.75 mm thread; 15 N a turn)",
+        p + "high_speed_adjuster.max_turns": "thesis 5.2 (4 turns)",
+        p + "momentum_coefficient": "thesis 4.2.5 (Lang: 0.3)",
+        p + "max_lift_m": _ESTIMATE,
+    }
+
+
+_CANE_CREEK: dict = {
+    "name": "Cane Creek Double Barrel (thesis chapters 5-6)",
+    "architecture": "twin_tube",
+    "piston_diameter_m": 25.0e-3,
+    "rod_diameter_m": 8.0e-3,
+    "piston_length_m": 1.0e-3,
+    "piston_leakage_gap_m": 0.04e-3,
+    "stroke_m": 57.0e-3,
+    "rod_piston_mass_kg": 0.12,
+    "friction_compression_n": 38.0,
+    "friction_rebound_n": 30.0,
+    "fluid": {"density_kg_m3": 870.0, "dynamic_viscosity_pa_s": 0.07, "vapour_pressure_pa_abs": 2000.0},
+    "gas": {
+        "charge_pressure_pa_gauge": 4.6e5,
+        "charge_position_m": 0.0,
+        "floating_piston_diameter_m": 20.0e-3,
+        "volume_m3": 9.25e-6,
+        "polytropic_exponent": 1.0,
+        "floating_piston_mass_kg": 0.01,
+    },
+    "passage": {"model": "thesis", "width_m": 2.20e-3, "length_m": 0.13, "mean_diameter_m": 27.0e-3},
+    "valves": {
+        "compression": _circuit(bleed_cd=0.66, base_preload_n=18.0),
+        "rebound": _circuit(bleed_cd=0.68, base_preload_n=10.0),
+    },
+    "provenance": {
+        "architecture": "thesis 5.2 (Ohlins twin tube technology)",
+        "piston_diameter_m": "thesis 5.2 (25 mm)",
+        "rod_diameter_m": "thesis 5.2 (8 mm)",
+        "piston_length_m": _CALIBRATED + " (leakage study 6.4.4)",
+        "piston_leakage_gap_m": "thesis 6.4.4 (0.04 mm)",
+        "stroke_m": "thesis 5.2 (57 mm)",
+        "rod_piston_mass_kg": _ESTIMATE,
+        "friction_compression_n": "thesis 6.1.1 (38 N)",
+        "friction_rebound_n": "thesis 6.1.1 (30 N)",
+        "fluid.density_kg_m3": "estimate: mineral damper oil at 20 C",
+        "fluid.dynamic_viscosity_pa_s": _CALIBRATED + " (passage drop 1.28 bar, 6.2)",
+        "fluid.vapour_pressure_pa_abs": "estimate (air release of a mineral oil)",
+        "gas.charge_pressure_pa_gauge": "thesis 6.1.1 (4.6 bar at midstroke from the 23.4 N static force)",
+        "gas.charge_position_m": "thesis 6.1.1 (midstroke)",
+        "gas.floating_piston_diameter_m": _ESTIMATE,
+        "gas.volume_m3": _CALIBRATED + " (0.85 bar swing over +-13 mm at 5 bar, 6.3)",
+        "gas.polytropic_exponent": "thesis 4.2.7 (isothermal)",
+        "gas.floating_piston_mass_kg": _ESTIMATE,
+        "passage.model": "thesis eq 4.44, to reproduce chapter 6 (the annulus law is the physical choice)",
+        "passage.width_m": "thesis 6.4.5 (2.20 mm)",
+        "passage.length_m": _ESTIMATE,
+        "passage.mean_diameter_m": "estimate: inside the 30 mm main cylinder (5.2)",
+        **_circuit_provenance("compression", "thesis 6.1.2 (0.66 at medium)", "thesis 6.1.3 (18 N)"),
+        **_circuit_provenance("rebound", "thesis 6.1.2 (0.68 at medium)", "thesis 6.1.3 (10 N)"),
+    },
+}
+
+
+def _monotube(twin: dict) -> dict:
+    data = copy.deepcopy(twin)
+    data["name"] = "Cane Creek Double Barrel inputs built as a monotube (thesis 6.3)"
+    data["architecture"] = "monotube"
+    data["provenance"]["architecture"] = "thesis 6.3 (the twin tube's inputs as a monotube)"
+    return data
+
+
+_PRESETS: dict[str, dict] = {
+    "cane-creek-double-barrel": _CANE_CREEK,
+    "cane-creek-double-barrel-monotube": _monotube(_CANE_CREEK),
+}
+
+
+def preset_names() -> list[str]:
+    return sorted(_PRESETS)
+
+
+def preset_data(name: str) -> dict:
+    """The preset as JSON-like data (a fresh copy)."""
+    if name not in _PRESETS:
+        raise unknown_name_error("preset", name, _PRESETS)
+    return copy.deepcopy(_PRESETS[name])
+
+
+def load_preset(name: str) -> DamperParameters:
+    return parse_damper(preset_data(name))

@@ -1,0 +1,156 @@
+"""Typed results of a solve: per-step arrays (units in their names) and the derived summary."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import kernel
+from .motion import MotionArrays
+from .packing import CIRCUIT_BASE, CIRCUIT_SIZE, A_FLOW, A_V, C_B, F_PRELOAD, LEAK_C, LEAK_P
+from .parameters import AdjusterSettings, DamperParameters, Effects
+
+# Output name -> kernel column, in the order of the JSON/CSV contract.
+STEP_COLUMNS: dict[str, int] = {
+    "force_n": kernel.O_FORCE,
+    "force_net_n": kernel.O_FORCE_NET,
+    "p_compression_pa": kernel.O_P_C,
+    "p_rebound_pa": kernel.O_P_R,
+    "p_gas_pa": kernel.O_P_GAS,
+    "p_valve_pa": kernel.O_P_V,
+    "p_passage_pa": kernel.O_P_T,
+    "q_valve_m3_s": kernel.O_Q_V,
+    "q_bleed_m3_s": kernel.O_Q_B,
+    "q_leak_m3_s": kernel.O_Q_LEAK,
+    "q_total_m3_s": kernel.O_Q_TOTAL,
+    "lift_m": kernel.O_LIFT,
+    "valve_open": kernel.O_OPEN,
+    "cavitation": kernel.O_CAVITATION,
+    "iterations": kernel.O_ITERATIONS,
+    "residual_m3_s": kernel.O_RESIDUAL,
+    "passage_pressure_drop_pa": kernel.O_DP_PASSAGE,
+    "cavitation_margin_pa": kernel.O_MARGIN,
+}
+BOOL_COLUMNS = ("valve_open", "cavitation")
+INT_COLUMNS = ("iterations",)
+MOTION_COLUMNS = ("t_s", "x_m", "v_m_s", "a_m_s2")
+
+
+def knee_velocity_m_s(row: np.ndarray, direction: str) -> float:
+    """Piston speed at which the valve of ``direction`` cracks open, quasi-static [m/s].
+
+    At the crack point the bleed carries Q_b = C_b sqrt(F_p / A_v) and the volume balance gives
+    |v| = (Q_b + LEAK_P dP) / (A_flow - LEAK_C), dP including the viscous passage drop.
+    """
+    b = CIRCUIT_BASE + (0 if direction == "compression" else CIRCUIT_SIZE)
+    q_crack = row[b + C_B] * math.sqrt(row[b + F_PRELOAD] / row[b + A_V])
+    q, _, drop, _, _, _, _, _ = kernel.circuit_state(row, b, kernel.CLOSED, q_crack)
+    dp, _ = kernel.passage_drop(row, q, 0.0, 1.0, False)
+    return (q + row[LEAK_P] * (drop + dp)) / (row[b + A_FLOW] - row[LEAK_C])
+
+
+def summary_from_row(
+    summary_row: np.ndarray, coefficients: np.ndarray, motion: MotionArrays, solve_time_s: float
+) -> dict[str, float | int | None]:
+    """Summary of one configuration from the kernel's accumulated summary row."""
+    duration = float(motion.t_s[-1] - motion.t_s[0])
+    if motion.periodic:
+        duration = duration * motion.steps / max(motion.steps - 1, 1)
+    work = float(summary_row[kernel.S_WORK])
+    energy = work / motion.cycles
+    peak_c = float(summary_row[kernel.S_PEAK_COMP])
+    peak_r = float(summary_row[kernel.S_PEAK_REB])
+    return {
+        "peak_compression_force_n": peak_c if math.isfinite(peak_c) else None,
+        "peak_rebound_force_n": peak_r if math.isfinite(peak_r) else None,
+        "knee_velocity_compression_m_s": knee_velocity_m_s(coefficients, "compression"),
+        "knee_velocity_rebound_m_s": knee_velocity_m_s(coefficients, "rebound"),
+        "energy_per_cycle_j": energy,
+        "mean_power_w": work / duration if duration > 0 else None,
+        "max_iterations": int(summary_row[kernel.S_MAX_ITER]),
+        "mean_iterations": float(summary_row[kernel.S_SUM_ITER]) / motion.steps,
+        "max_residual_relative": float(summary_row[kernel.S_MAX_RESIDUAL_REL]),
+        "min_cavitation_margin_pa": float(summary_row[kernel.S_MIN_MARGIN]),
+        "cavitation_steps": int(summary_row[kernel.S_CAV_STEPS]),
+        "compression_valve_open_fraction": _fraction(summary_row, kernel.S_OPEN_COMP, kernel.S_STEPS_COMP),
+        "rebound_valve_open_fraction": _fraction(summary_row, kernel.S_OPEN_REB, kernel.S_STEPS_REB),
+        "max_lift_compression_m": float(summary_row[kernel.S_MAX_LIFT_COMP]),
+        "max_lift_rebound_m": float(summary_row[kernel.S_MAX_LIFT_REB]),
+        "max_passage_pressure_drop_pa": float(summary_row[kernel.S_MAX_DP_PASSAGE]),
+        "max_passage_reynolds": float(summary_row[kernel.S_MAX_RE]),
+        "solve_time_s": solve_time_s,
+    }
+
+
+def _fraction(summary_row: np.ndarray, count: int, total: int) -> float | None:
+    steps = summary_row[total]
+    return float(summary_row[count] / steps) if steps else None
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """One configuration over one motion. Arrays are per step; flows and velocities are signed
+    (+ = compression direction); pressures are gauge [Pa]; valve quantities are those of the
+    circuit active in that step."""
+
+    damper: DamperParameters
+    settings: AdjusterSettings
+    effects: Effects
+    motion: MotionArrays
+    arrays: dict[str, np.ndarray]
+    summary: dict[str, float | int | None]
+    static_force_n: float
+    coefficients: np.ndarray = field(repr=False)
+
+    @classmethod
+    def from_solution(cls, damper, settings, effects, row, motion: MotionArrays, solution) -> SimulationResult:
+        steps = solution.steps[0]
+        arrays: dict[str, np.ndarray] = {name: getattr(motion, name) for name in MOTION_COLUMNS}
+        for name, column in STEP_COLUMNS.items():
+            values = steps[:, column]
+            if name in BOOL_COLUMNS:
+                values = values > 0.5
+            elif name in INT_COLUMNS:
+                values = values.astype(np.int64)
+            arrays[name] = values
+        summary = summary_from_row(solution.summary[0], row, motion, solution.solve_time_s)
+        from .packing import STATIC_FORCE_REF
+
+        summary["static_force_n"] = float(row[STATIC_FORCE_REF])
+        summary.update(_slopes(arrays, summary))
+        return cls(damper, settings, effects, motion, arrays, summary, float(row[STATIC_FORCE_REF]), row)
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        try:
+            return self.__dict__["arrays"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def to_dict(self) -> dict:
+        """JSON-ready: every array as a list, plus the summary."""
+        data = {name: values.tolist() for name, values in self.arrays.items()}
+        data["summary"] = dict(self.summary)
+        return data
+
+
+def _slopes(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, float | None]:
+    """Low- and high-speed damping slopes per direction [N s/m]: least-squares lines of force_net
+    against velocity below and above the knee velocity."""
+    v, f = arrays["v_m_s"], arrays["force_net_n"]
+    out: dict[str, float | None] = {}
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        speed = sign * v
+        knee = summary[f"knee_velocity_{direction}_m_s"]
+        low = (speed > 0.05 * knee) & (speed < 0.95 * knee)
+        high = speed > 1.05 * knee
+        out[f"low_speed_slope_{direction}_n_s_m"] = _fit_slope(v[low], f[low])
+        out[f"high_speed_slope_{direction}_n_s_m"] = _fit_slope(v[high], f[high])
+    return out
+
+
+def _fit_slope(v: np.ndarray, f: np.ndarray) -> float | None:
+    if v.size < 3 or np.ptp(v) <= 0:
+        return None
+    return float(np.polyfit(v, f, 1)[0])
