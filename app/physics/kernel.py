@@ -233,18 +233,18 @@ def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, del
     r_crack, _ = volume_residual(p, b, CLOSED, th_crack, absv, q_prev, dt, inertia)
     y_max = p[b + Y_MAX]
     if r_crack >= 0.0:
-        regime, lo, hi, x_scale = CLOSED, (-abs(q_prev) if inertia else 0.0), th_crack, q_scale
+        regime, lo, hi = CLOSED, (-abs(q_prev) if inertia else 0.0), th_crack
         x0 = (a_flow - p[LEAK_C]) * absv
     else:
         r_stop, _ = volume_residual(p, b, OPEN, y_max, absv, q_prev, dt, inertia)
         if r_stop >= 0.0:
-            regime, lo, hi, x_scale = OPEN, 0.0, y_max, y_max
+            regime, lo, hi = OPEN, 0.0, y_max
             x0 = y_max * (-r_crack) / (r_stop - r_crack)
         else:
             q_stop, _, _, _, _, q_v_stop, _, _ = circuit_state(p, b, OPEN, y_max)
             lo = q_stop if p[b + TOPOLOGY] < 0.5 else q_v_stop
             hi = max(a_flow * absv + abs(q_prev), lo)
-            regime, x_scale = ON_STOP, q_scale
+            regime = ON_STOP
             x0 = (a_flow - p[LEAK_C]) * absv
     x = guess if (guess_regime == regime and lo <= guess <= hi) else min(max(x0, lo), hi)
     r = 0.0
@@ -259,7 +259,9 @@ def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, del
         xn = x - r / dr if dr > 0.0 else lo - 1.0
         if not (lo < xn < hi):
             xn = 0.5 * (lo + hi)
-        if abs(xn - x) <= eps * x_scale:  # eq 4.50
+        # eq 4.50, relative to the unknown itself: a root near zero (a just-cracked valve, where
+        # flow grows like sqrt(y)) must be resolved to full relative precision.
+        if abs(xn - x) <= eps * max(abs(x), 1e-300):
             r, _ = volume_residual(p, b, regime, xn, absv, q_prev, dt, inertia)
             return regime, xn, it, r, tol_r, True
         x = xn

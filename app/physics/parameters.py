@@ -31,7 +31,7 @@ ATMOSPHERIC_PRESSURE_PA = 101_325.0
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True, allow_inf_nan=False)
 
 
 class FluidProperties(_Strict):

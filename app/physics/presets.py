@@ -10,7 +10,6 @@ monotube (section 6.3).
 from __future__ import annotations
 
 import copy
-import math
 
 from .errors import unknown_name_error
 from .parameters import DamperParameters, parse_damper

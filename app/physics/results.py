@@ -9,7 +9,7 @@ import numpy as np
 
 from . import kernel
 from .motion import MotionArrays
-from .packing import CIRCUIT_BASE, CIRCUIT_SIZE, A_FLOW, A_V, C_B, F_PRELOAD, LEAK_C, LEAK_P
+from .packing import A_FLOW, A_V, C_B, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, LEAK_C, LEAK_P, STATIC_FORCE_REF
 from .parameters import AdjusterSettings, DamperParameters, Effects
 
 # Output name -> kernel column, in the order of the JSON/CSV contract.
@@ -24,11 +24,12 @@ STEP_COLUMNS: dict[str, int] = {
     "q_valve_m3_s": kernel.O_Q_V,
     "q_bleed_m3_s": kernel.O_Q_B,
     "q_leak_m3_s": kernel.O_Q_LEAK,
-    "q_total_m3_s": kernel.O_Q_TOTAL,
     "lift_m": kernel.O_LIFT,
     "valve_open": kernel.O_OPEN,
     "cavitation": kernel.O_CAVITATION,
     "iterations": kernel.O_ITERATIONS,
+    # Beyond the CLI contract: PHYSICS.md's Q_total and final residual, and two diagnostics.
+    "q_total_m3_s": kernel.O_Q_TOTAL,
     "residual_m3_s": kernel.O_RESIDUAL,
     "passage_pressure_drop_pa": kernel.O_DP_PASSAGE,
     "cavitation_margin_pa": kernel.O_MARGIN,
@@ -48,7 +49,7 @@ def knee_velocity_m_s(row: np.ndarray, direction: str) -> float:
     q_crack = row[b + C_B] * math.sqrt(row[b + F_PRELOAD] / row[b + A_V])
     q, _, drop, _, _, _, _, _ = kernel.circuit_state(row, b, kernel.CLOSED, q_crack)
     dp, _ = kernel.passage_drop(row, q, 0.0, 1.0, False)
-    return (q + row[LEAK_P] * (drop + dp)) / (row[b + A_FLOW] - row[LEAK_C])
+    return float((q + row[LEAK_P] * (drop + dp)) / (row[b + A_FLOW] - row[LEAK_C]))
 
 
 def summary_from_row(
@@ -80,6 +81,7 @@ def summary_from_row(
         "max_lift_rebound_m": float(summary_row[kernel.S_MAX_LIFT_REB]),
         "max_passage_pressure_drop_pa": float(summary_row[kernel.S_MAX_DP_PASSAGE]),
         "max_passage_reynolds": float(summary_row[kernel.S_MAX_RE]),
+        "static_force_n": float(coefficients[STATIC_FORCE_REF]),
         "solve_time_s": solve_time_s,
     }
 
@@ -116,9 +118,6 @@ class SimulationResult:
                 values = values.astype(np.int64)
             arrays[name] = values
         summary = summary_from_row(solution.summary[0], row, motion, solution.solve_time_s)
-        from .packing import STATIC_FORCE_REF
-
-        summary["static_force_n"] = float(row[STATIC_FORCE_REF])
         summary.update(_slopes(arrays, summary))
         return cls(damper, settings, effects, motion, arrays, summary, float(row[STATIC_FORCE_REF]), row)
 

@@ -14,7 +14,7 @@ import numba
 import numpy as np
 
 from . import kernel
-from .errors import ConvergenceError
+from .errors import ConvergenceError, DamperInputError
 from .motion import MotionArrays, SineMotion
 from .packing import PASS_INERTANCE, pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
@@ -119,15 +119,14 @@ def simulate(
     effects = effects or Effects()
     motion = motion or SineMotion(amplitude_m=0.013, frequency_hz=3.2)
     arrays = motion if isinstance(motion, MotionArrays) else motion.sample()
-    _check_travel(damper, arrays)
+    check_travel(damper, arrays)
     row = pack(damper, settings, effects)
     solution = solve_rows(row, arrays, store_steps=True, options=options)
     return SimulationResult.from_solution(damper, settings, effects, row, arrays, solution)
 
 
-def _check_travel(damper: DamperParameters, motion: MotionArrays) -> None:
-    from .errors import DamperInputError
-
+def check_travel(damper: DamperParameters, motion: MotionArrays) -> None:
+    """The displacement must stay within half the stroke (raises :class:`DamperInputError`)."""
     reach = float(np.max(np.abs(motion.x_m)))
     if reach > damper.stroke_m / 2 + 1e-12:
         raise DamperInputError(

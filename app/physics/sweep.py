@@ -1,0 +1,164 @@
+"""Parameter sweeps: many configurations of one damper over one motion, solved as one batch.
+
+Each configuration is a set of overrides by dotted path (see :mod:`.paths`); every configuration
+is validated and packed first, then all rows go to one compiled, parallel ``solve_rows`` call.
+"""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Annotated, Literal, TextIO
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .errors import DamperInputError
+from .motion import SineMotion
+from .packing import ROW_SIZE, pack
+from .parameters import AdjusterSettings, Effects, SolverOptions
+from .paths import apply_overrides, check_path, known_paths
+from .results import summary_from_row
+from .motion import MotionArrays
+from .solver import check_travel, solve_rows
+
+GRID = "grid"
+ONE_AT_A_TIME = "one-at-a-time"
+
+
+class SweepSpec(BaseModel):
+    """What to vary: ``vary`` maps a dotted path to its values (order kept).
+
+    ``grid``: every combination (cartesian product, first path slowest). ``one-at-a-time``: each
+    value of each path in turn, every other path left at the base value.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    vary: Annotated[dict[str, Annotated[list, Field(min_length=1)]], Field(min_length=1)]
+    mode: Literal["grid", "one-at-a-time"] = GRID
+
+
+def parse_sweep_spec(data: object) -> SweepSpec:
+    """Validate a sweep spec, raising :class:`DamperInputError` naming the field (``sweep.*``)."""
+    try:
+        return SweepSpec.model_validate(data)
+    except ValidationError as exc:
+        error = exc.errors(include_url=False)[0]
+        field = ".".join(["sweep", *(str(part) for part in error["loc"])])
+        raise DamperInputError(field, error.get("input"), error["msg"]) from None
+
+
+def configuration_count(spec: SweepSpec) -> int:
+    """How many configurations :func:`expand` gives, without building them."""
+    sizes = [len(values) for values in spec.vary.values()]
+    return math.prod(sizes) if spec.mode == GRID else sum(sizes)
+
+
+def expand(spec: SweepSpec) -> list[dict[str, object]]:
+    """The overrides (path -> value) of every configuration, in sweep order."""
+    if spec.mode == GRID:
+        paths = list(spec.vary)
+        return [dict(zip(paths, combination)) for combination in itertools.product(*spec.vary.values())]
+    return [{path: value} for path, values in spec.vary.items() for value in values]
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """One summary per configuration.
+
+    ``paths`` are the varied paths; ``configurations[i]`` the overrides of configuration i (in
+    one-at-a-time mode only the one path it varies); ``summaries[i]`` its summary (see
+    :func:`.results.summary_from_row`); ``solve_time_s`` the wall time of the batched solve [s].
+    """
+
+    paths: list[str]
+    configurations: list[dict[str, object]]
+    summaries: list[dict[str, object]]
+    solve_time_s: float
+
+    def rows(self) -> list[dict[str, object]]:
+        """Per configuration: the varied paths (None where left at the base value), then the summary."""
+        return [
+            {**{path: overrides.get(path) for path in self.paths}, **summary}
+            for overrides, summary in zip(self.configurations, self.summaries)
+        ]
+
+    def to_csv(self, file: TextIO | str | os.PathLike) -> None:
+        """Write a header and one line per configuration (None as empty, booleans as 0/1)."""
+        if isinstance(file, (str, os.PathLike)):
+            with open(file, "w", newline="") as stream:
+                self.to_csv(stream)
+            return
+        rows = self.rows()
+        writer = csv.writer(file, lineterminator="\n")
+        writer.writerow(list(rows[0]))
+        for row in rows:
+            writer.writerow([csv_cell(value) for value in row.values()])
+
+
+def csv_cell(value: object) -> object:
+    """A value as a CSV cell: None and non-finite numbers empty, booleans 0/1."""
+    if value is None:
+        return ""
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value)) if math.isfinite(value) else ""
+    return value
+
+
+def run_sweep(
+    damper_data: dict,
+    settings: AdjusterSettings,
+    effects: Effects,
+    motion: SineMotion,
+    spec: SweepSpec,
+    options: SolverOptions | None = None,
+    *,
+    max_configurations: int = 100_000,
+) -> SweepResult:
+    """Solve every configuration of ``spec`` over ``motion`` in one batched compiled solve.
+
+    ``damper_data`` is the JSON form of the base damper; ``settings`` and ``effects`` are the base
+    for ``settings.*`` and ``effects.*`` paths. Raises :class:`DamperInputError`: unknown paths or
+    too many configurations name the path / ``sweep.vary``; a configuration that fails validation
+    names it as ``configuration i: <field>``. Raises :class:`.errors.ConvergenceError` from the solve.
+    """
+    count = configuration_count(spec)
+    if count > max_configurations:
+        raise DamperInputError("sweep.vary", count, f"must give at most {max_configurations} configurations")
+    known = known_paths(damper_data)
+    for path, values in spec.vary.items():
+        check_path(path, values, known)
+    configurations = expand(spec)
+    arrays = motion.sample()
+    rows = np.empty((len(configurations), ROW_SIZE))
+    for index, overrides in enumerate(configurations):
+        rows[index] = _pack_configuration(index, damper_data, settings, effects, arrays, overrides)
+    solution = solve_rows(rows, arrays, store_steps=False, options=options)
+    summaries = [
+        summary_from_row(solution.summary[index], rows[index], arrays, solution.solve_time_s)
+        for index in range(len(configurations))
+    ]
+    return SweepResult(list(spec.vary), configurations, summaries, solution.solve_time_s)
+
+
+def _pack_configuration(
+    index: int,
+    damper_data: dict,
+    settings: AdjusterSettings,
+    effects: Effects,
+    motion: MotionArrays,
+    overrides: Mapping[str, object],
+) -> np.ndarray:
+    try:
+        damper, settings, effects = apply_overrides(damper_data, settings, effects, overrides)
+        check_travel(damper, motion)
+        return pack(damper, settings, effects)
+    except DamperInputError as exc:
+        raise DamperInputError(f"configuration {index}: {exc.field}", exc.value, exc.constraint) from exc
