@@ -144,16 +144,32 @@ def apply_overrides(
     one, over damper, settings and effects paths), or a value the models reject.
     """
     damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
+    damper = apply_damper_overrides(damper_data, damper_overrides)
+    settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
+    return damper, settings, effects
+
+
+def apply_damper_overrides(damper_data: dict, damper_overrides: Mapping[str, object]) -> DamperParameters:
+    """The validated damper with damper-path overrides (from :func:`split_overrides`) applied."""
     known = known_paths(damper_data)
     for path, value in damper_overrides.items():
         # Suggest over every overridable path: ``ls_compression_clicks`` means settings.*.
         check_path(path, value, known)
-    damper = parse_damper(set_paths(damper_data, damper_overrides))
+    return parse_damper(set_paths(damper_data, damper_overrides))
+
+
+def apply_setting_overrides(
+    settings: AdjusterSettings,
+    effects: Effects,
+    settings_overrides: Mapping[str, object],
+    effects_overrides: Mapping[str, object],
+) -> tuple[AdjusterSettings, Effects]:
+    """Validated settings and effects with overrides by bare field name applied."""
     if settings_overrides:
         settings = parse_settings({**settings.model_dump(), **settings_overrides})
     if effects_overrides:
         effects = _parse_effects({**effects.model_dump(), **effects_overrides})
-    return damper, settings, effects
+    return settings, effects
 
 
 def _parse_effects(data: dict[str, object]) -> Effects:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import csv
 import itertools
+import json
 import math
 import os
 from collections.abc import Mapping
@@ -20,8 +21,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from .errors import DamperInputError
 from .motion import SineMotion
 from .packing import ROW_SIZE, pack
-from .parameters import AdjusterSettings, Effects, SolverOptions
-from .paths import apply_overrides, check_path, known_paths
+from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
+from .paths import apply_damper_overrides, apply_setting_overrides, check_path, known_paths, split_overrides
 from .results import summary_from_row
 from .motion import MotionArrays
 from .solver import check_travel, solve_rows
@@ -138,8 +139,9 @@ def run_sweep(
     configurations = expand(spec)
     arrays = motion.sample()
     rows = np.empty((len(configurations), ROW_SIZE))
+    dampers: dict[str, DamperParameters] = {}
     for index, overrides in enumerate(configurations):
-        rows[index] = _pack_configuration(index, damper_data, settings, effects, arrays, overrides)
+        rows[index] = _pack_configuration(index, damper_data, settings, effects, arrays, overrides, dampers)
     solution = solve_rows(rows, arrays, store_steps=False, options=options)
     summaries = [
         summary_from_row(solution.summary[index], rows[index], arrays, solution.solve_time_s)
@@ -155,10 +157,17 @@ def _pack_configuration(
     effects: Effects,
     motion: MotionArrays,
     overrides: Mapping[str, object],
+    dampers: dict[str, DamperParameters],
 ) -> np.ndarray:
+    """Validate and pack one configuration; ``dampers`` caches validated dampers by their
+    damper-path overrides, since a settings-only sweep shares one damper across all rows."""
     try:
-        damper, settings, effects = apply_overrides(damper_data, settings, effects, overrides)
-        check_travel(damper, motion)
-        return pack(damper, settings, effects)
+        damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
+        key = json.dumps(damper_overrides, sort_keys=True, default=repr)
+        if key not in dampers:
+            dampers[key] = apply_damper_overrides(damper_data, damper_overrides)
+            check_travel(dampers[key], motion)
+        settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
+        return pack(dampers[key], settings, effects)
     except DamperInputError as exc:
         raise DamperInputError(f"configuration {index}: {exc.field}", exc.value, exc.constraint) from exc
