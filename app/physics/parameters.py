@@ -92,7 +92,7 @@ class Passage(_Strict):
     Q = pi D_m b_t^3 dP / (12 mu L) with a Blasius turbulent branch above Re ~ 2000).
     """
 
-    model: Literal["none", "thesis", "annulus"] = Field(description="Viscous loss law of the passage.")
+    model: Literal["none", "thesis", "annulus"] = Field("annulus", description="Viscous loss law of the passage.")
     width_m: PositiveFloat = Field(description="Radial gap b_t of the annulus [m].")
     length_m: PositiveFloat = Field(description="Passage length L [m].")
     mean_diameter_m: PositiveFloat = Field(description="Mean diameter D_m of the annulus [m].")

@@ -9,7 +9,9 @@ import numpy as np
 
 from . import kernel
 from .motion import MotionArrays
-from .packing import A_FLOW, A_V, C_B, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, LEAK_C, LEAK_P, STATIC_FORCE_REF
+from .packing import (
+    A_FLOW, A_V, C_B, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, LEAK_C, LEAK_P, PASS_K_TURB, PASS_R_LAM, STATIC_FORCE_REF,
+)
 from .parameters import AdjusterSettings, DamperParameters, Effects
 
 # Output name -> kernel column, in the order of the JSON/CSV contract.
@@ -83,7 +85,31 @@ def summary_from_row(
         "max_passage_reynolds": float(summary_row[kernel.S_MAX_RE]),
         "static_force_n": float(coefficients[STATIC_FORCE_REF]),
         "solve_time_s": solve_time_s,
+        "warnings": _warnings(summary_row, coefficients),
     }
+
+
+LAMINAR_REYNOLDS_LIMIT = 2300.0
+"""Upper Reynolds number of laminar pipe flow (thesis 4.4)."""
+
+
+def _warnings(summary_row: np.ndarray, coefficients: np.ndarray) -> list[str]:
+    """Plain-language notes on results a user should not take at face value."""
+    notes = []
+    reynolds = float(summary_row[kernel.S_MAX_RE])
+    laminar_only = coefficients[PASS_R_LAM] > 0.0 and coefficients[PASS_K_TURB] == 0.0
+    if laminar_only and reynolds > LAMINAR_REYNOLDS_LIMIT:
+        notes.append(
+            f"passage Reynolds number reaches {reynolds:.0f} > {LAMINAR_REYNOLDS_LIMIT:.0f}: the thesis passage "
+            "law (eq 4.44) assumes laminar flow; passage.model 'annulus' switches to a turbulent friction factor"
+        )
+    cavitating = int(summary_row[kernel.S_CAV_STEPS])
+    if cavitating:
+        notes.append(
+            f"{cavitating} step(s) below the vapour pressure: the model flags cavitation but does not model "
+            "it, so forces there are optimistic"
+        )
+    return notes
 
 
 def _fraction(summary_row: np.ndarray, count: int, total: int) -> float | None:

@@ -106,6 +106,8 @@ def csv_cell(value: object) -> object:
     """A value as a CSV cell: None and non-finite numbers empty, booleans 0/1."""
     if value is None:
         return ""
+    if isinstance(value, list):
+        return "; ".join(str(item) for item in value)
     if isinstance(value, (bool, np.bool_)):
         return int(value)
     if isinstance(value, (float, np.floating)):

@@ -29,3 +29,27 @@ def test_cvp_and_work_diagram_carry_the_net_force(twin_tube, dyno_test):
     # Compression forces positive, rebound negative (thesis sign convention, section 2.3).
     moving = np.abs(cvp["velocity_m_s"]) > 0.01
     assert np.all(np.sign(cvp["force_n"][moving]) == np.sign(cvp["velocity_m_s"][moving]))
+
+
+def test_summary_warns_when_the_laminar_passage_law_is_out_of_range():
+    """Eq 4.44 is laminar only (Re < 2300, thesis 4.4): a thin oil at 2 m/s leaves that range."""
+    from app.physics import parse_damper, preset_data
+
+    data = preset_data("cane-creek-double-barrel")
+    data["fluid"]["dynamic_viscosity_pa_s"] = 0.004
+    data["piston_leakage_gap_m"] = 0.01e-3
+    fast = SineMotion(amplitude_m=0.025, frequency_hz=12.0, steps_per_cycle=200)
+    thesis_law = simulate(parse_damper(data), AdjusterSettings(), fast)
+    assert thesis_law.summary["max_passage_reynolds"] > 2300
+    assert any("Reynolds" in note for note in thesis_law.summary["warnings"])
+    data["passage"]["model"] = "annulus"
+    annulus = simulate(parse_damper(data), AdjusterSettings(), fast)
+    assert not any("Reynolds" in note for note in annulus.summary["warnings"])
+
+
+def test_summary_warns_about_cavitation(monotube):
+    stiff = AdjusterSettings(hs_compression_turns=4.0)
+    result = simulate(monotube, stiff, SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=200),
+                      Effects(viscous=False, inertia=False))
+    assert result.summary["cavitation_steps"] > 0
+    assert any("vapour pressure" in note for note in result.summary["warnings"])
