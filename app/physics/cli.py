@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import csv
 import json
-import math
 import os
 import sys
 from collections.abc import Iterator
@@ -31,7 +29,8 @@ from .paths import apply_overrides, parse_value
 from .presets import load_preset, preset_data, preset_names
 from .results import SimulationResult
 from .solver import simulate
-from .sweep import SweepResult, csv_cell, parse_sweep_spec, run_sweep
+from .sweep import SweepResult, parse_sweep_spec, run_sweep
+from .tables import json_ready, write_arrays_csv
 
 PROG = "damper"
 EXIT_INVALID_INPUT = 2
@@ -253,19 +252,6 @@ def output_stream(path: str | None) -> Iterator[TextIO]:
         yield stream
 
 
-def json_ready(value: object) -> object:
-    """Plain JSON values: numpy scalars as Python ones, non-finite numbers as null."""
-    if isinstance(value, dict):
-        return {key: json_ready(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_ready(item) for item in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def solve_result_data(result: SimulationResult) -> dict:
     """The JSON object of ``damper solve``: every per-step array, then ``summary``."""
     data = result.to_dict()
@@ -282,14 +268,7 @@ def write_solve_json(result: SimulationResult, stream: TextIO) -> None:
 
 
 def write_solve_csv(result: SimulationResult, stream: TextIO) -> None:
-    for key, value in result.summary.items():
-        stream.write(f"# {key}={csv_cell(value)}\n")
-    names = list(result.arrays)
-    writer = csv.writer(stream, lineterminator="\n")
-    writer.writerow(names)
-    columns = [result.arrays[name].tolist() for name in names]
-    for row in zip(*columns):
-        writer.writerow([csv_cell(value) for value in row])
+    write_arrays_csv(result.arrays, result.summary, stream)
 
 
 def write_sweep(result: SweepResult, output_format: str, stream: TextIO) -> None:

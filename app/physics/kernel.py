@@ -259,9 +259,11 @@ def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, del
         xn = x - r / dr if dr > 0.0 else lo - 1.0
         if not (lo < xn < hi):
             xn = 0.5 * (lo + hi)
-        # eq 4.50, relative to the unknown itself: a root near zero (a just-cracked valve, where
-        # flow grows like sqrt(y)) must be resolved to full relative precision.
-        if abs(xn - x) <= eps * max(abs(x), 1e-300):
+        # eq 4.50, relative to the unknown itself (a root near zero, a just-cracked valve where
+        # flow grows like sqrt(y), needs full relative precision), and only once the bracket has
+        # closed around the root too: a tiny Newton step at a steep point proves nothing.
+        tol_x = eps * max(abs(x), 1e-300)
+        if abs(xn - x) <= tol_x and hi - lo <= 4.0 * tol_x:
             r, _ = volume_residual(p, b, regime, xn, absv, q_prev, dt, inertia)
             return regime, xn, it, r, tol_r, True
         x = xn

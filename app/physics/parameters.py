@@ -312,10 +312,11 @@ class Effects(_Strict):
 class SolverOptions(_Strict):
     """Convergence criteria of eqs 4.50-4.51 and the iteration cap.
 
-    ``step_tolerance`` (epsilon, eq 4.50) is relative to the scale of the unknown; ``residual_tolerance``
-    (delta, eq 4.51) is relative to the flow the piston displaces. Deviation: eq 4.51 tests the change
-    of the residual between iterations; here the residual itself must fall below delta, because a
-    stalled iteration would otherwise pass.
+    ``step_tolerance`` (epsilon, eq 4.50) is relative to the unknown itself and counts only once the
+    bracket around the root has closed to the same width; ``residual_tolerance`` (delta, eq 4.51) is
+    relative to the flow the piston displaces (plus the passage flow carried over by inertia).
+    Deviation: eq 4.51 tests the change of the residual between iterations; here the residual itself
+    must fall below delta, because a stalled iteration would otherwise pass.
     """
 
     step_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = 1e-13

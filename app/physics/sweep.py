@@ -6,7 +6,6 @@ is validated and packed first, then all rows go to one compiled, parallel ``solv
 
 from __future__ import annotations
 
-import csv
 import itertools
 import json
 import math
@@ -26,6 +25,7 @@ from .paths import apply_damper_overrides, apply_setting_overrides, check_path, 
 from .results import summary_from_row
 from .motion import MotionArrays
 from .solver import check_travel, solve_rows
+from .tables import write_rows_csv
 
 GRID = "grid"
 ONE_AT_A_TIME = "one-at-a-time"
@@ -95,24 +95,7 @@ class SweepResult:
             with open(file, "w", newline="") as stream:
                 self.to_csv(stream)
             return
-        rows = self.rows()
-        writer = csv.writer(file, lineterminator="\n")
-        writer.writerow(list(rows[0]))
-        for row in rows:
-            writer.writerow([csv_cell(value) for value in row.values()])
-
-
-def csv_cell(value: object) -> object:
-    """A value as a CSV cell: None and non-finite numbers empty, booleans 0/1."""
-    if value is None:
-        return ""
-    if isinstance(value, list):
-        return "; ".join(str(item) for item in value)
-    if isinstance(value, (bool, np.bool_)):
-        return int(value)
-    if isinstance(value, (float, np.floating)):
-        return repr(float(value)) if math.isfinite(value) else ""
-    return value
+        write_rows_csv(self.rows(), file)
 
 
 def run_sweep(

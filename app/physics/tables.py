@@ -1,0 +1,61 @@
+"""Plain tabular forms of results, shared by the CLI and the HTTP service: CSV cells, CSV tables
+of per-step arrays and of summary rows, and JSON-safe values."""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Mapping, Sequence
+from typing import TextIO
+
+import numpy as np
+
+
+def csv_cell(value: object) -> object:
+    """A value as a CSV cell: None and non-finite numbers empty, booleans 0/1, lists joined."""
+    if value is None:
+        return ""
+    if isinstance(value, list):
+        return "; ".join(str(item) for item in value)
+    if isinstance(value, (bool, np.bool_)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value)) if math.isfinite(value) else ""
+    return value
+
+
+def json_ready(value: object) -> object:
+    """Plain JSON values: numpy scalars and arrays as Python ones, non-finite numbers as null."""
+    if isinstance(value, dict):
+        return {key: json_ready(item) for key, item in value.items()}
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [json_ready(item) for item in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def write_arrays_csv(arrays: Mapping[str, np.ndarray], summary: Mapping[str, object], stream: TextIO) -> None:
+    """The summary as '# key=value' comment lines, then a header of array names and one row a step."""
+    for key, value in summary.items():
+        stream.write(f"# {key}={csv_cell(value)}\n")
+    names = list(arrays)
+    writer = csv.writer(stream, lineterminator="\n")
+    writer.writerow(names)
+    columns = [np.asarray(arrays[name]).tolist() for name in names]
+    for row in zip(*columns):
+        writer.writerow([csv_cell(value) for value in row])
+
+
+def write_rows_csv(rows: Sequence[Mapping[str, object]], stream: TextIO) -> None:
+    """A header from the first row's keys and one line per row."""
+    writer = csv.writer(stream, lineterminator="\n")
+    if not rows:
+        return
+    writer.writerow(list(rows[0]))
+    for row in rows:
+        writer.writerow([csv_cell(value) for value in row.values()])
