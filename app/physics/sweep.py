@@ -107,6 +107,7 @@ def run_sweep(
     options: SolverOptions | None = None,
     *,
     max_configurations: int = 100_000,
+    indices: slice | None = None,
 ) -> SweepResult:
     """Solve every configuration of ``spec`` over ``motion`` in one batched compiled solve.
 
@@ -122,11 +123,15 @@ def run_sweep(
     for path, values in spec.vary.items():
         check_path(path, values, known)
     configurations = expand(spec)
+    first = 0
+    if indices is not None:  # one chunk of a sweep fanned out over workers
+        first = range(len(configurations))[indices].start if configurations else 0
+        configurations = configurations[indices]
     arrays = motion.sample()
     rows = np.empty((len(configurations), ROW_SIZE))
     dampers: dict[str, DamperParameters] = {}
     for index, overrides in enumerate(configurations):
-        rows[index] = _pack_configuration(index, damper_data, settings, effects, arrays, overrides, dampers)
+        rows[index] = _pack_configuration(first + index, damper_data, settings, effects, arrays, overrides, dampers)
     solution = solve_rows(rows, arrays, store_steps=False, options=options)
     summaries = [
         summary_from_row(solution.summary[index], rows[index], arrays, solution.solve_time_s)

@@ -1,0 +1,1 @@
+"""One thin router per resource: validate, call the service or the repository, answer."""

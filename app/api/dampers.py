@@ -1,0 +1,82 @@
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Response, status
+
+from ..deps import SettingsDep, TeamDep
+from ..errors import NotFound
+from ..schemas.dampers import DamperCreate, DamperList, DamperOut, DamperSummary, DamperUpdate
+from ..storage import repo
+from ..storage.db import session_scope
+
+router = APIRouter(prefix="/v1/dampers", tags=["dampers"])
+
+
+def _out(damper, version) -> DamperOut:
+    return DamperOut(id=damper.id, name=damper.name, version=version.version, latest_version=damper.latest_version,
+                     created_at=damper.created_at, updated_at=damper.updated_at, parameters=version.parameters)
+
+
+@router.post("", status_code=status.HTTP_201_CREATED, operation_id="createDamper", summary="Save a damper (version 1)")
+def create_damper(body: DamperCreate, team: TeamDep, settings: SettingsDep, response: Response) -> DamperOut:
+    with session_scope(settings.database_url) as session:
+        damper = repo.create_damper(session, team, body.name, body.parameters.model_dump(mode="json"))
+        session.flush()
+        out = _out(damper, repo.get_damper_version(session, damper.id, 1))
+    response.headers["Location"] = f"/v1/dampers/{out.id}"
+    return out
+
+
+@router.get("", operation_id="listDampers", summary="The team's dampers")
+def list_dampers(
+    team: TeamDep,
+    settings: SettingsDep,
+    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
+    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+) -> DamperList:
+    with session_scope(settings.database_url) as session:
+        items = [DamperSummary.model_validate(d, from_attributes=True)
+                 for d in repo.list_dampers(session, team, limit, offset)]
+    return DamperList(items=items, limit=limit, offset=offset)
+
+
+@router.get("/{damper_id}", operation_id="getDamper", summary="A damper at its latest or a given version")
+def get_damper(
+    damper_id: str,
+    team: TeamDep,
+    settings: SettingsDep,
+    version: Annotated[int | None, Query(ge=1, le=1_000_000, description="Version [-]; latest if omitted.")] = None,
+) -> DamperOut:
+    with session_scope(settings.database_url) as session:
+        damper = repo.get_damper(session, team, damper_id)
+        if damper is None:
+            raise NotFound(f"no damper {damper_id}")
+        stored = repo.get_damper_version(session, damper.id, version or damper.latest_version)
+        if stored is None:
+            raise NotFound(f"damper {damper_id} has no version {version}")
+        return _out(damper, stored)
+
+
+@router.put("/{damper_id}", operation_id="updateDamper", summary="Save a new version of a damper")
+def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: SettingsDep) -> DamperOut:
+    with session_scope(settings.database_url) as session:
+        damper = repo.get_damper(session, team, damper_id)
+        if damper is None:
+            raise NotFound(f"no damper {damper_id}")
+        current = repo.get_damper_version(session, damper.id, damper.latest_version)
+        parameters = body.parameters.model_dump(mode="json") if body.parameters else current.parameters
+        version = repo.add_damper_version(session, damper, parameters, body.name)
+        session.flush()
+        return _out(damper, version)
+
+
+@router.delete("/{damper_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDamper",
+               summary="Delete a damper (its versions stay for the results that used them)")
+def delete_damper(damper_id: str, team: TeamDep, settings: SettingsDep) -> Response:
+    with session_scope(settings.database_url) as session:
+        damper = repo.get_damper(session, team, damper_id)
+        if damper is None:
+            raise NotFound(f"no damper {damper_id}")
+        repo.delete_damper(session, damper)
+    return Response(status_code=status.HTTP_204_NO_CONTENT)

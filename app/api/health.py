@@ -1,0 +1,47 @@
+from __future__ import annotations
+
+from fastapi import APIRouter
+from fastapi.responses import JSONResponse
+from redis.exceptions import RedisError
+from sqlalchemy import text
+from sqlalchemy.exc import SQLAlchemyError
+
+from .. import queue
+from ..deps import SettingsDep
+from ..errors import problem, problem_response
+from ..storage.db import session_scope
+
+router = APIRouter(prefix="/v1", tags=["health"])
+
+
+@router.get("/health", operation_id="getHealth", summary="Liveness (no authentication)")
+def health() -> dict[str, str]:
+    return {"status": "ok"}
+
+
+@router.get(
+    "/ready",
+    operation_id="getReadiness",
+    summary="Readiness: database, Redis and at least one live worker",
+    responses={503: {"description": "Not ready", "content": {"application/problem+json": {}}}},
+)
+def ready(settings: SettingsDep):
+    checks: dict[str, object] = {}
+    try:
+        with session_scope(settings.database_url) as session:
+            session.execute(text("SELECT 1"))
+        checks["database"] = "ok"
+    except SQLAlchemyError as exc:
+        checks["database"] = f"unavailable: {type(exc).__name__}"
+    try:
+        checks["workers"] = queue.live_workers(settings)
+        checks["redis"] = "ok"
+    except RedisError as exc:
+        checks["redis"], checks["workers"] = f"unavailable: {type(exc).__name__}", 0
+    if checks["database"] == "ok" and checks["redis"] == "ok" and checks["workers"]:
+        return JSONResponse({"status": "ready", **checks})
+    missing = [name for name in ("database", "redis") if checks[name] != "ok"] + (
+        [] if checks["workers"] else ["a live worker"]
+    )
+    return problem_response(problem(503, "not-ready", "Not ready", "missing: " + ", ".join(missing), "/v1/ready",
+                                    checks=checks))

@@ -1,0 +1,58 @@
+from __future__ import annotations
+
+import asyncio
+import time
+from typing import Annotated
+
+from fastapi import APIRouter, Query
+from fastapi.concurrency import run_in_threadpool
+
+from ..deps import SettingsDep, TeamDep
+from ..errors import Conflict, NotFound
+from ..schemas.jobs import DamperUsed, JobOut
+from ..storage import repo
+from ..storage.db import session_scope
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+POLL_INTERVAL_S = 0.05
+
+
+def job_view(settings, team_id: str, job_id: str) -> JobOut:
+    with session_scope(settings.database_url) as session:
+        job = repo.get_job(session, team_id, job_id)
+        if job is None:
+            raise NotFound(f"no job {job_id}")
+        result = f"/v1/{'simulations' if job.kind == 'simulation' else 'sweeps'}/{job.id}/result"
+        return JobOut(
+            id=job.id, kind=job.kind, status=job.status, progress=repo.job_progress(session, job),
+            created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at, error=job.error,
+            damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
+            model_version=job.model_version, tasks=job.task_count,
+            links={"self": f"/v1/jobs/{job.id}", "result": result},
+        )
+
+
+@router.get("/{job_id}", operation_id="getJob", summary="Status, progress and error of a job")
+async def get_job(
+    job_id: str,
+    team: TeamDep,
+    settings: SettingsDep,
+    wait: Annotated[float, Query(ge=0, le=3600, description="Long-poll: seconds [s] to wait for the job to end.")] = 0,
+) -> JobOut:
+    deadline = time.monotonic() + min(wait, settings.long_poll_max_s)
+    while True:
+        view = await run_in_threadpool(job_view, settings, team, job_id)
+        if view.status in repo.TERMINAL or time.monotonic() >= deadline:
+            return view
+        await asyncio.sleep(POLL_INTERVAL_S)
+
+
+@router.delete("/{job_id}", operation_id="cancelJob", summary="Cancel a queued or running job")
+def cancel_job(job_id: str, team: TeamDep, settings: SettingsDep) -> JobOut:
+    with session_scope(settings.database_url) as session:
+        job = repo.get_job(session, team, job_id)
+        if job is None:
+            raise NotFound(f"no job {job_id}")
+        if not repo.cancel_job(session, job):
+            raise Conflict(f"job {job_id} has already ended ({job.status})", job_status=job.status)
+    return job_view(settings, team, job_id)

@@ -1,0 +1,21 @@
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+from ..errors import Conflict, NotFound
+from ..storage import repo
+from ..storage.db import session_scope
+
+
+@contextmanager
+def finished_job(settings, team_id: str, job_id: str, kind: str) -> Iterator:
+    """(session, job) of a succeeded job of this team and kind; 404 or 409 otherwise."""
+    with session_scope(settings.database_url) as session:
+        job = repo.get_job(session, team_id, job_id)
+        if job is None or job.kind != kind:
+            raise NotFound(f"no {kind} {job_id}")
+        if job.status != repo.SUCCEEDED:
+            raise Conflict(f"{kind} {job_id} is {job.status}; results exist only for succeeded jobs",
+                           job_status=job.status)
+        yield session, job

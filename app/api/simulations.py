@@ -1,0 +1,45 @@
+from __future__ import annotations
+
+from fastapi import APIRouter, Request, status
+from fastapi.concurrency import run_in_threadpool
+
+from ..deps import SettingsDep, TeamDep
+from ..schemas.jobs import JobOut, SimulationCreate
+from ..storage import repo
+from ..submissions import submit_simulation
+from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
+from .jobs import job_view
+from .results import finished_job
+
+router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
+
+
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
+             summary="Queue a solve of one damper over one motion", response_model=JobOut)
+async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep):
+    job_id = await run_in_threadpool(submit_simulation, settings, team, body)
+    view = await run_in_threadpool(job_view, settings, team, job_id)
+    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job_id}"})
+
+
+@router.get("/{job_id}/result", operation_id="getSimulationResult", responses=CSV_RESPONSES,
+            summary="Per-step arrays and summary of a finished simulation (JSON or CSV)")
+def get_simulation_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request,
+                          format: FormatQuery = None):
+    with finished_job(settings, team, job_id, "simulation") as (session, job):
+        output = repo.get_simulation_output(session, job.id)
+        arrays = repo.unpack_arrays(output.arrays_npz)
+        summary = output.summary
+        provenance = _provenance(job)
+    if wants_csv(request, format):
+        return arrays_csv(arrays, summary)
+    return json_response({"job_id": job_id, "provenance": provenance, "summary": summary, "arrays": arrays})
+
+
+def _provenance(job) -> dict:
+    return {
+        "model_version": job.model_version,
+        "damper": {"id": job.damper_id, "version": job.damper_version, "preset": job.preset},
+        "inputs": job.request,
+        "finished_at": repo.when(job.finished_at),
+    }

@@ -1,0 +1,76 @@
+"""The `damper` console script. Physics commands (presets, show, solve, sweep) need nothing but
+the physics core; `db upgrade`, `keys create` and `openapi write` act on the service."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+SERVICE_COMMANDS = {"db", "keys", "openapi"}
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or argv[0] not in SERVICE_COMMANDS:
+        from app.physics.cli import main as physics_main
+
+        return physics_main(argv)
+    args = _service_parser().parse_args(argv)
+    return args.run(args)
+
+
+def _service_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="damper", description="Service administration.")
+    commands = parser.add_subparsers(dest="command", required=True)
+    db = commands.add_parser("db", help="database schema").add_subparsers(dest="action", required=True)
+    db.add_parser("upgrade", help="apply the migrations (DATABASE_URL)").set_defaults(run=_db_upgrade)
+    keys = commands.add_parser("keys", help="API keys").add_subparsers(dest="action", required=True)
+    create = keys.add_parser("create", help="print a new API key for a team, alone on its last line")
+    create.add_argument("--team", required=True, help="team name (created if new)")
+    create.set_defaults(run=_keys_create)
+    spec = commands.add_parser("openapi", help="OpenAPI document").add_subparsers(dest="action", required=True)
+    write = spec.add_parser("write", help="write the OpenAPI document")
+    write.add_argument("--output", default="openapi/openapi.json")
+    write.set_defaults(run=_openapi_write)
+    return parser
+
+
+def _db_upgrade(args) -> int:
+    from app.config import get_settings
+    from app.storage.migrate import upgrade
+
+    upgrade(get_settings().database_url)
+    print("database is at the latest schema")
+    return 0
+
+
+def _keys_create(args) -> int:
+    from app.config import get_settings
+    from app.storage import repo
+    from app.storage.db import session_scope
+
+    with session_scope(get_settings().database_url) as session:
+        key = repo.create_api_key(session, args.team)
+    print(f"new API key for team {args.team!r} (shown once; only its hash is stored):")
+    print(key)
+    return 0
+
+
+def openapi_document() -> dict:
+    from app.main import create_app
+
+    return create_app(run_reaper=False).openapi()
+
+
+def _openapi_write(args) -> int:
+    path = Path(args.output)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(openapi_document(), indent=2, sort_keys=True) + "\n")
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,39 @@
+"""Service settings, from the environment, with safe defaults for one machine.
+
+Every setting carries its unit in its name. The defaults run the whole stack on one machine:
+a SQLite file under ./var and a Redis on localhost.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+class Settings(BaseSettings):
+    model_config = SettingsConfigDict(env_prefix="", case_sensitive=False, extra="ignore")
+
+    database_url: str = Field("sqlite:///./var/damper.db", description="SQLAlchemy URL of the database.")
+    redis_url: str = Field("redis://127.0.0.1:6379/0", description="Redis that dispatches work.")
+    queue_name: str = Field("damper", description="RQ queue the workers listen on.")
+    redis_timeout_s: float = Field(2.0, gt=0, description="Redis connect and socket timeout [s].")
+
+    job_timeout_s: int = Field(600, gt=0, description="Wall-time limit of one task on a worker [s].")
+    task_heartbeat_interval_s: float = Field(2.0, gt=0, description="How often a running task reports [s].")
+    task_heartbeat_timeout_s: float = Field(30.0, gt=0, description="Silence after which a task is lost [s].")
+    task_max_attempts: int = Field(2, ge=1, description="Runs of a task before it ends failed [-].")
+    reaper_interval_s: float = Field(5.0, gt=0, description="How often lost tasks are looked for [s].")
+
+    max_steps_per_solve: int = Field(200_000, gt=0, description="Time steps one solve may have [-].")
+    max_sweep_configurations: int = Field(100_000, gt=0, description="Configurations one sweep may have [-].")
+    max_sweep_step_solves: int = Field(200_000_000, gt=0, description="Configurations x steps of a sweep [-].")
+    sweep_chunk_configurations: int = Field(1_000, gt=0, description="Configurations per worker task [-].")
+    max_body_bytes: int = Field(10_000_000, gt=0, description="Largest request body [bytes].")
+    long_poll_max_s: float = Field(60.0, gt=0, description="Longest ?wait= of GET /v1/jobs/{id} [s].")
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

@@ -1,0 +1,117 @@
+"""Errors of the service and their RFC 9457 problem details, from one mapping table.
+
+    ServiceError
+    ├── NotFound            404  an id this team cannot see (another team's ids answer this too)
+    ├── Unauthorized        401  missing or unknown API key
+    ├── Conflict            409  e.g. a result asked for before its job succeeded
+    ├── LimitExceeded       422  a request beyond a configured limit (names the setting)
+    ├── PayloadTooLarge     413  a body beyond MAX_BODY_BYTES
+    └── ServiceUnavailable  503  the queue (Redis) or the database cannot be reached
+
+Physics input errors (:class:`app.physics.DamperInputError`) answer 422 naming the field;
+FastAPI's own validation errors answer 422 keeping their field paths.
+"""
+
+from __future__ import annotations
+
+import logging
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from app.physics import DamperInputError
+
+log = logging.getLogger(__name__)
+PROBLEM_JSON = "application/problem+json"
+TYPE_BASE = "https://damper.example/problems/"
+
+
+class ServiceError(Exception):
+    def __init__(self, detail: str, **extra: object) -> None:
+        super().__init__(detail)
+        self.detail = detail
+        self.extra = extra
+
+
+class NotFound(ServiceError): ...
+
+
+class Unauthorized(ServiceError): ...
+
+
+class Conflict(ServiceError): ...
+
+
+class LimitExceeded(ServiceError): ...
+
+
+class PayloadTooLarge(ServiceError): ...
+
+
+class ServiceUnavailable(ServiceError): ...
+
+
+# exception class -> (status, type slug, title)
+PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
+    NotFound: (404, "not-found", "Not found"),
+    Unauthorized: (401, "unauthorized", "Missing or invalid API key"),
+    Conflict: (409, "conflict", "Not possible in the current state"),
+    LimitExceeded: (422, "limit-exceeded", "Request beyond a configured limit"),
+    PayloadTooLarge: (413, "payload-too-large", "Request body too large"),
+    ServiceUnavailable: (503, "service-unavailable", "A backing service is unavailable"),
+    DamperInputError: (422, "invalid-damper-input", "Invalid damper input"),
+    RequestValidationError: (422, "validation-error", "Invalid request"),
+}
+
+
+def problem(status: int, slug: str, title: str, detail: str, instance: str | None = None, **extra) -> dict:
+    body = {"type": TYPE_BASE + slug, "title": title, "status": status, "detail": detail}
+    if instance:
+        body["instance"] = instance
+    body.update(extra)
+    return body
+
+
+def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONResponse:
+    return JSONResponse(body, status_code=body["status"], media_type=PROBLEM_JSON, headers=headers)
+
+
+def _for(exc: Exception, request: Request) -> JSONResponse:
+    status, slug, title = PROBLEMS[type(exc)]
+    path = request.url.path
+    if isinstance(exc, RequestValidationError):
+        errors = [
+            {"loc": list(e.get("loc", ())), "msg": e.get("msg", ""), "type": e.get("type", "")} for e in exc.errors()
+        ]
+        first = errors[0] if errors else {"loc": [], "msg": "invalid"}
+        detail = f"{'.'.join(str(p) for p in first['loc'])}: {first['msg']}"
+        return problem_response(problem(status, slug, title, detail, path, errors=errors))
+    if isinstance(exc, DamperInputError):
+        body = problem(status, slug, title, str(exc), path, field=exc.field, constraint=exc.constraint,
+                       value=_jsonable(exc.value))
+        return problem_response(body)
+    headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
+    return problem_response(problem(status, slug, title, exc.detail, path, **exc.extra), headers)
+
+
+def _jsonable(value: object) -> object:
+    return value if isinstance(value, (str, int, float, bool, type(None))) else repr(value)
+
+
+def install(app: FastAPI) -> None:
+    for exc_type in PROBLEMS:
+        app.add_exception_handler(exc_type, _for)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        slug = {404: "not-found", 405: "method-not-allowed"}.get(exc.status_code, "http-error")
+        return problem_response(problem(exc.status_code, slug, str(exc.detail), str(exc.detail), request.url.path),
+                                getattr(exc, "headers", None))
+
+    @app.exception_handler(Exception)
+    async def _internal(request: Request, exc: Exception) -> JSONResponse:
+        log.exception("unhandled error on %s", request.url.path)
+        return problem_response(problem(500, "internal-error", "Internal error",
+                                        "the server failed to handle this request", request.url.path))

@@ -1,0 +1,3 @@
+"""Names of worker jobs, enqueued by dotted name so the app never imports the worker."""
+
+RUN_TASK = "worker.jobs.run_task"

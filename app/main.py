@@ -1,0 +1,52 @@
+"""The ASGI app: ``app.main:app``. ``create_app`` builds one with given settings (tests do)."""
+
+from __future__ import annotations
+
+import logging
+from contextlib import asynccontextmanager
+
+from fastapi import FastAPI
+
+from . import errors
+from .api import dampers, health, jobs, presets, simulations, sweeps
+from .config import Settings, get_settings
+from .limits import BodySizeLimit
+from .reaper import Reaper
+from .version import MODEL_VERSION
+
+API_VERSION = "1.0.0"
+
+
+def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> FastAPI:
+    settings = settings or get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        reaper = Reaper(settings) if run_reaper else None
+        if reaper:
+            reaper.start()
+        yield
+        if reaper:
+            reaper.stop()
+
+    app = FastAPI(
+        title="Damper modeling service",
+        version=API_VERSION,
+        summary=f"Physical damper models (model {MODEL_VERSION}) shared by a race team over HTTP.",
+        description=(
+            "Solve dampers over dyno motions, sweep parameters and keep every result with the inputs "
+            "that made it. Every endpoint but /v1/health needs `Authorization: Bearer KEY`. SI units "
+            "everywhere; each field names its unit. Errors are RFC 9457 problem details."
+        ),
+        lifespan=lifespan,
+    )
+    app.state.settings = settings
+    errors.install(app)
+    for module in (health, presets, dampers, simulations, sweeps, jobs):
+        app.include_router(module.router)
+    app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes)
+    return app
+
+
+logging.basicConfig(level=logging.INFO)
+app = create_app()

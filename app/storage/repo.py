@@ -1,0 +1,317 @@
+"""Repository functions: every read and write the service and the workers make.
+
+State changes of tasks are conditional UPDATEs (``WHERE status = ...``) so that the API, several
+workers and the lost-task reaper can race without corrupting a job: whoever's update matches a
+row wins, everyone else sees rowcount 0 and backs off.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import secrets
+from collections.abc import Iterable
+from datetime import datetime, timedelta
+
+import numpy as np
+from sqlalchemy import delete, func, select, update
+from sqlalchemy.orm import Session
+
+from .models import ApiKey, Damper, DamperVersion, Job, SimulationOutput, SweepRun, Task, Team, utc_now
+
+QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded", "failed", "canceled"
+TERMINAL = (SUCCEEDED, FAILED, CANCELED)
+KEY_PREFIX = "dmp_"
+
+
+# ------------------------------------------------------------------ teams and keys
+
+
+def hash_key(key: str) -> str:
+    """SHA-256 of an API key: keys are 256-bit random tokens, so a fast hash is enough."""
+    return hashlib.sha256(key.encode()).hexdigest()
+
+
+def create_api_key(session: Session, team_name: str) -> str:
+    """A new key for the team (created if new); only its hash is stored."""
+    team = session.scalar(select(Team).where(Team.name == team_name))
+    if team is None:
+        team = Team(name=team_name)
+        session.add(team)
+        session.flush()
+    key = KEY_PREFIX + secrets.token_urlsafe(32)
+    session.add(ApiKey(team_id=team.id, key_hash=hash_key(key), prefix=key[:12]))
+    return key
+
+
+def team_for_key(session: Session, key: str) -> Team | None:
+    row = session.execute(
+        select(Team).join(ApiKey, ApiKey.team_id == Team.id).where(
+            ApiKey.key_hash == hash_key(key), ApiKey.revoked_at.is_(None)
+        )
+    ).scalar_one_or_none()
+    return row
+
+
+# ------------------------------------------------------------------ dampers
+
+
+def create_damper(session: Session, team_id: str, name: str, parameters: dict) -> Damper:
+    damper = Damper(team_id=team_id, name=name, latest_version=1)
+    session.add(damper)
+    session.flush()
+    session.add(DamperVersion(damper_id=damper.id, version=1, parameters=parameters))
+    return damper
+
+
+def get_damper(session: Session, team_id: str, damper_id: str) -> Damper | None:
+    return session.scalar(
+        select(Damper).where(Damper.id == damper_id, Damper.team_id == team_id, Damper.deleted_at.is_(None))
+    )
+
+
+def list_dampers(session: Session, team_id: str, limit: int, offset: int) -> list[Damper]:
+    return list(
+        session.scalars(
+            select(Damper)
+            .where(Damper.team_id == team_id, Damper.deleted_at.is_(None))
+            .order_by(Damper.created_at, Damper.id)
+            .limit(limit)
+            .offset(offset)
+        )
+    )
+
+
+def get_damper_version(session: Session, damper_id: str, version: int) -> DamperVersion | None:
+    return session.get(DamperVersion, (damper_id, version))
+
+
+def add_damper_version(session: Session, damper: Damper, parameters: dict, name: str | None) -> DamperVersion:
+    damper.latest_version += 1
+    damper.updated_at = utc_now()
+    if name is not None:
+        damper.name = name
+    version = DamperVersion(damper_id=damper.id, version=damper.latest_version, parameters=parameters)
+    session.add(version)
+    return version
+
+
+def delete_damper(session: Session, damper: Damper) -> None:
+    """Soft delete: its versions stay, so every result that used one still names it."""
+    damper.deleted_at = utc_now()
+
+
+# ------------------------------------------------------------------ jobs and tasks
+
+
+def task_id(job_id: str, index: int) -> str:
+    return f"{job_id}_{index}"
+
+
+def create_job(
+    session: Session,
+    *,
+    team_id: str,
+    kind: str,
+    request: dict,
+    model_version: str,
+    chunks: list[tuple[int, int]],
+    damper_id: str | None = None,
+    damper_version: int | None = None,
+    preset: str | None = None,
+) -> Job:
+    job = Job(
+        team_id=team_id,
+        kind=kind,
+        status=QUEUED,
+        request=request,
+        model_version=model_version,
+        task_count=len(chunks),
+        damper_id=damper_id,
+        damper_version=damper_version,
+        preset=preset,
+    )
+    session.add(job)
+    session.flush()
+    session.add_all(
+        Task(id=task_id(job.id, i), job_id=job.id, index=i, start=a, stop=b, status=QUEUED)
+        for i, (a, b) in enumerate(chunks)
+    )
+    return job
+
+
+def delete_job(session: Session, job_id: str) -> None:
+    """Remove a job that was never accepted (its tasks could not be queued)."""
+    session.execute(delete(Task).where(Task.job_id == job_id))
+    session.execute(delete(Job).where(Job.id == job_id))
+
+
+def get_job(session: Session, team_id: str, job_id: str) -> Job | None:
+    return session.scalar(select(Job).where(Job.id == job_id, Job.team_id == team_id))
+
+
+def tasks_of(session: Session, job_id: str) -> list[Task]:
+    return list(session.scalars(select(Task).where(Task.job_id == job_id).order_by(Task.index)))
+
+
+def job_progress(session: Session, job: Job) -> float:
+    """Fraction done [-]: finished tasks plus the reported progress of running ones."""
+    if job.status == SUCCEEDED:
+        return 1.0
+    running = session.scalar(
+        select(func.coalesce(func.sum(Task.progress), 0.0)).where(Task.job_id == job.id, Task.status == RUNNING)
+    )
+    return min(1.0, (job.tasks_done + float(running or 0.0)) / job.task_count)
+
+
+def claim_task(session: Session, tid: str) -> Task | None:
+    """Mark a queued task running; None when it was canceled, finished or taken meanwhile."""
+    now = utc_now()
+    claimed = session.execute(
+        update(Task)
+        .where(Task.id == tid, Task.status == QUEUED)
+        .values(status=RUNNING, attempts=Task.attempts + 1, started_at=now, heartbeat_at=now, progress=0.0)
+    ).rowcount
+    if not claimed:
+        return None
+    task = session.get(Task, tid)
+    session.refresh(task)
+    session.execute(update(Job).where(Job.id == task.job_id, Job.status == QUEUED).values(status=RUNNING))
+    session.execute(update(Job).where(Job.id == task.job_id, Job.started_at.is_(None)).values(started_at=now))
+    return task
+
+
+def beat(session: Session, tid: str, progress: float | None = None) -> bool:
+    """Record that a running task is alive; False when it is no longer ours to run."""
+    values: dict = {"heartbeat_at": utc_now()}
+    if progress is not None:
+        values["progress"] = progress
+    return bool(session.execute(update(Task).where(Task.id == tid, Task.status == RUNNING).values(**values)).rowcount)
+
+
+def finish_task(session: Session, task: Task) -> bool:
+    """Mark the task succeeded and count it toward its job, in the caller's transaction (which
+    also holds the results). False when the task was canceled or reaped meanwhile: the caller
+    must then roll back so no result of it is ever visible."""
+    now = utc_now()
+    if not session.execute(
+        update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=SUCCEEDED, finished_at=now,
+                                                                             progress=1.0)
+    ).rowcount:
+        return False
+    done, total, status = session.execute(
+        update(Job)
+        .where(Job.id == task.job_id)
+        .values(tasks_done=Job.tasks_done + 1)
+        .returning(Job.tasks_done, Job.task_count, Job.status)
+    ).one()
+    if status != RUNNING:
+        return False
+    if done == total:
+        session.execute(
+            update(Job).where(Job.id == task.job_id, Job.status == RUNNING).values(status=SUCCEEDED, finished_at=now)
+        )
+    return True
+
+
+def fail_task(session: Session, task: Task, error: dict) -> None:
+    """The task failed for good: its job fails with the task's error, other tasks are canceled."""
+    now = utc_now()
+    session.execute(
+        update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=FAILED, finished_at=now,
+                                                                             error=error)
+    )
+    _end_job(session, task.job_id, FAILED, error)
+
+
+def cancel_job(session: Session, job: Job) -> bool:
+    """Cancel a queued or running job; False when it had already ended."""
+    return _end_job(session, job.id, CANCELED, None)
+
+
+def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> bool:
+    now = utc_now()
+    ended = session.execute(
+        update(Job)
+        .where(Job.id == job_id, Job.status.in_((QUEUED, RUNNING)))
+        .values(status=status, finished_at=now, error=error)
+    ).rowcount
+    session.execute(
+        update(Task)
+        .where(Task.job_id == job_id, Task.status.in_((QUEUED, RUNNING)))
+        .values(status=CANCELED, finished_at=now)
+    )
+    return bool(ended)
+
+
+def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[Task]:
+    """Tasks whose worker went silent: requeue those with attempts left (returned, to be put on
+    the queue again), fail the rest with a reason the user can read."""
+    cutoff = utc_now() - silence
+    lost = list(session.scalars(select(Task).where(Task.status == RUNNING, Task.heartbeat_at < cutoff)))
+    requeue = []
+    for task in lost:
+        if task.attempts < max_attempts:
+            moved = session.execute(
+                update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
+                .values(status=QUEUED, progress=0.0)
+            ).rowcount
+            if moved:
+                requeue.append(task)
+        else:
+            error = {
+                "type": "worker-lost",
+                "title": "The worker running this job stopped",
+                "detail": (
+                    f"task {task.index} of the job was running on a worker that stopped answering "
+                    f"(killed or out of memory) {task.attempts} time(s); no partial result was kept"
+                ),
+            }
+            if session.execute(
+                update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
+                .values(status=FAILED, finished_at=utc_now(), error=error)
+            ).rowcount:
+                _end_job(session, task.job_id, FAILED, error)
+    return requeue
+
+
+# ------------------------------------------------------------------ results
+
+
+def pack_arrays(arrays: dict[str, np.ndarray]) -> bytes:
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    return buffer.getvalue()
+
+
+def unpack_arrays(blob: bytes) -> dict[str, np.ndarray]:
+    with np.load(io.BytesIO(blob), allow_pickle=False) as data:
+        return {name: data[name] for name in data.files}
+
+
+def save_simulation_output(session: Session, job_id: str, arrays: dict[str, np.ndarray], summary: dict) -> None:
+    steps = int(next(iter(arrays.values())).shape[0])
+    session.add(SimulationOutput(job_id=job_id, steps=steps, arrays_npz=pack_arrays(arrays), summary=summary))
+
+
+def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | None:
+    return session.get(SimulationOutput, job_id)
+
+
+def save_sweep_runs(session: Session, job_id: str, start: int, overrides: Iterable[dict], summaries: Iterable[dict]):
+    session.add_all(
+        SweepRun(job_id=job_id, index=start + i, overrides=o, summary=s)
+        for i, (o, s) in enumerate(zip(overrides, summaries, strict=True))
+    )
+
+
+def sweep_runs(session: Session, job_id: str) -> list[SweepRun]:
+    return list(session.scalars(select(SweepRun).where(SweepRun.job_id == job_id).order_by(SweepRun.index)))
+
+
+def sweep_run(session: Session, job_id: str, index: int) -> SweepRun | None:
+    return session.get(SweepRun, (job_id, index))
+
+
+def when(value: datetime | None) -> str | None:
+    return value.isoformat() if value is not None else None

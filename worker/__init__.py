@@ -1,0 +1,1 @@
+"""RQ worker of the damper service: `python -m worker`."""

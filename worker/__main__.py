@@ -1,0 +1,43 @@
+"""`python -m worker`: an RQ worker (JSON serializer) on the damper queue.
+
+It runs jobs in its own process (RQ's SimpleWorker) so the compiled solver, loaded once at start,
+stays warm; job timeouts still apply. A reaper thread recovers tasks of workers that died."""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+
+from rq import SimpleWorker
+from rq.serializers import JSONSerializer
+
+from app.config import get_settings
+from app.physics import SineMotion, load_preset, simulate
+from app.queue import queue
+from app.reaper import Reaper
+
+
+def warm_up() -> None:
+    """Load the compiled solver (from numba's cache, or compile it) before the first job."""
+    simulate(load_preset("cane-creek-double-barrel"), motion=SineMotion(amplitude_m=0.01, frequency_hz=1.0,
+                                                                        steps_per_cycle=16))
+
+
+def main() -> None:
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    settings = get_settings()
+    warm_up()
+    q = queue(settings)
+    reaper = Reaper(settings)
+    reaper.start()
+    name = f"damper-{socket.gethostname()}-{os.getpid()}"
+    worker = SimpleWorker([q], connection=q.connection, serializer=JSONSerializer, name=name)
+    try:
+        worker.work(with_scheduler=False, logging_level="WARNING")
+    finally:
+        reaper.stop()
+
+
+if __name__ == "__main__":
+    main()

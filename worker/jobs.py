@@ -1,0 +1,143 @@
+"""Worker jobs. A job takes a task id, loads its inputs from the database, calls the physics,
+and writes the results in the same transaction that marks the task done: a result is either
+complete and visible, or absent. Redis only carried the id."""
+
+from __future__ import annotations
+
+import logging
+import threading
+
+import numpy as np
+from rq.timeouts import JobTimeoutException
+
+from app.config import Settings, get_settings
+from app.errors import TYPE_BASE
+from app.physics import ConvergenceError, DamperInputError, simulate
+from app.physics.motion import DisplacementHistory, SineMotion
+from app.physics.parameters import AdjusterSettings, Effects, SolverOptions
+from app.physics.paths import apply_overrides
+from app.physics.sweep import SweepSpec, run_sweep
+from app.storage import repo
+from app.storage.db import session_scope
+from app.storage.models import Job, Task
+
+log = logging.getLogger(__name__)
+
+
+class _Discard(Exception):
+    """The task was canceled or reaped while it ran: roll its results back."""
+
+
+def run_task(task_id: str) -> str:
+    """Run one task; returns what happened (``succeeded``, ``failed``, ``skipped``, ``discarded``)."""
+    settings = get_settings()
+    with session_scope(settings.database_url) as session:
+        task = repo.claim_task(session, task_id)
+        if task is None:
+            return "skipped"
+        job = session.get(Job, task.job_id)
+        kind, request, start, stop = job.kind, job.request, task.start, task.stop
+    with _Heartbeat(settings, task_id):
+        try:
+            outcome = _simulation(request) if kind == "simulation" else _sweep_chunk(request, start, stop)
+        except ConvergenceError as exc:
+            return _fail(settings, task_id, _not_converged(exc, start))
+        except DamperInputError as exc:
+            return _fail(settings, task_id, _problem(422, "invalid-damper-input", "Invalid damper input", str(exc),
+                                                     field=exc.field))
+        except JobTimeoutException:
+            return _fail(settings, task_id, _problem(504, "timeout", "The job ran out of time",
+                                                     f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s"))
+        except Exception as exc:
+            _fail(settings, task_id, _problem(500, "internal-error", "The worker failed", f"{type(exc).__name__}: {exc}"))
+            raise
+    try:
+        with session_scope(settings.database_url) as session:
+            task = session.get(Task, task_id)
+            if kind == "simulation":
+                repo.save_simulation_output(session, task.job_id, *outcome)
+            else:
+                repo.save_sweep_runs(session, task.job_id, start, *outcome)
+            if not repo.finish_task(session, task):
+                raise _Discard
+    except _Discard:
+        return "discarded"
+    return "succeeded"
+
+
+def _simulation(request: dict) -> tuple[dict[str, np.ndarray], dict]:
+    motion_data = request["motion"]
+    motion = SineMotion(**motion_data) if motion_data["kind"] == "sine" else DisplacementHistory(**motion_data)
+    result = simulate(
+        _damper(request), AdjusterSettings(**request["settings"]), motion, Effects(**request["effects"]),
+        SolverOptions(**request["solver"]),
+    )
+    return result.arrays, result.summary
+
+
+def _damper(request: dict):
+    from app.physics import parse_damper
+
+    return parse_damper(request["damper"])
+
+
+def _sweep_chunk(request: dict, start: int, stop: int) -> tuple[list[dict], list[dict]]:
+    damper, settings, effects = apply_overrides(
+        request["damper"], AdjusterSettings(**request["settings"]), Effects(**request["effects"]), {}
+    )
+    result = run_sweep(
+        request["damper"], settings, effects, SineMotion(**request["motion"]),
+        SweepSpec(vary=request["vary"], mode=request["mode"]), SolverOptions(**request["solver"]),
+        indices=slice(start, stop),
+    )
+    return result.configurations, [_plain(summary) for summary in result.summaries]
+
+
+def _plain(summary: dict) -> dict:
+    from app.physics.tables import json_ready
+
+    return json_ready(summary)
+
+
+def _problem(status: int, slug: str, title: str, detail: str, **extra) -> dict:
+    return {"type": TYPE_BASE + slug, "title": title, "status": status, "detail": detail, **extra}
+
+
+def _not_converged(exc: ConvergenceError, first_configuration: int) -> dict:
+    return _problem(
+        422, "not-converged", "The solve did not converge", str(exc),
+        configuration=first_configuration + exc.configuration, step=exc.step, time_s=exc.time_s,
+        residual_m3_s=exc.residual_m3_s, tolerance_m3_s=exc.tolerance_m3_s, iterations=exc.iterations,
+    )
+
+
+def _fail(settings: Settings, task_id: str, error: dict) -> str:
+    with session_scope(settings.database_url) as session:
+        task = session.get(Task, task_id)
+        repo.fail_task(session, task, error)
+    return "failed"
+
+
+class _Heartbeat:
+    """Reports the task alive every TASK_HEARTBEAT_INTERVAL_S while it runs."""
+
+    def __init__(self, settings: Settings, task_id: str) -> None:
+        self.settings, self.task_id = settings, task_id
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self._run, name=f"heartbeat-{task_id}", daemon=True)
+
+    def __enter__(self):
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc_info):
+        self.stopping.set()
+        self.thread.join()
+
+    def _run(self) -> None:
+        while not self.stopping.wait(self.settings.task_heartbeat_interval_s):
+            try:
+                with session_scope(self.settings.database_url) as session:
+                    repo.beat(session, self.task_id)
+            except Exception as exc:  # a missed beat is retried next interval
+                log.warning("heartbeat of %s failed: %s", self.task_id, exc)
