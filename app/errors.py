@@ -78,8 +78,15 @@ def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONR
     return JSONResponse(body, status_code=body["status"], media_type=PROBLEM_JSON, headers=headers)
 
 
-def _for(exc: Exception, request: Request) -> JSONResponse:
-    status, slug, title = PROBLEMS[type(exc)]
+def _mapped(exc: Exception) -> tuple[int, str, str]:
+    for cls in type(exc).__mro__:
+        if cls in PROBLEMS:
+            return PROBLEMS[cls]
+    raise LookupError(type(exc))
+
+
+async def _for(request: Request, exc: Exception) -> JSONResponse:
+    status, slug, title = _mapped(exc)
     path = request.url.path
     if isinstance(exc, RequestValidationError):
         errors = [

@@ -7,7 +7,7 @@ from sqlalchemy import text
 from sqlalchemy.exc import SQLAlchemyError
 
 from .. import queue
-from ..deps import SettingsDep
+from ..deps import SettingsDep, TeamDep
 from ..errors import problem, problem_response
 from ..storage.db import session_scope
 
@@ -25,7 +25,7 @@ def health() -> dict[str, str]:
     summary="Readiness: database, Redis and at least one live worker",
     responses={503: {"description": "Not ready", "content": {"application/problem+json": {}}}},
 )
-def ready(settings: SettingsDep):
+def ready(settings: SettingsDep, _team: TeamDep):
     checks: dict[str, object] = {}
     try:
         with session_scope(settings.database_url) as session:

@@ -1,6 +1,8 @@
 from __future__ import annotations
 
-from fastapi import APIRouter, Request, status
+from typing import Annotated
+
+from fastapi import APIRouter, Path, Request, status
 from fastapi.concurrency import run_in_threadpool
 
 from app.physics import SineMotion, SolverOptions, simulate
@@ -43,7 +45,9 @@ def get_sweep_result(job_id: str, team: TeamDep, settings: SettingsDep, request:
 
 @router.get("/{job_id}/runs/{index}/result", operation_id="getSweepRunResult", responses=CSV_RESPONSES,
             summary="Per-step arrays of one configuration of a finished sweep (JSON or CSV)")
-def get_sweep_run_result(job_id: str, index: int, team: TeamDep, settings: SettingsDep, request: Request,
+def get_sweep_run_result(job_id: str,
+                         index: Annotated[int, Path(description="Index of the configuration in the sweep [-], from 0.")],
+                         team: TeamDep, settings: SettingsDep, request: Request,
                          format: FormatQuery = None):
     with finished_job(settings, team, job_id, "sweep") as (session, job):
         run = repo.sweep_run(session, job.id, index)

@@ -1,0 +1,196 @@
+"""Real HTTP against the running stack (uvicorn, Redis, two worker processes), on SQLite and on
+PostgreSQL where reachable."""
+
+from __future__ import annotations
+
+import io
+import csv
+
+import httpx
+import numpy as np
+import pytest
+
+from app.physics import AdjusterSettings, SineMotion, load_preset, preset_data, simulate
+
+PRESET = "cane-creek-double-barrel"
+MOTION = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 200}
+
+
+def submit(client: httpx.Client, path: str, body: dict) -> str:
+    response = client.post(path, json=body)
+    assert response.status_code == 202, response.text
+    job = response.json()
+    assert response.headers["location"] == f"/v1/jobs/{job['id']}"
+    assert job["status"] in ("queued", "running", "succeeded")
+    return job["id"]
+
+
+def wait(client: httpx.Client, job_id: str, seconds: float = 30) -> dict:
+    response = client.get(f"/v1/jobs/{job_id}", params={"wait": seconds})
+    assert response.status_code == 200, response.text
+    return response.json()
+
+
+def test_health_needs_no_key_and_ready_sees_the_workers(stack):
+    assert httpx.get(stack.base_url + "/v1/health").json() == {"status": "ok"}
+    with stack.client() as client:
+        ready = client.get("/v1/ready").json()
+    assert ready["status"] == "ready" and ready["workers"] >= 2
+
+
+@pytest.mark.parametrize("header", [None, "Bearer nope", "Basic abc"])
+def test_every_other_endpoint_needs_a_valid_key(stack, header):
+    headers = {"Authorization": header} if header else {}
+    for path in ("/v1/presets", "/v1/dampers", "/v1/jobs/x", "/v1/ready"):
+        response = httpx.get(stack.base_url + path, headers=headers)
+        assert response.status_code == 401, path
+        assert response.headers["content-type"] == "application/problem+json"
+        assert response.json()["status"] == 401
+
+
+def test_presets(stack):
+    with stack.client() as client:
+        names = [p["name"] for p in client.get("/v1/presets").json()]
+        assert names == ["cane-creek-double-barrel", "cane-creek-double-barrel-monotube"]
+        assert client.get(f"/v1/presets/{PRESET}").json() == load_preset(PRESET).model_dump(mode="json")
+        missing = client.get("/v1/presets/nope")
+    assert missing.status_code == 404 and "cane-creek-double-barrel" in missing.json()["detail"]
+
+
+def test_simulation_of_a_preset_matches_the_physics_core(stack):
+    with stack.client() as client:
+        job_id = submit(client, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION,
+                                                    "settings": {"hs_compression_turns": 3}})
+        job = wait(client, job_id)
+        assert job["status"] == "succeeded" and job["progress"] == 1.0
+        assert job["damper"] == {"id": None, "version": None, "preset": PRESET}
+        result = client.get(job["links"]["result"]).json()
+        as_csv = client.get(job["links"]["result"], headers={"Accept": "text/csv"})
+        by_query = client.get(job["links"]["result"], params={"format": "csv"})
+    local = simulate(load_preset(PRESET), AdjusterSettings(hs_compression_turns=3), SineMotion(**MOTION))
+    np.testing.assert_allclose(result["arrays"]["force_n"], local.force_n, rtol=1e-12)
+    assert result["summary"]["peak_compression_force_n"] == pytest.approx(local.summary["peak_compression_force_n"])
+    assert result["provenance"]["inputs"]["settings"]["hs_compression_turns"] == 3
+    assert as_csv.headers["content-type"].startswith("text/csv") and as_csv.text == by_query.text
+    rows = [line for line in as_csv.text.splitlines() if not line.startswith("#")]
+    table = list(csv.DictReader(io.StringIO("\n".join(rows))))
+    assert len(table) == 200 and float(table[0]["force_n"]) == pytest.approx(local.force_n[0])
+
+
+def test_damper_versions_and_results_name_the_version(stack):
+    data = preset_data(PRESET)
+    with stack.client() as client:
+        created = client.post("/v1/dampers", json={"name": "front left", "parameters": data})
+        assert created.status_code == 201, created.text
+        damper = created.json()
+        assert created.headers["location"] == f"/v1/dampers/{damper['id']}" and damper["version"] == 1
+        stiffer = {**data, "valves": {**data["valves"], "compression": {
+            **data["valves"]["compression"], "spring_stiffness_n_m": 40_000.0}}}
+        updated = client.put(f"/v1/dampers/{damper['id']}", json={"parameters": stiffer}).json()
+        assert updated["version"] == 2 and updated["latest_version"] == 2
+        v1 = client.get(f"/v1/dampers/{damper['id']}", params={"version": 1}).json()
+        assert v1["parameters"]["valves"]["compression"]["spring_stiffness_n_m"] == 20_000.0
+        listed = client.get("/v1/dampers").json()["items"]
+        assert damper["id"] in [d["id"] for d in listed]
+        first = submit(client, "/v1/simulations", {"damper": {"id": damper["id"], "version": 1}, "motion": MOTION})
+        latest = submit(client, "/v1/simulations", {"damper": {"id": damper["id"]}, "motion": MOTION})
+        job1, job2 = wait(client, first), wait(client, latest)
+        assert job1["damper"] == {"id": damper["id"], "version": 1, "preset": None}
+        assert job2["damper"]["version"] == 2
+        f1 = client.get(job1["links"]["result"]).json()["summary"]["peak_compression_force_n"]
+        f2 = client.get(job2["links"]["result"]).json()["summary"]["peak_compression_force_n"]
+        assert f2 > f1
+        assert client.delete(f"/v1/dampers/{damper['id']}").status_code == 204
+        assert client.get(f"/v1/dampers/{damper['id']}").status_code == 404
+        assert client.get(job1["links"]["result"]).status_code == 200  # results outlive the damper
+
+
+def test_teams_see_only_their_own(stack):
+    with stack.client("alpha") as alpha, stack.client("bravo") as bravo:
+        damper = alpha.post("/v1/dampers", json={"name": "mine", "parameters": preset_data(PRESET)}).json()
+        job_id = submit(alpha, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION})
+        wait(alpha, job_id)
+        for path in (f"/v1/dampers/{damper['id']}", f"/v1/jobs/{job_id}", f"/v1/simulations/{job_id}/result"):
+            assert bravo.get(path).status_code == 404, path
+        assert bravo.delete(f"/v1/jobs/{job_id}").status_code == 404
+        assert bravo.put(f"/v1/dampers/{damper['id']}", json={"name": "theirs"}).status_code == 404
+        assert damper["id"] not in [d["id"] for d in bravo.get("/v1/dampers").json()["items"]]
+        using = bravo.post("/v1/simulations", json={"damper": {"id": damper["id"]}, "motion": MOTION})
+        assert using.status_code == 404
+
+
+def test_sweep_fans_out_in_chunks_and_each_run_can_be_fetched(stack):
+    vary = {"settings.hs_compression_turns": [0, 1, 2, 3, 4], "settings.ls_compression_clicks": [0, 12]}
+    with stack.client() as client:
+        job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION, "vary": vary})
+        job = wait(client, job_id)
+        assert job["status"] == "succeeded" and job["tasks"] == 3  # 10 configurations in chunks of 4
+        table = client.get(f"/v1/sweeps/{job_id}/result").json()
+        rows = table["rows"]
+        assert [r["index"] for r in rows] == list(range(10))
+        run = client.get(f"/v1/sweeps/{job_id}/runs/7/result").json()
+        as_csv = client.get(f"/v1/sweeps/{job_id}/result", params={"format": "csv"}).text
+    assert rows[7]["settings.hs_compression_turns"] == 3 and rows[7]["settings.ls_compression_clicks"] == 12
+    local = simulate(load_preset(PRESET), AdjusterSettings(hs_compression_turns=3, ls_compression_clicks=12),
+                     SineMotion(**MOTION))
+    assert rows[7]["peak_compression_force_n"] == pytest.approx(local.summary["peak_compression_force_n"], rel=1e-12)
+    np.testing.assert_allclose(run["arrays"]["force_n"], local.force_n, rtol=1e-12)
+    assert as_csv.splitlines()[0].startswith("index,settings.hs_compression_turns,settings.ls_compression_clicks")
+    assert len(as_csv.splitlines()) == 11
+
+
+def test_cancel_a_queued_or_running_job(stack):
+    big = {"settings.ls_compression_clicks": list(range(25)), "settings.ls_rebound_clicks": list(range(25)),
+           "settings.hs_rebound_turns": [0, 1, 2, 3, 4]}
+    with stack.client() as client:
+        job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION, "vary": big})
+        canceled = client.delete(f"/v1/jobs/{job_id}")
+        assert canceled.status_code == 200 and canceled.json()["status"] == "canceled"
+        again = client.delete(f"/v1/jobs/{job_id}")
+        assert again.status_code == 409 and again.json()["job_status"] == "canceled"
+        final = wait(client, job_id, 2)
+        result = client.get(f"/v1/sweeps/{job_id}/result")
+    assert final["status"] == "canceled" and final["finished_at"] is not None
+    assert result.status_code == 409
+
+
+def test_invalid_input_names_the_field(stack):
+    with stack.client() as client:
+        bad_motion = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
+                                                          "motion": {**MOTION, "frequency_hz": -1}})
+        too_far = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
+                                                       "motion": {**MOTION, "amplitude_m": 0.04}})
+        bad_click = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": MOTION,
+                                                         "settings": {"ls_rebound_clicks": 30}})
+        bad_path = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION,
+                                                   "vary": {"valves.compression.spring_stifness_n_m": [1.0]}})
+        two_refs = client.post("/v1/simulations", json={"damper": {"preset": PRESET, "id": "x"}, "motion": MOTION})
+    assert bad_motion.status_code == 422
+    assert bad_motion.json()["errors"][0]["loc"][:3] == ["body", "motion", "sine"]
+    assert too_far.status_code == 422 and too_far.json()["field"] == "motion.amplitude_m"
+    assert bad_click.status_code == 422 and bad_click.json()["field"] == "settings.ls_rebound_clicks"
+    assert bad_path.status_code == 422 and "spring_stiffness_n_m" in bad_path.json()["detail"]
+    assert two_refs.status_code == 422 and two_refs.headers["content-type"] == "application/problem+json"
+
+
+def test_limits_answer_413_or_422_naming_the_limit(stack):
+    with stack.client() as client:
+        steps = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
+                                                     "motion": {**MOTION, "steps_per_cycle": 60_000}})
+        configurations = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION, "vary": {
+            "settings.hs_compression_turns": list(np.linspace(0, 4, 300)), "settings.hs_rebound_turns":
+            list(np.linspace(0, 4, 300))}})
+        body = client.post("/v1/simulations", content=b"{" + b" " * 2_100_000 + b"}",
+                           headers={"content-type": "application/json"})
+    assert steps.status_code == 422 and steps.json()["limit"] == "MAX_STEPS_PER_SOLVE"
+    assert configurations.status_code == 422 and configurations.json()["limit"] == "MAX_SWEEP_CONFIGURATIONS"
+    assert body.status_code == 413 and body.json()["limit"] == "MAX_BODY_BYTES"
+
+
+def test_result_of_an_unfinished_or_unknown_job(stack):
+    with stack.client() as client:
+        assert client.get("/v1/simulations/nope/result").status_code == 404
+        job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION,
+                                               "vary": {"settings.ls_compression_clicks": list(range(25))}})
+        wait(client, job_id)
+        assert client.get(f"/v1/simulations/{job_id}/result").status_code == 404  # a sweep, not a simulation
