@@ -23,9 +23,10 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app.physics import DamperInputError
 
+from .problems import problem
+
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
-TYPE_BASE = "https://damper.example/problems/"
 
 
 class ServiceError(Exception):
@@ -64,14 +65,6 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
     DamperInputError: (422, "invalid-damper-input", "Invalid damper input"),
     RequestValidationError: (422, "validation-error", "Invalid request"),
 }
-
-
-def problem(status: int, slug: str, title: str, detail: str, instance: str | None = None, **extra) -> dict:
-    body = {"type": TYPE_BASE + slug, "title": title, "status": status, "detail": detail}
-    if instance:
-        body["instance"] = instance
-    body.update(extra)
-    return body
 
 
 def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONResponse:

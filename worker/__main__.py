@@ -8,6 +8,9 @@ from __future__ import annotations
 import logging
 import os
 import socket
+import time
+
+from redis.exceptions import RedisError
 
 from rq import SimpleWorker
 from rq.serializers import JSONSerializer
@@ -16,6 +19,9 @@ from app.config import get_settings
 from app.physics import SineMotion, load_preset, simulate
 from app.queue import queue
 from app.reaper import Reaper
+
+
+RECONNECT_S = 1.0
 
 
 def warm_up() -> None:
@@ -32,9 +38,15 @@ def main() -> None:
     reaper = Reaper(settings)
     reaper.start()
     name = f"damper-{socket.gethostname()}-{os.getpid()}"
-    worker = SimpleWorker([q], connection=q.connection, serializer=JSONSerializer, name=name)
     try:
-        worker.work(with_scheduler=False, logging_level="WARNING")
+        while True:
+            worker = SimpleWorker([q], connection=q.connection, serializer=JSONSerializer, name=name)
+            try:
+                worker.work(with_scheduler=False, logging_level="WARNING")
+                return  # a requested shutdown (SIGTERM / SIGINT)
+            except RedisError as exc:  # Redis restarted or unreachable: wait and connect again
+                logging.getLogger("worker").warning("lost Redis (%s); reconnecting in %.0f s", exc, RECONNECT_S)
+                time.sleep(RECONNECT_S)
     finally:
         reaper.stop()
 

@@ -11,7 +11,7 @@ import numpy as np
 from rq.timeouts import JobTimeoutException
 
 from app.config import Settings, get_settings
-from app.errors import TYPE_BASE
+from app.problems import problem
 from app.physics import ConvergenceError, DamperInputError, simulate
 from app.physics.motion import DisplacementHistory, SineMotion
 from app.physics.parameters import AdjusterSettings, Effects, SolverOptions
@@ -43,13 +43,13 @@ def run_task(task_id: str) -> str:
         except ConvergenceError as exc:
             return _fail(settings, task_id, _not_converged(exc, start))
         except DamperInputError as exc:
-            return _fail(settings, task_id, _problem(422, "invalid-damper-input", "Invalid damper input", str(exc),
+            return _fail(settings, task_id, problem(422, "invalid-damper-input", "Invalid damper input", str(exc),
                                                      field=exc.field))
         except JobTimeoutException:
-            return _fail(settings, task_id, _problem(504, "timeout", "The job ran out of time",
+            return _fail(settings, task_id, problem(504, "timeout", "The job ran out of time",
                                                      f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s"))
         except Exception as exc:
-            _fail(settings, task_id, _problem(500, "internal-error", "The worker failed", f"{type(exc).__name__}: {exc}"))
+            _fail(settings, task_id, problem(500, "internal-error", "The worker failed", f"{type(exc).__name__}: {exc}"))
             raise
     try:
         with session_scope(settings.database_url) as session:
@@ -99,12 +99,8 @@ def _plain(summary: dict) -> dict:
     return json_ready(summary)
 
 
-def _problem(status: int, slug: str, title: str, detail: str, **extra) -> dict:
-    return {"type": TYPE_BASE + slug, "title": title, "status": status, "detail": detail, **extra}
-
-
 def _not_converged(exc: ConvergenceError, first_configuration: int) -> dict:
-    return _problem(
+    return problem(
         422, "not-converged", "The solve did not converge", str(exc),
         configuration=first_configuration + exc.configuration, step=exc.step, time_s=exc.time_s,
         residual_m3_s=exc.residual_m3_s, tolerance_m3_s=exc.tolerance_m3_s, iterations=exc.iterations,

@@ -27,7 +27,7 @@ def job_view(settings, team_id: str, job_id: str) -> JobOut:
             id=job.id, kind=job.kind, status=job.status, progress=repo.job_progress(session, job),
             created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at, error=job.error,
             damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
-            model_version=job.model_version, tasks=job.task_count,
+            model_version=job.model_version, tasks=job.task_count, attempts=repo.most_attempts(session, job.id),
             links={"self": f"/v1/jobs/{job.id}", "result": result},
         )
 

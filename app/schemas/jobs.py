@@ -71,4 +71,5 @@ class JobOut(BaseModel):
     damper: DamperUsed
     model_version: str
     tasks: int = Field(description="Worker tasks the job was split into [-].")
+    attempts: int = Field(description="Most runs any one task needed [-]; above 1 after a lost worker.")
     links: dict[str, str]

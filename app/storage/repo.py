@@ -17,6 +17,7 @@ import numpy as np
 from sqlalchemy import delete, func, select, update
 from sqlalchemy.orm import Session
 
+from ..problems import problem
 from .models import ApiKey, Damper, DamperVersion, Job, SimulationOutput, SweepRun, Task, Team, utc_now
 
 QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded", "failed", "canceled"
@@ -164,6 +165,10 @@ def job_progress(session: Session, job: Job) -> float:
     return min(1.0, (job.tasks_done + float(running or 0.0)) / job.task_count)
 
 
+def most_attempts(session: Session, job_id: str) -> int:
+    return int(session.scalar(select(func.coalesce(func.max(Task.attempts), 0)).where(Task.job_id == job_id)))
+
+
 def claim_task(session: Session, tid: str) -> Task | None:
     """Mark a queued task running; None when it was canceled, finished or taken meanwhile."""
     now = utc_now()
@@ -259,14 +264,11 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
             if moved:
                 requeue.append(task)
         else:
-            error = {
-                "type": "worker-lost",
-                "title": "The worker running this job stopped",
-                "detail": (
-                    f"task {task.index} of the job was running on a worker that stopped answering "
-                    f"(killed or out of memory) {task.attempts} time(s); no partial result was kept"
-                ),
-            }
+            error = problem(
+                500, "worker-lost", "The worker running this job stopped",
+                f"task {task.index} of the job was running on a worker that stopped answering "
+                f"(killed or out of memory) {task.attempts} time(s); no partial result was kept",
+            )
             if session.execute(
                 update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
                 .values(status=FAILED, finished_at=utc_now(), error=error)

@@ -1,0 +1,162 @@
+"""Failure handling on a real stack: a worker SIGKILLed in the middle of a job, Redis stopped and
+restarted. The database is the source of truth, so nothing stored is lost or half-written."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import time
+
+import httpx
+import pytest
+
+from .live import free_port, make_stack, wait_for
+
+PRESET = "cane-creek-double-barrel"
+# One task of 15,625 configurations x 2000 steps with inertia: seconds of work on a worker.
+LONG_SWEEP = {
+    "damper": {"preset": PRESET},
+    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 2000},
+    "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
+             "settings.ls_rebound_clicks": list(range(25)), "settings.hs_rebound_turns": [0, 1, 2, 3, 4]},
+}
+SHORT = {"damper": {"preset": PRESET},
+         "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 100}}
+
+
+@pytest.fixture
+def lone_stack(tmp_path, request):
+    """A stack of its own (API + one worker) whose worker the test may kill."""
+    attempts = getattr(request, "param", 2)
+    stack, cleanup = make_stack(tmp_path, TASK_MAX_ATTEMPTS=str(attempts), SWEEP_CHUNK_CONFIGURATIONS="100000",
+                                MAX_SWEEP_STEP_SOLVES="100000000")
+    try:
+        stack.start_api()
+        stack.start_worker()
+        stack.wait_ready(1)
+        yield stack
+    finally:
+        stack.stop()
+        cleanup()
+
+
+def _running(client: httpx.Client, job_id: str) -> bool:
+    return client.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
+
+
+def test_worker_killed_mid_job_is_retried_and_completes(lone_stack):
+    with lone_stack.client() as client:
+        job_id = client.post("/v1/sweeps", json=LONG_SWEEP).json()["id"]
+        wait_for(lambda: _running(client, job_id), 60, "the sweep to start")
+        lone_stack.kill_worker(lone_stack.workers[0])
+        assert client.get(f"/v1/jobs/{job_id}").json()["status"] == "running"  # nothing claimed it finished
+        assert client.get(f"/v1/sweeps/{job_id}/result").status_code == 409
+        lone_stack.start_worker()
+        job = client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()
+        assert job["status"] == "succeeded", job
+        assert job["attempts"] == 2
+        rows = client.get(f"/v1/sweeps/{job_id}/result").json()["rows"]
+    assert [row["index"] for row in rows] == list(range(15_625))
+
+
+@pytest.mark.parametrize("lone_stack", [1], indirect=True)
+def test_worker_killed_with_no_attempt_left_fails_with_a_reason(lone_stack):
+    with lone_stack.client() as client:
+        job_id = client.post("/v1/sweeps", json=LONG_SWEEP).json()["id"]
+        wait_for(lambda: _running(client, job_id), 60, "the sweep to start")
+        lone_stack.kill_worker(lone_stack.workers[0])
+        job = client.get(f"/v1/jobs/{job_id}", params={"wait": 30}).json()
+        assert job["status"] == "failed"
+        assert job["error"]["type"].endswith("/worker-lost")
+        assert "stopped answering" in job["error"]["detail"]
+        result = client.get(f"/v1/sweeps/{job_id}/result")
+    assert result.status_code == 409 and result.json()["job_status"] == "failed"
+
+
+class RedisServer:
+    """A private redis-server this test may stop and start."""
+
+    def __init__(self, tmp_path) -> None:
+        self.port = free_port()
+        self.tmp_path = tmp_path
+        self.process: subprocess.Popen | None = None
+
+    @property
+    def url(self) -> str:
+        return f"redis://127.0.0.1:{self.port}/0"
+
+    def start(self) -> None:
+        self.process = subprocess.Popen(
+            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
+             "--dir", str(self.tmp_path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        import redis
+
+        wait_for(lambda: _pings(redis.Redis(port=self.port, socket_connect_timeout=0.2)), 20, "redis-server")
+
+    def stop(self) -> None:
+        if self.process and self.process.poll() is None:
+            self.process.kill()
+            self.process.wait(10)
+
+
+def _pings(client) -> bool:
+    import redis
+
+    try:
+        return bool(client.ping())
+    except redis.RedisError:
+        return False
+
+
+@pytest.fixture
+def redis_stack(tmp_path):
+    if shutil.which("redis-server") is None:
+        pytest.skip("redis-server is not installed")
+    server = RedisServer(tmp_path)
+    server.start()
+    stack, cleanup = make_stack(tmp_path, redis_url=server.url)
+    try:
+        stack.start_api()
+        stack.start_worker()
+        stack.wait_ready(1)
+        yield stack, server
+    finally:
+        stack.stop()
+        server.stop()
+        cleanup()
+
+
+def test_redis_stopped_submit_answers_503_and_stored_results_stay(redis_stack):
+    stack, server = redis_stack
+    with stack.client() as client:
+        done = client.post("/v1/simulations", json=SHORT).json()["id"]
+        assert client.get(f"/v1/jobs/{done}", params={"wait": 30}).json()["status"] == "succeeded"
+        server.stop()
+        started = time.monotonic()
+        refused = client.post("/v1/simulations", json=SHORT)
+        elapsed = time.monotonic() - started
+        assert refused.status_code == 503, refused.text
+        assert refused.headers["content-type"] == "application/problem+json"
+        assert "Redis" in refused.json()["detail"]
+        assert elapsed < 10  # an answer, never a hang
+        ready = client.get("/v1/ready")
+        assert ready.status_code == 503 and ready.json()["checks"]["redis"].startswith("unavailable")
+        assert client.get(f"/v1/simulations/{done}/result").status_code == 200  # the database still serves it
+
+        server.start()  # a restarted Redis is empty
+        assert client.get(f"/v1/simulations/{done}/result").status_code == 200
+        again = client.post("/v1/simulations", json=SHORT)
+        assert again.status_code == 202
+        assert client.get(f"/v1/jobs/{again.json()['id']}", params={"wait": 60}).json()["status"] == "succeeded"
+
+
+def test_jobs_queued_when_redis_restarts_are_dispatched_again(redis_stack):
+    stack, server = redis_stack
+    with stack.client() as client:
+        stack.kill_worker(stack.workers[0])  # nobody takes the job off the queue
+        job_id = client.post("/v1/simulations", json=SHORT).json()["id"]
+        server.stop()
+        server.start()  # the queued job is gone from Redis, but not from the database
+        stack.start_worker()
+        job = client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()
+    assert job["status"] == "succeeded"
