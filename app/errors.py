@@ -24,6 +24,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from app.physics import DamperInputError
 
 from .problems import problem
+from .schemas.common import Problem
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
@@ -69,6 +70,20 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
 
 def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONResponse:
     return JSONResponse(body, status_code=body["status"], media_type=PROBLEM_JSON, headers=headers)
+
+
+def _problem_response_doc(description: str) -> dict:
+    return {"description": description, "model": Problem, "content": {PROBLEM_JSON: {}}}
+
+
+PROBLEM_RESPONSES = {
+    401: _problem_response_doc("Missing or invalid API key (problem details)"),
+    404: _problem_response_doc("Unknown id, or one of another team (problem details)"),
+    409: _problem_response_doc("Not possible in the job's current state (problem details)"),
+    413: _problem_response_doc("Body beyond MAX_BODY_BYTES (problem details)"),
+    422: _problem_response_doc("Invalid input, naming the field, or beyond a limit (problem details)"),
+    503: _problem_response_doc("Redis or the database unavailable (problem details)"),
+}
 
 
 def _mapped(exc: Exception) -> tuple[int, str, str]:

@@ -39,6 +39,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
             "everywhere; each field names its unit. Errors are RFC 9457 problem details."
         ),
         lifespan=lifespan,
+        responses=errors.PROBLEM_RESPONSES,
     )
     app.state.settings = settings
     errors.install(app)

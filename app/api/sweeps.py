@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import threading
+
 from typing import Annotated
 
 from fastapi import APIRouter, Path, Request, status
@@ -19,6 +21,7 @@ from .jobs import job_view
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
+_solve_lock = threading.Lock()
 
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", response_model=JobOut,
@@ -59,7 +62,9 @@ def get_sweep_run_result(job_id: str,
     damper, adjusters, effects = apply_overrides(
         inputs["damper"], AdjusterSettings(**inputs["settings"]), Effects(**inputs["effects"]), overrides
     )
-    result = simulate(damper, adjusters, SineMotion(**inputs["motion"]), effects, SolverOptions(**inputs["solver"]))
+    with _solve_lock:  # the compiled solver's default thread pool must not be entered twice at once
+        result = simulate(damper, adjusters, SineMotion(**inputs["motion"]), effects,
+                          SolverOptions(**inputs["solver"]))
     if wants_csv(request, format):
         return arrays_csv(result.arrays, result.summary)
     return json_response({"job_id": job_id, "index": index, "overrides": overrides, "summary": result.summary,

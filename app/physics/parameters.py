@@ -319,9 +319,13 @@ class SolverOptions(_Strict):
     must fall below delta, because a stalled iteration would otherwise pass.
     """
 
-    step_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = 1e-13
-    residual_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = 1e-11
-    max_iterations: Annotated[int, Field(ge=5, le=500)] = 100
+    step_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = Field(
+        1e-13, description="epsilon of eq 4.50, relative to the unknown [-]."
+    )
+    residual_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = Field(
+        1e-11, description="delta of eq 4.51, relative to the displaced flow [-]."
+    )
+    max_iterations: Annotated[int, Field(ge=5, le=500)] = Field(100, description="Newton iterations a step may take [-].")
 
 
 def _interp(x: float, xs: list[float], ys: list[float]) -> float:

@@ -314,6 +314,15 @@ def test_dockerfile_environment(final):
     assert final.last("WORKDIR") == "/app", f"WORKDIR is {final.last('WORKDIR')}, expected /app"
 
 
+def test_dockerfile_gives_numba_a_thread_safe_layer(final):
+    # Without libgomp (absent from slim) numba uses "workqueue", which aborts the API process when
+    # two requests solve at once; "threadsafe" makes a missing libgomp an error at the first solve.
+    assert env_of(final).get("NUMBA_THREADING_LAYER") in ("threadsafe", "omp", "safe", "tbb"), (
+        "set ENV NUMBA_THREADING_LAYER=threadsafe: the default falls back to the workqueue layer"
+    )
+    assert any("libgomp1" in run for run in final.all("RUN")), "the runtime stage must install libgomp1 (OpenMP)"
+
+
 def test_dockerfile_installs_the_project_not_editable(stages):
     runs = [run for stage in stages for run in stage.all("RUN")]
     installs = [run for run in runs if re.search(r"pip install\b[^&;]*--no-cache-dir[^&;]*\s\.(\s|$)", run)]

@@ -48,13 +48,6 @@ FRAMEWORK_SCHEMAS = {"HTTPValidationError", "ValidationError"}
 # Physics model fields without a unit in their description. app/physics is owned by the physics
 # core, not by the service: each entry is an xfail that turns into a failure (strict) once the
 # description gains its unit, so that the entry is then removed here.
-KNOWN_PHYSICS_GAPS = {
-    "SolverOptions.step_tolerance": "app/physics/parameters.py: SolverOptions.step_tolerance has no description",
-    "SolverOptions.residual_tolerance": "app/physics/parameters.py: SolverOptions.residual_tolerance has no description",
-    "SolverOptions.max_iterations": "app/physics/parameters.py: SolverOptions.max_iterations has no description",
-}
-
-
 def serialise(document: dict) -> str:
     """Exactly what `damper openapi write` writes."""
     return json.dumps(document, indent=2, sort_keys=True) + "\n"
@@ -169,18 +162,11 @@ def test_numeric_properties_are_found(document):
 
 
 def test_every_numeric_schema_property_states_its_unit(document):
-    missing = {k: v for k, v in properties_without_unit(document).items() if k not in KNOWN_PHYSICS_GAPS}
+    missing = properties_without_unit(document)
     assert not missing, (
         "numeric properties whose description has no [unit] ([-] when dimensionless), "
         f"name: description: {missing}"
     )
-
-
-@pytest.mark.parametrize("name", sorted(KNOWN_PHYSICS_GAPS))
-def test_known_physics_gap(document, name):
-    if name in properties_without_unit(document):
-        pytest.xfail(KNOWN_PHYSICS_GAPS[name])
-    pytest.fail(f"{name} now states its unit: remove it from KNOWN_PHYSICS_GAPS")
 
 
 def test_every_numeric_parameter_states_its_unit(document):
