@@ -9,7 +9,7 @@ from app.physics import DamperInputError, preset_data
 from app.physics.packing import pack
 from app.physics.paths import apply_overrides
 from app.physics.solver import check_travel
-from app.physics.sweep import SweepSpec, configuration_count, expand
+from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
 from . import queue
 from .config import Settings
@@ -68,7 +68,7 @@ def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) 
 
 
 def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
-    spec = SweepSpec(vary=body.vary, mode=body.mode)
+    spec = parse_sweep_spec({"vary": body.vary, "mode": body.mode})
     count = configuration_count(spec)
     if count > settings.max_sweep_configurations:
         raise LimitExceeded(

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, Field, model_validator
 
@@ -48,7 +48,9 @@ class SweepCreate(Strict):
     settings: AdjusterSettings = Field(default_factory=AdjusterSettings)
     motion: SineMotion
     effects: Effects = Field(default_factory=Effects)
-    vary: dict[str, list[Any]] = Field(min_length=1, description="Dotted path -> values to sweep.")
+    vary: dict[str, Annotated[list[Any], Field(min_length=1)]] = Field(
+        min_length=1, description="Dotted path -> values to sweep (at least one each)."
+    )
     mode: Literal["grid", "one-at-a-time"] = "grid"
     solver: SolverOptions = Field(default_factory=SolverOptions)
 

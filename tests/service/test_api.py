@@ -194,3 +194,12 @@ def test_result_of_an_unfinished_or_unknown_job(stack):
                                                "vary": {"settings.ls_compression_clicks": list(range(25))}})
         wait(client, job_id)
         assert client.get(f"/v1/simulations/{job_id}/result").status_code == 404  # a sweep, not a simulation
+
+
+def test_sweep_with_an_empty_value_list_is_refused(stack):
+    """Guards the fuzzer's find: an empty list of values in `vary` answered 500 instead of 422."""
+    with stack.client() as client:
+        response = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION,
+                                                   "vary": {"settings.hs_compression_turns": []}})
+    assert response.status_code == 422
+    assert response.json()["errors"][0]["loc"][:2] == ["body", "vary"]
