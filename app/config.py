@@ -25,6 +25,9 @@ class Settings(BaseSettings):
     task_heartbeat_timeout_s: float = Field(30.0, gt=0, description="Silence after which a task is lost [s].")
     task_max_attempts: int = Field(2, ge=1, description="Runs of a task before it ends failed [-].")
     reaper_interval_s: float = Field(5.0, gt=0, description="How often lost tasks are looked for [s].")
+    worker_solver_threads: int = Field(
+        1, ge=1, description="Threads of the compiled solver in each worker [-]; scale out with more workers."
+    )
 
     max_steps_per_solve: int = Field(200_000, gt=0, description="Time steps one solve may have [-].")
     max_sweep_configurations: int = Field(100_000, gt=0, description="Configurations one sweep may have [-].")

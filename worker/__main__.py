@@ -10,6 +10,7 @@ import os
 import socket
 import time
 
+import numba
 from redis.exceptions import RedisError
 
 from rq import SimpleWorker
@@ -33,6 +34,7 @@ def warm_up() -> None:
 def main() -> None:
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     settings = get_settings()
+    numba.set_num_threads(min(settings.worker_solver_threads, numba.config.NUMBA_NUM_THREADS))
     warm_up()
     q = queue(settings)
     reaper = Reaper(settings)
