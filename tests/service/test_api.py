@@ -203,3 +203,21 @@ def test_sweep_with_an_empty_value_list_is_refused(stack):
                                                    "vary": {"settings.hs_compression_turns": []}})
     assert response.status_code == 422
     assert response.json()["errors"][0]["loc"][:2] == ["body", "vary"]
+
+
+def test_a_solve_that_does_not_converge_fails_its_job_with_step_and_residual(stack):
+    """A tolerance below floating-point reach with 5 iterations cannot be met: the job must end
+    failed, naming the time step, the residual and the tolerance, and keep no result."""
+    demanding = {"max_iterations": 5, "residual_tolerance": 1e-16, "step_tolerance": 1e-16}
+    with stack.client() as client:
+        job_id = submit(client, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION,
+                                                    "solver": demanding})
+        job = wait(client, job_id)
+        result = client.get(f"/v1/simulations/{job_id}/result")
+    assert job["status"] == "failed"
+    error = job["error"]
+    assert error["type"].endswith("/not-converged") and error["status"] == 422
+    assert error["step"] >= 0 and error["time_s"] >= 0.0 and error["iterations"] == 5
+    assert abs(error["residual_m3_s"]) > error["tolerance_m3_s"] > 0
+    assert f"step {error['step']}" in error["detail"]
+    assert result.status_code == 409
