@@ -52,14 +52,7 @@ def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) 
         _check_steps(settings, arrays.steps)
         check_travel(damper, arrays)
         pack(damper, adjusters, effects)  # checks the settings against the adjusters
-        request = {
-            "damper": damper.model_dump(mode="json"),
-            "settings": adjusters.model_dump(mode="json"),
-            "motion": body.motion.model_dump(mode="json"),
-            "effects": effects.model_dump(mode="json"),
-            "overrides": body.overrides,
-            "solver": body.solver.model_dump(mode="json"),
-        }
+        request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
         job = repo.create_job(session, team_id=team_id, kind="simulation", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
         job_id = job.id
@@ -87,15 +80,7 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         damper, adjusters, effects = apply_overrides(data, body.settings, body.effects, {})
         check_travel(damper, body.motion.sample())
         _check_first_configuration(data, adjusters, effects, spec)
-        request = {
-            "damper": damper.model_dump(mode="json"),
-            "settings": adjusters.model_dump(mode="json"),
-            "motion": body.motion.model_dump(mode="json"),
-            "effects": effects.model_dump(mode="json"),
-            "vary": body.vary,
-            "mode": body.mode,
-            "solver": body.solver.model_dump(mode="json"),
-        }
+        request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
         size = settings.sweep_chunk_configurations
         chunks = [(a, min(a + size, count)) for a in range(0, count, size)]
         job = repo.create_job(session, team_id=team_id, kind="sweep", request=request,
@@ -103,6 +88,18 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         job_id = job.id
     _enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
     return job_id
+
+
+def _inputs(damper, adjusters, effects, body, **extra) -> dict:
+    """The fully resolved inputs a job stores: enough to solve it again exactly."""
+    return {
+        "damper": damper.model_dump(mode="json"),
+        "settings": adjusters.model_dump(mode="json"),
+        "motion": body.motion.model_dump(mode="json"),
+        "effects": effects.model_dump(mode="json"),
+        "solver": body.solver.model_dump(mode="json"),
+        **extra,
+    }
 
 
 def _check_first_configuration(data, adjusters, effects, spec: SweepSpec) -> None:

@@ -32,6 +32,14 @@ def job_view(settings, team_id: str, job_id: str) -> JobOut:
         )
 
 
+async def accepted(settings, team_id: str, job_id: str):
+    """202 Accepted with the job's view and its Location."""
+    from .formats import json_response
+
+    view = await run_in_threadpool(job_view, settings, team_id, job_id)
+    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job_id}"})
+
+
 @router.get("/{job_id}", operation_id="getJob", summary="Status, progress and error of a job")
 async def get_job(
     job_id: str,

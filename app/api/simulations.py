@@ -8,7 +8,7 @@ from ..schemas.jobs import JobOut, SimulationCreate
 from ..storage import repo
 from ..submissions import submit_simulation
 from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
-from .jobs import job_view
+from .jobs import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
@@ -17,9 +17,7 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
              summary="Queue a solve of one damper over one motion", response_model=JobOut)
 async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep):
-    job_id = await run_in_threadpool(submit_simulation, settings, team, body)
-    view = await run_in_threadpool(job_view, settings, team, job_id)
-    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job_id}"})
+    return await accepted(settings, team, await run_in_threadpool(submit_simulation, settings, team, body))
 
 
 @router.get("/{job_id}/result", operation_id="getSimulationResult", responses=CSV_RESPONSES,

@@ -17,7 +17,7 @@ from ..schemas.jobs import JobOut, SweepCreate
 from ..storage import repo
 from ..submissions import submit_sweep
 from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
-from .jobs import job_view
+from .jobs import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
@@ -27,9 +27,7 @@ _solve_lock = threading.Lock()
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", response_model=JobOut,
              summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers")
 async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep):
-    job_id = await run_in_threadpool(submit_sweep, settings, team, body)
-    view = await run_in_threadpool(job_view, settings, team, job_id)
-    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job_id}"})
+    return await accepted(settings, team, await run_in_threadpool(submit_sweep, settings, team, body))
 
 
 @router.get("/{job_id}/result", operation_id="getSweepResult", responses=CSV_RESPONSES,
