@@ -160,3 +160,29 @@ def test_jobs_queued_when_redis_restarts_are_dispatched_again(redis_stack):
         stack.start_worker()
         job = client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()
     assert job["status"] == "succeeded"
+
+
+@pytest.fixture
+def impatient_stack(tmp_path):
+    """A stack whose tasks may run for one second only."""
+    stack, cleanup = make_stack(tmp_path, JOB_TIMEOUT_S="1", SWEEP_CHUNK_CONFIGURATIONS="100000",
+                                MAX_SWEEP_STEP_SOLVES="100000000")
+    try:
+        stack.start_api()
+        stack.start_worker()
+        stack.wait_ready(1)
+        yield stack
+    finally:
+        stack.stop()
+        cleanup()
+
+
+def test_a_task_past_its_timeout_fails_with_a_reason(impatient_stack):
+    with impatient_stack.client() as client:
+        job_id = client.post("/v1/sweeps", json=LONG_SWEEP).json()["id"]
+        job = client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()
+        quick = client.post("/v1/simulations", json=SHORT).json()["id"]
+        after = client.get(f"/v1/jobs/{quick}", params={"wait": 30}).json()
+    assert job["status"] == "failed"
+    assert job["error"]["type"].endswith("/timeout") and "JOB_TIMEOUT_S = 1" in job["error"]["detail"]
+    assert after["status"] == "succeeded"  # the worker lives on
