@@ -1,0 +1,161 @@
+"""Fit uncertain damper parameters to several dyno logs at once (scipy least_squares).
+
+Each log is one case: its measured motion, its measured force without the static force, and the
+adjuster settings it was run at. The residual stacks model-minus-measured force over all cases,
+each case weighted by 1/sqrt(samples) so that a long log does not outvote a short one. Standard
+errors come from the Jacobian at the solution: cov = s^2 (J^T J)^-1 with s^2 the residual variance.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from app.physics import AdjusterSettings, DamperInputError, Effects, MotionArrays, SolverOptions
+from app.physics.packing import pack
+from app.physics.paths import apply_damper_overrides, leaf_paths
+from app.physics.solver import check_travel, solve_rows
+from app.physics import kernel
+
+from .correlate import Metrics, error_metrics
+
+
+@dataclass(frozen=True)
+class CalibrationCase:
+    motion: MotionArrays
+    measured_net_force_n: np.ndarray
+    settings: AdjusterSettings
+    label: str = ""
+
+
+@dataclass(frozen=True)
+class FittedParameter:
+    path: str
+    initial: float
+    fitted: float
+    lower: float
+    upper: float
+    standard_error: float | None
+    at_bound: bool
+
+    def to_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+@dataclass(frozen=True)
+class CalibrationResult:
+    parameters: list[FittedParameter]
+    fitted_damper: dict
+    before: list[Metrics | None]
+    after: list[Metrics | None]
+    evaluations: int
+    cost: float
+    message: str
+    success: bool
+
+    def to_dict(self) -> dict:
+        return {
+            "parameters": [p.to_dict() for p in self.parameters],
+            "before": [m.to_dict() if m else None for m in self.before],
+            "after": [m.to_dict() if m else None for m in self.after],
+            "evaluations": self.evaluations,
+            "cost": self.cost,
+            "message": self.message,
+            "success": self.success,
+        }
+
+
+def _get(data: dict, path: str) -> float:
+    node: object = data
+    for key in path.split("."):
+        node = node[int(key)] if isinstance(node, list) else node[key]
+    if not isinstance(node, (int, float)) or isinstance(node, bool):
+        raise DamperInputError(f"parameters.{path}", node, "must be a numeric parameter to be fitted")
+    return float(node)
+
+
+def _decimate(case: CalibrationCase, max_samples: int) -> CalibrationCase:
+    step = max(1, math.ceil(case.motion.steps / max_samples))
+    m = case.motion
+    motion = MotionArrays(m.t_s[::step], m.x_m[::step], m.v_m_s[::step], m.a_m_s2[::step], False, 1.0)
+    return CalibrationCase(motion, case.measured_net_force_n[::step], case.settings, case.label)
+
+
+def model_force_n(damper_data: dict, case: CalibrationCase, effects: Effects, options: SolverOptions | None):
+    damper = apply_damper_overrides(damper_data, {})
+    check_travel(damper, case.motion)
+    row = pack(damper, case.settings, effects)
+    return solve_rows(row, case.motion, options=options).steps[0, :, kernel.O_FORCE_NET]
+
+
+def calibrate(
+    damper_data: dict,
+    cases: list[CalibrationCase],
+    bounds: dict[str, tuple[float, float]],
+    effects: Effects | None = None,
+    options: SolverOptions | None = None,
+    *,
+    max_samples_per_case: int = 2000,
+    max_evaluations: int = 400,
+) -> CalibrationResult:
+    """Fit the parameters named in ``bounds`` (dotted path -> (lower, upper), SI) to all cases."""
+    effects = effects or Effects()
+    known = set(leaf_paths(damper_data))
+    for path, (lower, upper) in bounds.items():
+        if path not in known:
+            raise DamperInputError(f"parameters.{path}", path, "unknown parameter path")
+        if not lower < upper:
+            raise DamperInputError(f"parameters.{path}", (lower, upper), "lower bound must be below upper bound")
+    paths = list(bounds)
+    lower = np.array([bounds[p][0] for p in paths])
+    upper = np.array([bounds[p][1] for p in paths])
+    initial = np.array([_get(damper_data, p) for p in paths])
+    start = np.clip(initial, lower, upper)
+    fit_cases = [_decimate(c, max_samples_per_case) for c in cases]
+    weights = [1.0 / math.sqrt(c.motion.steps) for c in fit_cases]
+
+    def with_values(values: np.ndarray) -> dict:
+        return _with(damper_data, dict(zip(paths, map(float, values))))
+
+    def residual(values: np.ndarray) -> np.ndarray:
+        data = with_values(values)
+        return np.concatenate([
+            w * (model_force_n(data, c, effects, options) - c.measured_net_force_n) for c, w in zip(fit_cases, weights)
+        ])
+
+    fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4,
+                        max_nfev=max_evaluations)
+    errors = _standard_errors(fit, len(paths))
+    fitted_data = with_values(fit.x)
+    width = upper - lower
+    parameters = [
+        FittedParameter(p, float(initial[i]), float(fit.x[i]), float(lower[i]), float(upper[i]),
+                        errors[i], bool(min(fit.x[i] - lower[i], upper[i] - fit.x[i]) < 1e-6 * width[i]))
+        for i, p in enumerate(paths)
+    ]
+    before = [error_metrics(c.measured_net_force_n, model_force_n(damper_data, c, effects, options)) for c in cases]
+    after = [error_metrics(c.measured_net_force_n, model_force_n(fitted_data, c, effects, options)) for c in cases]
+    return CalibrationResult(parameters, fitted_data, before, after, int(fit.nfev), float(fit.cost), fit.message,
+                             bool(fit.success))
+
+
+def _standard_errors(fit, n_params: int) -> list[float | None]:
+    m = fit.fun.size
+    if m <= n_params:
+        return [None] * n_params
+    jtj = fit.jac.T @ fit.jac
+    s2 = 2.0 * fit.cost / (m - n_params)
+    try:
+        cov = s2 * np.linalg.inv(jtj)
+    except np.linalg.LinAlgError:
+        return [None] * n_params
+    return [float(math.sqrt(c)) if c >= 0 else None for c in np.diag(cov)]
+
+
+def _with(data: dict, values: dict[str, float]) -> dict:
+    from app.physics.paths import set_paths
+
+    return set_paths(data, values)

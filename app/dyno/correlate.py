@@ -1,0 +1,140 @@
+"""Model against measurement on the same time base (thesis section 5.3), with the error in numbers.
+
+The thesis's figures of merit are the within-sample sum of squares and mean square (eqs 5.7, 5.8).
+Deviation: eq 5.7 as printed sums the differences F_exp - F_model without squaring them, which would
+let errors of both signs cancel; the text calls it "the sum of the square", so the squares are
+summed here. Both forces have their static (gas) force removed first, as the thesis does.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.physics import AdjusterSettings, DamperParameters, Effects, MotionArrays, SolverOptions, simulate
+
+BANDS = ("below_knee", "knee", "above_knee")
+KNEE_BAND = (0.8, 1.2)
+"""The knee band spans these fractions of the model's knee velocity [-]."""
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """Error of the model against the measurement [N unless stated]; n is the sample count [-]."""
+
+    n: int
+    ssw_n2: float
+    s_w2_n2: float
+    rmse_n: float
+    mae_n: float
+    max_error_n: float
+    r2: float | None
+    bias_n: float
+
+    def to_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+def error_metrics(measured_n: np.ndarray, model_n: np.ndarray) -> Metrics | None:
+    """SSW (eq 5.7, squared), s_w^2 (eq 5.8), RMSE, MAE, maximum |error|, R^2 and mean error
+    (measured - model) of two force series; None for fewer than two samples."""
+    n = int(measured_n.size)
+    if n < 2:
+        return None
+    error = measured_n - model_n
+    ssw = float(np.sum(error**2))
+    spread = float(np.sum((measured_n - measured_n.mean()) ** 2))
+    return Metrics(
+        n=n,
+        ssw_n2=ssw,
+        s_w2_n2=ssw / (n - 1),
+        rmse_n=float(np.sqrt(ssw / n)),
+        mae_n=float(np.mean(np.abs(error))),
+        max_error_n=float(np.max(np.abs(error))),
+        r2=1.0 - ssw / spread if spread > 0 else None,
+        bias_n=float(np.mean(error)),
+    )
+
+
+def band_masks(v_m_s: np.ndarray, knee_compression_m_s: float, knee_rebound_m_s: float) -> dict[str, np.ndarray]:
+    """Sample masks per direction and velocity band (below the knee, the knee band, above it)."""
+    masks = {}
+    for direction, sign, knee in (("compression", 1.0, knee_compression_m_s), ("rebound", -1.0, knee_rebound_m_s)):
+        speed = sign * v_m_s
+        lo, hi = KNEE_BAND[0] * knee, KNEE_BAND[1] * knee
+        masks[f"{direction}.below_knee"] = (speed > 0) & (speed < lo)
+        masks[f"{direction}.knee"] = (speed >= lo) & (speed <= hi)
+        masks[f"{direction}.above_knee"] = speed > hi
+        masks[direction] = speed > 0
+    return masks
+
+
+@dataclass(frozen=True)
+class Correlation:
+    """One dyno log against the model: metrics overall, per direction and per band, and the series
+    behind the variance-versus-velocity plot (thesis figures 6.4, 6.12)."""
+
+    overall: Metrics | None
+    by_band: dict[str, Metrics | None]
+    t_s: np.ndarray
+    x_m: np.ndarray
+    v_m_s: np.ndarray
+    measured_force_n: np.ndarray
+    model_force_n: np.ndarray
+    knee_velocity_compression_m_s: float
+    knee_velocity_rebound_m_s: float
+    model_summary: dict
+
+    @property
+    def error_n(self) -> np.ndarray:
+        """Measured minus model force at each sample [N] (the thesis's "variance")."""
+        return self.measured_force_n - self.model_force_n
+
+    def to_dict(self, max_points: int = 4000) -> dict:
+        step = max(1, self.t_s.size // max_points)
+        return {
+            "overall": self.overall.to_dict() if self.overall else None,
+            "by_band": {k: (m.to_dict() if m else None) for k, m in self.by_band.items()},
+            "knee_velocity_compression_m_s": self.knee_velocity_compression_m_s,
+            "knee_velocity_rebound_m_s": self.knee_velocity_rebound_m_s,
+            "series": {
+                "t_s": self.t_s[::step].tolist(),
+                "x_m": self.x_m[::step].tolist(),
+                "v_m_s": self.v_m_s[::step].tolist(),
+                "measured_force_n": self.measured_force_n[::step].tolist(),
+                "model_force_n": self.model_force_n[::step].tolist(),
+                "error_n": self.error_n[::step].tolist(),
+            },
+            "model_summary": self.model_summary,
+        }
+
+
+def correlate(
+    damper: DamperParameters,
+    settings: AdjusterSettings,
+    motion: MotionArrays,
+    measured_net_force_n: np.ndarray,
+    effects: Effects | None = None,
+    options: SolverOptions | None = None,
+) -> Correlation:
+    """Simulate the measured motion (same samples, thesis 5.3) and compare force without the
+    static force: the model's force_net against ``measured_net_force_n`` (the measured force less
+    its measured static force)."""
+    result = simulate(damper, settings, motion, effects or Effects(), options)
+    model = result.force_net_n
+    knee_c = float(result.summary["knee_velocity_compression_m_s"])
+    knee_r = float(result.summary["knee_velocity_rebound_m_s"])
+    masks = band_masks(motion.v_m_s, knee_c, knee_r)
+    return Correlation(
+        overall=error_metrics(measured_net_force_n, model),
+        by_band={name: error_metrics(measured_net_force_n[m], model[m]) for name, m in masks.items()},
+        t_s=motion.t_s,
+        x_m=motion.x_m,
+        v_m_s=motion.v_m_s,
+        measured_force_n=measured_net_force_n,
+        model_force_n=model,
+        knee_velocity_compression_m_s=knee_c,
+        knee_velocity_rebound_m_s=knee_r,
+        model_summary=result.summary,
+    )

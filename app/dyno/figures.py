@@ -1,0 +1,188 @@
+"""Figures of one correlation (measured against model), as PNG or SVG bytes.
+
+Input is the dict of :meth:`app.dyno.correlate.Correlation.to_dict` (as stored with the job), so a
+figure can be drawn again from the database without solving. Sign convention as in the thesis:
+velocity and force are positive in compression, negative in rebound.
+
+Figures (``FIGURES``):
+
+- ``cvp``: continuous-velocity diagram, force [N] against velocity [m/s] (thesis section 2.3),
+  measured and model, with the model's knee velocities marked;
+- ``pvp``: peak-velocity diagram built from the continuous record (:func:`peak_velocity_points`);
+- ``variance``: error, measured - model [N], against velocity [m/s] (thesis figures 6.4, 6.12);
+- ``work``: force [N] against displacement [m] (work diagram), measured and model.
+
+Only matplotlib's object API is used (``Figure`` with an explicit Agg or SVG canvas), never pyplot,
+so nothing global is touched and figures can be drawn from several threads of a web server at once.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_svg import FigureCanvasSVG
+from matplotlib.figure import Figure
+
+FIGURES = ("cvp", "pvp", "variance", "work")
+FORMATS = ("png", "svg")
+TITLES = {
+    "cvp": "Force against velocity (CVP)",
+    "pvp": "Peak-velocity diagram (PVP)",
+    "variance": "Error against velocity (variance)",
+    "work": "Force against displacement (work diagram)",
+}
+"""Short titles of the figures, also used as alt text by the report."""
+
+PVP_BINS = 12
+"""Speed bins per direction of the peak-velocity diagram [-]."""
+
+FIGSIZE_IN = (8.0, 5.0)
+DPI = 110
+MEASURED_COLOUR = "#1f77b4"
+MODEL_COLOUR = "#d62728"
+KNEE_COLOUR = "#555555"
+
+
+@dataclass(frozen=True)
+class PeakVelocityPoints:
+    """One direction of a peak-velocity diagram: bin-centre speed [m/s] and the largest |force| of
+    the bin [N], signed by the direction (compression positive, rebound negative)."""
+
+    speed_m_s: np.ndarray
+    measured_force_n: np.ndarray
+    model_force_n: np.ndarray
+
+
+def peak_velocity_points(
+    v_m_s: np.ndarray, measured_force_n: np.ndarray, model_force_n: np.ndarray, bins: int = PVP_BINS
+) -> dict[str, PeakVelocityPoints]:
+    """A peak-velocity diagram from a continuous record.
+
+    The samples of each direction (compression: v > 0, rebound: v < 0) are binned by speed |v| into
+    ``bins`` equal bins from 0 up to the largest speed of either direction; in each non-empty bin
+    the largest |force| is kept, measured and model separately, and given the direction's sign.
+    Returns ``{"compression": ..., "rebound": ...}``.
+    """
+    v = np.asarray(v_m_s, dtype=float)
+    measured = np.asarray(measured_force_n, dtype=float)
+    model = np.asarray(model_force_n, dtype=float)
+    top = float(np.max(np.abs(v))) if v.size else 0.0
+    edges = np.linspace(0.0, top if top > 0 else 1.0, bins + 1)
+    centres = 0.5 * (edges[:-1] + edges[1:])
+    out = {}
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        mask = sign * v > 0
+        speed = np.abs(v[mask])
+        index = np.clip(np.searchsorted(edges, speed, side="right") - 1, 0, bins - 1)
+        keep, peak_measured, peak_model = [], [], []
+        for b in range(bins):
+            in_bin = index == b
+            if np.any(in_bin):
+                keep.append(b)
+                peak_measured.append(sign * float(np.max(np.abs(measured[mask][in_bin]))))
+                peak_model.append(sign * float(np.max(np.abs(model[mask][in_bin]))))
+        out[direction] = PeakVelocityPoints(centres[keep], np.array(peak_measured), np.array(peak_model))
+    return out
+
+
+def _series(correlation: dict) -> dict[str, np.ndarray]:
+    try:
+        series = correlation["series"]
+        return {key: np.asarray(series[key], dtype=float)
+                for key in ("x_m", "v_m_s", "measured_force_n", "model_force_n", "error_n")}
+    except (KeyError, TypeError) as exc:
+        raise ValueError(f"correlation has no complete 'series' (missing {exc})") from None
+
+
+def _knee(correlation: dict, key: str) -> float | None:
+    value = correlation.get(key)
+    if isinstance(value, (int, float)) and math.isfinite(value) and value > 0:
+        return float(value)
+    return None
+
+
+def _axes_style(ax, xlabel: str, ylabel: str, title: str) -> None:
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, color="#dddddd", linewidth=0.6)
+    ax.axhline(0.0, color="#999999", linewidth=0.6, zorder=0)
+    ax.axvline(0.0, color="#999999", linewidth=0.6, zorder=0)
+
+
+def _draw_cvp(ax, s: dict, correlation: dict) -> None:
+    ax.plot(s["v_m_s"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6,
+            label="measured")
+    ax.plot(s["v_m_s"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
+    knee_c = _knee(correlation, "knee_velocity_compression_m_s")
+    knee_r = _knee(correlation, "knee_velocity_rebound_m_s")
+    if knee_c is not None:
+        ax.axvline(knee_c, color=KNEE_COLOUR, linestyle="--", linewidth=1.0,
+                   label=f"knee, compression {knee_c:.3f} m/s")
+    if knee_r is not None:
+        ax.axvline(-knee_r, color=KNEE_COLOUR, linestyle=":", linewidth=1.2,
+                   label=f"knee, rebound {-knee_r:.3f} m/s")
+    _axes_style(ax, "Velocity [m/s] (compression +)", "Force [N] (compression +)", TITLES["cvp"])
+
+
+def _draw_pvp(ax, s: dict, correlation: dict) -> None:
+    points = peak_velocity_points(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
+    for direction, marker in (("compression", "o"), ("rebound", "s")):
+        p = points[direction]
+        ax.plot(p.speed_m_s, p.measured_force_n, marker, linestyle="none", color=MEASURED_COLOUR, markersize=5,
+                label=f"measured, {direction}")
+        ax.plot(p.speed_m_s, p.model_force_n, "-", marker=marker, color=MODEL_COLOUR, markersize=3.5,
+                markerfacecolor="none", linewidth=1.2, label=f"model, {direction}")
+    _axes_style(ax, f"Speed |v| [m/s] (bin centre, {PVP_BINS} bins)",
+                "Peak force [N] (compression +, rebound -)", TITLES["pvp"])
+
+
+def _draw_variance(ax, s: dict, correlation: dict) -> None:
+    ax.plot(s["v_m_s"], s["error_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.7,
+            label="error, measured - model")
+    overall = correlation.get("overall") or {}
+    bias = overall.get("bias_n")
+    if isinstance(bias, (int, float)) and math.isfinite(bias):
+        ax.axhline(bias, color=MODEL_COLOUR, linestyle="--", linewidth=1.0, label=f"bias (mean error) {bias:.2f} N")
+    _axes_style(ax, "Velocity [m/s] (compression +)", "Error, measured - model [N]", TITLES["variance"])
+
+
+def _draw_work(ax, s: dict, correlation: dict) -> None:
+    ax.plot(s["x_m"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6,
+            label="measured")
+    ax.plot(s["x_m"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
+    _axes_style(ax, "Displacement [m]", "Force [N] (compression +)", TITLES["work"])
+
+
+_DRAW = {"cvp": _draw_cvp, "pvp": _draw_pvp, "variance": _draw_variance, "work": _draw_work}
+
+
+def render_figure(correlation: dict, name: str, fmt: Literal["png", "svg"]) -> bytes:
+    """One figure of ``correlation`` (the dict of ``Correlation.to_dict()``) as PNG or SVG bytes.
+
+    ``name`` is one of ``FIGURES``, ``fmt`` one of ``FORMATS``; anything else raises ``ValueError``
+    naming the allowed values, as does a correlation without its series.
+    """
+    if name not in _DRAW:
+        raise ValueError(f"unknown figure {name!r}; allowed: {', '.join(FIGURES)}")
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown figure format {fmt!r}; allowed: {', '.join(FORMATS)}")
+    series = _series(correlation)
+    figure = Figure(figsize=FIGSIZE_IN, dpi=DPI, layout="constrained")
+    canvas = FigureCanvasAgg(figure) if fmt == "png" else FigureCanvasSVG(figure)
+    ax = figure.add_subplot()
+    _DRAW[name](ax, series, correlation)
+    ax.legend(loc="best", fontsize="small", framealpha=0.9)
+    buffer = io.BytesIO()
+    # No creation date in the metadata, so the same correlation gives the same bytes.
+    metadata = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}
+    if fmt == "png":
+        canvas.print_png(buffer, metadata=metadata)
+    else:
+        canvas.print_svg(buffer, metadata=metadata)
+    return buffer.getvalue()

@@ -1,0 +1,249 @@
+"""The correlation report: figures as PNG and SVG, the HTML page, and the page loaded in headless Chromium.
+
+The correlation is built without the service: the Cane Creek preset simulated over a 1.6 Hz, 13 mm sine
+of 2 cycles, with a "measured" force = model + 8 N noise + 5 N offset.
+
+The browser test needs Debian's ``chromium`` (``apt-get install -y chromium``); without it the test
+fails, unless DAMPER_SKIP_BROWSER_TESTS=1.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import os
+import re
+import shutil
+import subprocess
+import xml.etree.ElementTree as ET
+from concurrent.futures import ThreadPoolExecutor
+from html.parser import HTMLParser
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app.dyno.correlate import correlate
+from app.dyno.figures import FIGURES, peak_velocity_points, render_figure
+from app.dyno.report import render_report
+from app.physics import (
+    AdjusterSettings,
+    MotionArrays,
+    SineMotion,
+    load_preset,
+    simulate,
+)
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+HOSTILE_NAME = "<script>alert(1)</script>.csv"
+CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                  "--disable-default-apps", "--hide-scrollbars")
+
+
+@pytest.fixture(scope="module")
+def measured():
+    """(motion, measured net force [N]) of the 1.6 Hz, 13 mm, 2-cycle test: model + noise + 5 N."""
+    damper = load_preset("cane-creek-double-barrel")
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=2, steps_per_cycle=500).sample()
+    motion = MotionArrays(sine.t_s, sine.x_m, sine.v_m_s, sine.a_m_s2, True, 2.0)
+    model = simulate(damper, AdjusterSettings(), motion).force_net_n
+    noise = np.random.default_rng(4).normal(0.0, 8.0, model.size)
+    return damper, motion, model + noise + 5.0
+
+
+@pytest.fixture(scope="module")
+def correlation(measured) -> dict:
+    damper, motion, force = measured
+    return correlate(damper, AdjusterSettings(), motion, force).to_dict()
+
+
+@pytest.fixture(scope="module")
+def context() -> dict:
+    return {
+        "correlation_id": "c0ffee01",
+        "dyno_file_name": HOSTILE_NAME,
+        "dyno_file_sha256": "ab" * 32,
+        "damper_name": "Cane Creek Double Barrel",
+        "damper_id": "d42",
+        "damper_version": 3,
+        "settings": {"ls_compression_clicks": 10, "hs_rebound_turns": 2},
+        "model_version": "0.1.0",
+        "created_at": "2026-01-01T12:00:00+00:00",
+        "figure_url": "/v1/correlations/c0ffee01/figures/{name}.{fmt}",
+    }
+
+
+class _Images(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.images: list[dict] = []
+        self.links: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.images.append(dict(attrs))
+        elif tag == "a":
+            self.links.append(dict(attrs).get("href", ""))
+
+
+def _parse(html: str) -> _Images:
+    parser = _Images()
+    parser.feed(html)
+    return parser
+
+
+# ------------------------------------------------------------------ figures
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_every_figure_renders_as_png(correlation, name):
+    png = render_figure(correlation, name, "png")
+    assert png.startswith(PNG_SIGNATURE)
+    with Image.open(io.BytesIO(png)) as image:
+        width, height = image.size
+    assert width > 200 and height > 100
+
+
+SVG_TEXTS = {
+    "cvp": ("Velocity [m/s]", "Force [N]", "measured", "model", "knee, compression", "knee, rebound"),
+    "pvp": ("Speed |v| [m/s]", "Peak force [N]", "measured, compression", "model, rebound"),
+    "variance": ("Velocity [m/s]", "Error, measured - model [N]", "error, measured - model", "bias"),
+    "work": ("Displacement [m]", "Force [N]", "measured", "model"),
+}
+"""Axis labels with units and legend entries of each figure. Matplotlib draws SVG text as paths and
+keeps each string as an XML comment beside it, so the comments are read."""
+
+
+@pytest.mark.parametrize("name", FIGURES)
+def test_every_figure_renders_as_svg_with_labelled_axes_and_a_legend(correlation, name):
+    parser = ET.XMLParser(target=ET.TreeBuilder(insert_comments=True))
+    root = ET.fromstring(render_figure(correlation, name, "svg"), parser=parser)
+    assert root.tag == "{http://www.w3.org/2000/svg}svg"
+    comments = " | ".join(e.text.strip() for e in root.iter() if e.tag is ET.Comment)
+    for text in SVG_TEXTS[name]:
+        assert text in comments, f"{text!r} not in the {name} figure: {comments}"
+    assert root.find(".//{http://www.w3.org/2000/svg}g[@id='legend_1']") is not None
+
+
+def test_unknown_figure_or_format_names_the_allowed_ones(correlation):
+    with pytest.raises(ValueError, match="cvp, pvp, variance, work"):
+        render_figure(correlation, "bode", "png")
+    with pytest.raises(ValueError, match="png, svg"):
+        render_figure(correlation, "cvp", "jpeg")
+
+
+def test_figures_drawn_from_several_threads_match_the_sequential_ones(correlation):
+    """Guards the no-pyplot rule: figures from parallel requests must not draw into each other."""
+    sequential = [render_figure(correlation, name, "png") for name in FIGURES]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        parallel = list(pool.map(lambda name: render_figure(correlation, name, "png"), FIGURES * 2))
+    assert parallel == sequential * 2
+
+
+def test_peak_velocity_points_keep_the_largest_force_per_bin_with_the_thesis_sign():
+    """Two bins of 0.5 m/s: compression has 10 N then 30 N (largest of 20, 30), rebound -5 N then -40 N."""
+    v = np.array([0.2, 0.7, 0.9, -0.1, -0.8, -1.0])
+    measured = np.array([10.0, 20.0, 30.0, -5.0, -40.0, -35.0])
+    points = peak_velocity_points(v, measured, measured / 2, bins=2)
+    np.testing.assert_allclose(points["compression"].speed_m_s, [0.25, 0.75])
+    np.testing.assert_allclose(points["compression"].measured_force_n, [10.0, 30.0])
+    np.testing.assert_allclose(points["rebound"].measured_force_n, [-5.0, -40.0])
+    np.testing.assert_allclose(points["rebound"].model_force_n, [-2.5, -20.0])
+
+
+# ------------------------------------------------------------------ HTML
+
+
+def test_report_has_the_metrics_table_with_the_rmse_of_the_data(correlation, context, measured):
+    damper, motion, force = measured
+    model = simulate(damper, AdjusterSettings(), motion).force_net_n
+    rmse = float(np.sqrt(np.mean((force - model) ** 2)))  # computed here, not read from the correlation
+    html = render_report(correlation, context)
+    assert '<table class="metrics">' in html
+    assert f'<td data-metric="rmse_n">{rmse:,.2f}</td>' in html
+    for header in ("SSW", "RMSE", "MAE", "max |error|", "R²", "bias", "[N²]", "[N]"):
+        assert header in html
+    for row in ("all samples", "compression, all", "rebound, all", "compression, knee", "rebound, above the knee"):
+        assert row in html
+    n_rows = len(re.findall(r'<td data-metric="n">', html))
+    assert n_rows == 1 + len(correlation["by_band"])
+
+
+def test_report_embeds_the_four_figures_as_png_data_uris_with_alt_text_and_links(correlation, context):
+    page = _parse(render_report(correlation, context))
+    assert len(page.images) == len(FIGURES)
+    for image in page.images:
+        prefix = "data:image/png;base64,"
+        assert image["src"].startswith(prefix)
+        assert base64.b64decode(image["src"][len(prefix):]).startswith(PNG_SIGNATURE)
+        assert image.get("alt")
+    expected = {f"/v1/correlations/c0ffee01/figures/{name}.{fmt}" for name in FIGURES for fmt in ("png", "svg")}
+    assert set(page.links) == expected
+
+
+def test_report_without_figure_url_has_no_links_and_needs_nothing_from_outside(correlation):
+    html = render_report(correlation, {})
+    assert _parse(html).links == []
+    assert "<script" not in html and "http://" not in html and "https://" not in html
+    assert "No provenance given" in html
+
+
+def test_report_escapes_a_hostile_file_name(correlation, context):
+    html = render_report(correlation, context)
+    assert HOSTILE_NAME not in html
+    assert "<script" not in html  # no check script asked for, so no script at all
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;.csv" in html
+    for value in ("ab" * 32, "Cane Creek Double Barrel", "d42", "0.1.0", "2026-01-01T12:00:00+00:00",
+                  "&quot;ls_compression_clicks&quot;: 10"):
+        assert value in html
+
+
+def test_report_of_a_band_without_samples_says_so(correlation):
+    thin = dict(correlation, by_band=dict(correlation["by_band"], **{"compression.knee": None}))
+    assert "fewer than two samples" in render_report(thin, {})
+
+
+# ------------------------------------------------------------------ headless Chromium
+
+
+def _chromium() -> str | None:
+    found = shutil.which("chromium") or shutil.which("chromium-browser")
+    if found:
+        return found
+    if os.environ.get("DAMPER_SKIP_BROWSER_TESTS") == "1":
+        pytest.skip("DAMPER_SKIP_BROWSER_TESTS=1 and no chromium on PATH")
+    pytest.fail("headless Chromium is needed for the report test and is not installed: "
+                "run `apt-get update && apt-get install -y chromium` (Debian), "
+                "or set DAMPER_SKIP_BROWSER_TESTS=1 to skip the browser tests")
+
+
+def _run_chromium(binary: str, profile, *args: str) -> subprocess.CompletedProcess:
+    command = [binary, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", *args]
+    result = subprocess.run(command, check=False, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, f"{' '.join(command)} exited {result.returncode}:\n{result.stderr[-2000:]}"
+    return result
+
+
+def test_every_figure_loads_in_headless_chromium(correlation, context, tmp_path):
+    binary = _chromium()
+    page = tmp_path / "report.html"
+    page.write_text(render_report(correlation, context, include_check_script=True), encoding="utf-8")
+
+    dom = _run_chromium(binary, tmp_path / "profile-dom", "--dump-dom", "--virtual-time-budget=5000",
+                        page.as_uri()).stdout
+    body = re.search(r"<body[^>]*>", dom)
+    assert body, f"no <body> in the DOM Chromium dumped:\n{dom[:500]}"
+    images = re.search(r'data-images="(\d+)"', body.group(0))
+    loaded = re.search(r'data-loaded="(\d+)"', body.group(0))
+    assert images and loaded, f"the check script did not run: {body.group(0)}"
+    assert int(images.group(1)) == len(FIGURES)
+    assert int(loaded.group(1)) == len(FIGURES), "some figures did not decode (naturalWidth == 0)"
+
+    shot = tmp_path / "report.png"
+    _run_chromium(binary, tmp_path / "profile-shot", f"--screenshot={shot}", "--window-size=1200,2400",
+                  page.as_uri())
+    with Image.open(shot) as image:
+        assert image.size == (1200, 2400)
+        colours = image.convert("RGB").getcolors(maxcolors=1 << 20)
+    assert colours is not None and len(colours) > 50  # text, table and figures, not a blank page
