@@ -28,7 +28,7 @@ def current_team(
     """The id of the team that owns the presented key."""
     if credentials is None or credentials.scheme.lower() != "bearer" or not credentials.credentials:
         raise Unauthorized("send the team's API key as 'Authorization: Bearer KEY'")
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         team = repo.team_for_key(session, credentials.credentials)
         if team is None:
             raise Unauthorized("unknown or revoked API key")

@@ -37,7 +37,7 @@ def reap_once(settings: Settings) -> int:
 
 def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
     cutoff = utc_now() - timedelta(seconds=settings.task_heartbeat_timeout_s)
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         queued = session.execute(
             select(Task.id, Task.attempts).join(repo.Job, repo.Job.id == Task.job_id)
             .where(Task.status == repo.QUEUED, repo.Job.created_at < cutoff)

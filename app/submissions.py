@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from sqlalchemy.orm import Session
 
-from app.physics import DamperInputError, preset_data
+from app.physics import DamperInputError, load_preset, preset_data
 from app.physics.packing import pack
-from app.physics.paths import apply_overrides
+from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.solver import check_travel
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
@@ -47,7 +47,7 @@ def _check_steps(settings: Settings, steps: int) -> None:
 def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> str:
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = apply_overrides(data, body.settings, body.effects, body.overrides)
+        damper, adjusters, effects = _configuration(body.damper, data, body.settings, body.effects, body.overrides)
         arrays = body.motion.sample()
         _check_steps(settings, arrays.steps)
         check_travel(damper, arrays)
@@ -77,7 +77,7 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         )
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = apply_overrides(data, body.settings, body.effects, {})
+        damper, adjusters, effects = _configuration(body.damper, data, body.settings, body.effects, {})
         check_travel(damper, body.motion.sample())
         _check_first_configuration(data, adjusters, effects, spec)
         request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
@@ -88,6 +88,20 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         job_id = job.id
     _enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
     return job_id
+
+
+def _configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):
+    """(damper, settings, effects) with overrides applied; a preset or inline damper without
+    damper overrides is already validated, so it is not validated again."""
+    damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
+    if not damper_overrides and ref.preset is not None:
+        damper = load_preset(ref.preset)
+    elif not damper_overrides and ref.parameters is not None:
+        damper = ref.parameters
+    else:
+        damper = apply_damper_overrides(data, damper_overrides)
+    settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
+    return damper, settings, effects
 
 
 def _inputs(damper, adjusters, effects, body, **extra) -> dict:

@@ -99,6 +99,31 @@ def cpu_s(pid: int) -> float | None:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
+def busy_cores(interval_s: float = 1.0) -> float | None:
+    """Cores kept busy by anything on the machine over interval_s, from /proc/stat (None without it)."""
+
+    def sample() -> tuple[int, int]:
+        values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+        idle = values[3] + values[4]  # idle + iowait
+        return sum(values[:8]) - idle, sum(values[:8])
+
+    try:
+        busy0, total0 = sample()
+        time.sleep(interval_s)
+        busy1, total1 = sample()
+    except OSError:
+        return None
+    return (os.cpu_count() or 1) * (busy1 - busy0) / max(total1 - total0, 1)
+
+
+def print_machine_load(section: str) -> None:
+    """Other work on the machine skews every figure here: say how much there is before measuring."""
+    busy = busy_cores()
+    warn = " - other work is running: figures below are skewed" if busy is not None and busy > 0.25 else ""
+    print(f"{section} machine before measuring: {busy if busy is not None else float('nan'):.2f} of "
+          f"{os.cpu_count()} cores busy over 1 s, load average {os.getloadavg()[0]:.2f}{warn}")
+
+
 def stamp(value: str | None) -> float | None:
     """Seconds since the epoch of an ISO time from the API."""
     return datetime.fromisoformat(value).timestamp() if value else None
@@ -311,7 +336,10 @@ def bench_e2e(stack) -> None:
             runs, errors = [], []
             for _ in range(E2E_RUNS):
                 run = _one_e2e(client, long_poll)
-                (errors.append(run["error"]) if "error" in run else runs.append(run))
+                if "error" in run:
+                    errors.append(run["error"])
+                else:
+                    runs.append(run)
                 time.sleep(E2E_PAUSE_S)  # let the worker finish its RQ bookkeeping: the next job meets an idle one
             if not runs:
                 print(f"(2) e2e, {label}: every run failed: {errors[:3]}")
@@ -325,11 +353,13 @@ def bench_e2e(stack) -> None:
                   f"(target < 250 ms: {'met' if med < 250 else 'NOT met'})")
             print(f"(2)   where the time goes (median ms): {_breakdown(runs, redis)}")
         fetch, sizes = [], []
-        for run in runs[:E2E_RUNS]:
+        for run in runs:
             start = time.perf_counter()
             response = client.get(f"/v1/simulations/{run['id']}/result")
             fetch.append(time.perf_counter() - start)
             sizes.append(len(response.content))
+        if not fetch:
+            return
         print(f"(2) then GET /v1/simulations/{{id}}/result (JSON): median {median_ms(fetch):.1f} ms, "
               f"p90 {percentile_ms(fetch, 90):.1f} ms, {statistics.median(sizes) / 1e3:.0f} kB over {len(fetch)} results")
 
@@ -379,7 +409,7 @@ def _sweep_tasks(stack, job_id: str) -> list[tuple[float, float]]:
     return [(parse(a), parse(b)) for a, b in rows if a and b]
 
 
-def _one_sweep(stack, client: httpx.Client) -> dict:
+def _one_sweep(stack, client: httpx.Client, redis) -> dict:
     start, wall0 = time.perf_counter(), time.time()
     response = client.post("/v1/sweeps", json=SWEEP, timeout=120)
     submit_s = time.perf_counter() - start
@@ -391,24 +421,33 @@ def _one_sweep(stack, client: httpx.Client) -> dict:
     if view["status"] != "succeeded":
         return {"error": f"sweep {job_id} ended {view['status']} after {e2e:.1f} s: {view.get('error')}"}
     tasks = _sweep_tasks(stack, job_id)
+    rq = [rq_stamps(redis, f"{job_id}_{i}-1") for i in range(view["tasks"])]
     return {"id": job_id, "e2e_s": e2e, "submit_s": submit_s, "tasks": view["tasks"], "wall0": wall0,
             "queue_s": stamp(view["started_at"]) - stamp(view["created_at"]),
             "run_s": stamp(view["finished_at"]) - stamp(view["started_at"]),
-            "task_s": [b - a for a, b in tasks]}
+            "task_s": [b - a for a, b in tasks],
+            "rq_to_claim_s": [a - r["started_at"] for (a, _), r in zip(tasks, rq) if r["started_at"]],
+            "finish_to_rq_end_s": [r["ended_at"] - b for (_, b), r in zip(tasks, rq) if r["ended_at"]],
+            "rq_busy_s": sum(r["ended_at"] - r["started_at"] for r in rq if r["started_at"] and r["ended_at"])}
 
 
 def bench_service_sweep(workers: int, bare: dict) -> float | None:
+    import redis as redis_lib
+
     threads = STACK_SETTINGS["WORKER_SOLVER_THREADS"]
+    chunk = int(STACK_SETTINGS["SWEEP_CHUNK_CONFIGURATIONS"])
     with running_stack(workers) as stack, stack.client() as client:
+        redis = redis_lib.Redis.from_url(stack.env["REDIS_URL"], socket_timeout=5)
         runs, errors = [], []
         for attempt in range(1 + SWEEP_RUNS):  # the first warms each worker's sweep path up
-            run = _one_sweep(stack, client)
+            run = _one_sweep(stack, client, redis)
             if "error" in run:
                 errors.append(run["error"])
                 print(f"(3) sweep with {workers} worker(s), run {attempt}: {run['error']}")
                 continue
-            (runs.append(run) if attempt else None)
-            if attempt == 0:
+            if attempt:
+                runs.append(run)
+            else:
                 print(f"(3) sweep with {workers} worker(s), warm-up run: {run['e2e_s']:.2f} s end to end")
         if not runs:
             return None
@@ -430,17 +469,24 @@ def bench_service_sweep(workers: int, bare: dict) -> float | None:
         if workers != bare["default_threads"] and bare_default:
             print(f"(3)   against the bare default ({bare['default_threads']} numba threads) solve_time_s "
                   f"{bare_default['solve_s']:.3f} s: {e2e / bare_default['solve_s']:.2f}x")
-        if task_s:
-            print(f"(3)   last run: job queued {1e3 * last['queue_s']:.0f} ms, first claim to succeeded "
-                  f"{last['run_s']:.2f} s; per task (claim to finish, {len(task_s)} tasks of "
-                  f"{STACK_SETTINGS['SWEEP_CHUNK_CONFIGURATIONS']} configurations) median "
-                  f"{1e3 * statistics.median(task_s):.0f} ms, sum {sum(task_s):.2f} s "
-                  f"(bare 1-thread solve of 1000 configurations ~{1e3 * bare_one['solve_s'] / 10:.0f} ms, "
-                  f"with packing ~{1e3 * bare_one['total_s'] / 10:.0f} ms)")
         start = time.perf_counter()
         response = client.get(f"/v1/sweeps/{last['id']}/result", timeout=120)
-        print(f"(3)   GET /v1/sweeps/{{id}}/result (JSON, {len(response.json().get('rows', []))} rows, "
-              f"{len(response.content) / 1e6:.1f} MB): {time.perf_counter() - start:.2f} s")
+        fetch_s = time.perf_counter() - start
+        rows = response.json().get("rows", []) if response.status_code == 200 else []
+        chunk_solve_s = {row["index"] // chunk: row["solve_time_s"] for row in rows}  # one solve per task
+        if task_s and last["rq_to_claim_s"] and last["finish_to_rq_end_s"]:
+            share = chunk / SWEEP_CONFIGURATIONS
+            print(f"(3)   last run: job queued {1e3 * last['queue_s']:.0f} ms, first claim to succeeded "
+                  f"{last['run_s']:.2f} s; per task of {chunk} configurations (median): RQ start -> claim "
+                  f"{1e3 * statistics.median(last['rq_to_claim_s']):.1f} ms, claim -> finish (solve, packing, "
+                  f"{chunk} rows inserted) {1e3 * statistics.median(task_s):.0f} ms, finish -> RQ end (commit, RQ) "
+                  f"{1e3 * statistics.median(last['finish_to_rq_end_s']):.0f} ms; of the {sum(task_s):.2f} s of "
+                  f"claim -> finish, the compiled solves took {sum(chunk_solve_s.values()):.2f} s; RQ start -> end "
+                  f"summed over tasks {last['rq_busy_s']:.2f} s = {last['rq_busy_s'] / workers:.2f} s a worker "
+                  f"(bare 1 thread for {chunk} configurations: solve ~{1e3 * bare_one['solve_s'] * share:.0f} ms, "
+                  f"with packing ~{1e3 * bare_one['total_s'] * share:.0f} ms)")
+        print(f"(3)   GET /v1/sweeps/{{id}}/result (JSON, {len(rows)} rows, {len(response.content) / 1e6:.1f} MB): "
+              f"{fetch_s:.2f} s")
         return e2e
 
 
@@ -461,6 +507,7 @@ def main() -> None:
           f"(loop/http 'auto': {', '.join(servers) or 'no uvloop/httptools installed, so asyncio + h11'}); "
           f"SQLite in a temp dir; Redis {REDIS_URL}; stack settings {STACK_SETTINGS}")
     if which & {"latency", "e2e"}:
+        print_machine_load("(1)(2)")
         with running_stack(2) as stack:
             print("(1)(2) stack: API + 2 workers")
             if "latency" in which:
@@ -468,6 +515,7 @@ def main() -> None:
             if "e2e" in which:
                 bench_e2e(stack)
     if "sweep" in which:
+        print_machine_load("(3)")
         bare = bench_bare_sweep()
         one = bench_service_sweep(1, bare)
         two = bench_service_sweep(2, bare)

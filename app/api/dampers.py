@@ -35,7 +35,7 @@ def list_dampers(
     limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
     offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
 ) -> DamperList:
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         items = [DamperSummary.model_validate(d, from_attributes=True)
                  for d in repo.list_dampers(session, team, limit, offset)]
     return DamperList(items=items, limit=limit, offset=offset)
@@ -48,7 +48,7 @@ def get_damper(
     settings: SettingsDep,
     version: Annotated[int | None, Query(ge=1, le=1_000_000, description="Version [-]; latest if omitted.")] = None,
 ) -> DamperOut:
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         damper = repo.get_damper(session, team, damper_id)
         if damper is None:
             raise NotFound(f"no damper {damper_id}")

@@ -28,7 +28,7 @@ def health() -> dict[str, str]:
 def ready(settings: SettingsDep, _team: TeamDep):
     checks: dict[str, object] = {}
     try:
-        with session_scope(settings.database_url) as session:
+        with session_scope(settings.database_url, write=False) as session:
             session.execute(text("SELECT 1"))
         checks["database"] = "ok"
     except SQLAlchemyError as exc:

@@ -14,15 +14,22 @@ from ..storage import repo
 from ..storage.db import session_scope
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
-POLL_INTERVAL_S = 0.05
+POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
+"""Long-poll re-reads: soon at first (most solves end within tens of ms), then less often."""
+RESULT_LINKS = {
+    "simulation": "/v1/simulations/{id}/result",
+    "sweep": "/v1/sweeps/{id}/result",
+    "correlation": "/v1/correlations/{id}",
+    "calibration": "/v1/calibrations/{id}",
+}
 
 
 def job_view(settings, team_id: str, job_id: str) -> JobOut:
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)
         if job is None:
             raise NotFound(f"no job {job_id}")
-        result = f"/v1/{'simulations' if job.kind == 'simulation' else 'sweeps'}/{job.id}/result"
+        result = RESULT_LINKS[job.kind].format(id=job.id)
         return JobOut(
             id=job.id, kind=job.kind, status=job.status, progress=repo.job_progress(session, job),
             created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at, error=job.error,
@@ -48,11 +55,14 @@ async def get_job(
     wait: Annotated[float, Query(ge=0, le=3600, description="Long-poll: seconds [s] to wait for the job to end.")] = 0,
 ) -> JobOut:
     deadline = time.monotonic() + min(wait, settings.long_poll_max_s)
+    pause = POLL_FIRST_S
     while True:
         view = await run_in_threadpool(job_view, settings, team, job_id)
-        if view.status in repo.TERMINAL or time.monotonic() >= deadline:
+        left = deadline - time.monotonic()
+        if view.status in repo.TERMINAL or left <= 0:
             return view
-        await asyncio.sleep(POLL_INTERVAL_S)
+        await asyncio.sleep(min(pause, left))
+        pause = min(pause * POLL_GROWTH, POLL_MAX_S)
 
 
 @router.delete("/{job_id}", operation_id="cancelJob", summary="Cancel a queued or running job")

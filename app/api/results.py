@@ -11,7 +11,7 @@ from ..storage.db import session_scope
 @contextmanager
 def finished_job(settings, team_id: str, job_id: str, kind: str) -> Iterator:
     """(session, job) of a succeeded job of this team and kind; 404 or 409 otherwise."""
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)
         if job is None or job.kind != kind:
             raise NotFound(f"no {kind} {job_id}")

@@ -10,6 +10,7 @@ monotube (section 6.3).
 from __future__ import annotations
 
 import copy
+import functools
 
 from .errors import unknown_name_error
 from .parameters import DamperParameters, parse_damper
@@ -155,5 +156,7 @@ def preset_data(name: str) -> dict:
     return copy.deepcopy(_PRESETS[name])
 
 
+@functools.lru_cache(maxsize=None)
 def load_preset(name: str) -> DamperParameters:
+    """The validated preset (cached: the model is frozen, so sharing it is safe)."""
     return parse_damper(preset_data(name))

@@ -60,12 +60,17 @@ def configuration_count(spec: SweepSpec) -> int:
     return math.prod(sizes) if spec.mode == GRID else sum(sizes)
 
 
-def expand(spec: SweepSpec) -> list[dict[str, object]]:
-    """The overrides (path -> value) of every configuration, in sweep order."""
+def expand(spec: SweepSpec, indices: slice | None = None) -> list[dict[str, object]]:
+    """The overrides (path -> value) of every configuration, in sweep order; only those of
+    ``indices`` when given (a worker's chunk need not build the whole sweep)."""
     if spec.mode == GRID:
         paths = list(spec.vary)
-        return [dict(zip(paths, combination)) for combination in itertools.product(*spec.vary.values())]
-    return [{path: value} for path, values in spec.vary.items() for value in values]
+        combinations = itertools.product(*spec.vary.values())
+        if indices is not None:
+            combinations = itertools.islice(combinations, *indices.indices(configuration_count(spec)))
+        return [dict(zip(paths, combination)) for combination in combinations]
+    every = [{path: value} for path, values in spec.vary.items() for value in values]
+    return every if indices is None else every[indices]
 
 
 @dataclass(frozen=True)
@@ -122,11 +127,8 @@ def run_sweep(
     known = known_paths(damper_data)
     for path, values in spec.vary.items():
         check_path(path, values, known)
-    configurations = expand(spec)
-    first = 0
-    if indices is not None:  # one chunk of a sweep fanned out over workers
-        first = range(len(configurations))[indices].start if configurations else 0
-        configurations = configurations[indices]
+    configurations = expand(spec, indices)
+    first = range(count)[indices].start if (indices is not None and count) else 0  # a worker's chunk
     arrays = motion.sample()
     rows = np.empty((len(configurations), ROW_SIZE))
     dampers: dict[str, DamperParameters] = {}

@@ -14,11 +14,14 @@ from collections.abc import Iterable
 from datetime import datetime, timedelta
 
 import numpy as np
-from sqlalchemy import delete, func, select, update
+from sqlalchemy import delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
 from ..problems import problem
-from .models import ApiKey, Damper, DamperVersion, Job, SimulationOutput, SweepRun, Task, Team, utc_now
+from .models import (
+    ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DynoFile, Job, SimulationOutput, SweepRun,
+    Task, Team, utc_now,
+)
 
 QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded", "failed", "canceled"
 TERMINAL = (SUCCEEDED, FAILED, CANCELED)
@@ -301,10 +304,13 @@ def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | N
 
 
 def save_sweep_runs(session: Session, job_id: str, start: int, overrides: Iterable[dict], summaries: Iterable[dict]):
-    session.add_all(
-        SweepRun(job_id=job_id, index=start + i, overrides=o, summary=s)
+    """One executemany INSERT for a chunk's rows (the ORM unit of work costs ~40 us a row)."""
+    rows = [
+        {"job_id": job_id, "index": start + i, "overrides": o, "summary": s}
         for i, (o, s) in enumerate(zip(overrides, summaries, strict=True))
-    )
+    ]
+    if rows:
+        session.execute(insert(SweepRun), rows)
 
 
 def sweep_runs(session: Session, job_id: str) -> list[SweepRun]:
@@ -317,3 +323,67 @@ def sweep_run(session: Session, job_id: str, index: int) -> SweepRun | None:
 
 def when(value: datetime | None) -> str | None:
     return value.isoformat() if value is not None else None
+
+
+# ------------------------------------------------------------------ dyno files, correlations, calibrations
+
+
+def sha256_hex(content: bytes) -> str:
+    return hashlib.sha256(content).hexdigest()
+
+
+def find_dyno_file_by_hash(session: Session, team_id: str, content_sha256: str) -> DynoFile | None:
+    return session.scalar(select(DynoFile).where(DynoFile.team_id == team_id, DynoFile.content_sha256 == content_sha256))
+
+
+def create_dyno_file(session: Session, team_id: str, filename: str, content: bytes, hints: dict,
+                     summary: dict) -> DynoFile:
+    row = DynoFile(team_id=team_id, filename=filename, content_sha256=sha256_hex(content), size_bytes=len(content),
+                   content=content, hints=hints, summary=summary)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def get_dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile | None:
+    return session.scalar(select(DynoFile).where(DynoFile.id == file_id, DynoFile.team_id == team_id))
+
+
+def list_dyno_files(session: Session, team_id: str, limit: int, offset: int) -> list[DynoFile]:
+    return list(session.scalars(select(DynoFile).where(DynoFile.team_id == team_id)
+                                .order_by(DynoFile.created_at, DynoFile.id).limit(limit).offset(offset)))
+
+
+def delete_dyno_file(session: Session, row: DynoFile) -> None:
+    session.delete(row)
+
+
+def save_correlation_output(session: Session, job_id: str, dyno_file_id: str, content_sha256: str,
+                            result: dict) -> None:
+    session.add(CorrelationOutput(job_id=job_id, dyno_file_id=dyno_file_id, content_sha256=content_sha256,
+                                  result=result))
+
+
+def get_correlation_output(session: Session, job_id: str) -> CorrelationOutput | None:
+    return session.get(CorrelationOutput, job_id)
+
+
+def list_correlations(session: Session, team_id: str, damper_id: str | None, dyno_file_id: str | None,
+                      limit: int, offset: int) -> list[tuple[Job, CorrelationOutput | None]]:
+    query = (select(Job, CorrelationOutput).outerjoin(CorrelationOutput, CorrelationOutput.job_id == Job.id)
+             .where(Job.team_id == team_id, Job.kind == "correlation"))
+    if damper_id is not None:
+        query = query.where(Job.damper_id == damper_id)
+    if dyno_file_id is not None:
+        query = query.where(Job.request["dyno_file_id"].as_string() == dyno_file_id)
+    return list(session.execute(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)).tuples())
+
+
+def save_calibration_output(session: Session, job_id: str, result: dict, damper_id: str | None,
+                            version: int | None) -> None:
+    session.add(CalibrationOutput(job_id=job_id, result=result, fitted_damper_id=damper_id,
+                                  fitted_damper_version=version))
+
+
+def get_calibration_output(session: Session, job_id: str) -> CalibrationOutput | None:
+    return session.get(CalibrationOutput, job_id)
