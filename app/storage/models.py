@@ -131,3 +131,37 @@ class SweepRun(Base):
     index: Mapped[int] = mapped_column(Integer, primary_key=True)
     overrides: Mapped[dict] = mapped_column(JSON)
     summary: Mapped[dict] = mapped_column(JSON)
+
+
+class DynoFile(Base):
+    """An uploaded dyno log: the original bytes, their hash, and what the parser detected."""
+
+    __tablename__ = "dyno_files"
+    __table_args__ = (UniqueConstraint("team_id", "content_sha256"),)
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    team_id: Mapped[str] = mapped_column(ForeignKey("teams.id"), index=True)
+    filename: Mapped[str] = mapped_column(String(300))
+    content_sha256: Mapped[str] = mapped_column(String(64))
+    size_bytes: Mapped[int] = mapped_column(Integer)
+    content: Mapped[bytes] = mapped_column(LargeBinary)
+    hints: Mapped[dict] = mapped_column(JSON)
+    summary: Mapped[dict] = mapped_column(JSON)
+    created_at: Mapped[datetime] = mapped_column(default=utc_now)
+
+
+class CorrelationOutput(Base):
+    __tablename__ = "correlation_outputs"
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
+    dyno_file_id: Mapped[str] = mapped_column(String(32), index=True)
+    content_sha256: Mapped[str] = mapped_column(String(64))
+    result: Mapped[dict] = mapped_column(JSON)
+    created_at: Mapped[datetime] = mapped_column(default=utc_now)
+
+
+class CalibrationOutput(Base):
+    __tablename__ = "calibration_outputs"
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
+    result: Mapped[dict] = mapped_column(JSON)
+    fitted_damper_id: Mapped[str | None] = mapped_column(String(32), default=None)
+    fitted_damper_version: Mapped[int | None] = mapped_column(Integer, default=None)
+    created_at: Mapped[datetime] = mapped_column(default=utc_now)

@@ -1,0 +1,83 @@
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from app.physics import AdjusterSettings, Effects, SolverOptions
+
+from .common import Strict
+from .jobs import DamperRef
+
+
+class DynoFileOut(BaseModel):
+    id: str
+    filename: str
+    content_sha256: str
+    size_bytes: int = Field(description="Size of the original file [bytes].")
+    created_at: datetime
+    kind: Literal["time_series", "peak_velocity"]
+    samples: int = Field(description="Data rows read [-].")
+    detected: dict[str, Any] = Field(description="What the parser detected (separator, units, columns, sign ...).")
+    metadata: dict[str, str] = Field(description="Key/value preamble of the file.")
+    characterisation: dict[str, Any] | None = Field(None, description="Segments, cycles, static force, friction ...")
+
+
+class DynoFileSummary(BaseModel):
+    id: str
+    filename: str
+    content_sha256: str
+    size_bytes: int = Field(description="Size of the original file [bytes].")
+    created_at: datetime
+
+
+class DynoFileList(BaseModel):
+    items: list[DynoFileSummary]
+    limit: int = Field(description="Page size [-].")
+    offset: int = Field(description="Items skipped [-].")
+
+
+class CorrelationCreate(Strict):
+    dyno_file_id: str
+    damper: DamperRef
+    settings: AdjusterSettings = Field(default_factory=AdjusterSettings)
+    effects: Effects = Field(default_factory=Effects)
+    segment: int | None = Field(None, ge=0, description="Only this test segment of a multi-speed file [-].")
+    solver: SolverOptions = Field(default_factory=SolverOptions)
+
+
+class CorrelationSummary(BaseModel):
+    id: str
+    status: str
+    created_at: datetime
+    dyno_file_id: str
+    damper_id: str | None
+    damper_version: int | None = Field(None, description="Damper version used [-].")
+    preset: str | None
+    rmse_n: float | None = Field(None, description="Overall RMSE of force [N].")
+
+
+class CorrelationList(BaseModel):
+    items: list[CorrelationSummary]
+    limit: int = Field(description="Page size [-].")
+    offset: int = Field(description="Items skipped [-].")
+
+
+class Bounds(Strict):
+    lower: float = Field(description="Lower bound, in the parameter's own SI unit [as the path names].")
+    upper: float = Field(description="Upper bound, in the parameter's own SI unit [as the path names].")
+
+
+class CalibrationCaseIn(Strict):
+    dyno_file_id: str
+    settings: AdjusterSettings = Field(default_factory=AdjusterSettings)
+
+
+class CalibrationCreate(Strict):
+    damper: DamperRef
+    cases: list[CalibrationCaseIn] = Field(min_length=1, max_length=20)
+    parameters: dict[str, Bounds] = Field(min_length=1, max_length=12, description="Dotted path -> bounds.")
+    effects: Effects = Field(default_factory=Effects)
+    solver: SolverOptions = Field(default_factory=SolverOptions)
+    save_as_new_version: bool = Field(True, description="Save the fitted damper as a new version of a saved damper.")
