@@ -34,6 +34,7 @@ class Settings(BaseSettings):
     max_sweep_step_solves: int = Field(200_000_000, gt=0, description="Configurations x steps of a sweep [-].")
     sweep_chunk_configurations: int = Field(1_000, gt=0, description="Configurations per worker task [-].")
     max_body_bytes: int = Field(10_000_000, gt=0, description="Largest request body [bytes].")
+    max_upload_bytes: int = Field(100_000_000, gt=0, description="Largest dyno file upload [bytes].")
     long_poll_max_s: float = Field(60.0, gt=0, description="Longest ?wait= of GET /v1/jobs/{id} [s].")
 
 

@@ -21,6 +21,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from app.dyno.characterise import CharacterisationError
+from app.dyno.model import DynoFormatError
 from app.physics import DamperInputError
 
 from .problems import problem
@@ -64,6 +66,8 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
     PayloadTooLarge: (413, "payload-too-large", "Request body too large"),
     ServiceUnavailable: (503, "service-unavailable", "A backing service is unavailable"),
     DamperInputError: (422, "invalid-damper-input", "Invalid damper input"),
+    DynoFormatError: (422, "invalid-dyno-file", "The dyno file cannot be read"),
+    CharacterisationError: (422, "dyno-file-unusable", "The dyno log cannot be characterised"),
     RequestValidationError: (422, "validation-error", "Invalid request"),
 }
 
@@ -107,6 +111,11 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
         body = problem(status, slug, title, str(exc), path, field=exc.field, constraint=exc.constraint,
                        value=_jsonable(exc.value))
         return problem_response(body)
+    if isinstance(exc, DynoFormatError):
+        return problem_response(problem(status, slug, title, str(exc), path, line=exc.line,
+                                        column=_jsonable(exc.column)))
+    if isinstance(exc, CharacterisationError):
+        return problem_response(problem(status, slug, title, str(exc), path))
     headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
     return problem_response(problem(status, slug, title, exc.detail, path, **exc.extra), headers)
 

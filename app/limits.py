@@ -7,17 +7,22 @@ from .errors import PROBLEM_JSON, problem
 
 
 class BodySizeLimit:
-    def __init__(self, app, max_body_bytes: int) -> None:
+    def __init__(self, app, max_body_bytes: int, upload_paths: tuple[str, ...] = (), max_upload_bytes: int = 0) -> None:
         self.app = app
         self.max_body_bytes = max_body_bytes
+        self.upload_paths = upload_paths
+        self.max_upload_bytes = max_upload_bytes
 
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
+        limit, name = self.max_body_bytes, "MAX_BODY_BYTES"
+        if scope.get("path") in self.upload_paths:
+            limit, name = self.max_upload_bytes + 64_000, "MAX_UPLOAD_BYTES"  # room for the multipart framing
         headers = dict(scope.get("headers") or [])
         declared = headers.get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > self.max_body_bytes:
-            return await self._refuse(scope, send)
+        if declared is not None and declared.isdigit() and int(declared) > limit:
+            return await self._refuse(scope, send, limit, name)
         seen = 0
 
         async def counted():
@@ -25,21 +30,20 @@ class BodySizeLimit:
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
-                if seen > self.max_body_bytes:
+                if seen > limit:
                     raise _TooLarge
             return message
 
         try:
             await self.app(scope, counted, send)
         except _TooLarge:
-            await self._refuse(scope, send)
+            await self._refuse(scope, send, limit, name)
 
-    async def _refuse(self, scope, send):
+    async def _refuse(self, scope, send, limit: int, name: str):
         import json
 
         body = json.dumps(problem(413, "payload-too-large", "Request body too large",
-                                  f"the body exceeds MAX_BODY_BYTES = {self.max_body_bytes} bytes",
-                                  scope.get("path"), limit="MAX_BODY_BYTES")).encode()
+                                  f"the body exceeds {name} = {limit} bytes", scope.get("path"), limit=name)).encode()
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})

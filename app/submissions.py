@@ -47,7 +47,7 @@ def _check_steps(settings: Settings, steps: int) -> None:
 def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> str:
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = _configuration(body.damper, data, body.settings, body.effects, body.overrides)
+        damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
         arrays = body.motion.sample()
         _check_steps(settings, arrays.steps)
         check_travel(damper, arrays)
@@ -56,7 +56,7 @@ def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) 
         job = repo.create_job(session, team_id=team_id, kind="simulation", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
         job_id = job.id
-    _enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
+    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
     return job_id
 
 
@@ -77,7 +77,7 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         )
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = _configuration(body.damper, data, body.settings, body.effects, {})
+        damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         check_travel(damper, body.motion.sample())
         _check_first_configuration(data, adjusters, effects, spec)
         request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
@@ -86,11 +86,11 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         job = repo.create_job(session, team_id=team_id, kind="sweep", request=request,
                               model_version=MODEL_VERSION, chunks=chunks, **provenance)
         job_id = job.id
-    _enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
+    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
     return job_id
 
 
-def _configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):
+def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):
     """(damper, settings, effects) with overrides applied; a preset or inline damper without
     damper overrides is already validated, so it is not validated again."""
     damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
@@ -127,7 +127,7 @@ def _check_first_configuration(data, adjusters, effects, spec: SweepSpec) -> Non
         raise DamperInputError(f"vary: {exc.field}", exc.value, exc.constraint) from exc
 
 
-def _enqueue_or_withdraw(settings: Settings, job_id: str, task_ids: list[str]) -> None:
+def enqueue_or_withdraw(settings: Settings, job_id: str, task_ids: list[str]) -> None:
     """A job whose tasks cannot be queued was never accepted: remove it, then answer 503."""
     try:
         queue.enqueue_tasks(settings, task_ids)

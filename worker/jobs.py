@@ -12,6 +12,11 @@ from rq.timeouts import JobTimeoutException
 
 from app.config import Settings, get_settings
 from app.problems import problem
+from app.dyno import pipeline
+from app.dyno.calibrate import CalibrationCase, calibrate
+from app.dyno.characterise import CharacterisationError
+from app.dyno.correlate import correlate
+from app.dyno.model import DynoFormatError
 from app.physics import ConvergenceError, DamperInputError, simulate
 from app.physics.motion import DisplacementHistory, SineMotion
 from app.physics.parameters import AdjusterSettings, Effects, SolverOptions
@@ -39,9 +44,11 @@ def run_task(task_id: str) -> str:
         kind, request, start, stop = job.kind, job.request, task.start, task.stop
     with _Heartbeat(settings, task_id):
         try:
-            outcome = _simulation(request) if kind == "simulation" else _sweep_chunk(request, start, stop)
+            outcome = _compute(settings, kind, request, start, stop, job.team_id)
         except ConvergenceError as exc:
             return _fail(settings, task_id, _not_converged(exc, start))
+        except (DynoFormatError, CharacterisationError) as exc:
+            return _fail(settings, task_id, problem(422, "invalid-dyno-file", "The dyno file cannot be used", str(exc)))
         except DamperInputError as exc:
             return _fail(settings, task_id, problem(422, "invalid-damper-input", "Invalid damper input", str(exc),
                                                      field=exc.field))
@@ -54,15 +61,83 @@ def run_task(task_id: str) -> str:
     try:
         with session_scope(settings.database_url) as session:
             task = session.get(Task, task_id)
-            if kind == "simulation":
-                repo.save_simulation_output(session, task.job_id, *outcome)
-            else:
-                repo.save_sweep_runs(session, task.job_id, start, *outcome)
+            _save(session, kind, task.job_id, job.team_id, request, start, outcome)
             if not repo.finish_task(session, task):
                 raise _Discard
     except _Discard:
         return "discarded"
     return "succeeded"
+
+
+def _compute(settings: Settings, kind: str, request: dict, start: int, stop: int, team_id: str):
+    if kind == "simulation":
+        return _simulation(request)
+    if kind == "sweep":
+        return _sweep_chunk(request, start, stop)
+    if kind == "correlation":
+        return _correlation(settings, request, team_id)
+    return _calibration(settings, request, team_id)
+
+
+def _save(session, kind: str, job_id: str, team_id: str, request: dict, start: int, outcome) -> None:
+    """Write a task's results into the transaction that marks it done."""
+    if kind == "simulation":
+        repo.save_simulation_output(session, job_id, *outcome)
+    elif kind == "sweep":
+        repo.save_sweep_runs(session, job_id, start, *outcome)
+    elif kind == "correlation":
+        repo.save_correlation_output(session, job_id, request["dyno_file_id"], request["content_sha256"], outcome)
+    else:
+        damper_id, version = _save_fitted_damper(session, team_id, job_id, request, outcome)
+        repo.save_calibration_output(session, job_id, outcome["result"], damper_id, version)
+
+
+def _file_bytes(settings: Settings, team_id: str, file_id: str):
+    with session_scope(settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, team_id, file_id)
+        if row is None:
+            raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
+        return row.content, row.filename, row.hints
+
+
+def _correlation(settings: Settings, request: dict, team_id: str) -> dict:
+    content, filename, hints = _file_bytes(settings, team_id, request["dyno_file_id"])
+    _, characterisation = pipeline.read(content, filename, hints)
+    run = pipeline.measured_run(characterisation, request["segment"])
+    correlation = correlate(_damper(request), AdjusterSettings(**request["settings"]), run.motion,
+                            run.measured_net_force_n, Effects(**request["effects"]), SolverOptions(**request["solver"]))
+    result = correlation.to_dict()
+    result["measured_static_force_n"] = run.static_force_n
+    result["segments"] = run.segments
+    return _plain(result)
+
+
+def _calibration(settings: Settings, request: dict, team_id: str) -> dict:
+    cases = []
+    for case in request["cases"]:
+        content, filename, hints = _file_bytes(settings, team_id, case["dyno_file_id"])
+        _, characterisation = pipeline.read(content, filename, hints)
+        run = pipeline.measured_run(characterisation)
+        cases.append(CalibrationCase(run.motion, run.measured_net_force_n, AdjusterSettings(**case["settings"]),
+                                     filename))
+    bounds = {path: tuple(b) for path, b in request["parameters"].items()}
+    result = calibrate(request["damper"], cases, bounds, Effects(**request["effects"]), SolverOptions(**request["solver"]))
+    return {"result": _plain(result.to_dict()), "fitted_damper": result.fitted_damper}
+
+
+def _save_fitted_damper(session, team_id: str, job_id: str, request: dict, outcome: dict):
+    """A saved damper gets the fitted parameters as a new version; otherwise a new damper."""
+    if not request.get("save_as_new_version", True):
+        return None, None
+    job = session.get(Job, job_id)
+    parameters = outcome["fitted_damper"]
+    if job.damper_id is not None:
+        damper = repo.get_damper(session, team_id, job.damper_id)
+        if damper is not None:
+            return damper.id, repo.add_damper_version(session, damper, parameters, None).version
+    name = f"{parameters.get('name', 'damper')} (calibrated {job_id[:8]})"
+    damper = repo.create_damper(session, team_id, name[:200], parameters)
+    return damper.id, 1
 
 
 def _simulation(request: dict) -> tuple[dict[str, np.ndarray], dict]:

@@ -4,6 +4,11 @@ Each log is one case: its measured motion, its measured force without the static
 adjuster settings it was run at. The residual stacks model-minus-measured force over all cases,
 each case weighted by 1/sqrt(samples) so that a long log does not outvote a short one. Standard
 errors come from the Jacobian at the solution: cov = s^2 (J^T J)^-1 with s^2 the residual variance.
+
+Each case's static force is also an unknown (``fit_offsets``): the estimate a dyno log gives from
+its low-speed intercepts is biased by a few newtons, because the bleed's force grows with the
+square of the flow, and such a bias would move every fitted parameter. The offset of each case is
+the mean residual, removed in closed form at every evaluation, and reported.
 """
 
 from __future__ import annotations
@@ -55,6 +60,7 @@ class CalibrationResult:
     cost: float
     message: str
     success: bool
+    static_force_corrections_n: list[float]
 
     def to_dict(self) -> dict:
         return {
@@ -65,6 +71,7 @@ class CalibrationResult:
             "cost": self.cost,
             "message": self.message,
             "success": self.success,
+            "static_force_corrections_n": self.static_force_corrections_n,
         }
 
 
@@ -100,6 +107,7 @@ def calibrate(
     *,
     max_samples_per_case: int = 2000,
     max_evaluations: int = 400,
+    fit_offsets: bool = True,
 ) -> CalibrationResult:
     """Fit the parameters named in ``bounds`` (dotted path -> (lower, upper), SI) to all cases."""
     effects = effects or Effects()
@@ -120,11 +128,13 @@ def calibrate(
     def with_values(values: np.ndarray) -> dict:
         return _with(damper_data, dict(zip(paths, map(float, values))))
 
+    def case_residuals(data: dict, case: CalibrationCase) -> np.ndarray:
+        error = model_force_n(data, case, effects, options) - case.measured_net_force_n
+        return error - error.mean() if fit_offsets else error
+
     def residual(values: np.ndarray) -> np.ndarray:
         data = with_values(values)
-        return np.concatenate([
-            w * (model_force_n(data, c, effects, options) - c.measured_net_force_n) for c, w in zip(fit_cases, weights)
-        ])
+        return np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights)])
 
     fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4,
                         max_nfev=max_evaluations)
@@ -136,10 +146,19 @@ def calibrate(
                         errors[i], bool(min(fit.x[i] - lower[i], upper[i] - fit.x[i]) < 1e-6 * width[i]))
         for i, p in enumerate(paths)
     ]
-    before = [error_metrics(c.measured_net_force_n, model_force_n(damper_data, c, effects, options)) for c in cases]
-    after = [error_metrics(c.measured_net_force_n, model_force_n(fitted_data, c, effects, options)) for c in cases]
-    return CalibrationResult(parameters, fitted_data, before, after, int(fit.nfev), float(fit.cost), fit.message,
-                             bool(fit.success))
+    before = [_metrics(damper_data, c, effects, options, fit_offsets) for c in cases]
+    after_pairs = [_metrics(fitted_data, c, effects, options, fit_offsets) for c in cases]
+    return CalibrationResult(parameters, fitted_data, [m for m, _ in before], [m for m, _ in after_pairs],
+                             int(fit.nfev), float(fit.cost), fit.message, bool(fit.success),
+                             [shift for _, shift in after_pairs])
+
+
+def _metrics(data, case, effects, options, fit_offsets: bool) -> tuple[Metrics | None, float]:
+    """(metrics, static-force correction [N]) of a case: with fitted offsets the measured force is
+    first shifted by the mean difference to the model, else compared as given."""
+    model = model_force_n(data, case, effects, options)
+    shift = float(np.mean(case.measured_net_force_n - model)) if fit_offsets else 0.0
+    return error_metrics(case.measured_net_force_n - shift, model), shift
 
 
 def _standard_errors(fit, n_params: int) -> list[float | None]:

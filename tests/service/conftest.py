@@ -18,7 +18,8 @@ def stack(request, tmp_path_factory):
         pytest.skip(f"no PostgreSQL at {POSTGRES_URL}")
     stack, cleanup = make_stack(tmp_path_factory.mktemp(request.param), request.param,
                                 SWEEP_CHUNK_CONFIGURATIONS="4", MAX_STEPS_PER_SOLVE="50000",
-                                MAX_SWEEP_CONFIGURATIONS="50000", MAX_BODY_BYTES="2000000")
+                                MAX_SWEEP_CONFIGURATIONS="50000", MAX_BODY_BYTES="2000000",
+                                MAX_UPLOAD_BYTES="2000000")
     try:
         stack.start_api()
         stack.start_worker()

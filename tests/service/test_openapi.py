@@ -34,6 +34,18 @@ OPERATIONS = {
     "getSweepRunResult": "GET /v1/sweeps/{job_id}/runs/{index}/result",
     "getJob": "GET /v1/jobs/{job_id}",
     "cancelJob": "DELETE /v1/jobs/{job_id}",
+    "uploadDynoFile": "POST /v1/dyno-files",
+    "listDynoFiles": "GET /v1/dyno-files",
+    "getDynoFile": "GET /v1/dyno-files/{file_id}",
+    "getDynoFileContent": "GET /v1/dyno-files/{file_id}/content",
+    "deleteDynoFile": "DELETE /v1/dyno-files/{file_id}",
+    "createCorrelation": "POST /v1/correlations",
+    "listCorrelations": "GET /v1/correlations",
+    "getCorrelation": "GET /v1/correlations/{job_id}",
+    "getCorrelationReport": "GET /v1/correlations/{job_id}/report",
+    "getCorrelationFigure": "GET /v1/correlations/{job_id}/figures/{name}.{fmt}",
+    "createCalibration": "POST /v1/calibrations",
+    "getCalibration": "GET /v1/calibrations/{job_id}",
 }
 PUBLIC_PATHS = {"/v1/health"}
 BEARER = "HTTPBearer"

@@ -1,0 +1,33 @@
+from __future__ import annotations
+
+from fastapi import APIRouter, status
+from fastapi.concurrency import run_in_threadpool
+
+from ..deps import SettingsDep, TeamDep
+from ..dyno_service import submit_calibration
+from ..schemas.dyno import CalibrationCreate
+from ..schemas.jobs import JobOut
+from ..storage import repo
+from .formats import json_response
+from .jobs import accepted
+from .results import finished_job
+
+router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])
+
+
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCalibration", response_model=JobOut,
+             summary="Queue a fit of damper parameters to several dyno files at once (least squares)")
+async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep):
+    return await accepted(settings, team, await run_in_threadpool(submit_calibration, settings, team, body))
+
+
+@router.get("/{job_id}", operation_id="getCalibration",
+            summary="Fitted values with standard errors, metrics before and after, and the saved damper version")
+def get_calibration(job_id: str, team: TeamDep, settings: SettingsDep):
+    with finished_job(settings, team, job_id, "calibration") as (session, job):
+        out = repo.get_calibration_output(session, job.id)
+        body = {"id": job.id, "model_version": job.model_version,
+                "damper": {"id": job.damper_id, "version": job.damper_version, "preset": job.preset},
+                "fitted_damper": {"id": out.fitted_damper_id, "version": out.fitted_damper_version},
+                "cases": job.request["cases"], **out.result}
+    return json_response(body)

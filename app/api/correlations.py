@@ -1,0 +1,98 @@
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, Query, Response, status
+from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import HTMLResponse
+
+from app.dyno.figures import FIGURES, render_figure
+from app.dyno.report import render_report
+
+from ..deps import SettingsDep, TeamDep
+from ..dyno_service import submit_correlation
+from ..errors import NotFound
+from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
+from ..schemas.jobs import JobOut
+from ..storage import repo
+from ..storage.db import session_scope
+from .formats import json_response
+from .jobs import accepted
+from .results import finished_job
+
+router = APIRouter(prefix="/v1/correlations", tags=["correlations"])
+MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
+
+
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation", response_model=JobOut,
+             summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
+async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep):
+    return await accepted(settings, team, await run_in_threadpool(submit_correlation, settings, team, body))
+
+
+@router.get("", operation_id="listCorrelations", summary="The team's correlations, by damper or dyno file")
+def list_correlations(
+    team: TeamDep,
+    settings: SettingsDep,
+    damper_id: str | None = None,
+    dyno_file_id: str | None = None,
+    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
+    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+) -> CorrelationList:
+    with session_scope(settings.database_url, write=False) as session:
+        rows = repo.list_correlations(session, team, damper_id, dyno_file_id, limit, offset)
+        items = [
+            CorrelationSummary(
+                id=job.id, status=job.status, created_at=job.created_at, dyno_file_id=job.request["dyno_file_id"],
+                damper_id=job.damper_id, damper_version=job.damper_version, preset=job.preset,
+                rmse_n=((out.result.get("overall") or {}).get("rmse_n") if out else None),
+            )
+            for job, out in rows
+        ]
+    return CorrelationList(items=items, limit=limit, offset=offset)
+
+
+def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
+    with finished_job(settings, team, job_id, "correlation") as (session, job):
+        out = repo.get_correlation_output(session, job.id)
+        request = job.request
+        provenance = {
+            "correlation_id": job.id,
+            "dyno_file_id": request["dyno_file_id"],
+            "dyno_file_name": request["filename"],
+            "dyno_file_sha256": out.content_sha256,
+            "team_id": job.team_id,
+            "damper_name": request["damper"].get("name"),
+            "damper_id": job.damper_id or job.preset or "inline",
+            "damper_version": job.damper_version,
+            "settings": request["settings"],
+            "model_version": job.model_version,
+            "created_at": repo.when(job.created_at),
+            "finished_at": repo.when(job.finished_at),
+        }
+        return out.result, provenance
+
+
+@router.get("/{job_id}", operation_id="getCorrelation", summary="Metrics, series and provenance of a correlation")
+def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep):
+    result, provenance = _result(settings, team, job_id)
+    return json_response({"id": job_id, "provenance": provenance, **result})
+
+
+@router.get("/{job_id}/report", operation_id="getCorrelationReport", response_class=HTMLResponse,
+            summary="The correlation report: figures and the metrics table, as one HTML page")
+def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLResponse:
+    result, provenance = _result(settings, team, job_id)
+    context = {**provenance, "title": f"Correlation {job_id}",
+               "figure_url": f"/v1/correlations/{job_id}/figures/{{name}}.{{fmt}}"}
+    return HTMLResponse(render_report(result, context))
+
+
+@router.get("/{job_id}/figures/{name}.{fmt}", operation_id="getCorrelationFigure",
+            summary="One figure of the report as PNG or SVG",
+            responses={200: {"content": {"image/png": {}, "image/svg+xml": {}}}})
+def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep) -> Response:
+    if name not in FIGURES:
+        raise NotFound(f"no figure {name!r}; the report has {', '.join(FIGURES)}")
+    result, _ = _result(settings, team, job_id)
+    return Response(render_figure(result, name, fmt), media_type=MEDIA[fmt])

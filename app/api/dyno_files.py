@@ -1,0 +1,91 @@
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, File, Form, Query, Response, UploadFile, status
+from fastapi.concurrency import run_in_threadpool
+
+from ..deps import SettingsDep, TeamDep
+from ..dyno_service import upload_dyno_file
+from ..errors import NotFound
+from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
+from ..storage import repo
+from ..storage.db import session_scope
+
+router = APIRouter(prefix="/v1/dyno-files", tags=["dyno files"])
+
+
+def _out(row) -> DynoFileOut:
+    s = row.summary
+    return DynoFileOut(id=row.id, filename=row.filename, content_sha256=row.content_sha256, size_bytes=row.size_bytes,
+                       created_at=row.created_at, kind=s["kind"], samples=s["samples"], detected=s["detected"],
+                       metadata=s["metadata"], characterisation=s.get("characterisation"))
+
+
+@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile",
+             summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)")
+async def upload(
+    team: TeamDep,
+    settings: SettingsDep,
+    response: Response,
+    file: Annotated[UploadFile, File(description="The dyno export: delimited text or XLSX.")],
+    time_unit: Annotated[Literal["s", "ms"] | None, Form(description="Unit of time when the file has none.")] = None,
+    position_unit: Annotated[Literal["m", "mm", "cm", "in"] | None, Form(description="Unit of position.")] = None,
+    force_unit: Annotated[Literal["N", "kN", "lbf", "kgf"] | None, Form(description="Unit of force.")] = None,
+    velocity_unit: Annotated[Literal["m/s", "mm/s", "in/s"] | None, Form(description="Unit of velocity.")] = None,
+    sign_convention: Annotated[Literal["auto", "compression_positive", "compression_negative"],
+                               Form(description="Whether compression force is positive in the file.")] = "auto",
+    sample_rate_hz: Annotated[float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")]
+    = None,
+) -> DynoFileOut:
+    content = await file.read(settings.max_upload_bytes + 1)
+    hints = {k: v for k, v in {"time_unit": time_unit, "position_unit": position_unit, "force_unit": force_unit,
+                               "velocity_unit": velocity_unit, "sign_convention": sign_convention,
+                               "sample_rate_hz": sample_rate_hz}.items() if v is not None}
+    row = await run_in_threadpool(upload_dyno_file, settings, team, file.filename or "upload", content, hints)
+    response.headers["Location"] = f"/v1/dyno-files/{row.id}"
+    return _out(row)
+
+
+@router.get("", operation_id="listDynoFiles", summary="The team's dyno files")
+def list_files(
+    team: TeamDep,
+    settings: SettingsDep,
+    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
+    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+) -> DynoFileList:
+    with session_scope(settings.database_url, write=False) as session:
+        items = [DynoFileSummary.model_validate(r, from_attributes=True)
+                 for r in repo.list_dyno_files(session, team, limit, offset)]
+    return DynoFileList(items=items, limit=limit, offset=offset)
+
+
+@router.get("/{file_id}", operation_id="getDynoFile", summary="What was parsed and measured in a dyno file")
+def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
+    with session_scope(settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, team, file_id)
+        if row is None:
+            raise NotFound(f"no dyno file {file_id}")
+        return _out(row)
+
+
+@router.get("/{file_id}/content", operation_id="getDynoFileContent", summary="The original bytes of a dyno file",
+            responses={200: {"content": {"application/octet-stream": {}}}})
+def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
+    with session_scope(settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, team, file_id)
+        if row is None:
+            raise NotFound(f"no dyno file {file_id}")
+        return Response(row.content, media_type="application/octet-stream",
+                        headers={"Content-Disposition": f'attachment; filename="{row.filename}"'})
+
+
+@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile",
+               summary="Delete a dyno file (correlations keep its hash)")
+def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
+    with session_scope(settings.database_url) as session:
+        row = repo.get_dyno_file(session, team, file_id)
+        if row is None:
+            raise NotFound(f"no dyno file {file_id}")
+        repo.delete_dyno_file(session, row)
+    return Response(status_code=status.HTTP_204_NO_CONTENT)

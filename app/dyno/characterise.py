@@ -1,0 +1,716 @@
+"""Characterisation of a measured dyno log (issue 4, item 2; thesis sections 2.3, 5.3 and 6.1.1).
+
+``characterise(log, options)`` takes a time-series :class:`~app.dyno.model.DynoLog` (SI units,
+thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
+:class:`Characterisation`:
+
+1. Time base. Uniform stamps are used as they are; stamps that jitter by at most
+   ``time_jitter_tolerance`` of the median step keep their samples and use the median step as the
+   derivative step; anything more irregular (gaps, mixed rates) is linearly resampled onto a uniform
+   grid of the median step. ``time_base.method`` says which; all sample indices in the result are
+   indices of the log as given (mapped back from the grid when resampled).
+2. Cycles. A cycle runs from one upward crossing of midstroke to the next (Schmitt trigger,
+   hysteresis ``crossing_hysteresis_fraction`` of the half range, at least 4 noise sigmas), so a
+   crank or slider-crank motion, which is periodic but no sine, is cut the same way.
+3. Segments and transients. Consecutive cycles whose period and stroke stay within
+   ``steady_tolerance`` of their run's median form a segment of constant frequency and amplitude
+   (a file with 0.8, 1.6 and 3.2 Hz tests gives three); start-up and stop ramps, pauses and
+   changes of speed fall outside every segment and are reported in ``trimmed``.
+4. Velocity. The log's velocity when it has one, else a Savitzky-Golay derivative
+   (``scipy.signal.savgol_filter`` with deriv=1, delta=dt; order ``savgol_polyorder``, default 3)
+   over each segment with a window of about 1/20 of the segment's period (odd, at least
+   polyorder + 2; or as set in seconds or samples); acceleration the same way with deriv=2 (deriv=1
+   of the logged velocity when there is one). ``Segment.velocity`` records the window. On a sine,
+   order 3 over 1/20 of a period is within 1.3e-6 of the peak velocity and 0.18 % of the peak
+   acceleration (1/50: 3e-8 and 0.03 %), but passes 4x less displacement noise into the velocity
+   and 10x less into the acceleration; the low-speed fit below needs that quiet velocity (in a
+   1.6 Hz, 2 kHz test with 5 um of noise its static force is off by 0.25 N at 1/50, 0.09 N at 1/20).
+5. Per cycle: frequency [Hz], stroke (peak-to-peak) [m], peak compression and rebound velocity
+   [m/s], force at those peaks [N] (peaks refined by a local parabola), energy [J] and hysteresis
+   areas [N m/s]. Per segment: their means, the CVP and work diagram samples of the steady cycles,
+   static force and friction, temperature drift. Per log: the peak-velocity diagram (one point per
+   segment), the static force and friction of the slowest segment, temperature drift.
+
+Static force and friction (thesis 5.3, 6.1.1). The thesis reads the static force off the load cell
+with the damper at rest at midstroke and the friction from a 0.016 Hz test at zero displacement. A
+sine test never has zero velocity at midstroke, so the low-speed part of each segment's CVP is
+extrapolated instead: over the samples with ``low_speed_band_fraction`` (default 2 % to 10 %) of the
+peak speed, one least-squares fit of F = a_c + b_c v + k x (compression) and F = a_r + b_r v + k x
+(rebound), x measured from midstroke, gives the intercepts F0c = F(v -> 0+) and F0r = F(v -> 0-) at
+midstroke and k, the slope of force with displacement at low speed (the gas stiffness, plus
+c * tau * w^2 when the force lags the velocity by tau). Then, with ``static_force_method``:
+
+- ``symmetric_friction`` (default): static = (F0c + F0r) / 2, friction_compression = F0c - static,
+  friction_rebound = static - F0r. One test cannot tell a static offset from unequal frictions, so
+  this assumes equal frictions: with the thesis's 38 N / 30 N it returns static + 4 N and 34 N each.
+- ``rest``: static = median force while the rod rests near midstroke for ``rest_min_duration_s``
+  (outside the moving segments; the thesis's load-cell reading), frictions as above from it.
+- ``given``: static = ``static_force_n`` (measured separately), frictions as above.
+
+A force that lags the velocity (fluid compressibility, thesis 6.1.2) shifts the intercepts as well:
+on a sine the shift is odd in x and goes into k, but a slider-crank motion decelerates harder at
+the inserted end than it accelerates at the extended one (w^2 r (1 + r/l) against w^2 r (1 - r/l)),
+which leaves about c0 tau w^2 r^2 / l in the static force (c0 the low-speed slope; +0.8 N at 0.8 Hz
+for tau = 4 ms, l = 4 r in bench/dyno_characterise.py, growing with f^2). So the log-level value is
+the slowest segment's (lowest peak velocity, where lag and inertia matter least); every segment
+carries its own.
+
+Energy per cycle E = closed-loop integral of F dx over the cycle [J], positive when dissipated; for a
+linear damper E = 2 pi^2 A^2 c f (eq 5.4) and the mean power P = E f (eq 5.5). Coulomb friction adds
+stroke * (F_fc + F_fr); the static gas force integrates to zero.
+
+Hysteresis area [N m/s], per cycle and direction: A_dir = -integral of F dv over the samples of the
+cycle moving in that direction (v > 0 compression, v <= 0 rebound), the interval through v = 0 cut
+at the zero. Over a steady cycle each is the area enclosed by that direction's loop in the (v, F)
+plane, positive when the force lags the velocity (the accelerating branch below the decelerating
+one in magnitude), zero for a force that is a function of velocity alone, whatever the function;
+their sum is -closed-loop integral of F dv. For F = c v(t - tau) on a sine of peak velocity V:
+A_compression = A_rebound = pi c V^2 sin(w tau) / 2.
+
+Results are frozen dataclasses with the unit in every field name; ``to_dict()`` gives plain JSON
+types (lists, floats, None for NaN), with diagram arrays decimated to ``max_diagram_points``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields, is_dataclass
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
+
+from . import cycles as cyc
+from . import diagrams as dia
+from . import signals
+from .diagrams import LowSpeedFit
+from .model import DynoLog
+from .signals import TimeBase
+
+StaticForceMethod = Literal["symmetric_friction", "rest", "given"]
+
+
+class CharacterisationError(ValueError):
+    """A log that cannot be characterised (wrong kind, bad time stamps, no complete cycle)."""
+
+
+class CharacteriseOptions(BaseModel):
+    """Settings of :func:`characterise`; every default is the documented one."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+    savgol_window_samples: int | None = Field(
+        None, ge=3, description="Savitzky-Golay window [samples] (made odd); default from the period."
+    )
+    savgol_window_s: PositiveFloat | None = Field(
+        None, description="Savitzky-Golay window [s]; default from the period."
+    )
+    savgol_window_fraction_of_period: float = Field(
+        1 / 20, gt=0, le=0.5, description="Default window as a fraction of each segment's period [-]."
+    )
+    savgol_polyorder: int = Field(3, ge=2, le=6, description="Savitzky-Golay polynomial order [-].")
+    time_jitter_tolerance: float = Field(
+        0.01, gt=0, lt=1, description="Largest relative step deviation kept without resampling [-]."
+    )
+    crossing_hysteresis_fraction: float = Field(
+        0.05, gt=0, lt=0.9, description="Midstroke crossing hysteresis as a fraction of the log's half range [-]."
+    )
+    steady_tolerance: float = Field(
+        0.01, gt=0, lt=1, description="Largest relative deviation of a steady cycle's period and stroke [-]."
+    )
+    min_cycles_per_segment: int = Field(3, ge=1, description="Fewest steady cycles that make a segment [-].")
+    peak_band_fraction: float = Field(
+        0.025, gt=0, le=0.1, description="Half-width of the peak-fit band, fraction of a period [-]."
+    )
+    low_speed_band_fraction: tuple[float, float] = Field(
+        (0.02, 0.10), description="|v| band of the static/friction fit, fractions of the peak velocity [-]."
+    )
+    fit_gas_stiffness: bool = Field(True, description="Fit the low-speed force slope with displacement.")
+    static_force_method: StaticForceMethod = Field("symmetric_friction", description="See the module docstring.")
+    static_force_n: float | None = Field(None, description="Static gas force measured separately [N] (method 'given').")
+    rest_min_duration_s: PositiveFloat = Field(0.5, description="Shortest rest that gives a static force [s].")
+    max_diagram_points: int | None = Field(
+        4000, ge=2, description="Most diagram points per segment in to_dict (None keeps all) [-]."
+    )
+
+    @model_validator(mode="after")
+    def _consistent(self) -> CharacteriseOptions:
+        if self.savgol_window_samples is not None and self.savgol_window_s is not None:
+            raise ValueError("give savgol_window_samples or savgol_window_s, not both")
+        if (self.static_force_method == "given") != (self.static_force_n is not None):
+            raise ValueError("static_force_n is given exactly when static_force_method is 'given'")
+        low, high = self.low_speed_band_fraction
+        if not 0 <= low < high <= 1:
+            raise ValueError("low_speed_band_fraction must be (low, high) with 0 <= low < high <= 1")
+        return self
+
+
+@dataclass(frozen=True)
+class VelocityEstimate:
+    """Where a segment's velocity came from and the Savitzky-Golay window used (for velocity when
+    ``source`` is savitzky_golay, and for acceleration always)."""
+
+    source: Literal["log", "savitzky_golay"]
+    savgol_window_samples: int
+    savgol_window_s: float
+    savgol_polyorder: int
+    window_from: Literal["savgol_window_samples", "savgol_window_s", "fraction_of_period"]
+
+
+@dataclass(frozen=True)
+class CycleTable:
+    """One entry per steady cycle of a segment. A cycle starts at an upward midstroke crossing;
+    its compression peak is the one around that start, its rebound peak the one inside it.
+    Rebound velocities (and usually forces) are negative."""
+
+    start_index: np.ndarray  # first sample of the cycle, index into the log as given [-]
+    start_s: np.ndarray  # time of the upward midstroke crossing [s]
+    frequency_hz: np.ndarray
+    stroke_m: np.ndarray  # peak-to-peak displacement
+    peak_compression_velocity_m_s: np.ndarray
+    peak_rebound_velocity_m_s: np.ndarray
+    force_at_peak_compression_velocity_n: np.ndarray
+    force_at_peak_rebound_velocity_n: np.ndarray
+    energy_j: np.ndarray  # closed-loop integral of F dx
+    hysteresis_area_compression_n_m_s: np.ndarray
+    hysteresis_area_rebound_n_m_s: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return int(self.frequency_hz.size)
+
+
+@dataclass(frozen=True)
+class StaticFriction:
+    """Static gas force at midstroke and friction per direction [N] (module docstring), the gas
+    stiffness [N/m] (None when not fitted) and the low-speed fit they come from."""
+
+    method: StaticForceMethod
+    static_force_n: float
+    friction_compression_n: float
+    friction_rebound_n: float
+    gas_stiffness_n_m: float | None
+    low_speed_fit: LowSpeedFit
+
+
+@dataclass(frozen=True)
+class TemperatureDrift:
+    """Temperature [K] at the start and end (median of the first / last 1 % of samples), mean,
+    end - start [K], least-squares slope [K/s] and the duration covered [s]."""
+
+    start_k: float
+    end_k: float
+    mean_k: float
+    change_k: float
+    slope_k_s: float
+    duration_s: float
+
+
+@dataclass(frozen=True)
+class SteadySeries:
+    """Every sample of a segment's steady cycles: the CVP is (v_m_s, force_n), the work diagram
+    (x_m, force_n). Force as measured (static force included)."""
+
+    t_s: np.ndarray
+    x_m: np.ndarray
+    v_m_s: np.ndarray
+    a_m_s2: np.ndarray
+    force_n: np.ndarray
+    temperature_k: np.ndarray | None
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A run of steady cycles at one frequency and stroke. Indices are into the log as given,
+    ``end_index`` exclusive; averages are over the steady cycles."""
+
+    index: int
+    start_index: int
+    end_index: int
+    start_s: float
+    end_s: float
+    cycle_count: int
+    frequency_hz: float
+    frequency_std_hz: float
+    stroke_m: float
+    stroke_std_m: float
+    centre_m: float  # midrange of the stroke ends
+    peak_compression_velocity_m_s: float
+    peak_rebound_velocity_m_s: float
+    force_at_peak_compression_velocity_n: float
+    force_at_peak_rebound_velocity_n: float
+    energy_per_cycle_j: float
+    energy_per_cycle_std_j: float
+    mean_power_w: float  # E f (eq 5.5)
+    hysteresis_area_compression_n_m_s: float
+    hysteresis_area_rebound_n_m_s: float
+    static_friction: StaticFriction | None
+    temperature: TemperatureDrift | None
+    velocity: VelocityEstimate
+    cycles: CycleTable
+    series: SteadySeries
+
+    def continuous_velocity_diagram(self) -> dict[str, np.ndarray]:
+        """CVP of the steady cycles: velocity [m/s] and force as measured [N]."""
+        return {"velocity_m_s": self.series.v_m_s, "force_n": self.series.force_n}
+
+    def work_diagram(self) -> dict[str, np.ndarray]:
+        """Work diagram of the steady cycles: displacement [m] and force as measured [N]."""
+        return {"displacement_m": self.series.x_m, "force_n": self.series.force_n}
+
+
+@dataclass(frozen=True)
+class TrimmedRange:
+    """Samples outside every segment: ``start-up`` before the first, ``stop`` after the last,
+    ``transition`` between two (speed change, pause). ``cycles`` counts the complete cycles
+    detected inside (ramp cycles); indices are into the log as given, ``end_index`` exclusive."""
+
+    start_index: int
+    end_index: int
+    start_s: float
+    end_s: float
+    reason: Literal["start-up", "transition", "stop"]
+    cycles: int
+
+
+@dataclass(frozen=True)
+class MeasuredPeakVelocityDiagram:
+    """PVP (thesis section 2.3): one point per segment, the mean over its steady cycles of the peak
+    velocity and the force at it, per direction [m/s, N]; ``*_net_n`` with the log's static force
+    removed, as the thesis plots them (section 5.3)."""
+
+    segment_index: np.ndarray
+    frequency_hz: np.ndarray
+    stroke_m: np.ndarray
+    compression_velocity_m_s: np.ndarray
+    compression_force_n: np.ndarray
+    rebound_velocity_m_s: np.ndarray
+    rebound_force_n: np.ndarray
+    compression_force_net_n: np.ndarray
+    rebound_force_net_n: np.ndarray
+    static_force_n: float
+
+
+@dataclass(frozen=True)
+class Characterisation:
+    """Everything :func:`characterise` measured in one log (see the module docstring)."""
+
+    samples: int
+    duration_s: float
+    time_base: TimeBase
+    velocity_source: Literal["log", "savitzky_golay"]
+    segments: tuple[Segment, ...]
+    trimmed: tuple[TrimmedRange, ...]
+    peak_velocity_diagram: MeasuredPeakVelocityDiagram
+    static_friction: StaticFriction | None
+    static_friction_segment: int | None  # which segment the log-level value comes from
+    temperature: TemperatureDrift | None
+    warnings: tuple[str, ...]
+    options: CharacteriseOptions
+
+    def to_dict(self, max_diagram_points: int | None | Literal["default"] = "default") -> dict[str, Any]:
+        """Plain JSON types. Each segment's ``continuous_velocity_diagram`` and ``work_diagram``
+        keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
+        options' value by default, None keeps all); the per-sample series itself is left out."""
+        limit = self.options.max_diagram_points if max_diagram_points == "default" else max_diagram_points
+        out = {f.name: _jsonable(getattr(self, f.name)) for f in fields(self) if f.name not in ("segments", "options")}
+        out["options"] = self.options.model_dump(mode="json")
+        out["segments"] = [_segment_dict(segment, limit) for segment in self.segments]
+        return out
+
+
+def _segment_dict(segment: Segment, max_points: int | None) -> dict[str, Any]:
+    out = {f.name: _jsonable(getattr(segment, f.name)) for f in fields(segment) if f.name != "series"}
+    series = segment.series
+    stride = dia.decimation_stride(series.t_s.size, max_points)
+    pick = slice(None, None, stride)
+    out["diagram_stride"] = stride
+    out["continuous_velocity_diagram"] = {
+        "velocity_m_s": _jsonable(series.v_m_s[pick]),
+        "force_n": _jsonable(series.force_n[pick]),
+    }
+    out["work_diagram"] = {"displacement_m": _jsonable(series.x_m[pick]), "force_n": _jsonable(series.force_n[pick])}
+    return out
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind == "f":
+            return [None if not math.isfinite(v) else v for v in value.tolist()]
+        return value.tolist()
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _jsonable(getattr(value, f.name)) for f in fields(value)}
+    if isinstance(value, (tuple, list)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, BaseModel):
+        return value.model_dump(mode="json")
+    if isinstance(value, (np.floating, float)):
+        return float(value) if math.isfinite(value) else None
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.bool_):
+        return bool(value)
+    return value
+
+
+# --------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Channels:
+    """The log's channels on the working grid, and how to map grid indices back to the log."""
+
+    t_s: np.ndarray
+    x_m: np.ndarray
+    force_n: np.ndarray
+    v_m_s: np.ndarray | None
+    temperature_k: np.ndarray | None
+    base: TimeBase
+    original_t_s: np.ndarray
+
+    def original_index(self, index: int, end: bool = False) -> int:
+        """Index into the log as given of grid sample ``index`` (``end``: an exclusive end index)."""
+        if self.base.method != "resampled":
+            return int(index)
+        if end:
+            if index <= 0:
+                return 0
+            return int(np.searchsorted(self.original_t_s, self.t_s[index - 1], side="right"))
+        index = min(int(index), self.t_s.size - 1)
+        return int(np.searchsorted(self.original_t_s, self.t_s[index], side="left"))
+
+
+def _array(name: str, value: np.ndarray | None, size: int | None) -> np.ndarray:
+    if value is None:
+        raise CharacterisationError(f"the log has no {name}")
+    array = np.asarray(value, dtype=float)
+    if array.ndim != 1:
+        raise CharacterisationError(f"{name} must be one-dimensional, got shape {array.shape}")
+    if size is not None and array.size != size:
+        raise CharacterisationError(f"{name} has {array.size} samples, t_s has {size}")
+    bad = np.flatnonzero(~np.isfinite(array))
+    if bad.size:
+        raise CharacterisationError(f"{name} has {bad.size} non-finite values, the first at sample {int(bad[0])}")
+    return array
+
+
+def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
+    if log.kind != "time_series":
+        raise CharacterisationError(
+            f"a {log.kind!r} log has no time series to characterise (its table is already a peak-velocity diagram)"
+        )
+    t = _array("t_s", log.t_s, None)
+    n = t.size
+    x = _array("x_m", log.x_m, n)
+    force = _array("force_n", log.force_n, n)
+    v = _array("v_m_s", log.v_m_s, n) if log.v_m_s is not None else None
+    temperature = _array("temperature_k", log.temperature_k, n) if log.temperature_k is not None else None
+    if n < 8:
+        raise CharacterisationError(f"{n} samples are fewer than one cycle can have")
+    steps = np.diff(t)
+    bad = np.flatnonzero(steps <= 0)
+    if bad.size:
+        raise CharacterisationError(
+            f"time stamps must increase: t_s[{int(bad[0]) + 1}] = {t[bad[0] + 1]!r} s after {t[bad[0]]!r} s"
+        )
+    base = signals.time_base(t, jitter_tolerance=options.time_jitter_tolerance)
+    if base.method != "resampled":
+        return _Channels(t, x, force, v, temperature, base, t)
+    grid = t[0] + base.dt_s * np.arange(base.samples_used, dtype=float)
+    return _Channels(
+        grid,
+        signals.resample(t, base, x),
+        signals.resample(t, base, force),
+        signals.resample(t, base, v) if v is not None else None,
+        signals.resample(t, base, temperature) if temperature is not None else None,
+        base,
+        t,
+    )
+
+
+def _window(options: CharacteriseOptions, period_s: float, dt_s: float) -> tuple[int, str]:
+    p = options.savgol_polyorder
+    if options.savgol_window_samples is not None:
+        return signals.odd_window(options.savgol_window_samples, p), "savgol_window_samples"
+    if options.savgol_window_s is not None:
+        return signals.odd_window(round(options.savgol_window_s / dt_s), p), "savgol_window_s"
+    return signals.savgol_window_samples(
+        period_s, dt_s, options.savgol_window_fraction_of_period, p
+    ), "fraction_of_period"
+
+
+def _drift(t_s: np.ndarray, temperature_k: np.ndarray | None) -> TemperatureDrift | None:
+    if temperature_k is None or temperature_k.size < 2:
+        return None
+    d = signals.channel_drift(t_s, temperature_k)
+    return TemperatureDrift(d.start, d.end, d.mean, d.change, d.slope_per_s, d.duration_s)
+
+
+def _static_friction(
+    fit: LowSpeedFit | None, method: StaticForceMethod, static_force_n: float | None
+) -> StaticFriction | None:
+    if fit is None:
+        return None
+    f0c, f0r = fit.intercept_compression_n, fit.intercept_rebound_n
+    static = 0.5 * (f0c + f0r) if static_force_n is None else static_force_n
+    return StaticFriction(method, float(static), float(f0c - static), float(static - f0r), fit.stiffness_n_m, fit)
+
+
+def _segment(
+    index: int,
+    ch: _Channels,
+    crossings: np.ndarray,
+    options: CharacteriseOptions,
+    static_method: StaticForceMethod,
+    static_force_n: float | None,
+) -> Segment:
+    """Characterise the steady cycles between fractional grid indices crossings[0] .. crossings[-1]."""
+    dt = ch.base.dt_s
+    n = ch.t_s.size
+    period_samples = np.diff(crossings)
+    period_median = float(np.median(period_samples))
+    window, window_from = _window(options, period_median * dt, dt)
+    half_band = cyc.half_band_samples(period_median, options.peak_band_fraction)
+    pad = max(window, math.ceil(0.25 * float(period_samples.max())) + half_band + 2)
+    lo = max(0, math.floor(crossings[0]) - pad)
+    hi = min(n, math.ceil(crossings[-1]) + pad + 1)
+    x, force = ch.x_m[lo:hi], ch.force_n[lo:hi]
+    p = options.savgol_polyorder
+    if ch.v_m_s is not None:
+        v = ch.v_m_s[lo:hi]
+        a = signals.savgol(v, window, p, 1, dt)
+        source: Literal["log", "savitzky_golay"] = "log"
+    else:
+        v = signals.savgol(x, window, p, 1, dt)
+        a = signals.savgol(x, window, p, 2, dt)
+        source = "savitzky_golay"
+    s = crossings - lo  # local fractional indices of the cycle boundaries
+    start, quarter = s[:-1], 0.25 * period_samples
+
+    # Peaks: compression around the cycle's start, rebound around its middle, stroke ends inside.
+    i_vc = cyc.window_extrema(v, np.floor(start - quarter), np.ceil(start + quarter) + 1, maximum=True)
+    i_vr = cyc.window_extrema(v, np.floor(start + quarter), np.ceil(start + 3 * quarter) + 1, maximum=False)
+    i_xh = cyc.window_extrema(x, np.floor(start), np.ceil(s[1:]) + 1, maximum=True)
+    i_xl = cyc.window_extrema(x, np.floor(start), np.ceil(s[1:]) + 1, maximum=False)
+    vc, du_c = cyc.quadratic_peaks(v, i_vc, half_band)
+    vr, du_r = cyc.quadratic_peaks(v, i_vr, half_band)
+    x_high, _ = cyc.quadratic_peaks(x, i_xh, half_band)
+    x_low, _ = cyc.quadratic_peaks(x, i_xl, half_band)
+    fc = cyc.quadratic_values(force, i_vc, half_band, du_c)
+    fr = cyc.quadratic_values(force, i_vr, half_band, du_r)
+
+    t_local = ch.t_s[lo:hi]
+    t_cross = cyc.at_fraction(t_local, s)
+    frequency = 1.0 / np.diff(t_cross)
+    energy = dia.between(dia.cumulative_work(x, force), s)
+    c_comp, c_reb = dia.cumulative_direction_integrals(v, force)
+    area_c = -dia.between(c_comp, s)
+    area_r = -dia.between(c_reb, s)
+    stroke = x_high - x_low
+    centre = float(np.mean(0.5 * (x_high + x_low)))
+
+    i0, i1 = math.ceil(s[0]), math.floor(s[-1]) + 1
+    temperature = ch.temperature_k[lo:hi][i0:i1].copy() if ch.temperature_k is not None else None
+    series = SteadySeries(
+        t_local[i0:i1].copy(), x[i0:i1].copy(), np.array(v[i0:i1]), np.array(a[i0:i1]), force[i0:i1].copy(), temperature
+    )
+
+    v_comp, v_reb = float(np.mean(vc)), float(np.mean(vr))
+    band = options.low_speed_band_fraction
+    fit = dia.low_speed_fit(
+        series.v_m_s,
+        series.force_n,
+        series.x_m - centre,
+        (band[0] * v_comp, band[1] * v_comp),
+        (band[0] * -v_reb, band[1] * -v_reb),
+        options.fit_gas_stiffness,
+    )
+    cycle_starts = np.ceil(crossings[:-1]).astype(np.int64)
+    table = CycleTable(
+        start_index=np.array([ch.original_index(int(i)) for i in cycle_starts], dtype=np.int64),
+        start_s=t_cross[:-1],
+        frequency_hz=frequency,
+        stroke_m=stroke,
+        peak_compression_velocity_m_s=vc,
+        peak_rebound_velocity_m_s=vr,
+        force_at_peak_compression_velocity_n=fc,
+        force_at_peak_rebound_velocity_n=fr,
+        energy_j=energy,
+        hysteresis_area_compression_n_m_s=area_c,
+        hysteresis_area_rebound_n_m_s=area_r,
+    )
+    energy_mean = float(np.mean(energy))
+    return Segment(
+        index=index,
+        start_index=ch.original_index(lo + i0),
+        end_index=ch.original_index(lo + i1, end=True),
+        start_s=float(t_cross[0]),
+        end_s=float(t_cross[-1]),
+        cycle_count=table.count,
+        frequency_hz=float(np.mean(frequency)),
+        frequency_std_hz=float(np.std(frequency)),
+        stroke_m=float(np.mean(stroke)),
+        stroke_std_m=float(np.std(stroke)),
+        centre_m=centre,
+        peak_compression_velocity_m_s=v_comp,
+        peak_rebound_velocity_m_s=v_reb,
+        force_at_peak_compression_velocity_n=float(np.mean(fc)),
+        force_at_peak_rebound_velocity_n=float(np.mean(fr)),
+        energy_per_cycle_j=energy_mean,
+        energy_per_cycle_std_j=float(np.std(energy)),
+        mean_power_w=energy_mean * float(np.mean(frequency)),
+        hysteresis_area_compression_n_m_s=float(np.mean(area_c)),
+        hysteresis_area_rebound_n_m_s=float(np.mean(area_r)),
+        static_friction=_static_friction(fit, static_method, static_force_n),
+        temperature=_drift(series.t_s, series.temperature_k),
+        velocity=VelocityEstimate(source, window, window * dt, p, window_from),  # type: ignore[arg-type]
+        cycles=table,
+        series=series,
+    )
+
+
+def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Characterisation:
+    """Characterise a time-series dyno log: segments, steady cycles, diagrams, energy, hysteresis,
+    static force and friction, temperature drift (module docstring). Raises
+    :class:`CharacterisationError` for a log without one complete cycle or with bad time stamps."""
+    options = options or CharacteriseOptions()
+    ch = _channels(log, options)
+    warnings: list[str] = []
+    if ch.base.method == "resampled":
+        warnings.append(
+            f"time steps vary by up to {100 * ch.base.max_step_deviation:.3g} % of the median "
+            f"{ch.base.dt_s:.6g} s; channels were linearly resampled onto a uniform grid"
+        )
+    elif ch.base.method == "median_dt":
+        warnings.append(
+            f"time steps jitter by up to {100 * ch.base.max_step_deviation:.3g} %; "
+            f"derivatives use the median step {ch.base.dt_s:.6g} s"
+        )
+
+    # Midstroke crossings of the whole log (the midrange of the 0.5 / 99.5 percentiles).
+    x = ch.x_m
+    low, high = np.percentile(x, [0.5, 99.5])
+    centre, half_range = 0.5 * (low + high), 0.5 * (high - low)
+    sigma = signals.noise_std(x)
+    hysteresis = max(options.crossing_hysteresis_fraction * half_range, 4.0 * sigma)
+    if not half_range > 0 or hysteresis >= 0.8 * half_range:
+        raise CharacterisationError(
+            f"no cyclic motion: displacement half range {half_range:.3g} m against noise {sigma:.3g} m"
+        )
+    crossings = cyc.upward_crossings(x, centre, hysteresis)
+    if crossings.size < 2:
+        raise CharacterisationError("the log is shorter than one complete cycle (fewer than two midstroke crossings)")
+    t_cross = cyc.at_fraction(ch.t_s, crossings)
+    period = np.diff(t_cross)
+    half_band = cyc.half_band_samples(float(np.median(np.diff(crossings))), options.peak_band_fraction)
+    strokes = cyc.cycle_strokes(x, crossings, half_band)
+
+    runs = cyc.steady_runs(period, strokes, options.steady_tolerance)
+    accepted = [r for r in runs if r[1] - r[0] >= options.min_cycles_per_segment]
+    if not accepted:
+        longest = max(runs, key=lambda r: r[1] - r[0])
+        accepted = [longest]
+        warnings.append(
+            f"no {options.min_cycles_per_segment} consecutive steady cycles; "
+            f"using the longest steady run ({longest[1] - longest[0]} cycles)"
+        )
+
+    # Static force from a rest near midstroke, or as given.
+    static_method = options.static_force_method
+    static_force_n: float | None = options.static_force_n
+    if static_method == "rest":
+        window = max(1, round(options.rest_min_duration_s / ch.base.dt_s))
+        resting = signals.rest_mask(x, window, max(10.0 * sigma, 0.01 * half_range))
+        resting &= np.abs(x - centre) <= 0.1 * half_range
+        if int(resting.sum()) >= window:
+            static_force_n = float(np.median(ch.force_n[resting]))
+        else:
+            warnings.append(
+                f"no rest of {options.rest_min_duration_s} s near midstroke; static force from the "
+                "symmetric-friction assumption instead"
+            )
+            static_method = "symmetric_friction"
+
+    segments = tuple(
+        _segment(k, ch, crossings[a : b + 1], options, static_method, static_force_n)
+        for k, (a, b) in enumerate(accepted)
+    )
+    for segment in segments:
+        if segment.static_friction is None:
+            warnings.append(f"segment {segment.index}: too few low-speed samples for the static force and friction")
+
+    with_fit = [sg for sg in segments if sg.static_friction is not None]
+    slowest = (
+        min(with_fit, key=lambda sg: sg.peak_compression_velocity_m_s - sg.peak_rebound_velocity_m_s)
+        if with_fit
+        else None
+    )
+    static_friction = slowest.static_friction if slowest is not None else None
+    static_for_net = static_friction.static_force_n if static_friction is not None else 0.0
+    if static_friction is None:
+        warnings.append("no static force estimated; net PVP forces equal the measured ones")
+
+    return Characterisation(
+        samples=int(log.samples),
+        duration_s=float(ch.original_t_s[-1] - ch.original_t_s[0]),
+        time_base=ch.base,
+        velocity_source="log" if ch.v_m_s is not None else "savitzky_golay",
+        segments=segments,
+        trimmed=_trimmed(ch, crossings.size - 1, accepted, segments),
+        peak_velocity_diagram=_pvp(segments, static_for_net),
+        static_friction=static_friction,
+        static_friction_segment=slowest.index if slowest is not None else None,
+        temperature=_drift(
+            ch.original_t_s, None if log.temperature_k is None else np.asarray(log.temperature_k, float)
+        ),
+        warnings=tuple(warnings),
+        options=options,
+    )
+
+
+def _pvp(segments: tuple[Segment, ...], static_force_n: float) -> MeasuredPeakVelocityDiagram:
+    def column(name: str) -> np.ndarray:
+        return np.array([getattr(sg, name) for sg in segments], dtype=float)
+
+    fc, fr = column("force_at_peak_compression_velocity_n"), column("force_at_peak_rebound_velocity_n")
+    return MeasuredPeakVelocityDiagram(
+        segment_index=np.array([sg.index for sg in segments], dtype=np.int64),
+        frequency_hz=column("frequency_hz"),
+        stroke_m=column("stroke_m"),
+        compression_velocity_m_s=column("peak_compression_velocity_m_s"),
+        compression_force_n=fc,
+        rebound_velocity_m_s=column("peak_rebound_velocity_m_s"),
+        rebound_force_n=fr,
+        compression_force_net_n=fc - static_force_n,
+        rebound_force_net_n=fr - static_force_n,
+        static_force_n=float(static_force_n),
+    )
+
+
+def _trimmed(
+    ch: _Channels, cycle_count: int, runs: list[tuple[int, int]], segments: tuple[Segment, ...]
+) -> tuple[TrimmedRange, ...]:
+    """The complement of the segments in the log, with the detected cycles that are in no segment
+    (``runs`` are the segments' half-open ranges of cycle indices, of ``cycle_count`` cycles)."""
+    n_log = ch.original_t_s.size
+    bounds = [(sg.start_index, sg.end_index, a, b) for sg, (a, b) in zip(segments, runs)]
+    bounds.append((n_log, n_log, cycle_count, cycle_count))
+    out: list[TrimmedRange] = []
+    cursor, cycle_cursor = 0, 0
+    for k, (start, end, first_cycle, end_cycle) in enumerate(bounds):
+        if start > cursor:
+            reason: Literal["start-up", "transition", "stop"] = (
+                "start-up" if k == 0 else ("stop" if k == len(bounds) - 1 else "transition")
+            )
+            out.append(
+                TrimmedRange(
+                    cursor,
+                    start,
+                    float(ch.original_t_s[cursor]),
+                    float(ch.original_t_s[start - 1]),
+                    reason,
+                    max(0, first_cycle - cycle_cursor),
+                )
+            )
+        cursor, cycle_cursor = max(cursor, end), max(cycle_cursor, end_cycle)
+    return tuple(out)

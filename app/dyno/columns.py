@@ -1,0 +1,214 @@
+"""Which file column is which quantity, and in which unit.
+
+A column name is split into a name and a unit: ``Time [s]``, ``Position (mm)``, ``Force_N``,
+``Disp_in``, ``Load (lbf)``, ``Time_ms`` (a trailing ``_unit`` or `` unit`` counts only when it is a
+recognised unit spelling, so ``T_oil`` stays a name). The name is then matched case-insensitively,
+in this order (first match wins):
+
+1. raw channel: unit V, mV, raw, counts ... or a name with ``raw``, ``volt``, ``adc`` -> never used;
+2. temperature: ``temp``, ``temperature``, ``T_<something>`` (``T_oil``);
+3. velocity: ``vel``, ``speed``, ``v``;
+4. peak-velocity compression force: ``comp``, ``compression``, ``bump``;
+   rebound force: ``reb``, ``rebound``, ``ext``, ``extension``, ``tension``, ``droop``
+   (only with a force unit or none: ``Extension (mm)`` falls through to the unit rule below);
+5. force: ``force``, ``load``, ``kraft``, ``f``;
+6. position: ``disp`` (displacement), ``pos``, ``travel``, ``stroke``, ``x``, ``weg``;
+7. time: ``time``, ``timestamp``, ``t``, ``zeit``, ``elapsed``; a column named ``date`` alone is a date.
+
+A name that matches nothing but carries a unit of exactly one quantity (``Ch3 [mm]``) is taken as
+that quantity. Headerless tables: 3 columns are time, position, force; 2 columns are position,
+force (the time base then comes from ``ParseHints.sample_rate_hz``).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import units as U
+from .model import DynoFormatError, ParseHints
+
+_BRACKETED = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<unit>[^\[\]()]*)[\])]\s*$")
+_SUFFIX = re.compile(r"^(?P<name>.*?)[_\s]+(?P<unit>[A-Za-z°/]+)$")
+
+_PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = (
+    ("temperature", re.compile(r"\btemp|^t [a-z]")),
+    ("velocity", re.compile(r"\bvel|speed|^v\b")),
+    ("compression_force", re.compile(r"\b(comp|compr|compression|bump)\b")),
+    ("rebound_force", re.compile(r"\b(reb|rebound|ext|extension|tension|droop)\b")),
+    ("force", re.compile(r"force|load|kraft|^f\b")),
+    ("position", re.compile(r"disp|pos|travel|stroke|^x\b|^weg\b")),
+    ("time", re.compile(r"time|^t\b|zeit|elapsed")),
+    ("date", re.compile(r"^(date|datum)$")),
+)
+_RAW_NAME = re.compile(r"\braw\b|volt|\badc\b|\bcounts?\b")
+
+HINT_FIELDS = {"time": "time_unit", "position": "position_unit", "force": "force_unit", "velocity": "velocity_unit"}
+
+
+def unit_quantity(quantity: str) -> str:
+    """The quantity whose units a column uses (peak-velocity forces use force units)."""
+    return "force" if quantity in ("compression_force", "rebound_force") else quantity
+
+
+@dataclass(frozen=True)
+class Column:
+    """One file column. ``index`` is 0-based (messages say index + 1); ``unit_text`` is what the
+    file says (header or units row), ``unit_line`` the 1-based line that says it."""
+
+    index: int
+    name: str
+    quantity: str | None
+    raw: bool = False
+    unit_text: str | None = None
+    unit_source: str | None = None
+    unit_line: int | None = None
+
+    @property
+    def number(self) -> int:
+        return self.index + 1
+
+
+def split_name(header: str) -> tuple[str, str | None]:
+    """'Position (mm)' -> ('Position', 'mm'); 'Force_N' -> ('Force', 'N'); 'T_oil' -> ('T_oil', None).
+
+    Square brackets always hold a unit; parentheses hold one when it is a unit spelling or short
+    and unit-like (``Position (LVDT 2)`` stays a name)."""
+    header = header.strip()
+    match = _BRACKETED.match(header)
+    if match and match.group("name"):
+        unit = match.group("unit").strip()
+        if match.group("open") == "[" or U.is_unit(unit) or len(unit) <= 4 or "/" in unit:
+            return match.group("name").strip(), unit
+    match = _SUFFIX.match(header)
+    if match and match.group("name") and U.is_unit(match.group("unit")):
+        return match.group("name").strip(), match.group("unit")
+    return header, None
+
+
+def classify(name: str, unit: str | None) -> tuple[str | None, bool]:
+    """(quantity or None, raw?) of a column name without its unit."""
+    key = re.sub(r"[_.\-]+", " ", name.lower()).strip()
+    key = re.sub(r"\s+", " ", key)
+    raw = bool(unit and U.is_raw(unit)) or bool(_RAW_NAME.search(key))
+    for quantity, pattern in _PATTERNS:
+        if not pattern.search(key):
+            continue
+        if quantity in ("compression_force", "rebound_force") and unit and not raw \
+                and U.canonical("force", unit) is None:
+            continue  # 'Extension (mm)' is a position, not a rebound force
+        return quantity, raw
+    if unit:
+        candidates = U.quantities_of(unit)
+        if len(candidates) == 1:
+            return candidates[0], raw
+    return None, raw
+
+
+def from_header(names: list[str], units_row: list[str] | None, header_line: int,
+                units_line: int | None) -> list[Column]:
+    """Columns described by a names row (and a units row under it, if any)."""
+    columns = []
+    seen: set[str] = set()
+    for j, header in enumerate(names):
+        header = header.strip()
+        name, unit = split_name(header) if header else ("", None)
+        source, line = ("header", header_line) if unit else (None, None)
+        row_unit = (units_row[j].strip() if units_row and j < len(units_row) else "") or None
+        if row_unit in ("-", "--", "[]", "()"):
+            row_unit = None
+        if row_unit is not None:
+            if unit is not None and U.normalise(unit) != U.normalise(row_unit):
+                raise DynoFormatError(
+                    f"the header says {unit!r} for {header!r} but the units row says {row_unit!r}",
+                    line=units_line, column=j + 1)
+            unit, source, line = row_unit, "units row", units_line
+        quantity, raw = classify(name, unit) if name else (None, False)
+        label = header or f"column {j + 1}"
+        if label in seen:  # names are the keys of detected["columns"]: keep them unique
+            label = f"{label} (column {j + 1})"
+        seen.add(label)
+        columns.append(Column(index=j, name=label, quantity=quantity, raw=raw,
+                              unit_text=unit, unit_source=source, unit_line=line))
+    return columns
+
+
+def headerless(ncols: int, first_line: int) -> list[Column]:
+    """Columns of a table without a names row, inferred from their number."""
+    if ncols == 3:
+        order = ("time", "position", "force")
+    elif ncols == 2:
+        order = ("position", "force")
+    else:
+        raise DynoFormatError(
+            f"a table without a names row needs 2 columns (position, force, with ParseHints.sample_rate_hz) "
+            f"or 3 (time, position, force); this one has {ncols}: add a names row such as "
+            f"'Time [s];Position [mm];Force [N]'", line=first_line)
+    return [Column(index=j, name=f"column {j + 1}", quantity=q) for j, q in enumerate(order)]
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The columns used, one per quantity, and why every other column was left out."""
+
+    used: dict[str, Column]
+    ignored: dict[str, str]
+    raw: dict[str, Column]
+
+    @property
+    def kind(self) -> str:
+        return "peak_velocity" if {"compression_force", "rebound_force"} <= self.used.keys() else "time_series"
+
+
+def select(columns: list[Column]) -> Selection:
+    """First converted column of each quantity; raw-volt columns and duplicates are ignored."""
+    used: dict[str, Column] = {}
+    ignored: dict[str, str] = {}
+    raw: dict[str, Column] = {}
+    for col in columns:
+        if col.quantity is None:
+            ignored[col.name] = "name not recognised"
+        elif col.raw:
+            raw.setdefault(col.quantity, col)
+            ignored[col.name] = f"raw channel ({col.quantity} in volts or counts): never used"
+        elif col.quantity in used:
+            ignored[col.name] = f"second {col.quantity} column: {used[col.quantity].name!r} is used"
+        else:
+            used[col.quantity] = col
+    return Selection(used=used, ignored=ignored, raw=raw)
+
+
+def require(selection: Selection, quantity: str, header_line: int | None, wanted: str) -> Column:
+    """The column of a quantity, or an error saying what name was expected (and if only a raw
+    channel of it exists, that the parser will not use volts)."""
+    if quantity in selection.used:
+        return selection.used[quantity]
+    if quantity in selection.raw:
+        col = selection.raw[quantity]
+        raise DynoFormatError(
+            f"{quantity} is only given as the raw channel {col.name!r}: the parser never reads volts or "
+            f"counts; export the converted {quantity} channel as well", line=header_line, column=col.number)
+    raise DynoFormatError(f"no {quantity} column: expected a name like {wanted}", line=header_line)
+
+
+def unit_of(col: Column, values: np.ndarray, hints: ParseHints) -> dict[str, str]:
+    """The unit of a column and where it came from: the file (header, units row), else the hint,
+    else the documented guess (``units.guess_unit``). Raises on a unit the quantity cannot have."""
+    quantity = unit_quantity(col.quantity or "")
+    hint_field = HINT_FIELDS.get(quantity)
+    hinted = getattr(hints, hint_field) if hint_field else None
+    if col.unit_text:
+        unit = U.canonical(quantity, col.unit_text)
+        if unit is None:
+            raise DynoFormatError(
+                f"unknown {quantity} unit {col.unit_text!r} for column {col.name!r}: expected one of "
+                f"{U.expected(quantity)}", line=col.unit_line, column=col.number)
+        entry = {"unit": unit, "source": col.unit_source or "header"}
+        if hinted and hinted != unit:
+            entry["hint_ignored"] = hinted  # the file says its unit; a hint only replaces a guess
+        return entry
+    if hinted:
+        return {"unit": hinted, "source": "hint"}
+    return {"unit": U.guess_unit(quantity, values), "source": "guessed"}

@@ -1,0 +1,154 @@
+"""Cycles of a dyno motion: midstroke crossings with hysteresis, runs of steady cycles, and
+sub-sample peaks (stroke ends, peak velocities) by local quadratic fits.
+
+A cycle runs from one upward crossing of the centre line by the displacement (the rod passing
+midstroke going into compression) to the next. Neither the crossing detection nor the peak fits
+assume a sine: crank and slider-crank motions (x = r cos wt + sqrt(l^2 - r^2 sin^2 wt) - l) are
+periodic with one upward crossing a cycle, which is all that is used.
+
+Indices are fractional sample indices of a uniform grid; loops run per cycle, never per sample.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def upward_crossings(x: np.ndarray, centre: float, hysteresis: float) -> np.ndarray:
+    """Fractional indices where ``x`` rises through ``centre`` [same unit as x].
+
+    A Schmitt trigger: a crossing counts only once x has been below ``centre - hysteresis`` and
+    then rises above ``centre + hysteresis``, so noise around the centre line never adds a cycle.
+    The crossing itself is placed, by linear interpolation, at the last rise through ``centre``
+    between those two events.
+    """
+    high = x > centre + hysteresis
+    low = x < centre - hysteresis
+    armed = np.flatnonzero(high | low)
+    if armed.size < 2:
+        return np.empty(0)
+    state = high[armed]
+    rises = np.flatnonzero(~state[:-1] & state[1:])
+    out = np.empty(rises.size)
+    for n, r in enumerate(rises):
+        a, b = armed[r], armed[r + 1]
+        j = a + int(np.flatnonzero(x[a:b] < centre)[-1])
+        out[n] = j + (centre - x[j]) / (x[j + 1] - x[j])
+    return out
+
+
+def cycle_strokes(x: np.ndarray, boundaries: np.ndarray, half_band: int) -> np.ndarray:
+    """Peak-to-peak of ``x`` between consecutive fractional ``boundaries``, each end refined by
+    :func:`quadratic_peaks` (so coarse sampling, 20 samples a cycle, does not make strokes of
+    identical cycles differ by the 1 % a sample can miss the peak by)."""
+    starts = np.floor(boundaries[:-1]).astype(np.int64)
+    stops = np.ceil(boundaries[1:]).astype(np.int64) + 1
+    high, _ = quadratic_peaks(x, window_extrema(x, starts, stops, maximum=True), half_band)
+    low, _ = quadratic_peaks(x, window_extrema(x, starts, stops, maximum=False), half_band)
+    return high - low
+
+
+def steady_runs(
+    period_s: np.ndarray, stroke_m: np.ndarray, tolerance: float, reference_cycles: int = 32
+) -> list[tuple[int, int]]:
+    """Split the cycle sequence into runs of steady cycles, half-open ranges of cycle indices.
+
+    A run grows while the next cycle's period and stroke are both within ``tolerance`` (relative)
+    of the run's medians (over its first ``reference_cycles`` cycles, so a long run costs O(n) and
+    cannot creep away with a slow drift); a cycle that is not starts a new run. Each run is then trimmed at both
+    ends until every end cycle is within tolerance of the run's final medians, so the cycles of a
+    start-up or stop ramp that joined the run fall off again. Every cycle belongs to at most one run;
+    cycles trimmed off belong to none.
+    """
+
+    def off(k: int, p: float, s: float) -> bool:
+        return abs(period_s[k] / p - 1.0) > tolerance or abs(stroke_m[k] / s - 1.0) > tolerance
+
+    runs: list[tuple[int, int]] = []
+    n, start = period_s.size, 0
+    while start < n:
+        end = start + 1
+        while end < n:
+            if end - start <= reference_cycles:  # the reference is frozen after that many cycles
+                p_ref, s_ref = float(np.median(period_s[start:end])), float(np.median(stroke_m[start:end]))
+            if off(end, p_ref, s_ref):
+                break
+            end += 1
+        lo, hi = start, end
+        for _ in range(5):
+            p, s = float(np.median(period_s[lo:hi])), float(np.median(stroke_m[lo:hi]))
+            new_lo, new_hi = lo, hi
+            while new_lo < new_hi and off(new_lo, p, s):
+                new_lo += 1
+            while new_hi > new_lo and off(new_hi - 1, p, s):
+                new_hi -= 1
+            if (new_lo, new_hi) == (lo, hi) or new_lo == new_hi:
+                lo, hi = new_lo, new_hi
+                break
+            lo, hi = new_lo, new_hi
+        if hi > lo:
+            runs.append((lo, hi))
+        start = end
+    return runs
+
+
+def window_extrema(y: np.ndarray, starts: np.ndarray, stops: np.ndarray, maximum: bool) -> np.ndarray:
+    """Index of the maximum (or minimum) of ``y`` in each window [start, stop) (integer arrays)."""
+    out = np.empty(starts.size, dtype=np.int64)
+    pick = np.argmax if maximum else np.argmin
+    for n, (a, b) in enumerate(zip(starts, stops)):
+        a, b = max(int(a), 0), min(int(b), y.size)
+        out[n] = a + int(pick(y[a:b]))
+    return out
+
+
+def _stencil(centres: np.ndarray, half_band: int, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Sample offsets -h..h, the index matrix (cycles x 2h+1, clipped into the array) and the
+    pseudo-inverse of the quadratic Vandermonde matrix of the offsets."""
+    u = np.arange(-half_band, half_band + 1, dtype=float)
+    index = np.clip(centres[:, None] + np.arange(-half_band, half_band + 1)[None, :], 0, size - 1)
+    vandermonde = np.stack([np.ones_like(u), u, u * u], axis=1)
+    return u, index, np.linalg.pinv(vandermonde)
+
+
+def quadratic_peaks(y: np.ndarray, centres: np.ndarray, half_band: int) -> tuple[np.ndarray, np.ndarray]:
+    """Sub-sample extremum near each integer index of ``centres``: a least-squares parabola through
+    the 2 * half_band + 1 samples around it, evaluated at its vertex.
+
+    Returns (value, offset [samples] of the vertex from the centre). Where the parabola has no vertex
+    inside the band (flat or noisy data), the sample value at the centre is kept (offset 0). For a
+    sine sampled at n points a cycle with a band of +-n/40 the fit's own error is below 3e-5 of the
+    amplitude; the band averages the noise of about n/20 samples.
+    """
+    half_band = max(int(half_band), 1)
+    _, index, pinv = _stencil(centres, half_band, y.size)
+    c0, c1, c2 = (y[index] @ pinv.T).T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vertex = -c1 / (2.0 * c2)
+    ok = np.isfinite(vertex) & (np.abs(vertex) <= half_band)
+    vertex = np.where(ok, vertex, 0.0)
+    value = np.where(ok, c0 + c1 * vertex + c2 * vertex * vertex, y[centres])
+    return value, vertex
+
+
+def quadratic_values(y: np.ndarray, centres: np.ndarray, half_band: int, offsets: np.ndarray) -> np.ndarray:
+    """Value of ``y`` at ``centres + offsets`` (fractional samples) from the same local parabola
+    as :func:`quadratic_peaks` (used for the force at the time of peak velocity)."""
+    half_band = max(int(half_band), 1)
+    _, index, pinv = _stencil(centres, half_band, y.size)
+    c0, c1, c2 = (y[index] @ pinv.T).T
+    return c0 + c1 * offsets + c2 * offsets * offsets
+
+
+def at_fraction(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """Linear interpolation of ``values`` (per sample) at fractional sample ``index``."""
+    i = np.clip(np.floor(index).astype(np.int64), 0, values.size - 2)
+    w = index - i
+    return values[i] * (1.0 - w) + values[i + 1] * w
+
+
+def half_band_samples(period_samples: float, fraction: float) -> int:
+    """Half-width of the peak fit band [samples] for ``fraction`` of a period either side."""
+    return max(1, math.floor(fraction * period_samples + 0.5))

@@ -1,0 +1,103 @@
+"""Entry point of the dyno file readers: bytes of an uploaded file to a ``DynoLog`` in SI.
+
+    parse_dyno_file(content, filename, hints) -> DynoLog
+
+The pipeline, one module per step:
+
+1. ``xlsx`` (workbooks, told by the zip signature or the .xlsx name) or ``encoding`` + ``delimited``
+   (text: encoding, separator, decimal mark) give rows of cell texts;
+2. ``layout`` finds the preamble (-> metadata), the names row, a units row and the first data row;
+3. ``columns`` says which column is which quantity and in which unit (file, hint, else guess);
+4. ``datablock`` converts the data rows (vectorised; event and comment rows skipped and listed;
+   a bad cell raises naming its line and column), ``timebase`` the time column;
+5. ``timeseries`` or ``peak_velocity`` build the ``DynoLog``: SI units, position centred, the
+   thesis sign convention (``sign``), temperature in kelvin.
+
+Everything guessed is recorded in ``DynoLog.detected`` so that the user can check and correct it
+(with ``ParseHints``). Keys (always present unless noted):
+
+- ``kind``: ``time_series`` or ``peak_velocity``; ``format``: ``delimited`` or ``xlsx``;
+- ``encoding`` (text): ``utf-8``, ``utf-8-sig`` (with BOM), ``latin-1`` or ``utf-16``;
+- ``separator`` (text): ``comma``, ``semicolon``, ``tab``, ``pipe`` or ``whitespace``;
+  ``sheet`` (xlsx): the sheet read; ``decimal``: ``.`` or ``,``;
+- ``header_line`` / ``units_line``: 1-based line of the names row / units row (None if absent);
+- ``data_lines``: [first, last] line of the data; ``samples``: rows read; ``blank_lines``;
+- ``trailing_separator``: every row ended with a separator (the empty last column is ignored);
+- ``columns``: {file column name -> quantity} of the columns used (``column N`` when headerless);
+  ``columns_source``: ``header`` or how the columns were inferred; ``ignored_columns``:
+  {file column name -> reason} (raw volts, duplicates, unrecognised names);
+- ``units``: {quantity -> {"unit", "source"}} with source ``header``, ``units row``, ``hint``,
+  ``guessed`` or ``cells`` (date-time time columns); ``hint_ignored`` when the file said otherwise;
+- ``skipped_rows``: [{"line", "text"}] of event and comment rows;
+- ``time_format`` (time series): ``seconds``, ``milliseconds``, ``date-time``,
+  ``date-time (day.month.year)``, ``time of day`` or ``sample rate``; ``time_start``: the first
+  time value as in the file; ``sample_rate_hz`` when the time base came from the hint;
+- ``position_offset_m`` (time series): the offset removed to centre the position [m];
+- ``sign_convention``: {"value", "source" (``hint``, ``detected``, ``undetermined``), "evidence",
+  "applied"}; ``velocity_sign`` (when a velocity column exists): {"flipped", "evidence"};
+- ``rebound_force`` (peak velocity): ``given negative`` or ``given as magnitudes: made negative``;
+  ``velocity_note`` when peak velocities were given negative;
+- ``warnings``: list of notes (hints that were not needed, workbook warnings ...).
+"""
+
+from __future__ import annotations
+
+from . import peak_velocity, timeseries
+from .columns import from_header, headerless, select
+from .delimited import TextSource
+from .encoding import decode
+from .layout import locate
+from .model import DynoFormatError, DynoLog, ParseHints
+from .xlsx import SheetSource, looks_like_xlsx
+
+
+def _text_source(content: bytes) -> tuple[TextSource, str]:
+    """Decode and split; the decoded text is dropped on return (only its lines are kept)."""
+    text, encoding = decode(content)
+    return TextSource.from_text(text), encoding
+
+
+def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = None) -> DynoLog:
+    """Parse an uploaded dyno file (delimited text or XLSX) into SI arrays.
+
+    content : bytes
+        The file as uploaded.
+    filename : str
+        Its name; only the extension is used (``.xlsx``/``.xlsm`` read as a workbook).
+    hints : ParseHints, optional
+        Units, sign convention and sampling rate the user states instead of letting the parser
+        guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
+
+    Raises :class:`DynoFormatError` with the 1-based ``line`` and ``column`` of the first problem.
+    """
+    hints = hints or ParseHints()
+    if not content.strip():
+        raise DynoFormatError("empty file: expected a table of dyno samples")
+    detected: dict[str, object] = {}
+    if looks_like_xlsx(content, filename):
+        source = SheetSource.from_bytes(content)
+        detected.update(format="xlsx", sheet=source.sheet)
+        warnings = list(source.warnings)
+    else:
+        source, encoding = _text_source(content)
+        detected.update(format="delimited", encoding=encoding, separator=source.separator_name)
+        warnings = []
+    detected["decimal"] = "," if source.decimal_comma else "."
+    layout = locate(source)
+    detected.update(header_line=layout.header_line, units_line=layout.units_line,
+                    trailing_separator=layout.trailing_separator, skipped_rows=list(layout.skipped))
+    if layout.names is not None:
+        columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
+        detected["columns_source"] = "header"
+    else:
+        columns = headerless(layout.ncols, layout.data_start + 1)
+        detected["columns_source"] = (
+            f"inferred: {layout.ncols} columns without a names row read as "
+            + ", ".join(c.quantity for c in columns))
+    selection = select(columns)
+    detected["kind"] = selection.kind
+    detected["ignored_columns"] = dict(selection.ignored)
+    detected["warnings"] = warnings
+    names = {c.index: c.name for c in columns}
+    builder = peak_velocity.build if selection.kind == "peak_velocity" else timeseries.build
+    return builder(source, layout, selection, hints, detected, names)

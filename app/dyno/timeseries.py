@@ -1,0 +1,119 @@
+"""A time-series table (time, position, force; optional velocity, temperature) to a ``DynoLog`` in SI.
+
+Position is centred on the midpoint of its range, x - (max + min) / 2, because dyno software
+often logs the absolute actuator or rod position (e.g. 120..146 mm); the offset removed is
+recorded. Force gets the sign convention of ``sign.time_series_force``; a velocity column is
+checked against dx/dt (``sign.velocity_against_position``); temperature goes to kelvin.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import timebase
+from . import units as U
+from .columns import Selection, require, unit_of
+from .datablock import CellParser, FloatParser, extract, report
+from .layout import Layout, Source
+from .model import DynoFormatError, DynoLog, ParseHints
+from .sign import time_series_force, velocity_against_position
+
+POSITION_NAMES = "Position, Pos, Disp, Displacement, Travel or Stroke"
+FORCE_NAMES = "Force or Load"
+
+
+def _first_cell(source: Source, layout: Layout, index: int) -> str:
+    cells = source.block_rows(layout.data_start, layout.data_start + 1)[0]
+    return cells[index] if index < len(cells) else ""
+
+
+def build(source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict,
+          names: dict[int, str]) -> DynoLog:
+    header_line = layout.header_line
+    position = require(selection, "position", header_line, POSITION_NAMES)
+    force = require(selection, "force", header_line, FORCE_NAMES)
+    time = selection.used.get("time")
+    date = selection.used.get("date")
+    if time is None and date is not None:
+        time = date
+    elif date is not None:
+        detected["ignored_columns"][date.name] = f"date column: the time column {time.name!r} is used"
+    velocity = selection.used.get("velocity")
+    temperature = selection.used.get("temperature")
+    used = [c for c in (time, position, velocity, force, temperature) if c is not None]
+    detected["columns"] = {c.name: ("time" if c is time else c.quantity) for c in used}
+    for quantity in ("compression_force", "rebound_force"):
+        if quantity in selection.used:
+            col = selection.used[quantity]
+            detected["ignored_columns"][col.name] = f"{quantity} column without its partner: not a peak-velocity table"
+
+    parsers: dict[int, CellParser] = {c.index: FloatParser() for c in used}
+    time_format = None
+    if time is not None:
+        parser, time_format = timebase.parser_for(_first_cell(source, layout, time.index),
+                                                  layout.data_start + 1, time.number)
+        if time.quantity == "date" and time_format == "number":
+            raise DynoFormatError(f"the column {time.name!r} holds numbers, not date-times: name the time "
+                                  f"column 'Time' (with its unit) instead", line=header_line, column=time.number)
+        parsers[time.index] = parser
+    block = extract(source, layout.data_start, layout.ncols, parsers, names)
+    report(block, detected)
+    if block.rows < 2:
+        raise DynoFormatError(f"expected at least two data rows, found {block.rows}",
+                              line=int(block.lines[0]) if block.rows else None)
+
+    units: dict[str, dict[str, str]] = {}
+    note = " (column 1 was taken as time: the table has no names row)" if header_line is None else ""
+    if time is not None:
+        raw_t = block.values[time.index]
+        if time_format == "number":
+            units["time"] = unit_of(time, raw_t, hints)
+            t_s = U.to_si(raw_t - raw_t[0], "time", units["time"]["unit"])
+            detected["time_format"] = "milliseconds" if units["time"]["unit"] == "ms" else "seconds"
+            detected["time_start"] = float(raw_t[0])
+        else:
+            t_s = timebase.datetimes_to_seconds(raw_t, time_of_day=time_format == "time of day")
+            units["time"] = {"unit": time_format, "source": "cells"}
+            detected["time_format"] = time_format
+            detected["time_start"] = str(raw_t[0])
+            if hints.time_unit is not None:
+                detected["warnings"].append(f"ParseHints.time_unit ignored: the time column holds {time_format}s")
+        if hints.sample_rate_hz is not None:
+            detected["warnings"].append("ParseHints.sample_rate_hz ignored: the file has a time column")
+        timebase.check_increasing(t_s, block.lines, time.number, note)
+    else:
+        if hints.sample_rate_hz is None:
+            what = ("a table without a names row and with 2 columns is read as position, force"
+                    if header_line is None else "the file has no time column")
+            raise DynoFormatError(f"{what}: give its sampling rate as ParseHints.sample_rate_hz [Hz]",
+                                  line=header_line)
+        t_s = np.arange(block.rows, dtype=np.float64) / hints.sample_rate_hz
+        detected["time_format"] = "sample rate"
+        detected["sample_rate_hz"] = float(hints.sample_rate_hz)
+
+    raw_x = block.values[position.index]
+    units["position"] = unit_of(position, raw_x, hints)
+    x_m = U.to_si(raw_x, "position", units["position"]["unit"])
+    offset = 0.5 * (float(x_m.max()) + float(x_m.min()))
+    x_m = x_m - offset
+    detected["position_offset_m"] = offset
+
+    raw_f = block.values[force.index]
+    units["force"] = unit_of(force, raw_f, hints)
+    force_n, detected["sign_convention"] = time_series_force(U.to_si(raw_f, "force", units["force"]["unit"]),
+                                                             x_m, hints.sign_convention)
+    v_m_s = None
+    if velocity is not None:
+        raw_v = block.values[velocity.index]
+        units["velocity"] = unit_of(velocity, raw_v, hints)
+        v_m_s, detected["velocity_sign"] = velocity_against_position(
+            U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m)
+    temperature_k = None
+    if temperature is not None:
+        raw_temp = block.values[temperature.index]
+        units["temperature"] = unit_of(temperature, raw_temp, hints)
+        temperature_k = U.to_si(raw_temp, "temperature", units["temperature"]["unit"])
+    detected["units"] = units
+    return DynoLog(kind="time_series", t_s=t_s, x_m=x_m, v_m_s=v_m_s, force_n=force_n,
+                   temperature_k=temperature_k, metadata=layout.metadata, detected=detected)
+

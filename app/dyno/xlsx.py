@@ -1,0 +1,117 @@
+"""XLSX workbooks (openpyxl): the first sheet that holds data, as rows of cell texts, so that the
+same layout logic as for delimited text applies. Row r of the sheet is "line" r in error messages.
+
+Cells become text the way a CSV export would write them: numbers by ``repr`` (exact round trip),
+date-times as ISO 8601 with microseconds, times of day as ``HH:MM:SS.ffffff``, durations as seconds,
+text stripped. Text cells holding numbers with decimal commas are accepted when no text number in
+the sheet uses a decimal point.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import io
+import warnings
+import zipfile
+from dataclasses import dataclass, field
+
+from . import cells as C
+from .model import DynoFormatError
+
+XLSX_MAGIC = b"PK\x03\x04"
+XLS_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"
+
+
+def looks_like_xlsx(content: bytes, filename: str) -> bool:
+    name = filename.lower()
+    return content.startswith(XLSX_MAGIC) or name.endswith((".xlsx", ".xlsm"))
+
+
+def _text(value: object) -> str:
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return "TRUE" if value else "FALSE"
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, dt.datetime):
+        return value.isoformat(sep=" ")
+    if isinstance(value, dt.date):
+        return value.isoformat()
+    if isinstance(value, dt.time):
+        return value.isoformat()
+    if isinstance(value, dt.timedelta):
+        return repr(value.total_seconds())
+    return str(value).strip()
+
+
+def _has_values(rows: list[list[str]]) -> bool:
+    return any(C.is_data_row(row, decimal_comma=True) for row in rows)
+
+
+@dataclass
+class SheetSource:
+    """One worksheet as rows of cell texts (row index i is sheet row i + 1)."""
+
+    rows: list[list[str]]
+    sheet: str
+    decimal_comma: bool
+    warnings: list[str] = field(default_factory=list)
+
+    kind = "xlsx"
+    sep = None
+    merge_date_time = False
+
+    @classmethod
+    def from_bytes(cls, content: bytes) -> SheetSource:
+        if content.startswith(XLS_MAGIC):
+            raise DynoFormatError("this is an Excel 97-2003 .xls workbook: save it as .xlsx or CSV")
+        try:
+            import openpyxl
+        except ImportError as exc:  # pragma: no cover - openpyxl is a dependency
+            raise DynoFormatError("XLSX support needs the openpyxl package") from exc
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                book = openpyxl.load_workbook(io.BytesIO(content), read_only=True, data_only=True)
+            except (zipfile.BadZipFile, KeyError, OSError, ValueError) as exc:
+                raise DynoFormatError(f"not a readable XLSX workbook ({type(exc).__name__}: {exc})") from None
+            try:
+                chosen: tuple[str, list[list[str]], list[str]] | None = None
+                for sheet in book.worksheets:
+                    raw_rows = list(sheet.iter_rows(min_row=1, values_only=True))
+                    rows = [[_text(v) for v in row] for row in raw_rows]
+                    if _has_values(rows):
+                        texts = [v.strip() for row in raw_rows for v in row if isinstance(v, str)]
+                        chosen = (sheet.title, rows, [t for t in texts if C.is_number(t, decimal_comma=True)])
+                        break
+            finally:
+                book.close()
+        if chosen is None:
+            raise DynoFormatError("no sheet of the workbook holds data rows (at least two numbers in a row)")
+        title, rows, text_numbers = chosen
+        # numbers stored as floats are written with a point by repr; only text cells tell the mark
+        decimal_comma = any("," in t for t in text_numbers) and not any("." in t for t in text_numbers)
+        return cls(rows=rows, sheet=title, decimal_comma=decimal_comma,
+                   warnings=[str(w.message) for w in caught])
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def raw(self, i: int) -> str:
+        return ";".join(C.strip_trailing(self.rows[i]))
+
+    def cells(self, i: int) -> list[str]:
+        return list(self.rows[i])
+
+    def header_cells(self, i: int, ncols: int) -> list[str]:
+        return C.strip_trailing(self.cells(i))
+
+    def block_rows(self, start: int, stop: int) -> list[list[str]]:
+        rows = self.rows[start:stop]
+        if self.decimal_comma:
+            rows = [[c.replace(",", ".") for c in row] for row in rows]
+        return rows
+

@@ -1,0 +1,113 @@
+"""Dyno logs in the service: upload (parse and characterise at once, so a bad file answers 422
+naming its line and column and nothing is stored), and the correlation and calibration jobs."""
+
+from __future__ import annotations
+
+from app.dyno.characterise import CharacterisationError
+from app.dyno.model import DynoFormatError
+from app.dyno.pipeline import measured_run, read
+from app.physics.packing import pack
+from app.physics.paths import leaf_paths
+
+from .config import Settings
+from .errors import Conflict, NotFound, PayloadTooLarge
+from .schemas.dyno import CalibrationCreate, CorrelationCreate
+from .storage import repo
+from .storage.db import session_scope
+from .submissions import configuration, enqueue_or_withdraw, resolve_damper
+from .version import MODEL_VERSION
+
+
+def upload_dyno_file(settings: Settings, team_id: str, filename: str, content: bytes, hints: dict):
+    if len(content) > settings.max_upload_bytes:
+        raise PayloadTooLarge(f"the file exceeds MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes",
+                              limit="MAX_UPLOAD_BYTES")
+    digest = repo.sha256_hex(content)
+    with session_scope(settings.database_url, write=False) as session:
+        existing = repo.find_dyno_file_by_hash(session, team_id, digest)
+        if existing is not None:
+            raise Conflict(f"this file was uploaded already as {existing.id} ({existing.filename})",
+                           existing_id=existing.id, location=f"/v1/dyno-files/{existing.id}")
+    log, characterisation = read(content, filename, hints)  # raises DynoFormatError / CharacterisationError
+    summary = {
+        "kind": log.kind,
+        "samples": log.samples,
+        "detected": _plain(log.detected),
+        "metadata": log.metadata,
+        "characterisation": characterisation.to_dict() if characterisation else None,
+    }
+    with session_scope(settings.database_url) as session:
+        return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
+
+
+def _plain(value):
+    from app.physics.tables import json_ready
+
+    return json_ready(value)
+
+
+def _dyno_file(session, team_id: str, file_id: str):
+    row = repo.get_dyno_file(session, team_id, file_id)
+    if row is None:
+        raise NotFound(f"no dyno file {file_id}")
+    if row.summary["kind"] != "time_series":
+        raise DynoFormatError("a peak-velocity table has no motion to simulate; upload a time series",
+                              column="dyno_file_id")
+    return row
+
+
+def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> str:
+    with session_scope(settings.database_url) as session:
+        row = _dyno_file(session, team_id, body.dyno_file_id)
+        data, provenance = resolve_damper(session, team_id, body.damper)
+        damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
+        pack(damper, adjusters, effects)
+        if body.segment is not None:
+            segments = len((row.summary.get("characterisation") or {}).get("segments", []))
+            if body.segment >= segments:
+                raise DynoFormatError(f"the file has {segments} segment(s); segment must be below that",
+                                      column="segment")
+        request = {
+            "dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,
+            "damper": damper.model_dump(mode="json"), "settings": adjusters.model_dump(mode="json"),
+            "effects": effects.model_dump(mode="json"), "segment": body.segment,
+            "solver": body.solver.model_dump(mode="json"),
+        }
+        job = repo.create_job(session, team_id=team_id, kind="correlation", request=request,
+                              model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
+        job_id = job.id
+    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
+    return job_id
+
+
+def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> str:
+    with session_scope(settings.database_url) as session:
+        data, provenance = resolve_damper(session, team_id, body.damper)
+        known = set(leaf_paths(data))
+        from app.physics import DamperInputError
+
+        for path, bounds in body.parameters.items():
+            if path not in known:
+                raise DamperInputError(f"parameters.{path}", path, "unknown parameter path")
+            if not bounds.lower < bounds.upper:
+                raise DamperInputError(f"parameters.{path}", [bounds.lower, bounds.upper], "lower must be below upper")
+        cases = []
+        for i, case in enumerate(body.cases):
+            row = _dyno_file(session, team_id, case.dyno_file_id)
+            damper, adjusters, effects = configuration(body.damper, data, case.settings, body.effects, {})
+            pack(damper, adjusters, effects)
+            cases.append({"dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,
+                          "settings": adjusters.model_dump(mode="json")})
+        request = {
+            "damper": data, "cases": cases, "effects": body.effects.model_dump(mode="json"),
+            "parameters": {p: [b.lower, b.upper] for p, b in body.parameters.items()},
+            "solver": body.solver.model_dump(mode="json"), "save_as_new_version": body.save_as_new_version,
+        }
+        job = repo.create_job(session, team_id=team_id, kind="calibration", request=request,
+                              model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
+        job_id = job.id
+    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
+    return job_id
+
+
+__all__ = ["upload_dyno_file", "submit_correlation", "submit_calibration", "measured_run", "CharacterisationError"]
