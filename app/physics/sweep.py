@@ -130,16 +130,32 @@ def run_sweep(
     configurations = expand(spec, indices)
     first = range(count)[indices].start if (indices is not None and count) else 0  # a worker's chunk
     arrays = motion.sample()
-    rows = np.empty((len(configurations), ROW_SIZE))
-    dampers: dict[str, DamperParameters] = {}
-    for index, overrides in enumerate(configurations):
-        rows[index] = _pack_configuration(first + index, damper_data, settings, effects, arrays, overrides, dampers)
+    rows = pack_configurations(damper_data, settings, effects, configurations, arrays, first_index=first)
     solution = solve_rows(rows, arrays, store_steps=False, options=options)
     summaries = [
         summary_from_row(solution.summary[index], rows[index], arrays, solution.solve_time_s)
         for index in range(len(configurations))
     ]
     return SweepResult(list(spec.vary), configurations, summaries, solution.solve_time_s)
+
+
+def pack_configurations(
+    damper_data: dict,
+    settings: AdjusterSettings,
+    effects: Effects,
+    configurations: list[Mapping[str, object]],
+    motion: MotionArrays,
+    *,
+    first_index: int = 0,
+) -> np.ndarray:
+    """Validated, packed rows (N, ROW_SIZE) of every configuration (overrides by dotted path);
+    an invalid one raises DamperInputError naming ``configuration i: <field>``."""
+    rows = np.empty((len(configurations), ROW_SIZE))
+    dampers: dict[str, DamperParameters] = {}
+    for index, overrides in enumerate(configurations):
+        rows[index] = _pack_configuration(first_index + index, damper_data, settings, effects, motion, overrides,
+                                          dampers)
+    return rows
 
 
 def _pack_configuration(

@@ -1,0 +1,35 @@
+"""Forces at peak velocity for many configurations in one batched solve.
+
+At the peak velocity of a dyno sine x = A sin(w t) the rod is at midstroke (x = 0) and its
+acceleration is zero, so the passage flow is not changing either: the force there is the
+quasi-static solution at (x = 0, v = v_peak, a = 0). One two-sample-per-point motion therefore
+gives the peak-velocity diagram (thesis section 2.3) of a configuration exactly, without solving
+whole cycles."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.physics import MotionArrays, SolverOptions
+from app.physics import kernel
+from app.physics.solver import solve_rows
+
+
+def point_motion(velocities_m_s: np.ndarray) -> MotionArrays:
+    """Independent steps at the given signed speeds, at midstroke with no acceleration."""
+    n = velocities_m_s.size
+    return MotionArrays(t_s=np.arange(n) * 1e-3, x_m=np.zeros(n), v_m_s=np.asarray(velocities_m_s, dtype=float),
+                        a_m_s2=np.zeros(n), periodic=False, cycles=1.0)
+
+
+def peak_forces_n(rows: np.ndarray, velocities_m_s: np.ndarray, options: SolverOptions | None = None) -> np.ndarray:
+    """Force without the static force [N] of every configuration row (N, ROW_SIZE) at every signed
+    speed; shape (N, speeds). The rows must be packed without fluid inertia (quasi-static)."""
+    solution = solve_rows(rows, point_motion(velocities_m_s), store_steps=True, options=options)
+    return solution.steps[:, :, kernel.O_FORCE_NET]
+
+
+def weighted_rms_n(forces_n: np.ndarray, target_n: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Weighted RMS error of each configuration against the target points [N]."""
+    error = forces_n - target_n[None, :]
+    return np.sqrt(np.sum(weights[None, :] * error**2, axis=1) / np.sum(weights))
