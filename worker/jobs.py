@@ -12,6 +12,8 @@ from rq.timeouts import JobTimeoutException
 
 from app.config import Settings, get_settings
 from app.problems import problem
+from app.design import search as design_search
+from app.design.target import Target
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
 from app.dyno.characterise import CharacterisationError
@@ -76,6 +78,8 @@ def _compute(settings: Settings, kind: str, request: dict, start: int, stop: int
         return _sweep_chunk(request, start, stop)
     if kind == "correlation":
         return _correlation(settings, request, team_id)
+    if kind == "design":
+        return _design(request, start, stop)
     return _calibration(settings, request, team_id)
 
 
@@ -87,6 +91,8 @@ def _save(session, kind: str, job_id: str, team_id: str, request: dict, start: i
         repo.save_sweep_runs(session, job_id, start, *outcome)
     elif kind == "correlation":
         repo.save_correlation_output(session, job_id, request["dyno_file_id"], request["content_sha256"], outcome)
+    elif kind == "design":
+        repo.save_design_candidates(session, job_id, outcome)
     else:
         damper_id, version = _save_fitted_damper(session, team_id, job_id, request, outcome)
         repo.save_calibration_output(session, job_id, outcome["result"], damper_id, version)
@@ -123,6 +129,33 @@ def _calibration(settings: Settings, request: dict, team_id: str) -> dict:
     bounds = {path: tuple(b) for path, b in request["parameters"].items()}
     result = calibrate(request["damper"], cases, bounds, Effects(**request["effects"]), SolverOptions(**request["solver"]))
     return {"result": _plain(result.to_dict()), "fitted_damper": result.fitted_damper}
+
+
+def _design(request: dict, start: int, stop: int) -> list[dict]:
+    """A chunk of the adjuster grid (its best ``top`` combinations), or the valving fit."""
+    target = Target.model_validate(request["target"])
+    settings, effects = AdjusterSettings(**request["settings"]), Effects(**request["effects"])
+    options, data = SolverOptions(**request["solver"]), request["damper"]
+    if start < 0:
+        bounds = {p: tuple(b) for p, b in request["valving"].items()}
+        fit = design_search.optimise_valving(data, settings, effects, target, bounds, options)
+        overrides = fit.values
+        return [_candidate(data, settings, effects, target, -1, "valving", overrides, fit.rms_error_n, fit.forces_n,
+                           standard_errors=fit.standard_errors, evaluations=fit.evaluations)]
+    configurations = design_search.grid_slice(request["grid"], start, stop)
+    scored = design_search.score_configurations(data, settings, effects, target, configurations, start, options)
+    return [_candidate(data, settings, effects, target, s.index, "adjusters", s.overrides, s.rms_error_n, s.forces_n)
+            for s in design_search.best(scored, request["top"])]
+
+
+def _candidate(data, settings, effects, target, index, kind, overrides, rms, forces, **extra) -> dict:
+    wanted = target.forces_n()
+    return _plain({
+        "index": index, "kind": kind, "overrides": overrides, "rms_error_n": rms,
+        "points": [{"velocity_m_s": float(v), "target_force_n": float(t), "model_force_n": float(f),
+                    "error_n": float(f - t)} for v, t, f in zip(target.velocities_m_s(), wanted, forces)],
+        "curve": design_search.curve(data, settings, effects, overrides), **extra,
+    })
 
 
 def _save_fitted_damper(session, team_id: str, job_id: str, request: dict, outcome: dict):

@@ -21,6 +21,7 @@ RESULT_LINKS = {
     "sweep": "/v1/sweeps/{id}/result",
     "correlation": "/v1/correlations/{id}",
     "calibration": "/v1/calibrations/{id}",
+    "design": "/v1/designs/{id}",
 }
 
 

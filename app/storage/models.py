@@ -165,3 +165,14 @@ class CalibrationOutput(Base):
     fitted_damper_id: Mapped[str | None] = mapped_column(String(32), default=None)
     fitted_damper_version: Mapped[int | None] = mapped_column(Integer, default=None)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
+
+
+class DesignCandidate(Base):
+    """One candidate of a design job: a grid combination (``index`` into the grid) or a valving
+    fit (``index`` -1), with its weighted RMS error and what to show for it."""
+
+    __tablename__ = "design_candidates"
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
+    index: Mapped[int] = mapped_column(Integer, primary_key=True)
+    rms_error_n: Mapped[float] = mapped_column(Float, index=True)
+    payload: Mapped[dict] = mapped_column(JSON)

@@ -19,7 +19,8 @@ from sqlalchemy.orm import Session
 
 from ..problems import problem
 from .models import (
-    ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DynoFile, Job, SimulationOutput, SweepRun,
+    ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DesignCandidate, DynoFile, Job,
+    SimulationOutput, SweepRun,
     Task, Team, utc_now,
 )
 
@@ -387,3 +388,15 @@ def save_calibration_output(session: Session, job_id: str, result: dict, damper_
 
 def get_calibration_output(session: Session, job_id: str) -> CalibrationOutput | None:
     return session.get(CalibrationOutput, job_id)
+
+
+def save_design_candidates(session: Session, job_id: str, candidates: list[dict]) -> None:
+    if candidates:
+        session.execute(insert(DesignCandidate), [
+            {"job_id": job_id, "index": c["index"], "rms_error_n": c["rms_error_n"], "payload": c} for c in candidates
+        ])
+
+
+def best_design_candidates(session: Session, job_id: str, top: int) -> list[DesignCandidate]:
+    return list(session.scalars(select(DesignCandidate).where(DesignCandidate.job_id == job_id)
+                                .order_by(DesignCandidate.rms_error_n, DesignCandidate.index).limit(top)))

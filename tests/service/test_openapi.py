@@ -46,6 +46,9 @@ OPERATIONS = {
     "getCorrelationFigure": "GET /v1/correlations/{job_id}/figures/{name}.{fmt}",
     "createCalibration": "POST /v1/calibrations",
     "getCalibration": "GET /v1/calibrations/{job_id}",
+    "createDesign": "POST /v1/designs",
+    "getDesign": "GET /v1/designs/{job_id}",
+    "saveDesign": "POST /v1/designs/{job_id}/candidates/{rank}/save",
 }
 PUBLIC_PATHS = {"/v1/health"}
 BEARER = "HTTPBearer"
