@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.design.evaluate import peak_forces_n, point_motion
+from app.design.evaluate import peak_forces_n
 from app.design.search import best, grid_size, grid_slice, optimise_valving, score_configurations, settings_grid
 from app.design.target import Target, TargetPoint
 from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, load_preset, preset_data
