@@ -24,6 +24,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.physics import DamperInputError
+from app.sheets import SheetError
 
 from .problems import problem
 from .schemas.common import Problem
@@ -68,6 +69,7 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
     DamperInputError: (422, "invalid-damper-input", "Invalid damper input"),
     DynoFormatError: (422, "invalid-dyno-file", "The dyno file cannot be read"),
     CharacterisationError: (422, "dyno-file-unusable", "The dyno log cannot be characterised"),
+    SheetError: (422, "invalid-setup-sheet", "The setup sheet cannot be used"),
     RequestValidationError: (422, "validation-error", "Invalid request"),
 }
 
@@ -114,6 +116,8 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
     if isinstance(exc, DynoFormatError):
         return problem_response(problem(status, slug, title, str(exc), path, line=exc.line,
                                         column=_jsonable(exc.column)))
+    if isinstance(exc, SheetError):
+        return problem_response(problem(status, slug, title, str(exc), path, **exc.to_dict()))
     if isinstance(exc, CharacterisationError):
         return problem_response(problem(status, slug, title, str(exc), path))
     headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None

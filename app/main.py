@@ -9,7 +9,7 @@ from fastapi import FastAPI
 
 from . import errors
 from .api import (
-    calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, simulations, sweeps,
+    calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, setup_sheets, simulations, sweeps,
 )
 from .config import Settings, get_settings
 from .limits import BodySizeLimit
@@ -46,7 +46,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.settings = settings
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
-                   designs):
+                   designs, setup_sheets):
         app.include_router(module.router)
     app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes, upload_paths=("/v1/dyno-files",),
                        max_upload_bytes=settings.max_upload_bytes)

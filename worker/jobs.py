@@ -4,6 +4,7 @@ complete and visible, or absent. Redis only carried the id."""
 
 from __future__ import annotations
 
+import base64
 import logging
 import threading
 
@@ -12,6 +13,7 @@ from rq.timeouts import JobTimeoutException
 
 from app.config import Settings, get_settings
 from app.problems import problem
+from app import sheets
 from app.design import search as design_search
 from app.design.target import Target
 from app.dyno import pipeline
@@ -49,6 +51,9 @@ def run_task(task_id: str) -> str:
             outcome = _compute(settings, kind, request, start, stop, job.team_id)
         except ConvergenceError as exc:
             return _fail(settings, task_id, _not_converged(exc, start))
+        except sheets.SheetError as exc:
+            return _fail(settings, task_id, problem(422, "invalid-setup-sheet", "The setup sheet cannot be used",
+                                                    str(exc), **exc.to_dict()))
         except (DynoFormatError, CharacterisationError) as exc:
             return _fail(settings, task_id, problem(422, "invalid-dyno-file", "The dyno file cannot be used", str(exc)))
         except DamperInputError as exc:
@@ -80,6 +85,8 @@ def _compute(settings: Settings, kind: str, request: dict, start: int, stop: int
         return _correlation(settings, request, team_id)
     if kind == "design":
         return _design(request, start, stop)
+    if kind == "setup_sheet":
+        return _setup_sheet(request)
     return _calibration(settings, request, team_id)
 
 
@@ -93,6 +100,8 @@ def _save(session, kind: str, job_id: str, team_id: str, request: dict, start: i
         repo.save_correlation_output(session, job_id, request["dyno_file_id"], request["content_sha256"], outcome)
     elif kind == "design":
         repo.save_design_candidates(session, job_id, outcome)
+    elif kind == "setup_sheet":
+        repo.save_sheet_output(session, job_id, *outcome)
     else:
         damper_id, version = _save_fitted_damper(session, team_id, job_id, request, outcome)
         repo.save_calibration_output(session, job_id, outcome["result"], damper_id, version)
@@ -129,6 +138,20 @@ def _calibration(settings: Settings, request: dict, team_id: str) -> dict:
     bounds = {path: tuple(b) for path, b in request["parameters"].items()}
     result = calibrate(request["damper"], cases, bounds, Effects(**request["effects"]), SolverOptions(**request["solver"]))
     return {"result": _plain(result.to_dict()), "fitted_damper": result.fitted_damper}
+
+
+def _setup_sheet(request: dict) -> tuple[bytes, str, list]:
+    """Fill the sheet in, on the dampers pinned at submission."""
+    pinned = request["dampers"]
+
+    def resolve(name: str) -> dict | None:
+        return pinned[name]["parameters"] if name in pinned else None
+
+    content = base64.b64decode(request["content_b64"])
+    sheet = sheets.read_setup_sheet(content, request["filename"], resolve)
+    result = sheets.evaluate(sheet, resolve)
+    rows = [_plain({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]
+    return sheets.write_result_xlsx(sheet, result), sheets.write_result_csv(sheet, result), rows
 
 
 def _design(request: dict, start: int, stop: int) -> list[dict]:

@@ -22,6 +22,7 @@ RESULT_LINKS = {
     "correlation": "/v1/correlations/{id}",
     "calibration": "/v1/calibrations/{id}",
     "design": "/v1/designs/{id}",
+    "setup_sheet": "/v1/setup-sheets/{id}/result",
 }
 
 

@@ -6,7 +6,9 @@ from __future__ import annotations
 import uuid
 from datetime import UTC, datetime
 
-from sqlalchemy import JSON, DateTime, Float, ForeignKey, Integer, LargeBinary, String, TypeDecorator, UniqueConstraint
+from sqlalchemy import (
+    JSON, DateTime, Float, ForeignKey, Integer, LargeBinary, String, Text, TypeDecorator, UniqueConstraint,
+)
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
 
@@ -176,3 +178,13 @@ class DesignCandidate(Base):
     index: Mapped[int] = mapped_column(Integer, primary_key=True)
     rms_error_n: Mapped[float] = mapped_column(Float, index=True)
     payload: Mapped[dict] = mapped_column(JSON)
+
+
+class SheetOutput(Base):
+    """A setup sheet's results: the filled workbook, its CSV form and the per-row numbers."""
+
+    __tablename__ = "sheet_outputs"
+    job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
+    xlsx: Mapped[bytes] = mapped_column(LargeBinary)
+    csv: Mapped[str] = mapped_column(Text)
+    rows: Mapped[list] = mapped_column(JSON)

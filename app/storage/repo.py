@@ -20,7 +20,7 @@ from sqlalchemy.orm import Session
 from ..problems import problem
 from .models import (
     ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DesignCandidate, DynoFile, Job,
-    SimulationOutput, SweepRun,
+    SheetOutput, SimulationOutput, SweepRun,
     Task, Team, utc_now,
 )
 
@@ -400,3 +400,11 @@ def save_design_candidates(session: Session, job_id: str, candidates: list[dict]
 def best_design_candidates(session: Session, job_id: str, top: int) -> list[DesignCandidate]:
     return list(session.scalars(select(DesignCandidate).where(DesignCandidate.job_id == job_id)
                                 .order_by(DesignCandidate.rms_error_n, DesignCandidate.index).limit(top)))
+
+
+def save_sheet_output(session: Session, job_id: str, xlsx: bytes, csv_text: str, rows: list) -> None:
+    session.add(SheetOutput(job_id=job_id, xlsx=xlsx, csv=csv_text, rows=rows))
+
+
+def get_sheet_output(session: Session, job_id: str) -> SheetOutput | None:
+    return session.get(SheetOutput, job_id)

@@ -49,6 +49,9 @@ OPERATIONS = {
     "createDesign": "POST /v1/designs",
     "getDesign": "GET /v1/designs/{job_id}",
     "saveDesign": "POST /v1/designs/{job_id}/candidates/{rank}/save",
+    "getSetupSheetTemplate": "GET /v1/setup-sheets/template.xlsx",
+    "createSetupSheet": "POST /v1/setup-sheets",
+    "getSetupSheetResult": "GET /v1/setup-sheets/{job_id}/result",
 }
 PUBLIC_PATHS = {"/v1/health"}
 BEARER = "HTTPBearer"

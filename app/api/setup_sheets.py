@@ -1,0 +1,51 @@
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, File, Request, Response, UploadFile, status
+from fastapi.concurrency import run_in_threadpool
+
+from app.sheets import template_xlsx
+
+from ..deps import SettingsDep, TeamDep
+from ..schemas.jobs import JobOut
+from ..sheets_service import submit_setup_sheet
+from ..storage import repo
+from .formats import FormatQuery, json_response
+from .jobs import accepted
+from .results import finished_job
+
+router = APIRouter(prefix="/v1/setup-sheets", tags=["setup sheets"])
+XLSX = "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet"
+SHEET_RESPONSES = {200: {"content": {XLSX: {}, "text/csv": {}, "application/json": {}}}}
+
+
+@router.get("/template.xlsx", operation_id="getSetupSheetTemplate", responses={200: {"content": {XLSX: {}}}},
+            summary="An empty setup sheet with instructions")
+def template(_team: TeamDep) -> Response:
+    return Response(template_xlsx(), media_type=XLSX,
+                    headers={"Content-Disposition": 'attachment; filename="setup-sheet-template.xlsx"'})
+
+
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", response_model=JobOut,
+             summary="Queue a setup sheet (CSV or XLSX): one row per setup, forces back in the same sheet")
+async def create_setup_sheet(team: TeamDep, settings: SettingsDep,
+                             file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):
+    content = await file.read(settings.max_body_bytes + 1)
+    job_id = await run_in_threadpool(submit_setup_sheet, settings, team, file.filename or "sheet.csv", content)
+    return await accepted(settings, team, job_id)
+
+
+@router.get("/{job_id}/result", operation_id="getSetupSheetResult", responses=SHEET_RESPONSES,
+            summary="The filled sheet: XLSX (default), CSV (Accept: text/csv or ?format=csv) or JSON")
+def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
+    with finished_job(settings, team, job_id, "setup_sheet") as (session, job):
+        out = repo.get_sheet_output(session, job.id)
+        xlsx, csv_text, rows, dampers = out.xlsx, out.csv, out.rows, job.request["dampers"]
+    accept = request.headers.get("accept", "")
+    if format == "csv" or (format is None and "text/csv" in accept):
+        return Response(csv_text, media_type="text/csv")
+    if format == "json" or (format is None and "application/json" in accept):
+        used = {name: {k: v for k, v in d.items() if k != "parameters"} for name, d in dampers.items()}
+        return json_response({"job_id": job_id, "dampers": used, "setups": rows})
+    return Response(xlsx, media_type=XLSX, headers={"Content-Disposition": 'attachment; filename="setup-sheet.xlsx"'})

@@ -1,0 +1,24 @@
+"""Units a setup sheet may use for its velocities and forces, and their factors to SI.
+
+The sheets are the only edge where these conversions happen; everything behind them is SI.
+"""
+
+from __future__ import annotations
+
+INCH_M = 0.0254
+"""1 in [m] (exact by definition)."""
+LBF_N = 4.4482216152605
+"""1 lbf [N] (exact by definition: 0.45359237 kg x 9.80665 m/s^2)."""
+KGF_N = 9.80665
+"""1 kgf [N] (exact by definition)."""
+
+VELOCITY_UNITS: dict[str, float] = {"m/s": 1.0, "mm/s": 1e-3, "in/s": INCH_M}
+"""Velocity unit -> metres per second in one unit [m/s]."""
+FORCE_UNITS: dict[str, float] = {"N": 1.0, "lbf": LBF_N, "kgf": KGF_N}
+"""Force unit -> newtons in one unit [N]."""
+
+
+def canonical_unit(text: str, units: dict[str, float]) -> str | None:
+    """The canonical spelling of ``text`` among ``units`` (case-insensitive), or None."""
+    wanted = text.strip().lower()
+    return next((unit for unit in units if unit.lower() == wanted), None)
