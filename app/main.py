@@ -10,6 +10,7 @@ from fastapi import FastAPI
 from . import errors
 from .api import (
     calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, setup_sheets, simulations, sweeps,
+    vehicle,
 )
 from .config import Settings, get_settings
 from .limits import BodySizeLimit
@@ -46,7 +47,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.settings = settings
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
-                   designs, setup_sheets):
+                   designs, setup_sheets, vehicle):
         app.include_router(module.router)
     app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes, upload_paths=("/v1/dyno-files",),
                        max_upload_bytes=settings.max_upload_bytes)

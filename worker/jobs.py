@@ -5,7 +5,9 @@ complete and visible, or absent. Redis only carried the id."""
 from __future__ import annotations
 
 import base64
+import dataclasses
 import logging
+import math
 import threading
 
 import numpy as np
@@ -13,7 +15,12 @@ from rq.timeouts import JobTimeoutException
 
 from app.config import Settings, get_settings
 from app.problems import problem
-from app import sheets
+from app import sheets, vehicle
+from app.physics import PeakVelocitySeries, parse_damper
+from app.physics.diagrams import peak_velocity_diagram
+from app.physics.packing import pack
+from app.physics.results import knee_velocity_m_s
+from app.schemas.vehicle import VehicleSimulationCreate
 from app.design import search as design_search
 from app.design.target import Target
 from app.dyno import pipeline
@@ -87,6 +94,8 @@ def _compute(settings: Settings, kind: str, request: dict, start: int, stop: int
         return _design(request, start, stop)
     if kind == "setup_sheet":
         return _setup_sheet(request)
+    if kind == "vehicle":
+        return _vehicle(request)
     return _calibration(settings, request, team_id)
 
 
@@ -102,6 +111,8 @@ def _save(session, kind: str, job_id: str, team_id: str, request: dict, start: i
         repo.save_design_candidates(session, job_id, outcome)
     elif kind == "setup_sheet":
         repo.save_sheet_output(session, job_id, *outcome)
+    elif kind == "vehicle":
+        repo.save_simulation_output(session, job_id, *outcome)
     else:
         damper_id, version = _save_fitted_damper(session, team_id, job_id, request, outcome)
         repo.save_calibration_output(session, job_id, outcome["result"], damper_id, version)
@@ -138,6 +149,32 @@ def _calibration(settings: Settings, request: dict, team_id: str) -> dict:
     bounds = {path: tuple(b) for path, b in request["parameters"].items()}
     result = calibrate(request["damper"], cases, bounds, Effects(**request["effects"]), SolverOptions(**request["solver"]))
     return {"result": _plain(result.to_dict()), "fitted_damper": result.fitted_damper}
+
+
+def _vehicle(request: dict) -> tuple[dict, dict]:
+    """A quarter-car run; a model damper becomes the look-up table of its peak-velocity diagram."""
+    body = VehicleSimulationCreate.model_validate({**request, "damper": {
+        k: v for k, v in request["damper"].items() if k != "parameters_used"}})
+    spec = body.damper
+    if spec.kind == "linear":
+        damper = vehicle.LinearDamper(coefficient_n_s_m=spec.coefficient_n_s_m)
+    elif spec.kind == "points":
+        damper = vehicle.CharacteristicDamper.from_points(spec.velocities_m_s, spec.compression_forces_n,
+                                                          spec.rebound_forces_n)
+    else:
+        physical = parse_damper(request["damper"]["parameters_used"])
+        series = PeakVelocitySeries(amplitudes_m=[spec.amplitude_m] * len(spec.velocities_m_s),
+                                    frequencies_hz=[v / (2 * math.pi * spec.amplitude_m) for v in spec.velocities_m_s],
+                                    steps_per_cycle=400)
+        pvp = peak_velocity_diagram(physical, spec.settings, series, spec.effects)
+        row = pack(physical, spec.settings, spec.effects)
+        damper = vehicle.CharacteristicDamper.from_peak_velocity_diagram(
+            pvp, knee_velocity_compression_m_s=knee_velocity_m_s(row, "compression"),
+            knee_velocity_rebound_m_s=knee_velocity_m_s(row, "rebound"))
+    result = vehicle.simulate_quarter_car(body.car, damper, body.excitation, body.duration_s, body.options)
+    summary = _plain({"metrics": dataclasses.asdict(result.metrics), "integration": dataclasses.asdict(result.integration),
+                      "damper": damper.model_dump(mode="json")})
+    return result.series.columns(), summary
 
 
 def _setup_sheet(request: dict) -> tuple[bytes, str, list]:

@@ -23,6 +23,7 @@ RESULT_LINKS = {
     "calibration": "/v1/calibrations/{id}",
     "design": "/v1/designs/{id}",
     "setup_sheet": "/v1/setup-sheets/{id}/result",
+    "vehicle": "/v1/vehicle-simulations/{id}/result",
 }
 
 

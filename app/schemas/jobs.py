@@ -63,7 +63,7 @@ class DamperUsed(BaseModel):
 
 class JobOut(BaseModel):
     id: str
-    kind: Literal["simulation", "sweep", "correlation", "calibration", "design", "setup_sheet"]
+    kind: Literal["simulation", "sweep", "correlation", "calibration", "design", "setup_sheet", "vehicle"]
     status: JobStatus
     progress: float = Field(description="Fraction done [-], 0 to 1.")
     created_at: datetime

@@ -52,6 +52,9 @@ OPERATIONS = {
     "getSetupSheetTemplate": "GET /v1/setup-sheets/template.xlsx",
     "createSetupSheet": "POST /v1/setup-sheets",
     "getSetupSheetResult": "GET /v1/setup-sheets/{job_id}/result",
+    "createVehicleSimulation": "POST /v1/vehicle-simulations",
+    "getVehicleSimulationResult": "GET /v1/vehicle-simulations/{job_id}/result",
+    "getVehicleSimulationFigure": "GET /v1/vehicle-simulations/{job_id}/figures/{name}.{fmt}",
 }
 PUBLIC_PATHS = {"/v1/health"}
 BEARER = "HTTPBearer"

@@ -1,0 +1,52 @@
+from __future__ import annotations
+
+from typing import Literal
+
+from fastapi import APIRouter, Request, Response, status
+from fastapi.concurrency import run_in_threadpool
+
+from app.vehicle.figures import PLOTS, render_vehicle_figure
+
+from ..deps import SettingsDep, TeamDep
+from ..errors import NotFound
+from ..schemas.jobs import JobOut
+from ..schemas.vehicle import VehicleSimulationCreate
+from ..storage import repo
+from ..vehicle_service import submit_vehicle_simulation
+from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
+from .jobs import accepted
+from .results import finished_job
+
+router = APIRouter(prefix="/v1/vehicle-simulations", tags=["vehicle"])
+MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
+
+
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation", response_model=JobOut,
+             summary="Queue a quarter-car run (eqs 2.1-2.2) with a linear or the model's characteristic damper")
+async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep):
+    return await accepted(settings, team, await run_in_threadpool(submit_vehicle_simulation, settings, team, body))
+
+
+def _output(settings, team: str, job_id: str):
+    with finished_job(settings, team, job_id, "vehicle") as (session, job):
+        out = repo.get_simulation_output(session, job.id)
+        return repo.unpack_arrays(out.arrays_npz), out.summary
+
+
+@router.get("/{job_id}/result", operation_id="getVehicleSimulationResult", responses=CSV_RESPONSES,
+            summary="Time series and metrics of a quarter-car run (JSON or CSV)")
+def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
+    series, summary = _output(settings, team, job_id)
+    if wants_csv(request, format):
+        return arrays_csv(series, summary["metrics"])
+    return json_response({"job_id": job_id, **summary, "series": series})
+
+
+@router.get("/{job_id}/figures/{name}.{fmt}", operation_id="getVehicleSimulationFigure",
+            responses={200: {"content": {"image/png": {}, "image/svg+xml": {}}}},
+            summary="Sprung displacement, acceleration, damper force or tyre load against time, PNG or SVG")
+def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep):
+    if name not in PLOTS:
+        raise NotFound(f"no figure {name!r}; there are {', '.join(PLOTS)}")
+    series, _ = _output(settings, team, job_id)
+    return Response(render_vehicle_figure(series, name, fmt), media_type=MEDIA[fmt])

@@ -1,0 +1,243 @@
+"""Inputs to the quarter car: forces on either mass and road profiles, each a pydantic model with a ``kind``.
+
+Every input turns into :class:`ExcitationSignals`: the functions of time the integrator calls, the times
+where they are discontinuous (the integration restarts there), road height jumps, the input's time
+scale (which bounds the integrator's step) and, for step inputs, the final values.
+
+Signs: forces on the masses positive up [N]; road height positive up [m]. A load transfer onto the
+corner (the thesis's 200 N and 300 N "applied to the sprung mass") pushes the body down, i.e. is a
+force of -200 N here; the response is the mirror image of +200 N.
+Every signal is right-continuous: a step at ``at_s`` has its new value at t = at_s.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+
+from ._strict import Strict
+from .iso8608 import RoadClass, sinusoid_profile
+
+Signal = Callable[[np.ndarray | float], np.ndarray]
+RoadSignal = Callable[[np.ndarray | float], tuple[np.ndarray, np.ndarray]]
+
+
+def _zero(t):
+    return np.zeros_like(np.asarray(t, dtype=float))
+
+
+def _flat_road(t):
+    z = np.zeros_like(np.asarray(t, dtype=float))
+    return z, z
+
+
+def _after(t, at_s: float) -> np.ndarray:
+    """1 from ``at_s`` on, 0 before (right-continuous Heaviside)."""
+    return np.where(np.asarray(t, dtype=float) >= at_s, 1.0, 0.0)
+
+
+@dataclass(frozen=True)
+class StepTarget:
+    """Constant values a step input holds from ``at_s`` on (the final value of the response follows)."""
+
+    at_s: float
+    sprung_force_n: float = 0.0
+    unsprung_force_n: float = 0.0
+    road_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class ExcitationSignals:
+    """An input as functions of time t [s] (scalar or array).
+
+    Attributes
+    ----------
+    sprung_force_n, unsprung_force_n : callable
+        External force on each mass, positive up [N].
+    road : callable
+        (z_road [m], z_road' [m/s]).
+    breakpoints_s : tuple of float
+        Times where a signal or its derivative jumps [s].
+    road_jumps_m : tuple of (float, float)
+        (time [s], height jump [m]) of ideal road steps; with tyre damping C_t the road velocity is a
+        Dirac impulse there, applied as a jump of the unsprung velocity by C_t dz / m_us.
+    time_scale_s : float or None
+        Shortest time scale of the input [s] (rise time, bump duration, period); None for ideal steps.
+    step : StepTarget or None
+        Set for step inputs (overshoot and settling time are defined for them).
+    """
+
+    sprung_force_n: Signal = _zero
+    unsprung_force_n: Signal = _zero
+    road: RoadSignal = _flat_road
+    breakpoints_s: tuple[float, ...] = ()
+    road_jumps_m: tuple[tuple[float, float], ...] = ()
+    time_scale_s: float | None = None
+    step: StepTarget | None = None
+
+
+class StepForce(Strict):
+    """A force step on the sprung mass (thesis section 2.1: 200 N; section 6.5: 300 N)."""
+
+    kind: Literal["step_force"] = "step_force"
+    force_n: float = Field(description="Force on the sprung mass from at_s on, positive up [N].")
+    at_s: NonNegativeFloat = Field(0.0, description="Time of the step [s].")
+
+    def signals(self) -> ExcitationSignals:
+        f, at = self.force_n, self.at_s
+        return ExcitationSignals(
+            sprung_force_n=lambda t: f * _after(t, at), breakpoints_s=(at,), step=StepTarget(at_s=at, sprung_force_n=f)
+        )
+
+
+class UnsprungStepForce(Strict):
+    """A force step on the unsprung mass (geometric load transfer through the links, section 2.1)."""
+
+    kind: Literal["unsprung_step_force"] = "unsprung_step_force"
+    force_n: float = Field(description="Force on the unsprung mass from at_s on, positive up [N].")
+    at_s: NonNegativeFloat = Field(0.0, description="Time of the step [s].")
+
+    def signals(self) -> ExcitationSignals:
+        f, at = self.force_n, self.at_s
+        return ExcitationSignals(
+            unsprung_force_n=lambda t: f * _after(t, at), breakpoints_s=(at,), step=StepTarget(at_s=at, unsprung_force_n=f)
+        )
+
+
+class RoadStep(Strict):
+    """A step in the road of ``height_m``; ideal (rise_time_s = 0) or a half-cosine ramp over rise_time_s."""
+
+    kind: Literal["road_step"] = "road_step"
+    height_m: float = Field(description="Step height, positive up [m].")
+    at_s: NonNegativeFloat = Field(0.0, description="Time the tyre reaches the step [s].")
+    rise_time_s: NonNegativeFloat = Field(
+        0.0, description="Duration of a half-cosine ramp [s]; 0 = ideal step (a C_t impulse if the tyre is damped)."
+    )
+
+    def signals(self) -> ExcitationSignals:
+        h, at, rise = self.height_m, self.at_s, self.rise_time_s
+        target = StepTarget(at_s=at, road_m=h)
+        if rise == 0.0:
+            return ExcitationSignals(
+                road=lambda t: (h * _after(t, at), _zero(t)), breakpoints_s=(at,), road_jumps_m=((at, h),), step=target
+            )
+
+        def road(t):
+            tau = np.clip((np.asarray(t, dtype=float) - at) / rise, 0.0, 1.0)
+            inside = (tau > 0.0) & (tau < 1.0)
+            return 0.5 * h * (1.0 - np.cos(np.pi * tau)), np.where(inside, 0.5 * h * np.pi / rise * np.sin(np.pi * tau), 0.0)
+
+        return ExcitationSignals(road=road, breakpoints_s=(at, at + rise), time_scale_s=rise, step=target)
+
+
+class RoadBump(Strict):
+    """A bump of ``height_m`` and ``length_m`` driven over at ``speed_m_s``.
+
+    ``half_sine``: z = h sin(pi s / L) (slope jumps at both ends); ``cosine``: z = h (1 - cos(2 pi s / L)) / 2
+    (smooth), s = distance travelled over the bump [m].
+    """
+
+    kind: Literal["road_bump"] = "road_bump"
+    height_m: float = Field(description="Bump height, positive up (negative = pothole) [m].")
+    length_m: PositiveFloat = Field(description="Bump length along the road [m].")
+    speed_m_s: PositiveFloat = Field(description="Vehicle speed [m/s].")
+    at_s: NonNegativeFloat = Field(0.0, description="Time the tyre reaches the bump [s].")
+    shape: Literal["half_sine", "cosine"] = Field("half_sine", description="Bump shape.")
+
+    @property
+    def duration_s(self) -> float:
+        """Time over the bump, L / v [s]."""
+        return self.length_m / self.speed_m_s
+
+    def signals(self) -> ExcitationSignals:
+        h, at, dur, half = self.height_m, self.at_s, self.duration_s, self.shape == "half_sine"
+
+        def road(t):
+            t = np.asarray(t, dtype=float)
+            tau = np.clip((t - at) / dur, 0.0, 1.0)
+            # On the bump from its start (right-continuous slope) to just before its end: flat road outside.
+            on = (t >= at) & (tau < 1.0)
+            if half:
+                return np.where(on, h * np.sin(np.pi * tau), 0.0), np.where(on, h * np.pi / dur * np.cos(np.pi * tau), 0.0)
+            return (
+                np.where(on, 0.5 * h * (1.0 - np.cos(2.0 * np.pi * tau)), 0.0),
+                np.where(on, h * np.pi / dur * np.sin(2.0 * np.pi * tau), 0.0),
+            )
+
+        return ExcitationSignals(road=road, breakpoints_s=(at, at + dur), time_scale_s=dur)
+
+
+class SineRoad(Strict):
+    """A sinusoidal road in time, z = A sin(2 pi f t), from t = 0."""
+
+    kind: Literal["sine_road"] = "sine_road"
+    amplitude_m: PositiveFloat = Field(description="Road amplitude A [m].")
+    frequency_hz: PositiveFloat = Field(description="Input frequency f [Hz] (vehicle speed / wavelength).")
+
+    def signals(self) -> ExcitationSignals:
+        a, w = self.amplitude_m, 2.0 * math.pi * self.frequency_hz
+
+        def road(t):
+            t = np.asarray(t, dtype=float)
+            return a * np.sin(w * t), a * w * np.cos(w * t)
+
+        return ExcitationSignals(road=road, time_scale_s=1.0 / self.frequency_hz)
+
+
+class Iso8608Road(Strict):
+    """A random road of an ISO 8608 class driven at ``speed_m_s`` (sum of sinusoids, see ``iso8608``).
+
+    The road is z(v t); its velocity is v dz/dx, differentiated analytically. The run starts at rest on
+    the road at z = 0, so the first second or so is a start-up transient (see SimulationOptions.metrics_start_s).
+    """
+
+    kind: Literal["iso8608_road"] = "iso8608_road"
+    road_class: RoadClass = Field(description="ISO 8608 class A (best) .. H (worst).")
+    speed_m_s: PositiveFloat = Field(description="Vehicle speed [m/s].")
+    seed: int = Field(0, ge=0, description="Seed of the random phases (numpy default_rng) [-].")
+    min_spatial_frequency_cycles_m: PositiveFloat = Field(
+        0.011, description="Lowest spatial frequency of the band [cycles/m] (ISO 8608 range 0.011 .. 2.83)."
+    )
+    max_spatial_frequency_cycles_m: PositiveFloat = Field(
+        2.83, description="Highest spatial frequency of the band [cycles/m]."
+    )
+    components: PositiveInt = Field(1000, le=20_000, description="Number of sinusoids (equal bins) [-].")
+    waviness: PositiveFloat = Field(2.0, description="Exponent w of G_d(n) = G_d(n0) (n/n0)^-w [-].")
+
+    @model_validator(mode="after")
+    def _band(self) -> Iso8608Road:
+        if self.max_spatial_frequency_cycles_m <= self.min_spatial_frequency_cycles_m:
+            raise ValueError("max_spatial_frequency_cycles_m must be above min_spatial_frequency_cycles_m")
+        return self
+
+    def profile(self):
+        """The road as a :class:`~app.vehicle.iso8608.SinusoidProfile` in distance."""
+        return sinusoid_profile(
+            self.road_class,
+            seed=self.seed,
+            min_spatial_frequency_cycles_m=self.min_spatial_frequency_cycles_m,
+            max_spatial_frequency_cycles_m=self.max_spatial_frequency_cycles_m,
+            components=self.components,
+            waviness=self.waviness,
+        )
+
+    def signals(self) -> ExcitationSignals:
+        profile, speed = self.profile(), self.speed_m_s
+
+        def road(t):
+            x = speed * t if isinstance(t, float) else speed * np.asarray(t, dtype=float)
+            z, slope = profile.height_and_slope(x)
+            return z, speed * slope
+
+        return ExcitationSignals(road=road, time_scale_s=1.0 / (self.max_spatial_frequency_cycles_m * speed))
+
+
+Excitation = Annotated[
+    StepForce | UnsprungStepForce | RoadStep | RoadBump | SineRoad | Iso8608Road, Field(discriminator="kind")
+]
+"""Any quarter-car input, told apart by ``kind``."""

@@ -1,0 +1,45 @@
+"""Quarter-car runs through the service: section 2.1's linear damper and section 6.5's model damper."""
+
+from __future__ import annotations
+
+import pytest
+
+from .test_api import wait
+
+CAR = {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
+       "tyre_stiffness_n_m": 120_000.0}
+
+
+@pytest.mark.parametrize(("coefficient", "ratio"), [(660.0, 0.3), (1530.0, 0.7), (2630.0, 1.2)])
+def test_section_2_1_linear_dampers(stack, coefficient, ratio):
+    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": coefficient},
+            "excitation": {"kind": "step_force", "force_n": -200.0}, "duration_s": 1.5}
+    with stack.client("vehicle") as client:
+        job = client.post("/v1/vehicle-simulations", json=body)
+        assert job.status_code == 202, job.text
+        done = wait(client, job.json()["id"], 60)
+        assert done["status"] == "succeeded", done
+        result = client.get(done["links"]["result"]).json()
+        figure = client.get(f"/v1/vehicle-simulations/{done['id']}/figures/displacement.png")
+    metrics = result["metrics"]
+    assert metrics["damping_ratio"] == pytest.approx(ratio, rel=0.01)
+    # steady state of a 200 N load: 200 / k + 200 / K_t down
+    assert metrics["final_z_sprung_m"] == pytest.approx(-(200 / 20_000 + 200 / 120_000), rel=1e-3)
+    assert len(result["series"]["t_s"]) == len(result["series"]["z_sprung_m"]) > 100
+    assert figure.status_code == 200 and figure.content.startswith(b"\x89PNG")
+
+
+def test_section_6_5_model_damper(stack):
+    body = {"car": CAR, "damper": {"kind": "model", "damper": {"preset": "cane-creek-double-barrel"},
+                                   "settings": {"ls_compression_clicks": 24, "ls_rebound_clicks": 24}},
+            "excitation": {"kind": "step_force", "force_n": -300.0}, "duration_s": 1.0}
+    with stack.client("vehicle") as client:
+        done = wait(client, client.post("/v1/vehicle-simulations", json=body).json()["id"], 60)
+        assert done["status"] == "succeeded", done
+        result = client.get(done["links"]["result"]).json()
+        as_csv = client.get(done["links"]["result"], params={"format": "csv"})
+    assert done["damper"]["preset"] == "cane-creek-double-barrel"
+    table = result["damper"]
+    assert table["compression_forces_n"][0] > 0 > table["rebound_forces_n"][0]
+    assert result["metrics"]["final_z_sprung_m"] == pytest.approx(-(300 / 20_000 + 300 / 120_000), rel=2e-2)
+    assert as_csv.status_code == 200 and "z_sprung_m" in as_csv.text
