@@ -10,8 +10,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from app.physics import AdjusterSettings, DamperInputError, Effects, SolverOptions, parse_damper
-from app.physics.paths import leaf_paths, set_paths
+from app.physics import AdjusterSettings, Effects, SolverOptions, parse_damper
+from app.physics.fitting import bounded_start, standard_errors
+from app.physics.paths import set_paths
 from app.physics.sweep import pack_configurations
 
 from .evaluate import peak_forces_n, point_motion, weighted_rms_n
@@ -95,16 +96,7 @@ def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Eff
                      bounds: dict[str, tuple[float, float]], options: SolverOptions | None = None) -> ValvingFit:
     """Valving parameters (dotted paths, SI) within bounds that best give the target (least squares
     on the weighted errors, started from the damper's own values clipped into the bounds)."""
-    known = set(leaf_paths(damper_data))
-    for path, (lo, hi) in bounds.items():
-        if path not in known:
-            raise DamperInputError(f"valving.{path}", path, "unknown parameter path")
-        if not lo < hi:
-            raise DamperInputError(f"valving.{path}", (lo, hi), "lower bound must be below upper bound")
-    paths = list(bounds)
-    lower = np.array([bounds[p][0] for p in paths])
-    upper = np.array([bounds[p][1] for p in paths])
-    start = np.clip([float(_get(damper_data, p)) for p in paths], lower, upper)
+    paths, lower, upper, _, start = bounded_start(damper_data, bounds, "valving")
     speeds, wanted, weights = target.velocities_m_s(), target.forces_n(), np.sqrt(target.weights())
     quasi_static = effects.model_copy(update={"inertia": False})
     motion = point_motion(speeds)
@@ -116,22 +108,8 @@ def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Eff
 
     fit = least_squares(lambda v: weights * (forces(v) - wanted), start, bounds=(lower, upper), x_scale="jac",
                         diff_step=1e-4, max_nfev=300)
-    m, n = fit.fun.size, len(paths)
-    errors: list[float | None] = [None] * n
-    if m > n:
-        try:
-            cov = 2 * fit.cost / (m - n) * np.linalg.inv(fit.jac.T @ fit.jac)
-            errors = [float(math.sqrt(c)) if c >= 0 else None for c in np.diag(cov)]
-        except np.linalg.LinAlgError:
-            pass
+    errors = standard_errors(fit)
     final = forces(fit.x)
     rms = float(weighted_rms_n(final[None, :], wanted, target.weights())[0])
     return ValvingFit(dict(zip(paths, map(float, fit.x))), dict(zip(paths, errors)), rms, final.tolist(),
                       int(fit.nfev), str(fit.message))
-
-
-def _get(data: dict, path: str):
-    node = data
-    for key in path.split("."):
-        node = node[int(key)] if isinstance(node, list) else node[key]
-    return node

@@ -19,9 +19,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from app.physics import AdjusterSettings, DamperInputError, Effects, MotionArrays, SolverOptions
+from app.physics import AdjusterSettings, Effects, MotionArrays, SolverOptions
 from app.physics.packing import pack
-from app.physics.paths import apply_damper_overrides, leaf_paths
+from app.physics.fitting import bounded_start, standard_errors
+from app.physics.paths import apply_damper_overrides
 from app.physics.solver import check_travel, solve_rows
 from app.physics import kernel
 
@@ -75,15 +76,6 @@ class CalibrationResult:
         }
 
 
-def _get(data: dict, path: str) -> float:
-    node: object = data
-    for key in path.split("."):
-        node = node[int(key)] if isinstance(node, list) else node[key]
-    if not isinstance(node, (int, float)) or isinstance(node, bool):
-        raise DamperInputError(f"parameters.{path}", node, "must be a numeric parameter to be fitted")
-    return float(node)
-
-
 def _decimate(case: CalibrationCase, max_samples: int) -> CalibrationCase:
     step = max(1, math.ceil(case.motion.steps / max_samples))
     m = case.motion
@@ -111,17 +103,7 @@ def calibrate(
 ) -> CalibrationResult:
     """Fit the parameters named in ``bounds`` (dotted path -> (lower, upper), SI) to all cases."""
     effects = effects or Effects()
-    known = set(leaf_paths(damper_data))
-    for path, (lower, upper) in bounds.items():
-        if path not in known:
-            raise DamperInputError(f"parameters.{path}", path, "unknown parameter path")
-        if not lower < upper:
-            raise DamperInputError(f"parameters.{path}", (lower, upper), "lower bound must be below upper bound")
-    paths = list(bounds)
-    lower = np.array([bounds[p][0] for p in paths])
-    upper = np.array([bounds[p][1] for p in paths])
-    initial = np.array([_get(damper_data, p) for p in paths])
-    start = np.clip(initial, lower, upper)
+    paths, lower, upper, initial, start = bounded_start(damper_data, bounds, "parameters")
     fit_cases = [_decimate(c, max_samples_per_case) for c in cases]
     weights = [1.0 / math.sqrt(c.motion.steps) for c in fit_cases]
 
@@ -138,7 +120,7 @@ def calibrate(
 
     fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4,
                         max_nfev=max_evaluations)
-    errors = _standard_errors(fit, len(paths))
+    errors = standard_errors(fit)
     fitted_data = with_values(fit.x)
     width = upper - lower
     parameters = [
@@ -159,19 +141,6 @@ def _metrics(data, case, effects, options, fit_offsets: bool) -> tuple[Metrics |
     model = model_force_n(data, case, effects, options)
     shift = float(np.mean(case.measured_net_force_n - model)) if fit_offsets else 0.0
     return error_metrics(case.measured_net_force_n - shift, model), shift
-
-
-def _standard_errors(fit, n_params: int) -> list[float | None]:
-    m = fit.fun.size
-    if m <= n_params:
-        return [None] * n_params
-    jtj = fit.jac.T @ fit.jac
-    s2 = 2.0 * fit.cost / (m - n_params)
-    try:
-        cov = s2 * np.linalg.inv(jtj)
-    except np.linalg.LinAlgError:
-        return [None] * n_params
-    return [float(math.sqrt(c)) if c >= 0 else None for c in np.diag(cov)]
 
 
 def _with(data: dict, values: dict[str, float]) -> dict:
