@@ -96,7 +96,12 @@ def _csv(content: bytes) -> Source:
         raise SheetError(f"the file has {len(lines)} lines; a setup sheet may have at most {MAX_ROWS}")
     first = next((line for line in lines if line.strip() and not line.lstrip().startswith(COMMENT)), "")
     delimiter = max([",", ";", "\t"], key=first.count) if first else ","
-    rows = [list(cells) for cells in csv.reader(io.StringIO(text), delimiter=delimiter)]
+    # A lone carriage return ends a line too (old Mac exports), not only inside the csv module's view.
+    reader = csv.reader(io.StringIO(text.replace("\r\n", "\n").replace("\r", "\n")), delimiter=delimiter)
+    try:
+        rows = [list(cells) for cells in reader]
+    except csv.Error as exc:
+        raise SheetError(f"not a readable CSV: {exc}", row=reader.line_num) from None
     rows = [[cell.strip() for cell in row] for row in rows]
     return Source("csv", Grid(_trimmed(rows), None, delimiter != ","), None)
 

@@ -378,3 +378,12 @@ def test_options_above_the_header_of_a_workbook_read_back_from_its_result():
     filled_in = _book(result)["Setups"]
     row = dict(zip([cell.value for cell in filled_in[2]], [cell.value for cell in filled_in[3]]))
     assert row["F_comp@0.1 m/s [kgf]"] * 9.80665 == pytest.approx(evaluate(sheet).setups[0].compression_force_n[2])
+
+
+def test_garbage_bytes_are_a_sheet_error_not_a_crash():
+    """Guards the fuzzer's find: random bytes with a lone carriage return made the csv module raise
+    its own error, which the service answered with 500 instead of 422."""
+    with pytest.raises(SheetError):
+        read_setup_sheet(b"\x9f\r9\x18\xd5\x9e\xf0\x13\xe6lG", "file")
+    with pytest.raises(SheetError):
+        read_setup_sheet(b'setup,damper\n"FL,cane\n', "file.csv")
