@@ -156,7 +156,7 @@ def wait_job(client: httpx.Client, job_id: str, timeout_s: float, long_poll_s: f
 def running_stack(workers: int):
     """A stack with the API and `workers` workers, all ready; stopped and removed on the way out."""
     with tempfile.TemporaryDirectory(prefix="bench-service-") as tmp:
-        stack, cleanup = make_stack(Path(tmp), "sqlite", **STACK_SETTINGS)
+        stack, cleanup = make_stack(Path(tmp), os.environ.get("BENCH_DATABASE", "sqlite"), **STACK_SETTINGS)
         try:
             stack.start_api()
             for _ in range(workers):
