@@ -26,10 +26,11 @@ SHORT = {"damper": {"preset": PRESET},
 
 @pytest.fixture
 def lone_stack(tmp_path, request):
-    """A stack of its own (API + one worker) whose worker the test may kill."""
-    attempts = getattr(request, "param", 2)
-    stack, cleanup = make_stack(tmp_path, TASK_MAX_ATTEMPTS=str(attempts), SWEEP_CHUNK_CONFIGURATIONS="100000",
-                                MAX_SWEEP_STEP_SOLVES="100000000")
+    """A stack of its own (API + one worker) whose worker the test may kill; ``request.param``
+    holds extra settings (indirect parametrisation)."""
+    extra = getattr(request, "param", {})
+    stack, cleanup = make_stack(tmp_path, **{"TASK_MAX_ATTEMPTS": "2", "SWEEP_CHUNK_CONFIGURATIONS": "100000",
+                                             "MAX_SWEEP_STEP_SOLVES": "100000000", **extra})
     try:
         stack.start_api()
         stack.start_worker()
@@ -59,7 +60,7 @@ def test_worker_killed_mid_job_is_retried_and_completes(lone_stack):
     assert [row["index"] for row in rows] == list(range(15_625))
 
 
-@pytest.mark.parametrize("lone_stack", [1], indirect=True)
+@pytest.mark.parametrize("lone_stack", [{"TASK_MAX_ATTEMPTS": "1"}], indirect=True)
 def test_worker_killed_with_no_attempt_left_fails_with_a_reason(lone_stack):
     with lone_stack.client() as client:
         job_id = client.post("/v1/sweeps", json=LONG_SWEEP).json()["id"]
@@ -162,23 +163,9 @@ def test_jobs_queued_when_redis_restarts_are_dispatched_again(redis_stack):
     assert job["status"] == "succeeded"
 
 
-@pytest.fixture
-def impatient_stack(tmp_path):
-    """A stack whose tasks may run for one second only."""
-    stack, cleanup = make_stack(tmp_path, JOB_TIMEOUT_S="1", SWEEP_CHUNK_CONFIGURATIONS="100000",
-                                MAX_SWEEP_STEP_SOLVES="100000000")
-    try:
-        stack.start_api()
-        stack.start_worker()
-        stack.wait_ready(1)
-        yield stack
-    finally:
-        stack.stop()
-        cleanup()
-
-
-def test_a_task_past_its_timeout_fails_with_a_reason(impatient_stack):
-    with impatient_stack.client() as client:
+@pytest.mark.parametrize("lone_stack", [{"JOB_TIMEOUT_S": "1"}], indirect=True)
+def test_a_task_past_its_timeout_fails_with_a_reason(lone_stack):
+    with lone_stack.client() as client:
         job_id = client.post("/v1/sweeps", json=LONG_SWEEP).json()["id"]
         job = client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()
         quick = client.post("/v1/simulations", json=SHORT).json()["id"]
