@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import Depends, Request
+from fastapi import Depends, Query, Request
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from .config import Settings
@@ -36,3 +36,5 @@ def current_team(
 
 
 TeamDep = Annotated[str, Depends(current_team)]
+Limit = Annotated[int, Query(ge=1, le=500, description="Page size [-].")]
+Offset = Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")]

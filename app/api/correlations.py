@@ -1,15 +1,15 @@
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Literal
 
-from fastapi import APIRouter, Query, Response, status
+from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import HTMLResponse
 
 from app.dyno.figures import FIGURES, render_figure
 from app.dyno.report import render_report
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import Limit, Offset, SettingsDep, TeamDep
 from ..dyno_service import submit_correlation
 from ..errors import NotFound
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
@@ -36,8 +36,8 @@ def list_correlations(
     settings: SettingsDep,
     damper_id: str | None = None,
     dyno_file_id: str | None = None,
-    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
-    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+    limit: Limit = 100,
+    offset: Offset = 0,
 ) -> CorrelationList:
     with session_scope(settings.database_url, write=False) as session:
         rows = repo.list_correlations(session, team, damper_id, dyno_file_id, limit, offset)

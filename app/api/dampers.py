@@ -4,7 +4,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Query, Response, status
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import Limit, Offset, SettingsDep, TeamDep
 from ..errors import NotFound
 from ..schemas.dampers import DamperCreate, DamperList, DamperOut, DamperSummary, DamperUpdate
 from ..storage import repo
@@ -32,8 +32,8 @@ def create_damper(body: DamperCreate, team: TeamDep, settings: SettingsDep, resp
 def list_dampers(
     team: TeamDep,
     settings: SettingsDep,
-    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
-    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+    limit: Limit = 100,
+    offset: Offset = 0,
 ) -> DamperList:
     with session_scope(settings.database_url, write=False) as session:
         items = [DamperSummary.model_validate(d, from_attributes=True)

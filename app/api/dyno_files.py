@@ -2,10 +2,10 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, File, Form, Query, Response, UploadFile, status
+from fastapi import APIRouter, File, Form, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import Limit, Offset, SettingsDep, TeamDep
 from ..dyno_service import upload_dyno_file
 from ..errors import NotFound
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
@@ -51,8 +51,8 @@ async def upload(
 def list_files(
     team: TeamDep,
     settings: SettingsDep,
-    limit: Annotated[int, Query(ge=1, le=500, description="Page size [-].")] = 100,
-    offset: Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")] = 0,
+    limit: Limit = 100,
+    offset: Offset = 0,
 ) -> DynoFileList:
     with session_scope(settings.database_url, write=False) as session:
         items = [DynoFileSummary.model_validate(r, from_attributes=True)
