@@ -6,7 +6,7 @@ from __future__ import annotations
 from app.design.search import grid_size, settings_grid
 from app.physics import DamperInputError
 from app.physics.packing import pack
-from app.physics.paths import leaf_paths
+from app.physics.fitting import bounded_start
 
 from .config import Settings
 from .errors import LimitExceeded
@@ -27,12 +27,7 @@ def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> str:
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
-        known = set(leaf_paths(data))
-        for path, bounds in body.valving.items():
-            if path not in known:
-                raise DamperInputError(f"valving.{path}", path, "unknown parameter path")
-            if not bounds.lower < bounds.upper:
-                raise DamperInputError(f"valving.{path}", [bounds.lower, bounds.upper], "lower must be below upper")
+        bounded_start(data, {p: (b.lower, b.upper) for p, b in body.valving.items()}, "valving")
         chunks: list[tuple[int, int]] = []
         grid = None
         if body.adjusters is not None:

@@ -3,11 +3,11 @@ naming its line and column and nothing is stored), and the correlation and calib
 
 from __future__ import annotations
 
-from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
-from app.dyno.pipeline import measured_run, read
+from app.dyno.pipeline import read
 from app.physics.packing import pack
-from app.physics.paths import leaf_paths
+from app.physics.fitting import bounded_start
+from app.physics.tables import json_ready
 
 from .config import Settings
 from .errors import Conflict, NotFound, PayloadTooLarge
@@ -32,18 +32,12 @@ def upload_dyno_file(settings: Settings, team_id: str, filename: str, content: b
     summary = {
         "kind": log.kind,
         "samples": log.samples,
-        "detected": _plain(log.detected),
+        "detected": json_ready(log.detected),
         "metadata": log.metadata,
         "characterisation": characterisation.to_dict() if characterisation else None,
     }
     with session_scope(settings.database_url) as session:
         return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
-
-
-def _plain(value):
-    from app.physics.tables import json_ready
-
-    return json_ready(value)
 
 
 def _dyno_file(session, team_id: str, file_id: str):
@@ -83,14 +77,7 @@ def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate
 def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> str:
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        known = set(leaf_paths(data))
-        from app.physics import DamperInputError
-
-        for path, bounds in body.parameters.items():
-            if path not in known:
-                raise DamperInputError(f"parameters.{path}", path, "unknown parameter path")
-            if not bounds.lower < bounds.upper:
-                raise DamperInputError(f"parameters.{path}", [bounds.lower, bounds.upper], "lower must be below upper")
+        bounded_start(data, {p: (b.lower, b.upper) for p, b in body.parameters.items()}, "parameters")
         cases = []
         for i, case in enumerate(body.cases):
             row = _dyno_file(session, team_id, case.dyno_file_id)
@@ -109,5 +96,3 @@ def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
     return job_id
 
-
-__all__ = ["upload_dyno_file", "submit_correlation", "submit_calibration", "measured_run", "CharacterisationError"]

@@ -53,3 +53,16 @@ def test_design_of_valving_within_bounds(stack):
     assert best["overrides"]["valves.compression.pressure_area_m2"] == pytest.approx(
         data["valves"]["compression"]["pressure_area_m2"], rel=1e-4)
     assert refused.status_code == 409  # an inline damper has no versions to add to
+
+
+def test_design_and_calibration_refuse_unknown_or_inverted_bounds(stack):
+    target = target_of(load_preset(PRESET), AdjusterSettings())
+    with stack.client("design") as client:
+        unknown = client.post("/v1/designs", json={"damper": {"preset": PRESET}, "target": target.model_dump(),
+                                                   "valving": {"valves.compression.spring_stifness_n_m":
+                                                               {"lower": 1.0, "upper": 2.0}}})
+        inverted = client.post("/v1/calibrations", json={
+            "damper": {"preset": PRESET}, "cases": [{"dyno_file_id": "nope"}],
+            "parameters": {"friction_compression_n": {"lower": 50.0, "upper": 10.0}}})
+    assert unknown.status_code == 422 and unknown.json()["field"] == "valving.valves.compression.spring_stifness_n_m"
+    assert inverted.status_code == 422 and inverted.json()["field"] == "parameters.friction_compression_n"
