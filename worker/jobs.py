@@ -58,6 +58,7 @@ def run_task(task_id: str) -> str:
             raise
     try:
         with session_scope(settings.database_url) as session:
+            repo.lock_job(session, job.id)
             task = session.get(Task, task_id)
             kinds.save(session, kind, task.job_id, job.team_id, request, start, outcome)
             if not repo.finish_task(session, task):

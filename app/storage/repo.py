@@ -173,8 +173,20 @@ def most_attempts(session: Session, job_id: str) -> int:
     return int(session.scalar(select(func.coalesce(func.max(Task.attempts), 0)).where(Task.job_id == job_id)))
 
 
+def lock_job(session: Session, job_id: str) -> None:
+    """Take the job's row lock first: every transaction that changes a job and its tasks locks
+    the job before its tasks, so a cancel and a worker finishing a task cannot deadlock
+    (PostgreSQL; SQLite's writers are serialised already)."""
+    session.execute(select(Job.id).where(Job.id == job_id).with_for_update())
+
+
+def job_of_task(tid: str) -> str:
+    return tid.rsplit("_", 1)[0]
+
+
 def claim_task(session: Session, tid: str) -> Task | None:
     """Mark a queued task running; None when it was canceled, finished or taken meanwhile."""
+    lock_job(session, job_of_task(tid))
     now = utc_now()
     claimed = session.execute(
         update(Task)
@@ -200,8 +212,9 @@ def beat(session: Session, tid: str, progress: float | None = None) -> bool:
 
 def finish_task(session: Session, task: Task) -> bool:
     """Mark the task succeeded and count it toward its job, in the caller's transaction (which
-    also holds the results). False when the task was canceled or reaped meanwhile: the caller
-    must then roll back so no result of it is ever visible."""
+    also holds the results, and which must have called :func:`lock_job` before writing them).
+    False when the task was canceled or reaped meanwhile: the caller must then roll back so no
+    result of it is ever visible."""
     now = utc_now()
     if not session.execute(
         update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=SUCCEEDED, finished_at=now,
@@ -225,6 +238,7 @@ def finish_task(session: Session, task: Task) -> bool:
 
 def fail_task(session: Session, task: Task, error: dict) -> None:
     """The task failed for good: its job fails with the task's error, other tasks are canceled."""
+    lock_job(session, task.job_id)
     now = utc_now()
     session.execute(
         update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=FAILED, finished_at=now,
@@ -235,6 +249,7 @@ def fail_task(session: Session, task: Task, error: dict) -> None:
 
 def cancel_job(session: Session, job: Job) -> bool:
     """Cancel a queued or running job; False when it had already ended."""
+    lock_job(session, job.id)
     return _end_job(session, job.id, CANCELED, None)
 
 
@@ -257,9 +272,11 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
     """Tasks whose worker went silent: requeue those with attempts left (returned, to be put on
     the queue again), fail the rest with a reason the user can read."""
     cutoff = utc_now() - silence
-    lost = list(session.scalars(select(Task).where(Task.status == RUNNING, Task.heartbeat_at < cutoff)))
+    lost = list(session.scalars(select(Task).where(Task.status == RUNNING, Task.heartbeat_at < cutoff)
+                                .order_by(Task.job_id, Task.index)))  # one lock order for every reaper
     requeue = []
     for task in lost:
+        lock_job(session, task.job_id)
         if task.attempts < max_attempts:
             moved = session.execute(
                 update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)

@@ -221,3 +221,16 @@ def test_a_solve_that_does_not_converge_fails_its_job_with_step_and_residual(sta
     assert abs(error["residual_m3_s"]) > error["tolerance_m3_s"] > 0
     assert f"step {error['step']}" in error["detail"]
     assert result.status_code == 409
+
+
+def test_cancels_racing_the_workers_never_fail(stack):
+    """Guards a PostgreSQL deadlock CI found: a cancel locked the job then its tasks while a worker
+    finishing a task locked the task then the job. Both now take the job's lock first."""
+    vary = {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4]}
+    with stack.client() as client:
+        for _ in range(6):
+            job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION, "vary": vary})
+            client.get(f"/v1/jobs/{job_id}", params={"wait": 0.05})
+            response = client.delete(f"/v1/jobs/{job_id}")
+            assert response.status_code in (200, 409), response.text
+            assert wait(client, job_id, 30)["status"] in ("canceled", "succeeded")
