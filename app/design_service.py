@@ -13,6 +13,7 @@ from .errors import LimitExceeded
 from .schemas.design import DesignCreate
 from .storage import repo
 from .storage.db import session_scope
+from .storage.models import Job
 from .submissions import configuration, enqueue_or_withdraw, resolve_damper
 from .version import MODEL_VERSION
 
@@ -20,7 +21,7 @@ VALVING_TASK = -1
 """``start`` of the task that runs the valving optimisation."""
 
 
-def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> str:
+def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> Job:
     if body.adjusters is None and not body.valving:
         raise DamperInputError("adjusters", None, "search the adjusters, optimise valving, or both")
     with session_scope(settings.database_url) as session:
@@ -48,6 +49,6 @@ def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> str:
         }
         job = repo.create_job(session, team_id=team_id, kind="design", request=request,
                               model_version=MODEL_VERSION, chunks=chunks, **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
-    return job_id
+    return job

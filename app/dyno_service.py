@@ -14,6 +14,7 @@ from .errors import Conflict, NotFound, PayloadTooLarge
 from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
 from .storage.db import session_scope
+from .storage.models import Job
 from .submissions import configuration, enqueue_or_withdraw, resolve_damper
 from .version import MODEL_VERSION
 
@@ -50,7 +51,7 @@ def _dyno_file(session, team_id: str, file_id: str):
     return row
 
 
-def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> str:
+def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> Job:
     with session_scope(settings.database_url) as session:
         row = _dyno_file(session, team_id, body.dyno_file_id)
         data, provenance = resolve_damper(session, team_id, body.damper)
@@ -69,12 +70,12 @@ def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate
         }
         job = repo.create_job(session, team_id=team_id, kind="correlation", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job_id
+    return job
 
 
-def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> str:
+def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> Job:
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
         bounded_start(data, {p: (b.lower, b.upper) for p, b in body.parameters.items()}, "parameters")
@@ -92,7 +93,7 @@ def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate
         }
         job = repo.create_job(session, team_id=team_id, kind="calibration", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job_id
+    return job
 

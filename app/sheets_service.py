@@ -12,6 +12,7 @@ from .config import Settings
 from .errors import PayloadTooLarge
 from .storage import repo
 from .storage.db import session_scope
+from .storage.models import Job
 from .submissions import enqueue_or_withdraw
 from .version import MODEL_VERSION
 
@@ -37,7 +38,7 @@ def team_resolver(session, team_id: str, used: dict[str, dict]):
     return resolve
 
 
-def submit_setup_sheet(settings: Settings, team_id: str, filename: str, content: bytes) -> str:
+def submit_setup_sheet(settings: Settings, team_id: str, filename: str, content: bytes) -> Job:
     if len(content) > settings.max_body_bytes:
         raise PayloadTooLarge(f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes",
                               limit="MAX_BODY_BYTES")
@@ -50,6 +51,6 @@ def submit_setup_sheet(settings: Settings, team_id: str, filename: str, content:
         }
         job = repo.create_job(session, team_id=team_id, kind="setup_sheet", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)])
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job_id
+    return job

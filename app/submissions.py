@@ -17,6 +17,7 @@ from .errors import LimitExceeded, NotFound
 from .schemas.jobs import DamperRef, SimulationCreate, SweepCreate
 from .storage import repo
 from .storage.db import session_scope
+from .storage.models import Job
 from .version import MODEL_VERSION
 
 
@@ -44,7 +45,7 @@ def _check_steps(settings: Settings, steps: int) -> None:
         )
 
 
-def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> str:
+def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> Job:
     with session_scope(settings.database_url) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
@@ -55,12 +56,12 @@ def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) 
         request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
         job = repo.create_job(session, team_id=team_id, kind="simulation", request=request,
                               model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job_id
+    return job
 
 
-def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
+def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> Job:
     spec = parse_sweep_spec({"vary": body.vary, "mode": body.mode})
     count = configuration_count(spec)
     if count > settings.max_sweep_configurations:
@@ -85,9 +86,9 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> str:
         chunks = [(a, min(a + size, count)) for a in range(0, count, size)]
         job = repo.create_job(session, team_id=team_id, kind="sweep", request=request,
                               model_version=MODEL_VERSION, chunks=chunks, **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
-    return job_id
+    return job
 
 
 def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):

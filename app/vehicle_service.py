@@ -9,11 +9,12 @@ from .config import Settings
 from .schemas.vehicle import ModelDamperIn, VehicleSimulationCreate
 from .storage import repo
 from .storage.db import session_scope
+from .storage.models import Job
 from .submissions import configuration, enqueue_or_withdraw, resolve_damper
 from .version import MODEL_VERSION
 
 
-def submit_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> str:
+def submit_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> Job:
     with session_scope(settings.database_url) as session:
         request = body.model_dump(mode="json")
         provenance: dict = {}
@@ -29,6 +30,6 @@ def submit_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSim
             request["damper"]["parameters_used"] = damper.model_dump(mode="json")
         job = repo.create_job(session, team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION,
                               chunks=[(0, 1)], **provenance)
-        job_id = job.id
+        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
     enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job_id
+    return job

@@ -27,27 +27,30 @@ RESULT_LINKS = {
 }
 
 
+def job_out(job, progress: float, attempts: int) -> JobOut:
+    return JobOut(
+        id=job.id, kind=job.kind, status=job.status, progress=progress, created_at=job.created_at,
+        started_at=job.started_at, finished_at=job.finished_at, error=job.error,
+        damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
+        model_version=job.model_version, tasks=job.task_count, attempts=attempts,
+        links={"self": f"/v1/jobs/{job.id}", "result": RESULT_LINKS[job.kind].format(id=job.id)},
+    )
+
+
 def job_view(settings, team_id: str, job_id: str) -> JobOut:
     with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)
         if job is None:
             raise NotFound(f"no job {job_id}")
-        result = RESULT_LINKS[job.kind].format(id=job.id)
-        return JobOut(
-            id=job.id, kind=job.kind, status=job.status, progress=repo.job_progress(session, job),
-            created_at=job.created_at, started_at=job.started_at, finished_at=job.finished_at, error=job.error,
-            damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
-            model_version=job.model_version, tasks=job.task_count, attempts=repo.most_attempts(session, job.id),
-            links={"self": f"/v1/jobs/{job.id}", "result": result},
-        )
+        return job_out(job, repo.job_progress(session, job), repo.most_attempts(session, job.id))
 
 
-async def accepted(settings, team_id: str, job_id: str):
-    """202 Accepted with the job's view and its Location."""
+async def accepted(settings, team_id: str, job):
+    """202 Accepted with the job as it was submitted (queued) and its Location; no second read."""
     from .formats import json_response
 
-    view = await run_in_threadpool(job_view, settings, team_id, job_id)
-    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job_id}"})
+    view = job_out(job, 0.0, 0)
+    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job.id}"})
 
 
 @router.get("/{job_id}", operation_id="getJob", summary="Status, progress and error of a job")

@@ -32,8 +32,8 @@ def template(_team: TeamDep) -> Response:
 async def create_setup_sheet(team: TeamDep, settings: SettingsDep,
                              file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):
     content = await file.read(settings.max_body_bytes + 1)
-    job_id = await run_in_threadpool(submit_setup_sheet, settings, team, file.filename or "sheet.csv", content)
-    return await accepted(settings, team, job_id)
+    job = await run_in_threadpool(submit_setup_sheet, settings, team, file.filename or "sheet.csv", content)
+    return await accepted(settings, team, job)
 
 
 @router.get("/{job_id}/result", operation_id="getSetupSheetResult", responses=SHEET_RESPONSES,

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, PositiveFloat
+from pydantic import Field, PositiveFloat, model_validator
 
 from app.physics import AdjusterSettings, Effects
 from app.vehicle import Excitation, QuarterCar
@@ -24,6 +24,16 @@ class PointsDamperIn(Strict):
     velocities_m_s: list[PositiveFloat] = Field(min_length=1, max_length=200, description="Damper speeds [m/s].")
     compression_forces_n: list[float] = Field(min_length=1, max_length=200, description="Forces [N], >= 0.")
     rebound_forces_n: list[float] = Field(min_length=1, max_length=200, description="Forces [N], <= 0.")
+
+    @model_validator(mode="after")
+    def _a_characteristic(self) -> PointsDamperIn:
+        from app.vehicle import CharacteristicDamper
+
+        sizes = {len(self.velocities_m_s), len(self.compression_forces_n), len(self.rebound_forces_n)}
+        if len(sizes) != 1:
+            raise ValueError("velocities_m_s, compression_forces_n and rebound_forces_n need one value per speed")
+        CharacteristicDamper.from_points(self.velocities_m_s, self.compression_forces_n, self.rebound_forces_n)
+        return self
 
 
 class ModelDamperIn(Strict):

@@ -6,6 +6,7 @@ strategy is driven by Hypothesis directly."""
 
 from __future__ import annotations
 
+import requests
 import schemathesis
 from hypothesis import HealthCheck, given, settings
 from schemathesis.checks import not_a_server_error
@@ -30,5 +31,7 @@ def test_no_server_error_on_any_generated_request(stack):
         def no_server_error(case):
             response = case.call(headers=headers, timeout=60)
             case.validate_response(response, checks=[not_a_server_error])
+            if response.status_code == 202:  # a generated job may be heavy: do not leave it to the workers
+                requests.delete(f"{stack.base_url}/v1/jobs/{response.json()['id']}", headers=headers, timeout=60)
 
         no_server_error()

@@ -43,3 +43,18 @@ def test_section_6_5_model_damper(stack):
     assert table["compression_forces_n"][0] > 0 > table["rebound_forces_n"][0]
     assert result["metrics"]["final_z_sprung_m"] == pytest.approx(-(300 / 20_000 + 300 / 120_000), rel=2e-2)
     assert as_csv.status_code == 200 and "z_sprung_m" in as_csv.text
+
+
+def test_a_bad_characteristic_is_refused_at_submission(stack):
+    """Guards two fuzzer finds: a table of unequal lengths crashed (500) and one with negative
+    compression forces was accepted, then failed on the worker."""
+    base = {"car": CAR, "excitation": {"kind": "step_force", "force_n": -200.0}, "duration_s": 0.5}
+    with stack.client("vehicle") as client:
+        uneven = client.post("/v1/vehicle-simulations", json={**base, "damper": {
+            "kind": "points", "velocities_m_s": [0.1, 0.2], "compression_forces_n": [100.0],
+            "rebound_forces_n": [-80.0, -120.0]}})
+        wrong_sign = client.post("/v1/vehicle-simulations", json={**base, "damper": {
+            "kind": "points", "velocities_m_s": [0.1, 0.2], "compression_forces_n": [-100.0, 150.0],
+            "rebound_forces_n": [-80.0, -120.0]}})
+    assert uneven.status_code == 422 and "one value per speed" in uneven.text
+    assert wrong_sign.status_code == 422
