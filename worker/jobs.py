@@ -15,6 +15,7 @@ from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.physics import ConvergenceError, DamperInputError
 from app.problems import problem
+from app.vehicle import VehicleIntegrationError
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Job, Task
@@ -42,6 +43,11 @@ def run_task(task_id: str) -> str:
             outcome = kinds.compute(settings, kind, request, start, stop, job.team_id)
         except ConvergenceError as exc:
             return _fail(settings, task_id, _not_converged(exc, start))
+        except VehicleIntegrationError as exc:
+            return _fail(settings, task_id, problem(
+                422, "not-converged", "The quarter-car integration did not converge", str(exc),
+                time_s=exc.time_s, segment=exc.segment, steps=exc.steps, method=exc.method, rtol=exc.rtol,
+                atol=exc.atol))
         except sheets.SheetError as exc:
             return _fail(settings, task_id, problem(422, "invalid-setup-sheet", "The setup sheet cannot be used",
                                                     str(exc), **exc.to_dict()))

@@ -1,9 +1,12 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field
+
+
+T = TypeVar("T")
 
 
 class Strict(BaseModel):
@@ -20,6 +23,14 @@ class Problem(BaseModel):
     instance: str | None = None
     field: str | None = Field(None, description="Dotted path of the offending input, when there is one.")
     errors: list[dict[str, Any]] | None = Field(None, description="Every validation error with its field path.")
+
+
+class Page(BaseModel, Generic[T]):
+    """One page of a list: the items, and the paging that produced it."""
+
+    items: list[T]
+    limit: int = Field(description="Page size [-].")
+    offset: int = Field(description="Items skipped [-].")
 
 
 class Timestamps(BaseModel):

@@ -6,7 +6,7 @@ from pydantic import BaseModel, Field, model_validator
 
 from app.physics import DamperParameters
 
-from .common import Strict
+from .common import Page, Strict
 
 
 class DamperCreate(Strict):
@@ -45,10 +45,8 @@ class DamperSummary(BaseModel):
     updated_at: datetime
 
 
-class DamperList(BaseModel):
-    items: list[DamperSummary]
-    limit: int = Field(description="Page size [-].")
-    offset: int = Field(description="Items skipped [-].")
+class DamperList(Page[DamperSummary]):
+    """A page of the team's dampers."""
 
 
 class PresetSummary(BaseModel):

@@ -7,7 +7,7 @@ from pydantic import BaseModel, Field
 
 from app.physics import AdjusterSettings, Effects, SolverOptions
 
-from .common import Strict
+from .common import Page, Strict
 from .jobs import DamperRef
 
 
@@ -32,10 +32,8 @@ class DynoFileSummary(BaseModel):
     created_at: datetime
 
 
-class DynoFileList(BaseModel):
-    items: list[DynoFileSummary]
-    limit: int = Field(description="Page size [-].")
-    offset: int = Field(description="Items skipped [-].")
+class DynoFileList(Page[DynoFileSummary]):
+    """A page of the team's dyno files."""
 
 
 class CorrelationCreate(Strict):
@@ -58,10 +56,8 @@ class CorrelationSummary(BaseModel):
     rmse_n: float | None = Field(None, description="Overall RMSE of force [N].")
 
 
-class CorrelationList(BaseModel):
-    items: list[CorrelationSummary]
-    limit: int = Field(description="Page size [-].")
-    offset: int = Field(description="Items skipped [-].")
+class CorrelationList(Page[CorrelationSummary]):
+    """A page of the team's correlations."""
 
 
 class Bounds(Strict):
