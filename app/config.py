@@ -36,6 +36,10 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(10_000_000, gt=0, description="Largest request body [bytes].")
     max_upload_bytes: int = Field(100_000_000, gt=0, description="Largest dyno file upload [bytes].")
     long_poll_max_s: float = Field(60.0, gt=0, description="Longest ?wait= of GET /v1/jobs/{id} [s].")
+    api_key_cache_s: float = Field(
+        10.0, ge=0, description="How long the API trusts a key it has checked [s]; a revoked key stops within it."
+    )
+    submit_batch_max: int = Field(256, ge=1, description="Most submits the API writes in one transaction [-].")
 
 
 @lru_cache

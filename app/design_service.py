@@ -13,18 +13,18 @@ from .errors import LimitExceeded
 from .schemas.design import DesignCreate
 from .storage import repo
 from .storage.db import session_scope
-from .storage.models import Job
-from .submissions import configuration, enqueue_or_withdraw, resolve_damper
+from .storage.repo import NewJob
+from .submissions import configuration, resolve_damper
 from .version import MODEL_VERSION
 
 VALVING_TASK = -1
 """``start`` of the task that runs the valving optimisation."""
 
 
-def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> Job:
+def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJob:
     if body.adjusters is None and not body.valving:
         raise DamperInputError("adjusters", None, "search the adjusters, optimise valving, or both")
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
@@ -47,8 +47,5 @@ def submit_design(settings: Settings, team_id: str, body: DesignCreate) -> Job:
             "grid": grid, "valving": {p: [b.lower, b.upper] for p, b in body.valving.items()},
             "top": body.top, "solver": body.solver.model_dump(mode="json"),
         }
-        job = repo.create_job(session, team_id=team_id, kind="design", request=request,
-                              model_version=MODEL_VERSION, chunks=chunks, **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
-    return job
+        return NewJob(team_id=team_id, kind="design", request=request, model_version=MODEL_VERSION,
+                      chunks=chunks, **provenance)

@@ -14,8 +14,8 @@ from .errors import Conflict, NotFound, PayloadTooLarge
 from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
 from .storage.db import session_scope
-from .storage.models import Job
-from .submissions import configuration, enqueue_or_withdraw, resolve_damper
+from .storage.repo import NewJob
+from .submissions import configuration, resolve_damper
 from .version import MODEL_VERSION
 
 
@@ -51,8 +51,8 @@ def _dyno_file(session, team_id: str, file_id: str):
     return row
 
 
-def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> Job:
-    with session_scope(settings.database_url) as session:
+def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> NewJob:
+    with session_scope(settings.database_url, write=False) as session:
         row = _dyno_file(session, team_id, body.dyno_file_id)
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
@@ -68,15 +68,12 @@ def submit_correlation(settings: Settings, team_id: str, body: CorrelationCreate
             "effects": effects.model_dump(mode="json"), "segment": body.segment,
             "solver": body.solver.model_dump(mode="json"),
         }
-        job = repo.create_job(session, team_id=team_id, kind="correlation", request=request,
-                              model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job
+        return NewJob(team_id=team_id, kind="correlation", request=request, model_version=MODEL_VERSION,
+                      chunks=[(0, 1)], **provenance)
 
 
-def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> Job:
-    with session_scope(settings.database_url) as session:
+def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> NewJob:
+    with session_scope(settings.database_url, write=False) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
         bounded_start(data, {p: (b.lower, b.upper) for p, b in body.parameters.items()}, "parameters")
         cases = []
@@ -91,9 +88,6 @@ def submit_calibration(settings: Settings, team_id: str, body: CalibrationCreate
             "parameters": {p: [b.lower, b.upper] for p, b in body.parameters.items()},
             "solver": body.solver.model_dump(mode="json"), "save_as_new_version": body.save_as_new_version,
         }
-        job = repo.create_job(session, team_id=team_id, kind="calibration", request=request,
-                              model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job
+        return NewJob(team_id=team_id, kind="calibration", request=request, model_version=MODEL_VERSION,
+                      chunks=[(0, 1)], **provenance)
 

@@ -12,8 +12,7 @@ from .config import Settings
 from .errors import PayloadTooLarge
 from .storage import repo
 from .storage.db import session_scope
-from .storage.models import Job
-from .submissions import enqueue_or_withdraw
+from .storage.repo import NewJob
 from .version import MODEL_VERSION
 
 
@@ -38,19 +37,16 @@ def team_resolver(session, team_id: str, used: dict[str, dict]):
     return resolve
 
 
-def submit_setup_sheet(settings: Settings, team_id: str, filename: str, content: bytes) -> Job:
+def prepare_setup_sheet(settings: Settings, team_id: str, filename: str, content: bytes) -> NewJob:
     if len(content) > settings.max_body_bytes:
         raise PayloadTooLarge(f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes",
                               limit="MAX_BODY_BYTES")
     used: dict[str, dict] = {}
-    with session_scope(settings.database_url) as session:
+    with session_scope(settings.database_url, write=False) as session:
         sheet = read_setup_sheet(content, filename, team_resolver(session, team_id, used))
         request = {
             "filename": filename, "content_b64": base64.b64encode(content).decode(), "dampers": used,
             "setups": len(sheet.rows),
         }
-        job = repo.create_job(session, team_id=team_id, kind="setup_sheet", request=request,
-                              model_version=MODEL_VERSION, chunks=[(0, 1)])
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job
+        return NewJob(team_id=team_id, kind="setup_sheet", request=request, model_version=MODEL_VERSION,
+                      chunks=[(0, 1)])

@@ -1,23 +1,26 @@
-"""From a validated request to a stored, queued job: resolve the damper, check the physics inputs
-and the limits, write the job and its tasks, then put the tasks on the queue."""
+"""From a validated request to a job ready to be accepted: resolve the damper, check the physics
+inputs and the limits, and build the job's rows. `app.job_writer` stores and queues it."""
 
 from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from sqlalchemy.orm import Session
 
 from app.physics import DamperInputError, load_preset, preset_data
+from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.solver import check_travel
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
-from . import queue
 from .config import Settings
 from .errors import LimitExceeded, NotFound
 from .schemas.jobs import DamperRef, SimulationCreate, SweepCreate
 from .storage import repo
 from .storage.db import session_scope
-from .storage.models import Job
+from .storage.repo import NewJob
 from .version import MODEL_VERSION
 
 
@@ -45,23 +48,36 @@ def _check_steps(settings: Settings, steps: int) -> None:
         )
 
 
-def submit_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> Job:
-    with session_scope(settings.database_url) as session:
+def needs_database(ref: DamperRef) -> bool:
+    """Whether resolving the damper reads the database (a saved damper) or not (preset, inline)."""
+    return ref.id is not None
+
+
+def prepare_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> NewJob:
+    """Cheap enough to run on the event loop when `needs_database(body.damper)` is false."""
+    with read_scope(settings, body.damper) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
-        arrays = body.motion.sample()
-        _check_steps(settings, arrays.steps)
-        check_travel(damper, arrays)
-        pack(damper, adjusters, effects)  # checks the settings against the adjusters
-        request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
-        job = repo.create_job(session, team_id=team_id, kind="simulation", request=request,
-                              model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job
+    damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
+    arrays = body.motion.sample()
+    _check_steps(settings, arrays.steps)
+    check_travel(damper, arrays)
+    pack(damper, adjusters, effects)  # checks the settings against the adjusters
+    request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
+    return NewJob(team_id=team_id, kind="simulation", request=request, model_version=MODEL_VERSION,
+                  chunks=[(0, 1)], **provenance)
 
 
-def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> Job:
+@contextmanager
+def read_scope(settings: Settings, ref: DamperRef) -> Iterator[Session | None]:
+    """A read-only session when the damper is a saved one, else none at all."""
+    if not needs_database(ref):
+        yield None
+        return
+    with session_scope(settings.database_url, write=False) as session:
+        yield session
+
+
+def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob:
     spec = parse_sweep_spec({"vary": body.vary, "mode": body.mode})
     count = configuration_count(spec)
     if count > settings.max_sweep_configurations:
@@ -76,19 +92,16 @@ def submit_sweep(settings: Settings, team_id: str, body: SweepCreate) -> Job:
             f"the sweep needs {count * steps} step-solves; the limit MAX_SWEEP_STEP_SOLVES is "
             f"{settings.max_sweep_step_solves}", limit="MAX_SWEEP_STEP_SOLVES", value=count * steps,
         )
-    with session_scope(settings.database_url) as session:
+    with read_scope(settings, body.damper) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
-        check_travel(damper, body.motion.sample())
-        _check_first_configuration(data, adjusters, effects, spec)
-        request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
-        size = settings.sweep_chunk_configurations
-        chunks = [(a, min(a + size, count)) for a in range(0, count, size)]
-        job = repo.create_job(session, team_id=team_id, kind="sweep", request=request,
-                              model_version=MODEL_VERSION, chunks=chunks, **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, i) for i in range(len(chunks))])
-    return job
+    damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
+    check_travel(damper, body.motion.sample())
+    _check_first_configuration(data, adjusters, effects, spec)
+    request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
+    size = settings.sweep_chunk_configurations
+    chunks = [(a, min(a + size, count)) for a in range(0, count, size)]
+    return NewJob(team_id=team_id, kind="sweep", request=request, model_version=MODEL_VERSION, chunks=chunks,
+                  **provenance)
 
 
 def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):
@@ -107,8 +120,9 @@ def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict
 
 def _inputs(damper, adjusters, effects, body, **extra) -> dict:
     """The fully resolved inputs a job stores: enough to solve it again exactly."""
+    preset = body.damper.preset
     return {
-        "damper": damper.model_dump(mode="json"),
+        "damper": preset_dump(preset) if preset and damper is load_preset(preset) else damper.model_dump(mode="json"),
         "settings": adjusters.model_dump(mode="json"),
         "motion": body.motion.model_dump(mode="json"),
         "effects": effects.model_dump(mode="json"),
@@ -126,13 +140,3 @@ def _check_first_configuration(data, adjusters, effects, spec: SweepSpec) -> Non
         pack(damper, adj, eff)
     except DamperInputError as exc:
         raise DamperInputError(f"vary: {exc.field}", exc.value, exc.constraint) from exc
-
-
-def enqueue_or_withdraw(settings: Settings, job_id: str, task_ids: list[str]) -> None:
-    """A job whose tasks cannot be queued was never accepted: remove it, then answer 503."""
-    try:
-        queue.enqueue_tasks(settings, task_ids)
-    except Exception:
-        with session_scope(settings.database_url) as session:
-            repo.delete_job(session, job_id)
-        raise

@@ -9,13 +9,13 @@ from .config import Settings
 from .schemas.vehicle import ModelDamperIn, VehicleSimulationCreate
 from .storage import repo
 from .storage.db import session_scope
-from .storage.models import Job
-from .submissions import configuration, enqueue_or_withdraw, resolve_damper
+from .storage.repo import NewJob
+from .submissions import configuration, resolve_damper
 from .version import MODEL_VERSION
 
 
-def submit_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> Job:
-    with session_scope(settings.database_url) as session:
+def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> NewJob:
+    with session_scope(settings.database_url, write=False) as session:
         request = body.model_dump(mode="json")
         provenance: dict = {}
         if isinstance(body.damper, ModelDamperIn):
@@ -28,8 +28,5 @@ def submit_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSim
                 raise DamperInputError("damper.amplitude_m", travel,
                                        f"must be within half the stroke ({damper.stroke_m / 2:g} m)")
             request["damper"]["parameters_used"] = damper.model_dump(mode="json")
-        job = repo.create_job(session, team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION,
-                              chunks=[(0, 1)], **provenance)
-        job_id = job.id  # the row stays readable after the session: expire_on_commit is off
-    enqueue_or_withdraw(settings, job_id, [repo.task_id(job_id, 0)])
-    return job
+        return NewJob(team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION,
+                      chunks=[(0, 1)], **provenance)

@@ -40,6 +40,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from app.config import Settings  # noqa: E402
+from bench import load  # noqa: E402
 from tests.service.live import REDIS_URL, make_stack, redis_reachable  # noqa: E402
 
 PRESET = "cane-creek-double-barrel"
@@ -180,46 +181,12 @@ def stack_pids(stack) -> dict[str, int]:
 # ------------------------------------------------------------------ (1) submit latency
 
 
-async def _submit_load(base_url: str, key: str, requests: int, clients: int, timeout_s: float) -> dict:
-    """`clients` concurrent clients sending `requests` POST /v1/simulations in all."""
-    limits = httpx.Limits(max_connections=clients + 10, max_keepalive_connections=clients + 10)
-    latencies: list[float] = []
-    ids: list[str] = []
-    errors: Counter = Counter()
-    in_flight = [0, 0]  # now, most
-    todo = iter(range(requests))
-
-    async with httpx.AsyncClient(base_url=base_url, headers={"Authorization": f"Bearer {key}"}, limits=limits,
-                                 timeout=30.0) as client:
-
-        async def one_client() -> None:
-            for _ in todo:
-                in_flight[0] += 1
-                in_flight[1] = max(in_flight)
-                start = time.perf_counter()
-                try:
-                    response = await client.post("/v1/simulations", json=SIMULATION)
-                except httpx.HTTPError as exc:
-                    errors[type(exc).__name__] += 1
-                    continue
-                finally:
-                    in_flight[0] -= 1
-                elapsed = time.perf_counter() - start
-                if response.status_code == 202:
-                    latencies.append(elapsed)
-                    ids.append(response.json()["id"])
-                else:
-                    errors[f"HTTP {response.status_code}"] += 1
-
-        cpu0, start = time.process_time(), time.perf_counter()
-        try:
-            await asyncio.wait_for(asyncio.gather(*(one_client() for _ in range(clients))), timeout_s)
-        except TimeoutError:
-            errors[f"stopped after {timeout_s:.0f} s"] += 1
-        wall = time.perf_counter() - start
-        client_cpu = time.process_time() - cpu0
-    return {"latencies": latencies, "ids": ids, "errors": errors, "wall_s": wall, "client_cpu_s": client_cpu,
-            "most_in_flight": in_flight[1]}
+def _submit_load(base_url: str, key: str, requests: int, clients: int, timeout_s: float) -> dict:
+    """`clients` concurrent clients sending `requests` POST /v1/simulations in all (bench/load.py)."""
+    request = load.post_request(base_url, "/v1/simulations", key, SIMULATION)
+    run = asyncio.run(load.closed_loop(base_url, request, requests, clients, timeout_s))
+    return {"latencies": run.latencies_s, "ids": run.ids, "errors": run.errors, "wall_s": run.wall_s,
+            "client_cpu_s": run.client_cpu_s, "most_in_flight": run.most_in_flight}
 
 
 def bench_latency(stack) -> None:
@@ -239,9 +206,9 @@ def bench_latency(stack) -> None:
     print(f"(1) reference, 1 client one request at a time ({SEQUENTIAL_REQUESTS} requests, {workers} workers "
           f"busy with them): p50 {percentile_ms(sequential, 50):.1f} ms, p99 {percentile_ms(sequential, 99):.1f} ms")
 
-    warm = asyncio.run(_submit_load(stack.base_url, key, LATENCY_WARMUP, LATENCY_CLIENTS, LATENCY_TIMEOUT_S))
+    warm = _submit_load(stack.base_url, key, LATENCY_WARMUP, LATENCY_CLIENTS, LATENCY_TIMEOUT_S)
     before = {name: cpu_s(pid) for name, pid in pids.items()}
-    run = asyncio.run(_submit_load(stack.base_url, key, LATENCY_REQUESTS, LATENCY_CLIENTS, LATENCY_TIMEOUT_S))
+    run = _submit_load(stack.base_url, key, LATENCY_REQUESTS, LATENCY_CLIENTS, LATENCY_TIMEOUT_S)
     after = {name: cpu_s(pid) for name, pid in pids.items()}
     last_submit = time.monotonic()
     lat, n_ok = run["latencies"], len(run["latencies"])

@@ -20,6 +20,7 @@ from app.config import get_settings
 from app.physics import SineMotion, load_preset, simulate
 from app.queue import queue
 from app.reaper import Reaper
+from app.storage.db import start_checkpointer
 
 
 RECONNECT_S = 1.0
@@ -39,6 +40,7 @@ def main() -> None:
     q = queue(settings)
     reaper = Reaper(settings)
     reaper.start()
+    checkpointer = start_checkpointer(settings.database_url)
     name = f"damper-{socket.gethostname()}-{os.getpid()}"
     try:
         while True:
@@ -51,6 +53,8 @@ def main() -> None:
                 time.sleep(RECONNECT_S)
     finally:
         reaper.stop()
+        if checkpointer:
+            checkpointer.stop()
 
 
 if __name__ == "__main__":

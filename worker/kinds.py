@@ -37,7 +37,7 @@ from app.storage.models import Job
 
 def compute(settings: Settings, kind: str, request: dict, start: int, stop: int, team_id: str):
     if kind == "simulation":
-        return _simulation(request)
+        return repo.packed_output(*_simulation(request))
     if kind == "sweep":
         return _sweep_chunk(request, start, stop)
     if kind == "correlation":
@@ -47,7 +47,7 @@ def compute(settings: Settings, kind: str, request: dict, start: int, stop: int,
     if kind == "setup_sheet":
         return _setup_sheet(request)
     if kind == "vehicle":
-        return _vehicle(request)
+        return repo.packed_output(*_vehicle(request))
     return _calibration(settings, request, team_id)
 
 

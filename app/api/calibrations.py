@@ -3,8 +3,8 @@ from __future__ import annotations
 from fastapi import APIRouter, status
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import SettingsDep, TeamDep
-from ..dyno_service import submit_calibration
+from ..deps import SettingsDep, TeamDep, WriterDep
+from ..dyno_service import prepare_calibration
 from ..schemas.dyno import CalibrationCreate
 from ..schemas.jobs import JobOut
 from ..storage import repo
@@ -17,8 +17,9 @@ router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCalibration", response_model=JobOut,
              summary="Queue a fit of damper parameters to several dyno files at once (least squares)")
-async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_calibration, settings, team, body))
+async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep,
+                             writer: WriterDep):
+    return await accepted(writer, await run_in_threadpool(prepare_calibration, settings, team, body))
 
 
 @router.get("/{job_id}", operation_id="getCalibration",

@@ -9,8 +9,8 @@ from fastapi.responses import HTMLResponse
 from app.dyno.figures import FIGURES, render_figure
 from app.dyno.report import render_report
 
-from ..deps import Limit, Offset, SettingsDep, TeamDep
-from ..dyno_service import submit_correlation
+from ..deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
+from ..dyno_service import prepare_correlation
 from ..errors import NotFound
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
@@ -26,8 +26,9 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation", response_model=JobOut,
              summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
-async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_correlation, settings, team, body))
+async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep,
+                             writer: WriterDep):
+    return await accepted(writer, await run_in_threadpool(prepare_correlation, settings, team, body))
 
 
 @router.get("", operation_id="listCorrelations", summary="The team's correlations, by damper or dyno file")

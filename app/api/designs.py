@@ -8,8 +8,8 @@ from fastapi.concurrency import run_in_threadpool
 from app.physics import AdjusterSettings
 from app.physics.paths import set_paths, split_overrides
 
-from ..deps import SettingsDep, TeamDep
-from ..design_service import submit_design
+from ..deps import SettingsDep, TeamDep, WriterDep
+from ..design_service import prepare_design
 from ..errors import Conflict, NotFound
 from ..schemas.design import DesignCreate
 from ..schemas.dampers import DamperOut
@@ -25,8 +25,9 @@ router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createDesign", response_model=JobOut,
              summary="Queue a search for settings and/or valving that give a target peak-velocity curve")
-async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_design, settings, team, body))
+async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep,
+                        writer: WriterDep):
+    return await accepted(writer, await run_in_threadpool(prepare_design, settings, team, body))
 
 
 @router.get("/{job_id}", operation_id="getDesign",

@@ -4,14 +4,16 @@ import asyncio
 import time
 from typing import Annotated
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Response
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import SettingsDep, TeamDep
 from ..errors import Conflict, NotFound
+from ..job_writer import JobWriter
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
 from ..storage.db import session_scope
+from ..storage.repo import NewJob
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
@@ -45,12 +47,12 @@ def job_view(settings, team_id: str, job_id: str) -> JobOut:
         return job_out(job, repo.job_progress(session, job), repo.most_attempts(session, job.id))
 
 
-async def accepted(settings, team_id: str, job):
-    """202 Accepted with the job as it was submitted (queued) and its Location; no second read."""
-    from .formats import json_response
-
-    view = job_out(job, 0.0, 0)
-    return json_response(view.model_dump(mode="json"), 202, {"Location": f"/v1/jobs/{job.id}"})
+async def accepted(writer: JobWriter, job: NewJob) -> Response:
+    """Store and queue the job (with whatever other submits are waiting: `app.job_writer`), then
+    202 Accepted with the job as it was submitted (queued) and its Location; no second read."""
+    await writer.accept(job)
+    return Response(job_out(job, 0.0, 0).model_dump_json(), 202, {"Location": f"/v1/jobs/{job.id}"},
+                    media_type="application/json")
 
 
 @router.get("/{job_id}", operation_id="getJob", summary="Status, progress and error of a job")

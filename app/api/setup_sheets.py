@@ -7,9 +7,9 @@ from fastapi.concurrency import run_in_threadpool
 
 from app.sheets import template_xlsx
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import SettingsDep, TeamDep, WriterDep
 from ..schemas.jobs import JobOut
-from ..sheets_service import submit_setup_sheet
+from ..sheets_service import prepare_setup_sheet
 from ..storage import repo
 from .formats import FormatQuery, json_response
 from .jobs import accepted
@@ -29,11 +29,11 @@ def template(_team: TeamDep) -> Response:
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", response_model=JobOut,
              summary="Queue a setup sheet (CSV or XLSX): one row per setup, forces back in the same sheet")
-async def create_setup_sheet(team: TeamDep, settings: SettingsDep,
+async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: WriterDep,
                              file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):
     content = await file.read(settings.max_body_bytes + 1)
-    job = await run_in_threadpool(submit_setup_sheet, settings, team, file.filename or "sheet.csv", content)
-    return await accepted(settings, team, job)
+    job = await run_in_threadpool(prepare_setup_sheet, settings, team, file.filename or "sheet.csv", content)
+    return await accepted(writer, job)
 
 
 @router.get("/{job_id}/result", operation_id="getSetupSheetResult", responses=SHEET_RESPONSES,

@@ -3,10 +3,10 @@ from __future__ import annotations
 from fastapi import APIRouter, Request, status
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import SettingsDep, TeamDep, WriterDep
 from ..schemas.jobs import JobOut, SimulationCreate
 from ..storage import repo
-from ..submissions import submit_simulation
+from ..submissions import needs_database, prepare_simulation
 from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
@@ -16,8 +16,13 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
              summary="Queue a solve of one damper over one motion", response_model=JobOut)
-async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_simulation, settings, team, body))
+async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep,
+                            writer: WriterDep):
+    if needs_database(body.damper):
+        job = await run_in_threadpool(prepare_simulation, settings, team, body)
+    else:  # a preset or inline damper: a fraction of a millisecond, cheaper than a thread hop
+        job = prepare_simulation(settings, team, body)
+    return await accepted(writer, job)
 
 
 @router.get("/{job_id}/result", operation_id="getSimulationResult", responses=CSV_RESPONSES,

@@ -11,11 +11,11 @@ from app.physics import SineMotion, SolverOptions, simulate
 from app.physics.parameters import AdjusterSettings, Effects
 from app.physics.paths import apply_overrides
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import NotFound
 from ..schemas.jobs import JobOut, SweepCreate
 from ..storage import repo
-from ..submissions import submit_sweep
+from ..submissions import prepare_sweep
 from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
 from .jobs import accepted
 from .results import finished_job
@@ -26,8 +26,9 @@ _solve_lock = threading.Lock()
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", response_model=JobOut,
              summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers")
-async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_sweep, settings, team, body))
+async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep,
+                       writer: WriterDep):
+    return await accepted(writer, await run_in_threadpool(prepare_sweep, settings, team, body))
 
 
 @router.get("/{job_id}/result", operation_id="getSweepResult", responses=CSV_RESPONSES,

@@ -7,12 +7,12 @@ from fastapi.concurrency import run_in_threadpool
 
 from app.vehicle.figures import PLOTS, render_vehicle_figure
 
-from ..deps import SettingsDep, TeamDep
+from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import NotFound
 from ..schemas.jobs import JobOut
 from ..schemas.vehicle import VehicleSimulationCreate
 from ..storage import repo
-from ..vehicle_service import submit_vehicle_simulation
+from ..vehicle_service import prepare_vehicle_simulation
 from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
@@ -23,8 +23,9 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation", response_model=JobOut,
              summary="Queue a quarter-car run (eqs 2.1-2.2) with a linear or the model's characteristic damper")
-async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep):
-    return await accepted(settings, team, await run_in_threadpool(submit_vehicle_simulation, settings, team, body))
+async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep,
+                                    writer: WriterDep):
+    return await accepted(writer, await run_in_threadpool(prepare_vehicle_simulation, settings, team, body))
 
 
 def _output(settings, team: str, job_id: str):

@@ -6,17 +6,34 @@ A deferred transaction that reads and then writes can fail at once with "databas
 another connection wrote in between (SQLite does not retry a snapshot upgrade), and its retries
 back off up to 100 ms; taking the lock first makes writers queue instead. Read-only scopes stay
 deferred so that reads never wait for writers. PostgreSQL needs none of this.
+
+SQLite's own wait for a busy write lock is a sleep that grows (1, 2, 5, 10, 15 ... 100 ms): a
+writer that finds the lock taken by a 1 ms transaction often sleeps 5-20 ms. So write scopes on a
+SQLite file first take an exclusive flock on a side file (`<db>.writelock`), which the kernel hands
+to the next waiter the moment it is released; SQLite then finds its lock free. A process that dies
+holding it loses it with its descriptors.
+
+SQLite checkpoints the WAL into the database file inside the commit that fills it past 1000
+pages, so one commit in every few dozen took tens of milliseconds while holding the writer lock.
+Automatic checkpoints are off; every API and worker process runs a `Checkpointer` thread that
+checkpoints passively (never waiting for readers or writers) every CHECKPOINT_INTERVAL_S.
 """
 
 from __future__ import annotations
 
+import fcntl
+import logging
+import os
+import threading
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from functools import lru_cache
 from pathlib import Path
 
 from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.orm import Session, sessionmaker
+
+log = logging.getLogger(__name__)
 
 
 @lru_cache(maxsize=16)
@@ -34,6 +51,7 @@ def get_engine(url: str, write: bool = True) -> Engine:
         cursor.execute("PRAGMA journal_mode=WAL")
         cursor.execute("PRAGMA busy_timeout=30000")
         cursor.execute("PRAGMA foreign_keys=ON")
+        cursor.execute("PRAGMA wal_autocheckpoint=0")  # the Checkpointer does it, outside the writer lock
         cursor.close()
 
     @event.listens_for(engine, "begin")
@@ -48,10 +66,91 @@ def _server_engine(url: str) -> Engine:
     return create_engine(url, pool_pre_ping=True, pool_size=10, max_overflow=20)
 
 
-def _ensure_sqlite_folder(url: str) -> None:
+def _sqlite_file(url: str) -> str | None:
     path = url.split("///", 1)[-1]
-    if path and path != ":memory:":
+    return path if url.startswith("sqlite") and path and path != ":memory:" else None
+
+
+def _ensure_sqlite_folder(url: str) -> None:
+    path = _sqlite_file(url)
+    if path:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
+
+
+class WriterLock:
+    """An exclusive flock over the writers of one SQLite file, across threads and processes;
+    re-entrant within a thread (each thread has its own descriptor, so threads exclude each other)."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+        self._local = threading.local()
+
+    @contextmanager
+    def held(self) -> Iterator[None]:
+        local = self._local
+        depth = getattr(local, "depth", 0)
+        if depth == 0:
+            if getattr(local, "fd", None) is None:
+                local.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+            fcntl.flock(local.fd, fcntl.LOCK_EX)
+        local.depth = depth + 1
+        try:
+            yield
+        finally:
+            local.depth -= 1
+            if local.depth == 0:
+                fcntl.flock(local.fd, fcntl.LOCK_UN)
+
+
+@lru_cache(maxsize=16)
+def writer_lock(url: str) -> WriterLock | None:
+    path = _sqlite_file(url)
+    if path is None:
+        return None
+    _ensure_sqlite_folder(url)
+    return WriterLock(path + ".writelock")
+
+
+CHECKPOINT_INTERVAL_S = 1.0
+
+
+class Checkpointer(threading.Thread):
+    """Copies the WAL of a SQLite file into the database every CHECKPOINT_INTERVAL_S (PASSIVE)."""
+
+    def __init__(self, url: str, interval_s: float = CHECKPOINT_INTERVAL_S) -> None:
+        super().__init__(name="sqlite-checkpointer", daemon=True)
+        self.url, self.interval_s = url, interval_s
+        self.stopping = threading.Event()
+
+    def run(self) -> None:
+        while not self.stopping.wait(self.interval_s):
+            self.checkpoint()
+
+    def checkpoint(self) -> tuple[int, int, int] | None:
+        """(busy, WAL frames, frames checkpointed) as SQLite reports them; None if it failed."""
+        try:
+            connection = get_engine(self.url, False).raw_connection()  # outside any transaction
+            try:
+                return tuple(connection.cursor().execute("PRAGMA wal_checkpoint(PASSIVE)").fetchone())
+            finally:
+                connection.close()
+        except Exception as exc:  # a missed checkpoint is made up by the next one
+            log.warning("WAL checkpoint of %s failed: %s", self.url, exc)
+            return None
+
+    def stop(self) -> None:
+        self.stopping.set()
+        self.join(5.0)
+        self.checkpoint()
+
+
+def start_checkpointer(url: str) -> Checkpointer | None:
+    """A running Checkpointer for a SQLite file; None for a server database."""
+    if _sqlite_file(url) is None:
+        return None
+    checkpointer = Checkpointer(url)
+    checkpointer.start()
+    return checkpointer
 
 
 @lru_cache(maxsize=16)
@@ -63,12 +162,14 @@ def _factory(url: str, write: bool) -> sessionmaker[Session]:
 def session_scope(url: str, *, write: bool = True) -> Iterator[Session]:
     """A session whose transaction commits on success and rolls back on any error. Pass
     ``write=False`` for a scope that only reads."""
-    session = _factory(url, write)()
-    try:
-        yield session
-        session.commit()
-    except BaseException:
-        session.rollback()
-        raise
-    finally:
-        session.close()
+    lock = writer_lock(url) if write else None
+    with lock.held() if lock else nullcontext():
+        session = _factory(url, write)()
+        try:
+            yield session
+            session.commit()
+        except BaseException:
+            session.rollback()
+            raise
+        finally:
+            session.close()

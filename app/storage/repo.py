@@ -10,7 +10,8 @@ from __future__ import annotations
 import hashlib
 import io
 import secrets
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 
 import numpy as np
@@ -21,7 +22,7 @@ from ..problems import problem
 from .models import (
     ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DesignCandidate, DynoFile, Job,
     SheetOutput, SimulationOutput, SweepRun,
-    Task, Team, utc_now,
+    Task, Team, new_id, utc_now,
 )
 
 QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded", "failed", "canceled"
@@ -113,42 +114,62 @@ def task_id(job_id: str, index: int) -> str:
     return f"{job_id}_{index}"
 
 
-def create_job(
-    session: Session,
-    *,
-    team_id: str,
-    kind: str,
-    request: dict,
-    model_version: str,
-    chunks: list[tuple[int, int]],
-    damper_id: str | None = None,
-    damper_version: int | None = None,
-    preset: str | None = None,
-) -> Job:
-    job = Job(
-        team_id=team_id,
-        kind=kind,
-        status=QUEUED,
-        request=request,
-        model_version=model_version,
-        task_count=len(chunks),
-        damper_id=damper_id,
-        damper_version=damper_version,
-        preset=preset,
-    )
-    session.add(job)
-    session.flush()
-    session.add_all(
-        Task(id=task_id(job.id, i), job_id=job.id, index=i, start=a, stop=b, status=QUEUED)
-        for i, (a, b) in enumerate(chunks)
-    )
-    return job
+@dataclass
+class NewJob:
+    """A job accepted for writing: its row and its tasks' rows, built without a session so that
+    many can be written in one transaction (the API's group commit, `app.job_writer`). Its
+    attributes read like a stored `Job`'s, so the 202 answer is built from it without a re-read."""
+
+    team_id: str
+    kind: str
+    request: dict
+    model_version: str
+    chunks: list[tuple[int, int]]
+    damper_id: str | None = None
+    damper_version: int | None = None
+    preset: str | None = None
+    id: str = field(default_factory=new_id)
+    created_at: datetime = field(default_factory=utc_now)
+    status: str = QUEUED
+    started_at: None = None
+    finished_at: None = None
+    error: None = None
+
+    @property
+    def task_count(self) -> int:
+        return len(self.chunks)
+
+    @property
+    def task_ids(self) -> list[str]:
+        return [task_id(self.id, i) for i in range(len(self.chunks))]
+
+    def job_row(self) -> dict:
+        return {
+            "id": self.id, "team_id": self.team_id, "kind": self.kind, "status": QUEUED, "request": self.request,
+            "damper_id": self.damper_id, "damper_version": self.damper_version, "preset": self.preset,
+            "model_version": self.model_version, "task_count": self.task_count, "tasks_done": 0,
+            "created_at": self.created_at,
+        }
+
+    def task_rows(self) -> list[dict]:
+        return [
+            {"id": task_id(self.id, i), "job_id": self.id, "index": i, "start": a, "stop": b, "status": QUEUED,
+             "attempts": 0, "progress": 0.0}
+            for i, (a, b) in enumerate(self.chunks)
+        ]
 
 
-def delete_job(session: Session, job_id: str) -> None:
-    """Remove a job that was never accepted (its tasks could not be queued)."""
-    session.execute(delete(Task).where(Task.job_id == job_id))
-    session.execute(delete(Job).where(Job.id == job_id))
+def insert_jobs(session: Session, jobs: Sequence[NewJob]) -> None:
+    """Every job and task row in two executemany INSERTs (Core: the ORM's bulk path costs more)."""
+    connection = session.connection()
+    connection.execute(Job.__table__.insert(), [job.job_row() for job in jobs])
+    connection.execute(Task.__table__.insert(), [row for job in jobs for row in job.task_rows()])
+
+
+def delete_jobs(session: Session, job_ids: Sequence[str]) -> None:
+    """Remove jobs that were never accepted (their tasks could not be queued)."""
+    session.execute(delete(Task).where(Task.job_id.in_(job_ids)))
+    session.execute(delete(Job).where(Job.id.in_(job_ids)))
 
 
 def get_job(session: Session, team_id: str, job_id: str) -> Job | None:
@@ -312,9 +333,14 @@ def unpack_arrays(blob: bytes) -> dict[str, np.ndarray]:
         return {name: data[name] for name in data.files}
 
 
-def save_simulation_output(session: Session, job_id: str, arrays: dict[str, np.ndarray], summary: dict) -> None:
-    steps = int(next(iter(arrays.values())).shape[0])
-    session.add(SimulationOutput(job_id=job_id, steps=steps, arrays_npz=pack_arrays(arrays), summary=summary))
+def packed_output(arrays: dict[str, np.ndarray], summary: dict) -> tuple[bytes, int, dict]:
+    """(compressed arrays, steps, summary): compressed before the write transaction, which the
+    compression (milliseconds) would otherwise hold open."""
+    return pack_arrays(arrays), int(next(iter(arrays.values())).shape[0]), summary
+
+
+def save_simulation_output(session: Session, job_id: str, arrays_npz: bytes, steps: int, summary: dict) -> None:
+    session.add(SimulationOutput(job_id=job_id, steps=steps, arrays_npz=arrays_npz, summary=summary))
 
 
 def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | None:
