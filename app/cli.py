@@ -30,6 +30,10 @@ def _service_parser() -> argparse.ArgumentParser:
     create = keys.add_parser("create", help="print a new API key for a team, alone on its last line")
     create.add_argument("--team", required=True, help="team name (created if new)")
     create.set_defaults(run=_keys_create)
+    revoke = keys.add_parser("revoke", help="revoke a key (the API stops taking it within API_KEY_CACHE_S)")
+    revoke.add_argument("key", help="the key, or its first 12 characters as `keys list` shows them")
+    revoke.set_defaults(run=_keys_revoke)
+    keys.add_parser("list", help="every key: prefix, team, created, revoked").set_defaults(run=_keys_list)
     spec = commands.add_parser("openapi", help="OpenAPI document").add_subparsers(dest="action", required=True)
     write = spec.add_parser("write", help="write the OpenAPI document")
     write.add_argument("--output", default="openapi/openapi.json")
@@ -55,6 +59,32 @@ def _keys_create(args) -> int:
         key = repo.create_api_key(session, args.team)
     print(f"new API key for team {args.team!r} (shown once; only its hash is stored):")
     print(key)
+    return 0
+
+
+def _keys_revoke(args) -> int:
+    from app.config import get_settings
+    from app.storage import repo
+    from app.storage.db import session_scope
+
+    with session_scope(get_settings().database_url) as session:
+        revoked = repo.revoke_api_key(session, args.key)
+    if revoked == 0:
+        print(f"damper: no live key starts with {args.key[:12]!r}", file=sys.stderr)
+        return 2
+    print(f"revoked {revoked} key(s) starting with {args.key[:12]!r}")
+    return 0
+
+
+def _keys_list(args) -> int:
+    from app.config import get_settings
+    from app.storage import repo
+    from app.storage.db import session_scope
+
+    with session_scope(get_settings().database_url, write=False) as session:
+        for prefix, team, created, revoked in repo.list_api_keys(session):
+            print(f"{prefix}  {team}  created {created:%Y-%m-%d %H:%M}  "
+                  f"{'revoked ' + format(revoked, '%Y-%m-%d %H:%M') if revoked else 'live'}")
     return 0
 
 

@@ -11,7 +11,6 @@ from app.physics.fitting import bounded_start
 from .config import Settings
 from .errors import LimitExceeded
 from .schemas.design import DesignCreate
-from .storage import repo
 from .storage.db import session_scope
 from .storage.repo import NewJob
 from .submissions import configuration, resolve_damper

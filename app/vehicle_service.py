@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from app.physics import DamperInputError
 from app.physics.packing import pack
+from app.vehicle import check_run_size
 
 from .config import Settings
 from .schemas.vehicle import ModelDamperIn, VehicleSimulationCreate
-from .storage import repo
 from .storage.db import session_scope
 from .storage.repo import NewJob
 from .submissions import configuration, resolve_damper
@@ -15,6 +15,7 @@ from .version import MODEL_VERSION
 
 
 def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> NewJob:
+    check_run_size(body.car, body.excitation, body.duration_s, body.options)
     with session_scope(settings.database_url, write=False) as session:
         request = body.model_dump(mode="json")
         provenance: dict = {}

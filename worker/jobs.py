@@ -4,6 +4,7 @@ complete and visible, or absent. Redis only carried the id."""
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import threading
 
@@ -29,8 +30,22 @@ class _Discard(Exception):
     """The task was canceled or reaped while it ran: roll its results back."""
 
 
+class TaskWithdrawn(BaseException):
+    """Raised in the worker's main thread when its task was canceled or reaped while it ran, so
+    the computation stops instead of finishing for nobody. A BaseException, so that no
+    ``except Exception`` in the physics takes it for a failure of its own."""
+
+
 def run_task(task_id: str) -> str:
     """Run one task; returns what happened (``succeeded``, ``failed``, ``skipped``, ``discarded``)."""
+    try:
+        return _run_task(task_id)
+    except TaskWithdrawn:
+        log.info("task %s was canceled or reaped while it ran; stopped", task_id)
+        return "discarded"
+
+
+def _run_task(task_id: str) -> str:
     settings = get_settings()
     with session_scope(settings.database_url) as session:
         task = repo.claim_task(session, task_id)
@@ -90,11 +105,17 @@ def _fail(settings: Settings, task_id: str, error: dict) -> str:
 
 
 class _Heartbeat:
-    """Reports the task alive every TASK_HEARTBEAT_INTERVAL_S while it runs."""
+    """Reports the task alive every TASK_HEARTBEAT_INTERVAL_S while it runs. When a beat finds the
+    task no longer running (canceled, or reaped after missed beats), it raises TaskWithdrawn in
+    the thread that runs the task: Python code stops at its next instruction, compiled code
+    (a numba chunk, a LAPACK call) when it returns."""
 
     def __init__(self, settings: Settings, task_id: str) -> None:
         self.settings, self.task_id = settings, task_id
         self.stopping = threading.Event()
+        self.owner = threading.get_ident()
+        self._armed = True
+        self._arm_lock = threading.Lock()
         self.thread = threading.Thread(target=self._run, name=f"heartbeat-{task_id}", daemon=True)
 
     def __enter__(self):
@@ -102,6 +123,8 @@ class _Heartbeat:
         return self
 
     def __exit__(self, *exc_info):
+        with self._arm_lock:  # from here on the task's thread is never interrupted
+            self._armed = False
         self.stopping.set()
         self.thread.join()
 
@@ -109,6 +132,17 @@ class _Heartbeat:
         while not self.stopping.wait(self.settings.task_heartbeat_interval_s):
             try:
                 with session_scope(self.settings.database_url) as session:
-                    repo.beat(session, self.task_id)
+                    still_ours = repo.beat(session, self.task_id)
             except Exception as exc:  # a missed beat is retried next interval
                 log.warning("heartbeat of %s failed: %s", self.task_id, exc)
+                continue
+            if not still_ours:
+                self._withdraw()
+                return
+
+    def _withdraw(self) -> None:
+        with self._arm_lock:
+            if self._armed:
+                self._armed = False
+                ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(self.owner),
+                                                           ctypes.py_object(TaskWithdrawn))

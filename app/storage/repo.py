@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 
 import numpy as np
-from sqlalchemy import delete, func, insert, select, update
+from sqlalchemy import case, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
 from ..problems import problem
@@ -48,6 +48,22 @@ def create_api_key(session: Session, team_name: str) -> str:
     key = KEY_PREFIX + secrets.token_urlsafe(32)
     session.add(ApiKey(team_id=team.id, key_hash=hash_key(key), prefix=key[:12]))
     return key
+
+
+def revoke_api_key(session: Session, key_or_prefix: str) -> int:
+    """Revoke the live key given whole or by its 12-character prefix; how many were revoked."""
+    match = ApiKey.key_hash == hash_key(key_or_prefix) if len(key_or_prefix) > 12 else \
+        ApiKey.prefix == key_or_prefix
+    return session.execute(
+        update(ApiKey).where(match, ApiKey.revoked_at.is_(None)).values(revoked_at=utc_now())
+    ).rowcount
+
+
+def list_api_keys(session: Session) -> list[tuple[str, str, datetime, datetime | None]]:
+    return list(session.execute(
+        select(ApiKey.prefix, Team.name, ApiKey.created_at, ApiKey.revoked_at)
+        .join(Team, Team.id == ApiKey.team_id).order_by(Team.name, ApiKey.created_at)
+    ).tuples())
 
 
 def team_for_key(session: Session, key: str) -> Team | None:
@@ -216,10 +232,13 @@ def claim_task(session: Session, tid: str) -> Task | None:
     ).rowcount
     if not claimed:
         return None
-    task = session.get(Task, tid)
-    session.refresh(task)
-    session.execute(update(Job).where(Job.id == task.job_id, Job.status == QUEUED).values(status=RUNNING))
-    session.execute(update(Job).where(Job.id == task.job_id, Job.started_at.is_(None)).values(started_at=now))
+    task = session.get(Task, tid)  # a new session's first look at it: read after the update
+    session.execute(
+        update(Job)
+        .where(Job.id == task.job_id)
+        .values(status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
+                started_at=func.coalesce(Job.started_at, now))
+    )
     return task
 
 

@@ -56,6 +56,8 @@ from .results import IntegrationStats, QuarterCarResult, QuarterCarSeries
 
 MAX_OUTPUT_SAMPLES = 2_000_000
 """Largest output grid one run may ask for [-]."""
+MAX_INTEGRATOR_STEPS = 2_000_000
+"""Most integrator steps a max_step_s may force [-]: past it a run takes hours, not seconds."""
 
 
 class SimulationOptions(Strict):
@@ -92,8 +94,8 @@ def simulate_quarter_car(
     if not (math.isfinite(duration_s) and duration_s > 0.0):
         raise DamperInputError("duration_s", duration_s, "must be a finite number > 0")
     signals = excitation.signals()
-    grid = _output_grid(car, signals, duration_s, options)
-    max_step = options.max_step_s or (signals.time_scale_s / 10.0 if signals.time_scale_s else math.inf)
+    samples, max_step = _run_size(car, signals, duration_s, options)
+    grid = np.linspace(0.0, duration_s, samples)
 
     edges = sorted({0.0, duration_s, *(b for b in signals.breakpoints_s if 0.0 < b < duration_s)})
     states = np.empty((4, grid.size))
@@ -133,7 +135,16 @@ def simulate_quarter_car(
     return QuarterCarResult(series=series, metrics=metrics, integration=stats)
 
 
-def _output_grid(car: QuarterCar, signals: ExcitationSignals, duration_s: float, options: SimulationOptions) -> np.ndarray:
+def check_run_size(car: QuarterCar, excitation: Excitations, duration_s: float,
+                   options: SimulationOptions | None = None) -> None:
+    """Refuse (DamperInputError) a run whose output grid or forced integrator steps are beyond the
+    limits, without integrating: the service checks this at submission."""
+    _run_size(car, excitation.signals(), duration_s, options or SimulationOptions())
+
+
+def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
+              options: SimulationOptions) -> tuple[int, float]:
+    """(output samples, largest integrator step [s])."""
     if options.output_step_s is not None:
         dt = options.output_step_s
     else:
@@ -145,7 +156,11 @@ def _output_grid(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
         raise DamperInputError(
             "options.output_step_s", dt, f"gives {n + 1} samples over {duration_s} s; at most {MAX_OUTPUT_SAMPLES}"
         )
-    return np.linspace(0.0, duration_s, n + 1)
+    max_step = options.max_step_s or (signals.time_scale_s / 10.0 if signals.time_scale_s else math.inf)
+    if duration_s / max_step > MAX_INTEGRATOR_STEPS:
+        raise DamperInputError("options.max_step_s", max_step, f"forces at least {duration_s / max_step:.3g} steps "
+                               f"over {duration_s} s; at most {MAX_INTEGRATOR_STEPS}")
+    return n + 1, max_step
 
 
 def _equations(car: QuarterCar, damper, signals: ExcitationSignals, a: float, b: float):

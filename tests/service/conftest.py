@@ -19,7 +19,7 @@ def stack(request, tmp_path_factory):
     stack, cleanup = make_stack(tmp_path_factory.mktemp(request.param), request.param,
                                 SWEEP_CHUNK_CONFIGURATIONS="4", MAX_STEPS_PER_SOLVE="50000",
                                 MAX_SWEEP_CONFIGURATIONS="50000", MAX_BODY_BYTES="2000000",
-                                MAX_UPLOAD_BYTES="2000000")
+                                MAX_UPLOAD_BYTES="2000000", API_KEY_CACHE_S="0.5")
     try:
         stack.start_api()
         stack.start_worker()

@@ -4,6 +4,7 @@ PostgreSQL where reachable."""
 from __future__ import annotations
 
 import io
+from concurrent.futures import ThreadPoolExecutor
 import csv
 
 import httpx
@@ -11,6 +12,8 @@ import numpy as np
 import pytest
 
 from app.physics import AdjusterSettings, SineMotion, load_preset, preset_data, simulate
+
+from .live import wait_for
 
 PRESET = "cane-creek-double-barrel"
 MOTION = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 200}
@@ -46,6 +49,30 @@ def test_every_other_endpoint_needs_a_valid_key(stack, header):
         assert response.status_code == 401, path
         assert response.headers["content-type"] == "application/problem+json"
         assert response.json()["status"] == 401
+
+
+def test_a_revoked_key_stops_working_once_the_cache_forgets_it(stack):
+    key = stack.key("revokers")
+    headers = {"Authorization": f"Bearer {key}"}
+    with httpx.Client(base_url=stack.base_url, headers=headers, timeout=30) as client:
+        assert client.get("/v1/presets").status_code == 200
+        out = stack.run("keys", "revoke", key[:12])
+        assert f"revoked 1 key(s) starting with {key[:12]!r}" in out
+        wait_for(lambda: client.get("/v1/presets").status_code == 401, 10, "the revoked key to be refused")
+    listing = stack.run("keys", "list")
+    assert any(line.startswith(key[:12]) and "revokers" in line and "revoked" in line
+               for line in listing.splitlines())
+
+
+def test_concurrent_submits_are_each_stored_queued_and_solved(stack):
+    """Submits that arrive together are written in shared transactions; each is still its own job."""
+    body = {"damper": {"preset": PRESET}, "motion": MOTION}
+    with stack.client() as client, ThreadPoolExecutor(max_workers=24) as pool:
+        answers = list(pool.map(lambda _: client.post("/v1/simulations", json=body), range(48)))
+        assert [a.status_code for a in answers] == [202] * 48
+        ids = {a.json()["id"] for a in answers}
+        finished = [wait(client, job_id, 60)["status"] for job_id in ids]
+    assert len(ids) == 48 and finished == ["succeeded"] * 48
 
 
 def test_presets(stack):

@@ -74,6 +74,41 @@ def test_worker_killed_with_no_attempt_left_fails_with_a_reason(lone_stack):
     assert result.status_code == 409 and result.json()["job_status"] == "failed"
 
 
+# About 1.9 million forced integrator steps in Python: tens of seconds of one worker's time.
+LONG_QUARTER_CAR = {
+    "car": {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
+            "tyre_stiffness_n_m": 120_000.0},
+    "damper": {"kind": "linear", "coefficient_n_s_m": 1500.0},
+    "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 2.0},
+    "duration_s": 38.0, "options": {"max_step_s": 2e-5},
+}
+
+
+def test_canceling_a_running_job_stops_its_computation(lone_stack):
+    """The only worker is busy with a long quarter-car run; once it is canceled, the worker drops
+    it at its next heartbeat and takes the next job, long before the run would have ended."""
+    with lone_stack.client() as client:
+        long_id = client.post("/v1/vehicle-simulations", json=LONG_QUARTER_CAR).json()["id"]
+        wait_for(lambda: _running(client, long_id), 60, "the quarter-car run to start")
+        assert client.delete(f"/v1/jobs/{long_id}").json()["status"] == "canceled"
+        short = client.post("/v1/simulations", json=SHORT).json()
+        after = client.get(f"/v1/jobs/{short['id']}", params={"wait": 15}).json()
+        long_job = client.get(f"/v1/jobs/{long_id}").json()
+        result = client.get(f"/v1/vehicle-simulations/{long_id}/result")
+    assert after["status"] == "succeeded", after
+    assert long_job["status"] == "canceled" and result.status_code == 409
+    log = (lone_stack.tmp / "worker0.log").read_text()
+    assert f"task {long_id}_0 was canceled or reaped while it ran; stopped" in log
+
+
+def test_a_run_forcing_too_many_integrator_steps_is_refused_at_submission(stack):
+    body = {**LONG_QUARTER_CAR, "options": {"max_step_s": 1e-6}}
+    with stack.client() as client:
+        answer = client.post("/v1/vehicle-simulations", json=body)
+    assert answer.status_code == 422
+    assert answer.json()["field"] == "options.max_step_s" and "at most 2000000" in answer.json()["detail"]
+
+
 class RedisServer:
     """A private redis-server this test may stop and start."""
 

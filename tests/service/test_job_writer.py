@@ -1,0 +1,174 @@
+"""The submit path's parts, without a running stack: group commit (app.job_writer), the SQLite
+writer lock and WAL checkpointer (app.storage.db), and the API key cache (app.deps)."""
+
+from __future__ import annotations
+
+import asyncio
+import os
+import threading
+import time
+
+import pytest
+from sqlalchemy import func, select, text
+
+from app import job_writer
+from app.config import Settings
+from app.deps import KeyCache
+from app.errors import ServiceUnavailable
+from app.physics import preset_data
+from app.storage import repo
+from app.storage.db import Checkpointer, WriterLock, session_scope
+from app.storage.migrate import upgrade
+from app.storage.models import Job, Task
+
+from .live import free_port
+
+
+@pytest.fixture
+def settings(tmp_path) -> Settings:
+    url = f"sqlite:///{tmp_path / 'damper.db'}"
+    upgrade(url)
+    # A Redis nobody listens on: write_jobs must find it unreachable and withdraw what it stored.
+    return Settings(database_url=url, redis_url=f"redis://127.0.0.1:{free_port()}/0", redis_timeout_s=0.5)
+
+
+def _team(settings: Settings) -> str:
+    with session_scope(settings.database_url) as session:
+        key = repo.create_api_key(session, "alpha")
+    with session_scope(settings.database_url, write=False) as session:
+        return repo.team_for_key(session, key).id
+
+
+def _new_job(team_id: str, tasks: int = 1) -> repo.NewJob:
+    return repo.NewJob(team_id=team_id, kind="sweep", request={"n": tasks}, model_version="test",
+                       chunks=[(i, i + 1) for i in range(tasks)], preset="cane-creek-double-barrel")
+
+
+def _counts(settings: Settings) -> tuple[int, int]:
+    with session_scope(settings.database_url, write=False) as session:
+        return session.scalar(select(func.count()).select_from(Job)), session.scalar(select(func.count()).select_from(Task))
+
+
+def test_jobs_and_tasks_are_inserted_together(settings):
+    team = _team(settings)
+    jobs = [_new_job(team, tasks=n) for n in (1, 3, 2)]
+    with session_scope(settings.database_url) as session:
+        repo.insert_jobs(session, jobs)
+    with session_scope(settings.database_url, write=False) as session:
+        stored = repo.get_job(session, team, jobs[1].id)
+        tasks = repo.tasks_of(session, jobs[1].id)
+    assert stored.status == "queued" and stored.task_count == 3 and stored.request == {"n": 3}
+    assert [(t.index, t.start, t.stop, t.status) for t in tasks] == [(0, 0, 1, "queued"), (1, 1, 2, "queued"),
+                                                                      (2, 2, 3, "queued")]
+    assert stored.created_at == jobs[1].created_at
+    assert _counts(settings) == (3, 6)
+
+
+def test_a_batch_redis_cannot_take_is_withdrawn_whole(settings):
+    team = _team(settings)
+    with pytest.raises(ServiceUnavailable, match="cannot be reached"):
+        job_writer.write_jobs(settings, [_new_job(team, 2), _new_job(team, 1)])
+    assert _counts(settings) == (0, 0)
+
+
+def test_submits_waiting_while_the_writer_writes_go_in_one_batch(settings, monkeypatch):
+    """The first submit is written alone; the 19 that arrive while it is written go together."""
+    batches: list[int] = []
+    first_started, release = threading.Event(), threading.Event()
+
+    def recording_write(_settings, jobs):
+        batches.append(len(jobs))
+        if len(batches) == 1:
+            first_started.set()
+            release.wait(10)
+
+    monkeypatch.setattr(job_writer, "write_jobs", recording_write)
+    writer = job_writer.JobWriter(settings)
+
+    async def scenario():
+        first = asyncio.ensure_future(writer.accept(_new_job("t")))
+        await asyncio.get_running_loop().run_in_executor(None, first_started.wait, 10)
+        rest = [asyncio.ensure_future(writer.accept(_new_job("t"))) for _ in range(19)]
+        await asyncio.sleep(0.05)  # all 19 are in the writer's inbox before it is free again
+        release.set()
+        return await asyncio.gather(first, *rest)
+
+    try:
+        accepted = asyncio.run(scenario())
+    finally:
+        writer.stop()
+    assert batches == [1, 19]
+    assert len({job.id for job in accepted}) == 20
+
+
+def test_every_submit_of_a_failed_batch_gets_the_error_and_the_writer_goes_on(settings, monkeypatch):
+    calls = []
+
+    def failing_then_working(_settings, jobs):
+        calls.append(len(jobs))
+        if len(calls) == 1:
+            raise ServiceUnavailable("the job queue (Redis) cannot be reached: test")
+
+    monkeypatch.setattr(job_writer, "write_jobs", failing_then_working)
+    writer = job_writer.JobWriter(settings, max_batch=4)
+
+    async def scenario():
+        return await asyncio.gather(*(writer.accept(_new_job("t")) for _ in range(4)), return_exceptions=True)
+
+    try:
+        first = asyncio.run(scenario())
+        second = asyncio.run(writer.accept(_new_job("t")))
+    finally:
+        writer.stop()
+    assert all(isinstance(outcome, ServiceUnavailable) for outcome in first)
+    assert second.status == "queued" and calls == [4, 1]
+
+
+def test_writer_lock_excludes_other_threads_and_is_reentrant(tmp_path):
+    lock = WriterLock(str(tmp_path / "db.writelock"))
+    order: list[str] = []
+    inside = threading.Event()
+
+    def other():
+        inside.wait(5)
+        with lock.held():
+            order.append("other")
+
+    thread = threading.Thread(target=other)
+    thread.start()
+    with lock.held():
+        with lock.held():  # the same thread again: no deadlock
+            inside.set()
+            time.sleep(0.2)  # the other thread is blocked on the flock meanwhile
+            order.append("owner")
+    thread.join(5)
+    assert order == ["owner", "other"]
+
+
+def test_checkpointer_moves_the_wal_into_the_database(tmp_path):
+    url = f"sqlite:///{tmp_path / 'wal.db'}"
+    with session_scope(url) as session:
+        session.execute(text("CREATE TABLE t (v TEXT)"))
+    for _ in range(40):
+        with session_scope(url) as session:
+            session.execute(text("INSERT INTO t VALUES (:v)"), {"v": "x" * 8000})
+    before = os.path.getsize(tmp_path / "wal.db")
+    busy, frames, done = Checkpointer(url).checkpoint()
+    assert busy == 0 and frames > 40 and done == frames  # nothing was checkpointed automatically
+    assert os.path.getsize(tmp_path / "wal.db") > before + 40 * 8000
+
+
+def test_key_cache_keeps_found_keys_for_its_ttl():
+    cache = KeyCache()
+    cache.put("hash-a", "team-a")
+    assert cache.get("hash-a", ttl_s=60) == "team-a"
+    assert cache.get("hash-a", ttl_s=0) is None  # expired
+    assert cache.get("hash-b", ttl_s=60) is None
+
+
+def test_preset_data_is_a_fresh_copy_each_time():
+    first = preset_data("cane-creek-double-barrel")
+    first["piston_diameter_m"] = -1.0
+    first["provenance"].clear()
+    second = preset_data("cane-creek-double-barrel")
+    assert second["piston_diameter_m"] == 0.025 and second["provenance"]
