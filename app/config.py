@@ -25,6 +25,10 @@ class Settings(BaseSettings):
     task_heartbeat_timeout_s: float = Field(30.0, gt=0, description="Silence after which a task is lost [s].")
     task_max_attempts: int = Field(2, ge=1, description="Runs of a task before it ends failed [-].")
     reaper_interval_s: float = Field(5.0, gt=0, description="How often lost tasks are looked for [s].")
+    worker_nice: int = Field(
+        10, ge=0, le=19,
+        description="Niceness a worker adds to itself [-]: on cores shared with the API, submits are answered first.",
+    )
     worker_solver_threads: int = Field(
         1, ge=1, description="Threads of the compiled solver in each worker [-]; scale out with more workers."
     )

@@ -9,7 +9,10 @@
     └── ServiceUnavailable  503  the queue (Redis) or the database cannot be reached
 
 Physics input errors (:class:`app.physics.DamperInputError`) answer 422 naming the field;
-FastAPI's own validation errors answer 422 keeping their field paths.
+FastAPI's own validation errors answer 422 keeping their field paths. A value the database
+refuses to store or compare (SQLAlchemy's DataError: PostgreSQL takes no NUL character in text,
+which the fuzzer sent in an id) answers 422 with the database's reason; its transaction was
+rolled back, so nothing was half-written.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import logging
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import DataError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from app.dyno.characterise import CharacterisationError
@@ -71,6 +75,7 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
     CharacterisationError: (422, "dyno-file-unusable", "The dyno log cannot be characterised"),
     SheetError: (422, "invalid-setup-sheet", "The setup sheet cannot be used"),
     RequestValidationError: (422, "validation-error", "Invalid request"),
+    DataError: (422, "unstorable-value", "A value of the request the database cannot take"),
 }
 
 
@@ -120,6 +125,9 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
         return problem_response(problem(status, slug, title, str(exc), path, **exc.to_dict()))
     if isinstance(exc, CharacterisationError):
         return problem_response(problem(status, slug, title, str(exc), path))
+    if isinstance(exc, DataError):
+        reason = str(exc.orig).strip().splitlines()[0] if exc.orig is not None else "invalid value"
+        return problem_response(problem(status, slug, title, f"the database refused a value: {reason}", path))
     headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
     return problem_response(problem(status, slug, title, exc.detail, path, **exc.extra), headers)
 

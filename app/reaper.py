@@ -1,7 +1,10 @@
 """Recovery of work a worker lost: tasks whose heartbeat stopped (worker killed) go back on the
 queue while they have attempts left, else fail with a readable reason; queued tasks that Redis
 forgot (Redis restarted) are put on the queue again. Safe to run from the API and every worker
-at once: each state change is a conditional update."""
+at once: each state change is a conditional update. A pass that finds nothing only reads: it
+takes the write lock only when a task is lost, and it checks the queued tasks against Redis when
+the marker key says Redis lost its data, else every FORGOTTEN_CHECK_EVERY passes (with a backlog
+of thousands of tasks that check is the pass's main cost)."""
 
 from __future__ import annotations
 
@@ -23,13 +26,25 @@ from .storage.models import Task, utc_now
 log = logging.getLogger(__name__)
 
 
-def reap_once(settings: Settings) -> int:
+REDIS_MARKER = "damper:reaper-marker"
+"""A key the reapers keep in Redis: gone means Redis lost its data, and every queued task must be
+checked against it at once; while it is there, the check runs every FORGOTTEN_CHECK_EVERY passes."""
+FORGOTTEN_CHECK_EVERY = 6
+
+
+def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
     """One pass; returns how many tasks were put back on the queue."""
-    with session_scope(settings.database_url) as session:
-        lost = repo.reap_lost_tasks(session, timedelta(seconds=settings.task_heartbeat_timeout_s),
-                                    settings.task_max_attempts)
-        requeue = [(t.id, t.attempts + 1) for t in lost]
-    orphans = _forgotten_by_redis(settings)
+    silence = timedelta(seconds=settings.task_heartbeat_timeout_s)
+    requeue: list[tuple[str, int]] = []
+    with session_scope(settings.database_url, write=False) as session:
+        anything_lost = repo.any_lost_tasks(session, silence)
+    if anything_lost:
+        with session_scope(settings.database_url) as session:
+            lost = repo.reap_lost_tasks(session, silence, settings.task_max_attempts)
+            requeue = [(t.id, t.attempts + 1) for t in lost]
+    connection = queue.queue(settings).connection
+    redis_lost_data = connection.set(REDIS_MARKER, "1", nx=True)
+    orphans = _forgotten_by_redis(settings) if check_forgotten or redis_lost_data else []
     for tid, attempt in requeue + orphans:
         queue.enqueue_tasks(settings, [tid], attempt=attempt)
     return len(requeue) + len(orphans)
@@ -43,7 +58,11 @@ def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
             .where(Task.status == repo.QUEUED, repo.Job.created_at < cutoff)
         ).all()
     connection = queue.queue(settings).connection
-    return [(tid, attempts + 1) for tid, attempts in queued if not RqJob.exists(f"{tid}-{attempts + 1}", connection)]
+    with connection.pipeline(transaction=False) as pipe:  # one round trip, however long the backlog
+        for tid, attempts in queued:
+            pipe.exists(RqJob.key_for(f"{tid}-{attempts + 1}"))
+        known = pipe.execute()
+    return [(tid, attempts + 1) for (tid, attempts), exists in zip(queued, known, strict=True) if not exists]
 
 
 class Reaper(threading.Thread):
@@ -55,9 +74,11 @@ class Reaper(threading.Thread):
         self.stopping = threading.Event()
 
     def run(self) -> None:
+        passes = 0
         while not self.stopping.wait(self.settings.reaper_interval_s):
+            passes += 1
             try:
-                reap_once(self.settings)
+                reap_once(self.settings, check_forgotten=passes % FORGOTTEN_CHECK_EVERY == 0)
             except (RedisError, SQLAlchemyError) as exc:
                 log.warning("reaper pass skipped: %s", exc)
 

@@ -12,7 +12,7 @@ from app.physics import DamperInputError, load_preset, preset_data
 from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
-from app.physics.solver import check_travel
+from app.physics.solver import check_reach
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
 from .config import Settings
@@ -24,10 +24,12 @@ from .storage.repo import NewJob
 from .version import MODEL_VERSION
 
 
-def resolve_damper(session: Session, team_id: str, ref: DamperRef) -> tuple[dict, dict]:
-    """(parameters as JSON data, provenance fields for the job: damper id + version or preset)."""
+def resolve_damper(session: Session, team_id: str, ref: DamperRef, *, need_data: bool = True) -> tuple[dict, dict]:
+    """(parameters as JSON data, provenance fields for the job: damper id + version or preset).
+    A preset's data is left out (None) when ``need_data`` is false: `configuration` then uses the
+    cached, validated preset, and parsing its JSON was 6 % of a submit."""
     if ref.preset is not None:
-        return preset_data(ref.preset), {"preset": ref.preset}
+        return (preset_data(ref.preset) if need_data else None), {"preset": ref.preset}
     if ref.parameters is not None:
         return ref.parameters.model_dump(mode="json"), {}
     damper = repo.get_damper(session, team_id, ref.id)
@@ -56,11 +58,10 @@ def needs_database(ref: DamperRef) -> bool:
 def prepare_simulation(settings: Settings, team_id: str, body: SimulationCreate) -> NewJob:
     """Cheap enough to run on the event loop when `needs_database(body.damper)` is false."""
     with read_scope(settings, body.damper) as session:
-        data, provenance = resolve_damper(session, team_id, body.damper)
+        data, provenance = resolve_damper(session, team_id, body.damper, need_data=bool(body.overrides))
     damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
-    arrays = body.motion.sample()
-    _check_steps(settings, arrays.steps)
-    check_travel(damper, arrays)
+    _check_steps(settings, body.motion.steps)
+    check_reach(damper, body.motion.reach_m)
     pack(damper, adjusters, effects)  # checks the settings against the adjusters
     request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
     return NewJob(team_id=team_id, kind="simulation", request=request, model_version=MODEL_VERSION,
@@ -85,7 +86,7 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
             f"the sweep has {count} configurations; the limit MAX_SWEEP_CONFIGURATIONS is "
             f"{settings.max_sweep_configurations}", limit="MAX_SWEEP_CONFIGURATIONS", value=count,
         )
-    steps = body.motion.cycles * body.motion.steps_per_cycle
+    steps = body.motion.steps
     _check_steps(settings, steps)
     if count * steps > settings.max_sweep_step_solves:
         raise LimitExceeded(
@@ -95,7 +96,7 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
     with read_scope(settings, body.damper) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
     damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
-    check_travel(damper, body.motion.sample())
+    check_reach(damper, body.motion.reach_m)
     _check_first_configuration(data, adjusters, effects, spec)
     request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
     size = settings.sweep_chunk_configurations

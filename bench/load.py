@@ -49,47 +49,90 @@ async def _read_answer(reader: asyncio.StreamReader) -> tuple[int, bytes]:
     return status, await reader.readexactly(length)
 
 
+@dataclass
+class _Connection:
+    """One keep-alive connection of a run: sends the request, records the answer in the run."""
+
+    run: LoadRun
+    request: bytes
+    expect: int
+    began: float
+    reader: asyncio.StreamReader | None = None
+    writer: asyncio.StreamWriter | None = None
+    in_flight: list[int] = field(default_factory=lambda: [0])
+
+    async def exchange(self, since: float) -> bool:
+        """Send once; latency counts from `since` (perf_counter). False when the connection broke."""
+        run, in_flight = self.run, self.in_flight
+        in_flight[0] += 1
+        run.most_in_flight = max(run.most_in_flight, in_flight[0])
+        try:
+            self.writer.write(self.request)
+            status, body = await _read_answer(self.reader)
+        except (OSError, asyncio.IncompleteReadError, ValueError) as exc:
+            run.errors[type(exc).__name__] += 1
+            return False
+        finally:
+            in_flight[0] -= 1
+        if status == self.expect:
+            run.latencies_s.append(time.perf_counter() - since)
+            run.sent_at_s.append(since - self.began)
+            run.ids.append(json.loads(body)["id"])
+        else:
+            run.errors[f"HTTP {status}"] += 1
+        return True
+
+
+async def _drive(base_url: str, request: bytes, clients: int, timeout_s: float, expect: int, loop_body) -> LoadRun:
+    """Open `clients` connections and run `await loop_body(connection, index)` on each at once."""
+    url = urlsplit(base_url)
+    run = LoadRun()
+    began, cpu0 = time.perf_counter(), time.process_time()
+    shared_in_flight = [0]
+
+    async def one_client(index: int) -> None:
+        reader, writer = await asyncio.open_connection(url.hostname, url.port)
+        connection = _Connection(run, request, expect, began, reader, writer, shared_in_flight)
+        try:
+            await loop_body(connection, index)
+        finally:
+            writer.close()
+
+    try:
+        await asyncio.wait_for(asyncio.gather(*(one_client(i) for i in range(clients))), timeout_s)
+    except TimeoutError:
+        run.errors[f"stopped after {timeout_s:.0f} s"] += 1
+    run.wall_s = time.perf_counter() - began
+    run.client_cpu_s = time.process_time() - cpu0
+    return run
+
+
+async def open_loop(base_url: str, request: bytes, rate_per_s: float, duration_s: float, clients: int,
+                    timeout_s: float, expect: int = 202) -> LoadRun:
+    """Requests at a fixed total rate, spread over `clients` connections: request k is due at
+    k / rate, and its latency counts from when it was due, so a slow answer that delays the next
+    send is charged to the next one too (no coordinated omission)."""
+    total = int(rate_per_s * duration_s)
+
+    async def paced(connection: _Connection, first: int) -> None:
+        for k in range(first, total, clients):
+            due = connection.began + k / rate_per_s
+            await asyncio.sleep(max(0.0, due - time.perf_counter()))
+            if not await connection.exchange(due):
+                return
+
+    return await _drive(base_url, request, clients, timeout_s, expect, paced)
+
+
 async def closed_loop(base_url: str, request: bytes, total: int, clients: int, timeout_s: float,
                       expect: int = 202) -> LoadRun:
     """`clients` connections, each sending its next request when its last answer arrived, until
     `total` requests were sent in all."""
-    url = urlsplit(base_url)
-    run = LoadRun()
     todo = iter(range(total))
-    in_flight = 0
 
-    async def one_client() -> None:
-        nonlocal in_flight
-        reader, writer = await asyncio.open_connection(url.hostname, url.port)
-        try:
-            for _ in todo:
-                in_flight += 1
-                run.most_in_flight = max(run.most_in_flight, in_flight)
-                start = time.perf_counter()
-                try:
-                    writer.write(request)
-                    status, body = await _read_answer(reader)
-                except (OSError, asyncio.IncompleteReadError, ValueError) as exc:
-                    run.errors[type(exc).__name__] += 1
-                    return
-                finally:
-                    in_flight -= 1
-                elapsed = time.perf_counter() - start
-                if status == expect:
-                    run.latencies_s.append(elapsed)
-                    run.sent_at_s.append(start - began)
-                    run.ids.append(json.loads(body)["id"])
-                else:
-                    run.errors[f"HTTP {status}"] += 1
-        finally:
-            writer.close()
+    async def back_to_back(connection: _Connection, _index: int) -> None:
+        for _ in todo:
+            if not await connection.exchange(time.perf_counter()):
+                return
 
-    cpu0, start = time.process_time(), time.perf_counter()
-    began = start
-    try:
-        await asyncio.wait_for(asyncio.gather(*(one_client() for _ in range(clients))), timeout_s)
-    except TimeoutError:
-        run.errors[f"stopped after {timeout_s:.0f} s"] += 1
-    run.wall_s = time.perf_counter() - start
-    run.client_cpu_s = time.process_time() - cpu0
-    return run
+    return await _drive(base_url, request, clients, timeout_s, expect, back_to_back)

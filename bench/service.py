@@ -7,8 +7,11 @@ its own) and stops everything it started, whatever happens. Every wait has a tim
 asserted: each figure is printed beside its target, met or not.
 
 (1) latency: submit latency of POST /v1/simulations (preset damper, 500-step sine) with 50
-    concurrent clients, 1000 requests after 50 warm-up requests, 2 workers running
-    (target p99 < 50 ms); then the time the 2 workers need to drain what was submitted
+    concurrent clients, each sending its next request as soon as its last is answered, 1000
+    requests after 50 warm-up requests, 2 workers running (target p99 < 50 ms); the same at steady
+    rates below saturation; then the time the 2 workers need to drain what was submitted. The
+    load comes from bench/load.py (keep-alive connections, ~0.1 ms of CPU a request).
+    BENCH_API_PROCESSES=N runs N API processes (uvicorn's WEB_CONCURRENCY).
 (2) e2e: one 500-step solve on an idle worker, from sending POST /v1/simulations to the job
     reported `succeeded`, by a ~2 ms poll loop and by the `?wait=` long poll; median of 30 runs
     after warm-up (target < 250 ms); where the time goes (job and RQ timestamps); the JSON result fetch
@@ -58,6 +61,8 @@ TERMINAL = ("succeeded", "failed", "canceled")
 
 LATENCY_CLIENTS, LATENCY_WARMUP, LATENCY_REQUESTS, LATENCY_TIMEOUT_S = 50, 50, 1000, 180.0
 SEQUENTIAL_REQUESTS = 100
+API_PROCESSES = int(os.environ.get("BENCH_API_PROCESSES", "1"))
+OPEN_LOOP_RATES, OPEN_LOOP_S = (200, 400), 3.0
 DRAIN_TIMEOUT_S = 300.0
 E2E_WARMUP, E2E_RUNS, E2E_POLL_S, E2E_TIMEOUT_S, E2E_PAUSE_S = 5, 30, 0.002, 30.0, 0.05
 SWEEP_RUNS, SWEEP_TIMEOUT_S = 2, 600.0
@@ -98,6 +103,21 @@ def cpu_s(pid: int) -> float | None:
     except OSError:
         return None
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def tree_cpu_s(pid: int) -> float | None:
+    """CPU time [s] of a process and its children (uvicorn's worker processes with WEB_CONCURRENCY > 1)."""
+    own = cpu_s(pid)
+    if own is None:
+        return None
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            parent = int(stat.read_text().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        if parent == pid:
+            own += cpu_s(int(stat.parent.name)) or 0.0
+    return own
 
 
 def busy_cores(interval_s: float = 1.0) -> float | None:
@@ -157,7 +177,8 @@ def wait_job(client: httpx.Client, job_id: str, timeout_s: float, long_poll_s: f
 def running_stack(workers: int):
     """A stack with the API and `workers` workers, all ready; stopped and removed on the way out."""
     with tempfile.TemporaryDirectory(prefix="bench-service-") as tmp:
-        stack, cleanup = make_stack(Path(tmp), os.environ.get("BENCH_DATABASE", "sqlite"), **STACK_SETTINGS)
+        stack, cleanup = make_stack(Path(tmp), os.environ.get("BENCH_DATABASE", "sqlite"), **STACK_SETTINGS,
+                                    WEB_CONCURRENCY=str(API_PROCESSES))
         try:
             stack.start_api()
             for _ in range(workers):
@@ -181,56 +202,71 @@ def stack_pids(stack) -> dict[str, int]:
 # ------------------------------------------------------------------ (1) submit latency
 
 
-def _submit_load(base_url: str, key: str, requests: int, clients: int, timeout_s: float) -> dict:
-    """`clients` concurrent clients sending `requests` POST /v1/simulations in all (bench/load.py)."""
-    request = load.post_request(base_url, "/v1/simulations", key, SIMULATION)
-    run = asyncio.run(load.closed_loop(base_url, request, requests, clients, timeout_s))
-    return {"latencies": run.latencies_s, "ids": run.ids, "errors": run.errors, "wall_s": run.wall_s,
-            "client_cpu_s": run.client_cpu_s, "most_in_flight": run.most_in_flight}
+def _summary(lat: list[float]) -> str:
+    return (f"p50 {percentile_ms(lat, 50):.1f} ms, p99 {percentile_ms(lat, 99):.1f} ms, "
+            f"max {1e3 * max(lat):.1f} ms")
+
+
+def _busy_cores_during(fn):
+    """(fn(), cores busy on the whole machine while it ran)."""
+    def sample():
+        values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+        return sum(values[:8]) - values[3] - values[4], sum(values[:8])
+
+    busy0, total0 = sample()
+    out = fn()
+    busy1, total1 = sample()
+    return out, (os.cpu_count() or 1) * (busy1 - busy0) / max(total1 - total0, 1)
 
 
 def bench_latency(stack) -> None:
     key = stack.key("alpha")
-    pids = stack_pids(stack)
     workers = len(stack.workers)
-    with stack.client() as client:  # one client, one at a time: the service time of a submit alone
-        for _ in range(10):
-            client.post("/v1/simulations", json=SIMULATION)
-        sequential, seq_ids = [], []
-        for _ in range(SEQUENTIAL_REQUESTS):
-            start = time.perf_counter()
-            response = client.post("/v1/simulations", json=SIMULATION)
-            sequential.append(time.perf_counter() - start)
-            if response.status_code == 202:
-                seq_ids.append(response.json()["id"])
-    print(f"(1) reference, 1 client one request at a time ({SEQUENTIAL_REQUESTS} requests, {workers} workers "
-          f"busy with them): p50 {percentile_ms(sequential, 50):.1f} ms, p99 {percentile_ms(sequential, 99):.1f} ms")
+    request = load.post_request(stack.base_url, "/v1/simulations", key, SIMULATION)
 
-    warm = _submit_load(stack.base_url, key, LATENCY_WARMUP, LATENCY_CLIENTS, LATENCY_TIMEOUT_S)
-    before = {name: cpu_s(pid) for name, pid in pids.items()}
-    run = _submit_load(stack.base_url, key, LATENCY_REQUESTS, LATENCY_CLIENTS, LATENCY_TIMEOUT_S)
-    after = {name: cpu_s(pid) for name, pid in pids.items()}
-    last_submit = time.monotonic()
-    lat, n_ok = run["latencies"], len(run["latencies"])
+    def closed(total: int, clients: int) -> load.LoadRun:
+        return asyncio.run(load.closed_loop(stack.base_url, request, total, clients, LATENCY_TIMEOUT_S))
+
+    ids: list[str] = []
+    warm = closed(LATENCY_WARMUP, LATENCY_CLIENTS)
+    sequential = closed(SEQUENTIAL_REQUESTS, 1)
+    ids += warm.ids + sequential.ids
+    print(f"(1) reference, 1 client one request at a time ({SEQUENTIAL_REQUESTS} requests, {workers} workers "
+          f"busy with them): {_summary(sequential.latencies_s)}")
+
+    before = {name: tree_cpu_s(pid) for name, pid in stack_pids(stack).items()}
+    run, busy = _busy_cores_during(lambda: closed(LATENCY_REQUESTS, LATENCY_CLIENTS))
+    after = {name: tree_cpu_s(pid) for name, pid in stack_pids(stack).items()}
+    ids += run.ids
+    lat, n_ok = run.latencies_s, len(run.latencies_s)
     if not lat:
-        print(f"(1) submit latency: no request succeeded; errors {dict(run['errors'])}")
+        print(f"(1) submit latency: no request succeeded; errors {dict(run.errors)}")
         return
     p99 = percentile_ms(lat, 99)
-    print(f"(1) submit latency, {LATENCY_CLIENTS} clients: p50 {percentile_ms(lat, 50):.1f} ms, p99 {p99:.1f} ms, "
-          f"max {1e3 * max(lat):.1f} ms, mean {1e3 * statistics.fmean(lat):.1f} ms; "
-          f"throughput {n_ok / run['wall_s']:.0f} req/s ({n_ok} x 202 of {LATENCY_REQUESTS} in {run['wall_s']:.2f} s "
-          f"after {len(warm['ids'])} warm-up; most in flight {run['most_in_flight']}; "
-          f"errors {dict(run['errors']) or 'none'}) (target p99 < 50 ms: {'met' if p99 < 50 else 'NOT met'})")
+    print(f"(1) submit latency, {LATENCY_CLIENTS} clients each sending its next request when its last is answered: "
+          f"{_summary(lat)}, mean {1e3 * statistics.fmean(lat):.1f} ms; "
+          f"throughput {n_ok / run.wall_s:.0f} req/s ({n_ok} x 202 of {LATENCY_REQUESTS} in {run.wall_s:.2f} s "
+          f"after {len(warm.ids)} warm-up; most in flight {run.most_in_flight}; "
+          f"errors {dict(run.errors) or 'none'}) (target p99 < 50 ms: {'met' if p99 < 50 else 'NOT met'})")
     if None not in before.values() and None not in after.values():
         api_ms = 1e3 * (after["api"] - before["api"]) / n_ok
-        worker_s = sum(after[n] - before[n] for n in pids if n != "api")
-        print(f"(1) CPU during those {run['wall_s']:.2f} s on {os.cpu_count()} cores: API {api_ms:.2f} ms a request "
-              f"(one process => at most ~{1e3 / api_ms:.0f} req/s, ~{LATENCY_CLIENTS * api_ms:.0f} ms queueing "
-              f"with {LATENCY_CLIENTS} in flight), {workers} workers {worker_s:.2f} s, load-generating client "
-              f"{1e3 * run['client_cpu_s'] / n_ok:.2f} ms a request")
+        worker_s = sum(after[n] - before[n] for n in before if n != "api")
+        print(f"(1) CPU during those {run.wall_s:.2f} s: {busy:.2f} of {os.cpu_count()} cores busy; API "
+              f"{api_ms:.2f} ms a request, {workers} workers {worker_s:.2f} s, load-generating client "
+              f"{1e3 * run.client_cpu_s / n_ok:.2f} ms a request; Little's law: {LATENCY_CLIENTS} in flight at "
+              f"{n_ok / run.wall_s:.0f} req/s wait {1e3 * LATENCY_CLIENTS * run.wall_s / n_ok:.0f} ms on average")
+
+    for rate in OPEN_LOOP_RATES:
+        paced = asyncio.run(load.open_loop(stack.base_url, request, rate, OPEN_LOOP_S, LATENCY_CLIENTS,
+                                           LATENCY_TIMEOUT_S))
+        ids += paced.ids
+        if paced.latencies_s:
+            print(f"(1) submit latency at a steady {rate} req/s over {LATENCY_CLIENTS} connections for {OPEN_LOOP_S:.0f} s "
+                  f"(counted from when each was due): {_summary(paced.latencies_s)}; most in flight "
+                  f"{paced.most_in_flight}; errors {dict(paced.errors) or 'none'}")
+    last_submit = time.monotonic()
 
     # The backlog the submits left: every job must end, and how fast the workers clear it.
-    ids = seq_ids + warm["ids"] + run["ids"]
     statuses: Counter = Counter()
     deadline = time.monotonic() + DRAIN_TIMEOUT_S
     with stack.client() as client:
@@ -470,7 +506,7 @@ def main() -> None:
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # so the stacks are stopped on kill too
     t0 = time.perf_counter()
     servers = [m for m in ("uvloop", "httptools") if importlib.util.find_spec(m)]
-    print(f"machine: {os.cpu_count()} cores; API: uvicorn app.main:app, 1 process, default settings "
+    print(f"machine: {os.cpu_count()} cores; API: uvicorn app.main:app, {API_PROCESSES} process(es), default settings "
           f"(loop/http 'auto': {', '.join(servers) or 'no uvloop/httptools installed, so asyncio + h11'}); "
           f"SQLite in a temp dir; Redis {REDIS_URL}; stack settings {STACK_SETTINGS}")
     if which & {"latency", "e2e"}:

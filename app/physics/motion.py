@@ -48,6 +48,16 @@ class SineMotion(_Strict):
     def peak_velocity_m_s(self) -> float:
         return 2 * math.pi * self.frequency_hz * self.amplitude_m
 
+    @property
+    def steps(self) -> int:
+        """Time steps of the sampled motion [-]."""
+        return self.cycles * self.steps_per_cycle
+
+    @property
+    def reach_m(self) -> float:
+        """Largest displacement from mid-stroke [m] (the amplitude: a bound on every sample)."""
+        return self.amplitude_m
+
     def sample(self) -> MotionArrays:
         n = self.cycles * self.steps_per_cycle
         t = np.arange(n, dtype=float) / (self.frequency_hz * self.steps_per_cycle)
@@ -105,6 +115,14 @@ class DisplacementHistory(_Strict):
         if np.any(np.diff(np.asarray(self.t_s)) <= 0):
             raise ValueError("t_s must be strictly increasing")
         return self
+
+    @property
+    def steps(self) -> int:
+        return len(self.t_s)
+
+    @property
+    def reach_m(self) -> float:
+        return max(abs(x) for x in self.x_m)
 
     def sample(self) -> MotionArrays:
         t = np.asarray(self.t_s, dtype=float)

@@ -127,7 +127,11 @@ def simulate(
 
 def check_travel(damper: DamperParameters, motion: MotionArrays) -> None:
     """The displacement must stay within half the stroke (raises :class:`DamperInputError`)."""
-    reach = float(np.max(np.abs(motion.x_m)))
+    check_reach(damper, float(np.max(np.abs(motion.x_m))))
+
+
+def check_reach(damper: DamperParameters, reach: float) -> None:
+    """`check_travel` for a motion known by its largest displacement from mid-stroke [m]."""
     if reach > damper.stroke_m / 2 + 1e-12:
         raise DamperInputError(
             "motion.amplitude_m", reach, f"displacement must stay within half the stroke ({damper.stroke_m / 2:g} m)"

@@ -308,6 +308,14 @@ def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> 
     return bool(ended)
 
 
+def any_lost_tasks(session: Session, silence: timedelta) -> bool:
+    """Whether a running task has been silent longer than ``silence`` (a read: most passes find none
+    and need not take the write lock)."""
+    cutoff = utc_now() - silence
+    return session.scalar(select(Task.id).where(Task.status == RUNNING, Task.heartbeat_at < cutoff).limit(1)) \
+        is not None
+
+
 def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[Task]:
     """Tasks whose worker went silent: requeue those with attempts left (returned, to be put on
     the queue again), fail the rest with a reason the user can read."""

@@ -75,6 +75,40 @@ def test_concurrent_submits_are_each_stored_queued_and_solved(stack):
     assert len(ids) == 48 and finished == ["succeeded"] * 48
 
 
+@pytest.mark.parametrize("motion", [
+    {"kind": "sine", "amplitude_m": 0.05, "frequency_hz": 1.0, "steps_per_cycle": 100},
+    {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.01, -0.05, 0.0]},
+])
+def test_a_motion_beyond_half_the_stroke_is_refused_naming_the_field(stack, motion):
+    with stack.client() as client:
+        answer = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": motion})
+        sweep = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": motion,
+                                                "vary": {"settings.ls_compression_clicks": [0, 1]}})
+    assert answer.status_code == 422 and answer.json()["field"] == "motion.amplitude_m", answer.text
+    assert "half the stroke" in answer.json()["detail"]
+    assert sweep.status_code == 422
+
+
+def test_nul_characters_in_ids_and_names_never_cause_a_server_error(stack):
+    """PostgreSQL takes no NUL in text (the fuzzer found a 500 with one in a query id): such a
+    request answers 422 there and stores nothing; SQLite compares and stores it like any text."""
+    with stack.client() as client:
+        answers = [
+            client.get("/v1/correlations", params={"dyno_file_id": "ab\x00cd"}),
+            client.get("/v1/jobs/ab%00cd"),
+            client.post("/v1/simulations", json={"damper": {"id": "ab\u0000cd"}, "motion": MOTION}),
+            client.post("/v1/dampers", json={"name": "front\u0000left", "parameters": preset_data(PRESET)}),
+        ]
+    for answer in answers:
+        assert answer.status_code < 500, answer.text
+        if answer.status_code == 422:
+            assert answer.json()["type"].endswith("/unstorable-value") or answer.json()["type"].endswith(
+                "/validation-error"), answer.text
+    if stack.env["DATABASE_URL"].startswith("postgresql"):
+        assert [a.status_code for a in answers] == [422, 422, 422, 422]
+        assert "NUL" in answers[0].json()["detail"]
+
+
 def test_presets(stack):
     with stack.client() as client:
         names = [p["name"] for p in client.get("/v1/presets").json()]
