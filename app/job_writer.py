@@ -69,9 +69,9 @@ class JobWriter:
             self._thread = None
 
     def _ensure_running(self) -> None:
-        if self._thread is None:
+        if self._thread is None or not self._thread.is_alive():
             with self._start_lock:
-                if self._thread is None:
+                if self._thread is None or not self._thread.is_alive():
                     self._thread = threading.Thread(target=self._run, name="damper-job-writer", daemon=True)
                     self._thread.start()
 
@@ -101,7 +101,10 @@ class JobWriter:
             if not isinstance(exc, Exception):
                 log.exception("job writer: %d submit(s) failed", len(batch))
         for _, loop, done in batch:
-            loop.call_soon_threadsafe(_settle, done, error)
+            try:
+                loop.call_soon_threadsafe(_settle, done, error)
+            except RuntimeError:  # that request's event loop has closed (shutdown): nobody waits
+                pass
 
 
 def _settle(done: asyncio.Future, error: BaseException | None) -> None:
