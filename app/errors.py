@@ -18,6 +18,7 @@ rolled back, so nothing was half-written.
 from __future__ import annotations
 
 import logging
+import math
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
@@ -133,6 +134,9 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
 
 
 def _jsonable(value: object) -> object:
+    """The offending value as JSON can carry it: a non-finite number as its text ("nan", "inf")."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return repr(value)
     return value if isinstance(value, (str, int, float, bool, type(None))) else repr(value)
 
 

@@ -15,6 +15,7 @@ from .api import (
 )
 from .config import Settings, get_settings
 from .deps import KeyCache
+from .job_events import JobEvents
 from .job_writer import JobWriter
 from .limits import BodySizeLimit
 from .reaper import Reaper
@@ -33,10 +34,12 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
         if reaper:
             reaper.start()
         checkpointer = start_checkpointer(settings.database_url)
+        app.state.job_events.start()
         # Everything built so far (routes, models, the physics) lives as long as the process; frozen,
         # the collector stops re-scanning it, which cut the slowest submits under load by half.
         gc.freeze()
         yield
+        await app.state.job_events.stop()
         app.state.job_writer.stop()
         if checkpointer:
             checkpointer.stop()
@@ -58,6 +61,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.settings = settings
     app.state.job_writer = JobWriter(settings)
     app.state.key_cache = KeyCache()
+    app.state.job_events = JobEvents(settings)
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
                    designs, setup_sheets, vehicle):

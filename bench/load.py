@@ -61,8 +61,9 @@ class _Connection:
     writer: asyncio.StreamWriter | None = None
     in_flight: list[int] = field(default_factory=lambda: [0])
 
-    async def exchange(self, since: float) -> bool:
-        """Send once; latency counts from `since` (perf_counter). False when the connection broke."""
+    async def exchange(self, since: float, record: bool = True) -> bool:
+        """Send once; latency counts from `since` (perf_counter) and is kept when `record`. False
+        when the connection broke."""
         run, in_flight = self.run, self.in_flight
         in_flight[0] += 1
         run.most_in_flight = max(run.most_in_flight, in_flight[0])
@@ -75,9 +76,10 @@ class _Connection:
         finally:
             in_flight[0] -= 1
         if status == self.expect:
-            run.latencies_s.append(time.perf_counter() - since)
-            run.sent_at_s.append(since - self.began)
             run.ids.append(json.loads(body)["id"])
+            if record:
+                run.latencies_s.append(time.perf_counter() - since)
+                run.sent_at_s.append(since - self.began)
         else:
             run.errors[f"HTTP {status}"] += 1
         return True
@@ -125,14 +127,19 @@ async def open_loop(base_url: str, request: bytes, rate_per_s: float, duration_s
 
 
 async def closed_loop(base_url: str, request: bytes, total: int, clients: int, timeout_s: float,
-                      expect: int = 202) -> LoadRun:
+                      expect: int = 202, ramp_up_s: float = 0.0) -> LoadRun:
     """`clients` connections, each sending its next request when its last answer arrived, until
-    `total` requests were sent in all."""
-    todo = iter(range(total))
+    `total` requests were measured. Requests sent in the first `ramp_up_s` seconds are sent but not
+    measured: they include the connections' first wave, all sent at the same instant, which the
+    steady state of 50 clients never sees again."""
+    counted = iter(range(total))
 
     async def back_to_back(connection: _Connection, _index: int) -> None:
-        for _ in todo:
-            if not await connection.exchange(time.perf_counter()):
+        while True:
+            since = time.perf_counter()
+            if since - connection.began >= ramp_up_s and next(counted, None) is None:
+                return
+            if not await connection.exchange(since, record=since - connection.began >= ramp_up_s):
                 return
 
     return await _drive(base_url, request, clients, timeout_s, expect, back_to_back)

@@ -8,7 +8,8 @@ asserted: each figure is printed beside its target, met or not.
 
 (1) latency: submit latency of POST /v1/simulations (preset damper, 500-step sine) with 50
     concurrent clients, each sending its next request as soon as its last is answered, 1000
-    requests after 50 warm-up requests, 2 workers running (target p99 < 50 ms); the same at steady
+    requests measured after a 0.5 s ramp-up on the same connections (their first wave, all sent at
+    one instant, is not the steady state), 2 workers running (target p99 < 50 ms); the same at steady
     rates below saturation; then the time the 2 workers need to drain what was submitted. The
     load comes from bench/load.py (keep-alive connections, ~0.1 ms of CPU a request).
     BENCH_API_PROCESSES=N runs N API processes (uvicorn's WEB_CONCURRENCY).
@@ -60,12 +61,13 @@ SWEEP_CONFIGURATIONS = 20 * 5 * 20 * 5
 TERMINAL = ("succeeded", "failed", "canceled")
 
 LATENCY_CLIENTS, LATENCY_WARMUP, LATENCY_REQUESTS, LATENCY_TIMEOUT_S = 50, 50, 1000, 180.0
+LATENCY_RAMP_UP_S = 0.5
 SEQUENTIAL_REQUESTS = 100
 API_PROCESSES = int(os.environ.get("BENCH_API_PROCESSES", "1"))
 OPEN_LOOP_RATES, OPEN_LOOP_S = (200, 400), 3.0
 DRAIN_TIMEOUT_S = 300.0
 E2E_WARMUP, E2E_RUNS, E2E_POLL_S, E2E_TIMEOUT_S, E2E_PAUSE_S = 5, 30, 0.002, 30.0, 0.05
-SWEEP_RUNS, SWEEP_TIMEOUT_S = 2, 600.0
+SWEEP_RUNS, SWEEP_TIMEOUT_S = 5, 600.0
 
 
 def _default(name: str) -> str:
@@ -224,8 +226,9 @@ def bench_latency(stack) -> None:
     workers = len(stack.workers)
     request = load.post_request(stack.base_url, "/v1/simulations", key, SIMULATION)
 
-    def closed(total: int, clients: int) -> load.LoadRun:
-        return asyncio.run(load.closed_loop(stack.base_url, request, total, clients, LATENCY_TIMEOUT_S))
+    def closed(total: int, clients: int, ramp_up_s: float = 0.0) -> load.LoadRun:
+        return asyncio.run(load.closed_loop(stack.base_url, request, total, clients, LATENCY_TIMEOUT_S,
+                                            ramp_up_s=ramp_up_s))
 
     ids: list[str] = []
     warm = closed(LATENCY_WARMUP, LATENCY_CLIENTS)
@@ -235,7 +238,7 @@ def bench_latency(stack) -> None:
           f"busy with them): {_summary(sequential.latencies_s)}")
 
     before = {name: tree_cpu_s(pid) for name, pid in stack_pids(stack).items()}
-    run, busy = _busy_cores_during(lambda: closed(LATENCY_REQUESTS, LATENCY_CLIENTS))
+    run, busy = _busy_cores_during(lambda: closed(LATENCY_REQUESTS, LATENCY_CLIENTS, LATENCY_RAMP_UP_S))
     after = {name: tree_cpu_s(pid) for name, pid in stack_pids(stack).items()}
     ids += run.ids
     lat, n_ok = run.latencies_s, len(run.latencies_s)
@@ -245,16 +248,18 @@ def bench_latency(stack) -> None:
     p99 = percentile_ms(lat, 99)
     print(f"(1) submit latency, {LATENCY_CLIENTS} clients each sending its next request when its last is answered: "
           f"{_summary(lat)}, mean {1e3 * statistics.fmean(lat):.1f} ms; "
-          f"throughput {n_ok / run.wall_s:.0f} req/s ({n_ok} x 202 of {LATENCY_REQUESTS} in {run.wall_s:.2f} s "
-          f"after {len(warm.ids)} warm-up; most in flight {run.most_in_flight}; "
+          f"throughput {len(run.ids) / run.wall_s:.0f} req/s ({n_ok} x 202 measured of {LATENCY_REQUESTS} after a "
+          f"{LATENCY_RAMP_UP_S:.1f} s ramp-up on the same connections, {len(run.ids)} in {run.wall_s:.2f} s; "
+          f"most in flight {run.most_in_flight}; "
           f"errors {dict(run.errors) or 'none'}) (target p99 < 50 ms: {'met' if p99 < 50 else 'NOT met'})")
     if None not in before.values() and None not in after.values():
-        api_ms = 1e3 * (after["api"] - before["api"]) / n_ok
+        api_ms = 1e3 * (after["api"] - before["api"]) / len(run.ids)
         worker_s = sum(after[n] - before[n] for n in before if n != "api")
         print(f"(1) CPU during those {run.wall_s:.2f} s: {busy:.2f} of {os.cpu_count()} cores busy; API "
               f"{api_ms:.2f} ms a request, {workers} workers {worker_s:.2f} s, load-generating client "
-              f"{1e3 * run.client_cpu_s / n_ok:.2f} ms a request; Little's law: {LATENCY_CLIENTS} in flight at "
-              f"{n_ok / run.wall_s:.0f} req/s wait {1e3 * LATENCY_CLIENTS * run.wall_s / n_ok:.0f} ms on average")
+              f"{1e3 * run.client_cpu_s / len(run.ids):.2f} ms a request; Little's law: {LATENCY_CLIENTS} in flight "
+              f"at {len(run.ids) / run.wall_s:.0f} req/s wait {1e3 * LATENCY_CLIENTS * run.wall_s / len(run.ids):.0f} ms "
+              f"on average")
 
     for rate in OPEN_LOOP_RATES:
         paced = asyncio.run(load.open_loop(stack.base_url, request, rate, OPEN_LOOP_S, LATENCY_CLIENTS,

@@ -12,6 +12,7 @@ from rq.timeouts import JobTimeoutException
 
 from app import sheets
 from app.config import Settings, get_settings
+from app.job_events import publish_job_event
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.physics import ConvergenceError, DamperInputError
@@ -86,6 +87,7 @@ def _run_task(task_id: str) -> str:
                 raise _Discard
     except _Discard:
         return "discarded"
+    publish_job_event(settings, job.id)
     return "succeeded"
 
 
@@ -101,6 +103,7 @@ def _fail(settings: Settings, task_id: str, error: dict) -> str:
     with session_scope(settings.database_url) as session:
         task = session.get(Task, task_id)
         repo.fail_task(session, task, error)
+    publish_job_event(settings, repo.job_of_task(task_id))
     return "failed"
 
 

@@ -1,14 +1,14 @@
 from __future__ import annotations
 
-import asyncio
 import time
 from typing import Annotated
 
-from fastapi import APIRouter, Query, Response
+from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import SettingsDep, TeamDep
 from ..errors import Conflict, NotFound
+from ..job_events import publish_job_event
 from ..job_writer import JobWriter
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
@@ -60,6 +60,7 @@ async def get_job(
     job_id: str,
     team: TeamDep,
     settings: SettingsDep,
+    request: Request,
     wait: Annotated[float, Query(ge=0, le=3600, description="Long-poll: seconds [s] to wait for the job to end.")] = 0,
 ) -> JobOut:
     deadline = time.monotonic() + min(wait, settings.long_poll_max_s)
@@ -69,7 +70,7 @@ async def get_job(
         left = deadline - time.monotonic()
         if view.status in repo.TERMINAL or left <= 0:
             return view
-        await asyncio.sleep(min(pause, left))
+        await request.app.state.job_events.wait(job_id, min(pause, left))  # or sooner, when the job changes
         pause = min(pause * POLL_GROWTH, POLL_MAX_S)
 
 
@@ -81,4 +82,5 @@ def cancel_job(job_id: str, team: TeamDep, settings: SettingsDep) -> JobOut:
             raise NotFound(f"no job {job_id}")
         if not repo.cancel_job(session, job):
             raise Conflict(f"job {job_id} has already ended ({job.status})", job_status=job.status)
+    publish_job_event(settings, job_id)
     return job_view(settings, team, job_id)

@@ -148,13 +148,22 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
     if options.output_step_s is not None:
         dt = options.output_step_s
     else:
-        dt = min(1e-3, 1.0 / (20.0 * natural_frequencies(car).wheel_hop_hz))
+        try:
+            hop_hz = natural_frequencies(car).wheel_hop_hz
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # matrices that overflowed
+            hop_hz = math.nan
+        if not (math.isfinite(hop_hz) and hop_hz > 0.0):
+            raise DamperInputError("car", hop_hz, "must have a positive, finite wheel-hop frequency: the masses and "
+                                   "stiffnesses are out of any physical range")
+        dt = min(1e-3, 1.0 / (20.0 * hop_hz))
         if signals.time_scale_s:
             dt = min(dt, signals.time_scale_s / 20.0)
-    n = max(math.ceil(duration_s / dt - 1e-9), 1)
+    samples = duration_s / dt
+    n = max(math.ceil(samples - 1e-9), 1) if samples < MAX_OUTPUT_SAMPLES else math.inf
     if n + 1 > MAX_OUTPUT_SAMPLES:
         raise DamperInputError(
-            "options.output_step_s", dt, f"gives {n + 1} samples over {duration_s} s; at most {MAX_OUTPUT_SAMPLES}"
+            "options.output_step_s", dt,
+            f"gives {samples + 1:.6g} samples over {duration_s} s; at most {MAX_OUTPUT_SAMPLES}",
         )
     max_step = options.max_step_s or (signals.time_scale_s / 10.0 if signals.time_scale_s else math.inf)
     if duration_s / max_step > MAX_INTEGRATOR_STEPS:

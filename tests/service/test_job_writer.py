@@ -9,6 +9,7 @@ import threading
 import time
 
 import pytest
+from redis import Redis
 from sqlalchemy import func, select, text
 
 from app import job_writer
@@ -22,6 +23,10 @@ from app.storage.migrate import upgrade
 from app.storage.models import Job, Task
 
 from .live import free_port
+
+
+def redis_client(url: str) -> Redis:
+    return Redis.from_url(url, socket_connect_timeout=2)
 
 
 @pytest.fixture
@@ -172,3 +177,30 @@ def test_preset_data_is_a_fresh_copy_each_time():
     first["provenance"].clear()
     second = preset_data("cane-creek-double-barrel")
     assert second["piston_diameter_m"] == 0.025 and second["provenance"]
+
+
+def test_a_published_job_event_wakes_the_long_polls_of_that_job_only():
+    from app.job_events import JobEvents, channel, publish_job_event
+
+    from .live import REDIS_URL
+
+    settings = Settings(redis_url=REDIS_URL, queue_name=f"events-{os.getpid()}")
+
+    async def scenario():
+        events = JobEvents(settings)
+        events.start()
+        try:
+            connection = redis_client(REDIS_URL)
+            for _ in range(100):  # until the listener has subscribed
+                if connection.pubsub_numsub(channel(settings))[0][1]:
+                    break
+                await asyncio.sleep(0.02)
+            woken = asyncio.ensure_future(events.wait("job-a", 10.0))
+            other = asyncio.ensure_future(events.wait("job-b", 0.5))
+            await asyncio.sleep(0.05)
+            publish_job_event(settings, "job-a")
+            return await woken, await other
+        finally:
+            await events.stop()
+
+    assert asyncio.run(scenario()) == (True, False)

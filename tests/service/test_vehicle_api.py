@@ -58,3 +58,16 @@ def test_a_bad_characteristic_is_refused_at_submission(stack):
             "rebound_forces_n": [-80.0, -120.0]}})
     assert uneven.status_code == 422 and "one value per speed" in uneven.text
     assert wrong_sign.status_code == 422
+
+
+def test_a_car_out_of_any_physical_range_is_refused_at_submission(stack):
+    """Found by the fuzzer: each number valid alone, the matrices overflow; the answer was a 500
+    (a NaN in the problem body), now a 422 naming the car."""
+    body = {"duration_s": 26.6, "excitation": {"kind": "unsprung_step_force", "force_n": -2.9e16},
+            "damper": {"coefficient_n_s_m": 3.8e307, "kind": "linear"},
+            "car": {"sprung_mass_kg": 1.8e-268, "motion_ratio": 3.59, "unsprung_mass_kg": 4.9e307,
+                    "spring_stiffness_n_m": 9.97e307, "tyre_stiffness_n_m": 1.69e308}}
+    with stack.client("vehicle") as client:
+        answer = client.post("/v1/vehicle-simulations", json=body)
+    assert answer.status_code == 422, answer.text
+    assert answer.json()["field"] == "car" and answer.json()["value"] == "nan"

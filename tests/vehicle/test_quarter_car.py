@@ -406,3 +406,22 @@ def test_inputs_and_dampers_parse_from_json_by_kind():
     with pytest.raises(DamperInputError, match="samples"):
         simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), 1e4,
                              SimulationOptions(output_step_s=1e-3))
+
+
+def test_runs_beyond_the_limits_are_refused_before_integrating():
+    """What the fuzzer sent: numbers valid one by one, but a car whose wheel hop underflows to 0 Hz,
+    and runs whose forced integrator steps or samples are beyond the limits."""
+    from app.vehicle import check_run_size
+
+    absurd = QuarterCar(sprung_mass_kg=4.3e16, unsprung_mass_kg=6.2e307, spring_stiffness_n_m=4.4e307,
+                        tyre_stiffness_n_m=5e-324, tyre_damping_n_s_m=0.886, motion_ratio=5e-324)
+    with pytest.raises(DamperInputError, match="wheel-hop frequency") as refused:
+        check_run_size(absurd, StepForce(force_n=1.0), 1.0)
+    assert refused.value.field == "car"
+    with pytest.raises(DamperInputError, match="at most 2000000") as steps:
+        check_run_size(CAR, StepForce(force_n=1.0), 100.0, SimulationOptions(max_step_s=1e-5))
+    assert steps.value.field == "options.max_step_s"
+    with pytest.raises(DamperInputError, match="samples") as samples:
+        check_run_size(CAR, StepForce(force_n=1.0), 1.0, SimulationOptions(output_step_s=1e-300))
+    assert samples.value.field == "options.output_step_s"
+    check_run_size(CAR, StepForce(force_n=1.0), 1.0)  # an ordinary run passes
