@@ -6,6 +6,8 @@ strategy is driven by Hypothesis directly."""
 
 from __future__ import annotations
 
+import os
+
 import requests
 import schemathesis
 from hypothesis import HealthCheck, given, settings
@@ -13,7 +15,8 @@ from schemathesis.checks import not_a_server_error
 
 from app.cli import openapi_document
 
-EXAMPLES_PER_OPERATION = 30
+EXAMPLES_PER_OPERATION = int(os.environ.get("FUZZ_EXAMPLES", "30"))
+"""Per operation; FUZZ_EXAMPLES=300 for a deeper run by hand."""
 
 
 def test_no_server_error_on_any_generated_request(stack):
