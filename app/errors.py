@@ -12,7 +12,8 @@ Physics input errors (:class:`app.physics.DamperInputError`) answer 422 naming t
 FastAPI's own validation errors answer 422 keeping their field paths. A value the database
 refuses to store or compare (SQLAlchemy's DataError: PostgreSQL takes no NUL character in text,
 which the fuzzer sent in an id) answers 422 with the database's reason; its transaction was
-rolled back, so nothing was half-written.
+rolled back, so nothing was half-written. An OverflowError (arithmetic on a number near the float
+limit, which validation let through) answers 422 too.
 """
 
 from __future__ import annotations
@@ -77,6 +78,7 @@ PROBLEMS: dict[type[Exception], tuple[int, str, str]] = {
     SheetError: (422, "invalid-setup-sheet", "The setup sheet cannot be used"),
     RequestValidationError: (422, "validation-error", "Invalid request"),
     DataError: (422, "unstorable-value", "A value of the request the database cannot take"),
+    OverflowError: (422, "number-out-of-range", "A number of the request is too large to compute with"),
 }
 
 
@@ -126,6 +128,9 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
         return problem_response(problem(status, slug, title, str(exc), path, **exc.to_dict()))
     if isinstance(exc, CharacterisationError):
         return problem_response(problem(status, slug, title, str(exc), path))
+    if isinstance(exc, OverflowError):  # arithmetic on a user's number in the API process
+        return problem_response(problem(status, slug, title, f"a computation on the request's numbers overflowed: "
+                                        f"{exc}", path))
     if isinstance(exc, DataError):
         reason = str(exc.orig).strip().splitlines()[0] if exc.orig is not None else "invalid value"
         return problem_response(problem(status, slug, title, f"the database refused a value: {reason}", path))

@@ -258,16 +258,16 @@ def bench_latency(stack) -> None:
         print(f"(1) CPU during those {run.wall_s:.2f} s: {busy:.2f} of {os.cpu_count()} cores busy; API "
               f"{api_ms:.2f} ms a request, {workers} workers {worker_s:.2f} s, load-generating client "
               f"{1e3 * run.client_cpu_s / len(run.ids):.2f} ms a request; Little's law: {LATENCY_CLIENTS} in flight "
-              f"at {len(run.ids) / run.wall_s:.0f} req/s wait {1e3 * LATENCY_CLIENTS * run.wall_s / len(run.ids):.0f} ms "
-              f"on average")
+              f"at {len(run.ids) / run.wall_s:.0f} req/s wait "
+              f"{1e3 * LATENCY_CLIENTS * run.wall_s / len(run.ids):.0f} ms on average")
 
     for rate in OPEN_LOOP_RATES:
         paced = asyncio.run(load.open_loop(stack.base_url, request, rate, OPEN_LOOP_S, LATENCY_CLIENTS,
                                            LATENCY_TIMEOUT_S))
         ids += paced.ids
         if paced.latencies_s:
-            print(f"(1) submit latency at a steady {rate} req/s over {LATENCY_CLIENTS} connections for {OPEN_LOOP_S:.0f} s "
-                  f"(counted from when each was due): {_summary(paced.latencies_s)}; most in flight "
+            print(f"(1) submit latency at a steady {rate} req/s over {LATENCY_CLIENTS} connections for "
+                  f"{OPEN_LOOP_S:.0f} s (counted from when each was due): {_summary(paced.latencies_s)}; most in flight "
                   f"{paced.most_in_flight}; errors {dict(paced.errors) or 'none'}")
     last_submit = time.monotonic()
 

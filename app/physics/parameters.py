@@ -251,6 +251,13 @@ class DamperParameters(_Strict):
 
     @model_validator(mode="after")
     def _physical(self) -> DamperParameters:
+        try:
+            return self._check_physical()
+        except OverflowError as exc:  # e.g. a diameter of 1e300 m: its area is beyond a float
+            raise _Constraint("damper", None, "values so large that its areas and volumes overflow a float "
+                              f"({exc})") from exc
+
+    def _check_physical(self) -> DamperParameters:
         if self.rod_diameter_m >= self.piston_diameter_m:
             raise _Constraint("rod_diameter_m", self.rod_diameter_m, "must be smaller than piston_diameter_m")
         swept = self.rod_area_m2 * self.stroke_m

@@ -26,6 +26,11 @@ def csv_cell(value: object) -> object:
 
 def json_ready(value: object) -> object:
     """Plain JSON values: numpy scalars and arrays as Python ones, non-finite numbers as null."""
+    kind = type(value)
+    if kind is float:  # by far the most common leaf (a sweep has ~20 a configuration): checked first
+        return value if math.isfinite(value) else None
+    if kind is str or kind is int or kind is bool or value is None:
+        return value
     if isinstance(value, dict):
         return {key: json_ready(item) for key, item in value.items()}
     if isinstance(value, np.ndarray):

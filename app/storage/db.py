@@ -22,6 +22,7 @@ checkpoints passively (never waiting for readers or writers) every CHECKPOINT_IN
 from __future__ import annotations
 
 import fcntl
+import json
 import logging
 import os
 import threading
@@ -30,10 +31,24 @@ from contextlib import contextmanager, nullcontext
 from functools import lru_cache
 from pathlib import Path
 
+import orjson
 from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.orm import Session, sessionmaker
 
 log = logging.getLogger(__name__)
+
+
+def _json_dumps(value: object) -> str:
+    # orjson: five to ten times faster than the stdlib on a job's 7 kB of inputs and on a sweep's
+    # rows, and it writes NaN and infinities as null, as json_ready does (the stdlib writes NaN,
+    # which is not JSON). What it refuses (an integer beyond 64 bits) goes to the stdlib.
+    try:
+        return orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY | orjson.OPT_NON_STR_KEYS).decode()
+    except TypeError:
+        return json.dumps(value)
+
+
+JSON_CODEC = {"json_serializer": _json_dumps, "json_deserializer": orjson.loads}
 
 
 @lru_cache(maxsize=16)
@@ -41,7 +56,7 @@ def get_engine(url: str, write: bool = True) -> Engine:
     if not url.startswith("sqlite"):
         return _server_engine(url)
     _ensure_sqlite_folder(url)
-    engine = create_engine(url, connect_args={"check_same_thread": False, "timeout": 30})
+    engine = create_engine(url, connect_args={"check_same_thread": False, "timeout": 30}, **JSON_CODEC)
     begin = "BEGIN IMMEDIATE" if write else "BEGIN"
 
     @event.listens_for(engine, "connect")
@@ -63,7 +78,7 @@ def get_engine(url: str, write: bool = True) -> Engine:
 
 @lru_cache(maxsize=8)
 def _server_engine(url: str) -> Engine:
-    return create_engine(url, pool_pre_ping=True, pool_size=10, max_overflow=20)
+    return create_engine(url, pool_pre_ping=True, pool_size=10, max_overflow=20, **JSON_CODEC)
 
 
 def _sqlite_file(url: str) -> str | None:

@@ -9,7 +9,7 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from app.physics import AdjusterSettings, DamperInputError, Effects, SineMotion, parse_damper, simulate
+from app.physics import AdjusterSettings, DamperInputError, Effects, SineMotion, parse_damper, preset_data, simulate
 
 f = st.floats
 
@@ -99,3 +99,17 @@ def test_every_valid_damper_converges_or_is_refused_by_name(data, frequency_hz, 
     assert np.max(np.abs(imbalance) / scale) < 1e-9
     assert np.all(np.isfinite(result.force_n))
     assert result.summary["energy_per_cycle_j"] > 0.0
+
+
+def test_a_damper_whose_areas_overflow_is_refused_naming_the_damper():
+    """Found by the fuzzer: every value finite and positive, but a floating piston diameter of
+    4e307 m has an area beyond a float, which raised OverflowError (a 500) instead of a 422."""
+    data = preset_data("cane-creek-double-barrel")
+    data["gas"]["floating_piston_diameter_m"] = 4e307
+    data["gas"]["volume_m3"], data["gas"]["length_m"] = None, 1.0
+    try:
+        parse_damper(data)
+    except DamperInputError as exc:
+        assert exc.field == "damper" and "overflow" in exc.constraint
+    else:
+        raise AssertionError("an overflowing damper was accepted")

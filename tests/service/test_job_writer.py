@@ -51,7 +51,8 @@ def _new_job(team_id: str, tasks: int = 1) -> repo.NewJob:
 
 def _counts(settings: Settings) -> tuple[int, int]:
     with session_scope(settings.database_url, write=False) as session:
-        return session.scalar(select(func.count()).select_from(Job)), session.scalar(select(func.count()).select_from(Task))
+        count = select(func.count())
+        return session.scalar(count.select_from(Job)), session.scalar(count.select_from(Task))
 
 
 def test_jobs_and_tasks_are_inserted_together(settings):
