@@ -65,7 +65,14 @@ def static_force_n(damper: DamperParameters, x_m: float = 0.0) -> float:
 
 def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> np.ndarray:
     """The coefficient row for one configuration (checks the settings against the adjusters)."""
-    check_settings(damper, settings)
+    row = pack_base(damper, effects)
+    pack_settings(row, damper, settings)
+    return row
+
+
+def pack_base(damper: DamperParameters, effects: Effects) -> np.ndarray:
+    """The part of the row that does not depend on the adjuster settings; `pack_settings` fills
+    the rest. A sweep over settings packs this once and copies it (two thirds of `pack`'s time)."""
     row = np.zeros(ROW_SIZE)
     fluid, gas = damper.fluid, damper.gas
     mu, rho = fluid.dynamic_viscosity_pa_s, fluid.density_kg_m3
@@ -86,6 +93,14 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
     row[TWIN] = 1.0 if twin else 0.0
     _pack_passage(row, damper, effects, active=twin)
     row[STATIC_FORCE_REF] = static_force_n(damper, 0.0)
+    return row
+
+
+def pack_settings(row: np.ndarray, damper: DamperParameters, settings: AdjusterSettings) -> None:
+    """Fill the valve circuits of a `pack_base` row for these settings (checked against the adjusters)."""
+    check_settings(damper, settings)
+    rho = damper.fluid.density_kg_m3
+    twin = damper.architecture == "twin_tube"
     flow_areas = {
         "compression": damper.compression_area_m2 if twin else damper.rebound_area_m2,
         "rebound": damper.rebound_area_m2,
@@ -95,7 +110,6 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         clicks = getattr(settings, f"ls_{direction}_clicks")
         turns = getattr(settings, f"hs_{direction}_turns")
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
-    return row
 
 
 def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:

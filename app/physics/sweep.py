@@ -19,7 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from .errors import DamperInputError
 from .motion import SineMotion
-from .packing import ROW_SIZE, pack
+from .packing import ROW_SIZE, pack_base, pack_settings
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from .paths import apply_damper_overrides, apply_setting_overrides, check_path, known_paths, split_overrides
 from .results import summary_from_row
@@ -152,9 +152,10 @@ def pack_configurations(
     an invalid one raises DamperInputError naming ``configuration i: <field>``."""
     rows = np.empty((len(configurations), ROW_SIZE))
     dampers: dict[str, DamperParameters] = {}
+    bases: dict[tuple[str, str], np.ndarray] = {}
     for index, overrides in enumerate(configurations):
         rows[index] = _pack_configuration(first_index + index, damper_data, settings, effects, motion, overrides,
-                                          dampers)
+                                          dampers, bases)
     return rows
 
 
@@ -166,9 +167,11 @@ def _pack_configuration(
     motion: MotionArrays,
     overrides: Mapping[str, object],
     dampers: dict[str, DamperParameters],
+    bases: dict[tuple[str, str], np.ndarray],
 ) -> np.ndarray:
     """Validate and pack one configuration; ``dampers`` caches validated dampers by their
-    damper-path overrides, since a settings-only sweep shares one damper across all rows."""
+    damper-path overrides, since a settings-only sweep shares one damper across all rows, and
+    ``bases`` their settings-independent rows by damper and effects."""
     try:
         damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
         key = json.dumps(damper_overrides, sort_keys=True, default=repr)
@@ -176,6 +179,11 @@ def _pack_configuration(
             dampers[key] = apply_damper_overrides(damper_data, damper_overrides)
             check_travel(dampers[key], motion)
         settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
-        return pack(dampers[key], settings, effects)
+        base_key = (key, effects.model_dump_json())
+        if base_key not in bases:
+            bases[base_key] = pack_base(dampers[key], effects)
+        row = bases[base_key].copy()
+        pack_settings(row, dampers[key], settings)
+        return row
     except DamperInputError as exc:
         raise DamperInputError(f"configuration {index}: {exc.field}", exc.value, exc.constraint) from exc

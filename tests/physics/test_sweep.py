@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 
+import numpy as np
 import pytest
 
 from app.physics import AdjusterSettings, DamperInputError, Effects, SineMotion, preset_data, simulate
@@ -235,3 +236,21 @@ def test_too_many_configurations_are_refused(twin_tube_data):
         sweep(twin_tube_data, {"stroke_m": [0.05, 0.06], "valves.rebound.max_lift_m": [1e-3, 2e-3]},
               max_configurations=3)
     assert (error.value.field, error.value.value) == ("sweep.vary", 4)
+
+
+def test_packed_sweep_rows_equal_packing_each_configuration_alone():
+    """The sweep packs the settings-independent part of a row once per damper and effects and
+    copies it; the rows must be those of `pack` on each configuration by itself."""
+    from app.physics.packing import pack
+    from app.physics.paths import apply_overrides
+    from app.physics.sweep import expand, pack_configurations, parse_sweep_spec
+
+    spec = parse_sweep_spec({"vary": {"settings.ls_compression_clicks": [0, 5, 24], "effects.inertia": [True, False],
+                                      "valves.rebound.spring_stiffness_n_m": [30_000.0, 50_000.0]}, "mode": "grid"})
+    configurations = expand(spec)
+    data = preset_data("cane-creek-double-barrel")
+    arrays = SineMotion(amplitude_m=0.01, frequency_hz=1.0, steps_per_cycle=50).sample()
+    rows = pack_configurations(data, AdjusterSettings(), Effects(), configurations, arrays)
+    alone = [pack(*apply_overrides(data, AdjusterSettings(), Effects(), c)) for c in configurations]
+    assert len(configurations) == 12
+    np.testing.assert_array_equal(rows, np.array(alone))
