@@ -31,7 +31,6 @@ import os
 import signal
 import statistics
 import sys
-import tempfile
 import time
 from collections import Counter
 from datetime import UTC, datetime
@@ -45,7 +44,8 @@ sys.path.insert(0, str(ROOT))
 
 from app.config import Settings  # noqa: E402
 from bench import load  # noqa: E402
-from tests.service.live import REDIS_URL, make_stack, redis_reachable  # noqa: E402
+from tests.service.live import REDIS_URL, redis_reachable  # noqa: E402
+from tests.service.live import running_stack as live_stack  # noqa: E402
 
 PRESET = "cane-creek-double-barrel"
 MOTION = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 500}
@@ -122,21 +122,24 @@ def tree_cpu_s(pid: int) -> float | None:
     return own
 
 
+def _cpu_ticks() -> tuple[int, int]:
+    """(busy, total) jiffies of the whole machine so far, from /proc/stat."""
+    values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+    return sum(values[:8]) - values[3] - values[4], sum(values[:8])  # idle and iowait are not busy
+
+
+def _busy_between(first: tuple[int, int], second: tuple[int, int]) -> float:
+    return (os.cpu_count() or 1) * (second[0] - first[0]) / max(second[1] - first[1], 1)
+
+
 def busy_cores(interval_s: float = 1.0) -> float | None:
-    """Cores kept busy by anything on the machine over interval_s, from /proc/stat (None without it)."""
-
-    def sample() -> tuple[int, int]:
-        values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
-        idle = values[3] + values[4]  # idle + iowait
-        return sum(values[:8]) - idle, sum(values[:8])
-
+    """Cores kept busy by anything on the machine over interval_s (None without /proc/stat)."""
     try:
-        busy0, total0 = sample()
+        first = _cpu_ticks()
         time.sleep(interval_s)
-        busy1, total1 = sample()
+        return _busy_between(first, _cpu_ticks())
     except OSError:
         return None
-    return (os.cpu_count() or 1) * (busy1 - busy0) / max(total1 - total0, 1)
 
 
 def print_machine_load(section: str) -> None:
@@ -175,26 +178,10 @@ def wait_job(client: httpx.Client, job_id: str, timeout_s: float, long_poll_s: f
             return view
 
 
-@contextlib.contextmanager
 def running_stack(workers: int):
-    """A stack with the API and `workers` workers, all ready; stopped and removed on the way out."""
-    with tempfile.TemporaryDirectory(prefix="bench-service-") as tmp:
-        stack, cleanup = make_stack(Path(tmp), os.environ.get("BENCH_DATABASE", "sqlite"), **STACK_SETTINGS,
-                                    WEB_CONCURRENCY=str(API_PROCESSES))
-        try:
-            stack.start_api()
-            for _ in range(workers):
-                stack.start_worker()
-            stack.wait_ready(workers=workers)
-            yield stack
-        except BaseException:
-            for log in sorted(Path(tmp).glob("*.log")):
-                tail = log.read_text(errors="replace").splitlines()[-15:]
-                print(f"--- last lines of {log.name}:", *tail, sep="\n    ", file=sys.stderr)
-            raise
-        finally:
-            stack.stop()
-            cleanup()
+    """A stack with the API and `workers` workers on the service's default settings, all ready."""
+    return live_stack(workers, os.environ.get("BENCH_DATABASE", "sqlite"), **STACK_SETTINGS,
+                      WEB_CONCURRENCY=str(API_PROCESSES))
 
 
 def stack_pids(stack) -> dict[str, int]:
@@ -211,14 +198,9 @@ def _summary(lat: list[float]) -> str:
 
 def _busy_cores_during(fn):
     """(fn(), cores busy on the whole machine while it ran)."""
-    def sample():
-        values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
-        return sum(values[:8]) - values[3] - values[4], sum(values[:8])
-
-    busy0, total0 = sample()
+    first = _cpu_ticks()
     out = fn()
-    busy1, total1 = sample()
-    return out, (os.cpu_count() or 1) * (busy1 - busy0) / max(total1 - total0, 1)
+    return out, _busy_between(first, _cpu_ticks())
 
 
 def bench_latency(stack) -> None:

@@ -130,9 +130,9 @@ def check_travel(damper: DamperParameters, motion: MotionArrays) -> None:
     check_reach(damper, float(np.max(np.abs(motion.x_m))))
 
 
-def check_reach(damper: DamperParameters, reach: float) -> None:
-    """`check_travel` for a motion known by its largest displacement from mid-stroke [m]."""
-    if reach > damper.stroke_m / 2 + 1e-12:
+def check_reach(damper: DamperParameters, reach_m: float) -> None:
+    """`check_travel` for a motion known by its largest displacement from mid-stroke, reach_m [m]."""
+    if reach_m > damper.stroke_m / 2 + 1e-12:
         raise DamperInputError(
-            "motion.amplitude_m", reach, f"displacement must stay within half the stroke ({damper.stroke_m / 2:g} m)"
+            "motion.amplitude_m", reach_m, f"displacement must stay within half the stroke ({damper.stroke_m / 2:g} m)"
         )

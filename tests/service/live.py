@@ -8,13 +8,16 @@ redis://127.0.0.1:6379/15); each stack uses its own queue name.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import uuid
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -169,3 +172,26 @@ def make_stack(tmp: Path, kind: str = "sqlite", redis_url: str = REDIS_URL, **se
     stack = Stack(env=env, tmp=tmp)
     stack.run("db", "upgrade")
     return stack, cleanup
+
+
+@contextlib.contextmanager
+def running_stack(workers: int, kind: str = "sqlite", **settings: str) -> Iterator[Stack]:
+    """A stack in a temporary folder with the API and `workers` workers, all ready (the
+    benchmarks use it); the logs' last lines are printed if anything fails, and everything is
+    stopped and removed on the way out."""
+    with tempfile.TemporaryDirectory(prefix="damper-stack-") as tmp:
+        stack, cleanup = make_stack(Path(tmp), kind, **settings)
+        try:
+            stack.start_api()
+            for _ in range(workers):
+                stack.start_worker()
+            stack.wait_ready(workers=workers)
+            yield stack
+        except BaseException:
+            for log in sorted(Path(tmp).glob("*.log")):
+                tail = log.read_text(errors="replace").splitlines()[-15:]
+                print(f"--- last lines of {log.name}:", *tail, sep="\n    ", file=sys.stderr)
+            raise
+        finally:
+            stack.stop()
+            cleanup()
