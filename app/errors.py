@@ -108,34 +108,40 @@ def _mapped(exc: Exception) -> tuple[int, str, str]:
 
 
 async def _for(request: Request, exc: Exception) -> JSONResponse:
+    body, headers = problem_of(exc, request.url.path)
+    return problem_response(body, headers)
+
+
+def problem_of(exc: Exception, path: str) -> tuple[dict, dict[str, str] | None]:
+    """(problem body, extra headers) of an exception the table maps; LookupError for one it does not."""
     status, slug, title = _mapped(exc)
-    path = request.url.path
     if isinstance(exc, RequestValidationError):
         errors = [
             {"loc": list(e.get("loc", ())), "msg": e.get("msg", ""), "type": e.get("type", "")} for e in exc.errors()
         ]
         first = errors[0] if errors else {"loc": [], "msg": "invalid"}
         detail = f"{'.'.join(str(p) for p in first['loc'])}: {first['msg']}"
-        return problem_response(problem(status, slug, title, detail, path, errors=errors))
+        return problem(status, slug, title, detail, path, errors=errors), None
     if isinstance(exc, DamperInputError):
-        body = problem(status, slug, title, str(exc), path, field=exc.field, constraint=exc.constraint,
-                       value=_jsonable(exc.value))
-        return problem_response(body)
+        return problem(status, slug, title, str(exc), path, field=exc.field, constraint=exc.constraint,
+                       value=_jsonable(exc.value)), None
     if isinstance(exc, DynoFormatError):
-        return problem_response(problem(status, slug, title, str(exc), path, line=exc.line,
-                                        column=_jsonable(exc.column)))
+        return problem(status, slug, title, str(exc), path, line=exc.line, column=_jsonable(exc.column)), None
     if isinstance(exc, SheetError):
-        return problem_response(problem(status, slug, title, str(exc), path, **exc.to_dict()))
+        return problem(status, slug, title, str(exc), path, **exc.to_dict()), None
     if isinstance(exc, CharacterisationError):
-        return problem_response(problem(status, slug, title, str(exc), path))
+        return problem(status, slug, title, str(exc), path), None
     if isinstance(exc, OverflowError):  # arithmetic on a user's number in the API process
-        return problem_response(problem(status, slug, title, f"a computation on the request's numbers overflowed: "
-                                        f"{exc}", path))
+        return problem(status, slug, title, f"a computation on the request's numbers overflowed: {exc}", path), None
     if isinstance(exc, DataError):
         reason = str(exc.orig).strip().splitlines()[0] if exc.orig is not None else "invalid value"
-        return problem_response(problem(status, slug, title, f"the database refused a value: {reason}", path))
+        return problem(status, slug, title, f"the database refused a value: {reason}", path), None
     headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
-    return problem_response(problem(status, slug, title, exc.detail, path, **exc.extra), headers)
+    return problem(status, slug, title, exc.detail, path, **exc.extra), headers
+
+
+def internal_problem(path: str) -> dict:
+    return problem(500, "internal-error", "Internal error", "the server failed to handle this request", path)
 
 
 def _jsonable(value: object) -> object:
@@ -158,5 +164,4 @@ def install(app: FastAPI) -> None:
     @app.exception_handler(Exception)
     async def _internal(request: Request, exc: Exception) -> JSONResponse:
         log.exception("unhandled error on %s", request.url.path)
-        return problem_response(problem(500, "internal-error", "Internal error",
-                                        "the server failed to handle this request", request.url.path))
+        return problem_response(internal_problem(request.url.path))

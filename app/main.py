@@ -8,13 +8,14 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 
-from . import errors
+from . import access_log, errors
 from .api import (
     calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, setup_sheets, simulations, sweeps,
     vehicle,
 )
 from .config import Settings, get_settings
 from .deps import KeyCache
+from .fast_submit import SubmitFastPath
 from .job_events import JobEvents
 from .job_writer import JobWriter
 from .limits import BodySizeLimit
@@ -35,12 +36,15 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
             reaper.start()
         checkpointer = start_checkpointer(settings.database_url)
         app.state.job_events.start()
+        access_log.install()
+        app.state.access_log.start()
         # Everything built so far (routes, models, the physics) lives as long as the process; frozen,
         # the collector stops re-scanning it, which cut the slowest submits under load by half.
         gc.freeze()
         yield
         await app.state.job_events.stop()
         app.state.job_writer.stop()
+        app.state.access_log.stop()
         if checkpointer:
             checkpointer.stop()
         if reaper:
@@ -62,12 +66,18 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.job_writer = JobWriter(settings)
     app.state.key_cache = KeyCache()
     app.state.job_events = JobEvents(settings)
+    app.state.access_log = access_log.AccessLogWriter()
+    app.state.fast_submits = 0  # how many submits app.fast_submit answered
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
                    designs, setup_sheets, vehicle):
         app.include_router(module.router)
     app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes, upload_paths=("/v1/dyno-files",),
                        max_upload_bytes=settings.max_upload_bytes)
+    if settings.submit_fast_path:
+        app.add_middleware(SubmitFastPath, state=app.state)
+    if settings.access_log:
+        app.add_middleware(access_log.AccessLog, sink=app.state.access_log)  # added last: outermost
     return app
 
 

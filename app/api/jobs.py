@@ -51,6 +51,10 @@ async def accepted(writer: JobWriter, job: NewJob) -> Response:
     """Store and queue the job (with whatever other submits are waiting: `app.job_writer`), then
     202 Accepted with the job as it was submitted (queued) and its Location; no second read."""
     await writer.accept(job)
+    return accepted_response(job)
+
+
+def accepted_response(job: NewJob) -> Response:
     return Response(job_out(job, 0.0, 0).model_dump_json(), 202, {"Location": f"/v1/jobs/{job.id}"},
                     media_type="application/json")
 
