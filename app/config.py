@@ -44,6 +44,9 @@ class Settings(BaseSettings):
         10.0, ge=0, description="How long the API trusts a key it has checked [s]; a revoked key stops within it."
     )
     submit_batch_max: int = Field(256, ge=1, description="Most submits the API writes in one transaction [-].")
+    dispatch_bundle_max: int = Field(
+        8, ge=1, description="Most simulation tasks one queue job carries when many arrive at once [-] (app.queue).",
+    )
     access_log: bool = Field(True, description="Log one line per request, with its duration (app.access_log).")
     submit_fast_path: bool = Field(
         True, description="Answer plain POST /v1/simulations beside FastAPI's layers (app.fast_submit)."

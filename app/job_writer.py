@@ -4,9 +4,10 @@ A submit is answered 202 only once its job and tasks are committed and its tasks
 queue. One transaction and one Redis pipeline a submit made 50 concurrent submitters queue for
 SQLite's single write lock (and PostgreSQL's commits) one by one, each holding it while the GIL
 went elsewhere. Here one writer thread per API process takes whatever submits are waiting,
-writes them in one transaction (two multi-row INSERTs), queues all their tasks in one pipeline,
-then answers them all: group commit. Nothing waits on purpose: an idle writer writes a lone
-submit at once, and a busy one's next batch is what arrived while it wrote the last.
+writes them in one transaction (two multi-row INSERTs), queues all their tasks in one pipeline
+(short ones bundled several to an RQ job: `app.queue`), then answers them all: group commit.
+Nothing waits on purpose: an idle writer writes a lone submit at once, and a busy one's next
+batch is what arrived while it wrote the last.
 
 A batch whose tasks cannot be queued is removed again and every submit in it answers 503, as
 one submit alone would: a job is never left stored and unqueued.
@@ -33,10 +34,12 @@ _STOP = object()
 def write_jobs(settings: Settings, jobs: Sequence[repo.NewJob]) -> None:
     """Store the jobs and queue their tasks, all or none; raises ServiceUnavailable when Redis
     cannot take the tasks (the jobs are removed again first)."""
+    bundles = queue.plan_bundles(jobs, settings.dispatch_bundle_max)
+    carriers = {tid: queue.queue_job_id(bundle) for bundle in bundles for tid in bundle}
     with session_scope(settings.database_url) as session:
-        repo.insert_jobs(session, jobs)
+        repo.insert_jobs(session, jobs, carriers)
     try:
-        queue.enqueue_tasks(settings, [tid for job in jobs for tid in job.task_ids])
+        queue.enqueue_bundles(settings, bundles)
     except Exception:
         with session_scope(settings.database_url) as session:
             repo.delete_jobs(session, [job.id for job in jobs])

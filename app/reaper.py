@@ -1,6 +1,7 @@
 """Recovery of work a worker lost: tasks whose heartbeat stopped (worker killed) go back on the
-queue while they have attempts left, else fail with a readable reason; queued tasks that Redis
-forgot (Redis restarted) are put on the queue again. Safe to run from the API and every worker
+queue while they have attempts left, else fail with a readable reason; so do queued tasks that
+a worker took in a bundle and did not live to claim; queued tasks that Redis forgot (Redis
+restarted) are put on the queue again. Safe to run from the API and every worker
 at once: each state change is a conditional update. A pass that finds nothing only reads: it
 takes the write lock only when a task is lost, and it checks the queued tasks against Redis when
 the marker key says Redis lost its data, else every FORGOTTEN_CHECK_EVERY passes (with a backlog
@@ -40,29 +41,34 @@ def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
         anything_lost = repo.any_lost_tasks(session, silence)
     if anything_lost:
         with session_scope(settings.database_url) as session:
-            lost = repo.reap_lost_tasks(session, silence, settings.task_max_attempts)
-            requeue = [(t.id, t.attempts + 1) for t in lost]
+            requeue = repo.reap_lost_tasks(session, silence, settings.task_max_attempts)
     connection = queue.queue(settings).connection
     redis_lost_data = connection.set(REDIS_MARKER, "1", nx=True)
     orphans = _forgotten_by_redis(settings) if check_forgotten or redis_lost_data else []
+    if orphans:
+        with session_scope(settings.database_url) as session:
+            repo.carried_by(session, [(tid, f"{tid}-{attempt}") for tid, attempt in orphans])
     for tid, attempt in requeue + orphans:
         queue.enqueue_tasks(settings, [tid], attempt=attempt)
     return len(requeue) + len(orphans)
 
 
 def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
+    """Queued tasks, not taken by any worker, whose RQ job Redis no longer has: (task id, attempt)."""
     cutoff = utc_now() - timedelta(seconds=settings.task_heartbeat_timeout_s)
     with session_scope(settings.database_url, write=False) as session:
         queued = session.execute(
-            select(Task.id, Task.attempts).join(repo.Job, repo.Job.id == Task.job_id)
-            .where(Task.status == repo.QUEUED, repo.Job.created_at < cutoff)
+            select(Task.id, Task.attempts, Task.queue_job).join(repo.Job, repo.Job.id == Task.job_id)
+            .where(Task.status == repo.QUEUED, Task.heartbeat_at.is_(None), repo.Job.created_at < cutoff)
         ).all()
+    carriers = sorted({queue_job or f"{tid}-{attempts + 1}" for tid, attempts, queue_job in queued})
     connection = queue.queue(settings).connection
     with connection.pipeline(transaction=False) as pipe:  # one round trip, however long the backlog
-        for tid, attempts in queued:
-            pipe.exists(RqJob.key_for(f"{tid}-{attempts + 1}"))
-        known = pipe.execute()
-    return [(tid, attempts + 1) for (tid, attempts), exists in zip(queued, known, strict=True) if not exists]
+        for carrier in carriers:
+            pipe.exists(RqJob.key_for(carrier))
+        known = dict(zip(carriers, pipe.execute(), strict=True))
+    return [(tid, attempts + 1) for tid, attempts, queue_job in queued
+            if not known[queue_job or f"{tid}-{attempts + 1}"]]
 
 
 class Reaper(threading.Thread):

@@ -7,8 +7,9 @@ from __future__ import annotations
 import ctypes
 import logging
 import threading
+from collections.abc import Sequence
 
-from rq.timeouts import JobTimeoutException
+from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
 
 from app import sheets
 from app.config import Settings, get_settings
@@ -20,7 +21,7 @@ from app.problems import problem
 from app.vehicle import VehicleIntegrationError
 from app.storage import repo
 from app.storage.db import session_scope
-from app.storage.models import Job, Task
+from app.storage.models import Task
 
 from . import kinds
 
@@ -37,26 +38,50 @@ class TaskWithdrawn(BaseException):
     ``except Exception`` in the physics takes it for a failure of its own."""
 
 
-def run_task(task_id: str) -> str:
-    """Run one task; returns what happened (``succeeded``, ``failed``, ``skipped``, ``discarded``)."""
+def run_task(task_id: str, waiting: Sequence[str] = ()) -> str:
+    """Run one task; returns what happened (``succeeded``, ``failed``, ``skipped``, ``discarded``).
+    ``waiting``: the tasks after it in its bundle, stamped as taken when it is claimed."""
     try:
-        return _run_task(task_id)
+        return _run_task(task_id, waiting)
     except TaskWithdrawn:
         log.info("task %s was canceled or reaped while it ran; stopped", task_id)
         return "discarded"
 
 
-def _run_task(task_id: str) -> str:
+def run_tasks(task_ids: list[str]) -> list[str]:
+    """Run a bundle (`app.queue`): its tasks one after another, each with its own JOB_TIMEOUT_S and
+    its own outcome, as if each were an RQ job of its own. A task that raises does not stop the
+    ones after it; the first such error is raised again at the end, for RQ's failed registry.
+    Each claim stamps the tasks still waiting, so a worker that dies mid-bundle leaves them to
+    the reaper (`repo.reap_lost_tasks`), which queues them again."""
+    settings = get_settings()
+    outcomes: list[str] = []
+    first_error: Exception | None = None
+    for i, tid in enumerate(task_ids):
+        try:
+            with UnixSignalDeathPenalty(settings.job_timeout_s, JobTimeoutException, job_id=tid):
+                outcomes.append(run_task(tid, task_ids[i + 1:]))
+        except Exception as exc:  # run_task recorded the task failed (or the reaper will find it)
+            log.exception("task %s of a bundle raised", tid)
+            outcomes.append("failed")
+            first_error = first_error or exc
+    if first_error is not None:
+        raise first_error
+    return outcomes
+
+
+def _run_task(task_id: str, waiting: Sequence[str]) -> str:
     settings = get_settings()
     with session_scope(settings.database_url) as session:
+        repo.mark_taken(session, waiting)
         task = repo.claim_task(session, task_id)
         if task is None:
             return "skipped"
-        job = session.get(Job, task.job_id)
-        kind, request, start, stop = job.kind, job.request, task.start, task.stop
+        kind, request, team_id = repo.job_inputs(session, task.job_id)
+        start, stop = task.start, task.stop
     with _Heartbeat(settings, task_id):
         try:
-            outcome = kinds.compute(settings, kind, request, start, stop, job.team_id)
+            outcome = kinds.compute(settings, kind, request, start, stop, team_id)
         except ConvergenceError as exc:
             return _fail(settings, task_id, _not_converged(exc, start))
         except VehicleIntegrationError as exc:
@@ -80,14 +105,13 @@ def _run_task(task_id: str) -> str:
             raise
     try:
         with session_scope(settings.database_url) as session:
-            repo.lock_job(session, job.id)
-            task = session.get(Task, task_id)
-            kinds.save(session, kind, task.job_id, job.team_id, request, start, outcome)
+            repo.lock_job(session, task.job_id)
+            kinds.save(session, kind, task.job_id, team_id, request, start, outcome)
             if not repo.finish_task(session, task):
                 raise _Discard
     except _Discard:
         return "discarded"
-    publish_job_event(settings, job.id)
+    publish_job_event(settings, task.job_id)
     return "succeeded"
 
 

@@ -113,9 +113,13 @@ class Task(Base):
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     heartbeat_at: Mapped[datetime | None] = mapped_column(default=None)
+    """Of a running task, its last beat; of a queued one, when a worker last took the queue job
+    that carries it (None: not taken yet)."""
     started_at: Mapped[datetime | None] = mapped_column(default=None)
     finished_at: Mapped[datetime | None] = mapped_column(default=None)
     error: Mapped[dict | None] = mapped_column(JSON, default=None)
+    queue_job: Mapped[str | None] = mapped_column(String(80), default=None)
+    """Id of the RQ job that carries the task (app.queue: a bundle carries several)."""
 
 
 class SimulationOutput(Base):

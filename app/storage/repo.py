@@ -10,12 +10,12 @@ from __future__ import annotations
 import hashlib
 import io
 import secrets
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 
 import numpy as np
-from sqlalchemy import case, delete, func, insert, select, update
+from sqlalchemy import bindparam, case, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
 from ..problems import problem
@@ -167,19 +167,21 @@ class NewJob:
             "created_at": self.created_at,
         }
 
-    def task_rows(self) -> list[dict]:
-        return [
-            {"id": task_id(self.id, i), "job_id": self.id, "index": i, "start": a, "stop": b, "status": QUEUED,
-             "attempts": 0, "progress": 0.0}
-            for i, (a, b) in enumerate(self.chunks)
-        ]
+    def task_rows(self, queue_jobs: Mapping[str, str]) -> list[dict]:
+        rows = []
+        for i, (a, b) in enumerate(self.chunks):
+            tid = task_id(self.id, i)
+            rows.append({"id": tid, "job_id": self.id, "index": i, "start": a, "stop": b, "status": QUEUED,
+                         "attempts": 0, "progress": 0.0, "queue_job": queue_jobs.get(tid)})
+        return rows
 
 
-def insert_jobs(session: Session, jobs: Sequence[NewJob]) -> None:
-    """Every job and task row in two executemany INSERTs (Core: the ORM's bulk path costs more)."""
+def insert_jobs(session: Session, jobs: Sequence[NewJob], queue_jobs: Mapping[str, str] | None = None) -> None:
+    """Every job and task row in two executemany INSERTs (Core: the ORM's bulk path costs more);
+    ``queue_jobs`` maps task ids to the RQ jobs that will carry them."""
     connection = session.connection()
     connection.execute(Job.__table__.insert(), [job.job_row() for job in jobs])
-    connection.execute(Task.__table__.insert(), [row for job in jobs for row in job.task_rows()])
+    connection.execute(Task.__table__.insert(), [row for job in jobs for row in job.task_rows(queue_jobs or {})])
 
 
 def delete_jobs(session: Session, job_ids: Sequence[str]) -> None:
@@ -210,69 +212,98 @@ def most_attempts(session: Session, job_id: str) -> int:
     return int(session.scalar(select(func.coalesce(func.max(Task.attempts), 0)).where(Task.job_id == job_id)))
 
 
+# The worker's transactions (claim, beat, finish) hold SQLite's single write lock, which the API's
+# submits wait for. Built once and run on the session's connection, they skip building the
+# statement and the ORM's bulk-update bookkeeping on every call: a claim transaction fell from
+# 3.5 to 1.1 ms of CPU, saving a simulation's result from 4.2 to 1.3 ms (the sessions hold no
+# objects these updates would have to refresh).
+_LOCK_JOB = select(Job.id).where(Job.id == bindparam("job_id")).with_for_update()
+_MARK_TAKEN = (update(Task).where(Task.id.in_(bindparam("tids", expanding=True)), Task.status == QUEUED)
+               .values(heartbeat_at=bindparam("now")))
+_CLAIM_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == QUEUED)
+               .values(status=RUNNING, attempts=Task.attempts + 1, started_at=bindparam("now"),
+                       heartbeat_at=bindparam("now"), progress=0.0)
+               .returning(Task.job_id, Task.start, Task.stop, Task.attempts))
+_START_JOB = (update(Job).where(Job.id == bindparam("job_id"))
+              .values(status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
+                      started_at=func.coalesce(Job.started_at, bindparam("now"))))
+_JOB_INPUTS = select(Job.kind, Job.request, Job.team_id).where(Job.id == bindparam("job_id"))
+_BEAT = update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING).values(heartbeat_at=bindparam("now"))
+_BEAT_PROGRESS = _BEAT.values(progress=bindparam("done"))
+_FINISH_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
+                .values(status=SUCCEEDED, finished_at=bindparam("now"), progress=1.0))
+_COUNT_DONE = (update(Job).where(Job.id == bindparam("job_id")).values(tasks_done=Job.tasks_done + 1)
+               .returning(Job.tasks_done, Job.task_count, Job.status))
+_FINISH_JOB = (update(Job).where(Job.id == bindparam("job_id"), Job.status == RUNNING)
+               .values(status=SUCCEEDED, finished_at=bindparam("now")))
+
+
 def lock_job(session: Session, job_id: str) -> None:
     """Take the job's row lock first: every transaction that changes a job and its tasks locks
     the job before its tasks, so a cancel and a worker finishing a task cannot deadlock
     (PostgreSQL; SQLite's writers are serialised already)."""
-    session.execute(select(Job.id).where(Job.id == job_id).with_for_update())
+    session.connection().execute(_LOCK_JOB, {"job_id": job_id})
 
 
 def job_of_task(tid: str) -> str:
     return tid.rsplit("_", 1)[0]
 
 
-def claim_task(session: Session, tid: str) -> Task | None:
+@dataclass(frozen=True)
+class ClaimedTask:
+    id: str
+    job_id: str
+    start: int
+    stop: int
+    attempts: int
+
+
+def mark_taken(session: Session, tids: Sequence[str]) -> None:
+    """A worker holds these queued tasks in the bundle it runs: stamp them (heartbeat_at) so that
+    they are queued again should it die before it claims them (:func:`reap_lost_tasks`)."""
+    if tids:
+        session.connection().execute(_MARK_TAKEN, {"tids": list(tids), "now": utc_now()})
+
+
+def claim_task(session: Session, tid: str) -> ClaimedTask | None:
     """Mark a queued task running; None when it was canceled, finished or taken meanwhile."""
-    lock_job(session, job_of_task(tid))
+    job_id = job_of_task(tid)
+    lock_job(session, job_id)
     now = utc_now()
-    claimed = session.execute(
-        update(Task)
-        .where(Task.id == tid, Task.status == QUEUED)
-        .values(status=RUNNING, attempts=Task.attempts + 1, started_at=now, heartbeat_at=now, progress=0.0)
-    ).rowcount
-    if not claimed:
+    connection = session.connection()
+    row = connection.execute(_CLAIM_TASK, {"tid": tid, "now": now}).one_or_none()
+    if row is None:
         return None
-    task = session.get(Task, tid)  # a new session's first look at it: read after the update
-    session.execute(
-        update(Job)
-        .where(Job.id == task.job_id)
-        .values(status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
-                started_at=func.coalesce(Job.started_at, now))
-    )
-    return task
+    connection.execute(_START_JOB, {"job_id": row.job_id, "now": now})
+    return ClaimedTask(tid, row.job_id, row.start, row.stop, row.attempts)
+
+
+def job_inputs(session: Session, job_id: str):
+    """(kind, request, team_id) of a job: what a worker needs to run its tasks."""
+    return session.connection().execute(_JOB_INPUTS, {"job_id": job_id}).one()
 
 
 def beat(session: Session, tid: str, progress: float | None = None) -> bool:
     """Record that a running task is alive; False when it is no longer ours to run."""
-    values: dict = {"heartbeat_at": utc_now()}
-    if progress is not None:
-        values["progress"] = progress
-    return bool(session.execute(update(Task).where(Task.id == tid, Task.status == RUNNING).values(**values)).rowcount)
+    if progress is None:
+        return bool(session.connection().execute(_BEAT, {"tid": tid, "now": utc_now()}).rowcount)
+    return bool(session.connection().execute(_BEAT_PROGRESS, {"tid": tid, "now": utc_now(), "done": progress}).rowcount)
 
 
-def finish_task(session: Session, task: Task) -> bool:
+def finish_task(session: Session, task: Task | ClaimedTask) -> bool:
     """Mark the task succeeded and count it toward its job, in the caller's transaction (which
     also holds the results, and which must have called :func:`lock_job` before writing them).
     False when the task was canceled or reaped meanwhile: the caller must then roll back so no
     result of it is ever visible."""
     now = utc_now()
-    if not session.execute(
-        update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=SUCCEEDED, finished_at=now,
-                                                                             progress=1.0)
-    ).rowcount:
+    connection = session.connection()
+    if not connection.execute(_FINISH_TASK, {"tid": task.id, "now": now}).rowcount:
         return False
-    done, total, status = session.execute(
-        update(Job)
-        .where(Job.id == task.job_id)
-        .values(tasks_done=Job.tasks_done + 1)
-        .returning(Job.tasks_done, Job.task_count, Job.status)
-    ).one()
+    done, total, status = connection.execute(_COUNT_DONE, {"job_id": task.job_id}).one()
     if status != RUNNING:
         return False
     if done == total:
-        session.execute(
-            update(Job).where(Job.id == task.job_id, Job.status == RUNNING).values(status=SUCCEEDED, finished_at=now)
-        )
+        connection.execute(_FINISH_JOB, {"job_id": task.job_id, "now": now})
     return True
 
 
@@ -309,29 +340,33 @@ def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> 
 
 
 def any_lost_tasks(session: Session, silence: timedelta) -> bool:
-    """Whether a running task has been silent longer than ``silence`` (a read: most passes find none
-    and need not take the write lock)."""
+    """Whether a running task, or a queued one a worker took in a bundle, has been silent longer
+    than ``silence`` (a read: most passes find none and need not take the write lock)."""
     cutoff = utc_now() - silence
-    return session.scalar(select(Task.id).where(Task.status == RUNNING, Task.heartbeat_at < cutoff).limit(1)) \
-        is not None
+    return session.scalar(select(Task.id).where(Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff)
+                          .limit(1)) is not None
 
 
-def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[Task]:
-    """Tasks whose worker went silent: requeue those with attempts left (returned, to be put on
-    the queue again), fail the rest with a reason the user can read."""
+def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[tuple[str, int]]:
+    """Tasks whose worker went silent: requeue those with attempts left, fail the rest with a
+    reason the user can read. A queued task that a worker took in a bundle and never reached is
+    requeued as well (it used no attempt). Returns (task id, attempt) of each, to be put on the
+    queue alone as RQ job ``<task id>-<attempt>`` (recorded in queue_job here)."""
     cutoff = utc_now() - silence
-    lost = list(session.scalars(select(Task).where(Task.status == RUNNING, Task.heartbeat_at < cutoff)
+    lost = list(session.scalars(select(Task).where(Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff)
                                 .order_by(Task.job_id, Task.index)))  # one lock order for every reaper
     requeue = []
     for task in lost:
         lock_job(session, task.job_id)
-        if task.attempts < max_attempts:
+        was = task.status
+        if was == QUEUED or task.attempts < max_attempts:
+            next_attempt = task.attempts + 1
             moved = session.execute(
-                update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
-                .values(status=QUEUED, progress=0.0)
+                update(Task).where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
+                .values(status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=f"{task.id}-{next_attempt}")
             ).rowcount
             if moved:
-                requeue.append(task)
+                requeue.append((task.id, next_attempt))
         else:
             error = problem(
                 500, "worker-lost", "The worker running this job stopped",
@@ -344,6 +379,12 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
             ).rowcount:
                 _end_job(session, task.job_id, FAILED, error)
     return requeue
+
+
+def carried_by(session: Session, assignments: Sequence[tuple[str, str]]) -> None:
+    """Record the RQ job now carrying each (task id, RQ job id) of tasks queued again."""
+    for tid, queue_job in assignments:
+        session.execute(update(Task).where(Task.id == tid, Task.status == QUEUED).values(queue_job=queue_job))
 
 
 # ------------------------------------------------------------------ results
@@ -367,7 +408,8 @@ def packed_output(arrays: dict[str, np.ndarray], summary: dict) -> tuple[bytes, 
 
 
 def save_simulation_output(session: Session, job_id: str, arrays_npz: bytes, steps: int, summary: dict) -> None:
-    session.add(SimulationOutput(job_id=job_id, steps=steps, arrays_npz=arrays_npz, summary=summary))
+    session.connection().execute(insert(SimulationOutput), {"job_id": job_id, "steps": steps, "arrays_npz": arrays_npz,
+                                                            "summary": summary, "created_at": utc_now()})
 
 
 def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | None:

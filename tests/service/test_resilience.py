@@ -60,6 +60,57 @@ def test_worker_killed_mid_job_is_retried_and_completes(lone_stack):
     assert [row["index"] for row in rows] == list(range(15_625))
 
 
+# 8 simulations of 200,000 steps: a bundle of two is a second or more of a worker's time.
+BUNDLED = {"damper": {"preset": PRESET},
+           "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 200_000}}
+
+
+def _stack_settings(stack):
+    from app.config import Settings
+
+    return Settings(**{name: stack.env[name.upper()] for name in Settings.model_fields if name.upper() in stack.env})
+
+
+def _submit_bundled(stack, count: int) -> list[str]:
+    """Submit `count` simulations in one batch, as the API's writer does with concurrent submits:
+    they are queued in bundles (app.queue.plan_bundles); returns the job ids."""
+    from app import job_writer
+    from app.schemas.jobs import SimulationCreate
+    from app.storage import repo
+    from app.storage.db import session_scope
+    from app.submissions import prepare_simulation
+
+    settings = _stack_settings(stack)
+    with session_scope(settings.database_url, write=False) as session:
+        team = repo.team_for_key(session, stack.key("alpha")).id
+    jobs = [prepare_simulation(settings, team, SimulationCreate.model_validate(BUNDLED)) for _ in range(count)]
+    job_writer.write_jobs(settings, jobs)
+    return [job.id for job in jobs]
+
+
+@pytest.mark.parametrize("lone_stack", [{"MAX_STEPS_PER_SOLVE": "200000"}], indirect=True)
+def test_worker_killed_mid_bundle_loses_none_of_its_tasks(lone_stack):
+    from app.storage.db import session_scope
+    from app.storage.models import SimulationOutput, Task
+
+    job_ids = _submit_bundled(lone_stack, 8)  # bundles of two
+    settings = _stack_settings(lone_stack)
+    with session_scope(settings.database_url, write=False) as session:
+        carriers = [session.get(Task, f"{job_id}_0").queue_job for job_id in job_ids]
+    assert carriers[0] == carriers[1] != carriers[2], carriers  # the first two share one RQ job
+    with lone_stack.client() as client:
+        wait_for(lambda: _running(client, job_ids[0]), 60, "the first simulation to start")
+        lone_stack.kill_worker(lone_stack.workers[0])
+        assert client.get(f"/v1/jobs/{job_ids[1]}").json()["status"] == "queued"  # taken, never started
+        lone_stack.start_worker()
+        jobs = [client.get(f"/v1/jobs/{job_id}", params={"wait": 120}).json() for job_id in job_ids]
+        assert [job["status"] for job in jobs] == ["succeeded"] * 8, jobs
+        assert jobs[0]["attempts"] == 2 and jobs[1]["attempts"] == 1  # the waiting one used no attempt
+    with session_scope(settings.database_url, write=False) as session:
+        outputs = [session.get(SimulationOutput, job_id) for job_id in job_ids]
+    assert [output.steps for output in outputs] == [200_000] * 8  # each result whole, written once
+
+
 @pytest.mark.parametrize("lone_stack", [{"TASK_MAX_ATTEMPTS": "1"}], indirect=True)
 def test_worker_killed_with_no_attempt_left_fails_with_a_reason(lone_stack):
     with lone_stack.client() as client:

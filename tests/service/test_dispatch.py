@@ -1,0 +1,163 @@
+"""How tasks reach the queue (app.queue): short tasks bundled several to an RQ job when many
+arrive at once, every other task alone; and how the reaper recovers a bundle's tasks (a worker
+that died before reaching them, an RQ job Redis forgot). Without a running stack: a SQLite file
+and the test Redis under a queue name of its own."""
+
+from __future__ import annotations
+
+import uuid
+from datetime import timedelta
+
+import pytest
+from redis import Redis
+from rq import Queue
+from rq.job import Job as RqJob
+from sqlalchemy import select, update
+
+from app import job_writer, queue, reaper
+from app.config import Settings
+from app.jobs import RUN_TASK, RUN_TASKS
+from app.storage import repo
+from app.storage.db import session_scope
+from app.storage.migrate import upgrade
+from app.storage.models import Task, utc_now
+
+from .live import REDIS_URL, redis_reachable
+
+
+def _job(kind: str, tasks: int = 1) -> repo.NewJob:
+    return repo.NewJob(team_id="t", kind=kind, request={}, model_version="test",
+                       chunks=[(i, i + 1) for i in range(tasks)])
+
+
+@pytest.mark.parametrize("simulations, bundle_max, sizes", [
+    (1, 8, [1]),
+    (4, 8, [1, 1, 1, 1]),  # a few submits still spread over as many workers
+    (5, 8, [2, 2, 1]),
+    (20, 8, [5, 5, 5, 5]),
+    (50, 8, [8, 8, 8, 8, 8, 8, 2]),
+    (50, 1, [1] * 50),  # DISPATCH_BUNDLE_MAX=1: no bundles
+])
+def test_simulations_are_bundled_only_when_many_arrive_at_once(simulations, bundle_max, sizes):
+    jobs = [_job("simulation") for _ in range(simulations)]
+    bundles = queue.plan_bundles(jobs, bundle_max)
+    assert [len(b) for b in bundles] == sizes
+    assert [tid for b in bundles for tid in b] == [tid for job in jobs for tid in job.task_ids]  # in order
+
+
+def test_sweep_chunks_and_other_kinds_always_go_alone():
+    jobs = [_job("sweep", tasks=6), _job("vehicle"), *(_job("simulation") for _ in range(12))]
+    bundles = queue.plan_bundles(jobs, 8)
+    alone = [b for b in bundles if b[0].startswith((jobs[0].id, jobs[1].id))]
+    assert [len(b) for b in alone] == [1] * 7
+    assert sorted(len(b) for b in bundles if b not in alone) == [3, 3, 3, 3]
+
+
+@pytest.fixture
+def settings(tmp_path) -> Settings:
+    if not redis_reachable():
+        pytest.fail(f"no Redis at {REDIS_URL}")
+    url = f"sqlite:///{tmp_path / 'damper.db'}"
+    upgrade(url)
+    return Settings(database_url=url, redis_url=REDIS_URL, queue_name=f"test-dispatch-{uuid.uuid4().hex}",
+                    task_heartbeat_timeout_s=30.0)
+
+
+@pytest.fixture
+def rq_queue(settings):
+    q = Queue(settings.queue_name, connection=Redis.from_url(settings.redis_url))
+    yield q
+    for rq_id in q.job_ids:
+        q.connection.delete(RqJob.key_for(rq_id))
+    q.delete()
+
+
+def _team(settings: Settings) -> str:
+    with session_scope(settings.database_url) as session:
+        key = repo.create_api_key(session, "alpha")
+    with session_scope(settings.database_url, write=False) as session:
+        return repo.team_for_key(session, key).id
+
+
+def _tasks(settings: Settings) -> dict[str, Task]:
+    with session_scope(settings.database_url, write=False) as session:
+        return {t.id: t for t in session.scalars(select(Task))}
+
+
+def _submit(settings: Settings, team: str, simulations: int, sweep_tasks: int = 0) -> list[repo.NewJob]:
+    jobs = [repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
+            for _ in range(simulations)]
+    if sweep_tasks:
+        jobs.append(repo.NewJob(team_id=team, kind="sweep", request={}, model_version="test",
+                                chunks=[(i, i + 1) for i in range(sweep_tasks)]))
+    job_writer.write_jobs(settings, jobs)
+    return jobs
+
+
+def test_each_task_records_the_rq_job_that_carries_it(settings, rq_queue):
+    jobs = _submit(settings, _team(settings), simulations=20, sweep_tasks=2)
+    tasks = _tasks(settings)
+    assert len(rq_queue.job_ids) == 4 + 2
+    for rq_id in rq_queue.job_ids:
+        rq_job = RqJob.fetch(rq_id, connection=rq_queue.connection, serializer=queue.JSONSerializer)
+        carried = rq_job.args[0] if rq_job.func_name == RUN_TASKS else [rq_job.args[0]]
+        assert rq_job.func_name in (RUN_TASK, RUN_TASKS)
+        assert all(tasks[tid].queue_job == rq_id for tid in carried)
+        if rq_job.func_name == RUN_TASKS:
+            assert len(carried) == 5 and rq_job.timeout == 5 * settings.job_timeout_s + queue.BUNDLE_TIMEOUT_MARGIN_S
+    assert {tasks[tid].queue_job for tid in jobs[-1].task_ids} == {f"{tid}-1" for tid in jobs[-1].task_ids}
+
+
+def _age(settings: Settings, seconds: float, **where) -> None:
+    """Make the jobs look submitted, and any stamps look taken, `seconds` ago."""
+    then = utc_now() - timedelta(seconds=seconds)
+    with session_scope(settings.database_url) as session:
+        session.execute(update(repo.Job).values(created_at=then))
+        session.execute(update(Task).where(Task.heartbeat_at.is_not(None)).values(heartbeat_at=then))
+
+
+def test_tasks_a_dead_worker_took_in_a_bundle_and_never_claimed_are_queued_again(settings, rq_queue):
+    jobs = _submit(settings, _team(settings), simulations=8)
+    bundle = [job.task_ids[0] for job in jobs[:2]]  # 8 simulations: bundles of 2
+    with session_scope(settings.database_url) as session:  # what a worker does when it starts the bundle
+        repo.mark_taken(session, bundle[1:])
+        assert repo.claim_task(session, bundle[0]) is not None
+    assert reaper.reap_once(settings) == 0  # the worker is alive (its stamps are fresh)
+    _age(settings, 60)  # ... and then it went silent
+    rq_queue.empty()
+    assert reaper.reap_once(settings, check_forgotten=False) == 2
+    tasks = _tasks(settings)
+    assert (tasks[bundle[0]].status, tasks[bundle[0]].attempts, tasks[bundle[0]].queue_job) == \
+        ("queued", 1, f"{bundle[0]}-2")
+    assert (tasks[bundle[1]].status, tasks[bundle[1]].attempts, tasks[bundle[1]].queue_job) == \
+        ("queued", 0, f"{bundle[1]}-1")  # it never ran: no attempt used
+    assert tasks[bundle[1]].heartbeat_at is None
+    assert sorted(rq_queue.job_ids) == sorted([f"{bundle[0]}-2", f"{bundle[1]}-1"])
+    assert reaper.reap_once(settings, check_forgotten=False) == 0  # queued once, not again each pass
+
+
+def test_a_bundle_redis_forgot_is_queued_again_task_by_task_and_once(settings, rq_queue):
+    jobs = _submit(settings, _team(settings), simulations=8)
+    _age(settings, 60)
+    assert reaper.reap_once(settings) == 0  # every bundle is still in Redis
+    lost = rq_queue.job_ids[0]
+    carried = [tid for tid, t in _tasks(settings).items() if t.queue_job == lost]
+    rq_queue.connection.delete(RqJob.key_for(lost))
+    rq_queue.remove(lost)
+    assert reaper.reap_once(settings) == len(carried) == 2
+    tasks = _tasks(settings)
+    assert all(tasks[tid].queue_job == f"{tid}-1" and f"{tid}-1" in rq_queue.job_ids for tid in carried)
+    assert reaper.reap_once(settings) == 0
+    assert len(jobs) == 8
+
+
+def test_migrations_build_the_schema_the_models_describe(settings):
+    from alembic.autogenerate import compare_metadata
+    from alembic.migration import MigrationContext
+
+    from app.storage.db import get_engine
+    from app.storage.models import Base
+
+    with get_engine(settings.database_url).connect() as connection:
+        differences = compare_metadata(MigrationContext.configure(connection), Base.metadata)
+    assert differences == []
