@@ -161,3 +161,47 @@ def test_migrations_build_the_schema_the_models_describe(settings):
     with get_engine(settings.database_url).connect() as connection:
         differences = compare_metadata(MigrationContext.configure(connection), Base.metadata)
     assert differences == []
+
+
+def test_each_task_of_a_bundle_has_its_own_timeout_and_outcome(monkeypatch):
+    """A task past JOB_TIMEOUT_S fails (as run_task records it) and the next one still runs."""
+    import time
+
+    from rq.timeouts import JobTimeoutException
+
+    from worker import jobs as worker_jobs
+
+    ran: list[str] = []
+
+    def fake_run_task(tid, waiting=()):
+        ran.append(tid)
+        try:
+            if tid == "slow":
+                time.sleep(5)
+            return "succeeded"
+        except JobTimeoutException:
+            return "failed"
+
+    monkeypatch.setattr(worker_jobs, "get_settings", lambda: Settings(job_timeout_s=1))
+    monkeypatch.setattr(worker_jobs, "run_task", fake_run_task)
+    start = time.monotonic()
+    assert worker_jobs.run_tasks(["slow", "quick"]) == ["failed", "succeeded"]
+    assert ran == ["slow", "quick"] and time.monotonic() - start < 3
+
+
+def test_a_task_of_a_bundle_that_raises_does_not_stop_the_others(monkeypatch):
+    from worker import jobs as worker_jobs
+
+    ran: list[str] = []
+
+    def fake_run_task(tid, waiting=()):
+        ran.append((tid, tuple(waiting)))
+        if tid == "b":
+            raise RuntimeError("broken")
+        return "succeeded"
+
+    monkeypatch.setattr(worker_jobs, "get_settings", lambda: Settings(job_timeout_s=5))
+    monkeypatch.setattr(worker_jobs, "run_task", fake_run_task)
+    with pytest.raises(RuntimeError, match="broken"):
+        worker_jobs.run_tasks(["a", "b", "c"])
+    assert ran == [("a", ("b", "c")), ("b", ("c",)), ("c", ())]
