@@ -73,8 +73,10 @@ def run_tasks(task_ids: list[str]) -> list[str]:
 def _run_task(task_id: str, waiting: Sequence[str]) -> str:
     settings = get_settings()
     with session_scope(settings.database_url) as session:
-        repo.mark_taken(session, waiting)
         task = repo.claim_task(session, task_id)
+        # Last, after the claim's job lock: it touches other jobs' tasks without their job locks, and
+        # any writer that waits for it (a cancel, a reaper) then waits for nothing this one holds.
+        repo.mark_taken(session, waiting)
         if task is None:
             return "skipped"
         kind, request, team_id = repo.job_inputs(session, task.job_id)
