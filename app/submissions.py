@@ -9,6 +9,7 @@ from contextlib import contextmanager
 from sqlalchemy.orm import Session
 
 from app.physics import DamperInputError, load_preset, preset_data
+from app.physics.parameters import check_settings
 from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
@@ -62,7 +63,7 @@ def prepare_simulation(settings: Settings, team_id: str, body: SimulationCreate)
     damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
     _check_steps(settings, body.motion.steps)
     check_reach(damper, body.motion.reach_m)
-    pack(damper, adjusters, effects)  # checks the settings against the adjusters
+    check_packs(damper, adjusters, effects, body.damper.preset)
     request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
     return NewJob(team_id=team_id, kind="simulation", request=request, model_version=MODEL_VERSION,
                   chunks=[(0, 1)], **provenance)
@@ -117,6 +118,16 @@ def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict
         damper = apply_damper_overrides(data, damper_overrides)
     settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
     return damper, settings, effects
+
+
+def check_packs(damper, adjusters, effects, preset: str | None) -> None:
+    """Raise now what the worker's packing would raise (settings beyond an adjuster, a number that
+    overflows). An unchanged preset packs for any settings within its adjusters' ranges (tested),
+    so for it only the ranges are checked: packing was an eighth of a submit's time under load."""
+    if preset and damper is load_preset(preset):
+        check_settings(damper, adjusters)
+    else:
+        pack(damper, adjusters, effects)
 
 
 def _inputs(damper, adjusters, effects, body, **extra) -> dict:

@@ -14,6 +14,7 @@ from sqlalchemy import func, select
 
 from app.config import Settings
 from app.main import create_app
+from app.physics.presets import preset_names
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.migrate import upgrade
@@ -152,3 +153,29 @@ async def test_each_request_gets_an_access_log_line_with_its_status_and_duration
     assert '"POST /v1/simulations HTTP/1.1" 202 ' in lines[0] and lines[0].endswith(" ms")
     assert '"POST /v1/simulations HTTP/1.1" 422 ' in lines[1]
     fast.state.job_writer.stop()
+
+
+@pytest.mark.parametrize("preset", preset_names())
+def test_an_unchanged_preset_packs_for_every_setting_its_adjusters_allow(preset):
+    """What lets a submit check only the settings' ranges for a preset (submissions.check_packs)."""
+    import itertools
+
+    import numpy as np
+
+    from app.physics import AdjusterSettings, Effects, load_preset
+    from app.physics.packing import pack
+
+    def clicks(circuit) -> list[int]:
+        top = circuit.low_speed_adjuster.max_clicks
+        return sorted({0, 1, top // 2, top})
+
+    def turns(circuit) -> list[float]:
+        return [0.0, 0.37, circuit.high_speed_adjuster.max_turns]
+
+    damper = load_preset(preset)
+    c, r = damper.valves.compression, damper.valves.rebound
+    for lc, hc, lr, hr in itertools.product(clicks(c), turns(c), clicks(r), turns(r)):
+        settings = AdjusterSettings(ls_compression_clicks=lc, hs_compression_turns=hc, ls_rebound_clicks=lr,
+                                    hs_rebound_turns=hr)
+        for effects in (Effects(), Effects(viscous=False, inertia=False)):
+            assert np.isfinite(pack(damper, settings, effects)).all()
