@@ -1,11 +1,12 @@
 """Recovery of work a worker lost: tasks whose heartbeat stopped (worker killed) go back on the
-queue while they have attempts left, else fail with a readable reason; so do queued tasks that
-a worker took in a bundle and did not live to claim; queued tasks that Redis forgot (Redis
-restarted) are put on the queue again. Safe to run from the API and every worker
-at once: each state change is a conditional update. A pass that finds nothing only reads: it
-takes the write lock only when a task is lost, and it checks the queued tasks against Redis when
-the marker key says Redis lost its data, else every FORGOTTEN_CHECK_EVERY passes (with a backlog
-of thousands of tasks that check is the pass's main cost)."""
+queue while they have attempts left, else fail with a readable reason; so do queued tasks that a
+worker took in a bundle and did not live to claim. Queued tasks whose RQ job will never run them
+(Redis restarted and forgot it, or a worker died between taking it from Redis and claiming the
+task) are put on the queue again. Safe to run from the API and every worker at once: each state
+change is a conditional update. A pass that finds nothing only reads: it takes the write lock
+only when a task is lost, and it checks the queued tasks against Redis when the marker key says
+Redis lost its data, else every FORGOTTEN_CHECK_EVERY passes (with a backlog of thousands of
+tasks that check is the pass's main cost)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import threading
 from datetime import timedelta
 
 from redis.exceptions import RedisError
+from rq import Worker
 from rq.job import Job as RqJob
 from sqlalchemy import select
 from sqlalchemy.exc import SQLAlchemyError
@@ -53,8 +55,15 @@ def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
     return len(requeue) + len(orphans)
 
 
+WAITING = frozenset({b"queued", b"deferred", b"scheduled", b"created"})
+"""RQ job states in which the job will still be run."""
+
+
 def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
-    """Queued tasks, not taken by any worker, whose RQ job Redis no longer has: (task id, attempt)."""
+    """Queued tasks, not taken by any worker, whose RQ job will never run them: (task id, attempt).
+    That is an RQ job Redis no longer has (Redis restarted), one that ended without claiming the
+    task, or one a worker started and died on before its claim reached the database (RQ still
+    says "started", but the worker's key is gone: RQ lets it expire WORKER_TTL after the last beat)."""
     cutoff = utc_now() - timedelta(seconds=settings.task_heartbeat_timeout_s)
     with session_scope(settings.database_url, write=False) as session:
         queued = session.execute(
@@ -65,10 +74,20 @@ def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
     connection = queue.queue(settings).connection
     with connection.pipeline(transaction=False) as pipe:  # one round trip, however long the backlog
         for carrier in carriers:
-            pipe.exists(RqJob.key_for(carrier))
-        known = dict(zip(carriers, pipe.execute(), strict=True))
+            pipe.hmget(RqJob.key_for(carrier), ["status", "worker_name"])
+        states = dict(zip(carriers, pipe.execute(), strict=True))
+    runners = sorted({worker for status, worker in states.values() if status == b"started" and worker})
+    with connection.pipeline(transaction=False) as pipe:
+        for worker in runners:
+            pipe.exists(Worker.redis_worker_namespace_prefix + worker.decode())
+        alive = dict(zip(runners, pipe.execute(), strict=True))
+
+    def will_run(carrier: str) -> bool:
+        status, worker = states[carrier]
+        return status in WAITING or (status == b"started" and bool(worker) and bool(alive[worker]))
+
     return [(tid, attempts + 1) for tid, attempts, queue_job in queued
-            if not known[queue_job or f"{tid}-{attempts + 1}"]]
+            if not will_run(queue_job or f"{tid}-{attempts + 1}")]
 
 
 class Reaper(threading.Thread):

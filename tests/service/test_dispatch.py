@@ -205,3 +205,26 @@ def test_a_task_of_a_bundle_that_raises_does_not_stop_the_others(monkeypatch):
     with pytest.raises(RuntimeError, match="broken"):
         worker_jobs.run_tasks(["a", "b", "c"])
     assert ran == [("a", ("b", "c")), ("b", ("c",)), ("c", ())]
+
+
+@pytest.mark.parametrize("status, worker_alive, requeued", [
+    ("started", False, True),  # a worker took it from Redis and died before its claim was written
+    ("started", True, False),  # a live worker is about to claim it
+    ("failed", None, True),  # RQ gave up on it (e.g. its cleanup of a dead worker's jobs)
+    ("queued", None, False),  # still waiting in the queue
+])
+def test_an_rq_job_that_will_never_run_its_task_is_replaced(settings, rq_queue, status, worker_alive, requeued):
+    from rq import Worker
+
+    jobs = _submit(settings, _team(settings), simulations=1)
+    tid = jobs[0].task_ids[0]
+    _age(settings, 60)
+    worker_name = f"test-worker-{uuid.uuid4().hex}"
+    rq_queue.connection.hset(RqJob.key_for(f"{tid}-1"), mapping={"status": status, "worker_name": worker_name})
+    if worker_alive:
+        rq_queue.connection.set(Worker.redis_worker_namespace_prefix + worker_name, "1", ex=60)
+    if status != "queued":
+        rq_queue.remove(f"{tid}-1")
+    assert reaper.reap_once(settings) == (1 if requeued else 0)
+    assert (f"{tid}-1" in rq_queue.job_ids) == (requeued or status == "queued")
+    rq_queue.connection.delete(Worker.redis_worker_namespace_prefix + worker_name)
