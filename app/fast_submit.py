@@ -24,7 +24,6 @@ from __future__ import annotations
 import logging
 
 import orjson
-from pydantic import ValidationError
 
 from .api.jobs import accepted_response
 from .errors import internal_problem, problem_of, problem_response
@@ -117,11 +116,8 @@ def _prepared(settings, team_id: str, body: bytes):
     """The job the route would store, or None for anything the route should answer itself."""
     try:
         request = SimulationCreate.model_validate(orjson.loads(body))
-    except (orjson.JSONDecodeError, ValidationError):
-        return None
-    if needs_database(request.damper):
-        return None
-    try:
+        if needs_database(request.damper):
+            return None
         return prepare_simulation(settings, team_id, request)
-    except Exception:  # the route raises it again and answers it through the mapping table
+    except Exception:  # invalid JSON or input, a physics error: the route meets it again and answers it
         return None
