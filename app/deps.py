@@ -5,7 +5,9 @@ a thread hop per dependency per request was most of a submit's cost under load."
 
 from __future__ import annotations
 
+import asyncio
 import time
+from collections.abc import Awaitable, Callable
 from typing import Annotated
 
 from fastapi import Depends, Query, Request
@@ -37,10 +39,16 @@ WriterDep = Annotated[JobWriter, Depends(get_job_writer)]
 
 class KeyCache:
     """Team ids of keys checked in the last API_KEY_CACHE_S seconds, by key hash. Only keys that
-    were found are kept, so a new key works at once; a revoked one stops within the TTL."""
+    were found are kept, so a new key works at once; a revoked one stops within the TTL.
+
+    When an entry expires under load, every request in flight with that key misses at the same
+    moment, and each looked the key up on the thread pool: at a steady 600 submits a second over
+    50 connections a run of requests waited ~100 ms together every API_KEY_CACHE_S (gone with a
+    TTL of 1000 s). So concurrent misses of one key share one lookup (`team_of`)."""
 
     def __init__(self) -> None:
         self._teams: dict[str, tuple[str, float]] = {}
+        self._pending: dict[str, asyncio.Future] = {}
 
     def get(self, key_hash: str, ttl_s: float) -> str | None:
         hit = self._teams.get(key_hash)
@@ -52,6 +60,26 @@ class KeyCache:
         if len(self._teams) >= KEY_CACHE_SIZE:
             self._teams.clear()
         self._teams[key_hash] = (team_id, time.monotonic())
+
+    async def team_of(self, key_hash: str, ttl_s: float, lookup: Callable[[], Awaitable[str | None]]) -> str | None:
+        """The cached team, else the result of ``lookup()``, run once for all who ask meanwhile."""
+        team_id = self.get(key_hash, ttl_s)
+        if team_id is not None:
+            return team_id
+        pending = self._pending.get(key_hash)
+        if pending is None:
+            pending = asyncio.ensure_future(self._looked_up(key_hash, lookup))
+            self._pending[key_hash] = pending
+        return await asyncio.shield(pending)  # one waiter's cancellation does not cancel the others'
+
+    async def _looked_up(self, key_hash: str, lookup: Callable[[], Awaitable[str | None]]) -> str | None:
+        try:
+            team_id = await lookup()
+            if team_id is not None:
+                self.put(key_hash, team_id)
+            return team_id
+        finally:
+            self._pending.pop(key_hash, None)
 
 
 def _team_of_key(settings: Settings, key: str) -> str | None:
@@ -69,13 +97,11 @@ async def current_team(
     if credentials is None or credentials.scheme.lower() != "bearer" or not credentials.credentials:
         raise Unauthorized("send the team's API key as 'Authorization: Bearer KEY'")
     cache: KeyCache = request.app.state.key_cache
-    key_hash = repo.hash_key(credentials.credentials)
-    team_id = cache.get(key_hash, settings.api_key_cache_s)
+    key = credentials.credentials
+    team_id = await cache.team_of(repo.hash_key(key), settings.api_key_cache_s,
+                                  lambda: run_in_threadpool(_team_of_key, settings, key))
     if team_id is None:
-        team_id = await run_in_threadpool(_team_of_key, settings, credentials.credentials)
-        if team_id is None:
-            raise Unauthorized("unknown or revoked API key")
-        cache.put(key_hash, team_id)
+        raise Unauthorized("unknown or revoked API key")
     return team_id
 
 

@@ -205,3 +205,51 @@ def test_a_published_job_event_wakes_the_long_polls_of_that_job_only():
             await events.stop()
 
     assert asyncio.run(scenario()) == (True, False)
+
+
+def test_concurrent_misses_of_one_key_share_one_lookup():
+    lookups: list[str] = []
+
+    async def scenario():
+        cache = KeyCache()
+        release = asyncio.Event()
+
+        async def lookup():
+            lookups.append("db")
+            await release.wait()
+            return "team-a"
+
+        waiters = [asyncio.ensure_future(cache.team_of("hash-a", 60, lookup)) for _ in range(50)]
+        await asyncio.sleep(0.01)
+        waiters[0].cancel()  # one caller going away does not cancel the lookup the others wait for
+        release.set()
+        results = await asyncio.gather(*waiters[1:])
+        again = await cache.team_of("hash-a", 60, lookup)  # cached now
+        return results, again
+
+    results, again = asyncio.run(scenario())
+    assert results == ["team-a"] * 49 and again == "team-a" and lookups == ["db"]
+
+
+def test_an_unknown_key_is_not_cached_and_a_failed_lookup_reaches_every_waiter():
+    async def scenario():
+        cache = KeyCache()
+        calls = []
+
+        async def unknown():
+            calls.append("unknown")
+            return None
+
+        async def broken():
+            await asyncio.sleep(0.01)
+            raise RuntimeError("database unreachable")
+
+        first = await cache.team_of("hash-x", 60, unknown)
+        second = await cache.team_of("hash-x", 60, unknown)  # looked up again: a new key works at once
+        failed = await asyncio.gather(*(cache.team_of("hash-y", 60, broken) for _ in range(3)),
+                                      return_exceptions=True)
+        return first, second, calls, failed
+
+    first, second, calls, failed = asyncio.run(scenario())
+    assert first is None and second is None and calls == ["unknown", "unknown"]
+    assert [type(e) for e in failed] == [RuntimeError] * 3
