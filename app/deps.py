@@ -23,6 +23,7 @@ from .storage.db import session_scope
 _bearer = HTTPBearer(auto_error=False, description="API key of a team: `Authorization: Bearer KEY`.")
 KEY_CACHE_SIZE = 4096
 """Keys a process remembers; past it the memory starts again (a team has a handful of keys)."""
+Lookup = Callable[[], Awaitable["str | None"]]
 
 
 async def get_app_settings(request: Request) -> Settings:
@@ -41,10 +42,13 @@ class KeyCache:
     """Team ids of keys checked in the last API_KEY_CACHE_S seconds, by key hash. Only keys that
     were found are kept, so a new key works at once; a revoked one stops within the TTL.
 
-    When an entry expires under load, every request in flight with that key misses at the same
-    moment, and each looked the key up on the thread pool: at a steady 600 submits a second over
-    50 connections a run of requests waited ~100 ms together every API_KEY_CACHE_S (gone with a
-    TTL of 1000 s). So concurrent misses of one key share one lookup (`team_of`)."""
+    When an entry expired under load, every request in flight with that key missed at the same
+    moment and looked the key up (at a steady 600 submits a second over 50 connections a run of
+    requests waited ~100 ms together every API_KEY_CACHE_S; gone with a TTL of 1000 s). So an
+    entry past half its TTL is checked again in the background while it is still served, and
+    concurrent lookups of one key share one (`team_of`, `refresh_if_due`). A revoked key still
+    stops within the TTL: the refresh that finds it gone drops it.
+    """
 
     def __init__(self) -> None:
         self._teams: dict[str, tuple[str, float]] = {}
@@ -61,25 +65,39 @@ class KeyCache:
             self._teams.clear()
         self._teams[key_hash] = (team_id, time.monotonic())
 
-    async def team_of(self, key_hash: str, ttl_s: float, lookup: Callable[[], Awaitable[str | None]]) -> str | None:
+    def refresh_if_due(self, key_hash: str, ttl_s: float, lookup: Lookup) -> None:
+        """Start a background lookup of a cached key past half its TTL (one at a time)."""
+        hit = self._teams.get(key_hash)
+        if hit is not None and time.monotonic() - hit[1] > ttl_s / 2 and key_hash not in self._pending:
+            self._start(key_hash, lookup)
+
+    async def team_of(self, key_hash: str, ttl_s: float, lookup: Lookup) -> str | None:
         """The cached team, else the result of ``lookup()``, run once for all who ask meanwhile."""
         team_id = self.get(key_hash, ttl_s)
         if team_id is not None:
+            self.refresh_if_due(key_hash, ttl_s, lookup)
             return team_id
-        pending = self._pending.get(key_hash)
-        if pending is None:
-            pending = asyncio.ensure_future(self._looked_up(key_hash, lookup))
-            self._pending[key_hash] = pending
+        pending = self._pending.get(key_hash) or self._start(key_hash, lookup)
         return await asyncio.shield(pending)  # one waiter's cancellation does not cancel the others'
 
-    async def _looked_up(self, key_hash: str, lookup: Callable[[], Awaitable[str | None]]) -> str | None:
+    def _start(self, key_hash: str, lookup: Lookup) -> asyncio.Future:
+        pending = self._pending[key_hash] = asyncio.ensure_future(self._looked_up(key_hash, lookup))
+        return pending
+
+    async def _looked_up(self, key_hash: str, lookup: Lookup) -> str | None:
         try:
             team_id = await lookup()
-            if team_id is not None:
+            if team_id is None:
+                self._teams.pop(key_hash, None)  # revoked: it stops now
+            else:
                 self.put(key_hash, team_id)
             return team_id
         finally:
             self._pending.pop(key_hash, None)
+
+
+def key_lookup(settings: Settings, key: str) -> Lookup:
+    return lambda: run_in_threadpool(_team_of_key, settings, key)
 
 
 def _team_of_key(settings: Settings, key: str) -> str | None:
@@ -98,8 +116,7 @@ async def current_team(
         raise Unauthorized("send the team's API key as 'Authorization: Bearer KEY'")
     cache: KeyCache = request.app.state.key_cache
     key = credentials.credentials
-    team_id = await cache.team_of(repo.hash_key(key), settings.api_key_cache_s,
-                                  lambda: run_in_threadpool(_team_of_key, settings, key))
+    team_id = await cache.team_of(repo.hash_key(key), settings.api_key_cache_s, key_lookup(settings, key))
     if team_id is None:
         raise Unauthorized("unknown or revoked API key")
     return team_id

@@ -26,6 +26,7 @@ import logging
 import orjson
 
 from .api.jobs import accepted_response
+from .deps import key_lookup
 from .errors import internal_problem, problem_of, problem_response
 from .schemas.jobs import SimulationCreate
 from .storage.repo import hash_key
@@ -79,10 +80,15 @@ class SubmitFastPath:
         if (authorization is None or content_type is None or length is None or not length.isdigit()
                 or int(length) > max_body_bytes or content_type.split(b";", 1)[0].strip().lower() != b"application/json"):
             return None
-        scheme, _, key = authorization.partition(b" ")
-        if scheme.lower() != b"bearer" or not key.strip():
+        scheme, _, raw_key = authorization.partition(b" ")
+        if scheme.lower() != b"bearer" or not raw_key.strip():
             return None
-        return self.state.key_cache.get(hash_key(key.strip().decode("latin-1")), cache_s)
+        key = raw_key.strip().decode("latin-1")
+        key_hash, cache = hash_key(key), self.state.key_cache
+        team_id = cache.get(key_hash, cache_s)
+        if team_id is not None:
+            cache.refresh_if_due(key_hash, cache_s, key_lookup(self.state.settings, key))
+        return team_id
 
 
 async def _read_body(receive, limit: int) -> tuple[list[dict], bytes | None]:

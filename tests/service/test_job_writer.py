@@ -253,3 +253,33 @@ def test_an_unknown_key_is_not_cached_and_a_failed_lookup_reaches_every_waiter()
     first, second, calls, failed = asyncio.run(scenario())
     assert first is None and second is None and calls == ["unknown", "unknown"]
     assert [type(e) for e in failed] == [RuntimeError] * 3
+
+
+def test_a_key_past_half_its_ttl_is_served_and_checked_again_in_the_background(monkeypatch):
+    from app import deps
+
+    clock = [1000.0]
+    monkeypatch.setattr(deps.time, "monotonic", lambda: clock[0])
+    answers = ["team-a", None]  # the second check finds the key revoked
+    lookups: list[str | None] = []
+
+    async def lookup():
+        lookups.append(answers[len(lookups)])
+        return lookups[-1]
+
+    async def scenario():
+        cache = KeyCache()
+        cache.put("hash-a", "team-a")
+        clock[0] += 4  # under half the TTL: served, not checked
+        assert await cache.team_of("hash-a", 10, lookup) == "team-a" and lookups == []
+        clock[0] += 2  # past half: still served at once, checked in the background, renewed
+        assert await cache.team_of("hash-a", 10, lookup) == "team-a"
+        await asyncio.sleep(0)
+        assert lookups == ["team-a"] and cache.get("hash-a", 10) == "team-a"
+        clock[0] += 9  # renewed 9 s ago: valid (the old entry would have expired), due again
+        cache.refresh_if_due("hash-a", 10, lookup)
+        await asyncio.sleep(0)
+        assert lookups == ["team-a", None]
+        return cache.get("hash-a", 10)
+
+    assert asyncio.run(scenario()) is None  # the revoked key stopped at its check, within the TTL
