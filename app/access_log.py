@@ -3,8 +3,8 @@ event loop.
 
 uvicorn's own access log formats and writes each line through `logging` on the event loop, with
 a flush per line: a tenth of a submit's time under load (py-spy, 50 concurrent submitters). Here
-the event loop only appends a tuple; a thread turns what gathered into lines every
-ACCESS_LOG_FLUSH_S and hands them to the `damper.access` logger as one record, and the line says
+the event loop only appends a tuple; a thread turns what gathered into lines every FLUSH_S
+(0.25 s) and hands them to the `damper.access` logger as one record, and the line says
 how long the request took, which uvicorn's does not. `install` replaces uvicorn's access log
 with this one (ACCESS_LOG=false turns both off).
 """

@@ -24,7 +24,7 @@ from rq.serializers import JSONSerializer
 
 from .config import Settings
 from .errors import ServiceUnavailable
-from .jobs import RUN_TASK, RUN_TASKS
+from .jobs import RUN_TASK, RUN_TASKS, lone_job_id
 
 
 @lru_cache(maxsize=4)
@@ -53,8 +53,8 @@ def plan_bundles(jobs: Sequence, bundle_max: int) -> list[list[str]]:
 
 
 def queue_job_id(bundle: Sequence[str], attempt: int = 1) -> str:
-    """The RQ job id of a bundle (of a lone task: ``<task id>-<attempt>``)."""
-    return f"{bundle[0]}-{attempt}"
+    """The RQ job id of a bundle: its first task's, as if that task were alone."""
+    return lone_job_id(bundle[0], attempt)
 
 
 def enqueue_bundles(settings: Settings, bundles: Sequence[Sequence[str]], attempt: int = 1) -> None:

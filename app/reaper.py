@@ -22,6 +22,7 @@ from sqlalchemy.exc import SQLAlchemyError
 
 from . import queue
 from .config import Settings
+from .jobs import lone_job_id
 from .storage import repo
 from .storage.db import session_scope
 from .storage.models import Task, utc_now
@@ -49,7 +50,7 @@ def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
     orphans = _forgotten_by_redis(settings) if check_forgotten or redis_lost_data else []
     if orphans:
         with session_scope(settings.database_url) as session:
-            repo.carried_by(session, [(tid, f"{tid}-{attempt}") for tid, attempt in orphans])
+            repo.carried_by(session, [(tid, lone_job_id(tid, attempt)) for tid, attempt in orphans])
     for tid, attempt in requeue + orphans:
         queue.enqueue_tasks(settings, [tid], attempt=attempt)
     return len(requeue) + len(orphans)
@@ -70,7 +71,8 @@ def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
             select(Task.id, Task.attempts, Task.queue_job).join(repo.Job, repo.Job.id == Task.job_id)
             .where(Task.status == repo.QUEUED, Task.heartbeat_at.is_(None), repo.Job.created_at < cutoff)
         ).all()
-    carriers = sorted({queue_job or f"{tid}-{attempts + 1}" for tid, attempts, queue_job in queued})
+    carrier_of = {tid: queue_job or lone_job_id(tid, attempts + 1) for tid, attempts, queue_job in queued}
+    carriers = sorted(set(carrier_of.values()))
     connection = queue.queue(settings).connection
     with connection.pipeline(transaction=False) as pipe:  # one round trip, however long the backlog
         for carrier in carriers:
@@ -86,8 +88,7 @@ def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
         status, worker = states[carrier]
         return status in WAITING or (status == b"started" and bool(worker) and bool(alive[worker]))
 
-    return [(tid, attempts + 1) for tid, attempts, queue_job in queued
-            if not will_run(queue_job or f"{tid}-{attempts + 1}")]
+    return [(tid, attempts + 1) for tid, attempts, _ in queued if not will_run(carrier_of[tid])]
 
 
 class Reaper(threading.Thread):

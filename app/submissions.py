@@ -124,17 +124,22 @@ def check_packs(damper, adjusters, effects, preset: str | None) -> None:
     """Raise now what the worker's packing would raise (settings beyond an adjuster, a number that
     overflows). An unchanged preset packs for any settings within its adjusters' ranges (tested),
     so for it only the ranges are checked: packing was an eighth of a submit's time under load."""
-    if preset and damper is load_preset(preset):
+    if _unchanged_preset(damper, preset):
         check_settings(damper, adjusters)
     else:
         pack(damper, adjusters, effects)
+
+
+def _unchanged_preset(damper, preset: str | None) -> bool:
+    """Whether the damper is the cached, validated preset itself (no damper override applied)."""
+    return bool(preset) and damper is load_preset(preset)
 
 
 def _inputs(damper, adjusters, effects, body, **extra) -> dict:
     """The fully resolved inputs a job stores: enough to solve it again exactly."""
     preset = body.damper.preset
     return {
-        "damper": preset_dump(preset) if preset and damper is load_preset(preset) else damper.model_dump(mode="json"),
+        "damper": preset_dump(preset) if _unchanged_preset(damper, preset) else damper.model_dump(mode="json"),
         "settings": adjusters.model_dump(mode="json"),
         "motion": body.motion.model_dump(mode="json"),
         "effects": effects.model_dump(mode="json"),

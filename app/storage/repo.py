@@ -18,6 +18,7 @@ import numpy as np
 from sqlalchemy import bindparam, case, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
+from ..jobs import lone_job_id
 from ..problems import problem
 from .models import (
     ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DesignCandidate, DynoFile, Job,
@@ -223,13 +224,12 @@ _MARK_TAKEN = (update(Task).where(Task.id.in_(bindparam("tids", expanding=True))
 _CLAIM_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == QUEUED)
                .values(status=RUNNING, attempts=Task.attempts + 1, started_at=bindparam("now"),
                        heartbeat_at=bindparam("now"), progress=0.0)
-               .returning(Task.job_id, Task.start, Task.stop, Task.attempts))
+               .returning(Task.job_id, Task.start, Task.stop))
 _START_JOB = (update(Job).where(Job.id == bindparam("job_id"))
               .values(status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
                       started_at=func.coalesce(Job.started_at, bindparam("now"))))
 _JOB_INPUTS = select(Job.kind, Job.request, Job.team_id).where(Job.id == bindparam("job_id"))
 _BEAT = update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING).values(heartbeat_at=bindparam("now"))
-_BEAT_PROGRESS = _BEAT.values(progress=bindparam("done"))
 _FINISH_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
                 .values(status=SUCCEEDED, finished_at=bindparam("now"), progress=1.0))
 _COUNT_DONE = (update(Job).where(Job.id == bindparam("job_id")).values(tasks_done=Job.tasks_done + 1)
@@ -255,7 +255,6 @@ class ClaimedTask:
     job_id: str
     start: int
     stop: int
-    attempts: int
 
 
 def mark_taken(session: Session, tids: Sequence[str]) -> None:
@@ -275,7 +274,7 @@ def claim_task(session: Session, tid: str) -> ClaimedTask | None:
     if row is None:
         return None
     connection.execute(_START_JOB, {"job_id": row.job_id, "now": now})
-    return ClaimedTask(tid, row.job_id, row.start, row.stop, row.attempts)
+    return ClaimedTask(tid, row.job_id, row.start, row.stop)
 
 
 def job_inputs(session: Session, job_id: str):
@@ -283,11 +282,9 @@ def job_inputs(session: Session, job_id: str):
     return session.connection().execute(_JOB_INPUTS, {"job_id": job_id}).one()
 
 
-def beat(session: Session, tid: str, progress: float | None = None) -> bool:
+def beat(session: Session, tid: str) -> bool:
     """Record that a running task is alive; False when it is no longer ours to run."""
-    if progress is None:
-        return bool(session.connection().execute(_BEAT, {"tid": tid, "now": utc_now()}).rowcount)
-    return bool(session.connection().execute(_BEAT_PROGRESS, {"tid": tid, "now": utc_now(), "done": progress}).rowcount)
+    return bool(session.connection().execute(_BEAT, {"tid": tid, "now": utc_now()}).rowcount)
 
 
 def finish_task(session: Session, task: Task | ClaimedTask) -> bool:
@@ -339,12 +336,15 @@ def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> 
     return bool(ended)
 
 
+def _silent_since(cutoff: datetime):
+    """A running task, or a queued one a worker took in a bundle, with no beat since ``cutoff``."""
+    return Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff
+
+
 def any_lost_tasks(session: Session, silence: timedelta) -> bool:
-    """Whether a running task, or a queued one a worker took in a bundle, has been silent longer
-    than ``silence`` (a read: most passes find none and need not take the write lock)."""
-    cutoff = utc_now() - silence
-    return session.scalar(select(Task.id).where(Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff)
-                          .limit(1)) is not None
+    """Whether a task has been silent longer than ``silence`` (a read: most passes find none and
+    need not take the write lock)."""
+    return session.scalar(select(Task.id).where(*_silent_since(utc_now() - silence)).limit(1)) is not None
 
 
 def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[tuple[str, int]]:
@@ -353,7 +353,7 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
     requeued as well (it used no attempt). Returns (task id, attempt) of each, to be put on the
     queue alone as RQ job ``<task id>-<attempt>`` (recorded in queue_job here)."""
     cutoff = utc_now() - silence
-    lost = list(session.scalars(select(Task).where(Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff)
+    lost = list(session.scalars(select(Task).where(*_silent_since(cutoff))
                                 .order_by(Task.job_id, Task.index)))  # one lock order for every reaper
     requeue = []
     for task in lost:
@@ -363,7 +363,7 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
             next_attempt = task.attempts + 1
             moved = session.execute(
                 update(Task).where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
-                .values(status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=f"{task.id}-{next_attempt}")
+                .values(status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=lone_job_id(task.id, next_attempt))
             ).rowcount
             if moved:
                 requeue.append((task.id, next_attempt))
