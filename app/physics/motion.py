@@ -118,10 +118,12 @@ class DisplacementHistory(_Strict):
 
     @property
     def steps(self) -> int:
+        """Time steps of the history: one per sample [-]."""
         return len(self.t_s)
 
     @property
     def reach_m(self) -> float:
+        """Largest displacement from mid-stroke among the samples [m]."""
         return max(abs(x) for x in self.x_m)
 
     def sample(self) -> MotionArrays:
