@@ -6,6 +6,7 @@ from fastapi import APIRouter, File, Form, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import Limit, Offset, SettingsDep, TeamDep
+from .downloads import content_disposition
 from ..dyno_service import upload_dyno_file
 from ..errors import NotFound
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
@@ -77,7 +78,7 @@ def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
         if row is None:
             raise NotFound(f"no dyno file {file_id}")
         return Response(row.content, media_type="application/octet-stream",
-                        headers={"Content-Disposition": f'attachment; filename="{row.filename}"'})
+                        headers={"Content-Disposition": content_disposition(row.filename)})
 
 
 @router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile",

@@ -11,6 +11,7 @@ from ..deps import SettingsDep, TeamDep, WriterDep
 from ..schemas.jobs import JobOut
 from ..sheets_service import prepare_setup_sheet
 from ..storage import repo
+from .downloads import content_disposition
 from .formats import FormatQuery, json_response
 from .jobs import accepted
 from .results import finished_job
@@ -24,7 +25,7 @@ SHEET_RESPONSES = {200: {"content": {XLSX: {}, "text/csv": {}, "application/json
             summary="An empty setup sheet with instructions")
 def template(_team: TeamDep) -> Response:
     return Response(template_xlsx(), media_type=XLSX,
-                    headers={"Content-Disposition": 'attachment; filename="setup-sheet-template.xlsx"'})
+                    headers={"Content-Disposition": content_disposition("setup-sheet-template.xlsx")})
 
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", response_model=JobOut,
@@ -48,4 +49,4 @@ def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Reque
     if format == "json" or (format is None and "application/json" in accept):
         used = {name: {k: v for k, v in d.items() if k != "parameters"} for name, d in dampers.items()}
         return json_response({"job_id": job_id, "dampers": used, "setups": rows})
-    return Response(xlsx, media_type=XLSX, headers={"Content-Disposition": 'attachment; filename="setup-sheet.xlsx"'})
+    return Response(xlsx, media_type=XLSX, headers={"Content-Disposition": content_disposition("setup-sheet.xlsx")})
