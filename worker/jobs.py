@@ -11,14 +11,10 @@ from collections.abc import Sequence
 
 from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
 
-from app import sheets
 from app.config import Settings, get_settings
 from app.job_events import publish_job_event
-from app.dyno.characterise import CharacterisationError
-from app.dyno.model import DynoFormatError
-from app.physics import ConvergenceError, DamperInputError
-from app.problems import problem
-from app.vehicle import VehicleIntegrationError
+from app.physics import ConvergenceError
+from app.problems import TaskTimedOut, internal_problem, problem_body
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Task
@@ -84,27 +80,17 @@ def _run_task(task_id: str, waiting: Sequence[str]) -> str:
     with _Heartbeat(settings, task_id):
         try:
             outcome = kinds.compute(settings, kind, request, start, stop, team_id)
-        except ConvergenceError as exc:
-            return _fail(settings, task_id, _not_converged(exc, start))
-        except VehicleIntegrationError as exc:
-            return _fail(settings, task_id, problem(
-                422, "not-converged", "The quarter-car integration did not converge", str(exc),
-                time_s=exc.time_s, segment=exc.segment, steps=exc.steps, method=exc.method, rtol=exc.rtol,
-                atol=exc.atol))
-        except sheets.SheetError as exc:
-            return _fail(settings, task_id, problem(422, "invalid-setup-sheet", "The setup sheet cannot be used",
-                                                    str(exc), **exc.to_dict()))
-        except (DynoFormatError, CharacterisationError) as exc:
-            return _fail(settings, task_id, problem(422, "invalid-dyno-file", "The dyno file cannot be used", str(exc)))
-        except DamperInputError as exc:
-            return _fail(settings, task_id, problem(422, "invalid-damper-input", "Invalid damper input", str(exc),
-                                                     field=exc.field))
         except JobTimeoutException:
-            return _fail(settings, task_id, problem(504, "timeout", "The job ran out of time",
-                                                     f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s"))
+            timed_out = TaskTimedOut(f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
+                                     limit="JOB_TIMEOUT_S", value=settings.job_timeout_s)
+            return _fail(settings, task_id, problem_body(timed_out, job_path(task.job_id)))
         except Exception as exc:
-            _fail(settings, task_id, problem(500, "internal-error", "The worker failed", f"{type(exc).__name__}: {exc}"))
-            raise
+            try:
+                error = failure_problem(exc, task.job_id, start)
+            except LookupError:  # not an error of the table: a bug, for RQ's failed registry too
+                _fail(settings, task_id, internal_problem(job_path(task.job_id), f"{type(exc).__name__}: {exc}"))
+                raise
+            return _fail(settings, task_id, error)
     try:
         with session_scope(settings.database_url) as session:
             repo.lock_job(session, task.job_id)
@@ -117,12 +103,17 @@ def _run_task(task_id: str, waiting: Sequence[str]) -> str:
     return "succeeded"
 
 
-def _not_converged(exc: ConvergenceError, first_configuration: int) -> dict:
-    return problem(
-        422, "not-converged", "The solve did not converge", str(exc),
-        configuration=first_configuration + exc.configuration, step=exc.step, time_s=exc.time_s,
-        residual_m3_s=exc.residual_m3_s, tolerance_m3_s=exc.tolerance_m3_s, iterations=exc.iterations,
-    )
+def job_path(job_id: str) -> str:
+    return f"/v1/jobs/{job_id}"
+
+
+def failure_problem(exc: BaseException, job_id: str, first_configuration: int = 0) -> dict:
+    """The problem body a task's error leaves on its job: the API's own (`app.problems`), with the
+    job as its instance; LookupError for an error the table does not map."""
+    body = problem_body(exc, job_path(job_id))
+    if isinstance(exc, ConvergenceError):  # a sweep chunk counts its configurations from its first
+        body["configuration"] = first_configuration + exc.configuration
+    return body
 
 
 def _fail(settings: Settings, task_id: str, error: dict) -> str:
