@@ -7,6 +7,11 @@ candidate when it splits into at least two cells that are all numbers or date/ti
 commas allowed unless the candidate is the comma itself). The candidate whose most common cell
 count is reached by the most lines wins; ties go to the order above. The decimal mark is a comma
 when the separator is not a comma and the sampled numbers contain commas.
+
+Bounds (:class:`~app.core.read_limits.ReadLimits`), checked before the work they protect: the
+lines are counted in the text before it is split (``MAX_DYNO_ROWS``), and a sampled line is only
+split by a candidate after counting that candidate's cells in it (``MAX_FILE_COLUMNS``), so a
+line of a million cells costs a count, not a million strings per candidate.
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ import gc
 import re
 from collections import Counter
 from dataclasses import dataclass
+
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_columns, too_many_rows
 
 from . import cells as C
 from .model import DynoFormatError
@@ -35,6 +42,22 @@ def split_lines(text: str) -> list[str]:
     if lines and lines[-1] == "":
         lines.pop()
     return lines
+
+
+def count_lines(text: str) -> int:
+    """Lines :func:`split_lines` would give, counted without splitting."""
+    ends = text.count("\n") + text.count("\r") - text.count("\r\n")
+    return ends + (0 if not text or text.endswith(("\n", "\r")) else 1)
+
+
+def _cells_within(line: str, sep: str, maximum: int) -> bool:
+    """Whether ``line`` split by ``sep`` has at most ``maximum`` cells, without splitting a line
+    that has more (quoted separators are counted too: a bound, never an undercount)."""
+    if sep != WHITESPACE:
+        return line.count(sep) < maximum
+    if line.count(" ") + line.count("\t") < maximum:
+        return True
+    return len(line.split()) <= maximum  # runs of spaces: only a padded line of few cells gets here
 
 
 def _split(line: str, sep: str) -> list[str]:
@@ -64,6 +87,16 @@ def _sample(lines: list[str]) -> list[str]:
     return [lines[i] for i in sorted(set(picks)) if lines[i].strip()]
 
 
+def _widest(lines: list[str], sample: list[str], maximum: int):
+    """The column-bound error of a sampled line that no candidate can split within the bound
+    (a file whose data rows are all too wide has no separator that reads it), else None."""
+    for line in sample:
+        if not any(_cells_within(line, sep, maximum) for sep in CANDIDATES):
+            index = lines.index(line)
+            return too_many_columns(max(line.count(sep) + 1 for sep in CANDIDATES[:-1]), maximum, index + 1)
+    return None
+
+
 @dataclass
 class TextSource:
     """A delimited text file: its lines, the detected separator, decimal mark and column count.
@@ -80,15 +113,21 @@ class TextSource:
     kind = "delimited"
 
     @classmethod
-    def from_text(cls, text: str) -> TextSource:
+    def from_text(cls, text: str, limits: ReadLimits = DEFAULT_LIMITS) -> TextSource:
+        count = count_lines(text)
+        if count > limits.max_dyno_rows:
+            raise too_many_rows(count, limits.max_dyno_rows, "MAX_DYNO_ROWS")
         lines = split_lines(text)
         if not any(line.strip() for line in lines):
             raise DynoFormatError("empty file: expected a table of dyno samples")
         sample = _sample(lines)
+        wide = _widest(lines, sample, limits.max_file_columns)
         best: tuple[int, int, str] | None = None  # (score, -preference, sep)
         for preference, sep in enumerate(CANDIDATES):
             counts: Counter[int] = Counter()
             for line in sample:
+                if not _cells_within(line, sep, limits.max_file_columns):
+                    continue
                 row = C.strip_trailing(_split(line, sep))
                 if sep == WHITESPACE:
                     row = _merge_date_time(row)
@@ -98,12 +137,17 @@ class TextSource:
                 _, score = counts.most_common(1)[0]
                 if best is None or (score, -preference) > best[:2]:
                     best = (score, -preference, sep)
+        if best is None and wide is not None:
+            raise wide
         if best is None:
             first = next(i for i, line in enumerate(lines) if line.strip())
             raise DynoFormatError(
                 "no data rows: expected rows of at least two numbers separated by commas, semicolons, "
                 "tabs or whitespace", line=first + 1)
         sep = best[2]
+        over = next((i for i, line in enumerate(lines) if not _cells_within(line, sep, limits.max_file_columns)), None)
+        if over is not None:
+            raise too_many_columns(len(_split(lines[over], sep)), limits.max_file_columns, over + 1)
         rows = [C.strip_trailing(_split(line, sep)) for line in sample]
         merge = sep == WHITESPACE and any(len(_merge_date_time(row)) < len(row) for row in rows)
         if merge:

@@ -42,6 +42,8 @@ Everything guessed is recorded in ``DynoLog.detected`` so that the user can chec
 
 from __future__ import annotations
 
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
+
 from . import peak_velocity, timeseries
 from .columns import from_header, headerless, select
 from .delimited import TextSource
@@ -51,13 +53,14 @@ from .model import DynoFormatError, DynoLog, ParseHints
 from .xlsx import SheetSource, looks_like_xlsx
 
 
-def _text_source(content: bytes) -> tuple[TextSource, str]:
+def _text_source(content: bytes, limits: ReadLimits) -> tuple[TextSource, str]:
     """Decode and split; the decoded text is dropped on return (only its lines are kept)."""
     text, encoding = decode(content)
-    return TextSource.from_text(text), encoding
+    return TextSource.from_text(text, limits), encoding
 
 
-def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = None) -> DynoLog:
+def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = None,
+                    limits: ReadLimits = DEFAULT_LIMITS) -> DynoLog:
     """Parse an uploaded dyno file (delimited text or XLSX) into SI arrays.
 
     content : bytes
@@ -67,19 +70,22 @@ def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = No
     hints : ParseHints, optional
         Units, sign convention and sampling rate the user states instead of letting the parser
         guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
+    limits : ReadLimits, optional
+        Rows, columns and (XLSX) decompressed bytes the file may have.
 
-    Raises :class:`DynoFormatError` with the 1-based ``line`` and ``column`` of the first problem.
+    Raises :class:`DynoFormatError` with the 1-based ``line`` and ``column`` of the first problem,
+    :class:`~app.core.read_limits.ReadLimitExceeded` naming the bound a file passes.
     """
     hints = hints or ParseHints()
     if not content.strip():
         raise DynoFormatError("empty file: expected a table of dyno samples")
     detected: dict[str, object] = {}
     if looks_like_xlsx(content, filename):
-        source = SheetSource.from_bytes(content)
+        source = SheetSource.from_bytes(content, limits)
         detected.update(format="xlsx", sheet=source.sheet)
         warnings = list(source.warnings)
     else:
-        source, encoding = _text_source(content)
+        source, encoding = _text_source(content, limits)
         detected.update(format="delimited", encoding=encoding, separator=source.separator_name)
         warnings = []
     detected["decimal"] = "," if source.decimal_comma else "."

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
 from app.physics import MotionArrays
 
 from .characterise import Characterisation, CharacteriseOptions, characterise
@@ -24,9 +25,10 @@ class MeasuredRun:
     segments: list[int]
 
 
-def read(content: bytes, filename: str, hints: dict | None = None) -> tuple[DynoLog, Characterisation | None]:
+def read(content: bytes, filename: str, hints: dict | None = None,
+         limits: ReadLimits = DEFAULT_LIMITS) -> tuple[DynoLog, Characterisation | None]:
     """Parse and, for a time series, characterise a file (peak-velocity tables have no motion)."""
-    log = parse_dyno_file(content, filename, ParseHints(**(hints or {})))
+    log = parse_dyno_file(content, filename, ParseHints(**(hints or {})), limits)
     if log.kind != "time_series":
         return log, None
     return log, characterise(log, CharacteriseOptions())

@@ -5,6 +5,10 @@ Cells become text the way a CSV export would write them: numbers by ``repr`` (ex
 date-times as ISO 8601 with microseconds, times of day as ``HH:MM:SS.ffffff``, durations as seconds,
 text stripped. Text cells holding numbers with decimal commas are accepted when no text number in
 the sheet uses a decimal point.
+
+The workbook is read within :class:`~app.core.read_limits.ReadLimits` (``app.core.xlsx_bounds``):
+the archive's declared sizes are checked before openpyxl opens it, and sheets are streamed in
+read-only mode with their declared dimension ignored, rows and columns capped.
 """
 
 from __future__ import annotations
@@ -14,6 +18,9 @@ import io
 import warnings
 import zipfile
 from dataclasses import dataclass, field
+
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
+from app.core.xlsx_bounds import bounded_rows, check_archive
 
 from . import cells as C
 from .model import DynoFormatError
@@ -65,13 +72,14 @@ class SheetSource:
     merge_date_time = False
 
     @classmethod
-    def from_bytes(cls, content: bytes) -> SheetSource:
+    def from_bytes(cls, content: bytes, limits: ReadLimits = DEFAULT_LIMITS) -> SheetSource:
         if content.startswith(XLS_MAGIC):
             raise DynoFormatError("this is an Excel 97-2003 .xls workbook: save it as .xlsx or CSV")
         try:
             import openpyxl
         except ImportError as exc:  # pragma: no cover - openpyxl is a dependency
             raise DynoFormatError("XLSX support needs the openpyxl package") from exc
+        check_archive(content, limits)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             try:
@@ -81,7 +89,7 @@ class SheetSource:
             try:
                 chosen: tuple[str, list[list[str]], list[str]] | None = None
                 for sheet in book.worksheets:
-                    raw_rows = list(sheet.iter_rows(min_row=1, values_only=True))
+                    raw_rows = list(bounded_rows(sheet, limits, limits.max_dyno_rows, "MAX_DYNO_ROWS"))
                     rows = [[_text(v) for v in row] for row in raw_rows]
                     if _has_values(rows):
                         texts = [v.strip() for row in raw_rows for v in row if isinstance(v, str)]

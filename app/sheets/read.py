@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import difflib
 
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
+
 from .cells import boolean, column_letter, is_blank, number, shown, text, whole_number
 from .configure import DamperLookup, configure_row, override_leaves
 from .errors import Cell, SheetError
@@ -38,16 +40,18 @@ MAX_SETUPS = 1000
 
 
 def read_setup_sheet(
-    content: bytes, filename: str, resolve: Resolver | None = None, *, max_setups: int = MAX_SETUPS
+    content: bytes, filename: str, resolve: Resolver | None = None, *, max_setups: int = MAX_SETUPS,
+    limits: ReadLimits = DEFAULT_LIMITS,
 ) -> SetupSheet:
     """Read and validate a setup sheet.
 
     ``filename`` tells CSV from XLSX when the content does not (an XLSX file is a ZIP archive).
     ``resolve(name_or_id)`` returns the JSON form of a saved damper or None; without it only
     preset names resolve. Every row is validated through :mod:`app.physics` (adjuster ranges of
-    its damper, override values, the amplitude against the stroke). Raises :class:`SheetError`.
+    its damper, override values, the amplitude against the stroke). Raises :class:`SheetError`,
+    or :class:`~app.core.read_limits.ReadLimitExceeded` for a file beyond ``limits``.
     """
-    source = load_source(content, filename)
+    source = load_source(content, filename, limits)
     grid = source.setups
     entries, header_index = _leading_options(grid)
     inline_options = bool(entries)

@@ -4,6 +4,11 @@ XLSX is recognised by its ZIP signature or a ``.xlsx``/``.xlsm`` name; anything 
 delimited text (UTF-8 with or without BOM, UTF-16 with BOM, else Latin-1). The separator of a text
 file is the one of ``,`` ``;`` and tab that the first non-comment line uses most; with ``;`` or tab,
 numbers may use a decimal comma. Row i of a grid is spreadsheet row (or text line) i + 1.
+
+Every file is read within :class:`~app.core.read_limits.ReadLimits`: a workbook's declared
+decompressed sizes are checked before openpyxl opens it and its sheets are streamed read-only with
+their declared dimension ignored (``app.core.xlsx_bounds``); a text file's lines are counted
+before it is split and its first line's cells before the csv module reads any row.
 """
 
 from __future__ import annotations
@@ -16,13 +21,14 @@ import zipfile
 from dataclasses import dataclass
 from typing import Literal
 
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_columns, too_many_rows
+from app.core.xlsx_bounds import bounded_rows, check_archive
+
 from .errors import SheetError
 from .layout import AUXILIARY_SHEETS, COMMENT, OPTIONS_SHEET, SETUPS_SHEET
 
 XLSX_MAGIC = b"PK\x03\x04"
 XLS_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"
-MAX_ROWS = 20_000
-"""Rows read from one grid at most; a setups table is far shorter."""
 
 
 @dataclass(frozen=True)
@@ -41,39 +47,45 @@ class Source:
     options: Grid | None
 
 
-def load_source(content: bytes, filename: str) -> Source:
-    """Read ``content`` as XLSX or CSV (see the module docstring); raises :class:`SheetError`."""
+def load_source(content: bytes, filename: str, limits: ReadLimits = DEFAULT_LIMITS) -> Source:
+    """Read ``content`` as XLSX or CSV (see the module docstring); raises :class:`SheetError`, or
+    :class:`~app.core.read_limits.ReadLimitExceeded` naming the bound a file passes."""
     name = filename.lower()
     if content.startswith(XLS_MAGIC) or name.endswith(".xls"):
         raise SheetError("this is an Excel 97-2003 .xls workbook: save it as .xlsx or .csv")
     if content.startswith(XLSX_MAGIC) or name.endswith((".xlsx", ".xlsm")):
-        return _xlsx(content)
-    return _csv(content)
+        return _xlsx(content, limits)
+    return _csv(content, limits)
 
 
-def _xlsx(content: bytes) -> Source:
+def _xlsx(content: bytes, limits: ReadLimits) -> Source:
     import openpyxl
 
+    check_archive(content, limits)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # unsupported extensions (data validation, slicers ...)
         try:
-            book = openpyxl.load_workbook(io.BytesIO(content), data_only=True)
+            book = openpyxl.load_workbook(io.BytesIO(content), read_only=True, data_only=True)
         except (zipfile.BadZipFile, KeyError, OSError, ValueError, TypeError) as exc:
             raise SheetError(f"not a readable XLSX workbook ({type(exc).__name__}: {exc})") from None
-    by_name = {sheet.title.lower(): sheet for sheet in book.worksheets}
-    setups = by_name.get(SETUPS_SHEET.lower())
-    if setups is None:
-        others = [s for s in book.worksheets if s.title not in AUXILIARY_SHEETS]
-        if not others:
-            raise SheetError(f"the workbook has no {SETUPS_SHEET!r} sheet")
-        setups = others[0]
-    options = by_name.get(OPTIONS_SHEET.lower())
-    return Source("xlsx", _sheet_grid(setups), _sheet_grid(options) if options is not None else None)
+    try:
+        by_name = {sheet.title.lower(): sheet for sheet in book.worksheets}
+        setups = by_name.get(SETUPS_SHEET.lower())
+        if setups is None:
+            others = [s for s in book.worksheets if s.title not in AUXILIARY_SHEETS]
+            if not others:
+                raise SheetError(f"the workbook has no {SETUPS_SHEET!r} sheet")
+            setups = others[0]
+        options = by_name.get(OPTIONS_SHEET.lower())
+        return Source("xlsx", _sheet_grid(setups, limits),
+                      _sheet_grid(options, limits) if options is not None else None)
+    finally:
+        book.close()  # read-only mode keeps the archive open until then
 
 
-def _sheet_grid(sheet) -> Grid:
+def _sheet_grid(sheet, limits: ReadLimits) -> Grid:
     rows: list[list[object]] = []
-    for values in sheet.iter_rows(min_row=1, max_row=min(sheet.max_row, MAX_ROWS), values_only=True):
+    for values in bounded_rows(sheet, limits, limits.max_sheet_rows, "MAX_SHEET_ROWS"):
         rows.append([value.strip() if isinstance(value, str) else value for value in values])
     texts = [v for row in rows for v in row if isinstance(v, str)]
     # Numbers typed into cells arrive as floats; only numbers stored as text can carry a comma.
@@ -89,13 +101,18 @@ def _point_number(text: str) -> bool:
     return "." in text and text.replace(".", "", 1).replace("-", "", 1).isdigit()
 
 
-def _csv(content: bytes) -> Source:
+def _csv(content: bytes, limits: ReadLimits) -> Source:
     text = _decode(content)
     lines = text.splitlines()
-    if len(lines) > MAX_ROWS:
-        raise SheetError(f"the file has {len(lines)} lines; a setup sheet may have at most {MAX_ROWS}")
+    if len(lines) > limits.max_sheet_rows:
+        raise too_many_rows(len(lines), limits.max_sheet_rows, "MAX_SHEET_ROWS")
     first = next((line for line in lines if line.strip() and not line.lstrip().startswith(COMMENT)), "")
     delimiter = max([",", ";", "\t"], key=first.count) if first else ","
+    # Every line's separators are counted before the csv module builds any row, so a line of
+    # thousands of cells is refused for the cost of a count (quoted separators count too: a bound).
+    for number, line in enumerate(lines, start=1):
+        if line.count(delimiter) >= limits.max_file_columns:
+            raise too_many_columns(line.count(delimiter) + 1, limits.max_file_columns, number)
     # A lone carriage return ends a line too (old Mac exports), not only inside the csv module's view.
     reader = csv.reader(io.StringIO(text.replace("\r\n", "\n").replace("\r", "\n")), delimiter=delimiter)
     try:
