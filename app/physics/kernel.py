@@ -20,7 +20,10 @@ brackets the root: r is evaluated at the valve's crack point (s A_v = F_p, y = 0
 Newton's method runs inside that bracket, warm-started from the previous step, with a bisection
 step whenever Newton would leave it (globalisation): a valid damper therefore converges at every
 step. Fluid inertia makes each step depend on the previous passage flow, so configurations run in
-parallel while time is marched in order.
+parallel while time is marched in order; without it a configuration's steps are also cut into blocks
+of a fixed length (``solver.TIME_BLOCK_STEPS``), each marched from a cold start, in parallel. The
+blocks depend on the motion alone, never on the thread count or the batch, so a configuration gives
+the same bits alone, in any sweep and on any number of threads.
 
 Deviation from the thesis: section 4.5 iterates Newton on all six or seven unknowns in a
 closed-valve and an open-valve loop; the reduction solves the same equations with one unknown,
@@ -122,6 +125,11 @@ N_SUM = 16
 # Failure record columns: step (-1 = none), residual, tolerance, iterations.
 F_STEP, F_RESIDUAL, F_TOLERANCE, F_ITERATIONS = range(4)
 N_FAIL = 4
+
+# State a block carries from one window of steps to the next: previous passage flow [m^3/s], regime
+# (-1 = none yet), regime unknown, direction (+1 compression, -1 rebound, 0 none yet).
+ST_Q_PREV, ST_REGIME, ST_UNKNOWN, ST_DIRECTION = range(4)
+N_STATE = 4
 
 
 @njit(cache=True)
@@ -364,14 +372,27 @@ def _accumulate(summ, o, v, work):
 
 
 @njit(cache=True)
-def march(p, t, x, v, a, periodic, start, stop, eps, delta, max_it, store, out, summ, fail):
-    """March steps [start, stop) of one configuration; write rows of ``out`` when ``store``."""
+def march(p, t, x, v, a, periodic, block_start, start, stop, eps, delta, max_it, store, out, summ, fail, state):
+    """March steps [start, stop) of the block of one configuration that begins at ``block_start``;
+    write rows of ``out`` when ``store``.
+
+    A call that starts at ``block_start`` begins the block (summary, failure record and ``state``
+    reset); a later call continues it from ``state`` (previous passage flow, regime, unknown and
+    direction), so marching a block in several calls gives the same bits as marching it in one.
+    """
     n = t.shape[0]
     o = np.empty(N_OUT)
-    _init_summary(summ)
-    fail[F_STEP] = -1.0
-    q_prev = 0.0  # signed passage flow of the previous step, + = compression direction
-    regime_prev, th_prev, dir_prev = -1, 0.0, 0.0
+    if start == block_start:
+        _init_summary(summ)
+        fail[F_STEP] = -1.0
+        state[ST_Q_PREV] = 0.0  # signed passage flow of the previous step, + = compression direction
+        state[ST_REGIME] = -1.0
+        state[ST_UNKNOWN] = 0.0
+        state[ST_DIRECTION] = 0.0
+    elif fail[F_STEP] >= 0.0:
+        return
+    q_prev = state[ST_Q_PREV]
+    regime_prev, th_prev, dir_prev = int(state[ST_REGIME]), state[ST_UNKNOWN], state[ST_DIRECTION]
     for k in range(start, stop):
         vk = v[k]
         if vk > 0.0:
@@ -382,7 +403,7 @@ def march(p, t, x, v, a, periodic, start, stop, eps, delta, max_it, store, out, 
             dirn = 1.0 if q_prev >= 0.0 else -1.0
         b = CIRCUIT_BASE if dirn > 0.0 else CIRCUIT_BASE + CIRCUIT_SIZE
         dt = (t[k] - t[k - 1]) if k > 0 else (t[1] - t[0])
-        inertia_on = k > start  # the first step starts from steady flow (dQ/dt = 0)
+        inertia_on = k > block_start  # the first step starts from steady flow (dQ/dt = 0)
         q_prev_dir = dirn * q_prev
         guess_regime = regime_prev if dirn == dir_prev else -1
         regime, th, iters, res, tol, ok = solve_step(
@@ -412,26 +433,55 @@ def march(p, t, x, v, a, periodic, start, stop, eps, delta, max_it, store, out, 
             out[k, :] = o
         q_prev = o[O_Q_PASSAGE]
         regime_prev, th_prev, dir_prev = regime, th, dirn
+    state[ST_Q_PREV] = q_prev
+    state[ST_REGIME] = regime_prev
+    state[ST_UNKNOWN] = th_prev
+    state[ST_DIRECTION] = dir_prev
 
 
-@njit(cache=True, parallel=True)
-def solve_batch(params, t, x, v, a, periodic, chunks, eps, delta, max_it, store, out, summ, fail):
-    """Solve every configuration row of ``params`` over its motion row (or the shared row 0).
+# nogil: a solve in one of the API's threads leaves the event loop and the other threads running.
+@njit(cache=True, parallel=True, nogil=True)
+def solve_batch(params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store,
+                out, summ, fail, state):
+    """March the steps [w0, w1) of every work item: block [item_lo, item_hi) of configuration row
+    ``item_cfg`` of ``params`` over its motion row (or the shared row 0).
 
-    Work items are (configuration, time chunk); ``chunks`` > 1 only when no step couples to the
-    previous one, so time is parallel too. ``summ`` and ``fail`` have one row per work item.
+    ``summ``, ``fail`` and ``state`` have one row per work item and carry a block from one window
+    to the next. Which thread takes an item changes nothing: each item is marched alone, in order.
     """
-    n_cfg = params.shape[0]
-    n_steps = t.shape[1]
+    n_items = item_cfg.shape[0]
     shared_motion = t.shape[0] == 1
-    for item in prange(n_cfg * chunks):
-        i = item // chunks
-        c = item % chunks
+    for item in prange(n_items):
+        i = item_cfg[item]
+        lo = item_lo[item]
+        start = max(lo, w0)
+        stop = min(item_hi[item], w1)
+        if start >= stop:
+            continue
         m = 0 if shared_motion else i
-        start = c * n_steps // chunks
-        stop = (c + 1) * n_steps // chunks
         row = i if store else 0
         march(
-            params[i], t[m], x[m], v[m], a[m], periodic, start, stop, eps, delta, max_it, store,
-            out[row], summ[item], fail[item],
+            params[i], t[m], x[m], v[m], a[m], periodic, lo, start, stop, eps, delta, max_it, store,
+            out[row], summ[item], fail[item], state[item],
         )
+
+
+@njit(cache=True)
+def combine_blocks(summ, first_item, combined):
+    """Summary row per configuration from those of its blocks, items [first_item[i],
+    first_item[i + 1]), folded in time order (so a configuration's sum never depends on how many
+    others share its batch)."""
+    for i in range(combined.shape[0]):
+        first, end = first_item[i], first_item[i + 1]
+        combined[i, :] = summ[first]
+        for item in range(first + 1, end):
+            part = summ[item]
+            for column in range(N_SUM):
+                if column == S_PEAK_COMP or column == S_MAX_ITER or column == S_MAX_DP_PASSAGE or \
+                        column == S_MAX_RE or column == S_MAX_LIFT_COMP or column == S_MAX_LIFT_REB or \
+                        column == S_MAX_RESIDUAL_REL:
+                    combined[i, column] = max(combined[i, column], part[column])
+                elif column == S_PEAK_REB or column == S_MIN_MARGIN:
+                    combined[i, column] = min(combined[i, column], part[column])
+                else:
+                    combined[i, column] += part[column]

@@ -6,11 +6,10 @@ configurations as one compiled, parallel computation (never a Python loop around
 
 from __future__ import annotations
 
-import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 
 from . import kernel
@@ -19,17 +18,19 @@ from .motion import MotionArrays, SineMotion
 from .packing import PASS_INERTANCE, pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 
-_MAX_OPS = {
-    kernel.S_PEAK_COMP: np.max,
-    kernel.S_PEAK_REB: np.min,
-    kernel.S_MAX_ITER: np.max,
-    kernel.S_MIN_MARGIN: np.min,
-    kernel.S_MAX_DP_PASSAGE: np.max,
-    kernel.S_MAX_RE: np.max,
-    kernel.S_MAX_LIFT_COMP: np.max,
-    kernel.S_MAX_LIFT_REB: np.max,
-    kernel.S_MAX_RESIDUAL_REL: np.max,
-}
+TIME_BLOCK_STEPS = 4096
+"""Steps of one block of a configuration without fluid inertia [-]: its steps do not couple, so a
+long one is cut into blocks marched in parallel. Fixed, so a configuration's results depend on its
+motion alone, never on the thread count or on what shares its batch."""
+
+MONITOR_STEP_SOLVES = 50_000
+"""Step-solves between two calls of a solve's monitor [-]: ~10 ms of one core, while a window's
+launch costs ~20 us."""
+
+MIN_WINDOW_STEPS = 256
+"""Fewest steps of a monitored window [-]: re-entering a block costs about one step's time."""
+
+Monitor = Callable[[float], None]
 
 
 @dataclass(frozen=True)
@@ -50,39 +51,85 @@ def _as_batch(values: np.ndarray) -> np.ndarray:
     return values[None, :] if values.ndim == 1 else values
 
 
+def _work_items(rows: np.ndarray, n_steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(configuration, first step, end step) of every work item and each configuration's first item.
+
+    A configuration with fluid inertia is one item (each step needs the previous passage flow);
+    one without is cut into blocks of TIME_BLOCK_STEPS steps.
+    """
+    coupled = rows[:, PASS_INERTANCE] > 0.0
+    blocks = np.where(coupled, 1, max(1, -(-n_steps // TIME_BLOCK_STEPS)))
+    first_item = np.zeros(rows.shape[0] + 1, dtype=np.int64)
+    np.cumsum(blocks, out=first_item[1:])
+    item_cfg = np.repeat(np.arange(rows.shape[0], dtype=np.int64), blocks)
+    block = np.arange(item_cfg.size, dtype=np.int64) - first_item[item_cfg]
+    lo = np.where(coupled[item_cfg], 0, block * TIME_BLOCK_STEPS)
+    hi = np.where(coupled[item_cfg], n_steps, np.minimum(lo + TIME_BLOCK_STEPS, n_steps))
+    return item_cfg, lo.astype(np.int64), hi.astype(np.int64), first_item
+
+
 def solve_rows(
     rows: np.ndarray,
     motion: MotionArrays,
     *,
     store_steps: bool = True,
     options: SolverOptions | None = None,
+    monitor: Monitor | None = None,
 ) -> BatchSolution:
     """Solve packed configurations ``rows`` (N, ROW_SIZE) over ``motion``.
 
-    The motion's arrays are either 1-D (shared by every configuration) or (N, T), one row each.
+    Parameters
+    ----------
+    rows : ndarray
+        Packed configurations, shape (N, ROW_SIZE) or (ROW_SIZE,).
+    motion : MotionArrays
+        Arrays either 1-D (shared by every configuration) or (N, T), one row each.
+    store_steps : bool
+        Keep the per-step outputs (else only the summaries).
+    options : SolverOptions, optional
+        Tolerances and iteration limit.
+    monitor : callable, optional
+        Called with the fraction done [-] in [0, 1] after every window of about
+        MONITOR_STEP_SOLVES step-solves, and with 1.0 at the end; whatever it raises stops the solve
+        and propagates. The results are the same bits with or without it.
+
     Raises :class:`ConvergenceError` naming the configuration, step, time, residual and tolerance
-    of the first step that did not converge.
+    of the first step that did not converge. The results do not depend on the number of solver
+    threads or on the other rows of the batch.
     """
     options = options or SolverOptions()
     rows = np.ascontiguousarray(np.atleast_2d(rows), dtype=float)
     t, x, v, a = (_as_batch(arr) for arr in (motion.t_s, motion.x_m, motion.v_m_s, motion.a_m_s2))
     n_cfg, n_steps = rows.shape[0], t.shape[1]
-    coupled = bool(np.any(rows[:, PASS_INERTANCE] > 0.0))
-    chunks = 1 if coupled else max(1, min(n_steps // 64, math.ceil(2 * numba.get_num_threads() / n_cfg)))
-    items = n_cfg * chunks
+    item_cfg, item_lo, item_hi, first_item = _work_items(rows, n_steps)
+    items = item_cfg.size
     out = np.empty((n_cfg, n_steps, kernel.N_OUT) if store_steps else (1, 1, kernel.N_OUT))
     summ = np.empty((items, kernel.N_SUM))
     fail = np.empty((items, kernel.N_FAIL))
-    start = time.perf_counter()
-    kernel.solve_batch(
-        rows, t, x, v, a, motion.periodic, chunks, options.step_tolerance, options.residual_tolerance,
-        options.max_iterations, store_steps, out, summ, fail,
-    )
-    elapsed = time.perf_counter() - start
+    state = np.empty((items, kernel.N_STATE))
+    window = n_steps if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
+    elapsed = 0.0
+    for w0 in range(0, max(n_steps, 1), window):
+        w1 = min(w0 + window, n_steps)
+        start = time.perf_counter()
+        kernel.solve_batch(
+            rows, t, x, v, a, motion.periodic, item_cfg, item_lo, item_hi, w0, w1, options.step_tolerance,
+            options.residual_tolerance, options.max_iterations, store_steps, out, summ, fail, state,
+        )
+        elapsed += time.perf_counter() - start
+        _raise_first_failure(fail, item_cfg, t)
+        if monitor is not None:
+            monitor(w1 / n_steps if n_steps else 1.0)
+    summary = np.empty((n_cfg, kernel.N_SUM))
+    kernel.combine_blocks(summ, first_item, summary)
+    return BatchSolution(steps=out if store_steps else None, summary=summary, solve_time_s=elapsed)
+
+
+def _raise_first_failure(fail: np.ndarray, item_cfg: np.ndarray, t: np.ndarray) -> None:
     failed = np.flatnonzero(fail[:, kernel.F_STEP] >= 0)
     if failed.size:
         item = int(failed[0])
-        cfg, step = item // chunks, int(fail[item, kernel.F_STEP])
+        cfg, step = int(item_cfg[item]), int(fail[item, kernel.F_STEP])
         raise ConvergenceError(
             configuration=cfg,
             step=step,
@@ -91,18 +138,6 @@ def solve_rows(
             tolerance_m3_s=float(fail[item, kernel.F_TOLERANCE]),
             iterations=int(fail[item, kernel.F_ITERATIONS]),
         )
-    summary = _reduce_chunks(summ.reshape(n_cfg, chunks, kernel.N_SUM))
-    return BatchSolution(steps=out if store_steps else None, summary=summary, solve_time_s=elapsed)
-
-
-def _reduce_chunks(partial: np.ndarray) -> np.ndarray:
-    """Combine per-chunk summaries (N, chunks, N_SUM) into one row per configuration."""
-    if partial.shape[1] == 1:
-        return partial[:, 0, :].copy()
-    reduced = partial.sum(axis=1)
-    for column, op in _MAX_OPS.items():
-        reduced[:, column] = op(partial[:, :, column], axis=1)
-    return reduced
 
 
 def simulate(
@@ -111,8 +146,18 @@ def simulate(
     motion: SineMotion | MotionArrays | None = None,
     effects: Effects | None = None,
     options: SolverOptions | None = None,
+    *,
+    monitor: Monitor | None = None,
 ):
-    """Solve one damper at one setting over a motion; returns a :class:`~.results.SimulationResult`."""
+    """Solve one damper at one setting over a motion; returns a :class:`~.results.SimulationResult`.
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction done [-] in [0, 1] after every window of MONITOR_STEP_SOLVES time
+        steps of the solve (~10 ms), and with 1.0 at its end; whatever it raises (a cancel, say)
+        stops the solve and propagates unchanged. The result is the same bits with or without it.
+    """
     from .results import SimulationResult
 
     settings = settings or AdjusterSettings()
@@ -121,7 +166,7 @@ def simulate(
     arrays = motion if isinstance(motion, MotionArrays) else motion.sample()
     check_travel(damper, arrays)
     row = pack(damper, settings, effects)
-    solution = solve_rows(row, arrays, store_steps=True, options=options)
+    solution = solve_rows(row, arrays, store_steps=True, options=options, monitor=monitor)
     return SimulationResult.from_solution(damper, settings, effects, row, arrays, solution)
 
 

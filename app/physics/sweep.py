@@ -1,7 +1,7 @@
 """Parameter sweeps: many configurations of one damper over one motion, solved as one batch.
 
 Each configuration is a set of overrides by dotted path (see :mod:`.paths`); every configuration
-is validated and packed first, then all rows go to one compiled, parallel ``solve_rows`` call.
+is validated and packed first, then the rows go in chunks to the compiled, parallel ``solve_rows``.
 """
 
 from __future__ import annotations
@@ -17,14 +17,15 @@ from typing import Annotated, Literal, TextIO
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from .errors import DamperInputError
+from . import kernel
+from .errors import ConvergenceError, DamperInputError
 from .motion import SineMotion
 from .packing import ROW_SIZE, pack_base, pack_settings
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from .paths import apply_damper_overrides, apply_setting_overrides, check_path, known_paths, split_overrides
 from .results import summary_from_row
 from .motion import MotionArrays
-from .solver import check_travel, solve_rows
+from .solver import Monitor, check_travel, solve_rows
 from .tables import write_rows_csv
 
 GRID = "grid"
@@ -103,6 +104,19 @@ class SweepResult:
         write_rows_csv(self.rows(), file)
 
 
+SWEEP_CHUNK_STEP_SOLVES = 500_000
+"""Step-solves of one chunk of configurations between two calls of a sweep's monitor [-]: ~50 ms
+on two cores, while a chunk's launch costs ~0.1 ms."""
+
+PACKING_COST_STEP_SOLVES = 100
+"""Validating and packing one configuration takes about as long as this many step-solves [-]
+(bench/physics.py (b): ~25 us against ~0.2 us); weighs packing against solving in the fraction
+a sweep's monitor is given."""
+
+PACK_MONITOR_CONFIGURATIONS = 2000
+"""Configurations packed between two calls of a sweep's monitor [-] (~50 ms)."""
+
+
 def run_sweep(
     damper_data: dict,
     settings: AdjusterSettings,
@@ -113,13 +127,28 @@ def run_sweep(
     *,
     max_configurations: int = 100_000,
     indices: slice | None = None,
+    monitor: Monitor | None = None,
 ) -> SweepResult:
     """Solve every configuration of ``spec`` over ``motion`` in one batched compiled solve.
 
     ``damper_data`` is the JSON form of the base damper; ``settings`` and ``effects`` are the base
-    for ``settings.*`` and ``effects.*`` paths. Raises :class:`DamperInputError`: unknown paths or
-    too many configurations name the path / ``sweep.vary``; a configuration that fails validation
-    names it as ``configuration i: <field>``. Raises :class:`.errors.ConvergenceError` from the solve.
+    for ``settings.*`` and ``effects.*`` paths. Every configuration is validated and packed before
+    any is solved; the rows are then solved in chunks of about SWEEP_CHUNK_STEP_SOLVES
+    step-solves. A configuration's summary is the same bits whatever the chunking, the thread count
+    or the configurations beside it, and equals :func:`.solver.simulate` of it alone.
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction done [-] in [0, 1] (packing weighed as PACKING_COST_STEP_SOLVES
+        step-solves a configuration) every PACK_MONITOR_CONFIGURATIONS configurations packed and
+        after every chunk solved, ending with 1.0; whatever it raises stops the sweep and
+        propagates unchanged.
+
+    Raises :class:`DamperInputError`: unknown paths or too many configurations name the path /
+    ``sweep.vary``; a configuration that fails validation names it as ``configuration i: <field>``.
+    Raises :class:`.errors.ConvergenceError` from the solve, naming the configuration's index among
+    this call's configurations.
     """
     count = configuration_count(spec)
     if count > max_configurations:
@@ -130,13 +159,29 @@ def run_sweep(
     configurations = expand(spec, indices)
     first = range(count)[indices].start if (indices is not None and count) else 0  # a worker's chunk
     arrays = motion.sample()
-    rows = pack_configurations(damper_data, settings, effects, configurations, arrays, first_index=first)
-    solution = solve_rows(rows, arrays, store_steps=False, options=options)
+    n_cfg, n_steps = len(configurations), arrays.steps
+    pack_cost = PACKING_COST_STEP_SOLVES * n_cfg
+    total_cost = max(pack_cost + n_cfg * n_steps, 1)
+    pack_monitor = None if monitor is None else (lambda fraction: monitor(fraction * pack_cost / total_cost))
+    rows = pack_configurations(damper_data, settings, effects, configurations, arrays, first_index=first,
+                               monitor=pack_monitor)
+    chunk = max(1, SWEEP_CHUNK_STEP_SOLVES // max(n_steps, 1))
+    summary = np.empty((n_cfg, kernel.N_SUM))
+    solve_time_s = 0.0
+    for a in range(0, n_cfg, chunk):
+        b = min(a + chunk, n_cfg)
+        try:
+            solution = solve_rows(rows[a:b], arrays, store_steps=False, options=options)
+        except ConvergenceError as exc:
+            raise exc.shifted(a) from None
+        summary[a:b] = solution.summary
+        solve_time_s += solution.solve_time_s
+        if monitor is not None:
+            monitor((pack_cost + b * n_steps) / total_cost)
     summaries = [
-        summary_from_row(solution.summary[index], rows[index], arrays, solution.solve_time_s)
-        for index in range(len(configurations))
+        summary_from_row(summary[index], rows[index], arrays, solve_time_s) for index in range(n_cfg)
     ]
-    return SweepResult(list(spec.vary), configurations, summaries, solution.solve_time_s)
+    return SweepResult(list(spec.vary), configurations, summaries, solve_time_s)
 
 
 def pack_configurations(
@@ -147,15 +192,23 @@ def pack_configurations(
     motion: MotionArrays,
     *,
     first_index: int = 0,
+    monitor: Monitor | None = None,
 ) -> np.ndarray:
     """Validated, packed rows (N, ROW_SIZE) of every configuration (overrides by dotted path);
-    an invalid one raises DamperInputError naming ``configuration i: <field>``."""
+    an invalid one raises DamperInputError naming ``configuration i: <field>``.
+
+    ``monitor``, when given, is called with the fraction packed [-] every
+    PACK_MONITOR_CONFIGURATIONS configurations and at the end; what it raises propagates."""
     rows = np.empty((len(configurations), ROW_SIZE))
     dampers: dict[str, DamperParameters] = {}
     bases: dict[tuple[str, str], np.ndarray] = {}
     for index, overrides in enumerate(configurations):
         rows[index] = _pack_configuration(first_index + index, damper_data, settings, effects, motion, overrides,
                                           dampers, bases)
+        if monitor is not None and (index + 1) % PACK_MONITOR_CONFIGURATIONS == 0:
+            monitor((index + 1) / len(configurations))
+    if monitor is not None:
+        monitor(1.0)
     return rows
 
 
