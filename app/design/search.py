@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,18 +54,39 @@ class Scored:
     forces_n: list[float]
 
 
+DESIGN_CHUNK_CONFIGURATIONS = 2000
+"""Configurations packed and solved between two calls of score_configurations' monitor [-]
+(~40 ms: packing dominates, ~20 us a configuration)."""
+
+
 def score_configurations(damper_data: dict, settings: AdjusterSettings, effects: Effects, target: Target,
                          configurations: list[dict], first_index: int = 0,
-                         options: SolverOptions | None = None) -> list[Scored]:
-    """Force at every target point for each configuration, solved as one batch."""
+                         options: SolverOptions | None = None, *,
+                         monitor: Callable[[float], None] | None = None) -> list[Scored]:
+    """Force at every target point for each configuration, solved as batches of
+    DESIGN_CHUNK_CONFIGURATIONS (a configuration's forces do not depend on the batch).
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction of the configurations scored [-] in [0, 1] after every batch;
+        whatever it raises stops the search and propagates unchanged.
+    """
     speeds = target.velocities_m_s()
     quasi_static = effects.model_copy(update={"inertia": False})
-    rows = pack_configurations(damper_data, settings, quasi_static, configurations, point_motion(speeds),
-                               first_index=first_index)
-    forces = peak_forces_n(rows, speeds, options)
-    rms = weighted_rms_n(forces, target.forces_n(), target.weights())
-    return [Scored(first_index + i, configurations[i], float(rms[i]), forces[i].tolist())
-            for i in range(len(configurations))]
+    wanted, weights = target.forces_n(), target.weights()
+    scored: list[Scored] = []
+    for a in range(0, len(configurations), DESIGN_CHUNK_CONFIGURATIONS):
+        chunk = configurations[a:a + DESIGN_CHUNK_CONFIGURATIONS]
+        rows = pack_configurations(damper_data, settings, quasi_static, chunk, point_motion(speeds),
+                                   first_index=first_index + a)
+        forces = peak_forces_n(rows, speeds, options)
+        rms = weighted_rms_n(forces, wanted, weights)
+        scored.extend(Scored(first_index + a + i, chunk[i], float(rms[i]), forces[i].tolist())
+                      for i in range(len(chunk)))
+        if monitor is not None:
+            monitor((a + len(chunk)) / len(configurations))
+    return scored
 
 
 def best(scored: list[Scored], top: int) -> list[Scored]:
@@ -92,24 +114,47 @@ class ValvingFit:
     message: str
 
 
+VALVING_MAX_EVALUATIONS = 300
+"""Most evaluations of the valving fit's residual [-], not counting its Jacobian's (scipy max_nfev)."""
+
+
 def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Effects, target: Target,
-                     bounds: dict[str, tuple[float, float]], options: SolverOptions | None = None) -> ValvingFit:
+                     bounds: dict[str, tuple[float, float]], options: SolverOptions | None = None, *,
+                     monitor: Callable[[float], None] | None = None) -> ValvingFit:
     """Valving parameters (dotted paths, SI) within bounds that best give the target (least squares
-    on the weighted errors, started from the damper's own values clipped into the bounds)."""
+    on the weighted errors, started from the damper's own values clipped into the bounds).
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction done [-] in [0, 1] after every evaluation of the target forces:
+        evaluations / the most the fit may make, VALVING_MAX_EVALUATIONS x (parameters + 1) with
+        the finite-difference Jacobian's, then 1.0 at the end (a fit that converges early jumps
+        to it). Whatever it raises stops the fit and propagates unchanged.
+    """
     paths, lower, upper, _, start = bounded_start(damper_data, bounds, "valving")
     speeds, wanted, weights = target.velocities_m_s(), target.forces_n(), np.sqrt(target.weights())
     quasi_static = effects.model_copy(update={"inertia": False})
     motion = point_motion(speeds)
+    most_evaluations = VALVING_MAX_EVALUATIONS * (len(paths) + 1)
+    evaluations = 0
 
     def forces(values: np.ndarray) -> np.ndarray:
+        nonlocal evaluations
         data = set_paths(damper_data, dict(zip(paths, map(float, values))))
         rows = pack_configurations(data, settings, quasi_static, [{}], motion)
-        return peak_forces_n(rows, speeds, options)[0]
+        result = peak_forces_n(rows, speeds, options)[0]
+        evaluations += 1
+        if monitor is not None:
+            monitor(min(evaluations / most_evaluations, 1.0))
+        return result
 
     fit = least_squares(lambda v: weights * (forces(v) - wanted), start, bounds=(lower, upper), x_scale="jac",
-                        diff_step=1e-4, max_nfev=300)
+                        diff_step=1e-4, max_nfev=VALVING_MAX_EVALUATIONS)
     errors = standard_errors(fit)
     final = forces(fit.x)
+    if monitor is not None:
+        monitor(1.0)
     rms = float(weighted_rms_n(final[None, :], wanted, target.weights())[0])
     return ValvingFit(dict(zip(paths, map(float, fit.x))), dict(zip(paths, errors)), rms, final.tolist(),
                       int(fit.nfev), str(fit.message))

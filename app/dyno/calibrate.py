@@ -14,6 +14,7 @@ the mean residual, removed in closed form at every evaluation, and reported.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,10 +101,22 @@ def calibrate(
     max_samples_per_case: int = 2000,
     max_evaluations: int = 400,
     fit_offsets: bool = True,
+    monitor: Callable[[float], None] | None = None,
 ) -> CalibrationResult:
-    """Fit the parameters named in ``bounds`` (dotted path -> (lower, upper), SI) to all cases."""
+    """Fit the parameters named in ``bounds`` (dotted path -> (lower, upper), SI) to all cases.
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction done [-] in [0, 1] after every evaluation of the model over all
+        cases: evaluations / the most the fit may make, max_evaluations x (parameters + 1) with the
+        finite-difference Jacobian's, then 1.0 once the before/after metrics are done. A fit that
+        converges early jumps to 1.0. Whatever it raises stops the fit and propagates unchanged.
+    """
     effects = effects or Effects()
     paths, lower, upper, initial, start = bounded_start(damper_data, bounds, "parameters")
+    most_evaluations = max_evaluations * (len(paths) + 1)
+    evaluations = 0
     fit_cases = [_decimate(c, max_samples_per_case) for c in cases]
     weights = [1.0 / math.sqrt(c.motion.steps) for c in fit_cases]
 
@@ -115,8 +128,13 @@ def calibrate(
         return error - error.mean() if fit_offsets else error
 
     def residual(values: np.ndarray) -> np.ndarray:
+        nonlocal evaluations
         data = with_values(values)
-        return np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights)])
+        stacked = np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights)])
+        evaluations += 1
+        if monitor is not None:
+            monitor(min(evaluations / most_evaluations, 1.0))
+        return stacked
 
     fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4,
                         max_nfev=max_evaluations)
@@ -130,6 +148,8 @@ def calibrate(
     ]
     before = [_metrics(damper_data, c, effects, options, fit_offsets) for c in cases]
     after_pairs = [_metrics(fitted_data, c, effects, options, fit_offsets) for c in cases]
+    if monitor is not None:
+        monitor(1.0)
     return CalibrationResult(parameters, fitted_data, [m for m, _ in before], [m for m, _ in after_pairs],
                              int(fit.nfev), float(fit.cost), fit.message, bool(fit.success),
                              [shift for _, shift in after_pairs])
