@@ -439,31 +439,47 @@ def march(p, t, x, v, a, periodic, block_start, start, stop, eps, delta, max_it,
     state[ST_DIRECTION] = dir_prev
 
 
+@njit(cache=True, nogil=True)
+def solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store,
+               out, summ, fail, state):
+    """March the steps [w0, w1) of work item ``item``: block [item_lo, item_hi) of configuration row
+    ``item_cfg`` of ``params`` over its motion row (or the shared row 0)."""
+    i = item_cfg[item]
+    lo = item_lo[item]
+    start = max(lo, w0)
+    stop = min(item_hi[item], w1)
+    if start >= stop:
+        return
+    m = 0 if t.shape[0] == 1 else i
+    row = i if store else 0
+    march(
+        params[i], t[m], x[m], v[m], a[m], periodic, lo, start, stop, eps, delta, max_it, store,
+        out[row], summ[item], fail[item], state[item],
+    )
+
+
 # nogil: a solve in one of the API's threads leaves the event loop and the other threads running.
 @njit(cache=True, parallel=True, nogil=True)
 def solve_batch(params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store,
                 out, summ, fail, state):
-    """March the steps [w0, w1) of every work item: block [item_lo, item_hi) of configuration row
-    ``item_cfg`` of ``params`` over its motion row (or the shared row 0).
+    """March the steps [w0, w1) of every work item (see :func:`solve_item`), items in parallel.
 
     ``summ``, ``fail`` and ``state`` have one row per work item and carry a block from one window
     to the next. Which thread takes an item changes nothing: each item is marched alone, in order.
     """
-    n_items = item_cfg.shape[0]
-    shared_motion = t.shape[0] == 1
-    for item in prange(n_items):
-        i = item_cfg[item]
-        lo = item_lo[item]
-        start = max(lo, w0)
-        stop = min(item_hi[item], w1)
-        if start >= stop:
-            continue
-        m = 0 if shared_motion else i
-        row = i if store else 0
-        march(
-            params[i], t[m], x[m], v[m], a[m], periodic, lo, start, stop, eps, delta, max_it, store,
-            out[row], summ[item], fail[item], state[item],
-        )
+    for item in prange(item_cfg.shape[0]):
+        solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
+                   store, out, summ, fail, state)
+
+
+@njit(cache=True, nogil=True)
+def solve_batch_serial(params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
+                       store, out, summ, fail, state):
+    """:func:`solve_batch` on the calling thread alone, which any number of threads may run at once
+    whatever numba's threading layer (its "workqueue" aborts on concurrent parallel launches)."""
+    for item in range(item_cfg.shape[0]):
+        solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
+                   store, out, summ, fail, state)
 
 
 @njit(cache=True)

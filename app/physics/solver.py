@@ -75,6 +75,7 @@ def solve_rows(
     store_steps: bool = True,
     options: SolverOptions | None = None,
     monitor: Monitor | None = None,
+    parallel: bool = True,
 ) -> BatchSolution:
     """Solve packed configurations ``rows`` (N, ROW_SIZE) over ``motion``.
 
@@ -92,6 +93,9 @@ def solve_rows(
         Called with the fraction done [-] in [0, 1] after every window of about
         MONITOR_STEP_SOLVES step-solves, and with 1.0 at the end; whatever it raises stops the solve
         and propagates. The results are the same bits with or without it.
+    parallel : bool
+        Spread the work over numba's threads (``numba.set_num_threads``); False solves on the
+        calling thread alone, safe from many threads at once. The same bits either way.
 
     Raises :class:`ConvergenceError` naming the configuration, step, time, residual and tolerance
     of the first step that did not converge. The results do not depend on the number of solver
@@ -109,10 +113,11 @@ def solve_rows(
     state = np.empty((items, kernel.N_STATE))
     window = n_steps if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
     elapsed = 0.0
+    solve = kernel.solve_batch if parallel else kernel.solve_batch_serial
     for w0 in range(0, max(n_steps, 1), window):
         w1 = min(w0 + window, n_steps)
         start = time.perf_counter()
-        kernel.solve_batch(
+        solve(
             rows, t, x, v, a, motion.periodic, item_cfg, item_lo, item_hi, w0, w1, options.step_tolerance,
             options.residual_tolerance, options.max_iterations, store_steps, out, summ, fail, state,
         )
@@ -148,6 +153,7 @@ def simulate(
     options: SolverOptions | None = None,
     *,
     monitor: Monitor | None = None,
+    parallel: bool = True,
 ):
     """Solve one damper at one setting over a motion; returns a :class:`~.results.SimulationResult`.
 
@@ -157,6 +163,8 @@ def simulate(
         Called with the fraction done [-] in [0, 1] after every window of MONITOR_STEP_SOLVES time
         steps of the solve (~10 ms), and with 1.0 at its end; whatever it raises (a cancel, say)
         stops the solve and propagates unchanged. The result is the same bits with or without it.
+    parallel : bool
+        False solves on the calling thread alone (see :func:`solve_rows`); the same bits.
     """
     from .results import SimulationResult
 
@@ -166,7 +174,7 @@ def simulate(
     arrays = motion if isinstance(motion, MotionArrays) else motion.sample()
     check_travel(damper, arrays)
     row = pack(damper, settings, effects)
-    solution = solve_rows(row, arrays, store_steps=True, options=options, monitor=monitor)
+    solution = solve_rows(row, arrays, store_steps=True, options=options, monitor=monitor, parallel=parallel)
     return SimulationResult.from_solution(damper, settings, effects, row, arrays, solution)
 
 
