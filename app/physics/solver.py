@@ -109,7 +109,7 @@ def solve_rows(
     items = item_cfg.size
     out = np.empty((n_cfg, n_steps, kernel.N_OUT) if store_steps else (1, 1, kernel.N_OUT))
     summ = np.empty((items, kernel.N_SUM))
-    fail = np.empty((items, kernel.N_FAIL))
+    fail = np.full((items, kernel.N_FAIL), -1.0)  # an item no window has reached yet has not failed
     state = np.empty((items, kernel.N_STATE))
     window = n_steps if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
     elapsed = 0.0
