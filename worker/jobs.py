@@ -13,13 +13,12 @@ from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
 
 from app.config import Settings, get_settings
 from app.job_events import publish_job_event
+from app.jobs.kinds import TaskRun, kind_of
 from app.physics import ConvergenceError
 from app.problems import TaskTimedOut, internal_problem, problem_body
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Task
-
-from . import kinds
 
 log = logging.getLogger(__name__)
 
@@ -75,11 +74,14 @@ def _run_task(task_id: str, waiting: Sequence[str]) -> str:
         repo.mark_taken(session, waiting)
         if task is None:
             return "skipped"
-        kind, request, team_id = repo.job_inputs(session, task.job_id)
-        start, stop = task.start, task.stop
+        kind_name, request, team_id = repo.job_inputs(session, task.job_id)
+    start = task.start
+    run = TaskRun(settings, task.job_id, team_id, task.start, task.stop)
     with _Heartbeat(settings, task_id):
         try:
-            outcome = kinds.compute(settings, kind, request, start, stop, team_id)
+            kind = kind_of(kind_name)  # an unknown kind fails the job, readably
+            inputs = kind.load(request)
+            outcome = kind.compute(run, inputs)
         except JobTimeoutException:
             timed_out = TaskTimedOut(f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
                                      limit="JOB_TIMEOUT_S", value=settings.job_timeout_s)
@@ -94,7 +96,7 @@ def _run_task(task_id: str, waiting: Sequence[str]) -> str:
     try:
         with session_scope(settings.database_url) as session:
             repo.lock_job(session, task.job_id)
-            kinds.save(session, kind, task.job_id, team_id, request, start, outcome)
+            kind.save(session, run, inputs, outcome)
             if not repo.finish_task(session, task):
                 raise _Discard
     except _Discard:

@@ -10,6 +10,7 @@ from ..deps import SettingsDep, TeamDep
 from ..errors import Conflict, NotFound
 from ..job_events import publish_job_event
 from ..job_writer import JobWriter
+from ..jobs.kinds import KINDS
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
 from ..storage.db import session_scope
@@ -18,15 +19,6 @@ from ..storage.repo import NewJob
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
 """Long-poll re-reads: soon at first (most solves end within tens of ms), then less often."""
-RESULT_LINKS = {
-    "simulation": "/v1/simulations/{id}/result",
-    "sweep": "/v1/sweeps/{id}/result",
-    "correlation": "/v1/correlations/{id}",
-    "calibration": "/v1/calibrations/{id}",
-    "design": "/v1/designs/{id}",
-    "setup_sheet": "/v1/setup-sheets/{id}/result",
-    "vehicle": "/v1/vehicle-simulations/{id}/result",
-}
 
 
 def job_out(job, progress: float, attempts: int) -> JobOut:
@@ -35,7 +27,7 @@ def job_out(job, progress: float, attempts: int) -> JobOut:
         started_at=job.started_at, finished_at=job.finished_at, error=job.error,
         damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
         model_version=job.model_version, tasks=job.task_count, attempts=attempts,
-        links={"self": f"/v1/jobs/{job.id}", "result": RESULT_LINKS[job.kind].format(id=job.id)},
+        links={"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
     )
 
 

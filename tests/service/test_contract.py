@@ -5,6 +5,8 @@ this process on a SQLite file (the test Redis only carries best-effort job event
 
 from __future__ import annotations
 
+import base64
+import dataclasses
 import uuid
 
 import httpx
@@ -13,6 +15,7 @@ import pytest
 from app.config import Settings
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
+from app.jobs.kinds import KINDS
 from app.main import create_app
 from app.physics import ConvergenceError, DamperInputError
 from app.schemas.jobs import SimulationCreate
@@ -95,7 +98,7 @@ def _worker_error(settings: Settings, team: str, monkeypatch, exc: Exception) ->
         raise exc
 
     monkeypatch.setattr(worker_jobs, "get_settings", lambda: settings)
-    monkeypatch.setattr(worker_jobs.kinds, "compute", raising)
+    monkeypatch.setitem(KINDS, "simulation", dataclasses.replace(KINDS["simulation"], compute=raising))
     job = _stored_simulation(settings, team)
     assert worker_jobs.run_task(job.task_ids[0]) == "failed"
     with session_scope(settings.database_url, write=False) as session:
@@ -152,3 +155,112 @@ def test_the_problem_table_imports_no_web_framework():
     code = "import sys, app.problems; print(sorted({m.split('.')[0] for m in sys.modules} & {'fastapi', 'starlette'}))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def _run_stored(settings: Settings, monkeypatch, job: repo.NewJob) -> Job:
+    from worker import jobs as worker_jobs
+
+    monkeypatch.setattr(worker_jobs, "get_settings", lambda: settings)
+    with session_scope(settings.database_url) as session:
+        repo.insert_jobs(session, [job])
+    outcome = worker_jobs.run_task(job.task_ids[0])
+    with session_scope(settings.database_url, write=False) as session:
+        stored = session.get(Job, job.id)
+        session.expunge(stored)
+    return outcome, stored
+
+
+def test_a_job_of_an_unknown_kind_fails_readably_and_is_never_run(settings, team, monkeypatch):
+    """Guards against a job of a kind the worker does not know being run and saved as a
+    calibration (the old worker fell through to it for any kind it did not name)."""
+    from app.storage.models import CalibrationOutput
+
+    job = repo.NewJob(team_id=team, kind="mystery", request={"damper": {}}, model_version="test", chunks=[(0, 1)])
+    outcome, stored = _run_stored(settings, monkeypatch, job)
+    assert outcome == "failed" and stored.status == "failed"
+    assert stored.error["type"].endswith("/unknown-job-kind") and stored.error["kind"] == "mystery"
+    assert stored.error["detail"].startswith("unknown job kind 'mystery'")
+    with session_scope(settings.database_url, write=False) as session:
+        assert session.get(CalibrationOutput, job.id) is None
+
+
+def test_stored_inputs_that_do_not_fit_their_kind_fail_naming_the_field(settings, team, monkeypatch):
+    job = prepare_simulation(settings, team, SimulationCreate.model_validate(SIMULATION))
+    job.request["settings"]["ls_compression_clicks"] = "soft"
+    outcome, stored = _run_stored(settings, monkeypatch, job)
+    assert outcome == "failed" and stored.error["type"].endswith("/stored-inputs-invalid")
+    assert stored.error["field"] == "settings.ls_compression_clicks"
+
+
+def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, list[repo.NewJob]]:
+    """What each submit really stores, built by the submit code itself."""
+    from app.design_service import prepare_design
+    from app.dyno_service import prepare_calibration, prepare_correlation
+    from app.physics import AdjusterSettings, preset_data
+    from app.schemas.design import DesignCreate
+    from app.schemas.dyno import CalibrationCreate, CorrelationCreate
+    from app.schemas.jobs import SweepCreate
+    from app.schemas.vehicle import VehicleSimulationCreate
+    from app.submissions import prepare_sweep
+    from app.vehicle_service import prepare_vehicle_simulation
+
+    from .test_dyno_api import slider_crank_log
+
+    preset = "cane-creek-double-barrel"
+    log = slider_crank_log(preset_data(preset), AdjusterSettings(), 1.6, cycles=3)
+    with session_scope(settings.database_url) as session:  # what an upload stores, without its parse
+        dyno_file = repo.create_dyno_file(session, team, "run.csv", log, {"position_unit": "mm"},
+                                          {"kind": "time_series", "characterisation": {"segments": []}})
+    car = {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
+           "tyre_stiffness_n_m": 120_000.0}
+    vehicle = {"car": car, "excitation": {"kind": "step_force", "force_n": -300.0}, "duration_s": 0.5}
+    sheet = (b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+             b"FL,cane-creek-double-barrel,12,2,12,2\n")
+    displacement = {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.001, 0.0, -0.001]}
+    return {
+        "simulation": [
+            prepare_simulation(settings, team, SimulationCreate.model_validate(SIMULATION)),
+            prepare_simulation(settings, team, SimulationCreate.model_validate(
+                {**SIMULATION, "overrides": {"valves.compression.spring_stiffness_n_m": 30000}})),
+            prepare_simulation(settings, team, SimulationCreate.model_validate({**SIMULATION, "motion": displacement})),
+        ],
+        "sweep": [prepare_sweep(settings, team, SweepCreate.model_validate({
+            "damper": {"preset": preset}, "motion": SIMULATION["motion"],
+            "vary": {"settings.hs_compression_turns": [0, 1], "settings.ls_compression_clicks": [0, 6]}}))],
+        "correlation": [prepare_correlation(settings, team, CorrelationCreate.model_validate(
+            {"dyno_file_id": dyno_file.id, "damper": {"preset": preset}}))],
+        "calibration": [prepare_calibration(settings, team, CalibrationCreate.model_validate({
+            "damper": {"preset": preset}, "cases": [{"dyno_file_id": dyno_file.id, "settings": {}}],
+            "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}}}))],
+        "design": [prepare_design(settings, team, DesignCreate.model_validate({
+            "damper": {"preset": preset},
+            "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}], "rebound": []},
+            "adjusters": {"turn_step": 1},
+            "valving": {"valves.compression.pressure_area_m2": {"lower": 5e-5, "upper": 3e-4}}}))],
+        # built as app.sheets_service stores it (its reader, being moved out of the API process, is not
+        # called here): the sheet's bytes and the dampers it names, pinned
+        "setup_sheet": [repo.NewJob(team_id=team, kind="setup_sheet", model_version="test", chunks=[(0, 1)],
+                                    request={"filename": "car.csv", "content_b64": base64.b64encode(sheet).decode(),
+                                             "dampers": {preset: {"preset": preset, "parameters": preset_data(preset)}},
+                                             "setups": 1})],
+        "vehicle": [prepare_vehicle_simulation(settings, team, VehicleSimulationCreate.model_validate(
+            {**vehicle, "damper": damper})) for damper in (
+                {"kind": "linear", "coefficient_n_s_m": 1500.0},
+                {"kind": "points", "velocities_m_s": [0.1, 0.5], "compression_forces_n": [100.0, 300.0],
+                 "rebound_forces_n": [-150.0, -400.0]},
+                {"kind": "model", "damper": {"preset": preset}})],
+    }
+
+
+def test_every_stored_kind_round_trips_its_typed_model(settings, team):
+    """The registry names every kind a submit stores, and each kind's model reads back exactly
+    what was stored: nothing refused, nothing lost or added."""
+    import orjson
+
+    stored = _stored_inputs_of_every_kind(settings, team)
+    assert set(stored) == set(KINDS)
+    for name, jobs in stored.items():
+        for job in jobs:
+            assert job.kind == name
+            request = orjson.loads(orjson.dumps(job.request))  # as the JSON column gives it back
+            assert KINDS[name].load(request).model_dump(mode="json", exclude_unset=True) == request, name

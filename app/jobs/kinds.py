@@ -1,0 +1,296 @@
+"""The job-kind registry: each kind of job in one place, with the typed model of its stored inputs
+(`app.jobs.inputs`), what a task of it computes, how the outcome is saved, and where its result
+is read. The worker (`worker.jobs`) runs tasks through it and the API links results from it; a
+kind it does not name is refused (:class:`UnknownJobKind`), never run as another.
+
+``compute(task, inputs)`` calls the physics (or the dyno, design, sheet and vehicle libraries
+built on it) and reports the fraction done [-] through ``task.monitor`` between chunks of work;
+whatever the monitor raises (a withdrawn task) propagates. ``save(session, task, inputs,
+outcome)`` writes the outcome into the transaction that marks the task done."""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import functools
+import inspect
+import math
+from collections.abc import Callable
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from app import sheets, vehicle
+from app.config import Settings
+from app.design import search as design_search
+from app.dyno import pipeline
+from app.dyno.calibrate import CalibrationCase, calibrate
+from app.dyno.correlate import correlate
+from app.dyno.model import DynoFormatError
+from app.physics import PeakVelocitySeries, simulate
+from app.physics.diagrams import peak_velocity_diagram
+from app.physics.packing import pack
+from app.physics.paths import apply_overrides
+from app.physics.results import knee_velocity_m_s
+from app.physics.sweep import SweepSpec, run_sweep
+from app.physics.tables import json_ready
+from app.problems import StoredInputsInvalid, UnknownJobKind
+from app.storage import repo
+from app.storage.db import session_scope
+from app.storage.models import Job
+
+from .inputs import (CalibrationInputs, CorrelationInputs, DesignInputs, SetupSheetInputs, SimulationInputs,
+                     SweepInputs, VehicleInputs)
+
+Monitor = Callable[[float], None]
+"""Called with the fraction of a task done [-], 0 to 1, between chunks of its work."""
+
+
+@dataclasses.dataclass(frozen=True)
+class TaskRun:
+    """One task being run: its job, its slice [start, stop) of the job's work, and its monitor."""
+
+    settings: Settings
+    job_id: str
+    team_id: str
+    start: int
+    stop: int
+    monitor: Monitor | None = None
+
+    def report(self, fraction: float) -> None:
+        if self.monitor is not None:
+            self.monitor(fraction)
+
+
+@dataclasses.dataclass(frozen=True)
+class JobKind:
+    name: str
+    inputs: type[BaseModel]
+    compute: Callable[[TaskRun, Any], Any]
+    save: Callable[[Any, TaskRun, Any, Any], None]
+    result_link: str
+    """Path of the job's result, ``{id}`` standing for the job id."""
+
+    def load(self, request: dict) -> BaseModel:
+        """The stored inputs as this kind's model; StoredInputsInvalid naming the first bad field."""
+        try:
+            return self.inputs.model_validate(request)
+        except ValidationError as exc:
+            first = exc.errors()[0]
+            field = ".".join(str(p) for p in first["loc"])
+            raise StoredInputsInvalid(f"the stored inputs of this {self.name} job do not fit its model: "
+                                      f"{field}: {first['msg']}", field=field) from None
+
+
+def kind_of(name: str) -> JobKind:
+    kind = KINDS.get(name)
+    if kind is None:
+        raise UnknownJobKind(f"unknown job kind {name!r}; known: {', '.join(KINDS)}", kind=name)
+    return kind
+
+
+@functools.cache
+def _takes_monitor(function: Callable) -> bool:
+    return "monitor" in inspect.signature(function).parameters
+
+
+def _monitored(function: Callable, monitor: Monitor | None, *args, **kwargs):
+    """Call ``function``, handing it the monitor when it takes one; one that does not yet runs
+    unmonitored (its progress then moves when it returns, and a cancel waits for its end)."""
+    if monitor is not None and _takes_monitor(function):
+        kwargs["monitor"] = monitor
+    return function(*args, **kwargs)
+
+
+def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
+    """A monitor of one part of a task that spans [low, high] of the whole."""
+    if monitor is None:
+        return None
+    return lambda fraction: monitor(low + (high - low) * fraction)
+
+
+# --- simulation ---------------------------------------------------------------------------------
+
+def _simulation(task: TaskRun, inputs: SimulationInputs):
+    result = _monitored(simulate, task.monitor, inputs.damper, inputs.settings, inputs.motion, inputs.effects,
+                        inputs.solver)
+    return repo.packed_output(result.arrays, result.summary)
+
+
+def _save_simulation(session, task: TaskRun, inputs, outcome) -> None:
+    repo.save_simulation_output(session, task.job_id, *outcome)
+
+
+# --- sweep --------------------------------------------------------------------------------------
+
+def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict], list[dict]]:
+    _, settings, effects = apply_overrides(inputs.damper, inputs.settings, inputs.effects, {})
+    result = _monitored(run_sweep, task.monitor, inputs.damper, settings, effects, inputs.motion,
+                        SweepSpec(vary=inputs.vary, mode=inputs.mode), inputs.solver,
+                        indices=slice(task.start, task.stop))
+    return result.configurations, [json_ready(summary) for summary in result.summaries]
+
+
+def _save_sweep(session, task: TaskRun, inputs, outcome) -> None:
+    repo.save_sweep_runs(session, task.job_id, task.start, *outcome)
+
+
+# --- correlation and calibration ----------------------------------------------------------------
+
+def _file_bytes(settings: Settings, team_id: str, file_id: str):
+    with session_scope(settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, team_id, file_id)
+        if row is None:
+            raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
+        return row.content, row.filename, row.hints
+
+
+def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
+    content, filename, hints = _file_bytes(task.settings, task.team_id, inputs.dyno_file_id)
+    _, characterisation = pipeline.read(content, filename, hints)
+    task.report(0.1)
+    run = pipeline.measured_run(characterisation, inputs.segment)
+    correlation = _monitored(correlate, _part(task.monitor, 0.1, 1.0), inputs.damper, inputs.settings, run.motion,
+                             run.measured_net_force_n, inputs.effects, inputs.solver)
+    result = correlation.to_dict()
+    result["measured_static_force_n"] = run.static_force_n
+    result["segments"] = run.segments
+    return json_ready(result)
+
+
+def _save_correlation(session, task: TaskRun, inputs: CorrelationInputs, outcome) -> None:
+    repo.save_correlation_output(session, task.job_id, inputs.dyno_file_id, inputs.content_sha256, outcome)
+
+
+def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
+    cases = []
+    for i, case in enumerate(inputs.cases):
+        content, filename, hints = _file_bytes(task.settings, task.team_id, case.dyno_file_id)
+        _, characterisation = pipeline.read(content, filename, hints)
+        run = pipeline.measured_run(characterisation)
+        cases.append(CalibrationCase(run.motion, run.measured_net_force_n, case.settings, filename))
+        task.report(0.1 * (i + 1) / len(inputs.cases))
+    result = _monitored(calibrate, _part(task.monitor, 0.1, 1.0), inputs.damper, cases, dict(inputs.parameters),
+                        inputs.effects, inputs.solver)
+    return {"result": json_ready(result.to_dict()), "fitted_damper": result.fitted_damper}
+
+
+def _save_calibration(session, task: TaskRun, inputs: CalibrationInputs, outcome) -> None:
+    damper_id, version = _save_fitted_damper(session, task, inputs, outcome)
+    repo.save_calibration_output(session, task.job_id, outcome["result"], damper_id, version)
+
+
+def _save_fitted_damper(session, task: TaskRun, inputs: CalibrationInputs, outcome: dict):
+    """A saved damper gets the fitted parameters as a new version; otherwise a new damper."""
+    if not inputs.save_as_new_version:
+        return None, None
+    job = session.get(Job, task.job_id)
+    parameters = outcome["fitted_damper"]
+    if job.damper_id is not None:
+        damper = repo.get_damper(session, task.team_id, job.damper_id)
+        if damper is not None:
+            return damper.id, repo.add_damper_version(session, damper, parameters, None).version
+    name = f"{parameters.get('name', 'damper')} (calibrated {task.job_id[:8]})"
+    damper = repo.create_damper(session, task.team_id, name[:200], parameters)
+    return damper.id, 1
+
+
+# --- design -------------------------------------------------------------------------------------
+
+def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
+    """A chunk of the adjuster grid (its best ``top`` combinations), or the valving fit."""
+    data, settings, effects, target = inputs.damper, inputs.settings, inputs.effects, inputs.target
+    if task.start < 0:
+        bounds = dict(inputs.valving)
+        fit = _monitored(design_search.optimise_valving, task.monitor, data, settings, effects, target, bounds,
+                         inputs.solver)
+        return [_candidate(data, settings, effects, target, -1, "valving", fit.values, fit.rms_error_n, fit.forces_n,
+                           standard_errors=fit.standard_errors, evaluations=fit.evaluations)]
+    configurations = design_search.grid_slice(inputs.grid, task.start, task.stop)
+    scored = _monitored(design_search.score_configurations, _part(task.monitor, 0.0, 0.9), data, settings, effects,
+                        target, configurations, task.start, inputs.solver)
+    best = design_search.best(scored, inputs.top)
+    candidates = []
+    for i, s in enumerate(best):
+        candidates.append(_candidate(data, settings, effects, target, s.index, "adjusters", s.overrides,
+                                     s.rms_error_n, s.forces_n))
+        task.report(0.9 + 0.1 * (i + 1) / len(best))
+    return candidates
+
+
+def _candidate(data, settings, effects, target, index, kind, overrides, rms, forces, **extra) -> dict:
+    wanted = target.forces_n()
+    return json_ready({
+        "index": index, "kind": kind, "overrides": overrides, "rms_error_n": rms,
+        "points": [{"velocity_m_s": float(v), "target_force_n": float(t), "model_force_n": float(f),
+                    "error_n": float(f - t)} for v, t, f in zip(target.velocities_m_s(), wanted, forces)],
+        "curve": design_search.curve(data, settings, effects, overrides), **extra,
+    })
+
+
+def _save_design(session, task: TaskRun, inputs, outcome) -> None:
+    repo.save_design_candidates(session, task.job_id, outcome)
+
+
+# --- setup sheet --------------------------------------------------------------------------------
+
+def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, list]:
+    """Fill the sheet in, on the dampers pinned at submission."""
+    pinned = inputs.dampers
+
+    def resolve(name: str) -> dict | None:
+        return pinned[name].parameters if name in pinned else None
+
+    content = base64.b64decode(inputs.content_b64)
+    sheet = sheets.read_setup_sheet(content, inputs.filename, resolve)
+    task.report(0.1)
+    result = _monitored(sheets.evaluate, _part(task.monitor, 0.1, 0.9), sheet, resolve)
+    rows = [json_ready({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]
+    return sheets.write_result_xlsx(sheet, result), sheets.write_result_csv(sheet, result), rows
+
+
+def _save_setup_sheet(session, task: TaskRun, inputs, outcome) -> None:
+    repo.save_sheet_output(session, task.job_id, *outcome)
+
+
+# --- vehicle ------------------------------------------------------------------------------------
+
+def _vehicle(task: TaskRun, inputs: VehicleInputs):
+    """A quarter-car run; a model damper becomes the look-up table of its peak-velocity diagram."""
+    spec = inputs.damper
+    integration = task.monitor
+    if spec.kind == "linear":
+        damper = vehicle.LinearDamper(coefficient_n_s_m=spec.coefficient_n_s_m)
+    elif spec.kind == "points":
+        damper = vehicle.CharacteristicDamper.from_points(spec.velocities_m_s, spec.compression_forces_n,
+                                                          spec.rebound_forces_n)
+    else:
+        physical = spec.parameters_used
+        series = PeakVelocitySeries(amplitudes_m=[spec.amplitude_m] * len(spec.velocities_m_s),
+                                    frequencies_hz=[v / (2 * math.pi * spec.amplitude_m) for v in spec.velocities_m_s],
+                                    steps_per_cycle=400)
+        pvp = _monitored(peak_velocity_diagram, _part(task.monitor, 0.0, 0.2), physical, spec.settings, series,
+                         spec.effects)
+        row = pack(physical, spec.settings, spec.effects)
+        damper = vehicle.CharacteristicDamper.from_peak_velocity_diagram(
+            pvp, knee_velocity_compression_m_s=knee_velocity_m_s(row, "compression"),
+            knee_velocity_rebound_m_s=knee_velocity_m_s(row, "rebound"))
+        task.report(0.2)
+        integration = _part(task.monitor, 0.2, 1.0)
+    result = _monitored(vehicle.simulate_quarter_car, integration, inputs.car, damper, inputs.excitation,
+                        inputs.duration_s, inputs.options)
+    summary = json_ready({"metrics": dataclasses.asdict(result.metrics),
+                          "integration": dataclasses.asdict(result.integration),
+                          "damper": damper.model_dump(mode="json")})
+    return repo.packed_output(result.series.columns(), summary)
+
+
+KINDS: dict[str, JobKind] = {kind.name: kind for kind in (
+    JobKind("simulation", SimulationInputs, _simulation, _save_simulation, "/v1/simulations/{id}/result"),
+    JobKind("sweep", SweepInputs, _sweep_chunk, _save_sweep, "/v1/sweeps/{id}/result"),
+    JobKind("correlation", CorrelationInputs, _correlation, _save_correlation, "/v1/correlations/{id}"),
+    JobKind("calibration", CalibrationInputs, _calibration, _save_calibration, "/v1/calibrations/{id}"),
+    JobKind("design", DesignInputs, _design, _save_design, "/v1/designs/{id}"),
+    JobKind("setup_sheet", SetupSheetInputs, _setup_sheet, _save_setup_sheet, "/v1/setup-sheets/{id}/result"),
+    JobKind("vehicle", VehicleInputs, _vehicle, _save_simulation, "/v1/vehicle-simulations/{id}/result"),
+)}
