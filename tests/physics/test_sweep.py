@@ -254,3 +254,96 @@ def test_packed_sweep_rows_equal_packing_each_configuration_alone():
     alone = [pack(*apply_overrides(data, AdjusterSettings(), Effects(), c)) for c in configurations]
     assert len(configurations) == 12
     np.testing.assert_array_equal(rows, np.array(alone))
+
+
+# ---------------------------------------------------------------- bit-identical whatever the split
+
+
+def _without_time(summary: dict) -> dict:
+    return {k: v for k, v in summary.items() if k != "solve_time_s"}
+
+
+@pytest.fixture
+def two_threads():
+    """numba's thread count set back to what it was after the test."""
+    import numba
+
+    if numba.config.NUMBA_NUM_THREADS < 2:
+        pytest.skip("numba has a single thread here")
+    before = numba.get_num_threads()
+    yield numba.set_num_threads
+    numba.set_num_threads(before)
+
+
+# 9,000 steps: three time blocks of a quasi-static row (solver.TIME_BLOCK_STEPS = 4096).
+LONG_MOTION = SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=9000)
+FEW = {"settings.hs_compression_turns": [0, 2], "settings.ls_rebound_clicks": [6]}
+
+
+@pytest.mark.parametrize("inertia", [False, True])
+@pytest.mark.parametrize("motion", [MOTION, LONG_MOTION], ids=["200 steps", "9000 steps"])
+def test_a_sweep_of_few_configurations_is_bit_identical_on_1_and_2_threads(twin_tube_data, two_threads, inertia,
+                                                                             motion):
+    """Guards against the split of the work following the thread count: quasi-static rows of a
+    small batch were cut into ceil(2 x threads / N) time chunks, each started cold and summed, so
+    energy, mean power and mean iterations differed between 1 and 2 threads."""
+    spec = SweepSpec(vary=FEW)
+    results = []
+    for threads in (1, 2):
+        two_threads(threads)
+        results.append(run_sweep(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia), motion, spec))
+    assert len(results[0].summaries) == 2
+    for one, two in zip(*(r.summaries for r in results)):
+        assert _without_time(one) == _without_time(two)
+
+
+@pytest.mark.parametrize("inertia", [False, True])
+def test_a_sweep_solved_in_chunks_equals_the_sweep_solved_whole(twin_tube_data, monkeypatch, inertia):
+    """Guards against a configuration's result depending on the rows beside it in its batch."""
+    from app.physics import sweep as sweep_module
+
+    spec = SweepSpec(vary={"settings.hs_compression_turns": [0, 1, 2, 3, 4], "settings.ls_compression_clicks": [0, 12]})
+    effects = Effects(inertia=inertia)
+    whole = run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec)
+    monkeypatch.setattr(sweep_module, "SWEEP_CHUNK_STEP_SOLVES", 3 * LONG_MOTION.steps)  # chunks of 3 rows
+    chunked = run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec)
+    parts = [run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec, indices=slice(a, a + 4))
+             for a in range(0, 10, 4)]  # a worker's chunks
+    from_parts = [summary for part in parts for summary in part.summaries]
+    assert len(from_parts) == 10
+    for a, b, c in zip(whole.summaries, chunked.summaries, from_parts):
+        assert _without_time(a) == _without_time(b) == _without_time(c)
+
+
+@pytest.mark.parametrize("inertia", [False, True])
+@pytest.mark.parametrize("motion", [MOTION, LONG_MOTION], ids=["200 steps", "9000 steps"])
+def test_a_lone_simulate_equals_its_sweep_row_bit_for_bit(twin_tube_data, two_threads, inertia, motion):
+    """Guards against a lone solve taking another code path than a sweep's row: the sweep-run
+    arrays the API solves again must be the worker's, whatever either's thread count."""
+    two_threads(2)
+    result = run_sweep(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia), motion, SweepSpec(vary=FEW))
+    for threads, parallel in ((1, True), (2, True), (2, False)):
+        two_threads(threads)
+        for overrides, row in zip(result.configurations, result.summaries):
+            damper, settings, effects = apply_overrides(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia),
+                                                        overrides)
+            lone = simulate(damper, settings, motion, effects, parallel=parallel).summary
+            assert _without_time(row) == {k: lone[k] for k in _without_time(row)}, (threads, parallel, overrides)
+
+
+def test_time_blocks_depend_on_the_motion_alone(twin_tube_data, two_threads, monkeypatch):
+    """Many short blocks (64 steps) shared over 1 or 2 threads, and solved serially: the same
+    per-step arrays. Guards against a block's warm start or its fold into the summary following
+    the thread that solved it."""
+    from app.physics import load_preset, solver
+
+    monkeypatch.setattr(solver, "TIME_BLOCK_STEPS", 64)
+    damper = load_preset(TWIN_TUBE)
+    results = []
+    for threads, parallel in ((1, True), (2, True), (2, False)):
+        two_threads(threads)
+        results.append(simulate(damper, AdjusterSettings(), LONG_MOTION, Effects(inertia=False), parallel=parallel))
+    for other in results[1:]:
+        for name, values in results[0].arrays.items():
+            np.testing.assert_array_equal(values, other.arrays[name], err_msg=name)
+        assert _without_time(results[0].summary) == _without_time(other.summary)
