@@ -60,3 +60,73 @@ def test_valving_optimisation_recovers_known_parameters():
     for path, value in truth.items():
         assert fit.values[path] == pytest.approx(value, rel=1e-4)
     assert fit.rms_error_n < 1e-3
+
+
+class Stop(Exception):
+    """What a cancelling monitor raises."""
+
+
+def test_scoring_in_batches_reports_each_and_gives_the_same_scores(monkeypatch):
+    """Batches of 7 configurations against one batch: the same forces and errors to the bit, and
+    the monitor told after every batch."""
+    from app.design import search
+
+    data = preset_data("cane-creek-double-barrel")
+    target = target_of(load_preset("cane-creek-double-barrel"), AdjusterSettings(ls_compression_clicks=3))
+    configurations = grid_slice(settings_grid(data), 100, 130)
+    whole = score_configurations(data, AdjusterSettings(), Effects(), target, configurations, 100)
+    monkeypatch.setattr(search, "DESIGN_CHUNK_CONFIGURATIONS", 7)
+    calls: list[float] = []
+    batched = score_configurations(data, AdjusterSettings(), Effects(), target, configurations, 100,
+                                   monitor=calls.append)
+    assert batched == whole
+    assert [s.index for s in batched] == list(range(100, 130))
+    assert calls == [pytest.approx(n / 30) for n in (7, 14, 21, 28)] + [1.0]
+
+
+def test_what_the_scoring_monitor_raises_propagates(monkeypatch):
+    from app.design import search
+
+    data = preset_data("cane-creek-double-barrel")
+    target = target_of(load_preset("cane-creek-double-barrel"), AdjusterSettings())
+    monkeypatch.setattr(search, "DESIGN_CHUNK_CONFIGURATIONS", 5)
+    stop = Stop("cancelled")
+
+    def cancel(fraction: float) -> None:
+        raise stop
+
+    with pytest.raises(Stop) as raised:
+        score_configurations(data, AdjusterSettings(), Effects(), target, grid_slice(settings_grid(data), 0, 20),
+                             monitor=cancel)
+    assert raised.value is stop
+
+
+def test_valving_fit_reports_each_evaluation_and_is_unchanged_by_it():
+    data = preset_data("cane-creek-double-barrel")
+    target = target_of(load_preset("cane-creek-double-barrel"), AdjusterSettings(hs_compression_turns=1))
+    bounds = {"valves.compression.pressure_area_m2": (5e-5, 3e-4)}
+    plain = optimise_valving(data, AdjusterSettings(), Effects(), target, bounds)
+    calls: list[float] = []
+    watched = optimise_valving(data, AdjusterSettings(), Effects(), target, bounds, monitor=calls.append)
+    assert watched == plain
+    assert calls[-1] == 1.0 and calls[:-1] == sorted(calls[:-1]) and all(0 < f <= 1 for f in calls)
+    # every residual and Jacobian evaluation, plus the final forces, plus the closing 1.0
+    assert len(calls) >= plain.evaluations + 2
+
+
+def test_what_the_valving_monitor_raises_propagates():
+    data = preset_data("cane-creek-double-barrel")
+    target = target_of(load_preset("cane-creek-double-barrel"), AdjusterSettings())
+    stop = Stop("cancelled")
+    calls: list[float] = []
+
+    def cancel_at_third(fraction: float) -> None:
+        calls.append(fraction)
+        if len(calls) == 3:
+            raise stop
+
+    with pytest.raises(Stop) as raised:
+        optimise_valving(data, AdjusterSettings(), Effects(), target, {"valves.compression.pressure_area_m2": (5e-5, 3e-4)},
+                         monitor=cancel_at_third)
+    assert raised.value is stop
+    assert len(calls) == 3

@@ -61,3 +61,45 @@ def test_calibration_recovers_known_parameters_from_noisy_logs():
     assert all(a.rmse_n < b.rmse_n for a, b in zip(result.after, result.before))
     assert all(a.rmse_n < 2.5 for a in result.after)  # down to the 2 N noise
     assert result.fitted_damper["friction_compression_n"] == pytest.approx(45.0, rel=0.02)
+
+
+class Stop(Exception):
+    """What a cancelling monitor raises."""
+
+
+def _two_parameter_fit():
+    rng = np.random.default_rng(5)
+    base = preset_data("cane-creek-double-barrel")
+    true_data = set_paths(base, {"valves.compression.bleed_discharge_coefficient": 0.66})
+    cases = [_log(true_data, AdjusterSettings(), 1.6, rng), _log(true_data, AdjusterSettings(), 3.2, rng)]
+    bounds = {"valves.compression.bleed_discharge_coefficient": (0.4, 0.95), "friction_compression_n": (0.0, 100.0)}
+    return base, cases, bounds
+
+
+def test_calibration_reports_each_evaluation_and_is_unchanged_by_it():
+    """fraction = evaluations / (max_evaluations x (parameters + 1)), growing, then 1.0."""
+    base, cases, bounds = _two_parameter_fit()
+    plain = calibrate(base, cases, bounds, Effects(inertia=False), max_evaluations=50)
+    calls: list[float] = []
+    watched = calibrate(base, cases, bounds, Effects(inertia=False), max_evaluations=50, monitor=calls.append)
+    assert watched.to_dict() == plain.to_dict()
+    assert calls[-1] == 1.0
+    steps = calls[:-1]
+    assert steps == [pytest.approx(n / (50 * 3)) for n in range(1, len(steps) + 1)]
+    assert len(steps) >= plain.evaluations  # the Jacobian's evaluations count too
+
+
+def test_what_the_calibration_monitor_raises_propagates():
+    base, cases, bounds = _two_parameter_fit()
+    stop = Stop("cancelled")
+    calls: list[float] = []
+
+    def cancel_at_fourth(fraction: float) -> None:
+        calls.append(fraction)
+        if len(calls) == 4:
+            raise stop
+
+    with pytest.raises(Stop) as raised:
+        calibrate(base, cases, bounds, Effects(inertia=False), monitor=cancel_at_fourth)
+    assert raised.value is stop
+    assert len(calls) == 4
