@@ -25,6 +25,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from . import problems
 from .problems import (  # noqa: F401  (the names this module's importers use)
@@ -54,18 +55,62 @@ def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONR
     return JSONResponse(body, status_code=body["status"], media_type=PROBLEM_JSON, headers=headers)
 
 
+PROBLEM_SCHEMA = {"$ref": "#/components/schemas/Problem"}
+
+
 def _problem_response_doc(description: str) -> dict:
-    return {"description": description, "model": Problem, "content": {PROBLEM_JSON: {}}}
+    return {"description": f"{description} (problem details)", "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
 
 
-PROBLEM_RESPONSES = {
-    401: _problem_response_doc("Missing or invalid API key (problem details)"),
-    404: _problem_response_doc("Unknown id, or one of another team (problem details)"),
-    409: _problem_response_doc("Not possible in the job's current state (problem details)"),
-    413: _problem_response_doc("Body beyond MAX_BODY_BYTES (problem details)"),
-    422: _problem_response_doc("Invalid input, naming the field, or beyond a limit (problem details)"),
-    503: _problem_response_doc("Redis or the database unavailable (problem details)"),
+ERROR_RESPONSES = {
+    400: _problem_response_doc("A body that cannot be read as sent: a broken multipart form or body stream"),
+    401: _problem_response_doc("Missing or invalid API key"),
+    404: _problem_response_doc("Unknown id, or one of another team"),
+    409: _problem_response_doc("Not possible in the current state (e.g. a result of a job that has not succeeded)"),
+    413: _problem_response_doc("Body beyond MAX_BODY_BYTES (uploads: MAX_UPLOAD_BYTES), chunked or not"),
+    422: _problem_response_doc("Invalid input naming the field (FastAPI's field paths in `errors`), or beyond a "
+                               "configured limit naming it"),
+    500: _problem_response_doc("Internal error"),
+    503: _problem_response_doc("Redis or the database unavailable"),
 }
+"""Every error status an operation can answer; routes pick theirs with :func:`problem_responses`."""
+
+PROBLEM_RESPONSES = {500: ERROR_RESPONSES[500]}
+"""What every operation can answer (the app-wide ``responses=``)."""
+
+
+def problem_responses(*statuses: int) -> dict[int | str, dict]:
+    """The ``responses=`` of an operation that can answer these error statuses, each as problem+json.
+    Declaring 422 also keeps FastAPI from adding its own application/json HTTPValidationError."""
+    return {status: ERROR_RESPONSES[status] for status in statuses}
+
+
+def document_problems(app: FastAPI) -> None:
+    """Put the Problem schema into the app's OpenAPI components: the error responses refer to it
+    under application/problem+json, and FastAPI's ``model=`` would put it under application/json."""
+    generate = app.openapi
+
+    def openapi() -> dict:
+        if app.openapi_schema is None:
+            document = generate()
+            schema = Problem.model_json_schema(ref_template="#/components/schemas/{model}")
+            components = document.setdefault("components", {}).setdefault("schemas", {})
+            components.update(schema.pop("$defs", {}))
+            components["Problem"] = schema
+        return app.openapi_schema
+
+    app.openapi = openapi
+
+
+HTTP_METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
+
+
+def allowed_methods(app: FastAPI, scope: dict) -> str:
+    """The methods some route serves this path with, asked of the router itself: Starlette's own
+    Allow names only the first route's, and a path here is often served by several routes (GET
+    and POST of /v1/dampers)."""
+    return ", ".join(method for method in HTTP_METHODS if any(
+        route.matches({**scope, "method": method})[0] is Match.FULL for route in app.router.routes))
 
 
 async def _for(request: Request, exc: Exception) -> JSONResponse:
@@ -81,14 +126,18 @@ def problem_of(exc: Exception, path: str) -> tuple[dict, dict[str, str] | None]:
 
 
 def install(app: FastAPI) -> None:
+    document_problems(app)
     for exc_type in PROBLEMS:
         app.add_exception_handler(exc_type, _for)
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
-        slug = {404: "not-found", 405: "method-not-allowed"}.get(exc.status_code, "http-error")
+        slug = {400: "unreadable-body", 404: "not-found", 405: "method-not-allowed"}.get(exc.status_code, "http-error")
+        headers = dict(getattr(exc, "headers", None) or {})
+        if exc.status_code == 405:
+            headers["Allow"] = allowed_methods(request.app, request.scope)
         return problem_response(problem(exc.status_code, slug, str(exc.detail), str(exc.detail), request.url.path),
-                                getattr(exc, "headers", None))
+                                headers or None)
 
     @app.exception_handler(Exception)
     async def _internal(request: Request, exc: Exception) -> JSONResponse:

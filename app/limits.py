@@ -24,19 +24,35 @@ class BodySizeLimit:
         if declared is not None and declared.isdigit() and int(declared) > limit:
             return await self._refuse(scope, send, limit, name)
         seen = 0
+        refused = started = False
 
         async def counted():
-            nonlocal seen
+            # Past the limit the application is told the client left (http.disconnect) instead of
+            # being handed an exception: FastAPI's body reader turns any exception into a 400
+            # "error parsing the body", the multipart parser too; its answer is then dropped for ours.
+            nonlocal seen, refused
+            if refused:
+                return {"type": "http.disconnect"}
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
                 if seen > limit:
-                    raise _TooLarge
+                    refused = True
+                    return {"type": "http.disconnect"}
             return message
 
+        async def unless_refused(message):
+            nonlocal started
+            if not refused:
+                started = started or message["type"] == "http.response.start"
+                await send(message)
+
         try:
-            await self.app(scope, counted, send)
-        except _TooLarge:
+            await self.app(scope, counted, unless_refused)
+        except Exception:
+            if not refused:
+                raise
+        if refused and not started:
             await self._refuse(scope, send, limit, name)
 
     async def _refuse(self, scope, send, limit: int, name: str):
@@ -47,7 +63,3 @@ class BodySizeLimit:
         await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})
-
-
-class _TooLarge(Exception):
-    pass

@@ -11,9 +11,10 @@ from app.dyno.report import render_report
 
 from ..deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
 from ..dyno_service import prepare_correlation
-from ..errors import NotFound
+from ..errors import NotFound, problem_responses
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
+from ..schemas.results import CorrelationResultOut, figure
 from ..storage import repo
 from ..storage.db import session_scope
 from .formats import json_response
@@ -24,14 +25,14 @@ router = APIRouter(prefix="/v1/correlations", tags=["correlations"])
 MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation", response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
              summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
 async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep,
                              writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(prepare_correlation, settings, team, body))
 
 
-@router.get("", operation_id="listCorrelations", summary="The team's correlations, by damper or dyno file")
+@router.get("", operation_id="listCorrelations", responses=problem_responses(401, 422), summary="The team's correlations, by damper or dyno file")
 def list_correlations(
     team: TeamDep,
     settings: SettingsDep,
@@ -74,13 +75,13 @@ def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
         return out.result, provenance
 
 
-@router.get("/{job_id}", operation_id="getCorrelation", summary="Metrics, series and provenance of a correlation")
+@router.get("/{job_id}", operation_id="getCorrelation", response_model=CorrelationResultOut, responses=problem_responses(401, 404, 409, 422), summary="Metrics, series and provenance of a correlation")
 def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep):
     result, provenance = _result(settings, team, job_id)
     return json_response({"id": job_id, "provenance": provenance, **result})
 
 
-@router.get("/{job_id}/report", operation_id="getCorrelationReport", response_class=HTMLResponse,
+@router.get("/{job_id}/report", operation_id="getCorrelationReport", responses=problem_responses(401, 404, 409, 422), response_class=HTMLResponse,
             summary="The correlation report: figures and the metrics table, as one HTML page")
 def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLResponse:
     result, provenance = _result(settings, team, job_id)
@@ -91,7 +92,7 @@ def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLRespons
 
 @router.get("/{job_id}/figures/{name}.{fmt}", operation_id="getCorrelationFigure",
             summary="One figure of the report as PNG or SVG",
-            responses={200: {"content": {"image/png": {}, "image/svg+xml": {}}}})
+            responses={**figure(), **problem_responses(401, 404, 409, 422)}, response_class=Response)
 def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep) -> Response:
     if name not in FIGURES:
         raise NotFound(f"no figure {name!r}; the report has {', '.join(FIGURES)}")

@@ -8,8 +8,9 @@ from fastapi.concurrency import run_in_threadpool
 from ..deps import Limit, Offset, SettingsDep, TeamDep
 from .downloads import content_disposition
 from ..dyno_service import upload_dyno_file
-from ..errors import NotFound
+from ..errors import NotFound, problem_responses
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
+from ..schemas.results import binary
 from ..storage import repo
 from ..storage.db import session_scope
 
@@ -23,7 +24,7 @@ def _out(row) -> DynoFileOut:
                        metadata=s["metadata"], characterisation=s.get("characterisation"))
 
 
-@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile",
+@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile", responses=problem_responses(400, 401, 409, 413, 422, 503),
              summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)")
 async def upload(
     team: TeamDep,
@@ -48,7 +49,7 @@ async def upload(
     return _out(row)
 
 
-@router.get("", operation_id="listDynoFiles", summary="The team's dyno files")
+@router.get("", operation_id="listDynoFiles", responses=problem_responses(401, 422), summary="The team's dyno files")
 def list_files(
     team: TeamDep,
     settings: SettingsDep,
@@ -61,7 +62,7 @@ def list_files(
     return DynoFileList(items=items, limit=limit, offset=offset)
 
 
-@router.get("/{file_id}", operation_id="getDynoFile", summary="What was parsed and measured in a dyno file")
+@router.get("/{file_id}", operation_id="getDynoFile", responses=problem_responses(401, 404, 422), summary="What was parsed and measured in a dyno file")
 def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
     with session_scope(settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, team, file_id)
@@ -71,7 +72,8 @@ def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
 
 
 @router.get("/{file_id}/content", operation_id="getDynoFileContent", summary="The original bytes of a dyno file",
-            responses={200: {"content": {"application/octet-stream": {}}}})
+            responses={**binary("application/octet-stream", "The file's original bytes"),
+                       **problem_responses(401, 404, 422)}, response_class=Response)
 def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, team, file_id)
@@ -81,7 +83,7 @@ def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
                         headers={"Content-Disposition": content_disposition(row.filename)})
 
 
-@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile",
+@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile", responses=problem_responses(401, 404, 422),
                summary="Delete a dyno file (correlations keep its hash)")
 def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:

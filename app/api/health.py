@@ -8,7 +8,8 @@ from sqlalchemy.exc import SQLAlchemyError
 
 from .. import queue
 from ..deps import SettingsDep, TeamDep
-from ..errors import problem, problem_response
+from ..errors import problem, problem_response, problem_responses
+from ..schemas.results import Readiness
 from ..storage.db import session_scope
 
 router = APIRouter(prefix="/v1", tags=["health"])
@@ -23,7 +24,8 @@ def health() -> dict[str, str]:
     "/ready",
     operation_id="getReadiness",
     summary="Readiness: database, Redis and at least one live worker",
-    responses={503: {"description": "Not ready", "content": {"application/problem+json": {}}}},
+    response_model=Readiness,
+    responses=problem_responses(401, 503),
 )
 def ready(settings: SettingsDep, _team: TeamDep):
     checks: dict[str, object] = {}

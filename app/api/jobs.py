@@ -7,7 +7,7 @@ from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import SettingsDep, TeamDep
-from ..errors import Conflict, NotFound
+from ..errors import Conflict, NotFound, problem_responses
 from ..job_events import publish_job_event
 from ..job_writer import JobWriter
 from ..jobs.kinds import KINDS
@@ -51,7 +51,7 @@ def accepted_response(job: NewJob) -> Response:
                     media_type="application/json")
 
 
-@router.get("/{job_id}", operation_id="getJob", summary="Status, progress and error of a job")
+@router.get("/{job_id}", operation_id="getJob", responses=problem_responses(401, 404, 422), summary="Status, progress and error of a job")
 async def get_job(
     job_id: str,
     team: TeamDep,
@@ -70,7 +70,7 @@ async def get_job(
         pause = min(pause * POLL_GROWTH, POLL_MAX_S)
 
 
-@router.delete("/{job_id}", operation_id="cancelJob", summary="Cancel a queued or running job")
+@router.delete("/{job_id}", operation_id="cancelJob", responses=problem_responses(401, 404, 409, 422), summary="Cancel a queued or running job")
 def cancel_job(job_id: str, team: TeamDep, settings: SettingsDep) -> JobOut:
     with session_scope(settings.database_url) as session:
         job = repo.get_job(session, team, job_id)

@@ -5,13 +5,13 @@ from fastapi import APIRouter
 from app.physics import DamperParameters, DamperInputError, load_preset, preset_names
 
 from ..deps import TeamDep
-from ..errors import NotFound
+from ..errors import NotFound, problem_responses
 from ..schemas.dampers import PresetSummary
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"])
 
 
-@router.get("", operation_id="listPresets", summary="Named parameter sets")
+@router.get("", operation_id="listPresets", responses=problem_responses(401), summary="Named parameter sets")
 def list_presets(_team: TeamDep) -> list[PresetSummary]:
     return [
         PresetSummary(name=name, title=(p := load_preset(name)).name, architecture=p.architecture)
@@ -19,7 +19,7 @@ def list_presets(_team: TeamDep) -> list[PresetSummary]:
     ]
 
 
-@router.get("/{name}", operation_id="getPreset", summary="A preset's full parameters")
+@router.get("/{name}", operation_id="getPreset", responses=problem_responses(401, 404, 422), summary="A preset's full parameters")
 def get_preset(name: str, _team: TeamDep) -> DamperParameters:
     try:
         return load_preset(name)

@@ -8,7 +8,9 @@ from fastapi.concurrency import run_in_threadpool
 from app.sheets import template_xlsx
 
 from ..deps import SettingsDep, TeamDep, WriterDep
+from ..errors import problem_responses
 from ..schemas.jobs import JobOut
+from ..schemas.results import CSV, BINARY, SetupSheetResultOut, binary
 from ..sheets_service import prepare_setup_sheet
 from ..storage import repo
 from .downloads import content_disposition
@@ -18,17 +20,19 @@ from .results import finished_job
 
 router = APIRouter(prefix="/v1/setup-sheets", tags=["setup sheets"])
 XLSX = "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet"
-SHEET_RESPONSES = {200: {"content": {XLSX: {}, "text/csv": {}, "application/json": {}}}}
+SHEET_RESPONSES = {200: {"description": "XLSX by default; CSV or JSON by `Accept` or `?format=`",
+                         "content": {XLSX: {"schema": BINARY}, "text/csv": CSV}}}
 
 
-@router.get("/template.xlsx", operation_id="getSetupSheetTemplate", responses={200: {"content": {XLSX: {}}}},
+@router.get("/template.xlsx", operation_id="getSetupSheetTemplate",
+            responses={**binary(XLSX, "The template workbook"), **problem_responses(401)}, response_class=Response,
             summary="An empty setup sheet with instructions")
 def template(_team: TeamDep) -> Response:
     return Response(template_xlsx(), media_type=XLSX,
                     headers={"Content-Disposition": content_disposition("setup-sheet-template.xlsx")})
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", responses=problem_responses(400, 401, 413, 422, 503), response_model=JobOut,
              summary="Queue a setup sheet (CSV or XLSX): one row per setup, forces back in the same sheet")
 async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: WriterDep,
                              file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):
@@ -37,7 +41,8 @@ async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: Write
     return await accepted(writer, job)
 
 
-@router.get("/{job_id}/result", operation_id="getSetupSheetResult", responses=SHEET_RESPONSES,
+@router.get("/{job_id}/result", operation_id="getSetupSheetResult", response_model=SetupSheetResultOut,
+            responses={**SHEET_RESPONSES, **problem_responses(401, 404, 409, 422)},
             summary="The filled sheet: XLSX (default), CSV (Accept: text/csv or ?format=csv) or JSON")
 def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
     with finished_job(settings, team, job_id, "setup_sheet") as (session, job):

@@ -4,17 +4,19 @@ from fastapi import APIRouter, Request, status
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import SettingsDep, TeamDep, WriterDep
+from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SimulationCreate
+from ..schemas.results import SimulationResultOut, csv_too
 from ..storage import repo
 from ..submissions import needs_database, prepare_simulation
-from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
+from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation", responses=problem_responses(400, 401, 404, 413, 422, 503),
              summary="Queue a solve of one damper over one motion", response_model=JobOut)
 async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep,
                             writer: WriterDep):
@@ -25,7 +27,8 @@ async def create_simulation(body: SimulationCreate, team: TeamDep, settings: Set
     return await accepted(writer, job)
 
 
-@router.get("/{job_id}/result", operation_id="getSimulationResult", responses=CSV_RESPONSES,
+@router.get("/{job_id}/result", operation_id="getSimulationResult", response_model=SimulationResultOut,
+            responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
             summary="Per-step arrays and summary of a finished simulation (JSON or CSV)")
 def get_simulation_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request,
                           format: FormatQuery = None):

@@ -13,10 +13,12 @@ from app.physics.paths import apply_overrides
 
 from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import NotFound
+from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SweepCreate
+from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too
 from ..storage import repo
 from ..submissions import prepare_sweep
-from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
+from .formats import FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
 from .jobs import accepted
 from .results import finished_job
 
@@ -24,14 +26,15 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
 _solve_lock = threading.Lock()
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
              summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers")
 async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep,
                        writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(prepare_sweep, settings, team, body))
 
 
-@router.get("/{job_id}/result", operation_id="getSweepResult", responses=CSV_RESPONSES,
+@router.get("/{job_id}/result", operation_id="getSweepResult", response_model=SweepResultOut,
+            responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
             summary="One summary row per configuration (JSON or CSV)")
 def get_sweep_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
     with finished_job(settings, team, job_id, "sweep") as (session, job):
@@ -45,7 +48,8 @@ def get_sweep_result(job_id: str, team: TeamDep, settings: SettingsDep, request:
     return json_response({"job_id": job_id, "paths": paths, "mode": job.request["mode"], "rows": rows})
 
 
-@router.get("/{job_id}/runs/{index}/result", operation_id="getSweepRunResult", responses=CSV_RESPONSES,
+@router.get("/{job_id}/runs/{index}/result", operation_id="getSweepRunResult", response_model=SweepRunResultOut,
+            responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
             summary="Per-step arrays of one configuration of a finished sweep (JSON or CSV)")
 def get_sweep_run_result(job_id: str,
                          index: Annotated[int, Path(description="Index of the configuration in the sweep [-], from 0.")],

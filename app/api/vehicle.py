@@ -8,12 +8,13 @@ from fastapi.concurrency import run_in_threadpool
 from app.vehicle.figures import PLOTS, render_vehicle_figure
 
 from ..deps import SettingsDep, TeamDep, WriterDep
-from ..errors import NotFound
+from ..errors import NotFound, problem_responses
 from ..schemas.jobs import JobOut
+from ..schemas.results import VehicleResultOut, csv_too, figure
 from ..schemas.vehicle import VehicleSimulationCreate
 from ..storage import repo
 from ..vehicle_service import prepare_vehicle_simulation
-from .formats import CSV_RESPONSES, FormatQuery, arrays_csv, json_response, wants_csv
+from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
 
@@ -21,7 +22,7 @@ router = APIRouter(prefix="/v1/vehicle-simulations", tags=["vehicle"])
 MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation", response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
              summary="Queue a quarter-car run (eqs 2.1-2.2) with a linear or the model's characteristic damper")
 async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep,
                                     writer: WriterDep):
@@ -34,7 +35,8 @@ def _output(settings, team: str, job_id: str):
         return repo.unpack_arrays(out.arrays_npz), out.summary
 
 
-@router.get("/{job_id}/result", operation_id="getVehicleSimulationResult", responses=CSV_RESPONSES,
+@router.get("/{job_id}/result", operation_id="getVehicleSimulationResult", response_model=VehicleResultOut,
+            responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
             summary="Time series and metrics of a quarter-car run (JSON or CSV)")
 def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
     series, summary = _output(settings, team, job_id)
@@ -44,7 +46,7 @@ def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Reque
 
 
 @router.get("/{job_id}/figures/{name}.{fmt}", operation_id="getVehicleSimulationFigure",
-            responses={200: {"content": {"image/png": {}, "image/svg+xml": {}}}},
+            responses={**figure(), **problem_responses(401, 404, 409, 422)}, response_class=Response,
             summary="Sprung displacement, acceleration, damper force or tyre load against time, PNG or SVG")
 def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep):
     if name not in PLOTS:

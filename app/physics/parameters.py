@@ -65,6 +65,16 @@ class GasChamber(_Strict):
     )
     floating_piston_mass_kg: NonNegativeFloat = Field(0.0, description="Floating piston mass [kg] (eq 4.34).")
 
+    # The JSON schema states what _one_size checks, so that a schema-valid chamber is a valid one.
+    model_config = ConfigDict(json_schema_extra={"oneOf": [
+        {"title": "By volume", "required": ["volume_m3"],
+         "properties": {"volume_m3": {"type": "number", "description": "Gas volume [m^3]."},
+                        "length_m": {"type": "null"}}},
+        {"title": "By length", "required": ["length_m"],
+         "properties": {"length_m": {"type": "number", "description": "Gas column length [m]."},
+                        "volume_m3": {"type": "null"}}},
+    ]})
+
     @model_validator(mode="after")
     def _one_size(self) -> GasChamber:
         if (self.volume_m3 is None) == (self.length_m is None):

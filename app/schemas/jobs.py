@@ -1,9 +1,10 @@
 from __future__ import annotations
 
 from datetime import datetime
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import BaseModel, Field, model_validator
+from pydantic import BaseModel, Discriminator, Field, Tag, ValidationError, WrapValidator
+from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from app.physics import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from app.physics.motion import Motion, SineMotion
@@ -13,23 +14,70 @@ from .common import Strict
 JobStatus = Literal["queued", "running", "succeeded", "failed", "canceled"]
 
 
-class DamperRef(Strict):
-    """Which damper: exactly one of a preset name, a saved damper (id, optional version; the
-    latest when omitted) or inline parameters."""
+class PresetRef(Strict):
+    """A named preset (``GET /v1/presets``)."""
 
-    preset: str | None = None
-    id: str | None = None
+    preset: str = Field(description="Preset name, e.g. cane-creek-double-barrel.")
+
+    # The other choices' names, so that code holding any DamperRef can ask which one it is.
+    id: ClassVar[None] = None
+    version: ClassVar[None] = None
+    parameters: ClassVar[None] = None
+
+
+class SavedDamperRef(Strict):
+    """A damper the team saved, at a version (the latest when omitted)."""
+
+    id: str = Field(description="Id of the saved damper.")
     version: int | None = Field(None, ge=1, description="Saved damper version [-]; latest when omitted.")
-    parameters: DamperParameters | None = None
 
-    @model_validator(mode="after")
-    def _exactly_one(self) -> DamperRef:
-        given = [name for name in ("preset", "id", "parameters") if getattr(self, name) is not None]
-        if len(given) != 1:
-            raise ValueError("give exactly one of preset, id or parameters")
-        if self.version is not None and self.id is None:
-            raise ValueError("version goes with id")
-        return self
+    preset: ClassVar[None] = None
+    parameters: ClassVar[None] = None
+
+
+class InlineDamperRef(Strict):
+    """A damper's full parameters, given with the request."""
+
+    parameters: DamperParameters
+
+    preset: ClassVar[None] = None
+    id: ClassVar[None] = None
+    version: ClassVar[None] = None
+
+
+_DAMPER_CHOICES = ("preset", "id", "parameters")
+_DAMPER_CLASSES = {PresetRef: "preset", SavedDamperRef: "id", InlineDamperRef: "parameters"}
+
+
+def _damper_choice(value: Any) -> str | None:
+    """The choice a damper reference makes: the one of preset, id and parameters it names."""
+    if isinstance(value, dict):
+        given = [name for name in _DAMPER_CHOICES if name in value]
+        return given[0] if len(given) == 1 else None
+    return _DAMPER_CLASSES.get(type(value))
+
+
+def _without_choice_in_paths(value: Any, handler: Any) -> Any:
+    """Errors inside a choice keep the field paths of the wire format (``damper.parameters.x``):
+    pydantic puts the union member's tag in the path (``damper.parameters.parameters.x``)."""
+    try:
+        return handler(value)
+    except ValidationError as exc:
+        raise ValidationError.from_exception_data("DamperRef", [InitErrorDetails(
+            type=PydanticCustomError(e["type"], e["msg"]),
+            loc=e["loc"][1:] if e["loc"] and e["loc"][0] in _DAMPER_CHOICES else e["loc"],
+            input=e["input"]) for e in exc.errors()]) from None
+
+
+DamperRef = Annotated[
+    Annotated[PresetRef, Tag("preset")] | Annotated[SavedDamperRef, Tag("id")]
+    | Annotated[InlineDamperRef, Tag("parameters")],
+    Discriminator(_damper_choice, custom_error_type="damper_choice",
+                  custom_error_message="give exactly one of preset, id (with an optional version) or parameters"),
+    WrapValidator(_without_choice_in_paths),
+]
+"""Which damper: exactly one of a preset name, a saved damper (id, optional version) or inline
+parameters; in the OpenAPI document a ``oneOf`` of the three, each refusing the others' fields."""
 
 
 class SimulationCreate(Strict):

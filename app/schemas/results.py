@@ -1,0 +1,217 @@
+"""Response models of results, figures and files: what the GET endpoints of finished jobs answer.
+
+The routes build these bodies as plain JSON (`api.formats.json_response`, non-finite numbers as
+null) and declare the models as their ``response_model`` for the contract. Per-step arrays,
+summaries and metrics are maps whose keys carry their SI unit as a suffix (``force_n``,
+``v_m_s``, ``energy_per_cycle_j``; ``[-]`` where there is none), the convention of the whole
+service; the models pin the structure around them and the type of every value.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from .jobs import DamperUsed
+
+Number = float | int | None
+"""A JSON number of a result; null where the computation gave no finite value."""
+
+_BY_SUFFIX = "(in the SI unit each key's suffix names: _n [N], _m_s [m/s], _pa [Pa], _j [J] ...; [-] where none)"
+
+
+ARRAYS = dict[str, list[float | int | bool | None]]
+SUMMARY = dict[str, float | int | list[str] | None]
+
+
+def _arrays_field(what: str) -> Any:
+    return Field(description=f"{what}: name -> one value per step {_BY_SUFFIX}.")
+
+
+def _summary_field(what: str) -> Any:
+    return Field(description=f"{what}: name -> figure {_BY_SUFFIX}; `warnings` lists notes in words.")
+
+
+class SimulationProvenance(BaseModel):
+    model_version: str = Field(description="Version of the damper model that solved it.")
+    damper: DamperUsed
+    inputs: dict[str, Any] = Field(description="The job's fully resolved inputs: enough to solve it again exactly.")
+    finished_at: str | None = Field(description="When the job finished (ISO 8601).")
+
+
+class SimulationResultOut(BaseModel):
+    """Arrays and summary of a finished simulation, with what made it."""
+
+    job_id: str
+    provenance: SimulationProvenance
+    summary: SUMMARY = _summary_field("Summary of the cycle")
+    arrays: ARRAYS = _arrays_field("Per-step arrays")
+
+
+class SweepResultOut(BaseModel):
+    """One summary row per configuration of a finished sweep."""
+
+    job_id: str
+    paths: list[str] = Field(description="The dotted paths the sweep varied, in the order of `vary`.")
+    mode: Literal["grid", "one-at-a-time"]
+    rows: list[dict[str, Any]] = Field(
+        description=f"Per configuration: `index` [-], the value of each varied path, then its summary {_BY_SUFFIX}.")
+
+
+class SweepRunResultOut(BaseModel):
+    """The per-step arrays of one configuration of a finished sweep."""
+
+    job_id: str
+    index: int = Field(description="Index of the configuration in the sweep [-], from 0.")
+    overrides: dict[str, Any] = Field(description="The varied paths and their values in this configuration.")
+    summary: SUMMARY = _summary_field("Summary of the configuration")
+    arrays: ARRAYS = _arrays_field("Per-step arrays")
+
+
+class ErrorMetrics(BaseModel):
+    """Measured against model force (thesis eqs 5.7, 5.8)."""
+
+    n: int = Field(description="Samples compared [-].")
+    ssw_n2: float = Field(description="Sum of squared errors, SSW (eq 5.7 squared) [N^2].")
+    s_w2_n2: float = Field(description="Variance of the error s_w^2 (eq 5.8) [N^2].")
+    rmse_n: float = Field(description="Root-mean-square error [N].")
+    mae_n: float = Field(description="Mean absolute error [N].")
+    max_error_n: float = Field(description="Largest absolute error [N].")
+    r2: float | None = Field(description="Coefficient of determination [-]; null for a constant measured force.")
+    bias_n: float = Field(description="Mean error, measured - model [N].")
+
+
+class CorrelationProvenance(BaseModel):
+    correlation_id: str
+    dyno_file_id: str
+    dyno_file_name: str
+    dyno_file_sha256: str
+    team_id: str
+    damper_name: str | None
+    damper_id: str = Field(description="Saved damper id, preset name, or `inline`.")
+    damper_version: int | None = Field(description="Damper version used [-].")
+    settings: dict[str, Any] = Field(description="Adjuster settings of the model run.")
+    model_version: str
+    created_at: str | None = Field(description="ISO 8601.")
+    finished_at: str | None = Field(description="ISO 8601.")
+
+
+class CorrelationResultOut(BaseModel):
+    """Metrics overall, per direction and per velocity band, and the series behind the figures."""
+
+    id: str
+    provenance: CorrelationProvenance
+    overall: ErrorMetrics | None
+    by_band: dict[str, ErrorMetrics | None] = Field(
+        description="Per direction (compression, rebound) and band (`.below_knee`, `.knee`, `.above_knee`).")
+    knee_velocity_compression_m_s: float | None = Field(description="Valve crack speed, compression [m/s].")
+    knee_velocity_rebound_m_s: float | None = Field(description="Valve crack speed, rebound [m/s].")
+    series: dict[str, list[float | None]] = Field(
+        description=f"t_s, x_m, v_m_s, measured_force_n, model_force_n, error_n, decimated alike {_BY_SUFFIX}.")
+    model_summary: SUMMARY = _summary_field("Summary of the model's run on the measured motion")
+
+
+class FittedParameterOut(BaseModel):
+    path: str = Field(description="Dotted path of the fitted parameter.")
+    initial: float = Field(description="Value before the fit [the path's SI unit].")
+    fitted: float = Field(description="Fitted value [the path's SI unit].")
+    lower: float = Field(description="Lower bound [the path's SI unit].")
+    upper: float = Field(description="Upper bound [the path's SI unit].")
+    standard_error: float | None = Field(description="Standard error of the fitted value [the path's SI unit].")
+    at_bound: bool = Field(description="Whether the fit ended on a bound.")
+
+
+class SavedVersion(BaseModel):
+    id: str | None
+    version: int | None = Field(description="Damper version [-].")
+
+
+class CalibrationResultOut(BaseModel):
+    """Fitted values with standard errors, metrics before and after, and the saved damper version."""
+
+    id: str
+    model_version: str
+    damper: DamperUsed
+    fitted_damper: SavedVersion
+    cases: list[dict[str, Any]] = Field(description="The cases as submitted: dyno file and settings.")
+    parameters: list[FittedParameterOut]
+    before: list[ErrorMetrics | None] = Field(description="Per case, before the fit.")
+    after: list[ErrorMetrics | None] = Field(description="Per case, after the fit.")
+    evaluations: int = Field(description="Model evaluations the fit took [-].")
+    cost: float = Field(description="Final least-squares cost, half the sum of squared errors [N^2].")
+    message: str = Field(description="The optimiser's own words on how it ended.")
+    success: bool
+    static_force_corrections_n: list[float | None] = Field(description="Per case, the static force offset fitted [N].")
+
+
+class DesignPoint(BaseModel):
+    velocity_m_s: float = Field(description="Peak velocity of the target point [m/s].")
+    target_force_n: float = Field(description="Wanted force [N].")
+    model_force_n: float | None = Field(description="The candidate's force [N].")
+    error_n: float | None = Field(description="Model - target [N].")
+
+
+class DesignCandidateOut(BaseModel):
+    rank: int = Field(description="Rank from 1, best first [-].")
+    index: int = Field(description="Index in the adjuster grid [-]; -1 for the valving fit.")
+    kind: Literal["adjusters", "valving"]
+    overrides: dict[str, Any] = Field(description="Dotted path -> value that makes this candidate.")
+    rms_error_n: float | None = Field(description="Weighted RMS error over the target points [N].")
+    points: list[DesignPoint]
+    curve: Any = Field(description="The candidate's peak-velocity curve (velocities [m/s], forces [N]).")
+
+
+class DesignResultOut(BaseModel):
+    """Ranked candidates with the error at each target point and their curves."""
+
+    id: str
+    model_version: str
+    target: dict[str, Any] = Field(description="The target as submitted.")
+    damper: DamperUsed
+    candidates: list[DesignCandidateOut]
+
+
+class SetupSheetResultOut(BaseModel):
+    """The filled sheet as JSON: one object per setup row."""
+
+    job_id: str
+    dampers: dict[str, dict[str, Any]] = Field(description="Damper name -> the damper (id, version or preset) used.")
+    setups: list[dict[str, Any]] = Field(
+        description=f"Per setup: its `row` [-] in the sheet, `setup` name and the cells filled in {_BY_SUFFIX}.")
+
+
+class VehicleResultOut(BaseModel):
+    """Time series and metrics of a quarter-car run."""
+
+    job_id: str
+    metrics: dict[str, Number] = Field(description=f"Figures of merit (thesis section 2.1) {_BY_SUFFIX}.")
+    integration: dict[str, Any] = Field(description="What the integrator did: method, tolerances, steps [-].")
+    damper: dict[str, Any] = Field(description="The damper characteristic the car used.")
+    series: dict[str, list[float | None]] = Field(description=f"name -> one value per output time {_BY_SUFFIX}.")
+
+
+class Readiness(BaseModel):
+    status: Literal["ready"]
+    database: str
+    redis: str
+    workers: int = Field(description="Live workers [-].")
+
+
+BINARY = {"type": "string", "format": "binary"}
+CSV = {"schema": {"type": "string", "description": "Comma-separated, a header row first; units in the headers."}}
+
+
+def csv_too() -> dict:
+    """The 200 response of a result that is JSON (its response_model) by default and CSV on request."""
+    return {200: {"description": "JSON by default; CSV with `Accept: text/csv` or `?format=csv`",
+                  "content": {"text/csv": CSV}}}
+
+
+def figure() -> dict:
+    return {200: {"description": "The figure", "content": {"image/png": {"schema": BINARY},
+                                                           "image/svg+xml": {"schema": BINARY}}}}
+
+
+def binary(media_type: str, description: str) -> dict:
+    return {200: {"description": description, "content": {media_type: {"schema": BINARY}}}}
