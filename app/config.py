@@ -11,6 +11,8 @@ from functools import lru_cache
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from .core.read_limits import DEFAULT_LIMITS
+
 
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="", case_sensitive=False, extra="ignore")
@@ -39,6 +41,32 @@ class Settings(BaseSettings):
     sweep_chunk_configurations: int = Field(1_000, gt=0, description="Configurations per worker task [-].")
     max_body_bytes: int = Field(10_000_000, gt=0, description="Largest request body [bytes].")
     max_upload_bytes: int = Field(100_000_000, gt=0, description="Largest dyno file upload [bytes].")
+    parse_workers: int = Field(
+        2, ge=1, description="Reader processes that parse uploaded files, per API process [-] (app.core.bounded_pool).",
+    )
+    parse_queue_max: int = Field(
+        4, ge=0, description="Uploads that may wait for a busy reader [-]; one more answers 503 with Retry-After.",
+    )
+    parse_timeout_s: float = Field(
+        30.0, gt=0, description="Wall time one upload's reading may take [s]; beyond, its reader is killed (422).",
+    )
+    parse_memory_bytes: int = Field(
+        2_000_000_000, ge=500_000_000,
+        description="Address space of one reader process [bytes] (RLIMIT_AS; ~0.55 GB are its imports); beyond: 413.",
+    )
+    max_file_columns: int = Field(
+        DEFAULT_LIMITS.max_file_columns, ge=8, description="Cells one row of an uploaded file may have [-] (422).",
+    )
+    max_dyno_rows: int = Field(
+        DEFAULT_LIMITS.max_dyno_rows, ge=1000, description="Lines or rows of one dyno file [-] (422).",
+    )
+    max_sheet_rows: int = Field(
+        DEFAULT_LIMITS.max_sheet_rows, ge=100, description="Rows of one setup sheet's grid [-] (422).",
+    )
+    max_xlsx_uncompressed_bytes: int = Field(
+        DEFAULT_LIMITS.max_xlsx_uncompressed_bytes, gt=0,
+        description="Declared decompressed size of an uploaded XLSX, per member and in all [bytes] (413).",
+    )
     long_poll_max_s: float = Field(60.0, gt=0, description="Longest ?wait= of GET /v1/jobs/{id} [s].")
     api_key_cache_s: float = Field(
         10.0, ge=0, description="How long the API trusts a key it has checked [s]; a revoked key stops within it."

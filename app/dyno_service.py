@@ -4,12 +4,12 @@ naming its line and column and nothing is stored), and the correlation and calib
 from __future__ import annotations
 
 from app.dyno.model import DynoFormatError
-from app.dyno.pipeline import read
 from app.physics.packing import pack
 from app.physics.fitting import bounded_start
-from app.physics.tables import json_ready
 
 from .config import Settings
+from .core.bounded_pool import BoundedPool
+from .core.uploads import StagedUpload, dyno_summary, read_limits, run_reader
 from .errors import Conflict, NotFound, PayloadTooLarge
 from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
@@ -19,24 +19,22 @@ from .submissions import configuration, resolve_damper
 from .version import MODEL_VERSION
 
 
-def upload_dyno_file(settings: Settings, team_id: str, filename: str, content: bytes, hints: dict):
-    if len(content) > settings.max_upload_bytes:
+def upload_dyno_file(settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload,
+                     hints: dict):
+    """Parse and characterise a staged upload in a reader process (bounded in rows, columns,
+    time and memory: ``app.core.uploads``), then store its bytes and summary; a duplicate answers
+    409 before it is parsed."""
+    if upload.size_bytes > settings.max_upload_bytes:
         raise PayloadTooLarge(f"the file exceeds MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes",
                               limit="MAX_UPLOAD_BYTES")
-    digest = repo.sha256_hex(content)
     with session_scope(settings.database_url, write=False) as session:
-        existing = repo.find_dyno_file_by_hash(session, team_id, digest)
+        existing = repo.find_dyno_file_by_hash(session, team_id, upload.sha256)
         if existing is not None:
             raise Conflict(f"this file was uploaded already as {existing.id} ({existing.filename})",
                            existing_id=existing.id, location=f"/v1/dyno-files/{existing.id}")
-    log, characterisation = read(content, filename, hints)  # raises DynoFormatError / CharacterisationError
-    summary = {
-        "kind": log.kind,
-        "samples": log.samples,
-        "detected": json_ready(log.detected),
-        "metadata": log.metadata,
-        "characterisation": characterisation.to_dict() if characterisation else None,
-    }
+    # raises DynoFormatError / CharacterisationError as the reader did, or a bound's service error
+    summary = run_reader(pool, dyno_summary, upload.path, filename, hints, read_limits(settings))
+    content = upload.read_bytes()
     with session_scope(settings.database_url) as session:
         return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
 

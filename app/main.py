@@ -14,6 +14,7 @@ from .api import (
     vehicle,
 )
 from .config import Settings, get_settings
+from .core.uploads import make_pool
 from .deps import KeyCache
 from .fast_submit import SubmitFastPath
 from .job_events import JobEvents
@@ -38,6 +39,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
         app.state.job_events.start()
         access_log.install()
         app.state.access_log.start()
+        app.state.parse_pool.start()
         # Everything built so far (routes, models, the physics) lives as long as the process; frozen,
         # the collector stops re-scanning it, which cut the slowest submits under load by half.
         gc.freeze()
@@ -45,6 +47,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
         await app.state.job_events.stop()
         app.state.job_writer.stop()
         app.state.access_log.stop()
+        app.state.parse_pool.stop()
         if checkpointer:
             checkpointer.stop()
         if reaper:
@@ -67,6 +70,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.key_cache = KeyCache()
     app.state.job_events = JobEvents(settings)
     app.state.access_log = access_log.AccessLogWriter()
+    app.state.parse_pool = make_pool(settings)  # uploads are parsed in these processes (app.core.uploads)
     app.state.fast_submits = 0  # how many submits app.fast_submit answered
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,

@@ -6,12 +6,12 @@ from __future__ import annotations
 import base64
 
 from app.physics import preset_data, preset_names
-from app.sheets import read_setup_sheet
 
 from .config import Settings
+from .core.bounded_pool import BoundedPool
+from .core.uploads import StagedUpload, read_limits, run_reader, setup_sheet_dampers
 from .errors import PayloadTooLarge
 from .storage import repo
-from .storage.db import session_scope
 from .storage.repo import NewJob
 from .version import MODEL_VERSION
 
@@ -37,16 +37,17 @@ def team_resolver(session, team_id: str, used: dict[str, dict]):
     return resolve
 
 
-def prepare_setup_sheet(settings: Settings, team_id: str, filename: str, content: bytes) -> NewJob:
-    if len(content) > settings.max_body_bytes:
+def prepare_setup_sheet(settings: Settings, pool: BoundedPool, team_id: str, filename: str,
+                        upload: StagedUpload) -> NewJob:
+    """Read and validate the sheet in a reader process (``app.core.uploads``: bounded in rows,
+    columns, time and memory), which also pins the team's dampers it names; the job carries them."""
+    if upload.size_bytes > settings.max_body_bytes:
         raise PayloadTooLarge(f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes",
                               limit="MAX_BODY_BYTES")
-    used: dict[str, dict] = {}
-    with session_scope(settings.database_url, write=False) as session:
-        sheet = read_setup_sheet(content, filename, team_resolver(session, team_id, used))
-        request = {
-            "filename": filename, "content_b64": base64.b64encode(content).decode(), "dampers": used,
-            "setups": len(sheet.rows),
-        }
-        return NewJob(team_id=team_id, kind="setup_sheet", request=request, model_version=MODEL_VERSION,
-                      chunks=[(0, 1)])
+    used, setups = run_reader(pool, setup_sheet_dampers, upload.path, filename, settings.database_url, team_id,
+                              read_limits(settings))
+    request = {
+        "filename": filename, "content_b64": base64.b64encode(upload.read_bytes()).decode(), "dampers": used,
+        "setups": setups,
+    }
+    return NewJob(team_id=team_id, kind="setup_sheet", request=request, model_version=MODEL_VERSION, chunks=[(0, 1)])

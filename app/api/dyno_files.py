@@ -2,11 +2,12 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, File, Form, Response, UploadFile, status
+from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import Limit, Offset, SettingsDep, TeamDep
 from .downloads import content_disposition
+from ..core.uploads import ReadersBusy, busy_response, staged
 from ..dyno_service import upload_dyno_file
 from ..errors import NotFound, problem_responses
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
@@ -29,6 +30,7 @@ def _out(row) -> DynoFileOut:
 async def upload(
     team: TeamDep,
     settings: SettingsDep,
+    request: Request,
     response: Response,
     file: Annotated[UploadFile, File(description="The dyno export: delimited text or XLSX.")],
     time_unit: Annotated[Literal["s", "ms"] | None, Form(description="Unit of time when the file has none.")] = None,
@@ -40,11 +42,16 @@ async def upload(
     sample_rate_hz: Annotated[float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")]
     = None,
 ) -> DynoFileOut:
-    content = await file.read(settings.max_upload_bytes + 1)
     hints = {k: v for k, v in {"time_unit": time_unit, "position_unit": position_unit, "force_unit": force_unit,
                                "velocity_unit": velocity_unit, "sign_convention": sign_convention,
                                "sample_rate_hz": sample_rate_hz}.items() if v is not None}
-    row = await run_in_threadpool(upload_dyno_file, settings, team, file.filename or "upload", content, hints)
+    # The event loop only hands the file on: a reader process parses it (app.core.uploads).
+    async with staged(file, settings.max_upload_bytes) as upload:
+        try:
+            row = await run_in_threadpool(upload_dyno_file, settings, request.app.state.parse_pool, team,
+                                          file.filename or "upload", upload, hints)
+        except ReadersBusy as exc:
+            return busy_response(exc, request.url.path)
     response.headers["Location"] = f"/v1/dyno-files/{row.id}"
     return _out(row)
 

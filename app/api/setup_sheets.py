@@ -7,6 +7,7 @@ from fastapi.concurrency import run_in_threadpool
 
 from app.sheets import template_xlsx
 
+from ..core.uploads import ReadersBusy, busy_response, staged
 from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut
@@ -34,10 +35,15 @@ def template(_team: TeamDep) -> Response:
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", responses=problem_responses(400, 401, 413, 422, 503), response_model=JobOut,
              summary="Queue a setup sheet (CSV or XLSX): one row per setup, forces back in the same sheet")
-async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: WriterDep,
+async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: WriterDep, request: Request,
                              file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):
-    content = await file.read(settings.max_body_bytes + 1)
-    job = await run_in_threadpool(prepare_setup_sheet, settings, team, file.filename or "sheet.csv", content)
+    # The event loop only hands the file on: a reader process reads and validates it (app.core.uploads).
+    async with staged(file, settings.max_body_bytes) as upload:
+        try:
+            job = await run_in_threadpool(prepare_setup_sheet, settings, request.app.state.parse_pool, team,
+                                          file.filename or "sheet.csv", upload)
+        except ReadersBusy as exc:
+            return busy_response(exc, request.url.path)
     return await accepted(writer, job)
 
 

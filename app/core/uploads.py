@@ -1,0 +1,151 @@
+"""Uploaded files on their way to the reader processes (:mod:`app.core.bounded_pool`).
+
+The API process never parses an upload and never holds one it refuses: the multipart body is
+already spooled to disk by Starlette; :func:`staged` copies it to a named temporary file in a
+thread, hashing it on the way, so a reader process can open it by name. The parent reads the bytes
+back only to store a file its reader accepted.
+
+Reader tasks (run in a reader process; each returns a small picklable result):
+
+    dyno_summary(path, filename, hints, limits) -> the stored summary of a dyno file
+    setup_sheet_dampers(path, filename, database_url, team_id, limits) -> (dampers used, setups)
+
+:func:`run_reader` runs one and turns the pool's and the readers' bounds into the service's
+errors, each naming its setting: a size (decompressed bytes, memory) answers 413, a count (rows,
+columns) or the time budget 422, a full waiting line 503 (:class:`ReadersBusy`, with Retry-After).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import tempfile
+from collections.abc import AsyncIterator
+from dataclasses import dataclass
+
+from starlette.concurrency import run_in_threadpool
+
+from app.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
+
+from .bounded_pool import BoundedPool, BudgetExceeded, PoolBusy
+from .read_limits import ReadLimitExceeded, ReadLimits
+
+COPY_CHUNK_BYTES = 1 << 20
+READER_MODULES = ("app.core.uploads", "app.dyno.pipeline", "app.sheets", "app.sheets_service", "openpyxl")
+"""What the reader processes' fork server imports once, so that no task pays for the imports."""
+
+
+class ReadersBusy(ServiceUnavailable):
+    """Every reader is busy and the waiting line is full; ``retry_after_s`` goes into Retry-After."""
+
+
+@dataclass(frozen=True)
+class StagedUpload:
+    """An upload in a named temporary file: ``size_bytes`` [bytes], ``sha256`` (hex) of its bytes."""
+
+    path: str
+    size_bytes: int
+    sha256: str
+
+    def read_bytes(self) -> bytes:
+        with open(self.path, "rb") as f:
+            return f.read()
+
+
+def _copy(source, target, max_bytes: int) -> tuple[int, str]:
+    """Copy at most ``max_bytes + 1`` bytes (one more tells that the file is too large)."""
+    digest, size = hashlib.sha256(), 0
+    source.seek(0)
+    while size <= max_bytes:
+        chunk = source.read(min(COPY_CHUNK_BYTES, max_bytes + 1 - size))
+        if not chunk:
+            break
+        digest.update(chunk)
+        target.write(chunk)
+        size += len(chunk)
+    target.flush()
+    return size, digest.hexdigest()
+
+
+@contextlib.asynccontextmanager
+async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
+    """The Starlette ``UploadFile`` as a :class:`StagedUpload`, removed on the way out."""
+    fd, path = tempfile.mkstemp(prefix="damper-upload-")
+    try:
+        with os.fdopen(fd, "wb") as target:
+            size, digest = await run_in_threadpool(_copy, upload.file, target, max_bytes)
+        yield StagedUpload(path, size, digest)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(path)
+
+
+def read_limits(settings) -> ReadLimits:
+    return ReadLimits(max_file_columns=settings.max_file_columns, max_dyno_rows=settings.max_dyno_rows,
+                      max_sheet_rows=settings.max_sheet_rows,
+                      max_xlsx_uncompressed_bytes=settings.max_xlsx_uncompressed_bytes)
+
+
+def make_pool(settings) -> BoundedPool:
+    return BoundedPool(settings.parse_workers, settings.parse_queue_max, settings.parse_timeout_s,
+                       settings.parse_memory_bytes, preload=READER_MODULES)
+
+
+def run_reader(pool: BoundedPool, function, *args):
+    """``function(*args)`` in a reader process, its bounds as the service's errors (module docstring)."""
+    try:
+        return pool.run(function, *args)
+    except ReadLimitExceeded as exc:
+        error = PayloadTooLarge if exc.kind == "size" else LimitExceeded
+        extra = {"line": exc.line} if exc.line is not None else {}
+        raise error(str(exc), limit=exc.limit, **extra) from None
+    except BudgetExceeded as exc:
+        error = PayloadTooLarge if exc.limit == "PARSE_MEMORY_BYTES" else LimitExceeded
+        raise error(str(exc), limit=exc.limit) from None
+    except PoolBusy as exc:
+        raise ReadersBusy(str(exc), limit="PARSE_QUEUE_MAX", retry_after_s=exc.retry_after_s) from None
+
+
+def busy_response(exc: ReadersBusy, path: str):
+    """The 503 problem response of a full waiting line, with ``Retry-After`` [s]."""
+    from app.errors import problem_of, problem_response
+
+    body, _ = problem_of(exc, path)
+    return problem_response(body, {"Retry-After": str(exc.extra["retry_after_s"])})
+
+
+# --- reader tasks: these run in a reader process -------------------------------------------------
+
+
+def dyno_summary(path: str, filename: str, hints: dict, limits: ReadLimits) -> dict:
+    """Parse and characterise a dyno file; what ``upload_dyno_file`` stores beside its bytes."""
+    from app.dyno.pipeline import read
+    from app.physics.tables import json_ready
+
+    with open(path, "rb") as f:
+        content = f.read()
+    log, characterisation = read(content, filename, hints, limits)
+    return {
+        "kind": log.kind,
+        "samples": log.samples,
+        "detected": json_ready(log.detected),
+        "metadata": log.metadata,
+        "characterisation": characterisation.to_dict() if characterisation else None,
+    }
+
+
+def setup_sheet_dampers(path: str, filename: str, database_url: str, team_id: str,
+                        limits: ReadLimits) -> tuple[dict[str, dict], int]:
+    """Read and validate a setup sheet against the team's dampers as they are now (read through
+    this process's own session); (every damper the sheet names, as pinned for the job; setups)."""
+    from app.sheets import read_setup_sheet
+    from app.sheets_service import team_resolver
+    from app.storage.db import session_scope
+
+    with open(path, "rb") as f:
+        content = f.read()
+    used: dict[str, dict] = {}
+    with session_scope(database_url, write=False) as session:
+        sheet = read_setup_sheet(content, filename, team_resolver(session, team_id, used), limits=limits)
+    return used, len(sheet.rows)
