@@ -1,7 +1,5 @@
 from __future__ import annotations
 
-import threading
-
 from typing import Annotated
 
 from fastapi import APIRouter, Path, Request, status
@@ -12,18 +10,18 @@ from app.physics.parameters import AdjusterSettings, Effects
 from app.physics.paths import apply_overrides
 
 from ..deps import SettingsDep, TeamDep, WriterDep
-from ..errors import NotFound
+from ..errors import Conflict, NotFound
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SweepCreate
 from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too
 from ..storage import repo
 from ..submissions import prepare_sweep
+from ..version import MODEL_VERSION
 from .formats import FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
 from .jobs import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
-_solve_lock = threading.Lock()
 
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
@@ -55,19 +53,29 @@ def get_sweep_run_result(job_id: str,
                          index: Annotated[int, Path(description="Index of the configuration in the sweep [-], from 0.")],
                          team: TeamDep, settings: SettingsDep, request: Request,
                          format: FormatQuery = None):
+    # A plain function: FastAPI runs it in its thread pool; the solve runs on that thread alone
+    # (parallel=False: safe beside other requests' solves, no lock) and releases the GIL, so a
+    # long re-solve holds neither the event loop nor the other requests.
     with finished_job(settings, team, job_id, "sweep") as (session, job):
         run = repo.sweep_run(session, job.id, index)
         if run is None:
             raise NotFound(f"sweep {job_id} has no configuration {index}")
-        inputs, overrides = job.request, run.overrides
-    # The arrays of one configuration are solved again from its stored inputs: the solve is
-    # deterministic, so this equals what the worker computed, at a fraction of the storage.
+        inputs, overrides, made_by = job.request, run.overrides, job.model_version
+    # The arrays are not stored: they are solved again from the stored inputs, which gives the
+    # worker's bits only with the model that made the sweep (a configuration's solve depends on
+    # neither the thread count nor its batch). Another model's arrays would not be this run's.
+    if made_by != MODEL_VERSION:
+        raise Conflict(
+            f"sweep {job_id} was made by model version {made_by!r} and this service runs {MODEL_VERSION!r}: "
+            f"its per-step arrays are not stored and only the model that made them can solve them again; "
+            f"its summary rows stay at /v1/sweeps/{job_id}/result",
+            job_model_version=made_by, model_version=MODEL_VERSION,
+        )
     damper, adjusters, effects = apply_overrides(
         inputs["damper"], AdjusterSettings(**inputs["settings"]), Effects(**inputs["effects"]), overrides
     )
-    with _solve_lock:  # the compiled solver's default thread pool must not be entered twice at once
-        result = simulate(damper, adjusters, SineMotion(**inputs["motion"]), effects,
-                          SolverOptions(**inputs["solver"]))
+    result = simulate(damper, adjusters, SineMotion(**inputs["motion"]), effects, SolverOptions(**inputs["solver"]),
+                      parallel=False)
     if wants_csv(request, format):
         return arrays_csv(result.arrays, result.summary)
     return json_response({"job_id": job_id, "index": index, "overrides": overrides, "summary": result.summary,
