@@ -4,7 +4,8 @@ job, which then read its state from the database as before.
 
 Best effort on purpose: the database stays the only source of truth, and a long poll still
 re-reads on its own schedule (5 ms growing to 250 ms), so a message lost while Redis restarts
-only costs latency. Without it a job that ends after a second of polling was seen up to 250 ms
+only costs latency; the listener itself outlives any outage (it subscribes again once Redis
+answers). Without it a job that ends after a second of polling was seen up to 250 ms
 late: the sweep benchmark's times came in steps of a quarter second.
 """
 
@@ -23,6 +24,7 @@ from .config import Settings
 
 log = logging.getLogger(__name__)
 RECONNECT_S = 1.0
+HEALTH_CHECK_S = 5.0
 
 
 def channel(settings: Settings) -> str:
@@ -77,19 +79,33 @@ class JobEvents:
             event.set()
 
     async def _listen(self) -> None:
+        lost = False
         while True:
+            # The health check pings an idle subscription, so a connection that died without a
+            # word (a Redis host gone, not restarted) is found within it instead of never.
             client = aioredis.Redis.from_url(self.settings.redis_url,
-                                             socket_connect_timeout=self.settings.redis_timeout_s)
+                                             socket_connect_timeout=self.settings.redis_timeout_s,
+                                             socket_keepalive=True, health_check_interval=HEALTH_CHECK_S)
             try:
                 async with client.pubsub(ignore_subscribe_messages=True) as pubsub:
                     await pubsub.subscribe(channel(self.settings))
+                    if lost:
+                        log.info("job events: listening again")
+                        lost = False
                     while True:
                         message = await pubsub.get_message(timeout=1.0)
                         if message is not None:
                             data = message["data"]
                             self._wake(data.decode() if isinstance(data, bytes) else str(data))
             except (RedisError, OSError) as exc:
-                log.warning("job events: lost Redis (%s); listening again in %.0f s", exc, RECONNECT_S)
+                if not lost:
+                    log.warning("job events: lost Redis (%s); listening again every %.0f s", exc, RECONNECT_S)
+                lost = True
+            except asyncio.CancelledError:
+                raise
+            except Exception:  # the listener lives as long as the process: anything else, log and go on
+                log.exception("job events: listener failed; listening again in %.0f s", RECONNECT_S)
             finally:
-                await client.aclose()
+                with contextlib.suppress(RedisError, OSError):
+                    await client.aclose()
             await asyncio.sleep(RECONNECT_S)

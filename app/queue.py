@@ -18,8 +18,12 @@ from collections.abc import Sequence
 from functools import lru_cache
 
 from redis import Redis
+from redis.backoff import ExponentialWithJitterBackoff
+from redis.exceptions import ConnectionError as RedisConnectionError
 from redis.exceptions import RedisError
-from rq import Queue, Worker
+from redis.exceptions import TimeoutError as RedisTimeoutError
+from redis.retry import Retry
+from rq import Queue
 from rq.serializers import JSONSerializer
 
 from .config import Settings
@@ -27,9 +31,27 @@ from .errors import ServiceUnavailable
 from .jobs import RUN_TASK, RUN_TASKS, lone_job_id
 
 
+RETRY_BASE_S, RETRY_CAP_S, RETRIES = 0.05, 0.5, 4
+"""redis-py's own retry of a command whose connection failed: waits of up to 0.1, 0.2, 0.4 and
+0.5 s (with jitter), so a blip (a Redis restart of about a second, a dropped connection) costs
+one slower call instead of an error, while a longer outage still answers 503 in a couple of
+seconds. Longer outages are the worker's own reconnect loop's business (`worker.__main__`)."""
+
+
+def new_redis_connection(url: str, timeout_s: float) -> Redis:
+    """A client with its own pool (RQ's worker raises its pool's socket timeout to cover a
+    blocking dequeue, which must not reach the calls that have to fail fast)."""
+    return Redis.from_url(
+        url, socket_connect_timeout=timeout_s, socket_timeout=timeout_s, socket_keepalive=True,
+        retry=Retry(ExponentialWithJitterBackoff(base=RETRY_BASE_S, cap=RETRY_CAP_S), RETRIES),
+        retry_on_error=[RedisConnectionError, RedisTimeoutError],
+    )
+
+
 @lru_cache(maxsize=4)
 def redis_connection(url: str, timeout_s: float) -> Redis:
-    return Redis.from_url(url, socket_connect_timeout=timeout_s, socket_timeout=timeout_s)
+    """The process's shared client (every call fails within about timeout_s x RETRIES + 2 s)."""
+    return new_redis_connection(url, timeout_s)
 
 
 def queue(settings: Settings) -> Queue:
@@ -61,10 +83,23 @@ def enqueue_bundles(settings: Settings, bundles: Sequence[Sequence[str]], attemp
     """Put the bundles on the queue, all in one transaction; raises ServiceUnavailable when Redis
     cannot be reached. A bundle's RQ timeout covers all its tasks; each task keeps its own
     JOB_TIMEOUT_S inside it (`worker.jobs.run_tasks`)."""
+    _enqueue(settings, [(bundle, attempt) for bundle in bundles])
+
+
+def enqueue_attempts(settings: Settings, tasks: Sequence[tuple[str, int]], marker: str | None = None) -> None:
+    """Put each (task id, attempt) on the queue alone, all in one transaction (one round trip
+    however many: the reaper's rebuild of a backlog after a Redis restart); `marker`, a key set
+    in the same transaction, so it exists only if the tasks were queued."""
+    _enqueue(settings, [([tid], attempt) for tid, attempt in tasks], marker)
+
+
+def _enqueue(settings: Settings, bundles: Sequence[tuple[Sequence[str], int]], marker: str | None = None) -> None:
+    if not bundles and marker is None:
+        return
     try:
         q = queue(settings)
         with q.connection.pipeline() as pipe:
-            for bundle in bundles:
+            for bundle, attempt in bundles:
                 lone = len(bundle) == 1
                 q.enqueue_call(
                     RUN_TASK if lone else RUN_TASKS,
@@ -76,6 +111,8 @@ def enqueue_bundles(settings: Settings, bundles: Sequence[Sequence[str]], attemp
                     failure_ttl=86_400,
                     pipeline=pipe,
                 )
+            if marker is not None:  # last: RQ's enqueue may WATCH, which must come before any command
+                pipe.set(marker, "1")
             pipe.execute()
     except RedisError as exc:
         raise ServiceUnavailable(f"the job queue (Redis) cannot be reached: {exc}") from exc
@@ -86,6 +123,49 @@ def enqueue_tasks(settings: Settings, task_ids: Sequence[str], attempt: int = 1)
     enqueue_bundles(settings, [[tid] for tid in task_ids], attempt)
 
 
+# Worker presence. RQ's own registration (a set of names, a hash per worker) is written once at a
+# worker's start, so a Redis restart erased it for good and /v1/ready answered 503 while workers
+# ran. Instead each worker refreshes a key of its own every TASK_HEARTBEAT_INTERVAL_S from a
+# thread of its own (`worker.__main__.Presence`), with a TTL of TASK_HEARTBEAT_TIMEOUT_S: a
+# restart erases it for one refresh at most, and a killed worker stops counting after the same
+# silence that makes its task count as lost.
+
+
+def _presence_set(settings: Settings) -> str:
+    return f"damper:workers:{settings.queue_name}"
+
+
+def presence_key(settings: Settings, worker_name: str) -> str:
+    return f"damper:worker:{settings.queue_name}:{worker_name}"
+
+
+def announce_worker(settings: Settings, worker_name: str) -> None:
+    """Mark the worker alive for the next TASK_HEARTBEAT_TIMEOUT_S."""
+    with redis_connection(settings.redis_url, settings.redis_timeout_s).pipeline() as pipe:
+        pipe.set(presence_key(settings, worker_name), "1", px=max(1, round(settings.task_heartbeat_timeout_s * 1000)))
+        pipe.sadd(_presence_set(settings), worker_name)
+        pipe.execute()
+
+
+def withdraw_worker(settings: Settings, worker_name: str) -> None:
+    """The worker stopped: it no longer counts (a killed one stops counting when its key expires)."""
+    with redis_connection(settings.redis_url, settings.redis_timeout_s).pipeline() as pipe:
+        pipe.delete(presence_key(settings, worker_name))
+        pipe.srem(_presence_set(settings), worker_name)
+        pipe.execute()
+
+
 def live_workers(settings: Settings) -> int:
-    q = queue(settings)
-    return len(Worker.all(connection=q.connection, queue=q))
+    """Workers whose presence key is alive (names whose key expired are dropped from the set)."""
+    connection = redis_connection(settings.redis_url, settings.redis_timeout_s)
+    names = sorted(connection.smembers(_presence_set(settings)))
+    if not names:
+        return 0
+    with connection.pipeline(transaction=False) as pipe:
+        for name in names:
+            pipe.exists(presence_key(settings, name.decode()))
+        alive = pipe.execute()
+    gone = [name for name, here in zip(names, alive, strict=True) if not here]
+    if gone:
+        connection.srem(_presence_set(settings), *gone)
+    return len(names) - len(gone)

@@ -6,10 +6,18 @@ task) are put on the queue again. Safe to run from the API and every worker at o
 change is a conditional update. A pass that finds nothing only reads: it takes the write lock
 only when a task is lost, and it checks the queued tasks against Redis when the marker key says
 Redis lost its data, else every FORGOTTEN_CHECK_EVERY passes (with a backlog of thousands of
-tasks that check is the pass's main cost)."""
+tasks that check is the pass's main cost).
+
+After a restart the queue is rebuilt from the database at the first pass that reaches Redis:
+every queued task, however new (the age cut-off of the periodic check, which spares tasks the
+API is still queueing, would leave a fresh backlog waiting TASK_HEARTBEAT_TIMEOUT_S; a task
+queued twice is run once, since the second run finds it claimed). One reaper rebuilds (a lock
+key), and the marker is written in the same transaction as the rebuilt queue, so a pass cut
+off half-way leaves the marker absent and the next pass does it again."""
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import threading
 from datetime import timedelta
@@ -22,6 +30,7 @@ from sqlalchemy.exc import SQLAlchemyError
 
 from . import queue
 from .config import Settings
+from .errors import ServiceUnavailable
 from .jobs import lone_job_id
 from .storage import repo
 from .storage.db import session_scope
@@ -30,9 +39,20 @@ from .storage.models import Task, utc_now
 log = logging.getLogger(__name__)
 
 
-REDIS_MARKER = "damper:reaper-marker"
-"""A key the reapers keep in Redis: gone means Redis lost its data, and every queued task must be
-checked against it at once; while it is there, the check runs every FORGOTTEN_CHECK_EVERY passes."""
+def redis_marker(settings: Settings) -> str:
+    """A key the reapers of a queue keep in Redis: gone means Redis lost its data, and every queued
+    task must be checked against it at once; while it is there, the check runs every
+    FORGOTTEN_CHECK_EVERY passes."""
+    return f"damper:reaper-marker:{settings.queue_name}"
+
+
+def rebuild_lock(settings: Settings) -> str:
+    """Held by the one reaper that rebuilds the queue after Redis lost its data."""
+    return f"damper:reaper-rebuild:{settings.queue_name}"
+
+
+REBUILD_LOCK_S = 60
+"""How long a rebuild may take before another reaper may start one (its reaper died)."""
 FORGOTTEN_CHECK_EVERY = 6
 
 
@@ -46,13 +66,25 @@ def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
         with session_scope(settings.database_url) as session:
             requeue = repo.reap_lost_tasks(session, silence, settings.task_max_attempts)
     connection = queue.queue(settings).connection
-    redis_lost_data = connection.set(REDIS_MARKER, "1", nx=True)
-    orphans = _forgotten_by_redis(settings) if check_forgotten or redis_lost_data else []
-    if orphans:
-        with session_scope(settings.database_url) as session:
-            repo.carried_by(session, [(tid, lone_job_id(tid, attempt)) for tid, attempt in orphans])
-    for tid, attempt in requeue + orphans:
-        queue.enqueue_tasks(settings, [tid], attempt=attempt)
+    rebuild = not connection.exists(redis_marker(settings)) and bool(
+        connection.set(rebuild_lock(settings), "1", nx=True, ex=REBUILD_LOCK_S))
+    try:
+        if rebuild:
+            orphans = _forgotten_by_redis(settings, min_age=timedelta(0))
+        elif check_forgotten:
+            orphans = _forgotten_by_redis(settings)
+        else:
+            orphans = []
+        if orphans:
+            with session_scope(settings.database_url) as session:
+                repo.carried_by(session, [(tid, lone_job_id(tid, attempt)) for tid, attempt in orphans])
+        queue.enqueue_attempts(settings, requeue + orphans, marker=redis_marker(settings) if rebuild else None)
+    finally:
+        if rebuild:  # done or failed: the next pass (this reaper's or another's) may rebuild again
+            with contextlib.suppress(RedisError):
+                connection.delete(rebuild_lock(settings))
+    if rebuild and orphans:
+        log.warning("Redis had lost its data: %d queued task(s) put on the queue again", len(orphans))
     return len(requeue) + len(orphans)
 
 
@@ -60,12 +92,15 @@ WAITING = frozenset({b"queued", b"deferred", b"scheduled", b"created"})
 """RQ job states in which the job will still be run."""
 
 
-def _forgotten_by_redis(settings: Settings) -> list[tuple[str, int]]:
+def _forgotten_by_redis(settings: Settings, min_age: timedelta | None = None) -> list[tuple[str, int]]:
     """Queued tasks, not taken by any worker, whose RQ job will never run them: (task id, attempt).
     That is an RQ job Redis no longer has (Redis restarted), one that ended without claiming the
     task, or one a worker started and died on before its claim reached the database (RQ still
-    says "started", but the worker's key is gone: RQ lets it expire WORKER_TTL after the last beat)."""
-    cutoff = utc_now() - timedelta(seconds=settings.task_heartbeat_timeout_s)
+    says "started", but the worker's key is gone: RQ lets it expire WORKER_TTL after the last beat).
+    Only tasks of jobs older than min_age (default TASK_HEARTBEAT_TIMEOUT_S) are looked at."""
+    if min_age is None:
+        min_age = timedelta(seconds=settings.task_heartbeat_timeout_s)
+    cutoff = utc_now() - min_age
     with session_scope(settings.database_url, write=False) as session:
         queued = session.execute(
             select(Task.id, Task.attempts, Task.queue_job).join(repo.Job, repo.Job.id == Task.job_id)
@@ -105,8 +140,10 @@ class Reaper(threading.Thread):
             passes += 1
             try:
                 reap_once(self.settings, check_forgotten=passes % FORGOTTEN_CHECK_EVERY == 0)
-            except (RedisError, SQLAlchemyError) as exc:
+            except (RedisError, SQLAlchemyError, ServiceUnavailable) as exc:
                 log.warning("reaper pass skipped: %s", exc)
+            except Exception:  # a bug in a pass must not end the recovery of every later one
+                log.exception("reaper pass failed")
 
     def stop(self) -> None:
         self.stopping.set()

@@ -4,13 +4,12 @@ restarted. The database is the source of truth, so nothing stored is lost or hal
 from __future__ import annotations
 
 import shutil
-import subprocess
 import time
 
 import httpx
 import pytest
 
-from .live import free_port, make_stack, wait_for
+from .live import RedisServer, make_stack, wait_for
 
 PRESET = "cane-creek-double-barrel"
 # One task of 15,625 configurations x 2000 steps with inertia: seconds of work on a worker.
@@ -158,41 +157,6 @@ def test_a_run_forcing_too_many_integrator_steps_is_refused_at_submission(stack)
         answer = client.post("/v1/vehicle-simulations", json=body)
     assert answer.status_code == 422
     assert answer.json()["field"] == "options.max_step_s" and "at most 2000000" in answer.json()["detail"]
-
-
-class RedisServer:
-    """A private redis-server this test may stop and start."""
-
-    def __init__(self, tmp_path) -> None:
-        self.port = free_port()
-        self.tmp_path = tmp_path
-        self.process: subprocess.Popen | None = None
-
-    @property
-    def url(self) -> str:
-        return f"redis://127.0.0.1:{self.port}/0"
-
-    def start(self) -> None:
-        self.process = subprocess.Popen(
-            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
-             "--dir", str(self.tmp_path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        import redis
-
-        wait_for(lambda: _pings(redis.Redis(port=self.port, socket_connect_timeout=0.2)), 20, "redis-server")
-
-    def stop(self) -> None:
-        if self.process and self.process.poll() is None:
-            self.process.kill()
-            self.process.wait(10)
-
-
-def _pings(client) -> bool:
-    import redis
-
-    try:
-        return bool(client.ping())
-    except redis.RedisError:
-        return False
 
 
 @pytest.fixture
