@@ -9,17 +9,21 @@ from ..schemas.jobs import JobOut, SimulationCreate
 from ..schemas.results import SimulationResultOut, csv_too
 from ..storage import repo
 from ..submissions import needs_database, prepare_simulation
+from ..submit import SubmitRoute, reads_its_own_body
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
 
-router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
+router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=SubmitRoute)
 
 
 @router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation", responses=problem_responses(400, 401, 404, 413, 422, 503),
              summary="Queue a solve of one damper over one motion", response_model=JobOut)
+@reads_its_own_body
 async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep,
                             writer: WriterDep):
+    # Called by app.submit.submit_simulation (for the fast path and this route alike) with the key
+    # and the body it read; a comment, not a docstring, which would become the OpenAPI description.
     if needs_database(body.damper):
         job = await run_in_threadpool(prepare_simulation, settings, team, body)
     else:  # a preset or inline damper: a fraction of a millisecond, cheaper than a thread hop

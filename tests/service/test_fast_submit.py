@@ -1,6 +1,7 @@
 """POST /v1/simulations answered by app.fast_submit beside FastAPI: the same answers as the route
-gives (same status, headers and body), the route left to answer everything else, and nothing
-stored twice or left stored when the queue refuses. In-process apps (httpx's ASGI transport) on
+gives (same status, headers and body) for good and bad submits alike, both through the one
+`app.submit.submit_simulation`; bodies beyond the limit left to `app.limits`; nothing stored
+twice or left stored when the queue refuses. In-process apps (httpx's ASGI transport) on
 a SQLite file and the test Redis; no worker is needed to accept a job."""
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ import logging
 import uuid
 
 import httpx
+import orjson
 import pytest
 from sqlalchemy import func, select
 
@@ -54,11 +56,13 @@ def _app(database_url: str, fast: bool, redis_url: str = REDIS_URL):
     return create_app(settings, run_reaper=False)
 
 
-async def _post(app, key: str, body, content_type: str = "application/json") -> httpx.Response:
+async def _post(app, key: str, body, content_type: str | None = "application/json",
+                authorization: str | None = "") -> httpx.Response:
     content = body if isinstance(body, bytes) else httpx.Request("POST", "/", json=body).content
+    headers = {"Authorization": f"Bearer {key}" if authorization == "" else authorization, "Content-Type": content_type}
     async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://test") as client:
         return await client.post("/v1/simulations", content=content,
-                                 headers={"Authorization": f"Bearer {key}", "Content-Type": content_type})
+                                 headers={k: v for k, v in headers.items() if v is not None})
 
 
 def _jobs(database_url: str) -> int:
@@ -75,10 +79,10 @@ def _stable(response: httpx.Response) -> tuple:
 
 async def test_a_plain_submit_is_answered_beside_fastapi_as_the_route_answers_it(database_url, key):
     fast, route = _app(database_url, True), _app(database_url, False)
-    first = await _post(fast, key, SIMULATION)  # an unchecked key goes to the route, which caches it
-    assert fast.state.fast_submits == 0 and first.status_code == 202
+    first = await _post(fast, key, SIMULATION)  # an unchecked key is looked up once, then cached
+    assert fast.state.fast_submits == 1 and first.status_code == 202
     answers = [await _post(fast, key, SIMULATION), await _post(route, key, SIMULATION)]
-    assert fast.state.fast_submits == 1 and route.state.fast_submits == 0
+    assert fast.state.fast_submits == 2 and route.state.fast_submits == 0
     assert _stable(answers[0]) == _stable(answers[1])
     for answer in answers:
         job = answer.json()
@@ -97,24 +101,52 @@ async def test_a_plain_submit_is_answered_beside_fastapi_as_the_route_answers_it
     (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": ', "application/json", 422),
     (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": NaN, '
      b'"frequency_hz": 2.0, "steps_per_cycle": 64}}', "application/json", 422),
+    (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": 0.01, '
+     b'"frequency_hz": 2.0, "steps_per_cycle": 123456789012345678901234567890}}', "application/json", 422),
+    (b"\xff\xfe{}", "application/json", 422),
+    (b"", "application/json", 422),
     (SIMULATION, "text/plain", 422),
+    (SIMULATION, None, 422),
+    ({**SIMULATION, "damper": {"preset": "cane-creek-double-barrel", "id": "x"}}, "application/json", 422),
 ])
-async def test_everything_else_is_answered_by_the_route(database_url, key, body, content_type, status):
+async def test_a_refused_submit_gets_the_same_answer_from_both_paths(database_url, key, body, content_type, status):
+    """Guards against the fast path and the route each reading the key and the body their own way:
+    both now call app.submit.submit_simulation, and the fast path answers the refusals itself."""
     fast, route = _app(database_url, True), _app(database_url, False)
     await _post(fast, key, SIMULATION)  # caches the key
     answers = [await _post(fast, key, body, content_type), await _post(route, key, body, content_type)]
-    assert fast.state.fast_submits == 0
+    assert fast.state.fast_submits == 2
     assert _stable(answers[0]) == _stable(answers[1])
     assert answers[0].status_code == status, answers[0].text
+    assert answers[0].headers["content-type"] == "application/problem+json"
+    if status == 422 and answers[0].json()["type"].endswith("/validation-error"):
+        assert all(error["loc"][0] == "body" for error in answers[0].json()["errors"])
+    assert _jobs(database_url) == 1
     fast.state.job_writer.stop()
     route.state.job_writer.stop()
 
 
-async def test_an_unknown_key_is_refused_by_the_route(database_url, key):
-    fast = _app(database_url, True)
-    answer = await _post(fast, "dk_not-a-key", SIMULATION)
-    assert answer.status_code == 401 and answer.headers["www-authenticate"] == "Bearer"
-    assert fast.state.fast_submits == 0 and _jobs(database_url) == 0
+@pytest.mark.parametrize("authorization", ["Bearer dk_not-a-key", "Basic dk_not-a-key", "Bearer", None])
+async def test_a_missing_or_unknown_key_is_refused_alike_by_both_paths(database_url, key, authorization):
+    fast, route = _app(database_url, True), _app(database_url, False)
+    answers = [await _post(app, key, SIMULATION, authorization=authorization) for app in (fast, route)]
+    assert _stable(answers[0]) == _stable(answers[1])
+    for answer in answers:
+        assert answer.status_code == 401 and answer.headers["www-authenticate"] == "Bearer"
+    assert fast.state.fast_submits == 1 and _jobs(database_url) == 0
+    fast.state.job_writer.stop()
+    route.state.job_writer.stop()
+
+
+async def test_a_body_beyond_the_limit_is_left_to_the_limit_and_answered_alike(database_url, key):
+    fast, route = _app(database_url, True), _app(database_url, False)
+    big = orjson.dumps({**SIMULATION, "overrides": {"name": "x" * 11_000_000}})
+    answers = [await _post(app, key, big) for app in (fast, route)]
+    assert fast.state.fast_submits == 0
+    assert [a.status_code for a in answers] == [413, 413]
+    assert _stable(answers[0]) == _stable(answers[1]) and _jobs(database_url) == 0
+    fast.state.job_writer.stop()
+    route.state.job_writer.stop()
 
 
 async def test_a_queue_that_refuses_is_a_503_and_nothing_stays_stored(database_url, key):

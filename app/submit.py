@@ -1,0 +1,109 @@
+"""One submit of POST /v1/simulations, from what arrived to the answer: the bearer key, the JSON
+body and the prepared job. The fast path beside FastAPI (`app.fast_submit`) and the route
+(`app.api.simulations`, whose FastAPI parameters are the OpenAPI contract) both call
+:func:`submit_simulation`, so their answers cannot drift apart. Errors leave as the exceptions of
+the problem table (`app.errors`): Unauthorized, FastAPI's RequestValidationError with its
+``body.*`` field paths, the physics' and the limits' own. The body size limit stays with
+`app.limits.BodySizeLimit`, the one place that answers 413."""
+
+from __future__ import annotations
+
+import email.message
+import json
+
+import orjson
+from fastapi import Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.routing import APIRoute
+from fastapi.security.utils import get_authorization_scheme_param
+from pydantic import ValidationError
+from starlette.responses import Response
+
+from .deps import key_lookup
+from .errors import Unauthorized
+from .schemas.jobs import SimulationCreate
+from .storage.repo import hash_key
+
+
+async def team_of(state, authorization: str | None) -> str:
+    """The team of a ``Bearer KEY`` header (a key this process checked within API_KEY_CACHE_S is
+    not looked up again); Unauthorized for a missing, malformed or unknown key."""
+    scheme, key = get_authorization_scheme_param(authorization)
+    if not authorization or scheme.lower() != "bearer" or not key:
+        raise Unauthorized("send the team's API key as 'Authorization: Bearer KEY'")
+    settings = state.settings
+    team_id = await state.key_cache.team_of(hash_key(key), settings.api_key_cache_s, key_lookup(settings, key))
+    if team_id is None:
+        raise Unauthorized("unknown or revoked API key")
+    return team_id
+
+
+def parse_simulation(content_type: str | None, body: bytes) -> SimulationCreate:
+    """The body as a SimulationCreate, read as FastAPI reads a JSON body parameter: JSON only under
+    a JSON content type (anything else is validated as the bytes it is, and refused), field paths
+    under ``body``. orjson first for speed; what it refuses and the stdlib reads (NaN, integers
+    beyond 64 bits) is read as FastAPI would, for the model to refuse or take."""
+    if not body:
+        raise RequestValidationError([{"type": "missing", "loc": ("body",), "msg": "Field required", "input": None}])
+    data: object = body
+    if _is_json(content_type):
+        try:
+            data = orjson.loads(body)
+        except orjson.JSONDecodeError:
+            try:
+                data = json.loads(body)
+            except json.JSONDecodeError as exc:
+                raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.pos),
+                                               "msg": "JSON decode error", "input": {},
+                                               "ctx": {"error": exc.msg}}]) from None
+            except UnicodeDecodeError as exc:
+                raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.start),
+                                               "msg": "JSON decode error", "input": {},
+                                               "ctx": {"error": "the body is not UTF-8"}}]) from None
+    try:
+        return SimulationCreate.model_validate(data)
+    except ValidationError as exc:
+        raise RequestValidationError([{**e, "loc": ("body", *e["loc"])} for e in exc.errors(include_url=False)]) \
+            from None
+
+
+def _is_json(content_type: str | None) -> bool:
+    if not content_type:
+        return False
+    message = email.message.Message()
+    message["content-type"] = content_type
+    subtype = message.get_content_subtype()
+    return message.get_content_maintype() == "application" and (subtype == "json" or subtype.endswith("+json"))
+
+
+async def submit_simulation(state, authorization: str | None, content_type: str | None, body: bytes) -> Response:
+    """Bytes and key -> the job prepared, stored and queued, and its 202 (the route's own endpoint,
+    `app.api.simulations.create_simulation`, with what was read here); or the exception of the
+    problem that refuses it."""
+    from .api.simulations import create_simulation  # the route module imports this one
+
+    team_id = await team_of(state, authorization)
+    request = parse_simulation(content_type, body)
+    return await create_simulation(request, team_id, state.settings, state.job_writer)
+
+
+def reads_its_own_body(endpoint):
+    """Mark an endpoint whose request :class:`SubmitRoute` reads with :func:`submit_simulation`."""
+    endpoint.reads_its_own_body = True
+    return endpoint
+
+
+class SubmitRoute(APIRoute):
+    """The route of POST /v1/simulations answers through :func:`submit_simulation`, as the fast
+    path does; the endpoint's FastAPI parameters then only document the contract (OpenAPI) and
+    are filled in by it. Other endpoints of the router are routed as usual."""
+
+    def get_route_handler(self):
+        if not getattr(self.endpoint, "reads_its_own_body", False):
+            return super().get_route_handler()
+
+        async def handler(request: Request) -> Response:
+            return await submit_simulation(request.app.state, request.headers.get("authorization"),
+                                           request.headers.get("content-type"), await request.body())
+
+        return handler
