@@ -4,9 +4,9 @@ complete and visible, or absent. Redis only carried the id."""
 
 from __future__ import annotations
 
-import ctypes
 import logging
 import threading
+import time
 from collections.abc import Sequence
 
 from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
@@ -28,19 +28,44 @@ class _Discard(Exception):
 
 
 class TaskWithdrawn(BaseException):
-    """Raised in the worker's main thread when its task was canceled or reaped while it ran, so
-    the computation stops instead of finishing for nobody. A BaseException, so that no
-    ``except Exception`` in the physics takes it for a failure of its own."""
+    """Raised by a task's monitor, between two chunks of its work, once the task was canceled or
+    reaped while it ran, so the computation stops instead of finishing for nobody. A
+    BaseException, so that no ``except Exception`` in the physics takes it for a failure of its own."""
+
+
+class _TaskLog:
+    """What the start and end lines of a task name (one line each: `run_task`)."""
+
+    def __init__(self, task_id: str) -> None:
+        self.task_id, self.job_id, self.kind = task_id, repo.job_of_task(task_id), "-"
+        self.started = time.monotonic()
+
+    def start(self, kind: str) -> None:
+        self.kind = kind
+        log.info("task start: job %s task %s kind %s", self.job_id, self.task_id, kind)
+
+    def end(self, outcome: str) -> None:
+        log.info("task end: job %s task %s kind %s outcome %s duration %.3f s", self.job_id, self.task_id,
+                 self.kind, outcome, time.monotonic() - self.started)
 
 
 def run_task(task_id: str, waiting: Sequence[str] = ()) -> str:
     """Run one task; returns what happened (``succeeded``, ``failed``, ``skipped``, ``discarded``).
-    ``waiting``: the tasks after it in its bundle, stamped as taken when it is claimed."""
+    ``waiting``: the tasks after it in its bundle, stamped as taken when it is claimed. Logs the
+    task's start (once claimed) and its end with outcome and duration."""
+    record = _TaskLog(task_id)
+    outcome = "failed"  # what the end line says should the task raise
     try:
-        return _run_task(task_id, waiting)
+        outcome = _run_task(task_id, waiting, record)
     except TaskWithdrawn:
         log.info("task %s was canceled or reaped while it ran; stopped", task_id)
-        return "discarded"
+        outcome = "discarded"
+    except JobTimeoutException:  # a bundle's own timer fired outside the computation
+        outcome = "timed out"
+        raise
+    finally:
+        record.end(outcome)
+    return outcome
 
 
 def run_tasks(task_ids: list[str]) -> list[str]:
@@ -65,7 +90,7 @@ def run_tasks(task_ids: list[str]) -> list[str]:
     return outcomes
 
 
-def _run_task(task_id: str, waiting: Sequence[str]) -> str:
+def _run_task(task_id: str, waiting: Sequence[str], record: _TaskLog) -> str:
     settings = get_settings()
     with session_scope(settings.database_url) as session:
         task = repo.claim_task(session, task_id)
@@ -75,13 +100,15 @@ def _run_task(task_id: str, waiting: Sequence[str]) -> str:
         if task is None:
             return "skipped"
         kind_name, request, team_id = repo.job_inputs(session, task.job_id)
+    record.start(kind_name)
     start = task.start
-    run = TaskRun(settings, task.job_id, team_id, task.start, task.stop)
-    with _Heartbeat(settings, task_id):
+    with _Heartbeat(settings, task_id) as heartbeat:
+        run = TaskRun(settings, task.job_id, team_id, task.start, task.stop, monitor=heartbeat.monitor)
         try:
             kind = kind_of(kind_name)  # an unknown kind fails the job, readably
             inputs = kind.load(request)
             outcome = kind.compute(run, inputs)
+            heartbeat.monitor(1.0)  # a kind whose library takes no monitor yet still stops here
         except JobTimeoutException:
             timed_out = TaskTimedOut(f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
                                      limit="JOB_TIMEOUT_S", value=settings.job_timeout_s)
@@ -127,17 +154,18 @@ def _fail(settings: Settings, task_id: str, error: dict) -> str:
 
 
 class _Heartbeat:
-    """Reports the task alive every TASK_HEARTBEAT_INTERVAL_S while it runs. When a beat finds the
-    task no longer running (canceled, or reaped after missed beats), it raises TaskWithdrawn in
-    the thread that runs the task: Python code stops at its next instruction, compiled code
-    (a numba chunk, a LAPACK call) when it returns."""
+    """Reports the task alive, with the fraction of it done, every TASK_HEARTBEAT_INTERVAL_S while
+    it runs. When a beat finds the task no longer running (canceled, or reaped after missed
+    beats), it sets a flag that :meth:`monitor` raises TaskWithdrawn on, in the task's own thread,
+    at the next pause between chunks of the work: never an asynchronous exception, which could
+    land inside a commit, a lock or a ``finally``."""
 
     def __init__(self, settings: Settings, task_id: str) -> None:
         self.settings, self.task_id = settings, task_id
         self.stopping = threading.Event()
-        self.owner = threading.get_ident()
-        self._armed = True
-        self._arm_lock = threading.Lock()
+        self.withdrawn = threading.Event()
+        self.fraction = 0.0
+        """Of the task done [-], 0 to 1, as its monitor last heard (a float: written atomically)."""
         self.thread = threading.Thread(target=self._run, name=f"heartbeat-{task_id}", daemon=True)
 
     def __enter__(self):
@@ -145,26 +173,23 @@ class _Heartbeat:
         return self
 
     def __exit__(self, *exc_info):
-        with self._arm_lock:  # from here on the task's thread is never interrupted
-            self._armed = False
         self.stopping.set()
         self.thread.join()
+
+    def monitor(self, fraction: float) -> None:
+        """The task's monitor: called between chunks of its work with the fraction done [-]."""
+        self.fraction = min(1.0, max(self.fraction, float(fraction)))
+        if self.withdrawn.is_set():
+            raise TaskWithdrawn
 
     def _run(self) -> None:
         while not self.stopping.wait(self.settings.task_heartbeat_interval_s):
             try:
                 with session_scope(self.settings.database_url) as session:
-                    still_ours = repo.beat(session, self.task_id)
+                    still_ours = repo.beat(session, self.task_id, progress=self.fraction)
             except Exception as exc:  # a missed beat is retried next interval
                 log.warning("heartbeat of %s failed: %s", self.task_id, exc)
                 continue
             if not still_ours:
-                self._withdraw()
+                self.withdrawn.set()
                 return
-
-    def _withdraw(self) -> None:
-        with self._arm_lock:
-            if self._armed:
-                self._armed = False
-                ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(self.owner),
-                                                           ctypes.py_object(TaskWithdrawn))

@@ -230,6 +230,8 @@ _START_JOB = (update(Job).where(Job.id == bindparam("job_id"))
                       started_at=func.coalesce(Job.started_at, bindparam("now"))))
 _JOB_INPUTS = select(Job.kind, Job.request, Job.team_id).where(Job.id == bindparam("job_id"))
 _BEAT = update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING).values(heartbeat_at=bindparam("now"))
+_BEAT_PROGRESS = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
+                  .values(heartbeat_at=bindparam("now"), progress=bindparam("progress")))
 _FINISH_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
                 .values(status=SUCCEEDED, finished_at=bindparam("now"), progress=1.0))
 _COUNT_DONE = (update(Job).where(Job.id == bindparam("job_id")).values(tasks_done=Job.tasks_done + 1)
@@ -282,9 +284,13 @@ def job_inputs(session: Session, job_id: str):
     return session.connection().execute(_JOB_INPUTS, {"job_id": job_id}).one()
 
 
-def beat(session: Session, tid: str) -> bool:
-    """Record that a running task is alive; False when it is no longer ours to run."""
-    return bool(session.connection().execute(_BEAT, {"tid": tid, "now": utc_now()}).rowcount)
+def beat(session: Session, tid: str, progress: float | None = None) -> bool:
+    """Record that a running task is alive, and the fraction of it done [-] (0 to 1) when given;
+    False when it is no longer ours to run."""
+    if progress is None:
+        return bool(session.connection().execute(_BEAT, {"tid": tid, "now": utc_now()}).rowcount)
+    values = {"tid": tid, "now": utc_now(), "progress": min(1.0, max(0.0, progress))}
+    return bool(session.connection().execute(_BEAT_PROGRESS, values).rowcount)
 
 
 def finish_task(session: Session, task: Task | ClaimedTask) -> bool:
