@@ -39,6 +39,16 @@ class Settings(BaseSettings):
     max_sweep_configurations: int = Field(100_000, gt=0, description="Configurations one sweep may have [-].")
     max_sweep_step_solves: int = Field(200_000_000, gt=0, description="Configurations x steps of a sweep [-].")
     sweep_chunk_configurations: int = Field(1_000, gt=0, description="Configurations per worker task [-].")
+    max_vehicle_run_estimate_s: float = Field(
+        300.0, gt=0,
+        description="Estimated integration time one quarter-car run may take on a worker [s] (steps estimated "
+        "from duration, wheel hop and input content, app.vehicle.check_run_size); keep it below JOB_TIMEOUT_S.",
+    )
+    max_job_dyno_samples: int = Field(
+        4_000_000, gt=0,
+        description="Samples of all the dyno files one correlation or calibration reads [-] (each is parsed "
+        "again on the worker).",
+    )
     max_body_bytes: int = Field(10_000_000, gt=0, description="Largest request body [bytes].")
     max_upload_bytes: int = Field(100_000_000, gt=0, description="Largest dyno file upload [bytes].")
     parse_workers: int = Field(

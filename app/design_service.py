@@ -3,7 +3,10 @@ its best candidates); a valving optimisation is one more task. Results are merge
 
 from __future__ import annotations
 
+import math
+
 from app.design.search import grid_size, settings_grid
+from app.design.target import Target
 from app.physics import DamperInputError
 from app.physics.packing import pack
 from app.physics.fitting import bounded_start
@@ -28,14 +31,18 @@ def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJ
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
         bounded_start(data, {p: (b.lower, b.upper) for p, b in body.valving.items()}, "valving")
+        _check_target(body.target)
         chunks: list[tuple[int, int]] = []
         grid = None
         if body.adjusters is not None:
-            grid = settings_grid(data, body.adjusters.turn_step)
-            count = grid_size(grid)
+            # Counted before it is built: a turn_step of 1e-9 is a list of 4e9 turns.
+            count = _grid_count(damper, body.adjusters.turn_step)
             if count > settings.max_sweep_configurations:
                 raise LimitExceeded(f"the adjuster grid has {count} combinations; the limit MAX_SWEEP_CONFIGURATIONS "
-                                    f"is {settings.max_sweep_configurations}", limit="MAX_SWEEP_CONFIGURATIONS")
+                                    f"is {settings.max_sweep_configurations}", limit="MAX_SWEEP_CONFIGURATIONS",
+                                    value=count, field="adjusters.turn_step")
+            grid = settings_grid(data, body.adjusters.turn_step)
+            count = grid_size(grid)
             size = settings.sweep_chunk_configurations * 4  # a design point is 2 steps, not a cycle
             chunks += [(a, min(a + size, count)) for a in range(0, count, size)]
         if body.valving:
@@ -48,3 +55,30 @@ def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJ
         }
         return NewJob(team_id=team_id, kind="design", request=request, model_version=MODEL_VERSION,
                       chunks=chunks, **provenance)
+
+
+MAX_TARGET_FORCE_N = 1e6
+"""Largest target force [N]: far beyond any damper; beyond it the squared errors overflow."""
+MAX_TARGET_WEIGHT = 1e6
+"""Largest weight of a target point [-] (weights are relative: 1e6 already silences every other point)."""
+
+
+def _check_target(target: Target) -> None:
+    for direction in ("compression", "rebound"):
+        for i, point in enumerate(getattr(target, direction)):
+            if abs(point.force_n) > MAX_TARGET_FORCE_N:
+                raise DamperInputError(f"target.{direction}.{i}.force_n", point.force_n,
+                                       f"must be within +-{MAX_TARGET_FORCE_N:g} N")
+            if point.weight > MAX_TARGET_WEIGHT:
+                raise DamperInputError(f"target.{direction}.{i}.weight", point.weight,
+                                       f"must be at most {MAX_TARGET_WEIGHT:g}")
+
+
+def _grid_count(damper, turn_step: float) -> int:
+    """Combinations of :func:`app.design.search.settings_grid` without building it [-]."""
+    count = 1
+    for direction in ("compression", "rebound"):
+        circuit = getattr(damper.valves, direction)
+        count *= circuit.low_speed_adjuster.max_clicks + 1
+        count *= math.floor(circuit.high_speed_adjuster.max_turns / turn_step) + 1
+    return count

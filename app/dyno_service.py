@@ -10,7 +10,7 @@ from app.physics.fitting import bounded_start
 from .config import Settings
 from .core.bounded_pool import BoundedPool
 from .core.uploads import StagedUpload, dyno_summary, read_limits, run_reader
-from .errors import Conflict, NotFound, PayloadTooLarge
+from .errors import Conflict, LimitExceeded, NotFound, PayloadTooLarge
 from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
 from .storage.db import session_scope
@@ -49,9 +49,21 @@ def _dyno_file(session, team_id: str, file_id: str):
     return row
 
 
+def _check_samples(settings: Settings, rows, field: str) -> None:
+    """The worker parses every file of a job again: refuse a job whose files hold more samples in all
+    than MAX_JOB_DYNO_SAMPLES (a calibration may name one large file twenty times)."""
+    total = sum(int(row.summary.get("samples") or 0) for row in rows)
+    if total > settings.max_job_dyno_samples:
+        raise LimitExceeded(
+            f"the job's dyno files hold {total} samples in all; the limit MAX_JOB_DYNO_SAMPLES is "
+            f"{settings.max_job_dyno_samples}", limit="MAX_JOB_DYNO_SAMPLES", value=total, field=field,
+        )
+
+
 def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> NewJob:
     with session_scope(settings.database_url, write=False) as session:
         row = _dyno_file(session, team_id, body.dyno_file_id)
+        _check_samples(settings, [row], "dyno_file_id")
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
@@ -75,8 +87,9 @@ def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreat
         data, provenance = resolve_damper(session, team_id, body.damper)
         bounded_start(data, {p: (b.lower, b.upper) for p, b in body.parameters.items()}, "parameters")
         cases = []
-        for i, case in enumerate(body.cases):
-            row = _dyno_file(session, team_id, case.dyno_file_id)
+        rows = [_dyno_file(session, team_id, case.dyno_file_id) for case in body.cases]
+        _check_samples(settings, rows, "cases")
+        for row, case in zip(rows, body.cases):
             damper, adjusters, effects = configuration(body.damper, data, case.settings, body.effects, {})
             pack(damper, adjusters, effects)
             cases.append({"dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,

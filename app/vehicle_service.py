@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from app.physics import DamperInputError
 from app.physics.packing import pack
-from app.vehicle import check_run_size
+from app.vehicle import CharacteristicDamper, LinearDamper, check_run_size
 
 from .config import Settings
-from .schemas.vehicle import ModelDamperIn, VehicleSimulationCreate
+from .errors import LimitExceeded
+from .schemas.vehicle import LinearDamperIn, ModelDamperIn, PointsDamperIn, VehicleSimulationCreate
 from .storage.db import session_scope
 from .storage.repo import NewJob
 from .submissions import configuration, resolve_damper
@@ -15,7 +16,7 @@ from .version import MODEL_VERSION
 
 
 def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> NewJob:
-    check_run_size(body.car, body.excitation, body.duration_s, body.options)
+    check_run_time(settings, body)
     with session_scope(settings.database_url, write=False) as session:
         request = body.model_dump(mode="json")
         provenance: dict = {}
@@ -31,3 +32,25 @@ def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSi
             request["damper"]["parameters_used"] = damper.model_dump(mode="json")
         return NewJob(team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION,
                       chunks=[(0, 1)], **provenance)
+
+
+def check_run_time(settings: Settings, body: VehicleSimulationCreate) -> None:
+    """Refuse a run whose estimated integration would hold a worker past MAX_VEHICLE_RUN_ESTIMATE_S
+    (and anything ``check_run_size`` refuses), naming the input that sets the pace. A model damper's
+    table is built on the worker, so its steepest slope is not known here: the estimate takes the
+    undamped car's for it (only the explicit methods' stability term uses it)."""
+    damper = None
+    if isinstance(body.damper, LinearDamperIn):
+        damper = LinearDamper(coefficient_n_s_m=body.damper.coefficient_n_s_m)
+    elif isinstance(body.damper, PointsDamperIn):
+        damper = CharacteristicDamper.from_points(body.damper.velocities_m_s, body.damper.compression_forces_n,
+                                                  body.damper.rebound_forces_n)
+    estimate = check_run_size(body.car, body.excitation, body.duration_s, body.options, damper)
+    if estimate.seconds > settings.max_vehicle_run_estimate_s:
+        raise LimitExceeded(
+            f"the run needs ~{estimate.steps:.3g} integrator steps ({body.duration_s:g} s of content up to "
+            f"{estimate.fastest_hz:.4g} Hz with {body.options.method}), ~{estimate.seconds:.3g} s of a worker; the "
+            f"limit MAX_VEHICLE_RUN_ESTIMATE_S is {settings.max_vehicle_run_estimate_s:g} s: shorten duration_s"
+            f" or slow the input ({estimate.field}){'' if body.options.method == 'LSODA' else ', or use LSODA'}",
+            limit="MAX_VEHICLE_RUN_ESTIMATE_S", value=round(estimate.seconds, 3), field=estimate.field,
+        )

@@ -35,7 +35,7 @@ from .metrics import response_metrics, step_response_figures
 from .modes import DampingRatios, NaturalFrequencies, critical_damping_n_s_m, natural_frequencies, sprung_damping_ratio
 from .quarter_car import LinearStateSpace, QuarterCar, linear_state_space, thesis_quarter_car
 from .results import IntegrationStats, QuarterCarResult, QuarterCarSeries, ResponseMetrics
-from .simulation import SimulationOptions, check_run_size, simulate_quarter_car
+from .simulation import RunEstimate, SimulationOptions, check_run_size, simulate_quarter_car
 
 __all__ = [
     "CLASS_PSD_AT_N0_M3",
@@ -55,6 +55,7 @@ __all__ = [
     "ResponseMetrics",
     "RoadBump",
     "RoadStep",
+    "RunEstimate",
     "SimulationOptions",
     "SineRoad",
     "SinusoidProfile",

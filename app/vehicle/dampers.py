@@ -50,6 +50,10 @@ class LinearDamper(Strict):
         """Slope at zero velocity in compression and in rebound [N s/m]."""
         return self.coefficient_n_s_m, self.coefficient_n_s_m
 
+    def steepest_slope_n_s_m(self) -> float:
+        """Largest dF/dv anywhere [N s/m] (the fastest real root of the car it damps)."""
+        return self.coefficient_n_s_m
+
     def knee_velocities_m_s(self) -> tuple[float | None, float | None]:
         """A linear damper has no knee."""
         return None, None
@@ -195,6 +199,11 @@ class CharacteristicDamper(Strict):
         """Slope of the first segment (0 to the first point) in compression and in rebound [N s/m]."""
         v0 = self.velocities_m_s[0]
         return self.compression_forces_n[0] / v0, -self.rebound_forces_n[0] / v0
+
+    def steepest_slope_n_s_m(self) -> float:
+        """Largest dF/dv of any segment, in either direction, extrapolation included [N s/m]."""
+        v, fc, fr = self._tables()
+        return float(max(np.max(np.diff(fc) / np.diff(v)), np.max(np.diff(fr) / np.diff(v)), 0.0))
 
     def knee_velocities_m_s(self) -> tuple[float | None, float | None]:
         """Knee velocity in compression and rebound [m/s], as given (None where not given)."""

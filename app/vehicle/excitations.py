@@ -18,12 +18,26 @@ from dataclasses import dataclass
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt, model_validator
+from pydantic import Field, PositiveInt, model_validator
 
 from ._strict import Strict
 from .iso8608 import RoadClass, sinusoid_profile
 
 Signal = Callable[[np.ndarray | float], np.ndarray]
+
+MAX_FORCE_N = 1e5
+"""Largest step force on either mass [N]: 10 t, about the static load of a loaded truck's corner
+and several times a race car's with its aero load; beyond, the response leaves any suspension's travel."""
+MAX_ROAD_HEIGHT_M = 1.0
+"""Largest road step, bump, pothole or sine amplitude [m]."""
+MAX_ROAD_RMS_M = 2.0
+"""Largest RMS height of an ISO 8608 road [m]: class H over the standard band is 0.49 m."""
+MAX_INPUT_TIME_S = 120.0
+"""Latest start of an input and longest rise time [s]: the longest run the service takes."""
+MIN_RISE_TIME_S = 1e-4
+"""Shortest ramp of a road step [s]; 0 is the ideal step. Shorter ramps force millions of steps."""
+MAX_SPEED_M_S = 150.0
+"""Highest vehicle speed over a bump or a random road [m/s] (540 km/h)."""
 RoadSignal = Callable[[np.ndarray | float], tuple[np.ndarray, np.ndarray]]
 
 
@@ -85,8 +99,9 @@ class StepForce(Strict):
     """A force step on the sprung mass (thesis section 2.1: 200 N; section 6.5: 300 N)."""
 
     kind: Literal["step_force"] = "step_force"
-    force_n: float = Field(description="Force on the sprung mass from at_s on, positive up [N].")
-    at_s: NonNegativeFloat = Field(0.0, description="Time of the step [s].")
+    force_n: float = Field(ge=-MAX_FORCE_N, le=MAX_FORCE_N,
+                           description="Force on the sprung mass from at_s on, positive up [N]; |F| <= 1e5 N.")
+    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time of the step [s]; 0 to 120 s.")
 
     def signals(self) -> ExcitationSignals:
         f, at = self.force_n, self.at_s
@@ -99,8 +114,9 @@ class UnsprungStepForce(Strict):
     """A force step on the unsprung mass (geometric load transfer through the links, section 2.1)."""
 
     kind: Literal["unsprung_step_force"] = "unsprung_step_force"
-    force_n: float = Field(description="Force on the unsprung mass from at_s on, positive up [N].")
-    at_s: NonNegativeFloat = Field(0.0, description="Time of the step [s].")
+    force_n: float = Field(ge=-MAX_FORCE_N, le=MAX_FORCE_N,
+                           description="Force on the unsprung mass from at_s on, positive up [N]; |F| <= 1e5 N.")
+    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time of the step [s]; 0 to 120 s.")
 
     def signals(self) -> ExcitationSignals:
         f, at = self.force_n, self.at_s
@@ -113,11 +129,20 @@ class RoadStep(Strict):
     """A step in the road of ``height_m``; ideal (rise_time_s = 0) or a half-cosine ramp over rise_time_s."""
 
     kind: Literal["road_step"] = "road_step"
-    height_m: float = Field(description="Step height, positive up [m].")
-    at_s: NonNegativeFloat = Field(0.0, description="Time the tyre reaches the step [s].")
-    rise_time_s: NonNegativeFloat = Field(
-        0.0, description="Duration of a half-cosine ramp [s]; 0 = ideal step (a C_t impulse if the tyre is damped)."
+    height_m: float = Field(ge=-MAX_ROAD_HEIGHT_M, le=MAX_ROAD_HEIGHT_M,
+                            description="Step height, positive up [m]; |h| <= 1 m.")
+    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time the tyre reaches the step [s]; 0 to 120 s.")
+    rise_time_s: float = Field(
+        0.0, ge=0.0, le=MAX_INPUT_TIME_S,
+        description="Duration of a half-cosine ramp [s]; 0 = ideal step (a C_t impulse if the tyre is damped), "
+        "else 1e-4 to 120 s.",
     )
+
+    @model_validator(mode="after")
+    def _ramp(self) -> RoadStep:
+        if 0.0 < self.rise_time_s < MIN_RISE_TIME_S:
+            raise ValueError(f"rise_time_s must be 0 (an ideal step) or at least {MIN_RISE_TIME_S:g} s")
+        return self
 
     def signals(self) -> ExcitationSignals:
         h, at, rise = self.height_m, self.at_s, self.rise_time_s
@@ -143,10 +168,12 @@ class RoadBump(Strict):
     """
 
     kind: Literal["road_bump"] = "road_bump"
-    height_m: float = Field(description="Bump height, positive up (negative = pothole) [m].")
-    length_m: PositiveFloat = Field(description="Bump length along the road [m].")
-    speed_m_s: PositiveFloat = Field(description="Vehicle speed [m/s].")
-    at_s: NonNegativeFloat = Field(0.0, description="Time the tyre reaches the bump [s].")
+    height_m: float = Field(ge=-MAX_ROAD_HEIGHT_M, le=MAX_ROAD_HEIGHT_M,
+                            description="Bump height, positive up (negative = pothole) [m]; |h| <= 1 m.")
+    length_m: float = Field(ge=0.01, le=1000.0, description="Bump length along the road [m]; 0.01 to 1000 m.")
+    speed_m_s: float = Field(ge=0.1, le=MAX_SPEED_M_S, description="Vehicle speed [m/s]; 0.1 to 150 m/s.")
+    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S,
+                        description="Time the tyre reaches the bump [s]; 0 to 120 s.")
     shape: Literal["half_sine", "cosine"] = Field("half_sine", description="Bump shape.")
 
     @property
@@ -176,8 +203,9 @@ class SineRoad(Strict):
     """A sinusoidal road in time, z = A sin(2 pi f t), from t = 0."""
 
     kind: Literal["sine_road"] = "sine_road"
-    amplitude_m: PositiveFloat = Field(description="Road amplitude A [m].")
-    frequency_hz: PositiveFloat = Field(description="Input frequency f [Hz] (vehicle speed / wavelength).")
+    amplitude_m: float = Field(gt=0.0, le=MAX_ROAD_HEIGHT_M, description="Road amplitude A [m]; at most 1 m.")
+    frequency_hz: float = Field(ge=1e-3, le=1000.0,
+                                description="Input frequency f [Hz] (vehicle speed / wavelength); 1e-3 to 1000 Hz.")
 
     def signals(self) -> ExcitationSignals:
         a, w = self.amplitude_m, 2.0 * math.pi * self.frequency_hz
@@ -198,21 +226,27 @@ class Iso8608Road(Strict):
 
     kind: Literal["iso8608_road"] = "iso8608_road"
     road_class: RoadClass = Field(description="ISO 8608 class A (best) .. H (worst).")
-    speed_m_s: PositiveFloat = Field(description="Vehicle speed [m/s].")
-    seed: int = Field(0, ge=0, description="Seed of the random phases (numpy default_rng) [-].")
-    min_spatial_frequency_cycles_m: PositiveFloat = Field(
-        0.011, description="Lowest spatial frequency of the band [cycles/m] (ISO 8608 range 0.011 .. 2.83)."
+    speed_m_s: float = Field(ge=0.1, le=MAX_SPEED_M_S, description="Vehicle speed [m/s]; 0.1 to 150 m/s.")
+    seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the random phases (numpy default_rng) [-].")
+    min_spatial_frequency_cycles_m: float = Field(
+        0.011, ge=1e-3, le=100.0,
+        description="Lowest spatial frequency of the band [cycles/m] (ISO 8608 range 0.011 .. 2.83); 1e-3 to 100.",
     )
-    max_spatial_frequency_cycles_m: PositiveFloat = Field(
-        2.83, description="Highest spatial frequency of the band [cycles/m]."
+    max_spatial_frequency_cycles_m: float = Field(
+        2.83, ge=1e-3, le=100.0, description="Highest spatial frequency of the band [cycles/m]; at most 100 (1 cm)."
     )
     components: PositiveInt = Field(1000, le=20_000, description="Number of sinusoids (equal bins) [-].")
-    waviness: PositiveFloat = Field(2.0, description="Exponent w of G_d(n) = G_d(n0) (n/n0)^-w [-].")
+    waviness: float = Field(2.0, ge=1.0, le=4.0,
+                            description="Exponent w of G_d(n) = G_d(n0) (n/n0)^-w [-]; ISO 8608 takes 2; 1 to 4.")
 
     @model_validator(mode="after")
     def _band(self) -> Iso8608Road:
         if self.max_spatial_frequency_cycles_m <= self.min_spatial_frequency_cycles_m:
             raise ValueError("max_spatial_frequency_cycles_m must be above min_spatial_frequency_cycles_m")
+        rms = float(np.sqrt(0.5 * np.sum(self.profile().amplitude_m ** 2)))
+        if not rms <= MAX_ROAD_RMS_M:
+            raise ValueError(f"the road's RMS height is {rms:.3g} m; at most {MAX_ROAD_RMS_M:g} m (a rougher class, "
+                             f"a lower min_spatial_frequency_cycles_m or a higher waviness than any road)")
         return self
 
     def profile(self):

@@ -33,27 +33,70 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from pydantic import Field, NonNegativeFloat, PositiveFloat
+from pydantic import Field, NonNegativeFloat, ValidationError, model_validator
+from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from ._strict import Strict
 
 STANDARD_GRAVITY_M_S2 = 9.80665
 """Standard gravity [m/s^2]; used only for the static tyre load of the lift-off flag."""
+MAX_TYRE_TO_WHEEL_RATE = 1e5
+"""Largest tyre stiffness over wheel rate K_t / (k MR^2) [-]: a race car has 3-20, the thesis's
+stiff-tyre check 5,000; beyond, the wheel hop is 300 times the body mode or more."""
+MAX_SPRUNG_TO_UNSPRUNG_MASS = 1_000.0
+"""Largest m_s / m_us [-]: real corners have 3-15."""
+MAX_UNSPRUNG_TO_SPRUNG_MASS = 10.0
+"""Largest m_us / m_s [-]: a corner is heavier above its springs than below, except in a test rig."""
 
 
 class QuarterCar(Strict):
-    """One corner of the vehicle (thesis figure 2.1) with a motion ratio between wheel and damper."""
+    """One corner of the vehicle (thesis figure 2.1) with a motion ratio between wheel and damper.
 
-    sprung_mass_kg: PositiveFloat = Field(description="Sprung mass on this corner, m_s [kg].")
-    unsprung_mass_kg: PositiveFloat = Field(description="Unsprung mass (wheel, tyre, upright, half the links), m_us [kg].")
-    spring_stiffness_n_m: PositiveFloat = Field(
-        description="Suspension spring rate at the damper, k [N/m]; the wheel rate is k MR^2."
+    The bounds hold every real corner, from a bicycle's (the thesis car) to a heavy truck's, and
+    keep the integrator's work bounded: beyond them the wheel-hop mode runs away from the body mode
+    (``MAX_TYRE_TO_WHEEL_RATE``, ``MAX_SPRUNG_TO_UNSPRUNG_MASS``, ``MAX_UNSPRUNG_TO_SPRUNG_MASS``)
+    and the numbers leave any physical range.
+    """
+
+    sprung_mass_kg: float = Field(
+        ge=1.0, le=10_000.0, description="Sprung mass on this corner, m_s [kg]; 1 to 10,000 kg."
     )
-    tyre_stiffness_n_m: PositiveFloat = Field(description="Tyre vertical stiffness, K_t [N/m].")
-    tyre_damping_n_s_m: NonNegativeFloat = Field(0.0, description="Tyre damping, C_t [N s/m]; the thesis neglects it (0).")
-    motion_ratio: PositiveFloat = Field(
-        1.0, le=5.0, description="Damper (and spring) travel per wheel travel, MR [-]; 1 = spring and damper at the wheel."
+    unsprung_mass_kg: float = Field(
+        ge=0.1, le=2_000.0,
+        description="Unsprung mass (wheel, tyre, upright, half the links), m_us [kg]; 0.1 to 2,000 kg.",
     )
+    spring_stiffness_n_m: float = Field(
+        ge=10.0, le=1e7,
+        description="Suspension spring rate at the damper, k [N/m]; the wheel rate is k MR^2; 10 N/m to 1e7 N/m.",
+    )
+    tyre_stiffness_n_m: float = Field(
+        ge=1e3, le=1e9, description="Tyre vertical stiffness, K_t [N/m]; 1e3 to 1e9 N/m (a very stiff tyre "
+        "approximates a single-mass system)."
+    )
+    tyre_damping_n_s_m: NonNegativeFloat = Field(
+        0.0, le=1e5, description="Tyre damping, C_t [N s/m]; the thesis neglects it (0); at most 1e5 N s/m."
+    )
+    motion_ratio: float = Field(
+        1.0, ge=0.1, le=5.0,
+        description="Damper (and spring) travel per wheel travel, MR [-]; 1 = spring and damper at the wheel; "
+        "0.1 to 5.",
+    )
+
+    @model_validator(mode="after")
+    def _ratios(self) -> QuarterCar:
+        ratios = (
+            ("tyre_stiffness_n_m", self.tyre_stiffness_n_m / self.wheel_rate_n_m, MAX_TYRE_TO_WHEEL_RATE,
+             "tyre stiffness / wheel rate (k MR^2)"),
+            ("unsprung_mass_kg", self.sprung_mass_kg / self.unsprung_mass_kg, MAX_SPRUNG_TO_UNSPRUNG_MASS,
+             "sprung / unsprung mass"),
+            ("unsprung_mass_kg", self.unsprung_mass_kg / self.sprung_mass_kg, MAX_UNSPRUNG_TO_SPRUNG_MASS,
+             "unsprung / sprung mass"),
+        )
+        for field, ratio, bound, name in ratios:
+            if ratio > bound:
+                raise _field_error(field, f"{name} is {ratio:.4g}; at most {bound:g} (the system is stiffer than "
+                                   f"the integrator is bounded for)", getattr(self, field))
+        return self
 
     @property
     def wheel_rate_n_m(self) -> float:
@@ -94,6 +137,12 @@ class QuarterCar(Strict):
         kt = self.tyre_stiffness_n_m
         z_us = road_m + (sprung_force_n + unsprung_force_n) / kt
         return z_us + sprung_force_n / self.wheel_rate_n_m, z_us
+
+
+def _field_error(field: str, message: str, value: float) -> ValidationError:
+    """A validation error at ``field`` itself (a model validator's own would sit at the model)."""
+    return ValidationError.from_exception_data("QuarterCar", [InitErrorDetails(
+        type=PydanticCustomError("stiffness_ratio", message), loc=(field,), input=value)])
 
 
 @dataclass(frozen=True, eq=False)

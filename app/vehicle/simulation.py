@@ -8,7 +8,7 @@ State y = (z_s, z_us, z_s', z_us') [m, m, m/s, m/s], from rest at static equilib
     m_s  z_s''  =  F_susp + F_s(t)                               (2.1)
     m_us z_us'' = -F_susp + F_tyre + F_us(t)                     (2.2)
 
-Integration: ``scipy.integrate.solve_ivp``, LSODA by default, rtol 1e-8, with the analytic Jacobian
+Integration: scipy's ODE solvers stepped one step at a time (solve_ivp's own loop, with guards: see ``_Run``), LSODA by default, rtol 1e-8, with the analytic Jacobian
 (the damper enters through its local slope dF/dv). Why an adaptive, stiffness-switching method and not
 a fixed-step RK4:
 
@@ -37,11 +37,14 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, NonNegativeFloat, PositiveFloat
-from scipy.integrate import solve_ivp
+import scipy.integrate
+from pydantic import Field
 
 from app.physics.errors import DamperInputError
 
@@ -51,30 +54,34 @@ from .errors import VehicleIntegrationError
 from .excitations import ExcitationSignals, Iso8608Road, RoadBump, RoadStep, SineRoad, StepForce, UnsprungStepForce
 from .metrics import response_metrics
 from .modes import natural_frequencies
-from .quarter_car import QuarterCar
+from .quarter_car import QuarterCar, linear_state_space
 from .results import IntegrationStats, QuarterCarResult, QuarterCarSeries
 
 MAX_OUTPUT_SAMPLES = 2_000_000
 """Largest output grid one run may ask for [-]."""
 MAX_INTEGRATOR_STEPS = 2_000_000
-"""Most integrator steps a max_step_s may force [-]: past it a run takes hours, not seconds."""
+"""Most integrator steps one run may take [-]: refused at submission when forced by max_step_s or
+estimated beyond it, and a run on its way past it stops with VehicleIntegrationError."""
 
 
 class SimulationOptions(Strict):
     """How to integrate and sample one quarter-car run."""
 
     method: Literal["LSODA", "Radau", "BDF", "DOP853", "RK45"] = Field("LSODA", description="solve_ivp method.")
-    rtol: float = Field(1e-8, gt=0.0, lt=1e-2, description="Relative tolerance [-].")
-    atol: float = Field(1e-12, gt=0.0, description="Absolute tolerance on every state [m and m/s].")
-    max_step_s: PositiveFloat | None = Field(
-        None, description="Largest integrator step [s]; default a tenth of the input's time scale (none for steps)."
+    rtol: float = Field(1e-8, ge=1e-12, lt=1e-2, description="Relative tolerance [-]; 1e-12 to 1e-2.")
+    atol: float = Field(1e-12, ge=1e-15, le=1.0,
+                        description="Absolute tolerance on every state [m and m/s]; 1e-15 to 1.")
+    max_step_s: float | None = Field(
+        None, gt=0.0, le=120.0,
+        description="Largest integrator step [s]; default a tenth of the input's time scale (none for steps).",
     )
-    output_step_s: PositiveFloat | None = Field(
-        None,
+    output_step_s: float | None = Field(
+        None, gt=0.0, le=120.0,
         description="Output sample spacing [s]; default min(1 ms, wheel-hop period / 20, input time scale / 20).",
     )
-    metrics_start_s: NonNegativeFloat = Field(
-        0.0, description="RMS, peak and time-above-knee metrics use t >= this [s] (skip a start-up transient)."
+    metrics_start_s: float = Field(
+        0.0, ge=0.0, le=120.0,
+        description="RMS, peak and time-above-knee metrics use t >= this [s] (skip a start-up transient).",
     )
     settling_band: float = Field(0.05, gt=0.0, lt=1.0, description="Settling band, fraction of the step [-].")
 
@@ -88,62 +95,235 @@ def simulate_quarter_car(
     excitation: Excitations,
     duration_s: float,
     options: SimulationOptions | None = None,
+    monitor: Callable[[float], None] | None = None,
 ) -> QuarterCarResult:
-    """Integrate eqs 2.1-2.2 over [0, duration_s] [s] from rest; series, metrics and integrator statistics."""
+    """Integrate eqs 2.1-2.2 over [0, duration_s] [s] from rest; series, metrics and integrator statistics.
+
+    ``monitor``, when given, is called with the fraction of the run done [-] (0 to 1) between
+    integrator steps: at the end of every segment and at least every ``MONITOR_INTERVAL_S`` of wall
+    time. Whatever it raises propagates (the worker reports progress and stops a canceled run this
+    way); it cannot change the result. A state that turns non-finite, an integrator exception (an
+    LU factorisation of a non-finite Jacobian) or a run heading past ``MAX_INTEGRATOR_STEPS`` raise
+    :class:`VehicleIntegrationError` naming the time and the segment.
+    """
     options = options or SimulationOptions()
     if not (math.isfinite(duration_s) and duration_s > 0.0):
         raise DamperInputError("duration_s", duration_s, "must be a finite number > 0")
     signals = excitation.signals()
-    samples, max_step = _run_size(car, signals, duration_s, options)
+    samples, max_step = _run_size(car, signals, duration_s, options, excitation)
     grid = np.linspace(0.0, duration_s, samples)
 
     edges = sorted({0.0, duration_s, *(b for b in signals.breakpoints_s if 0.0 < b < duration_s)})
     states = np.empty((4, grid.size))
     y = np.zeros(4)
-    steps = nfev = njev = 0
+    run = _Run(monitor, duration_s, options)
     for k, (a, b) in enumerate(itertools.pairwise(edges)):
         for at, dz in signals.road_jumps_m:
             if at == a:
                 y[3] += car.tyre_damping_n_s_m * dz / car.unsprung_mass_kg
         rhs, jac = _equations(car, damper, signals, a, b)
-        sol = solve_ivp(
-            rhs, (a, b), y, method=options.method, rtol=options.rtol, atol=options.atol, max_step=max_step,
-            dense_output=True, **({} if options.method in ("RK45", "DOP853") else {"jac": jac}),
-        )
-        if sol.status != 0:
-            raise VehicleIntegrationError(
-                time_s=float(sol.t[-1]), segment=k, steps=len(sol.t) - 1, method=options.method,
-                rtol=options.rtol, atol=options.atol, reason=str(sol.message),
-            )
         last = k == len(edges) - 2
-        inside = (grid >= a) & ((grid <= b) if last else (grid < b))
-        if np.any(inside):
-            states[:, inside] = sol.sol(grid[inside])
-        y = sol.y[:, -1].copy()
-        steps += len(sol.t) - 1
-        nfev += int(sol.nfev)
-        njev += int(sol.njev)
+        inside = np.flatnonzero((grid >= a) & ((grid <= b) if last else (grid < b)))
+        y = run.segment(k, rhs, jac, a, b, y, max_step, grid, inside, states)
 
+    if not np.all(np.isfinite(states)):
+        raise VehicleIntegrationError(
+            time_s=float(grid[np.flatnonzero(~np.all(np.isfinite(states), axis=0))[0]]), segment=run.segment_index,
+            steps=run.segment_steps, method=options.method, rtol=options.rtol, atol=options.atol,
+            reason="the sampled state is not finite",
+        )
     series = _series(car, damper, signals, grid, states)
     metrics = response_metrics(
         car, damper, series, signals.step, start_s=options.metrics_start_s, settling_band=options.settling_band
     )
     stats = IntegrationStats(
         method=options.method, rtol=options.rtol, atol=options.atol, max_step_s=max_step,
-        segments=len(edges) - 1, steps=steps, rhs_evaluations=nfev, jacobian_evaluations=njev,
+        segments=len(edges) - 1, steps=run.steps, rhs_evaluations=run.nfev, jacobian_evaluations=run.njev,
     )
     return QuarterCarResult(series=series, metrics=metrics, integration=stats)
 
 
+MONITOR_INTERVAL_S = 0.25
+"""Longest wall time between two calls of a run's monitor [s] (plus one integrator step)."""
+STALL_CHECK_STEPS = 10_000
+"""Every this many steps of a segment, its pace is projected to the segment's end [-]."""
+STALL_FACTOR = 4.0
+"""A run whose projected steps exceed this times MAX_INTEGRATOR_STEPS stops at once [-]."""
+
+_SOLVERS = {"LSODA": scipy.integrate.LSODA, "Radau": scipy.integrate.Radau, "BDF": scipy.integrate.BDF,
+            "DOP853": scipy.integrate.DOP853, "RK45": scipy.integrate.RK45}
+
+
+class _Run:
+    """The integrator's step loop, with the guards ``solve_ivp`` does not have.
+
+    The loop is solve_ivp's own (one ``OdeSolver.step`` after another), but each step's dense
+    output is sampled on the output grid at once and dropped, so memory does not grow with the
+    steps, and after every step: the state is checked finite, the step count against
+    ``MAX_INTEGRATOR_STEPS`` (and, every ``STALL_CHECK_STEPS``, the pace projected to the segment's
+    end: a step size collapsed to nothing fails in seconds, not at the job's timeout), and the
+    monitor is called when due.
+    """
+
+    def __init__(self, monitor: Callable[[float], None] | None, duration_s: float, options: SimulationOptions):
+        self.monitor, self.duration_s, self.options = monitor, duration_s, options
+        self.steps = self.nfev = self.njev = 0
+        self.segment_index = self.segment_steps = 0
+        self.reported_at = time.monotonic()
+
+    def segment(self, k: int, rhs, jac, a: float, b: float, y: np.ndarray, max_step: float,
+                grid: np.ndarray, inside: np.ndarray, states: np.ndarray) -> np.ndarray:
+        """Integrate [a, b] from ``y``, write the state at ``grid[inside]`` into ``states``; the end state."""
+        opts = self.options
+        self.segment_index, self.segment_steps = k, 0
+        extra = {} if opts.method in ("RK45", "DOP853") else {"jac": jac}
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # checked below, step by step
+            try:
+                solver = _SOLVERS[opts.method](rhs, a, y, b, rtol=opts.rtol, atol=opts.atol, max_step=max_step,
+                                               **extra)
+            except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
+                self._fail(a, f"the integrator could not start: {type(exc).__name__}: {exc}")
+            times, sampled = grid[inside], 0
+            while solver.status == "running":
+                try:
+                    message = solver.step()
+                except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
+                    self._fail(solver.t, f"{type(exc).__name__}: {exc} (the state or its Jacobian is not finite)")
+                if solver.status == "failed":
+                    self._fail(solver.t, str(message))
+                self.segment_steps += 1
+                self.steps += 1
+                if not np.all(np.isfinite(solver.y)):
+                    self._fail(solver.t, "the state is not finite (an input or a response beyond any physical range)")
+                if self.steps > MAX_INTEGRATOR_STEPS:
+                    self._fail(solver.t, f"the run took more than MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS} steps")
+                if self.segment_steps % STALL_CHECK_STEPS == 0:
+                    self._check_pace(solver.t, a, b)
+                end = sampled + int(np.searchsorted(times[sampled:], solver.t, side="right"))
+                if end > sampled:
+                    states[:, inside[sampled:end]] = solver.dense_output()(times[sampled:end])
+                    sampled = end
+                if self.monitor is not None and time.monotonic() - self.reported_at >= MONITOR_INTERVAL_S:
+                    self._report(solver.t)
+            self.nfev += int(solver.nfev)
+            self.njev += int(solver.njev)
+        if sampled < inside.size:  # grid points a rounding beyond the last step: not expected, but never garbage
+            states[:, inside[sampled:]] = solver.y[:, None]
+        if self.monitor is not None:
+            self._report(b)
+        return np.array(solver.y, dtype=float)
+
+    def _check_pace(self, t: float, a: float, b: float) -> None:
+        done = t - a
+        projected = math.inf if done <= 0.0 else self.segment_steps * (b - a) / done
+        # Far past the cap, not just past it: the first steps of a segment are short, and a run
+        # estimated near the cap must not fail on its start-up's pace.
+        if self.steps - self.segment_steps + projected > STALL_FACTOR * MAX_INTEGRATOR_STEPS:
+            self._fail(t, f"at this pace the segment needs ~{projected:.3g} steps; the run may take at most "
+                          f"MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS} (the step size collapsed: an input or a "
+                          f"car beyond any physical range, or a tolerance too tight)")
+
+    def _report(self, t: float) -> None:
+        self.monitor(min(max(t / self.duration_s, 0.0), 1.0))
+        self.reported_at = time.monotonic()
+
+    def _fail(self, t: float, reason: str):
+        opts = self.options
+        raise VehicleIntegrationError(time_s=float(t), segment=self.segment_index, steps=self.segment_steps,
+                                      method=opts.method, rtol=opts.rtol, atol=opts.atol, reason=reason)
+
+
+@dataclass(frozen=True)
+class RunEstimate:
+    """What a run will ask of the integrator, estimated before integrating (see :func:`check_run_size`).
+
+    Attributes
+    ----------
+    steps : float
+        Estimated accepted integrator steps [-].
+    seconds : float
+        Estimated wall time of the integration on one core [s] (``STEP_COST_S`` per step).
+    fastest_hz : float
+        Fastest content the integrator must follow: the wheel-hop mode or the input [Hz].
+    field : str
+        The input that sets ``fastest_hz`` (or ``duration_s``), for an error that names it.
+    """
+
+    steps: float
+    seconds: float
+    fastest_hz: float
+    field: str
+
+
+STEPS_PER_PERIOD = {"LSODA": 100.0, "RK45": 65.0, "DOP853": 16.0, "Radau": 290.0, "BDF": 190.0}
+"""Accepted steps per period of the fastest content, per method, at rtol 1e-8 [-]: 1.5x the most
+measured over a step force, a stiff tyre (460 Hz hop), a 50 Hz sine road, an ISO 8608 road at
+50 m/s and a bump (a sustained sine is the worst; a step response needs a fifth of it)."""
+STEP_COST_S = {"LSODA": 40e-6, "RK45": 150e-6, "DOP853": 300e-6, "Radau": 450e-6, "BDF": 320e-6}
+"""Wall time of one accepted step per method on one core of the reference machine [s] (measured
+with a linear damper and a sine road; a characteristic damper costs about the same)."""
+ISO8608_COMPONENTS_PER_STEP_COST = 250.0
+"""An ISO 8608 road of this many sinusoids doubles a step's cost [-] (1000 components: 5x, measured)."""
+EXPLICIT_STABILITY_LIMIT = {"RK45": 3.3, "DOP853": 6.0}
+"""|lambda h| an explicit method stays stable within [-]: its steps are at least duration |lambda_max| / this."""
+_TIME_SCALE_FIELDS = {"road_step": "excitation.rise_time_s", "road_bump": "excitation.length_m",
+                      "sine_road": "excitation.frequency_hz",
+                      "iso8608_road": "excitation.max_spatial_frequency_cycles_m"}
+"""The input field that sets each excitation's time scale (and so its content and default max step)."""
+
+
 def check_run_size(car: QuarterCar, excitation: Excitations, duration_s: float,
-                   options: SimulationOptions | None = None) -> None:
-    """Refuse (DamperInputError) a run whose output grid or forced integrator steps are beyond the
-    limits, without integrating: the service checks this at submission."""
-    _run_size(car, excitation.signals(), duration_s, options or SimulationOptions())
+                   options: SimulationOptions | None = None,
+                   damper: LinearDamper | CharacteristicDamper | None = None) -> RunEstimate:
+    """Refuse (DamperInputError) a run whose output grid, forced integrator steps or estimated
+    steps are beyond the limits, without integrating; else its :class:`RunEstimate`. The service
+    checks this at submission (and compares ``seconds`` with its own limit).
+
+    The estimate: steps = duration x fastest content [Hz] x ``STEPS_PER_PERIOD[method]`` x
+    (1e-8 / rtol)^(1/5) for tighter tolerances (a 5th-order error per step), at least the steps
+    ``max_step_s`` forces and, for an explicit method, duration x |lambda_max| / its stability
+    limit (lambda_max from the linearised car with the damper's steepest slope; without a damper,
+    of the undamped car).
+    """
+    options = options or SimulationOptions()
+    signals = excitation.signals()
+    _, max_step = _run_size(car, signals, duration_s, options, excitation)
+    hop_hz = natural_frequencies(car).wheel_hop_hz
+    fastest_hz, field = hop_hz, "car"
+    if signals.time_scale_s and 1.0 / signals.time_scale_s > hop_hz:
+        fastest_hz, field = 1.0 / signals.time_scale_s, _TIME_SCALE_FIELDS.get(excitation.kind, "excitation")
+    method = options.method
+    steps = duration_s * fastest_hz * STEPS_PER_PERIOD[method] * max(1.0, (1e-8 / options.rtol) ** 0.2)
+    steps = max(steps, duration_s / max_step)
+    if method in EXPLICIT_STABILITY_LIMIT:
+        slope = 0.0 if damper is None else damper.steepest_slope_n_s_m()
+        rate = float(np.max(np.abs(np.linalg.eigvals(linear_state_space(car, slope).a))))
+        if duration_s * rate / EXPLICIT_STABILITY_LIMIT[method] > steps:
+            steps, field = duration_s * rate / EXPLICIT_STABILITY_LIMIT[method], "options.method"
+    cost = STEP_COST_S[method]
+    if isinstance(excitation, Iso8608Road):
+        cost *= 1.0 + excitation.components / ISO8608_COMPONENTS_PER_STEP_COST
+    if steps > MAX_INTEGRATOR_STEPS:
+        raise DamperInputError(
+            field, _field_value(field, car, excitation, options),
+            f"the run needs ~{steps:.3g} integrator steps ({duration_s:g} s of content up to {fastest_hz:.4g} Hz "
+            f"with {method}); at most MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS}: shorten duration_s or "
+            f"slow the input",
+        )
+    return RunEstimate(steps=steps, seconds=steps * cost, fastest_hz=fastest_hz, field=field)
+
+
+def _field_value(field: str, car: QuarterCar, excitation: Excitations, options: SimulationOptions):
+    """The value of the input ``field`` names, for an error's ``value``."""
+    if field == "car":
+        return natural_frequencies(car).wheel_hop_hz
+    if field == "options.method":
+        return options.method
+    return getattr(excitation, field.removeprefix("excitation."), None)
 
 
 def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
-              options: SimulationOptions) -> tuple[int, float]:
+              options: SimulationOptions, excitation: Excitations | None = None) -> tuple[int, float]:
     """(output samples, largest integrator step [s])."""
     if options.output_step_s is not None:
         dt = options.output_step_s
@@ -167,8 +347,13 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
         )
     max_step = options.max_step_s or (signals.time_scale_s / 10.0 if signals.time_scale_s else math.inf)
     if duration_s / max_step > MAX_INTEGRATOR_STEPS:
-        raise DamperInputError("options.max_step_s", max_step, f"forces at least {duration_s / max_step:.3g} steps "
-                               f"over {duration_s} s; at most {MAX_INTEGRATOR_STEPS}")
+        # The default max step is a tenth of the input's time scale: name that input, not the option.
+        field = "options.max_step_s"
+        if options.max_step_s is None and excitation is not None:
+            field = _TIME_SCALE_FIELDS.get(excitation.kind, "excitation")
+        raise DamperInputError(field, max_step if field == "options.max_step_s" else getattr(
+            excitation, field.removeprefix("excitation."), None), f"forces at least {duration_s / max_step:.3g} "
+            f"steps over {duration_s} s (max step {max_step:.3g} s); at most {MAX_INTEGRATOR_STEPS}")
     return n + 1, max_step
 
 

@@ -377,14 +377,18 @@ def test_iso8608_road_run_is_the_profile_at_vehicle_speed():
 # --- contract ------------------------------------------------------------------------------------
 
 def test_an_integrator_failure_names_time_segment_and_tolerances(monkeypatch):
-    """A fake solve_ivp that gives up: the error carries where and with which tolerances."""
+    """A solver that gives up after one step at t = 0.3 s: the error carries where and with which tolerances."""
+    import scipy.integrate
+
     from app.vehicle import simulation
 
-    class Stopped:
-        status, message, t, nfev, njev = -1, "Required step size is less than spacing between numbers.", [0.0, 0.3], 9, 1
+    class Stopped(scipy.integrate.LSODA):
+        def _step_impl(self):
+            self.t_old, self.t = self.t, 0.3
+            return (False, "Required step size is less than spacing between numbers.") if self.t_old else (True, None)
 
-    monkeypatch.setattr(simulation, "solve_ivp", lambda *a, **k: Stopped())
-    with pytest.raises(VehicleIntegrationError, match="t = 0.3 s") as caught:
+    monkeypatch.setitem(simulation._SOLVERS, "LSODA", Stopped)
+    with pytest.raises(VehicleIntegrationError, match="t = 0.3 s.*spacing between numbers") as caught:
         simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), 1.0)
     assert (caught.value.segment, caught.value.rtol, caught.value.atol, caught.value.steps) == (0, 1e-8, 1e-12, 1)
 
@@ -413,8 +417,11 @@ def test_runs_beyond_the_limits_are_refused_before_integrating():
     and runs whose forced integrator steps or samples are beyond the limits."""
     from app.vehicle import check_run_size
 
-    absurd = QuarterCar(sprung_mass_kg=4.3e16, unsprung_mass_kg=6.2e307, spring_stiffness_n_m=4.4e307,
-                        tyre_stiffness_n_m=5e-324, tyre_damping_n_s_m=0.886, motion_ratio=5e-324)
+    values = dict(sprung_mass_kg=4.3e16, unsprung_mass_kg=6.2e307, spring_stiffness_n_m=4.4e307,
+                  tyre_stiffness_n_m=5e-324, tyre_damping_n_s_m=0.886, motion_ratio=5e-324)
+    with pytest.raises(ValidationError, match="sprung_mass_kg"):  # the car's own bounds refuse it now
+        QuarterCar(**values)
+    absurd = QuarterCar.model_construct(**values)  # and the integrator's guard still holds without them
     with pytest.raises(DamperInputError, match="wheel-hop frequency") as refused:
         check_run_size(absurd, StepForce(force_n=1.0), 1.0)
     assert refused.value.field == "car"
