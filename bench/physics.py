@@ -1,4 +1,4 @@
-"""Physics core benchmarks (issue 2). Run by hand: `python bench/physics.py [a b c d]`; prints figures.
+"""Physics core benchmarks (issue 2). Run by hand: `python bench/physics.py [a b c d e]`; prints figures.
 
 (a) one 1000-step cycle of the preset with viscous and inertia effects, after warm-up (target <= 5 ms)
 (b) sweep throughput, 10,000 configurations x 500 steps, quasi-static and with inertia
@@ -7,6 +7,9 @@
     and the speed ratio (target >= 200x)
 (d) peak memory (max RSS of a fresh process) of the 10,000 x 500 sweep asking only for summaries
     (target < 2 GB)
+(e) cost of a monitor (progress callback): a 200,000-step solve (MAX_STEPS_PER_SOLVE) with and
+    without inertia, and the (b) sweep, each with and without a monitor, runs alternated; the
+    longest gap between two calls (target: overhead < 2 %, a call at least every ~0.2 s)
 """
 
 from __future__ import annotations
@@ -127,8 +130,56 @@ def bench_memory() -> None:
           f"(target < 2048 MiB)")
 
 
+class _Gaps:
+    """A monitor that records the longest wall time between two of its calls [s]."""
+
+    def __init__(self) -> None:
+        self.last = time.perf_counter()
+        self.longest_s = 0.0
+        self.calls = 0
+
+    def __call__(self, fraction: float) -> None:
+        now = time.perf_counter()
+        self.longest_s = max(self.longest_s, now - self.last)
+        self.last = now
+        self.calls += 1
+
+
+def _alternated(plain, watched, repeats: int) -> tuple[float, float, _Gaps]:
+    """Median wall times [s] of plain() and watched(monitor), run in turn so that load on the
+    shared machine falls on both alike; and the gaps of the last monitored run."""
+    plain_s, watched_s, gaps = [], [], _Gaps()
+    for _ in range(repeats):
+        start = time.perf_counter()
+        plain()
+        plain_s.append(time.perf_counter() - start)
+        gaps = _Gaps()
+        start = time.perf_counter()
+        watched(gaps)
+        watched_s.append(time.perf_counter() - start)
+    return statistics.median(plain_s), statistics.median(watched_s), gaps
+
+
+def bench_monitor() -> None:
+    damper = load_preset("cane-creek-double-barrel")
+    long = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=40, steps_per_cycle=5000)
+    for label, effects in (("quasi-static", Effects(inertia=False)), ("with inertia", Effects(inertia=True))):
+        simulate(damper, AdjusterSettings(), long, effects)  # warm-up
+        plain, watched, gaps = _alternated(lambda: simulate(damper, AdjusterSettings(), long, effects),
+                                           lambda m: simulate(damper, AdjusterSettings(), long, effects, monitor=m), 15)
+        print(f"(e) simulate {long.steps:,} steps {label}: {1e3 * plain:.1f} ms plain, {1e3 * watched:.1f} ms with a "
+              f"monitor ({100 * (watched / plain - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.1f} ms")
+    data = preset_data("cane-creek-double-barrel")
+    quasi_static = Effects(viscous=True, inertia=False)
+    plain, watched, gaps = _alternated(
+        lambda: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC),
+        lambda m: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC, monitor=m), 5)
+    print(f"(e) sweep 10000 x 500 quasi-static end to end: {plain:.3f} s plain, {watched:.3f} s with a monitor "
+          f"({100 * (watched / plain - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.0f} ms")
+
+
 def main() -> None:
-    which = set(sys.argv[1:]) or {"a", "b", "c", "d"}
+    which = set(sys.argv[1:]) or {"a", "b", "c", "d", "e"}
     compiled_ms = bench_cycle() if ("a" in which or "c" in which) else None
     if "b" in which:
         bench_sweep()
@@ -136,6 +187,8 @@ def main() -> None:
         bench_fsolve(compiled_ms)
     if "d" in which:
         bench_memory()
+    if "e" in which:
+        bench_monitor()
     print(f"machine: {resource.getpagesize()}-byte pages, numba threads {__import__('numba').get_num_threads()}")
 
 

@@ -10,6 +10,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from . import kernel
@@ -112,8 +113,16 @@ def solve_rows(
     fail = np.full((items, kernel.N_FAIL), -1.0)  # an item no window has reached yet has not failed
     state = np.empty((items, kernel.N_STATE))
     window = n_steps if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
+    if monitor is not None and item_cfg.size > n_cfg:
+        # Windows of whole time blocks, as many as the threads share evenly: a block cut by a
+        # window, or a window a thread waits in, costs time (never bits).
+        unit = TIME_BLOCK_STEPS * (numba.get_num_threads() if parallel else 1)
+        window = -(-window // unit) * unit
     elapsed = 0.0
-    solve = kernel.solve_batch if parallel else kernel.solve_batch_serial
+    # One work item has nothing to share, and waking the thread pool for it costs more than the
+    # solve on a loaded machine (measured: a 1000-step cycle 12 ms instead of 0.9 ms at load 5 on
+    # 2 cores); both kernels march the same items, so the bits are the same.
+    solve = kernel.solve_batch if parallel and items > 1 else kernel.solve_batch_serial
     for w0 in range(0, max(n_steps, 1), window):
         w1 = min(w0 + window, n_steps)
         start = time.perf_counter()
