@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import time
+from datetime import UTC, datetime
 from typing import Annotated
 
 from fastapi import APIRouter, Query, Request, Response
@@ -14,6 +15,7 @@ from ..jobs.kinds import KINDS
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
 from ..storage.db import session_scope
+from ..storage.models import utc_now
 from ..storage.repo import NewJob
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
@@ -22,13 +24,34 @@ POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
 
 
 def job_out(job, progress: float, attempts: int) -> JobOut:
+    elapsed_s, eta_s = timing(job.status, job.started_at, job.finished_at, progress)
     return JobOut(
         id=job.id, kind=job.kind, status=job.status, progress=progress, created_at=job.created_at,
-        started_at=job.started_at, finished_at=job.finished_at, error=job.error,
+        started_at=job.started_at, finished_at=job.finished_at, elapsed_s=elapsed_s, eta_s=eta_s, error=job.error,
         damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
         model_version=job.model_version, tasks=job.task_count, attempts=attempts,
         links={"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
     )
+
+
+def timing(status: str, started_at: datetime | None, finished_at: datetime | None,
+           progress: float) -> tuple[float | None, float | None]:
+    """(elapsed [s], estimated time left [s]) of a job. The estimate assumes the rest goes at the
+    pace so far: elapsed x (1 - progress) / progress."""
+    if started_at is None:
+        return None, None
+    end = finished_at if finished_at is not None else utc_now()
+    elapsed_s = max(0.0, (_aware(end) - _aware(started_at)).total_seconds())
+    if status == "succeeded":
+        return elapsed_s, 0.0
+    if status != "running" or not 0.0 < progress < 1.0:
+        return elapsed_s, None
+    return elapsed_s, elapsed_s * (1.0 - progress) / progress
+
+
+def _aware(moment: datetime) -> datetime:
+    """SQLite gives the stored UTC times back without their zone."""
+    return moment if moment.tzinfo is not None else moment.replace(tzinfo=UTC)
 
 
 def job_view(settings, team_id: str, job_id: str) -> JobOut:

@@ -113,10 +113,16 @@ class JobOut(BaseModel):
     id: str
     kind: Literal["simulation", "sweep", "correlation", "calibration", "design", "setup_sheet", "vehicle"]
     status: JobStatus
-    progress: float = Field(description="Fraction done [-], 0 to 1.")
+    progress: float = Field(description="Fraction done [-], 0 to 1: finished tasks and what the running ones "
+                                        "reported at their last heartbeat.")
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
+    elapsed_s: float | None = Field(None, description="Time since the job started running, or that it ran for "
+                                                      "when it has ended [s]; null before it started.")
+    eta_s: float | None = Field(None, description="Estimated time left [s], from the elapsed time and the progress "
+                                                  "so far; 0 once succeeded; null when unknown (not running, or no "
+                                                  "progress reported yet).")
     error: dict[str, Any] | None = Field(None, description="Problem details (RFC 9457) of a failed job.")
     damper: DamperUsed
     model_version: str
