@@ -46,8 +46,12 @@ def test_simulate_with_a_monitor_gives_the_same_bits_in_any_windows(monkeypatch,
     watched = simulate(damper, AdjusterSettings(), LONG, effects, monitor=calls.append)
     assert_same_result(plain, watched)
     assert_fractions(calls)
-    assert len(calls) == -(-LONG.steps // window_steps)
-    assert calls[0] == pytest.approx(min(window_steps, LONG.steps) / LONG.steps)
+    if inertia:  # one block, cut wherever the windows fall
+        assert len(calls) == -(-LONG.steps // window_steps)
+        assert calls[0] == pytest.approx(window_steps / LONG.steps)
+    else:  # windows of whole 4096-step blocks, one block a thread at least: 9,000 steps in 2 or 3
+        assert 2 <= len(calls) <= 3
+        assert calls[0] * LONG.steps % solver.TIME_BLOCK_STEPS == 0
 
 
 def test_simulate_monitor_default_windows_report_a_long_solve_more_than_once():
