@@ -35,6 +35,7 @@ in the series).
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import time
@@ -132,15 +133,30 @@ def simulate_quarter_car(
             steps=run.segment_steps, method=options.method, rtol=options.rtol, atol=options.atol,
             reason="the sampled state is not finite",
         )
-    series = _series(car, damper, signals, grid, states)
-    metrics = response_metrics(
-        car, damper, series, signals.step, start_s=options.metrics_start_s, settling_band=options.settling_band
-    )
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is found below and named
+        series = _series(car, damper, signals, grid, states)
+        metrics = response_metrics(
+            car, damper, series, signals.step, start_s=options.metrics_start_s, settling_band=options.settling_band
+        )
+    _check_outputs_finite(series, metrics, run, duration_s)
     stats = IntegrationStats(
         method=options.method, rtol=options.rtol, atol=options.atol, max_step_s=max_step,
         segments=len(edges) - 1, steps=run.steps, rhs_evaluations=run.nfev, jacobian_evaluations=run.njev,
     )
     return QuarterCarResult(series=series, metrics=metrics, integration=stats)
+
+
+def _check_outputs_finite(series: QuarterCarSeries, metrics, run: _Run, duration_s: float) -> None:
+    """A finite state can still give forces, accelerations or RMS values that overflow (a response
+    of 1e298 m/s^2 squares to infinity): the run fails naming the first such output instead of
+    storing infinities (JSON nulls) as a result."""
+    bad = next((name for name, column in series.columns().items() if not np.all(np.isfinite(column))), None)
+    if bad is None:
+        bad = next((name for name, value in dataclasses.asdict(metrics).items()
+                    if isinstance(value, float) and not math.isfinite(value)), None)
+    if bad is not None:
+        run._fail(duration_s, f"{bad} is not finite: the response overflows (an input or a car beyond any "
+                              f"physical range)")
 
 
 MONITOR_INTERVAL_S = 0.25

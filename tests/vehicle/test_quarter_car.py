@@ -432,3 +432,117 @@ def test_runs_beyond_the_limits_are_refused_before_integrating():
         check_run_size(CAR, StepForce(force_n=1.0), 1.0, SimulationOptions(output_step_s=1e-300))
     assert samples.value.field == "options.output_step_s"
     check_run_size(CAR, StepForce(force_n=1.0), 1.0)  # an ordinary run passes
+
+
+# --- guards on the worker: monitor, non-finite states, collapsed steps, the step estimate --------------
+
+def test_a_monitor_sees_the_run_advance_and_changes_nothing(monkeypatch):
+    """The worker's progress and cancel hook: called between steps with a non-decreasing fraction
+    ending at 1, and the result is bit for bit the run without it."""
+    from app.vehicle import simulation
+
+    monkeypatch.setattr(simulation, "MONITOR_INTERVAL_S", 0.0)  # every step, so the test needs no long run
+    road = RoadBump(height_m=0.03, length_m=0.5, speed_m_s=10.0, at_s=0.1)
+    damper = LinearDamper(coefficient_n_s_m=1530.0)
+    seen: list[float] = []
+    watched = simulate_quarter_car(CAR, damper, road, 1.0, monitor=seen.append)
+    plain = simulate_quarter_car(CAR, damper, road, 1.0)
+    assert len(seen) >= watched.integration.steps
+    assert seen == sorted(seen) and 0.0 <= seen[0] and seen[-1] == 1.0
+    for name, column in plain.series.columns().items():
+        np.testing.assert_array_equal(watched.series.columns()[name], column, err_msg=name)
+    assert watched.integration == plain.integration
+
+
+def test_what_the_monitor_raises_propagates():
+    """Cooperative cancel: the monitor's exception leaves the integration as it is, not as an
+    integration error (nor swallowed)."""
+
+    class Withdrawn(Exception):
+        pass
+
+    def cancel(fraction: float) -> None:
+        if fraction > 0.2:
+            raise Withdrawn(fraction)
+
+    with pytest.raises(Withdrawn):
+        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), RoadStep(height_m=0.01, at_s=0.5), 1.0,
+                             monitor=cancel)
+
+
+class _RunawayDamper:
+    """A force law that turns NaN past 0.05 m/s: what an overflowing characteristic does to the state."""
+
+    def force_and_slope(self, v: float) -> tuple[float, float]:
+        return (math.nan, math.nan) if abs(v) > 0.05 else (1530.0 * v, 1530.0)
+
+    def force_n(self, v):
+        return 1530.0 * np.asarray(v, dtype=float)
+
+
+def test_a_non_finite_state_ends_the_run_with_an_integration_error():
+    """Guards the internal 500 "array must not contain infs or NaNs": a state that turns non-finite
+    is a VehicleIntegrationError naming the time and segment (the worker answers 422 not-converged)."""
+    for method in ("LSODA", "Radau", "RK45"):
+        with pytest.raises(VehicleIntegrationError) as caught:
+            simulate_quarter_car(CAR, _RunawayDamper(), StepForce(force_n=-300.0, at_s=0.1), 1.0,
+                                 SimulationOptions(method=method))
+        assert caught.value.segment == 1 and 0.1 <= caught.value.time_s < 1.0, (method, caught.value)
+        # scipy's own methods reject the step and their step size collapses; LSODA accepts it and the
+        # check after the step stops it.
+        if method == "LSODA":
+            assert "not finite" in caught.value.reason, caught.value
+
+
+@pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF", "RK45"])
+def test_a_step_force_of_1e300_n_fails_at_once_instead_of_holding_the_worker(method):
+    """Guards a worker held for its whole 600 s JOB_TIMEOUT_S: LSODA took steps of zero length at
+    t = 0 forever, Radau raised ValueError from its LU factorisation (a 500). The service refuses such
+    a force at submission now; the worker's guard is tested past that bound (model_construct)."""
+    force = StepForce.model_construct(kind="step_force", force_n=1e300, at_s=0.0)
+    with pytest.raises(VehicleIntegrationError) as caught:
+        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), force, 1.0, SimulationOptions(method=method))
+    assert caught.value.segment == 0 and caught.value.method == method
+    assert caught.value.steps <= 10_000  # stopped at the first pace check at the latest, not at 2 million steps
+
+
+@pytest.mark.parametrize("method", ["LSODA", "RK45", "DOP853", "Radau", "BDF"])
+@pytest.mark.parametrize("case", ["step", "stiff tyre", "sine 50 Hz", "iso road", "bump"])
+def test_the_step_estimate_bounds_the_steps_taken(method, case):
+    """The submission check refuses on an estimate: it must be above what the integrator then takes,
+    or a refused run would have been fine and an accepted one could exceed what was promised."""
+    from app.vehicle import check_run_size
+
+    stiff = QuarterCar(sprung_mass_kg=60.0, unsprung_mass_kg=12.0, spring_stiffness_n_m=20_000.0,
+                       tyre_stiffness_n_m=1e8)
+    car, excitation, duration = {
+        "step": (CAR, StepForce(force_n=-300.0), 1.0),
+        "stiff tyre": (stiff, StepForce(force_n=-300.0), 0.3),
+        "sine 50 Hz": (CAR, SineRoad(amplitude_m=0.01, frequency_hz=50.0), 0.5),
+        "iso road": (CAR, Iso8608Road(road_class="C", speed_m_s=50.0, components=200), 0.5),
+        "bump": (CAR, RoadBump(height_m=0.03, length_m=0.5, speed_m_s=10.0), 1.0),
+    }[case]
+    damper, options = LinearDamper(coefficient_n_s_m=1530.0), SimulationOptions(method=method)
+    estimate = check_run_size(car, excitation, duration, options, damper)
+    taken = simulate_quarter_car(car, damper, excitation, duration, options).integration.steps
+    assert estimate.steps >= taken, (estimate, taken)
+    assert estimate.seconds == pytest.approx(estimate.steps * _step_cost(method, excitation))
+
+
+def _step_cost(method: str, excitation) -> float:
+    from app.vehicle import simulation
+
+    factor = 1.0 + excitation.components / 250.0 if isinstance(excitation, Iso8608Road) else 1.0
+    return simulation.STEP_COST_S[method] * factor
+
+
+def test_a_run_heading_past_the_step_cap_stops_naming_the_cap(monkeypatch):
+    """The worker's last guard when the estimate is wrong: a run that has taken MAX_INTEGRATOR_STEPS
+    stops with a reason naming the cap."""
+    from app.vehicle import simulation
+
+    monkeypatch.setattr(simulation, "MAX_INTEGRATOR_STEPS", 200)
+    with pytest.raises(VehicleIntegrationError, match="MAX_INTEGRATOR_STEPS = 200") as caught:
+        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), SineRoad(amplitude_m=0.01, frequency_hz=5.0),
+                             2.0)
+    assert caught.value.steps == 201
