@@ -123,15 +123,25 @@ def solve_rows(
     # solve on a loaded machine (measured: a 1000-step cycle 12 ms instead of 0.9 ms at load 5 on
     # 2 cores); both kernels march the same items, so the bits are the same.
     solve = kernel.solve_batch if parallel and items > 1 else kernel.solve_batch_serial
-    for w0 in range(0, max(n_steps, 1), window):
-        w1 = min(w0 + window, n_steps)
+
+    def march(w0: int, w1: int) -> None:
+        nonlocal elapsed
         start = time.perf_counter()
         solve(
             rows, t, x, v, a, motion.periodic, item_cfg, item_lo, item_hi, w0, w1, options.step_tolerance,
             options.residual_tolerance, options.max_iterations, store_steps, out, summ, fail, state,
         )
         elapsed += time.perf_counter() - start
-        _raise_first_failure(fail, item_cfg, t)
+
+    for w0 in range(0, max(n_steps, 1), window):
+        w1 = min(w0 + window, n_steps)
+        march(w0, w1)
+        if np.any(fail[:, kernel.F_STEP] >= 0):
+            # A later row may fail earlier in time: the rest is marched so that the failure named
+            # is the first row's, as without a monitor.
+            if w1 < n_steps:
+                march(w1, n_steps)
+            _raise_first_failure(fail, item_cfg, t)
         if monitor is not None:
             monitor(w1 / n_steps if n_steps else 1.0)
     summary = np.empty((n_cfg, kernel.N_SUM))

@@ -138,3 +138,30 @@ def test_physics_imports_no_web_sql_or_queue_code():
                 [node.module or ""] if isinstance(node, ast.ImportFrom) else []
             for name in names:
                 assert not any(name == b or name.startswith(b + ".") for b in banned), (path.name, name)
+
+
+def test_a_monitored_batch_names_the_same_failure_as_an_unmonitored_one(monkeypatch):
+    """Guards against the windows changing which failure is reported: row 1 fails at step 5, row 0
+    at step 900; without a monitor the first row's failure is named, so with one it must be too."""
+    from app.physics import ConvergenceError, MotionArrays, SolverOptions
+    from app.physics.packing import pack
+
+    row = pack(load_preset(PRESET), AdjusterSettings(), Effects())
+    n = 1000
+    t = np.tile(np.arange(n) * 1e-4, (2, 1))
+    v = np.full((2, n), 0.1)
+    v[0, 900] = np.nan
+    v[1, 5] = np.nan
+    motion = MotionArrays(t_s=t, x_m=np.zeros((2, n)), v_m_s=v, a_m_s2=np.zeros((2, n)), periodic=False, cycles=1.0)
+    rows = np.stack([row, row])
+    options = SolverOptions(max_iterations=20)
+    with pytest.raises(ConvergenceError) as plain:
+        solver.solve_rows(rows, motion, options=options)
+    monkeypatch.setattr(solver, "MONITOR_STEP_SOLVES", 200)
+    monkeypatch.setattr(solver, "MIN_WINDOW_STEPS", 1)
+    calls: list[float] = []
+    with pytest.raises(ConvergenceError) as watched:
+        solver.solve_rows(rows, motion, options=options, monitor=calls.append)
+    assert (plain.value.configuration, plain.value.step) == (0, 900)
+    assert str(watched.value) == str(plain.value)
+    assert calls == []  # the first window failed (row 1), and nothing was reported after
