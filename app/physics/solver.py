@@ -179,8 +179,9 @@ def simulate(
     Parameters
     ----------
     monitor : callable, optional
-        Called with the fraction done [-] in [0, 1] after every window of MONITOR_STEP_SOLVES time
-        steps of the solve (~10 ms), and with 1.0 at its end; whatever it raises (a cancel, say)
+        Called with the fraction done [-] in [0, 1] after every window of about MONITOR_STEP_SOLVES
+        time steps of the solve (~10 ms; whole time blocks without inertia), and with 1.0 at its
+        end; whatever it raises (a cancel, say)
         stops the solve and propagates unchanged. The result is the same bits with or without it.
     parallel : bool
         False solves on the calling thread alone (see :func:`solve_rows`); the same bits.
