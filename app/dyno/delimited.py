@@ -44,10 +44,12 @@ def split_lines(text: str) -> list[str]:
     return lines
 
 
-def count_lines(text: str) -> int:
-    """Lines :func:`split_lines` would give, counted without splitting."""
-    ends = text.count("\n") + text.count("\r") - text.count("\r\n")
-    return ends + (0 if not text or text.endswith(("\n", "\r")) else 1)
+def least_lines(data: str | bytes) -> int:
+    """A lower bound of the lines :func:`split_lines` gives (each line ends in ``\n``, ``\r`` or
+    ``\r\n``), counted without splitting and, for bytes, before decoding: single-character counts
+    run at memory speed, where counting ``\r\n`` would cost a string search."""
+    nl, cr = ("\n", "\r") if isinstance(data, str) else (b"\n", b"\r")
+    return max(data.count(nl), data.count(cr))
 
 
 def _cells_within(line: str, sep: str, maximum: int) -> bool:
@@ -88,12 +90,13 @@ def _sample(lines: list[str]) -> list[str]:
 
 
 def _widest(lines: list[str], sample: list[str], maximum: int):
-    """The column-bound error of a sampled line that no candidate can split within the bound
-    (a file whose data rows are all too wide has no separator that reads it), else None."""
+    """The column-bound error of a sampled line that one of the separators would split into more
+    cells than the bound, else None: raised when no separator reads the file, whose rows are then
+    likely all too wide (runs of whitespace are left out: prose in a preamble has many)."""
     for line in sample:
-        if not any(_cells_within(line, sep, maximum) for sep in CANDIDATES):
-            index = lines.index(line)
-            return too_many_columns(max(line.count(sep) + 1 for sep in CANDIDATES[:-1]), maximum, index + 1)
+        widest = max(line.count(sep) + 1 for sep in CANDIDATES if sep != WHITESPACE)
+        if widest > maximum:
+            return too_many_columns(widest, maximum, lines.index(line) + 1)
     return None
 
 
@@ -114,10 +117,12 @@ class TextSource:
 
     @classmethod
     def from_text(cls, text: str, limits: ReadLimits = DEFAULT_LIMITS) -> TextSource:
-        count = count_lines(text)
+        count = least_lines(text)
         if count > limits.max_dyno_rows:
             raise too_many_rows(count, limits.max_dyno_rows, "MAX_DYNO_ROWS")
         lines = split_lines(text)
+        if len(lines) > limits.max_dyno_rows:  # mixed line ends: the count above was a lower bound
+            raise too_many_rows(len(lines), limits.max_dyno_rows, "MAX_DYNO_ROWS")
         if not any(line.strip() for line in lines):
             raise DynoFormatError("empty file: expected a table of dyno samples")
         sample = _sample(lines)

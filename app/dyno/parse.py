@@ -42,11 +42,13 @@ Everything guessed is recorded in ``DynoLog.detected`` so that the user can chec
 
 from __future__ import annotations
 
-from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
+import codecs
+
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_rows
 
 from . import peak_velocity, timeseries
 from .columns import from_header, headerless, select
-from .delimited import TextSource
+from .delimited import TextSource, least_lines
 from .encoding import decode
 from .layout import locate
 from .model import DynoFormatError, DynoLog, ParseHints
@@ -55,6 +57,10 @@ from .xlsx import SheetSource, looks_like_xlsx
 
 def _text_source(content: bytes, limits: ReadLimits) -> tuple[TextSource, str]:
     """Decode and split; the decoded text is dropped on return (only its lines are kept)."""
+    if not content.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        count = least_lines(content)  # before decoding: a file of too many lines costs one count
+        if count > limits.max_dyno_rows:
+            raise too_many_rows(count, limits.max_dyno_rows, "MAX_DYNO_ROWS")
     text, encoding = decode(content)
     return TextSource.from_text(text, limits), encoding
 
@@ -77,7 +83,7 @@ def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = No
     :class:`~app.core.read_limits.ReadLimitExceeded` naming the bound a file passes.
     """
     hints = hints or ParseHints()
-    if not content.strip():
+    if not content or content.isspace():  # isspace stops at the first other byte; strip would copy the file
         raise DynoFormatError("empty file: expected a table of dyno samples")
     detected: dict[str, object] = {}
     if looks_like_xlsx(content, filename):

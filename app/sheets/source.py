@@ -102,6 +102,12 @@ def _point_number(text: str) -> bool:
 
 
 def _csv(content: bytes, limits: ReadLimits) -> Source:
+    if not content.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        # Counted before decoding and splitting; splitlines, which also splits at a few other
+        # characters, is checked again below.
+        count = max(content.count(b"\n"), content.count(b"\r"))  # at least this many lines
+        if count > limits.max_sheet_rows:
+            raise too_many_rows(count, limits.max_sheet_rows, "MAX_SHEET_ROWS")
     text = _decode(content)
     lines = text.splitlines()
     if len(lines) > limits.max_sheet_rows:
