@@ -60,6 +60,10 @@ def parse_simulation(content_type: str | None, body: bytes) -> SimulationCreate:
                 raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.start),
                                                "msg": "JSON decode error", "input": {},
                                                "ctx": {"error": "the body is not UTF-8"}}]) from None
+            except RecursionError:  # arrays or objects nested beyond the interpreter's stack
+                raise RequestValidationError([{"type": "json_invalid", "loc": ("body",),
+                                               "msg": "JSON decode error", "input": {},
+                                               "ctx": {"error": "nested too deeply"}}]) from None
     try:
         return SimulationCreate.model_validate(data)
     except ValidationError as exc:

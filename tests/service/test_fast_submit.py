@@ -104,6 +104,7 @@ async def test_a_plain_submit_is_answered_beside_fastapi_as_the_route_answers_it
     (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": 0.01, '
      b'"frequency_hz": 2.0, "steps_per_cycle": 123456789012345678901234567890}}', "application/json", 422),
     (b"\xff\xfe{}", "application/json", 422),
+    (b"[" * 100_000 + b"]" * 100_000, "application/json", 422),  # deeper than either JSON parser goes
     (b"", "application/json", 422),
     (SIMULATION, "text/plain", 422),
     (SIMULATION, None, 422),
