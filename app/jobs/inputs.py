@@ -79,7 +79,8 @@ class DesignInputs(StoredInputs):
     target: Target
     settings: AdjusterSettings
     effects: Effects
-    grid: dict[str, list[float]] | None = Field(description="Adjuster -> values of the searched grid; None: no search.")
+    grid: dict[str, list[int | float]] | None = Field(
+        description="Adjuster -> values of the searched grid (clicks as integers); None: no search.")
     valving: dict[str, Bounds] = Field(description="Dotted path -> (lower, upper) of each optimised valving value.")
     top: int = Field(ge=1, description="Candidates each grid chunk keeps [-].")
     solver: SolverOptions

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import json
 import uuid
 
 import httpx
@@ -263,4 +264,6 @@ def test_every_stored_kind_round_trips_its_typed_model(settings, team):
         for job in jobs:
             assert job.kind == name
             request = orjson.loads(orjson.dumps(job.request))  # as the JSON column gives it back
-            assert KINDS[name].load(request).model_dump(mode="json", exclude_unset=True) == request, name
+            loaded = KINDS[name].load(request).model_dump(mode="json", exclude_unset=True)
+            # as text, so that an integer read back as a float (3 -> 3.0) counts as a change
+            assert json.dumps(loaded, sort_keys=True) == json.dumps(request, sort_keys=True), name
