@@ -1,6 +1,8 @@
-"""Worker jobs. A job takes a task id, loads its inputs from the database, calls the physics,
-and writes the results in the same transaction that marks the task done: a result is either
-complete and visible, or absent. Redis only carried the id."""
+"""Worker jobs. A job takes a task id, loads its inputs from the database as its kind's typed
+model, runs the kind's computation (`app.jobs.kinds`) with a monitor that records progress and
+stops a withdrawn task between chunks of its work, and writes the results in the same
+transaction that marks the task done: a result is either complete and visible, or absent. A
+failure leaves the problem body the API would answer (`app.problems`). Redis only carried the id."""
 
 from __future__ import annotations
 
