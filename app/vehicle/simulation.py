@@ -341,6 +341,8 @@ def _field_value(field: str, car: QuarterCar, excitation: Excitations, options: 
 def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
               options: SimulationOptions, excitation: Excitations | None = None) -> tuple[int, float]:
     """(output samples, largest integrator step [s])."""
+    # The field that sets the output step, for an error that names what the user can change.
+    field = "options.output_step_s"
     if options.output_step_s is not None:
         dt = options.output_step_s
     else:
@@ -351,15 +353,18 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
         if not (math.isfinite(hop_hz) and hop_hz > 0.0):
             raise DamperInputError("car", hop_hz, "must have a positive, finite wheel-hop frequency: the masses and "
                                    "stiffnesses are out of any physical range")
-        dt = min(1e-3, 1.0 / (20.0 * hop_hz))
-        if signals.time_scale_s:
-            dt = min(dt, signals.time_scale_s / 20.0)
+        dt, field = min((1e-3, "duration_s"), (1.0 / (20.0 * hop_hz), "car"))
+        if signals.time_scale_s and signals.time_scale_s / 20.0 < dt:
+            dt = signals.time_scale_s / 20.0
+            field = _TIME_SCALE_FIELDS.get(excitation.kind, "excitation") if excitation is not None else "excitation"
     samples = duration_s / dt
     n = max(math.ceil(samples - 1e-9), 1) if samples < MAX_OUTPUT_SAMPLES else math.inf
     if n + 1 > MAX_OUTPUT_SAMPLES:
+        default = "" if field == "options.output_step_s" else f" (the default output step; set options.output_step_s)"
         raise DamperInputError(
-            "options.output_step_s", dt,
-            f"gives {samples + 1:.6g} samples over {duration_s} s; at most {MAX_OUTPUT_SAMPLES}",
+            field, dt if field == "options.output_step_s" else _field_value(field, car, excitation, options),
+            f"gives an output step of {dt:.3g} s{default}: {samples + 1:.6g} samples over {duration_s} s; at most "
+            f"{MAX_OUTPUT_SAMPLES}",
         )
     max_step = options.max_step_s or (signals.time_scale_s / 10.0 if signals.time_scale_s else math.inf)
     if duration_s / max_step > MAX_INTEGRATOR_STEPS:
