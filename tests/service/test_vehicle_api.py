@@ -62,7 +62,7 @@ def test_a_bad_characteristic_is_refused_at_submission(stack):
 
 def test_a_car_out_of_any_physical_range_is_refused_at_submission(stack):
     """Found by the fuzzer: each number valid alone, the matrices overflow; the answer was a 500
-    (a NaN in the problem body), now a 422 naming the car."""
+    (a NaN in the problem body), then a 422 naming the car; now each number's own bound refuses it."""
     body = {"duration_s": 26.6, "excitation": {"kind": "unsprung_step_force", "force_n": -2.9e16},
             "damper": {"coefficient_n_s_m": 3.8e307, "kind": "linear"},
             "car": {"sprung_mass_kg": 1.8e-268, "motion_ratio": 3.59, "unsprung_mass_kg": 4.9e307,
@@ -70,4 +70,69 @@ def test_a_car_out_of_any_physical_range_is_refused_at_submission(stack):
     with stack.client("vehicle") as client:
         answer = client.post("/v1/vehicle-simulations", json=body)
     assert answer.status_code == 422, answer.text
-    assert answer.json()["field"] == "car" and answer.json()["value"] == "nan"
+    refused = {tuple(e["loc"]) for e in answer.json()["errors"]}
+    assert ("body", "car", "sprung_mass_kg") in refused and ("body", "car", "tyre_stiffness_n_m") in refused
+    assert ("body", "excitation", "unsprung_step_force", "force_n") in refused
+
+
+def test_a_step_force_of_1e300_n_is_refused_at_submission(stack):
+    """Guards a worker held for its whole JOB_TIMEOUT_S (LSODA stepped at t = 0 forever): the force's
+    bound refuses it before anything is queued, naming the field and the bound."""
+    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
+            "excitation": {"kind": "step_force", "force_n": 1e300}, "duration_s": 1.0}
+    with stack.client("vehicle") as client:
+        answer = client.post("/v1/vehicle-simulations", json=body)
+    assert answer.status_code == 422, answer.text
+    problem = answer.json()
+    assert problem["errors"][0]["loc"] == ["body", "excitation", "step_force", "force_n"]
+    assert "less than or equal to 100000" in problem["detail"]
+
+
+def test_a_run_estimated_past_the_worker_time_limit_is_refused_naming_limit_and_input(stack):
+    """A long sine road on Radau would hold a worker for ~13 minutes: refused with the limit, the
+    input that sets the pace and the estimate."""
+    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
+            "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 50.0}, "duration_s": 120.0,
+            "options": {"method": "Radau"}}
+    with stack.client("vehicle") as client:
+        answer = client.post("/v1/vehicle-simulations", json=body)
+    assert answer.status_code == 422, answer.text
+    problem = answer.json()
+    assert problem["limit"] == "MAX_VEHICLE_RUN_ESTIMATE_S" and problem["field"] == "excitation.frequency_hz"
+    assert problem["value"] > 300
+
+
+NAN_BODIES = [
+    ("POST", "/v1/simulations", '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
+     '"amplitude_m": 0.013, "frequency_hz": 3.2}, "overrides": {"valves.compression.spring_stiffness_n_m": NaN}}',
+     ["body", "overrides", "valves.compression.spring_stiffness_n_m"]),
+    ("POST", "/v1/sweeps", '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
+     '"amplitude_m": 0.013, "frequency_hz": 3.2}, "vary": {"settings.ls_compression_clicks": [0, Infinity]}}',
+     ["body", "vary", "settings.ls_compression_clicks", 1]),
+    ("POST", "/v1/correlations", '{"dyno_file_id": "f", "damper": {"preset": "cane-creek-double-barrel"}, '
+     '"settings": {"hs_compression_turns": -Infinity}}', ["body", "settings", "hs_compression_turns"]),
+    ("POST", "/v1/calibrations", '{"damper": {"preset": "cane-creek-double-barrel"}, "cases": [{"dyno_file_id": "f"}], '
+     '"parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": NaN, "upper": 0.9}}}',
+     ["body", "parameters", "valves.compression.bleed_discharge_coefficient", "lower"]),
+    ("POST", "/v1/designs", '{"damper": {"preset": "cane-creek-double-barrel"}, '
+     '"target": {"compression": [{"velocity_m_s": 0.05, "force_n": NaN}]}}',
+     ["body", "target", "compression", 0, "force_n"]),
+    ("POST", "/v1/vehicle-simulations", '{"car": {"sprung_mass_kg": 60, "unsprung_mass_kg": 12, '
+     '"spring_stiffness_n_m": 20000, "tyre_stiffness_n_m": 1e999}, "damper": {"kind": "linear", '
+     '"coefficient_n_s_m": 1530}, "excitation": {"kind": "step_force", "force_n": -300}, "duration_s": 1}',
+     ["body", "car", "tyre_stiffness_n_m"]),
+    ("POST", "/v1/dampers", '{"name": "x", "parameters": {"stroke_m": NaN}}', ["body", "parameters", "stroke_m"]),
+    ("PUT", "/v1/dampers/nonexistent", '{"parameters": {"stroke_m": Infinity}}', ["body", "parameters", "stroke_m"]),
+]
+
+
+@pytest.mark.parametrize(("method", "path", "text", "loc"), NAN_BODIES, ids=[f"{m} {p}" for m, p, _, _ in NAN_BODIES])
+def test_nan_or_infinity_in_any_kind_is_refused_naming_the_field(stack, method, path, text, loc):
+    """Guards NaN and Infinity (and 1e999, infinite once parsed) reaching a worker: the route's JSON
+    parser reads the tokens, and dict or list values were not checked at all."""
+    with stack.client("vehicle") as client:
+        answer = client.request(method, path, content=text, headers={"content-type": "application/json"})
+    assert answer.status_code == 422, answer.text
+    problem = answer.json()
+    assert problem["errors"][0]["loc"] == loc and problem["errors"][0]["type"] == "finite_number", problem
+    assert problem["detail"].startswith(".".join(map(str, loc)))
