@@ -27,12 +27,11 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from . import problems
+from . import openapi, problems
 from .problems import (  # noqa: F401  (the names this module's importers use)
     Conflict, LimitExceeded, NotFound, PayloadTooLarge, ProblemType, ServiceError, ServiceUnavailable, Unauthorized,
     internal_problem, jsonable as _jsonable, problem,
 )
-from .schemas.common import Problem
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
@@ -68,8 +67,11 @@ ERROR_RESPONSES = {
     404: _problem_response_doc("Unknown id, or one of another team"),
     409: _problem_response_doc("Not possible in the current state (e.g. a result of a job that has not succeeded)"),
     413: _problem_response_doc("Body beyond MAX_BODY_BYTES (uploads: MAX_UPLOAD_BYTES), chunked or not"),
-    422: _problem_response_doc("Invalid input naming the field (FastAPI's field paths in `errors`), or beyond a "
-                               "configured limit naming it"),
+    422: _problem_response_doc(
+        "Invalid input naming the field (FastAPI's field paths in `errors`), or a rule the schema cannot state: "
+        "a configured limit (named in `limit`), the physics across fields (`field`, `constraint`), a rule across "
+        "fields of the request (`errors` of type value_error), the content of an uploaded file (`line`, "
+        "`column`, `row`), a solve that does not converge"),
     500: _problem_response_doc("Internal error"),
     503: _problem_response_doc("Redis or the database unavailable"),
 }
@@ -83,23 +85,6 @@ def problem_responses(*statuses: int) -> dict[int | str, dict]:
     """The ``responses=`` of an operation that can answer these error statuses, each as problem+json.
     Declaring 422 also keeps FastAPI from adding its own application/json HTTPValidationError."""
     return {status: ERROR_RESPONSES[status] for status in statuses}
-
-
-def document_problems(app: FastAPI) -> None:
-    """Put the Problem schema into the app's OpenAPI components: the error responses refer to it
-    under application/problem+json, and FastAPI's ``model=`` would put it under application/json."""
-    generate = app.openapi
-
-    def openapi() -> dict:
-        if app.openapi_schema is None:
-            document = generate()
-            schema = Problem.model_json_schema(ref_template="#/components/schemas/{model}")
-            components = document.setdefault("components", {}).setdefault("schemas", {})
-            components.update(schema.pop("$defs", {}))
-            components["Problem"] = schema
-        return app.openapi_schema
-
-    app.openapi = openapi
 
 
 HTTP_METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
@@ -126,7 +111,7 @@ def problem_of(exc: Exception, path: str) -> tuple[dict, dict[str, str] | None]:
 
 
 def install(app: FastAPI) -> None:
-    document_problems(app)
+    openapi.install(app)  # the Problem schema the error responses refer to, and the discriminators
     for exc_type in PROBLEMS:
         app.add_exception_handler(exc_type, _for)
 

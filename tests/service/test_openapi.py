@@ -489,3 +489,29 @@ def test_405_names_every_method_the_path_allows(small_app, method, path, allow):
     assert status == 405, body
     assert headers["allow"] == allow
     assert headers["content-type"] == PROBLEM_JSON and json.loads(body)["status"] == 405
+
+
+def test_every_discriminator_property_is_required(document):
+    """Guards against a tag with a default left out of `required` (an adjuster's `kind`): the
+    schema allowed leaving it out, the discriminated union then answered 422."""
+    from app.openapi import _discriminated
+
+    schemas = document["components"]["schemas"]
+    choices = list(_discriminated(document))
+    assert len(choices) >= 4, "the walk found the discriminated unions (adjusters, motions, excitations, dampers)"
+    optional = [f"{alt['$ref']}.{c['discriminator']['propertyName']}" for c in choices for alt in c["oneOf"]
+                if c["discriminator"]["propertyName"] not in schemas[alt["$ref"].rsplit("/", 1)[-1]].get("required", [])]
+    assert not optional, f"discriminator properties an alternative does not require: {optional}"
+
+
+def test_no_form_field_is_nullable(document):
+    """Guards against `null` in a multipart form's schema: a form has no null, so a client that
+    sent the text `null` for an optional unit was answered 422."""
+    from app.openapi import _form_schemas
+
+    forms = list(_form_schemas(document))
+    assert sorted(forms) == ["Body_createSetupSheet", "Body_uploadDynoFile"]
+    nullable = [f"{form}.{name}" for form in forms
+                for name, field in document["components"]["schemas"][form]["properties"].items()
+                if {"type": "null"} in field.get("anyOf", []) or field.get("type") == "null"]
+    assert not nullable, f"form fields the schema lets be null: {nullable}"
