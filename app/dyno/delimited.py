@@ -89,6 +89,16 @@ def _sample(lines: list[str]) -> list[str]:
     return [lines[i] for i in sorted(set(picks)) if lines[i].strip()]
 
 
+def _first_too_wide(lines: list[str], sep: str, maximum: int) -> int | None:
+    """Index of the first line with more than ``maximum`` cells. A line of more cells has at least
+    ``maximum`` separators, so at least that many characters: the lengths (one pass in C) rule
+    out every line of a usual log, and only long lines are counted."""
+    if max(map(len, lines), default=0) < maximum:
+        return None
+    return next((i for i, line in enumerate(lines)
+                 if len(line) >= maximum and not _cells_within(line, sep, maximum)), None)
+
+
 def _widest(lines: list[str], sample: list[str], maximum: int):
     """The column-bound error of a sampled line that one of the separators would split into more
     cells than the bound, else None: raised when no separator reads the file, whose rows are then
@@ -150,7 +160,7 @@ class TextSource:
                 "no data rows: expected rows of at least two numbers separated by commas, semicolons, "
                 "tabs or whitespace", line=first + 1)
         sep = best[2]
-        over = next((i for i, line in enumerate(lines) if not _cells_within(line, sep, limits.max_file_columns)), None)
+        over = _first_too_wide(lines, sep, limits.max_file_columns)
         if over is not None:
             raise too_many_columns(len(_split(lines[over], sep)), limits.max_file_columns, over + 1)
         rows = [C.strip_trailing(_split(line, sep)) for line in sample]
