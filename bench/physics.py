@@ -145,19 +145,30 @@ class _Gaps:
         self.calls += 1
 
 
-def _alternated(plain, watched, repeats: int) -> tuple[float, float, _Gaps]:
-    """Median wall times [s] of plain() and watched(monitor), run in turn so that load on the
-    shared machine falls on both alike; and the gaps of the last monitored run."""
-    plain_s, watched_s, gaps = [], [], _Gaps()
+def _alternated(plain, watched, repeats: int) -> tuple[float, float, float, float, _Gaps]:
+    """Median wall and process CPU times [s] of plain() and of watched(monitor), run in turn so
+    that load on the shared machine falls on both alike; and the gaps of the last monitored run.
+    (CPU time is the steadier figure on a loaded machine; with 2 threads it includes the time a
+    thread spins waiting for the other.)"""
+    plain_s, watched_s, plain_cpu, watched_cpu, gaps = [], [], [], [], _Gaps()
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         plain()
         plain_s.append(time.perf_counter() - start)
+        plain_cpu.append(time.process_time() - cpu)
         gaps = _Gaps()
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         watched(gaps)
         watched_s.append(time.perf_counter() - start)
-    return statistics.median(plain_s), statistics.median(watched_s), gaps
+        watched_cpu.append(time.process_time() - cpu)
+    median = statistics.median
+    return median(plain_s), median(watched_s), median(plain_cpu), median(watched_cpu), gaps
+
+
+def _cost(label: str, plain: float, watched: float, plain_cpu: float, watched_cpu: float, gaps: _Gaps) -> str:
+    return (f"(e) {label}: wall {1e3 * plain:.1f} ms plain, {1e3 * watched:.1f} ms with a monitor "
+            f"({100 * (watched / plain - 1):+.1f} %); CPU {1e3 * plain_cpu:.1f} / {1e3 * watched_cpu:.1f} ms "
+            f"({100 * (watched_cpu / plain_cpu - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.1f} ms")
 
 
 def bench_monitor() -> None:
@@ -165,17 +176,15 @@ def bench_monitor() -> None:
     long = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=40, steps_per_cycle=5000)
     for label, effects in (("quasi-static", Effects(inertia=False)), ("with inertia", Effects(inertia=True))):
         simulate(damper, AdjusterSettings(), long, effects)  # warm-up
-        plain, watched, gaps = _alternated(lambda: simulate(damper, AdjusterSettings(), long, effects),
-                                           lambda m: simulate(damper, AdjusterSettings(), long, effects, monitor=m), 15)
-        print(f"(e) simulate {long.steps:,} steps {label}: {1e3 * plain:.1f} ms plain, {1e3 * watched:.1f} ms with a "
-              f"monitor ({100 * (watched / plain - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.1f} ms")
+        figures = _alternated(lambda: simulate(damper, AdjusterSettings(), long, effects),
+                              lambda m: simulate(damper, AdjusterSettings(), long, effects, monitor=m), 15)
+        print(_cost(f"simulate {long.steps:,} steps {label}", *figures))
     data = preset_data("cane-creek-double-barrel")
     quasi_static = Effects(viscous=True, inertia=False)
-    plain, watched, gaps = _alternated(
+    figures = _alternated(
         lambda: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC),
         lambda m: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC, monitor=m), 5)
-    print(f"(e) sweep 10000 x 500 quasi-static end to end: {plain:.3f} s plain, {watched:.3f} s with a monitor "
-          f"({100 * (watched / plain - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.0f} ms")
+    print(_cost("sweep 10000 x 500 quasi-static end to end", *figures))
 
 
 def main() -> None:

@@ -24,9 +24,10 @@ TIME_BLOCK_STEPS = 4096
 long one is cut into blocks marched in parallel. Fixed, so a configuration's results depend on its
 motion alone, never on the thread count or on what shares its batch."""
 
-MONITOR_STEP_SOLVES = 50_000
-"""Step-solves between two calls of a solve's monitor [-]: ~10 ms of one core, while a window's
-launch costs ~20 us."""
+MONITOR_STEP_SOLVES = 100_000
+"""Step-solves between two calls of a solve's monitor [-]: ~20 ms of one core (bench/physics.py e),
+so even MAX_STEPS_PER_SOLVE reports more than once, while each window costs a launch and, on two
+threads, a wait for the slower one."""
 
 MIN_WINDOW_STEPS = 256
 """Fewest steps of a monitored window [-]: re-entering a block costs about one step's time."""
@@ -180,7 +181,7 @@ def simulate(
     ----------
     monitor : callable, optional
         Called with the fraction done [-] in [0, 1] after every window of about MONITOR_STEP_SOLVES
-        time steps of the solve (~10 ms; whole time blocks without inertia), and with 1.0 at its
+        time steps of the solve (~20 ms; whole time blocks without inertia), and with 1.0 at its
         end; whatever it raises (a cancel, say)
         stops the solve and propagates unchanged. The result is the same bits with or without it.
     parallel : bool

@@ -60,7 +60,7 @@ def test_simulate_monitor_default_windows_report_a_long_solve_more_than_once():
     calls: list[float] = []
     simulate(load_preset(PRESET), AdjusterSettings(), long, Effects(), monitor=calls.append)
     assert_fractions(calls)
-    assert len(calls) == -(-long.steps // solver.MONITOR_STEP_SOLVES) == 4
+    assert len(calls) == -(-long.steps // solver.MONITOR_STEP_SOLVES) == 2
 
 
 def test_what_the_simulate_monitor_raises_propagates_and_stops_the_solve(monkeypatch):
