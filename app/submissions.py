@@ -3,9 +3,11 @@ inputs and the limits, and build the job's rows. `app.job_writer` stores and que
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+import numpy as np
 from sqlalchemy.orm import Session
 
 from app.physics import DamperInputError, load_preset, preset_data
@@ -14,6 +16,7 @@ from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.solver import check_reach
+from app.physics.motion import SineMotion
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
 from .config import Settings
@@ -51,6 +54,33 @@ def _check_steps(settings: Settings, steps: int) -> None:
         )
 
 
+MAX_MOTION_VELOCITY_M_S = 100.0
+"""Fastest damper motion a solve takes [m/s]: dyno tests reach ~5 m/s, a race car's kerb strike ~10."""
+MAX_MOTION_ACCELERATION_M_S2 = 1e6
+"""Largest acceleration of a motion [m/s^2] (a 3.2 Hz, 13 mm sine has 5.3): beyond, its square
+overflowed on the worker (a sine of 1e300 Hz ended in an internal error)."""
+
+
+def check_motion_speed(motion) -> None:
+    """Refuse a motion faster than any damper moves, naming the field that makes it so."""
+    if isinstance(motion, SineMotion):
+        w = 2.0 * math.pi * motion.frequency_hz
+        speed, acceleration, field = w * motion.amplitude_m, w * w * motion.amplitude_m, "motion.frequency_hz"
+    else:
+        t, x = np.asarray(motion.t_s, dtype=float), np.asarray(motion.x_m, dtype=float)
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            v = np.diff(x) / np.diff(t)
+            a = np.diff(v) / (0.5 * (t[2:] - t[:-2]))
+            speed, acceleration = float(np.max(np.abs(v))), float(np.max(np.abs(a)))
+        field = "motion.t_s"
+    if not speed <= MAX_MOTION_VELOCITY_M_S:
+        raise DamperInputError(field, speed, f"gives a peak velocity of {speed:.3g} m/s; at most "
+                                             f"{MAX_MOTION_VELOCITY_M_S:g} m/s")
+    if not acceleration <= MAX_MOTION_ACCELERATION_M_S2:
+        raise DamperInputError(field, acceleration, f"gives a peak acceleration of {acceleration:.3g} m/s^2; at most "
+                                                    f"{MAX_MOTION_ACCELERATION_M_S2:g} m/s^2")
+
+
 def needs_database(ref: DamperRef) -> bool:
     """Whether resolving the damper reads the database (a saved damper) or not (preset, inline)."""
     return ref.id is not None
@@ -62,6 +92,7 @@ def prepare_simulation(settings: Settings, team_id: str, body: SimulationCreate)
         data, provenance = resolve_damper(session, team_id, body.damper, need_data=bool(body.overrides))
     damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, body.overrides)
     _check_steps(settings, body.motion.steps)
+    check_motion_speed(body.motion)
     check_reach(damper, body.motion.reach_m)
     check_packs(damper, adjusters, effects, body.damper.preset)
     request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
@@ -89,6 +120,7 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
         )
     steps = body.motion.steps
     _check_steps(settings, steps)
+    check_motion_speed(body.motion)
     if count * steps > settings.max_sweep_step_solves:
         raise LimitExceeded(
             f"the sweep needs {count * steps} step-solves; the limit MAX_SWEEP_STEP_SOLVES is "

@@ -300,3 +300,26 @@ def test_design_target_forces_and_weights_are_bounded(settings, point, field):
     with pytest.raises(DamperInputError) as refused:
         prepare_design(settings, team, DesignCreate.model_validate({"damper": PRESET, "target": target}))
     assert refused.value.field == field
+
+
+# --- simulations and sweeps: a motion no damper makes -------------------------------------------------
+
+@pytest.mark.parametrize(("motion", "field", "what"), [
+    ({**SINE, "frequency_hz": 1e300}, "motion.frequency_hz", "peak velocity"),
+    ({**SINE, "amplitude_m": 1e-12, "frequency_hz": 1e12}, "motion.frequency_hz", "peak acceleration"),
+    ({"kind": "history", "t_s": [0.0, 1e-300, 2e-300], "x_m": [0.0, 0.001, 0.0]}, "motion.t_s", "peak velocity"),
+])
+def test_a_motion_faster_than_any_damper_is_refused_before_queueing(motion, field, what):
+    """Guards an internal error on the worker: a sine of 1e300 Hz was accepted and its squared
+    angular frequency overflowed in the solve (OverflowError, a 500 of the job)."""
+    from app.submissions import prepare_simulation, prepare_sweep
+
+    with pytest.raises(DamperInputError, match=what) as refused:
+        prepare_simulation(Settings(), "team", SimulationCreate.model_validate({"damper": PRESET, "motion": motion}))
+    assert refused.value.field == field
+    if motion["kind"] == "sine":
+        with pytest.raises(DamperInputError, match=what):
+            prepare_sweep(Settings(), "team", SweepCreate.model_validate(
+                {"damper": PRESET, "motion": motion, "vary": {"settings.ls_compression_clicks": [0, 12]}}))
+    accepted = prepare_simulation(Settings(), "team", SimulationCreate.model_validate({"damper": PRESET, "motion": SINE}))
+    assert accepted.kind == "simulation"
