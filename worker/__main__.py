@@ -125,11 +125,11 @@ class Presence(threading.Thread):
             if worker.dead or worker.birth_date is None:  # not started yet, or already stopped
                 return
             with self.connection.pipeline() as pipe:
-                pipe.sismember(worker_registration.get_keys_key(worker), worker.name)
-                pipe.hexists(worker.key, "birth")
-                registered, whole = pipe.execute()
-            if registered and whole:
-                return
+                for name in worker.queue_names():
+                    pipe.sismember(worker_registration.WORKERS_BY_QUEUE_KEY % name, worker.key)
+                pipe.hexists(worker.key, "birth")  # RQ's own heartbeat recreates the hash without it
+                if all(pipe.execute()):
+                    return
             with self.connection.pipeline() as pipe:
                 pipe.hset(worker.key, mapping=worker.serialize())
                 worker_registration.register(worker, pipe)

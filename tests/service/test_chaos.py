@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import shutil
 import time
+import uuid
 from concurrent.futures import ThreadPoolExecutor
 
 import httpx
 import pytest
 import redis
 from rq import Queue, Worker
+from sqlalchemy import select
 
 from .live import RedisServer, make_stack, wait_for
 
@@ -24,10 +26,10 @@ OUTAGE_S = 5.0
 READY_AFTER_REDIS_S = 10.0
 """The issue's bound: `/v1/ready` is 200 this long after Redis returns, while workers live."""
 
-# 15,625 configurations x 8000 steps in chunks of 500: 32 tasks, tens of seconds on two workers.
+# 15,625 configurations x 4000 steps in chunks of 500: 32 tasks of a few seconds each on two workers.
 SWEEP = {
     "damper": {"preset": PRESET},
-    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 8000},
+    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 4000},
     "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
              "settings.ls_rebound_clicks": list(range(25)), "settings.hs_rebound_turns": [0, 1, 2, 3, 4]},
 }
@@ -177,9 +179,68 @@ def test_a_backlog_queued_through_a_restart_all_finishes(chaos_stack):
         queued = sum(client.get(f"/v1/jobs/{job_id}").json()["status"] == "queued" for job_id in job_ids)
         assert queued > BACKLOG_JOBS // 2, queued  # a backlog, not a drained queue, meets the restart
 
-        _outage(server, 1.0)
+        _outage(server, OUTAGE_S)
         wait_for(lambda: _ready(client, 2), READY_AFTER_REDIS_S, "/v1/ready 200 with both workers")
 
         statuses = [_final(client, job_id)["status"] for job_id in job_ids]
     assert statuses == ["succeeded"] * BACKLOG_JOBS
     assert [worker.poll() for worker in stack.workers] == [None, None]
+
+
+# Without a running stack: the reaper's rebuild and the presence keys, against the private Redis.
+
+
+@pytest.fixture
+def queue_settings(tmp_path, redis_server):
+    from app.config import Settings
+    from app.storage.migrate import upgrade
+
+    url = f"sqlite:///{tmp_path / 'damper.db'}"
+    upgrade(url)
+    # A heartbeat timeout far longer than the test: the periodic check would not look at its jobs.
+    return Settings(database_url=url, redis_url=redis_server.url, queue_name=f"test-chaos-{uuid.uuid4().hex[:8]}",
+                    task_heartbeat_timeout_s=300.0, redis_timeout_s=1.0)
+
+
+def test_the_first_reaper_pass_after_a_restart_queues_every_task_again_however_new(queue_settings, redis_server):
+    """Guards against a backlog left queued after a restart: the marker pass looked only at jobs
+    older than TASK_HEARTBEAT_TIMEOUT_S, so jobs submitted just before the restart waited for
+    a later periodic check (and only one reaper ever saw the marker missing)."""
+    from app import job_writer, reaper
+    from app.storage import repo
+    from app.storage.db import session_scope
+
+    with session_scope(queue_settings.database_url) as session:
+        repo.create_api_key(session, "alpha")
+        team = session.scalars(select(repo.Team.id)).one()
+    jobs = [repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
+            for _ in range(6)]
+    job_writer.write_jobs(queue_settings, jobs)  # in bundles, as concurrent submits are
+    assert reaper.reap_once(queue_settings, check_forgotten=False) == 0  # all of them are in Redis
+
+    redis_server.stop()
+    redis_server.start()  # empty: every RQ job, and whatever a worker held, is gone
+    assert reaper.reap_once(queue_settings, check_forgotten=False) == 6
+    rq_queue = Queue(queue_settings.queue_name, connection=redis_server.client())
+    assert sorted(rq_queue.job_ids) == sorted(f"{job.task_ids[0]}-1" for job in jobs)
+    assert reaper.reap_once(queue_settings, check_forgotten=False) == 0  # rebuilt once, not at every pass
+
+
+def test_a_worker_counts_while_its_presence_key_lives(queue_settings, redis_server):
+    """Guards against /v1/ready counting RQ's registration, which a restart erased for good."""
+    from app import queue
+
+    queue.announce_worker(queue_settings, "w1")
+    queue.announce_worker(queue_settings, "w2")
+    assert queue.live_workers(queue_settings) == 2
+    redis_server.stop()
+    redis_server.start()
+    assert queue.live_workers(queue_settings) == 0  # until each worker's next refresh ...
+    queue.announce_worker(queue_settings, "w1")
+    assert queue.live_workers(queue_settings) == 1  # ... which puts it back
+    queue.announce_worker(queue_settings, "w2")
+    redis_server.client().delete(queue.presence_key(queue_settings, "w2"))  # as its TTL would, once it died
+    assert queue.live_workers(queue_settings) == 1
+    assert redis_server.client().smembers(f"damper:workers:{queue_settings.queue_name}") == {b"w1"}
+    queue.withdraw_worker(queue_settings, "w1")
+    assert queue.live_workers(queue_settings) == 0
