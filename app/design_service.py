@@ -16,7 +16,7 @@ from .errors import LimitExceeded
 from .schemas.design import DesignCreate
 from .storage.db import session_scope
 from .storage.repo import NewJob
-from .submissions import configuration, resolve_damper
+from .submissions import check_fit_bounds, configuration, resolve_damper
 from .version import MODEL_VERSION
 
 VALVING_TASK = -1
@@ -30,7 +30,9 @@ def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJ
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
-        bounded_start(data, {p: (b.lower, b.upper) for p, b in body.valving.items()}, "valving")
+        valving = {p: (b.lower, b.upper) for p, b in body.valving.items()}
+        bounded_start(data, valving, "valving")
+        check_fit_bounds(data, adjusters, effects, valving, "valving")
         _check_target(body.target)
         chunks: list[tuple[int, int]] = []
         grid = None

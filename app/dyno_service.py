@@ -15,7 +15,7 @@ from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
 from .storage.db import session_scope
 from .storage.repo import NewJob
-from .submissions import configuration, resolve_damper
+from .submissions import check_fit_bounds, configuration, resolve_damper
 from .version import MODEL_VERSION
 
 
@@ -85,13 +85,16 @@ def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreat
 def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> NewJob:
     with session_scope(settings.database_url, write=False) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
-        bounded_start(data, {p: (b.lower, b.upper) for p, b in body.parameters.items()}, "parameters")
+        bounds = {p: (b.lower, b.upper) for p, b in body.parameters.items()}
+        bounded_start(data, bounds, "parameters")
         cases = []
         rows = [_dyno_file(session, team_id, case.dyno_file_id) for case in body.cases]
         _check_samples(settings, rows, "cases")
         for row, case in zip(rows, body.cases):
             damper, adjusters, effects = configuration(body.damper, data, case.settings, body.effects, {})
             pack(damper, adjusters, effects)
+            if not cases:  # the bounds' ends with the first case's settings: enough to know they are parameters
+                check_fit_bounds(data, adjusters, effects, bounds, "parameters")
             cases.append({"dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,
                           "settings": adjusters.model_dump(mode="json")})
         request = {

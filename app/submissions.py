@@ -81,6 +81,22 @@ def check_motion_speed(motion) -> None:
                                                     f"{MAX_MOTION_ACCELERATION_M_S2:g} m/s^2")
 
 
+def check_fit_bounds(data: dict, adjusters, effects, bounds: dict[str, tuple[float, float]], prefix: str) -> None:
+    """Each end of a fit's bounds (calibration, valving design) must itself give a damper that
+    validates and packs: the fit explores the whole box, and an end beyond a parameter's range
+    (a discharge coefficient of 2) failed the job on the worker instead of answering at once.
+    Each parameter is tried alone, the others at the damper's own values."""
+    for path, (lower, upper) in bounds.items():
+        for end, value in (("lower", lower), ("upper", upper)):
+            try:
+                pack(apply_damper_overrides(data, {path: value}), adjusters, effects)
+            except DamperInputError as exc:
+                raise DamperInputError(f"{prefix}.{path}.{end}", value, exc.constraint) from exc
+            except (OverflowError, ZeroDivisionError) as exc:
+                raise DamperInputError(f"{prefix}.{path}.{end}", value,
+                                       f"the damper cannot be computed with it ({exc})") from exc
+
+
 def needs_database(ref: DamperRef) -> bool:
     """Whether resolving the damper reads the database (a saved damper) or not (preset, inline)."""
     return ref.id is not None

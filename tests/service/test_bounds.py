@@ -323,3 +323,19 @@ def test_a_motion_faster_than_any_damper_is_refused_before_queueing(motion, fiel
                 {"damper": PRESET, "motion": motion, "vary": {"settings.ls_compression_clicks": [0, 12]}}))
     accepted = prepare_simulation(Settings(), "team", SimulationCreate.model_validate({"damper": PRESET, "motion": SINE}))
     assert accepted.kind == "simulation"
+
+
+def test_a_fit_bound_beyond_its_parameter_is_refused_before_queueing(settings):
+    """Guards a late failure: a calibration or valving bound beyond its parameter's own range (a
+    discharge coefficient of 2) was queued, and the fit failed on the worker when it got there."""
+    team = _team(settings)
+    log = _dyno_file(settings, team, 600)
+    with pytest.raises(DamperInputError) as calibration:
+        prepare_calibration(settings, team, CalibrationCreate.model_validate(
+            {"damper": PRESET, "cases": [{"dyno_file_id": log}], "parameters": {BLEED: {"lower": 0.4, "upper": 2.0}}}))
+    assert calibration.value.field == f"parameters.{BLEED}.upper"
+    assert "less than or equal to 1" in calibration.value.constraint
+    with pytest.raises(DamperInputError) as design:
+        prepare_design(settings, team, DesignCreate.model_validate(
+            {"damper": PRESET, "target": TARGET, "valving": {BLEED: {"lower": -1.0, "upper": 0.9}}}))
+    assert design.value.field == f"valving.{BLEED}.lower"
