@@ -61,7 +61,7 @@ class Settings(BaseSettings):
         30.0, gt=0, description="Wall time one upload's reading may take [s]; beyond, its reader is killed (422).",
     )
     parse_memory_bytes: int = Field(
-        2_000_000_000, ge=500_000_000,
+        2_000_000_000, ge=1_000_000_000,
         description="Address space of one reader process [bytes] (RLIMIT_AS; ~0.55 GB are its imports); beyond: 413.",
     )
     max_file_columns: int = Field(

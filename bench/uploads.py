@@ -89,6 +89,19 @@ def attacks():
     yield "setup-sheet CSV of 18,279 columns", [("wide-sheet.csv", A.wide_csv(18_279))]
     yield "three ~94 MB dyno CSVs at once", [(f"long{i}.csv", A.long_dyno_csv(94_000_000, tag=str(i)))
                                            for i in range(3)]
+    yield "a good log: 1,000,000 samples (33 MB)", [("good.csv", good_log())]
+
+
+def good_log() -> bytes:
+    """The 1,000,000-sample log of bench/dyno.py, which must still be read (and stored)."""
+    import tempfile
+
+    from bench.dyno import write_log
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "log.csv"
+        write_log(path)
+        return path.read_bytes()
 
 
 def main() -> None:
@@ -99,7 +112,8 @@ def main() -> None:
     kill_kib = int(args.kill_rss_mb * 1024)
     rows = []
     with running_stack(1, MAX_UPLOAD_BYTES="100000000") as stack:
-        stack.client().post(ENDPOINTS["dyno"], files={"file": ("warm.xlsx", A.declared_dimension_xlsx())})
+        # the first upload starts what serves uploads; a file of its own, so no attack answers 409
+        stack.client().post(ENDPOINTS["dyno"], files={"file": ("warm.csv", b"t [s],x [mm],F [N]\n0,1,2\n")})
         for title, files in attacks():
             for endpoint, path in ENDPOINTS.items():
                 if stack.api.poll() is not None:
