@@ -113,7 +113,7 @@ def solve_rows(
     summ = np.empty((items, kernel.N_SUM))
     fail = np.full((items, kernel.N_FAIL), -1.0)  # an item no window has reached yet has not failed
     state = np.empty((items, kernel.N_STATE))
-    window = n_steps if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
+    window = max(n_steps, 1) if monitor is None else max(MIN_WINDOW_STEPS, MONITOR_STEP_SOLVES // n_cfg)
     if monitor is not None and item_cfg.size > n_cfg:
         # Windows of whole time blocks, as many as the threads share evenly: a block cut by a
         # window, or a window a thread waits in, costs time (never bits).
