@@ -23,8 +23,8 @@ What a task returns crosses a pipe by pickle: functions run here return small su
 dyno file's detection report and characterisation), never the arrays.
 
 Errors: :class:`BudgetExceeded` (``limit`` names the setting: ``PARSE_TIMEOUT_S`` or
-``PARSE_MEMORY_BYTES``) and :class:`PoolBusy`; an exception the task raised is raised again in the
-caller as it was (the readers' errors pickle with their fields).
+``PARSE_MEMORY_BYTES``), :class:`PoolBusy` and :class:`PoolBroken`; an exception the task raised
+is raised again in the caller as it was (the readers' errors pickle with their fields).
 """
 
 from __future__ import annotations
@@ -55,6 +55,10 @@ class BudgetExceeded(Exception):
     def __init__(self, message: str, limit: str) -> None:
         super().__init__(message)
         self.limit = limit
+
+
+class PoolBroken(Exception):
+    """The reader processes cannot be started; nothing can be read."""
 
 
 def _limit_memory(memory_bytes: int) -> None:
@@ -121,6 +125,10 @@ class BoundedPool:
                 raise BudgetExceeded(
                     f"reading the file needs more memory than PARSE_MEMORY_BYTES = {self.memory_bytes} bytes",
                     limit="PARSE_MEMORY_BYTES") from None
+            except concurrent.futures.BrokenExecutor as exc:
+                # Every new reader died before it could take a task (its initializer or the fork
+                # server failed): no upload can be read until that is fixed.
+                raise PoolBroken(f"the file readers cannot start ({exc})") from None
             except ProcessExpired as exc:
                 # Allocations the interpreter cannot turn into MemoryError (a C library's, a thread
                 # stack's) end the child instead; nothing else a reader does kills it.

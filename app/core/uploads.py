@@ -12,7 +12,8 @@ Reader tasks (run in a reader process; each returns a small picklable result):
 
 :func:`run_reader` runs one and turns the pool's and the readers' bounds into the service's
 errors, each naming its setting: a size (decompressed bytes, memory) answers 413, a count (rows,
-columns) or the time budget 422, a full waiting line 503 (:class:`ReadersBusy`, with Retry-After).
+columns) or the time budget 422, a full waiting line 503 (:class:`ReadersBusy`, with Retry-After),
+readers that cannot start 503.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from starlette.concurrency import run_in_threadpool
 
 from app.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
 
-from .bounded_pool import BoundedPool, BudgetExceeded, PoolBusy
+from .bounded_pool import BoundedPool, BudgetExceeded, PoolBroken, PoolBusy
 from .read_limits import ReadLimitExceeded, ReadLimits
 
 COPY_CHUNK_BYTES = 1 << 20
@@ -105,6 +106,8 @@ def run_reader(pool: BoundedPool, function, *args):
         raise error(str(exc), limit=exc.limit) from None
     except PoolBusy as exc:
         raise ReadersBusy(str(exc), limit="PARSE_QUEUE_MAX", retry_after_s=exc.retry_after_s) from None
+    except PoolBroken as exc:
+        raise ServiceUnavailable(str(exc)) from None
 
 
 def busy_response(exc: ReadersBusy, path: str):
