@@ -104,9 +104,10 @@ class SweepResult:
         write_rows_csv(self.rows(), file)
 
 
-SWEEP_CHUNK_STEP_SOLVES = 500_000
+SWEEP_CHUNK_STEP_SOLVES = 250_000
 """Step-solves of one chunk of configurations between two calls of a sweep's monitor [-]: ~50 ms
-on two cores, while a chunk's launch costs ~0.1 ms."""
+of one core (bench/physics.py e: 1.3 s of CPU for the 10,000 x 500 sweep), while a chunk's
+launch costs ~0.1 ms."""
 
 PACKING_COST_STEP_SOLVES = 100
 """Validating and packing one configuration takes about as long as this many step-solves [-]
