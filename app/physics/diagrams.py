@@ -15,7 +15,7 @@ from .packing import pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from . import kernel
 from .results import SimulationResult
-from .solver import check_travel, solve_rows
+from .solver import Monitor, check_travel, solve_rows
 
 
 def continuous_velocity_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
@@ -45,9 +45,18 @@ def peak_velocity_diagram(
     series: PeakVelocitySeries,
     effects: Effects | None = None,
     options: SolverOptions | None = None,
+    *,
+    monitor: Monitor | None = None,
 ) -> PeakVelocityDiagram:
     """Solve every test of ``series`` at once and read force_net at peak compression velocity
-    (t = 0 of x = A sin 2 pi f t) and peak rebound velocity (half a period later) of the last cycle."""
+    (t = 0 of x = A sin 2 pi f t) and peak rebound velocity (half a period later) of the last cycle.
+
+    Parameters
+    ----------
+    monitor : callable, optional
+        Called with the fraction of the steps solved [-] in [0, 1] as the batched solve goes (see
+        :func:`.solver.solve_rows`); whatever it raises propagates. The same bits with or without it.
+    """
     tests = series.tests()
     samples = [test.sample() for test in tests]
     for sample in samples:
@@ -62,7 +71,7 @@ def peak_velocity_diagram(
     )
     row = pack(damper, settings, effects or Effects())
     rows = np.repeat(row[None, :], len(tests), axis=0)
-    solution = solve_rows(rows, stacked, store_steps=True, options=options)
+    solution = solve_rows(rows, stacked, store_steps=True, options=options, monitor=monitor)
     last_cycle = (series.cycles - 1) * series.steps_per_cycle
     peak_c, peak_r = last_cycle, last_cycle + series.steps_per_cycle // 2
     forces = solution.steps[:, :, kernel.O_FORCE_NET]

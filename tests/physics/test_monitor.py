@@ -165,3 +165,20 @@ def test_a_monitored_batch_names_the_same_failure_as_an_unmonitored_one(monkeypa
     assert (plain.value.configuration, plain.value.step) == (0, 900)
     assert str(watched.value) == str(plain.value)
     assert calls == []  # the first window failed (row 1), and nothing was reported after
+
+
+def test_peak_velocity_diagram_with_a_monitor_gives_the_same_forces(monkeypatch):
+    from app.physics import PeakVelocitySeries
+    from app.physics.diagrams import peak_velocity_diagram
+
+    damper = load_preset(PRESET)
+    series = PeakVelocitySeries(amplitudes_m=[0.013, 0.026], frequencies_hz=[1.6, 3.2], steps_per_cycle=400)
+    plain = peak_velocity_diagram(damper, AdjusterSettings(), series, Effects())
+    monkeypatch.setattr(solver, "MONITOR_STEP_SOLVES", 300)
+    monkeypatch.setattr(solver, "MIN_WINDOW_STEPS", 1)
+    calls: list[float] = []
+    watched = peak_velocity_diagram(damper, AdjusterSettings(), series, Effects(), monitor=calls.append)
+    np.testing.assert_array_equal(plain.compression_force_n, watched.compression_force_n)
+    np.testing.assert_array_equal(plain.rebound_force_n, watched.rebound_force_n)
+    assert_fractions(calls)
+    assert len(calls) == -(-series.tests()[0].steps // 150)  # windows of 300 // 2 rows steps
