@@ -127,12 +127,6 @@ def simulate_quarter_car(
         inside = np.flatnonzero((grid >= a) & ((grid <= b) if last else (grid < b)))
         y = run.segment(k, rhs, jac, a, b, y, max_step, grid, inside, states)
 
-    if not np.all(np.isfinite(states)):
-        raise VehicleIntegrationError(
-            time_s=float(grid[np.flatnonzero(~np.all(np.isfinite(states), axis=0))[0]]), segment=run.segment_index,
-            steps=run.segment_steps, method=options.method, rtol=options.rtol, atol=options.atol,
-            reason="the sampled state is not finite",
-        )
     with np.errstate(over="ignore", invalid="ignore"):  # an overflow is found below and named
         series = _series(car, damper, signals, grid, states)
         metrics = response_metrics(
