@@ -22,11 +22,13 @@ strategy is driven by Hypothesis directly. FUZZ_EXAMPLES raises the depth by han
 
 from __future__ import annotations
 
+import collections
 import json
 import os
 import time
 import typing
 
+import jsonschema_rs
 import requests
 import schemathesis
 from hypothesis import HealthCheck, Phase, given, settings
@@ -39,6 +41,8 @@ from schemathesis.specs.openapi.checks import (
 )
 
 from app.cli import openapi_document
+
+from .test_api import wait
 
 EXAMPLES_PER_OPERATION = int(os.environ.get("FUZZ_EXAMPLES", "15"))
 """Per operation and generation mode; FUZZ_EXAMPLES=300 for a deeper run by hand."""
@@ -161,15 +165,16 @@ def test_generated_requests_get_what_the_document_promises(stack):
                 if mode is GenerationMode.POSITIVE:
                     raise
                 # Nothing of the operation can be made invalid (GET /v1/health takes no input).
-            except Exception as exc:  # every operation is fuzzed, the failures reported together
+            except (Exception, BaseExceptionGroup) as exc:  # every operation fuzzed, the failures reported together
                 failures.append(f"{operation.label} ({mode.value}): {type(exc).__name__}: {str(exc)[:1500]}")
         seconds[operation.label] = time.monotonic() - started
 
     ended, running = follow_jobs(stack.base_url, headers, accepted)
     internal = {job_id: job["error"] for job_id, job in ended.items() if job["status"] == "failed" and (
         (job["error"] or {}).get("status", 500) >= 500 or problem_type_of(job["error"]) in INTERNAL)}
+    reasons = collections.Counter(problem_type_of(j["error"]) for j in ended.values() if j["status"] == "failed")
     print(f"fuzz: {len(operations)} operations, {len(accepted)} jobs accepted, {len(ended)} ended "
-          f"({sum(j['status'] == 'failed' for j in ended.values())} failed), {len(running)} canceled at the deadline")
+          f"(failed: {dict(reasons) or 0}), {len(running)} canceled at the deadline")
     slowest = sorted(seconds.items(), key=lambda item: -item[1])[:5]
     print("fuzz: slowest operations " + ", ".join(f"{label} {s:.1f} s" for label, s in slowest))
     assert not failures, "\n\n".join(failures)
@@ -179,3 +184,58 @@ def test_generated_requests_get_what_the_document_promises(stack):
 
 def problem_type_of(error: dict | None) -> str:
     return ((error or {}).get("type") or "").rsplit("/", 1)[-1]
+
+
+# --- real results against their typed schemas ----------------------------------------------------
+
+PRESET = "cane-creek-double-barrel"
+MOTION = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 1.6, "steps_per_cycle": 200}
+
+
+def response_schema(document: dict, path: str, method: str = "get", media: str = "application/json"):
+    schema = document["paths"][path][method]["responses"]["200"]["content"][media]["schema"]
+    return jsonschema_rs.Draft202012Validator({**schema, "components": document["components"]})
+
+
+def test_finished_results_are_what_their_typed_schemas_say(stack):
+    """Guards against typed result models that describe something else than the routes answer:
+    the fuzzing above reaches results only through unknown ids (404), so one job of each kind
+    that needs no dyno file is run to its end here and its answer checked against the document."""
+    document = openapi_document()
+    submits = {
+        "/v1/simulations": ("/v1/simulations/{job_id}/result",
+                            {"damper": {"preset": PRESET}, "motion": MOTION}),
+        "/v1/sweeps": ("/v1/sweeps/{job_id}/result",
+                       {"damper": {"preset": PRESET}, "motion": MOTION,
+                        "vary": {"settings.ls_compression_clicks": [0, 12]}}),
+        "/v1/vehicle-simulations": ("/v1/vehicle-simulations/{job_id}/result",
+                                    {"car": {"sprung_mass_kg": 60, "unsprung_mass_kg": 12,
+                                             "spring_stiffness_n_m": 20000, "tyre_stiffness_n_m": 120000},
+                                     "damper": {"kind": "linear", "coefficient_n_s_m": 1500},
+                                     "excitation": {"kind": "step_force", "force_n": -300}, "duration_s": 0.5}),
+        "/v1/designs": ("/v1/designs/{job_id}",
+                        {"damper": {"preset": PRESET}, "adjusters": {"turn_step": 2},
+                         "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}],
+                                    "rebound": [{"velocity_m_s": 0.05, "force_n": -150}]}}),
+    }
+    checked = {}
+    with stack.client("typed-results") as client:
+        jobs = {}
+        for submit, (result_path, body) in submits.items():
+            answer = client.post(submit, json=body)
+            assert answer.status_code == 202, answer.text
+            jobs[submit] = answer.json()["id"]
+        for submit, job_id in jobs.items():
+            done = wait(client, job_id, 120)
+            assert done["status"] == "succeeded", done
+            result_path = submits[submit][0]
+            checked[result_path] = client.get(result_path.format(job_id=job_id)).json()
+        checked["/v1/sweeps/{job_id}/runs/{index}/result"] = client.get(
+            f"/v1/sweeps/{jobs['/v1/sweeps']}/runs/1/result").json()
+        checked["/v1/ready"] = client.get("/v1/ready").json()
+    wrong = {}
+    for path, body in checked.items():
+        errors = [f"{e.instance_path}: {e.message}"[:300] for e in response_schema(document, path).iter_errors(body)]
+        if errors:
+            wrong[path] = errors[:5]
+    assert not wrong, f"answers that do not fit their documented schema: {wrong}"
