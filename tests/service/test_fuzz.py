@@ -41,8 +41,10 @@ from schemathesis.specs.openapi.checks import (
 )
 
 from app.cli import openapi_document
+from app.physics import AdjusterSettings, preset_data
 
 from .test_api import wait
+from .test_dyno_api import slider_crank_log
 
 EXAMPLES_PER_OPERATION = int(os.environ.get("FUZZ_EXAMPLES", "15"))
 """Per operation and generation mode; FUZZ_EXAMPLES=300 for a deeper run by hand."""
@@ -199,8 +201,8 @@ def response_schema(document: dict, path: str, method: str = "get", media: str =
 
 def test_finished_results_are_what_their_typed_schemas_say(stack):
     """Guards against typed result models that describe something else than the routes answer:
-    the fuzzing above reaches results only through unknown ids (404), so one job of each kind
-    that needs no dyno file is run to its end here and its answer checked against the document."""
+    the fuzzing above reaches results only through unknown ids (404), so one job of each kind is
+    run to its end here and its answer checked against the document."""
     document = openapi_document()
     submits = {
         "/v1/simulations": ("/v1/simulations/{job_id}/result",
@@ -218,18 +220,33 @@ def test_finished_results_are_what_their_typed_schemas_say(stack):
                          "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}],
                                     "rebound": [{"velocity_m_s": 0.05, "force_n": -150}]}}),
     }
+    sheet = (b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+             b"FL," + PRESET.encode() + b",12,2,12,2\n")
+    log = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 1.6, cycles=4)
     checked = {}
     with stack.client("typed-results") as client:
+        dyno = client.post("/v1/dyno-files", files={"file": ("typed.csv", log, "text/csv")})
+        assert dyno.status_code == 201, dyno.text
+        file_id = dyno.json()["id"]
+        submits["/v1/correlations"] = ("/v1/correlations/{job_id}", {
+            "dyno_file_id": file_id, "damper": {"preset": PRESET}, "effects": {"inertia": False}})
+        submits["/v1/calibrations"] = ("/v1/calibrations/{job_id}", {
+            "damper": {"preset": PRESET}, "cases": [{"dyno_file_id": file_id}], "effects": {"inertia": False},
+            "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}}})
         jobs = {}
         for submit, (result_path, body) in submits.items():
             answer = client.post(submit, json=body)
             assert answer.status_code == 202, answer.text
             jobs[submit] = answer.json()["id"]
+        answer = client.post("/v1/setup-sheets", files={"file": ("car.csv", sheet, "text/csv")})
+        assert answer.status_code == 202, answer.text
+        jobs["/v1/setup-sheets"] = answer.json()["id"]
+        submits["/v1/setup-sheets"] = ("/v1/setup-sheets/{job_id}/result?format=json", None)
         for submit, job_id in jobs.items():
             done = wait(client, job_id, 120)
             assert done["status"] == "succeeded", done
             result_path = submits[submit][0]
-            checked[result_path] = client.get(result_path.format(job_id=job_id)).json()
+            checked[result_path.split("?")[0]] = client.get(result_path.format(job_id=job_id)).json()
         checked["/v1/sweeps/{job_id}/runs/{index}/result"] = client.get(
             f"/v1/sweeps/{jobs['/v1/sweeps']}/runs/1/result").json()
         checked["/v1/ready"] = client.get("/v1/ready").json()
