@@ -45,9 +45,9 @@ def split_lines(text: str) -> list[str]:
 
 
 def least_lines(data: str | bytes) -> int:
-    """A lower bound of the lines :func:`split_lines` gives (each line ends in ``\n``, ``\r`` or
-    ``\r\n``), counted without splitting and, for bytes, before decoding: single-character counts
-    run at memory speed, where counting ``\r\n`` would cost a string search."""
+    """A lower bound of the lines :func:`split_lines` gives (each line ends in a line feed, a
+    carriage return or both), counted without splitting and, for bytes, before decoding:
+    single-character counts run at memory speed, where counting the pair would cost a search."""
     nl, cr = ("\n", "\r") if isinstance(data, str) else (b"\n", b"\r")
     return max(data.count(nl), data.count(cr))
 

@@ -8,7 +8,7 @@ numbers may use a decimal comma. Row i of a grid is spreadsheet row (or text lin
 Every file is read within :class:`~app.core.read_limits.ReadLimits`: a workbook's declared
 decompressed sizes are checked before openpyxl opens it and its sheets are streamed read-only with
 their declared dimension ignored (``app.core.xlsx_bounds``); a text file's lines are counted
-before it is split and its first line's cells before the csv module reads any row.
+before it is decoded and split, and every line's separators before the csv module reads any row.
 """
 
 from __future__ import annotations
