@@ -443,14 +443,14 @@ def asgi(app, method: str, path: str, chunks: list[bytes], headers: dict[str, st
     return start["status"], {k.decode(): v.decode() for k, v in start["headers"]}, body
 
 
-@pytest.fixture(scope="module")
-def small_app(tmp_path_factory):
+@pytest.fixture(scope="module", params=[True, False], ids=["fast-path", "routes-only"])
+def small_app(request, tmp_path_factory):
     from app.config import Settings
     from app.main import create_app
 
     url = f"sqlite:///{tmp_path_factory.mktemp('db') / 'never-written.db'}"
     return create_app(Settings(database_url=url, max_body_bytes=4000, max_upload_bytes=4000, access_log=False,
-                               submit_fast_path=False), run_reaper=False)
+                               submit_fast_path=request.param), run_reaper=False)
 
 
 @pytest.mark.parametrize(("path", "content_type", "limit"), [
