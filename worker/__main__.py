@@ -38,6 +38,7 @@ RECONNECT_FIRST_S = 0.25
 RECONNECT_MAX_S = 2.0
 """Waits between attempts to reach Redis again: short, because an idle worker is cheap to wake and
 every second of it after Redis is back is a second the queue waits."""
+PUBSUB_POLL_S = 1.0
 STEADY_S = 30.0
 """An RQ worker that ran this long before its loop ended starts the backoff afresh."""
 
@@ -59,6 +60,20 @@ class DamperWorker(SimpleWorker):
     def request_stop(self, signum, frame):
         self.stopping.set()
         super().request_stop(signum, frame)
+
+    def _install_signal_handlers(self):
+        super()._install_signal_handlers()
+        if self.stopping.is_set():  # a signal that came while this module's handlers were in place
+            self._stop_requested = True
+
+    def subscribe(self):
+        """RQ's, with its pub/sub thread (RQ's commands to a worker) polling every
+        PUBSUB_POLL_S instead of 60 s: stopping the worker joins that thread, so an idle
+        worker took up to a minute to exit on SIGTERM (and every test stack 15 s to stop)."""
+        self.pubsub = self.connection.pubsub()
+        self.pubsub.subscribe(**{self.pubsub_channel_name: self.handle_payload})
+        self.pubsub_thread = self.pubsub.run_in_thread(
+            sleep_time=PUBSUB_POLL_S, daemon=True, exception_handler=self._pubsub_exception_handler)
 
     def register_death(self):
         with self.registration_lock:
