@@ -91,6 +91,10 @@ class SheetSource:
                 for sheet in book.worksheets:
                     raw_rows = list(bounded_rows(sheet, limits, limits.max_dyno_rows, "MAX_DYNO_ROWS"))
                     rows = [[_text(v) for v in row] for row in raw_rows]
+                    # Streamed rows end at their last filled cell; padded to the widest, a missing
+                    # value reads as the empty cell it is, as when openpyxl padded to the dimension.
+                    width = max(map(len, rows), default=0)
+                    rows = [row + [""] * (width - len(row)) if len(row) < width else row for row in rows]
                     if _has_values(rows):
                         texts = [v.strip() for row in raw_rows for v in row if isinstance(v, str)]
                         chosen = (sheet.title, rows, [t for t in texts if C.is_number(t, decimal_comma=True)])

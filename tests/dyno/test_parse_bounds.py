@@ -12,6 +12,7 @@ import pytest
 from app.config import Settings
 from app.core.read_limits import DEFAULT_LIMITS, SETTING_NAMES, ReadLimitExceeded, ReadLimits
 from app.dyno.delimited import least_lines, split_lines
+from app.dyno.model import DynoFormatError
 from app.dyno.parse import parse_dyno_file
 from app.dyno.xlsx import SheetSource
 from tests import attack_files as A
@@ -136,3 +137,15 @@ def test_settings_and_reader_defaults_agree():
         assert getattr(settings, name) == getattr(DEFAULT_LIMITS, name), setting
         assert Settings.model_fields[name].description
         assert name.upper() == setting
+
+
+def test_streamed_row_that_ends_early_names_the_empty_cell():
+    """Guards against a regression of streaming without the declared dimension: a row whose last
+    cell is missing must still read as an empty cell at its line and column, as it did when
+    openpyxl padded every row to the sheet's width."""
+    rows = A.dyno_rows(300)
+    del rows[50][3]
+    content = A._archive([A.SHEET_HEAD.format(dimension="A1:C301"), A.sheet_rows_xml(rows), A.SHEET_TAIL], "Log")
+    with pytest.raises(DynoFormatError, match="expected a number, got an empty cell") as caught:
+        parse_dyno_file(content, "gap.xlsx")
+    assert (caught.value.line, caught.value.column) == (50, 3)
