@@ -155,11 +155,24 @@ def allocate(megabytes: int) -> int:
     return len(bytearray(megabytes * 2**20))
 
 
-@pytest.fixture
-def pool():
-    pool = BoundedPool(workers=1, queue_max=1, timeout_s=1.0, memory_bytes=900_000_000,
+def _started(timeout_s: float) -> BoundedPool:
+    pool = BoundedPool(workers=1, queue_max=1, timeout_s=timeout_s, memory_bytes=900_000_000,
                        preload=["tests.service.test_upload_bounds"])
     pool.start()
+    return pool
+
+
+@pytest.fixture
+def pool():
+    pool = _started(timeout_s=1.0)
+    yield pool
+    pool.stop()
+
+
+@pytest.fixture
+def patient_pool():
+    """Tasks of a second never reach its time budget, however loaded the machine."""
+    pool = _started(timeout_s=60.0)
     yield pool
     pool.stop()
 
@@ -182,17 +195,18 @@ def test_pool_memory_budget_and_recovery(pool):
     assert pool.run(allocate, 50) == 50 * 2**20
 
 
-def test_pool_refuses_beyond_its_waiting_line(pool):
+def test_pool_refuses_beyond_its_waiting_line(patient_pool):
     """With every reader busy and the line full, one more task is refused at once."""
+    pool = patient_pool
     with ThreadPoolExecutor(2) as threads:
-        running = [threads.submit(pool.run, nap, 0.8) for _ in range(2)]  # one runs, one waits
+        running = [threads.submit(pool.run, nap, 2.0) for _ in range(2)]  # one runs, one waits
         deadline = time.monotonic() + 10
         while pool.admitted < 2 and time.monotonic() < deadline:
             time.sleep(0.005)
         with pytest.raises(PoolBusy) as caught:
             pool.run(nap, 0)
         assert caught.value.retry_after_s >= 1
-        assert [f.result() for f in running] == [0.8, 0.8]
+        assert [f.result() for f in running] == [2.0, 2.0]
     assert pool.admitted == 0
 
 
