@@ -29,6 +29,7 @@ import time
 import typing
 
 import jsonschema_rs
+import pytest
 import requests
 import schemathesis
 from hypothesis import HealthCheck, Phase, given, settings
@@ -256,3 +257,19 @@ def test_finished_results_are_what_their_typed_schemas_say(stack):
         if errors:
             wrong[path] = errors[:5]
     assert not wrong, f"answers that do not fit their documented schema: {wrong}"
+
+
+@pytest.mark.xfail(strict=True, reason="app/submit.py parses with orjson first, which reads an integer beyond 64 "
+                   "bits as a float; the model then refuses it (int_parsing_size) where FastAPI's route reads an int")
+def test_an_integer_beyond_64_bits_is_read_as_an_integer(stack):
+    """Found by the fuzzing: `cycles` (a positive integer without a maximum) of 18321762805264553401647104
+    was refused as 'Unable to parse input string as an integer' by POST /v1/simulations, while POST
+    /v1/sweeps reads the same motion and answers with the limit it exceeds."""
+    motion = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 1.6, "steps_per_cycle": 100,
+              "cycles": 18321762805264553401647104}
+    with stack.client("big-integers") as client:
+        sweep = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": motion,
+                                                "vary": {"settings.ls_compression_clicks": [0]}})
+        simulation = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": motion})
+    assert sweep.status_code == 422 and sweep.json()["limit"] == "MAX_STEPS_PER_SOLVE", sweep.text
+    assert simulation.status_code == 422 and simulation.json().get("limit") == "MAX_STEPS_PER_SOLVE", simulation.text
