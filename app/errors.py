@@ -57,13 +57,15 @@ def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONR
 PROBLEM_SCHEMA = {"$ref": "#/components/schemas/Problem"}
 
 
-def _problem_response_doc(description: str) -> dict:
-    return {"description": f"{description} (problem details)", "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+def _problem_response_doc(description: str, headers: dict | None = None) -> dict:
+    doc = {"description": f"{description} (problem details)", "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+    return {**doc, "headers": headers} if headers else doc
 
 
 ERROR_RESPONSES = {
     400: _problem_response_doc("A body that cannot be read as sent: a broken multipart form or body stream"),
-    401: _problem_response_doc("Missing or invalid API key"),
+    401: _problem_response_doc("Missing or invalid API key", {"WWW-Authenticate": {
+        "description": "The scheme to authenticate with: Bearer.", "required": True, "schema": {"type": "string"}}}),
     404: _problem_response_doc("Unknown id, or one of another team"),
     409: _problem_response_doc("Not possible in the current state (e.g. a result of a job that has not succeeded)"),
     413: _problem_response_doc("Body beyond MAX_BODY_BYTES (uploads: MAX_UPLOAD_BYTES), chunked or not"),
@@ -73,7 +75,9 @@ ERROR_RESPONSES = {
         "fields of the request (`errors` of type value_error), the content of an uploaded file (`line`, "
         "`column`, `row`), a solve that does not converge"),
     500: _problem_response_doc("Internal error"),
-    503: _problem_response_doc("Redis or the database unavailable"),
+    503: _problem_response_doc("Redis or the database unavailable, or every reader of uploads busy", {"Retry-After": {
+        "description": "Seconds [s] after which to try again, when the service can tell (a busy reader pool).",
+        "schema": {"type": "integer", "minimum": 0}}}),
 }
 """Every error status an operation can answer; routes pick theirs with :func:`problem_responses`."""
 

@@ -8,7 +8,7 @@ from ..dyno_service import prepare_calibration
 from ..errors import problem_responses
 from ..schemas.dyno import CalibrationCreate
 from ..schemas.jobs import JobOut
-from ..schemas.results import CalibrationResultOut
+from ..schemas.results import CalibrationResultOut, queued_response
 from ..storage import repo
 from .formats import json_response
 from .jobs import accepted
@@ -17,14 +17,16 @@ from .results import finished_job
 router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCalibration", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCalibration",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a fit of damper parameters to several dyno files at once (least squares)")
 async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep,
                              writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(prepare_calibration, settings, team, body))
 
 
-@router.get("/{job_id}", operation_id="getCalibration", response_model=CalibrationResultOut, responses=problem_responses(401, 404, 409, 422),
+@router.get("/{job_id}", operation_id="getCalibration", response_model=CalibrationResultOut,
+            responses=problem_responses(401, 404, 409, 422),
             summary="Fitted values with standard errors, metrics before and after, and the saved damper version")
 def get_calibration(job_id: str, team: TeamDep, settings: SettingsDep):
     with finished_job(settings, team, job_id, "calibration") as (session, job):

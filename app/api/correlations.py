@@ -14,7 +14,7 @@ from ..dyno_service import prepare_correlation
 from ..errors import NotFound, problem_responses
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
-from ..schemas.results import CorrelationResultOut, figure
+from ..schemas.results import CorrelationResultOut, figure, queued_response
 from ..storage import repo
 from ..storage.db import session_scope
 from .formats import json_response
@@ -25,14 +25,16 @@ router = APIRouter(prefix="/v1/correlations", tags=["correlations"])
 MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
 async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep,
                              writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(prepare_correlation, settings, team, body))
 
 
-@router.get("", operation_id="listCorrelations", responses=problem_responses(401, 422), summary="The team's correlations, by damper or dyno file")
+@router.get("", operation_id="listCorrelations", responses=problem_responses(401, 422),
+            summary="The team's correlations, by damper or dyno file")
 def list_correlations(
     team: TeamDep,
     settings: SettingsDep,
@@ -75,13 +77,15 @@ def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
         return out.result, provenance
 
 
-@router.get("/{job_id}", operation_id="getCorrelation", response_model=CorrelationResultOut, responses=problem_responses(401, 404, 409, 422), summary="Metrics, series and provenance of a correlation")
+@router.get("/{job_id}", operation_id="getCorrelation", response_model=CorrelationResultOut,
+            responses=problem_responses(401, 404, 409, 422), summary="Metrics, series and provenance of a correlation")
 def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep):
     result, provenance = _result(settings, team, job_id)
     return json_response({"id": job_id, "provenance": provenance, **result})
 
 
-@router.get("/{job_id}/report", operation_id="getCorrelationReport", responses=problem_responses(401, 404, 409, 422), response_class=HTMLResponse,
+@router.get("/{job_id}/report", operation_id="getCorrelationReport", responses=problem_responses(401, 404, 409, 422),
+            response_class=HTMLResponse,
             summary="The correlation report: figures and the metrics table, as one HTML page")
 def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLResponse:
     result, provenance = _result(settings, team, job_id)

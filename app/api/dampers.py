@@ -7,6 +7,7 @@ from fastapi import APIRouter, Query, Response, status
 from ..deps import Limit, Offset, SettingsDep, TeamDep
 from ..errors import NotFound, problem_responses
 from ..schemas.dampers import DamperCreate, DamperList, DamperOut, DamperSummary, DamperUpdate
+from ..schemas.results import created_response
 from ..storage import repo
 from ..storage.db import session_scope
 
@@ -18,7 +19,9 @@ def _out(damper, version) -> DamperOut:
                      created_at=damper.created_at, updated_at=damper.updated_at, parameters=version.parameters)
 
 
-@router.post("", status_code=status.HTTP_201_CREATED, operation_id="createDamper", responses=problem_responses(400, 401, 413, 422), summary="Save a damper (version 1)")
+@router.post("", status_code=status.HTTP_201_CREATED, operation_id="createDamper",
+             responses={**created_response("damper"), **problem_responses(400, 401, 413, 422)},
+             summary="Save a damper (version 1)")
 def create_damper(body: DamperCreate, team: TeamDep, settings: SettingsDep, response: Response) -> DamperOut:
     with session_scope(settings.database_url) as session:
         damper = repo.create_damper(session, team, body.name, body.parameters.model_dump(mode="json"))
@@ -41,7 +44,8 @@ def list_dampers(
     return DamperList(items=items, limit=limit, offset=offset)
 
 
-@router.get("/{damper_id}", operation_id="getDamper", responses=problem_responses(401, 404, 422), summary="A damper at its latest or a given version")
+@router.get("/{damper_id}", operation_id="getDamper", responses=problem_responses(401, 404, 422),
+            summary="A damper at its latest or a given version")
 def get_damper(
     damper_id: str,
     team: TeamDep,
@@ -58,7 +62,8 @@ def get_damper(
         return _out(damper, stored)
 
 
-@router.put("/{damper_id}", operation_id="updateDamper", responses=problem_responses(400, 401, 404, 413, 422), summary="Save a new version of a damper")
+@router.put("/{damper_id}", operation_id="updateDamper", responses=problem_responses(400, 401, 404, 413, 422),
+            summary="Save a new version of a damper")
 def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: SettingsDep) -> DamperOut:
     with session_scope(settings.database_url) as session:
         damper = repo.get_damper(session, team, damper_id)
@@ -71,7 +76,8 @@ def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: S
         return _out(damper, version)
 
 
-@router.delete("/{damper_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDamper", responses=problem_responses(401, 404, 422),
+@router.delete("/{damper_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDamper",
+               responses=problem_responses(401, 404, 422),
                summary="Delete a damper (its versions stay for the results that used them)")
 def delete_damper(damper_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:

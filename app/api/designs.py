@@ -14,7 +14,7 @@ from ..errors import Conflict, NotFound, problem_responses
 from ..schemas.design import DesignCreate
 from ..schemas.dampers import DamperOut
 from ..schemas.jobs import JobOut
-from ..schemas.results import DesignResultOut
+from ..schemas.results import DesignResultOut, queued_response
 from ..storage import repo
 from .dampers import _out as damper_out
 from .formats import json_response
@@ -24,14 +24,16 @@ from .results import finished_job
 router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createDesign", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createDesign",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a search for settings and/or valving that give a target peak-velocity curve")
 async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep,
                         writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(prepare_design, settings, team, body))
 
 
-@router.get("/{job_id}", operation_id="getDesign", response_model=DesignResultOut, responses=problem_responses(401, 404, 409, 422),
+@router.get("/{job_id}", operation_id="getDesign", response_model=DesignResultOut,
+            responses=problem_responses(401, 404, 409, 422),
             summary="Ranked candidates with the error at each target point and their curves")
 def get_design(job_id: str, team: TeamDep, settings: SettingsDep):
     with finished_job(settings, team, job_id, "design") as (session, job):
@@ -43,7 +45,8 @@ def get_design(job_id: str, team: TeamDep, settings: SettingsDep):
     return json_response(body)
 
 
-@router.post("/{job_id}/candidates/{rank}/save", status_code=status.HTTP_201_CREATED, operation_id="saveDesign", responses=problem_responses(401, 404, 409, 422),
+@router.post("/{job_id}/candidates/{rank}/save", status_code=status.HTTP_201_CREATED, operation_id="saveDesign",
+             responses=problem_responses(401, 404, 409, 422),
              summary="Save a candidate as a new version of the design's saved damper")
 def save_candidate(job_id: str, rank: Annotated[int, Path(description="Rank of the candidate, from 1 [-].")],
                    team: TeamDep, settings: SettingsDep) -> DamperOut:

@@ -11,7 +11,7 @@ from ..core.uploads import ReadersBusy, busy_response, staged
 from ..dyno_service import upload_dyno_file
 from ..errors import NotFound, problem_responses
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
-from ..schemas.results import binary
+from ..schemas.results import binary, created_response
 from ..storage import repo
 from ..storage.db import session_scope
 
@@ -25,7 +25,8 @@ def _out(row) -> DynoFileOut:
                        metadata=s["metadata"], characterisation=s.get("characterisation"))
 
 
-@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile", responses=problem_responses(400, 401, 409, 413, 422, 503),
+@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile",
+             responses={**created_response("dyno file"), **problem_responses(400, 401, 409, 413, 422, 503)},
              summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)")
 async def upload(
     team: TeamDep,
@@ -69,7 +70,8 @@ def list_files(
     return DynoFileList(items=items, limit=limit, offset=offset)
 
 
-@router.get("/{file_id}", operation_id="getDynoFile", responses=problem_responses(401, 404, 422), summary="What was parsed and measured in a dyno file")
+@router.get("/{file_id}", operation_id="getDynoFile", responses=problem_responses(401, 404, 422),
+            summary="What was parsed and measured in a dyno file")
 def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
     with session_scope(settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, team, file_id)
@@ -90,7 +92,8 @@ def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
                         headers={"Content-Disposition": content_disposition(row.filename)})
 
 
-@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile", responses=problem_responses(401, 404, 422),
+@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile",
+               responses=problem_responses(401, 404, 422),
                summary="Delete a dyno file (correlations keep its hash)")
 def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:

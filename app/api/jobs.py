@@ -74,7 +74,8 @@ def accepted_response(job: NewJob) -> Response:
                     media_type="application/json")
 
 
-@router.get("/{job_id}", operation_id="getJob", responses=problem_responses(401, 404, 422), summary="Status, progress and error of a job")
+@router.get("/{job_id}", operation_id="getJob", responses=problem_responses(401, 404, 422),
+            summary="Status, progress and error of a job")
 async def get_job(
     job_id: str,
     team: TeamDep,
@@ -93,7 +94,8 @@ async def get_job(
         pause = min(pause * POLL_GROWTH, POLL_MAX_S)
 
 
-@router.delete("/{job_id}", operation_id="cancelJob", responses=problem_responses(401, 404, 409, 422), summary="Cancel a queued or running job")
+@router.delete("/{job_id}", operation_id="cancelJob", responses=problem_responses(401, 404, 409, 422),
+               summary="Cancel a queued or running job")
 def cancel_job(job_id: str, team: TeamDep, settings: SettingsDep) -> JobOut:
     with session_scope(settings.database_url) as session:
         job = repo.get_job(session, team, job_id)

@@ -19,7 +19,8 @@ def list_presets(_team: TeamDep) -> list[PresetSummary]:
     ]
 
 
-@router.get("/{name}", operation_id="getPreset", responses=problem_responses(401, 404, 422), summary="A preset's full parameters")
+@router.get("/{name}", operation_id="getPreset", responses=problem_responses(401, 404, 422),
+            summary="A preset's full parameters")
 def get_preset(name: str, _team: TeamDep) -> DamperParameters:
     try:
         return load_preset(name)

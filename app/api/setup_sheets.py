@@ -11,7 +11,7 @@ from ..core.uploads import ReadersBusy, busy_response, staged
 from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut
-from ..schemas.results import CSV, BINARY, SetupSheetResultOut, binary
+from ..schemas.results import BINARY, CSV, SetupSheetResultOut, binary, queued_response
 from ..sheets_service import prepare_setup_sheet
 from ..storage import repo
 from .downloads import content_disposition
@@ -33,7 +33,8 @@ def template(_team: TeamDep) -> Response:
                     headers={"Content-Disposition": content_disposition("setup-sheet-template.xlsx")})
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet", responses=problem_responses(400, 401, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSetupSheet",
+             responses={**queued_response(), **problem_responses(400, 401, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a setup sheet (CSV or XLSX): one row per setup, forces back in the same sheet")
 async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: WriterDep, request: Request,
                              file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")]):

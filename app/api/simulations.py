@@ -6,7 +6,7 @@ from fastapi.concurrency import run_in_threadpool
 from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SimulationCreate
-from ..schemas.results import SimulationResultOut, csv_too
+from ..schemas.results import SimulationResultOut, csv_too, queued_response
 from ..storage import repo
 from ..submissions import needs_database, prepare_simulation
 from ..submit import SubmitRoute, reads_its_own_body
@@ -17,7 +17,8 @@ from .results import finished_job
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=SubmitRoute)
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation", responses=problem_responses(400, 401, 404, 413, 422, 503),
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)},
              summary="Queue a solve of one damper over one motion", response_model=JobOut)
 @reads_its_own_body
 async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep,

@@ -13,7 +13,7 @@ from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import Conflict, NotFound
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SweepCreate
-from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too
+from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too, queued_response
 from ..storage import repo
 from ..submissions import prepare_sweep
 from ..version import MODEL_VERSION
@@ -24,7 +24,8 @@ from .results import finished_job
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSweep",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers")
 async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep,
                        writer: WriterDep):

@@ -10,7 +10,7 @@ from app.vehicle.figures import PLOTS, render_vehicle_figure
 from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import NotFound, problem_responses
 from ..schemas.jobs import JobOut
-from ..schemas.results import VehicleResultOut, csv_too, figure
+from ..schemas.results import VehicleResultOut, csv_too, figure, queued_response
 from ..schemas.vehicle import VehicleSimulationCreate
 from ..storage import repo
 from ..vehicle_service import prepare_vehicle_simulation
@@ -22,7 +22,8 @@ router = APIRouter(prefix="/v1/vehicle-simulations", tags=["vehicle"])
 MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation", responses=problem_responses(400, 401, 404, 413, 422, 503), response_model=JobOut,
+@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createVehicleSimulation",
+             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
              summary="Queue a quarter-car run (eqs 2.1-2.2) with a linear or the model's characteristic damper")
 async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep,
                                     writer: WriterDep):

@@ -215,3 +215,15 @@ def figure() -> dict:
 
 def binary(media_type: str, description: str) -> dict:
     return {200: {"description": description, "content": {media_type: {"schema": BINARY}}}}
+
+
+def created_response(what: str) -> dict:
+    """The 201 of a create: the new resource, and where it lives."""
+    return {201: {"description": f"The new {what}", "headers": {"Location": {
+        "description": f"Path of the new {what}.", "required": True, "schema": {"type": "string"}}}}}
+
+
+def queued_response() -> dict:
+    """The 202 of a submit: the job as queued, and where to follow it."""
+    return {202: {"description": "The job, queued", "headers": {"Location": {
+        "description": "Path of the job: /v1/jobs/{id}.", "required": True, "schema": {"type": "string"}}}}}

@@ -4,8 +4,9 @@ For every operation, requests generated from the schema (positive: what the sche
 against it (negative) are sent, and every answer must
 
 - never be a 5xx (``not_a_server_error``);
-- have a status, a content type and a body the document declares for the operation
-  (``status_code_conformance``, ``content_type_conformance``, ``response_schema_conformance``);
+- have a status, a content type, a body and headers the document declares for the operation
+  (``status_code_conformance``, ``content_type_conformance``, ``response_schema_conformance``,
+  ``response_headers_conformance``: Location of a 201 or 202, WWW-Authenticate of a 401);
 - for a schema-valid request, not be refused as invalid (:func:`schema_valid_is_accepted`, the
   ``positive_data_acceptance`` check made to know the rules a schema cannot state): a 400 or 413
   is a failure, and so is a 422 unless its problem is one of :data:`SEMANTIC_RULES` or a
@@ -38,7 +39,7 @@ from pydantic_core.core_schema import ErrorType
 from schemathesis import GenerationMode
 from schemathesis.checks import not_a_server_error
 from schemathesis.specs.openapi.checks import (
-    content_type_conformance, response_schema_conformance, status_code_conformance,
+    content_type_conformance, response_headers_conformance, response_schema_conformance, status_code_conformance,
 )
 
 from app.cli import openapi_document
@@ -117,7 +118,7 @@ def schema_valid_is_accepted(ctx, response, case) -> None:
 
 
 CHECKS = [not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance,
-          schema_valid_is_accepted]
+          response_headers_conformance, schema_valid_is_accepted]
 
 
 def fuzz_operation(operation, mode, headers, accepted: list[str]) -> None:

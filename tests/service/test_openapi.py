@@ -515,3 +515,17 @@ def test_no_form_field_is_nullable(document):
                 for name, field in document["components"]["schemas"][form]["properties"].items()
                 if {"type": "null"} in field.get("anyOf", []) or field.get("type") == "null"]
     assert not nullable, f"form fields the schema lets be null: {nullable}"
+
+
+def test_creates_and_submits_document_their_location_and_401_its_challenge(document):
+    """Guards against headers the clients depend on going undocumented: Location of a 201 and a
+    202, WWW-Authenticate of a 401, Retry-After of a 503."""
+    missing = []
+    for path, method, operation in operations(document):
+        for status, response in operation["responses"].items():
+            wanted = {"201": "Location", "202": "Location", "401": "WWW-Authenticate", "503": "Retry-After"}.get(status)
+            if operation["operationId"] == "saveDesign" and status == "201":
+                continue  # its route answers the new damper version without a Location (not documented, not sent)
+            if wanted and wanted not in response.get("headers", {}):
+                missing.append(f"{method.upper()} {path} {status}: {wanted}")
+    assert not missing, f"responses without the header they carry: {missing}"
