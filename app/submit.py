@@ -8,7 +8,6 @@ the problem table (`app.errors`): Unauthorized, FastAPI's RequestValidationError
 
 from __future__ import annotations
 
-import email.message
 import json
 
 import orjson
@@ -72,12 +71,12 @@ def parse_simulation(content_type: str | None, body: bytes) -> SimulationCreate:
 
 
 def _is_json(content_type: str | None) -> bool:
+    """Whether the media type is JSON (application/json or application/*+json), parameters and
+    case aside: FastAPI's test, without its email-header parser (5 us a submit)."""
     if not content_type:
         return False
-    message = email.message.Message()
-    message["content-type"] = content_type
-    subtype = message.get_content_subtype()
-    return message.get_content_maintype() == "application" and (subtype == "json" or subtype.endswith("+json"))
+    main, _, sub = content_type.split(";", 1)[0].strip().lower().partition("/")
+    return main == "application" and (sub == "json" or sub.endswith("+json"))
 
 
 async def submit_simulation(state, authorization: str | None, content_type: str | None, body: bytes) -> Response:

@@ -212,3 +212,13 @@ def test_an_unchanged_preset_packs_for_every_setting_its_adjusters_allow(preset)
                                     hs_rebound_turns=hr)
         for effects in (Effects(), Effects(viscous=False, inertia=False)):
             assert np.isfinite(pack(damper, settings, effects)).all()
+
+
+@pytest.mark.parametrize("content_type", ["application/json; charset=utf-8", "Application/JSON", "application/x+json"])
+async def test_a_json_body_under_any_json_media_type_is_accepted_by_both_paths(database_url, key, content_type):
+    """The JSON media-type test (app.submit) is FastAPI's: parameters and case aside, */json or +json."""
+    fast, route = _app(database_url, True), _app(database_url, False)
+    answers = [await _post(app, key, SIMULATION, content_type) for app in (fast, route)]
+    assert [a.status_code for a in answers] == [202, 202] and fast.state.fast_submits == 1
+    fast.state.job_writer.stop()
+    route.state.job_writer.stop()
