@@ -265,13 +265,17 @@ class RunEstimate:
     field: str
 
 
-STEPS_PER_PERIOD = {"LSODA": 100.0, "RK45": 65.0, "DOP853": 16.0, "Radau": 290.0, "BDF": 190.0}
-"""Accepted steps per period of the fastest content, per method, at rtol 1e-8 [-]: 1.5x the most
-measured over a step force, a stiff tyre (460 Hz hop), a 50 Hz sine road, an ISO 8608 road at
-50 m/s and a bump (a sustained sine is the worst; a step response needs a fifth of it)."""
+STEPS_PER_PERIOD = {"LSODA": 100.0, "RK45": 65.0, "DOP853": 20.0, "Radau": 290.0, "BDF": 190.0}
+"""Accepted steps per period of the fastest content, per method, at rtol 1e-8 [-]: 1.3-1.9x the
+most measured over a step force, a stiff tyre (460 Hz hop), a 50 Hz sine road, ISO 8608 roads and
+a bump (bench/vehicle_estimate.py; a sustained sine is the worst, a step response needs a fifth)."""
 STEP_COST_S = {"LSODA": 40e-6, "RK45": 150e-6, "DOP853": 300e-6, "Radau": 450e-6, "BDF": 320e-6}
 """Wall time of one accepted step per method on one core of the reference machine [s] (measured
 with a linear damper and a sine road; a characteristic damper costs about the same)."""
+BROADBAND_CONTENT_FACTOR = 0.65
+"""Steps per period of an ISO 8608 road's highest spatial frequency, as a fraction of a sine's
+[-]: its power falls as n^-w, so the integrator follows its top less closely (measured 0.2-0.63
+of the envelope per method; DOP853 the most)."""
 ISO8608_COMPONENTS_PER_STEP_COST = 250.0
 """An ISO 8608 road of this many sinusoids doubles a step's cost [-] (1000 components: 5x, measured)."""
 EXPLICIT_STABILITY_LIMIT = {"RK45": 3.3, "DOP853": 6.0}
@@ -303,7 +307,10 @@ def check_run_size(car: QuarterCar, excitation: Excitations, duration_s: float,
     if signals.time_scale_s and 1.0 / signals.time_scale_s > hop_hz:
         fastest_hz, field = 1.0 / signals.time_scale_s, _TIME_SCALE_FIELDS.get(excitation.kind, "excitation")
     method = options.method
-    steps = duration_s * fastest_hz * STEPS_PER_PERIOD[method] * max(1.0, (1e-8 / options.rtol) ** 0.2)
+    per_period = STEPS_PER_PERIOD[method]
+    if isinstance(excitation, Iso8608Road) and field != "car":
+        per_period *= BROADBAND_CONTENT_FACTOR
+    steps = duration_s * fastest_hz * per_period * max(1.0, (1e-8 / options.rtol) ** 0.2)
     steps = max(steps, duration_s / max_step)
     if method in EXPLICIT_STABILITY_LIMIT:
         slope = 0.0 if damper is None else damper.steepest_slope_n_s_m()
