@@ -144,7 +144,8 @@ def test_a_sweep_runs_through_a_five_second_redis_outage(chaos_stack, tmp_path):
 
 def test_a_worker_started_while_redis_is_down_comes_up_when_it_returns(tmp_path, redis_server):
     """Guards against a worker that exits at start when Redis does not answer yet (the
-    SimpleWorker's constructor talks to Redis outside any retry)."""
+    SimpleWorker's constructor talks to Redis outside any retry), and, once up, against one that
+    an outage while it is idle leaves waiting for minutes (RQ's own retry grows to 60 s)."""
     stack, cleanup = _start(tmp_path, 0, redis_server)
     try:
         redis_server.stop()
@@ -158,7 +159,12 @@ def test_a_worker_started_while_redis_is_down_comes_up_when_it_returns(tmp_path,
             wait_for(lambda: _ready(client, 1), READY_AFTER_REDIS_S, "/v1/ready 200 with the late worker")
             job_id = client.post("/v1/simulations", json=BACKLOG_SIMULATION).json()["id"]
             job = _final(client, job_id, 60)
-        assert job["status"] == "succeeded", job
+            assert job["status"] == "succeeded", job
+
+            _outage(redis_server, OUTAGE_S)  # now while it is idle
+            wait_for(lambda: _ready(client, 1), READY_AFTER_REDIS_S, "/v1/ready 200 after an idle outage")
+            again = client.post("/v1/simulations", json=BACKLOG_SIMULATION).json()["id"]
+            assert _final(client, again, 60)["status"] == "succeeded"
         assert worker.poll() is None
     finally:
         stack.stop()
