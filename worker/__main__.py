@@ -39,6 +39,7 @@ RECONNECT_MAX_S = 2.0
 """Waits between attempts to reach Redis again: short, because an idle worker is cheap to wake and
 every second of it after Redis is back is a second the queue waits."""
 PUBSUB_POLL_S = 1.0
+"""How often RQ's pub/sub thread looks for a command (`DamperWorker.subscribe`)."""
 STEADY_S = 30.0
 """An RQ worker that ran this long before its loop ended starts the backoff afresh."""
 

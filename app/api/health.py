@@ -36,6 +36,8 @@ def ready(settings: SettingsDep, _team: TeamDep):
     except SQLAlchemyError as exc:
         checks["database"] = f"unavailable: {type(exc).__name__}"
     try:
+        # Presence keys each worker refreshes (app.queue), not RQ's registration: a Redis restart
+        # erases them for one refresh at most, where RQ's stayed gone for good.
         checks["workers"] = queue.live_workers(settings)
         checks["redis"] = "ok"
     except RedisError as exc:
