@@ -87,9 +87,9 @@ def enqueue_bundles(settings: Settings, bundles: Sequence[Sequence[str]], attemp
 
 
 def enqueue_attempts(settings: Settings, tasks: Sequence[tuple[str, int]], marker: str | None = None) -> None:
-    """Put each (task id, attempt) on the queue alone, all in one transaction (one round trip
-    however many: the reaper's rebuild of a backlog after a Redis restart); `marker`, a key set
-    in the same transaction, so it exists only if the tasks were queued."""
+    """Put each (task id, attempt) on the queue alone (RQ job ``<task id>-<attempt>``), all in one
+    transaction: one round trip however many (the reaper's rebuild of a backlog after a Redis
+    restart). `marker`: a key set in the same transaction, so it exists only if they were queued."""
     _enqueue(settings, [([tid], attempt) for tid, attempt in tasks], marker)
 
 
@@ -116,11 +116,6 @@ def _enqueue(settings: Settings, bundles: Sequence[tuple[Sequence[str], int]], m
             pipe.execute()
     except RedisError as exc:
         raise ServiceUnavailable(f"the job queue (Redis) cannot be reached: {exc}") from exc
-
-
-def enqueue_tasks(settings: Settings, task_ids: Sequence[str], attempt: int = 1) -> None:
-    """Put each task on the queue alone (RQ job ``<task id>-<attempt>``)."""
-    enqueue_bundles(settings, [[tid] for tid in task_ids], attempt)
 
 
 # Worker presence. RQ's own registration (a set of names, a hash per worker) is written once at a
