@@ -27,6 +27,7 @@ from typing import NamedTuple
 
 from sqlalchemy.exc import DataError
 
+from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.physics.errors import ConvergenceError, DamperInputError
@@ -127,6 +128,10 @@ def _vehicle(exc: VehicleIntegrationError) -> tuple[str, dict]:
                       "method": exc.method, "rtol": jsonable(exc.rtol), "atol": jsonable(exc.atol)}
 
 
+def _read_limit(exc: ReadLimitExceeded) -> tuple[str, dict]:
+    return str(exc), {"limit": exc.limit, **({"line": exc.line} if exc.line is not None else {})}
+
+
 def _overflow(exc: OverflowError) -> tuple[str, dict]:  # arithmetic on a user's number
     return f"a computation on the request's numbers overflowed: {exc}", {}
 
@@ -147,6 +152,7 @@ PROBLEMS: dict[type[BaseException], ProblemType] = {
     TaskTimedOut: ProblemType(504, "timeout", "The job ran out of time", _service),
     UnknownJobKind: ProblemType(500, "unknown-job-kind", "Unknown job kind", _service),
     StoredInputsInvalid: ProblemType(500, "stored-inputs-invalid", "The job's stored inputs are invalid", _service),
+    ReadLimitExceeded: ProblemType(422, "limit-exceeded", "Request beyond a configured limit", _read_limit),
     DamperInputError: ProblemType(422, "invalid-damper-input", "Invalid damper input", _damper_input),
     DynoFormatError: ProblemType(422, "invalid-dyno-file", "The dyno file cannot be read", _dyno_format),
     CharacterisationError: ProblemType(422, "dyno-file-unusable", "The dyno log cannot be characterised", _plain),

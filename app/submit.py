@@ -9,6 +9,7 @@ the problem table (`app.errors`): Unauthorized, FastAPI's RequestValidationError
 from __future__ import annotations
 
 import json
+import re
 
 import orjson
 from fastapi import Request
@@ -40,34 +41,45 @@ async def team_of(state, authorization: str | None) -> str:
 def parse_simulation(content_type: str | None, body: bytes) -> SimulationCreate:
     """The body as a SimulationCreate, read as FastAPI reads a JSON body parameter: JSON only under
     a JSON content type (anything else is validated as the bytes it is, and refused), field paths
-    under ``body``. orjson first for speed; what it refuses and the stdlib reads (NaN, integers
-    beyond 64 bits) is read as FastAPI would, for the model to refuse or take."""
+    under ``body``. orjson first for speed; what it refuses or reads otherwise than the stdlib
+    (NaN; an integer beyond 64 bits, which orjson makes a float) is read as FastAPI would, for the
+    model to refuse or take."""
     if not body:
         raise RequestValidationError([{"type": "missing", "loc": ("body",), "msg": "Field required", "input": None}])
-    data: object = body
-    if _is_json(content_type):
-        try:
-            data = orjson.loads(body)
-        except orjson.JSONDecodeError:
-            try:
-                data = json.loads(body)
-            except json.JSONDecodeError as exc:
-                raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.pos),
-                                               "msg": "JSON decode error", "input": {},
-                                               "ctx": {"error": exc.msg}}]) from None
-            except UnicodeDecodeError as exc:
-                raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.start),
-                                               "msg": "JSON decode error", "input": {},
-                                               "ctx": {"error": "the body is not UTF-8"}}]) from None
-            except RecursionError:  # arrays or objects nested beyond the interpreter's stack
-                raise RequestValidationError([{"type": "json_invalid", "loc": ("body",),
-                                               "msg": "JSON decode error", "input": {},
-                                               "ctx": {"error": "nested too deeply"}}]) from None
+    data: object = _json(body) if _is_json(content_type) else body
     try:
         return SimulationCreate.model_validate(data)
     except ValidationError as exc:
         raise RequestValidationError([{**e, "loc": ("body", *e["loc"])} for e in exc.errors(include_url=False)]) \
             from None
+
+
+_LONG_DIGIT_RUN = re.compile(rb"\d{20}")
+"""Twenty digits in a row: a number orjson may read otherwise than the stdlib (the largest 64-bit
+integer has 19 digits)."""
+
+
+def _json(body: bytes) -> object:
+    """The JSON of a body, as the stdlib reads it; RequestValidationError as FastAPI words it."""
+    if not _LONG_DIGIT_RUN.search(body):
+        try:
+            return orjson.loads(body)
+        except orjson.JSONDecodeError:
+            pass  # NaN and the like: the stdlib reads them, and the model refuses them by name
+    try:
+        return json.loads(body)
+    except json.JSONDecodeError as exc:
+        raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.pos),
+                                       "msg": "JSON decode error", "input": {},
+                                       "ctx": {"error": exc.msg}}]) from None
+    except UnicodeDecodeError as exc:
+        raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.start),
+                                       "msg": "JSON decode error", "input": {},
+                                       "ctx": {"error": "the body is not UTF-8"}}]) from None
+    except RecursionError:  # arrays or objects nested beyond the interpreter's stack
+        raise RequestValidationError([{"type": "json_invalid", "loc": ("body",),
+                                       "msg": "JSON decode error", "input": {},
+                                       "ctx": {"error": "nested too deeply"}}]) from None
 
 
 def _is_json(content_type: str | None) -> bool:

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Path, status
+from fastapi import APIRouter, Path, Response, status
 from fastapi.concurrency import run_in_threadpool
 
 from app.physics import AdjusterSettings
@@ -14,7 +14,7 @@ from ..errors import Conflict, NotFound, problem_responses
 from ..schemas.design import DesignCreate
 from ..schemas.dampers import DamperOut
 from ..schemas.jobs import JobOut
-from ..schemas.results import DesignResultOut, queued_response
+from ..schemas.results import DesignResultOut, created_response, queued_response
 from ..storage import repo
 from .dampers import _out as damper_out
 from .formats import json_response
@@ -46,10 +46,10 @@ def get_design(job_id: str, team: TeamDep, settings: SettingsDep):
 
 
 @router.post("/{job_id}/candidates/{rank}/save", status_code=status.HTTP_201_CREATED, operation_id="saveDesign",
-             responses=problem_responses(401, 404, 409, 422),
+             responses={**created_response("damper version"), **problem_responses(401, 404, 409, 422)},
              summary="Save a candidate as a new version of the design's saved damper")
 def save_candidate(job_id: str, rank: Annotated[int, Path(description="Rank of the candidate, from 1 [-].")],
-                   team: TeamDep, settings: SettingsDep) -> DamperOut:
+                   team: TeamDep, settings: SettingsDep, response: Response) -> DamperOut:
     with finished_job(settings, team, job_id, "design") as (session, job):
         candidates = repo.best_design_candidates(session, job.id, job.request["top"])
         if not 1 <= rank <= len(candidates):
@@ -64,4 +64,5 @@ def save_candidate(job_id: str, rank: Annotated[int, Path(description="Rank of t
         parameters["provenance"] = {**parameters.get("provenance", {}), f"design.{job_id}": note}
         version = repo.add_damper_version(session, damper, parameters, None)
         session.flush()
+        response.headers["Location"] = f"/v1/dampers/{damper.id}"
         return damper_out(damper, version)

@@ -27,6 +27,12 @@ class ReadLimits:
     max_xlsx_uncompressed_bytes: int = 250_000_000
     """Declared decompressed size of an XLSX workbook, each member and all together [bytes]."""
 
+    @classmethod
+    def of(cls, settings) -> ReadLimits:
+        """The limits a service's settings set (any object with the fields' names as attributes):
+        the API's readers and the workers, which read a stored file again, apply the same."""
+        return cls(**{name: getattr(settings, name) for name in SETTING_NAMES})
+
 
 DEFAULT_LIMITS = ReadLimits()
 

@@ -83,9 +83,7 @@ async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
 
 
 def read_limits(settings) -> ReadLimits:
-    return ReadLimits(max_file_columns=settings.max_file_columns, max_dyno_rows=settings.max_dyno_rows,
-                      max_sheet_rows=settings.max_sheet_rows,
-                      max_xlsx_uncompressed_bytes=settings.max_xlsx_uncompressed_bytes)
+    return ReadLimits.of(settings)
 
 
 def make_pool(settings) -> BoundedPool:

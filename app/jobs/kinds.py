@@ -22,6 +22,7 @@ from pydantic import BaseModel, ValidationError
 
 from app import sheets, vehicle
 from app.config import Settings
+from app.core.read_limits import ReadLimits
 from app.design import search as design_search
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
@@ -137,17 +138,20 @@ def _save_sweep(session, task: TaskRun, inputs, outcome) -> None:
 
 # --- correlation and calibration ----------------------------------------------------------------
 
-def _file_bytes(settings: Settings, team_id: str, file_id: str):
-    with session_scope(settings.database_url, write=False) as session:
-        row = repo.get_dyno_file(session, team_id, file_id)
+def _characterised(task: TaskRun, file_id: str):
+    """(filename, characterisation) of a stored dyno file, read again with the bounds the upload
+    was read with (the settings', not the readers' defaults, so a file the API took is taken)."""
+    with session_scope(task.settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, task.team_id, file_id)
         if row is None:
             raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
-        return row.content, row.filename, row.hints
+        content, filename, hints = row.content, row.filename, row.hints
+    _, characterisation = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
+    return filename, characterisation
 
 
 def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
-    content, filename, hints = _file_bytes(task.settings, task.team_id, inputs.dyno_file_id)
-    _, characterisation = pipeline.read(content, filename, hints)
+    _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
     correlation = _monitored(correlate, _part(task.monitor, 0.1, 1.0), inputs.damper, inputs.settings, run.motion,
@@ -165,8 +169,7 @@ def _save_correlation(session, task: TaskRun, inputs: CorrelationInputs, outcome
 def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
     cases = []
     for i, case in enumerate(inputs.cases):
-        content, filename, hints = _file_bytes(task.settings, task.team_id, case.dyno_file_id)
-        _, characterisation = pipeline.read(content, filename, hints)
+        filename, characterisation = _characterised(task, case.dyno_file_id)
         run = pipeline.measured_run(characterisation)
         cases.append(CalibrationCase(run.motion, run.measured_net_force_n, case.settings, filename))
         task.report(0.1 * (i + 1) / len(inputs.cases))
@@ -242,7 +245,7 @@ def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, l
         return pinned[name].parameters if name in pinned else None
 
     content = base64.b64decode(inputs.content_b64)
-    sheet = sheets.read_setup_sheet(content, inputs.filename, resolve)
+    sheet = sheets.read_setup_sheet(content, inputs.filename, resolve, limits=ReadLimits.of(task.settings))
     task.report(0.1)
     result = _monitored(sheets.evaluate, _part(task.monitor, 0.1, 0.9), sheet, resolve)
     rows = [json_ready({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]

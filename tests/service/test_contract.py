@@ -14,11 +14,13 @@ import httpx
 import pytest
 
 from app.config import Settings
+from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
-from app.jobs.kinds import KINDS
+from app.jobs.kinds import KINDS, TaskRun, _characterised
 from app.main import create_app
 from app.physics import ConvergenceError, DamperInputError
+from app.problems import problem_body
 from app.schemas.jobs import SimulationCreate
 from app.sheets import SheetError
 from app.storage import repo
@@ -40,6 +42,8 @@ ERRORS = {
     "damper-input": DamperInputError("valves.compression.orifice_diameter_m", float("nan"), "must be > 0"),
     "convergence": ConvergenceError(configuration=0, step=12, time_s=0.01, residual_m3_s=1e-9,
                                     tolerance_m3_s=1e-12, iterations=5),
+    "read-limit": ReadLimitExceeded("3000001 lines; at most MAX_DYNO_ROWS = 2000000", limit="MAX_DYNO_ROWS",
+                                    kind="count", line=2000001),
     "vehicle-integration": VehicleIntegrationError(time_s=0.5, segment=1, steps=100, method="Radau", rtol=1e-6,
                                                    atol=1e-9, reason="the step size fell below its minimum"),
 }
@@ -267,3 +271,25 @@ def test_every_stored_kind_round_trips_its_typed_model(settings, team):
             loaded = KINDS[name].load(request).model_dump(mode="json", exclude_unset=True)
             # as text, so that an integer read back as a float (3 -> 3.0) counts as a change
             assert json.dumps(loaded, sort_keys=True) == json.dumps(request, sort_keys=True), name
+
+
+def test_a_worker_reads_a_stored_file_again_with_the_settings_bounds(settings, team):
+    """Guards against a worker re-reading a stored dyno file with the readers' built-in bounds
+    instead of the settings the upload was read with: raised limits made a job refuse a file the
+    API had taken (as an internal error: the readers' error was not in the problem table)."""
+    from .test_dyno_api import PRESET, slider_crank_log
+    from app.physics import AdjusterSettings, preset_data
+
+    content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 2.0, cycles=4, rate_hz=200.0)
+    lines = content.count(b"\n")
+    with session_scope(settings.database_url) as session:
+        file_id = repo.create_dyno_file(session, team, "log.csv", content, {}, {"kind": "time_series"}).id
+    roomy = TaskRun(settings.model_copy(update={"max_dyno_rows": lines}), "job", team, 0, 1)
+    filename, characterisation = _characterised(roomy, file_id)
+    assert filename == "log.csv" and characterisation.segments
+    tight = TaskRun(settings.model_copy(update={"max_dyno_rows": lines // 2}), "job", team, 0, 1)
+    with pytest.raises(ReadLimitExceeded) as refused:
+        _characterised(tight, file_id)
+    assert refused.value.limit == "MAX_DYNO_ROWS"
+    body = problem_body(refused.value)
+    assert (body["status"], body["limit"]) == (422, "MAX_DYNO_ROWS")

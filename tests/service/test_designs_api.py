@@ -27,6 +27,7 @@ def test_design_recovers_a_known_setting_and_saves_it(stack):
         design = client.get(f"/v1/designs/{done['id']}").json()
         first = design["candidates"][0]
         saved = client.post(f"/v1/designs/{done['id']}/candidates/1/save")
+    assert saved.status_code == 201 and saved.headers["location"] == f"/v1/dampers/{saved.json()['id']}"
     assert [c["rank"] for c in design["candidates"]] == [1, 2, 3, 4, 5]
     assert first["overrides"] == {"settings.ls_compression_clicks": 9, "settings.hs_compression_turns": 1.0,
                                   "settings.ls_rebound_clicks": 20, "settings.hs_rebound_turns": 3.0}

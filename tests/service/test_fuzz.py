@@ -260,12 +260,11 @@ def test_finished_results_are_what_their_typed_schemas_say(stack):
     assert not wrong, f"answers that do not fit their documented schema: {wrong}"
 
 
-@pytest.mark.xfail(strict=True, reason="app/submit.py parses with orjson first, which reads an integer beyond 64 "
-                   "bits as a float; the model then refuses it (int_parsing_size) where FastAPI's route reads an int")
 def test_an_integer_beyond_64_bits_is_read_as_an_integer(stack):
-    """Found by the fuzzing: `cycles` (a positive integer without a maximum) of 18321762805264553401647104
-    was refused as 'Unable to parse input string as an integer' by POST /v1/simulations, while POST
-    /v1/sweeps reads the same motion and answers with the limit it exceeds."""
+    """Guards against a schema-valid integer beyond 64 bits being refused by POST /v1/simulations
+    (found by the fuzzing): orjson read `cycles` = 18321762805264553401647104 as a float and the
+    model refused it as 'Unable to parse input string as an integer', while POST /v1/sweeps read
+    the same motion and answered with the limit it exceeds."""
     motion = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 1.6, "steps_per_cycle": 100,
               "cycles": 18321762805264553401647104}
     with stack.client("big-integers") as client:

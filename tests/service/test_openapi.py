@@ -524,8 +524,6 @@ def test_creates_and_submits_document_their_location_and_401_its_challenge(docum
     for path, method, operation in operations(document):
         for status, response in operation["responses"].items():
             wanted = {"201": "Location", "202": "Location", "401": "WWW-Authenticate", "503": "Retry-After"}.get(status)
-            if operation["operationId"] == "saveDesign" and status == "201":
-                continue  # its route answers the new damper version without a Location (not documented, not sent)
             if wanted and wanted not in response.get("headers", {}):
                 missing.append(f"{method.upper()} {path} {status}: {wanted}")
     assert not missing, f"responses without the header they carry: {missing}"
