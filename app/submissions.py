@@ -16,7 +16,7 @@ from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.solver import check_reach
-from app.physics.motion import SineMotion
+from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, SineMotion
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
 from .config import Settings
@@ -52,13 +52,6 @@ def _check_steps(settings: Settings, steps: int) -> None:
             f"the motion has {steps} time steps; the limit MAX_STEPS_PER_SOLVE is {settings.max_steps_per_solve}",
             limit="MAX_STEPS_PER_SOLVE", value=steps,
         )
-
-
-MAX_MOTION_VELOCITY_M_S = 100.0
-"""Fastest damper motion a solve takes [m/s]: dyno tests reach ~5 m/s, a race car's kerb strike ~10."""
-MAX_MOTION_ACCELERATION_M_S2 = 1e6
-"""Largest acceleration of a motion [m/s^2] (a 3.2 Hz, 13 mm sine has 5.3): beyond, its square
-overflowed on the worker (a sine of 1e300 Hz ended in an internal error)."""
 
 
 def check_motion_speed(motion) -> None:

@@ -16,6 +16,13 @@ from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 from .parameters import _Strict
 
 
+MAX_MOTION_VELOCITY_M_S = 100.0
+"""Fastest damper motion a solve takes [m/s]: dyno tests reach ~5 m/s, a race car's kerb strike ~10."""
+MAX_MOTION_ACCELERATION_M_S2 = 1e6
+"""Largest acceleration of a motion [m/s^2] (a 3.2 Hz, 13 mm sine has 5.3): beyond, its square
+overflowed on the worker (a sine of 1e300 Hz ended in an internal error)."""
+
+
 @dataclass(frozen=True)
 class MotionArrays:
     """Sampled motion: time [s], displacement [m], velocity [m/s], acceleration [m/s^2].

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.physics import PeakVelocitySeries
+from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S
 
 from .cells import number, shown, text, whole_number
 from .errors import Cell
@@ -133,13 +134,31 @@ def parse_options(entries: list[OptionEntry], *, decimal_comma: bool = False) ->
             raise entry.name_cell.error(f"option {key!r} is given twice (also row {first.row})")
         given[key] = entry
     velocity_unit = _unit(given.get("velocity_unit"), VELOCITY_UNITS, "m/s")
-    return SheetOptions(
+    options = SheetOptions(
         velocities=_velocities(given.get("velocities"), velocity_unit, decimal_comma),
         velocity_unit=velocity_unit,
         force_unit=_unit(given.get("force_unit"), FORCE_UNITS, "N"),
         amplitude_mm=_amplitude(given.get("amplitude_mm"), decimal_comma),
         steps_per_cycle=_steps(given.get("steps_per_cycle"), decimal_comma),
     )
+    _check_test_speeds(options, given)
+    return options
+
+
+def _check_test_speeds(options: SheetOptions, given: dict[str, OptionEntry]) -> None:
+    """The fastest test within what a solve takes (`app.physics.motion`'s bounds): a velocity of
+    1e300 or an amplitude of 1e-300 mm made a sine whose frequency overflowed on the worker."""
+    fastest_m_s = float(options.velocities_m_s.max())
+    if fastest_m_s > MAX_MOTION_VELOCITY_M_S:
+        where = given.get("velocities")
+        raise where.value_cell.error(f"a velocity of {fastest_m_s:.3g} m/s is beyond the "
+                                     f"{MAX_MOTION_VELOCITY_M_S:g} m/s a solve takes")
+    acceleration_m_s2 = fastest_m_s**2 / options.amplitude_m  # peak acceleration of a sine, v^2 / A
+    if acceleration_m_s2 > MAX_MOTION_ACCELERATION_M_S2:
+        entry = given.get("amplitude_mm") or given.get("velocities")
+        raise entry.value_cell.error(
+            f"the {fastest_m_s:.3g} m/s test at {options.amplitude_mm:.3g} mm peaks at {acceleration_m_s2:.3g} m/s^2, "
+            f"beyond the {MAX_MOTION_ACCELERATION_M_S2:g} m/s^2 a solve takes: raise amplitude_mm")
 
 
 def _blank(entry: OptionEntry | None) -> bool:

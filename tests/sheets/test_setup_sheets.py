@@ -319,7 +319,10 @@ def test_an_empty_workbook_is_rejected():
     ("name", "value", "words"),
     [("velocity_unit", "km/h", "must be one of m/s, mm/s, in/s"), ("velocities", "0.1; fast", "'fast'"),
      ("force_unit", "kN", "must be one of N, lbf, kgf"), ("steps_per_cycle", 401, "even whole number"),
-     ("amplitude_mm", 0, "positive amplitude")],
+     ("amplitude_mm", 0, "positive amplitude"),
+     # a sine of either made its frequency overflow on the worker
+     ("velocities", "0.1; 1e300", "beyond the 100 m/s a solve takes"),
+     ("amplitude_mm", 1e-300, "raise amplitude_mm")],
 )
 def test_bad_options_name_the_options_cell(name, value, words):
     book = _book(template_xlsx())
