@@ -23,7 +23,6 @@ import threading
 from datetime import timedelta
 
 from redis.exceptions import RedisError
-from rq import Worker
 from rq.job import Job as RqJob
 from sqlalchemy import select
 from sqlalchemy.exc import SQLAlchemyError
@@ -96,7 +95,9 @@ def _forgotten_by_redis(settings: Settings, min_age: timedelta | None = None) ->
     """Queued tasks, not taken by any worker, whose RQ job will never run them: (task id, attempt).
     That is an RQ job Redis no longer has (Redis restarted), one that ended without claiming the
     task, or one a worker started and died on before its claim reached the database (RQ still
-    says "started", but the worker's key is gone: RQ lets it expire WORKER_TTL after the last beat).
+    says "started", but the worker's presence key, `app.queue.presence_key`, is gone: it expires
+    TASK_HEARTBEAT_TIMEOUT_S after the worker's last refresh, where RQ's own worker key lives
+    WORKER_TTL, ~7 minutes, and kept such a task waiting that long).
     Only tasks of jobs older than min_age (default TASK_HEARTBEAT_TIMEOUT_S) are looked at."""
     if min_age is None:
         min_age = timedelta(seconds=settings.task_heartbeat_timeout_s)
@@ -116,7 +117,7 @@ def _forgotten_by_redis(settings: Settings, min_age: timedelta | None = None) ->
     runners = sorted({worker for status, worker in states.values() if status == b"started" and worker})
     with connection.pipeline(transaction=False) as pipe:
         for worker in runners:
-            pipe.exists(Worker.redis_worker_namespace_prefix + worker.decode())
+            pipe.exists(queue.presence_key(settings, worker.decode()))
         alive = dict(zip(runners, pipe.execute(), strict=True))
 
     def will_run(carrier: str) -> bool:

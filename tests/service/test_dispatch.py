@@ -214,6 +214,10 @@ def test_a_task_of_a_bundle_that_raises_does_not_stop_the_others(monkeypatch):
     ("queued", None, False),  # still waiting in the queue
 ])
 def test_an_rq_job_that_will_never_run_its_task_is_replaced(settings, rq_queue, status, worker_alive, requeued):
+    """A worker that died between taking an RQ job and claiming its task is known dead by its
+    presence key (gone TASK_HEARTBEAT_TIMEOUT_S after its last refresh): RQ's own worker key lives
+    ~7 minutes, and the task waited that long."""
+    from app import queue as app_queue
     from rq import Worker
 
     jobs = _submit(settings, _team(settings), simulations=1)
@@ -221,10 +225,12 @@ def test_an_rq_job_that_will_never_run_its_task_is_replaced(settings, rq_queue, 
     _age(settings, 60)
     worker_name = f"test-worker-{uuid.uuid4().hex}"
     rq_queue.connection.hset(RqJob.key_for(f"{tid}-1"), mapping={"status": status, "worker_name": worker_name})
+    rq_queue.connection.set(Worker.redis_worker_namespace_prefix + worker_name, "1", ex=60)  # RQ's, not the test
     if worker_alive:
-        rq_queue.connection.set(Worker.redis_worker_namespace_prefix + worker_name, "1", ex=60)
+        app_queue.announce_worker(settings, worker_name)
     if status != "queued":
         rq_queue.remove(f"{tid}-1")
     assert reaper.reap_once(settings) == (1 if requeued else 0)
     assert (f"{tid}-1" in rq_queue.job_ids) == (requeued or status == "queued")
     rq_queue.connection.delete(Worker.redis_worker_namespace_prefix + worker_name)
+    app_queue.withdraw_worker(settings, worker_name)
