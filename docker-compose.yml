@@ -44,8 +44,8 @@ services:
       replicas: 2
     depends_on: *app-depends-on
     restart: unless-stopped
-    # SIGTERM: RQ finishes the running task, and an idle worker can take up to ~60 s (RQ's pub/sub
-    # thread sleep) to exit. A task cut off by the SIGKILL after this is re-queued by the reaper.
+    # SIGTERM: RQ finishes the running task; an idle worker exits in ~2-3 s (its pub/sub thread
+    # polls every second). A task cut off by the SIGKILL after this is re-queued by the reaper.
     stop_grace_period: 90s
     healthcheck:
       disable: true  # the image's HEALTHCHECK probes the API port, which a worker does not serve
