@@ -1,13 +1,7 @@
 """Errors of the service and their RFC 9457 problem details, from one mapping table (`app.problems`,
 shared with the workers; this module adds FastAPI's validation error and the handlers).
 
-    ServiceError
-    ├── NotFound            404  an id this team cannot see (another team's ids answer this too)
-    ├── Unauthorized        401  missing or unknown API key
-    ├── Conflict            409  e.g. a result asked for before its job succeeded
-    ├── LimitExceeded       422  a request beyond a configured limit (names the setting)
-    ├── PayloadTooLarge     413  a body beyond MAX_BODY_BYTES
-    └── ServiceUnavailable  503  the queue (Redis) or the database cannot be reached
+The exception hierarchy and what each answers are drawn once, in `app.problems`.
 
 Physics input errors (:class:`app.physics.DamperInputError`) answer 422 naming the field;
 FastAPI's own validation errors answer 422 keeping their field paths. A value the database

@@ -22,7 +22,7 @@ from app.storage.migrate import upgrade
 from app.storage.models import Job
 from app.submissions import prepare_simulation
 
-from .live import REDIS_URL, make_stack, redis_reachable, wait_for
+from .live import REDIS_URL, redis_reachable, wait_for
 
 PRESET = "cane-creek-double-barrel"
 SWEEP = {  # one task (SWEEP_CHUNK_CONFIGURATIONS below) of 3,125 configurations x 4,000 steps: seconds
@@ -31,19 +31,6 @@ SWEEP = {  # one task (SWEEP_CHUNK_CONFIGURATIONS below) of 3,125 configurations
     "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
              "settings.ls_rebound_clicks": list(range(25))},
 }
-
-
-@pytest.fixture
-def lone_stack(tmp_path):
-    stack, cleanup = make_stack(tmp_path, SWEEP_CHUNK_CONFIGURATIONS="100000")
-    try:
-        stack.start_api()
-        stack.start_worker()
-        stack.wait_ready(1)
-        yield stack
-    finally:
-        stack.stop()
-        cleanup()
 
 
 def test_a_running_sweep_shows_progress_elapsed_time_and_time_left(lone_stack):

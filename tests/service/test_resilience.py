@@ -23,23 +23,6 @@ SHORT = {"damper": {"preset": PRESET},
          "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 100}}
 
 
-@pytest.fixture
-def lone_stack(tmp_path, request):
-    """A stack of its own (API + one worker) whose worker the test may kill; ``request.param``
-    holds extra settings (indirect parametrisation)."""
-    extra = getattr(request, "param", {})
-    stack, cleanup = make_stack(tmp_path, **{"TASK_MAX_ATTEMPTS": "2", "SWEEP_CHUNK_CONFIGURATIONS": "100000",
-                                             "MAX_SWEEP_STEP_SOLVES": "100000000", **extra})
-    try:
-        stack.start_api()
-        stack.start_worker()
-        stack.wait_ready(1)
-        yield stack
-    finally:
-        stack.stop()
-        cleanup()
-
-
 def _running(client: httpx.Client, job_id: str) -> bool:
     return client.get(f"/v1/jobs/{job_id}").json()["status"] == "running"
 
