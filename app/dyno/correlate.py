@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.physics import AdjusterSettings, DamperParameters, Effects, MotionArrays, SolverOptions, simulate
+from app.physics.solver import Monitor
 
 BANDS = ("below_knee", "knee", "above_knee")
 KNEE_BAND = (0.8, 1.2)
@@ -117,11 +118,14 @@ def correlate(
     measured_net_force_n: np.ndarray,
     effects: Effects | None = None,
     options: SolverOptions | None = None,
+    *,
+    monitor: Monitor | None = None,
 ) -> Correlation:
     """Simulate the measured motion (same samples, thesis 5.3) and compare force without the
     static force: the model's force_net against ``measured_net_force_n`` (the measured force less
-    its measured static force)."""
-    result = simulate(damper, settings, motion, effects or Effects(), options)
+    its measured static force). ``monitor`` is handed to the solve (:func:`app.physics.simulate`):
+    called with the fraction of the measured samples solved [-]; whatever it raises propagates."""
+    result = simulate(damper, settings, motion, effects or Effects(), options, monitor=monitor)
     model = result.force_net_n
     knee_c = float(result.summary["knee_velocity_compression_m_s"])
     knee_r = float(result.summary["knee_velocity_rebound_m_s"])

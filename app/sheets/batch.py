@@ -25,6 +25,7 @@ from app.physics import (
     kernel,
     solve_rows,
 )
+from app.physics.solver import Monitor
 
 MAX_STEP_BYTES = 64 * 2**20
 """Per-step output a block may hold [bytes]."""
@@ -53,12 +54,15 @@ def peak_velocity_batch(
     options: SolverOptions | None = None,
     *,
     max_step_bytes: int = MAX_STEP_BYTES,
+    monitor: Monitor | None = None,
 ) -> PeakVelocityBatch:
     """Solve every packed row of ``rows`` (N, ROW_SIZE) over every test of ``series``.
 
     The travel of the tests must have been checked against each damper's stroke. Raises
     :class:`~app.physics.ConvergenceError` whose ``configuration`` is the pair index
-    i * M + j (configuration i, test j).
+    i * M + j (configuration i, test j). ``monitor``, when given, is called with the fraction
+    of the pairs solved [-] as each block's solve goes (the results are the same bits with or
+    without it); whatever it raises propagates.
     """
     rows = np.atleast_2d(np.asarray(rows, dtype=float))
     tests = series.tests()
@@ -81,7 +85,8 @@ def peak_velocity_batch(
             cycles=motions[0].cycles,
         )
         try:
-            solution = solve_rows(rows[index // m], motion, store_steps=True, options=options)
+            solution = solve_rows(rows[index // m], motion, store_steps=True, options=options,
+                                  monitor=_block_monitor(monitor, start, index.size, pairs))
         except ConvergenceError as exc:
             raise ConvergenceError(
                 configuration=int(index[exc.configuration]), step=exc.step, time_s=exc.time_s,
@@ -91,6 +96,8 @@ def peak_velocity_batch(
         compression[index], rebound[index] = forces[:, peak_c], forces[:, peak_r]
         summaries[index] = solution.summary
         solve_time += solution.solve_time_s
+    if monitor is not None:
+        monitor(1.0)
     return PeakVelocityBatch(
         peak_velocity_m_s=np.array([test.peak_velocity_m_s for test in tests]),
         compression_force_n=compression.reshape(n, m),
@@ -99,3 +106,10 @@ def peak_velocity_batch(
         motions=motions,
         solve_time_s=solve_time,
     )
+
+
+def _block_monitor(monitor: Monitor | None, start: int, size: int, pairs: int) -> Monitor | None:
+    """The monitor of one block of pairs [start, start + size) as a fraction of all the pairs."""
+    if monitor is None:
+        return None
+    return lambda fraction: monitor((start + fraction * size) / pairs)

@@ -17,6 +17,7 @@ import numpy as np
 from app.physics import ConvergenceError, SolverOptions
 from app.physics.packing import pack
 from app.physics.results import summary_from_row
+from app.physics.solver import Monitor
 
 from .batch import peak_velocity_batch
 from .configure import DamperLookup, configure_row
@@ -71,9 +72,13 @@ def result_headers(options: SheetOptions) -> tuple[str, ...]:
 
 
 def evaluate(
-    sheet: SetupSheet, resolve: Resolver | None = None, *, solver_options: SolverOptions | None = None
+    sheet: SetupSheet, resolve: Resolver | None = None, *, solver_options: SolverOptions | None = None,
+    monitor: Monitor | None = None,
 ) -> SheetResult:
     """Solve every setup of ``sheet`` at every report velocity as one batch.
+
+    ``monitor``, when given, is called with the fraction of the batch solved [-] (0 to 1) as it
+    goes; whatever it raises propagates, and the results are the same with or without it.
 
     ``resolve`` looks up saved dampers as in :func:`.read.read_setup_sheet`; each row is
     validated again on the way. Raises :class:`.errors.SheetError` for a row that no longer
@@ -86,7 +91,7 @@ def evaluate(
     rows = np.stack([pack(c.damper, c.settings, c.effects) for c in configurations])
     m = len(options.velocities)
     try:
-        batch = peak_velocity_batch(rows, options.series(), solver_options)
+        batch = peak_velocity_batch(rows, options.series(), solver_options, monitor=monitor)
     except ConvergenceError as exc:
         index, test = divmod(exc.configuration, m)
         row = sheet.rows[index]

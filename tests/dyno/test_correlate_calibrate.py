@@ -103,3 +103,25 @@ def test_what_the_calibration_monitor_raises_propagates():
         calibrate(base, cases, bounds, Effects(inertia=False), monitor=cancel_at_fourth)
     assert raised.value is stop
     assert len(calls) == 4
+
+
+def test_a_monitored_correlation_reports_its_solve_and_gives_the_same_result():
+    """Guards against a correlation job whose progress jumped from 0.1 to 1 and whose cancel
+    waited for the whole solve: correlate hands its monitor to the solve of the measured motion."""
+    damper = load_preset("cane-creek-double-barrel")
+    motion = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=40, steps_per_cycle=5000).sample()
+    arrays = MotionArrays(motion.t_s, motion.x_m, motion.v_m_s, motion.a_m_s2, False, 40.0)
+    measured = simulate(damper, AdjusterSettings(), arrays).force_net_n + 3.0
+    plain = correlate(damper, AdjusterSettings(), arrays, measured)
+    calls: list[float] = []
+    watched = correlate(damper, AdjusterSettings(), arrays, measured, monitor=calls.append)
+    assert watched.overall == plain.overall and watched.by_band == plain.by_band
+    assert len(calls) >= 2 and calls[-1] == 1.0 and calls == sorted(calls) and 0.0 < calls[0] < 1.0
+    stop = Stop("cancelled")
+
+    def cancel(fraction: float) -> None:
+        raise stop
+
+    with pytest.raises(Stop) as raised:
+        correlate(damper, AdjusterSettings(), arrays, measured, monitor=cancel)
+    assert raised.value is stop

@@ -197,6 +197,31 @@ def _csv_sheet(*rows: str, options: str = "") -> bytes:
     return (options + "\n".join([HEADER + f",{SPRING}", *rows]) + "\n").encode()
 
 
+def test_a_monitored_evaluation_reports_its_batch_and_gives_the_same_result():
+    """Guards against a setup-sheet job whose progress jumped from 0.1 to 1 and whose cancel
+    waited for the whole batch: evaluate hands its monitor to the batched solve, block by block."""
+    from app.physics import Effects, load_preset
+    from app.physics.packing import pack
+    from app.sheets.batch import peak_velocity_batch
+
+    sheet = read_setup_sheet(_csv_sheet(*(f"S{i},{PRESET},{i},2,{24 - i},2," for i in range(12))), "s.csv")
+    plain = evaluate(sheet)
+    calls: list[float] = []
+    watched = evaluate(sheet, monitor=calls.append)
+    assert [s.cells for s in watched.setups] == [s.cells for s in plain.setups]
+    assert calls[-1] == 1.0 and calls == sorted(calls) and all(0.0 <= f <= 1.0 for f in calls)
+
+    rows = np.stack([pack(load_preset(PRESET), AdjusterSettings(ls_compression_clicks=c), Effects())
+                     for c in (0, 8, 16)])
+    series = sheet.options.series()
+    whole = peak_velocity_batch(rows, series)
+    blocks: list[float] = []
+    split = peak_velocity_batch(rows, series, max_step_bytes=1, monitor=blocks.append)  # one pair a block
+    assert np.array_equal(split.compression_force_n, whole.compression_force_n)
+    assert np.array_equal(split.summaries, whole.summaries)
+    assert len(blocks) > rows.shape[0] * len(series.tests()) and blocks == sorted(blocks) and blocks[-1] == 1.0
+
+
 def test_a_csv_sheet_works_the_same(round_trip):
     _, xlsx_result, _ = round_trip
     content = _csv_sheet(
