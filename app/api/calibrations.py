@@ -4,7 +4,7 @@ from fastapi import APIRouter, status
 from fastapi.concurrency import run_in_threadpool
 
 from ..deps import SettingsDep, TeamDep, WriterDep
-from ..dyno_service import prepare_calibration
+from ..jobs.kinds import KINDS
 from ..errors import problem_responses
 from ..schemas.dyno import CalibrationCreate
 from ..schemas.jobs import JobOut
@@ -22,7 +22,7 @@ router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])
              summary="Queue a fit of damper parameters to several dyno files at once (least squares)")
 async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep,
                              writer: WriterDep):
-    return await accepted(writer, await run_in_threadpool(prepare_calibration, settings, team, body))
+    return await accepted(writer, await run_in_threadpool(KINDS["calibration"].prepare, settings, team, body))
 
 
 @router.get("/{job_id}", operation_id="getCalibration", response_model=CalibrationResultOut,

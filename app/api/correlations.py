@@ -10,7 +10,7 @@ from app.dyno.figures import FIGURES, render_figure
 from app.dyno.report import render_report
 
 from ..deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
-from ..dyno_service import prepare_correlation
+from ..jobs.kinds import KINDS
 from ..errors import NotFound, problem_responses
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
@@ -30,7 +30,7 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
              summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
 async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep,
                              writer: WriterDep):
-    return await accepted(writer, await run_in_threadpool(prepare_correlation, settings, team, body))
+    return await accepted(writer, await run_in_threadpool(KINDS["correlation"].prepare, settings, team, body))
 
 
 @router.get("", operation_id="listCorrelations", responses=problem_responses(401, 422),

@@ -9,7 +9,7 @@ from app.physics import AdjusterSettings
 from app.physics.paths import set_paths, split_overrides
 
 from ..deps import SettingsDep, TeamDep, WriterDep
-from ..design_service import prepare_design
+from ..jobs.kinds import KINDS
 from ..errors import Conflict, NotFound, problem_responses
 from ..schemas.design import DesignCreate
 from ..schemas.dampers import DamperOut
@@ -29,7 +29,7 @@ router = APIRouter(prefix="/v1/designs", tags=["designs"])
              summary="Queue a search for settings and/or valving that give a target peak-velocity curve")
 async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep,
                         writer: WriterDep):
-    return await accepted(writer, await run_in_threadpool(prepare_design, settings, team, body))
+    return await accepted(writer, await run_in_threadpool(KINDS["design"].prepare, settings, team, body))
 
 
 @router.get("/{job_id}", operation_id="getDesign", response_model=DesignResultOut,

@@ -12,7 +12,7 @@ from ..deps import SettingsDep, TeamDep, WriterDep
 from ..errors import problem_responses
 from ..schemas.jobs import JobOut
 from ..schemas.results import BINARY, CSV, SetupSheetResultOut, binary, queued_response
-from ..sheets_service import prepare_setup_sheet
+from ..jobs.kinds import KINDS
 from ..storage import repo
 from .downloads import content_disposition
 from .formats import FormatQuery, json_response
@@ -41,7 +41,7 @@ async def create_setup_sheet(team: TeamDep, settings: SettingsDep, writer: Write
     # The event loop only hands the file on: a reader process reads and validates it (app.core.uploads).
     async with staged(file, settings.max_body_bytes) as upload:
         try:
-            job = await run_in_threadpool(prepare_setup_sheet, settings, request.app.state.parse_pool, team,
+            job = await run_in_threadpool(KINDS["setup_sheet"].prepare, settings, request.app.state.parse_pool, team,
                                           file.filename or "sheet.csv", upload)
         except ReadersBusy as exc:
             return busy_response(exc, request.url.path)

@@ -8,7 +8,8 @@ from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SimulationCreate
 from ..schemas.results import SimulationResultOut, csv_too, queued_response
 from ..storage import repo
-from ..submissions import needs_database, prepare_simulation
+from ..jobs.kinds import KINDS
+from ..submissions import needs_database
 from ..submit import SubmitRoute, reads_its_own_body
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
@@ -26,9 +27,9 @@ async def create_simulation(body: SimulationCreate, team: TeamDep, settings: Set
     # Called by app.submit.submit_simulation (for the fast path and this route alike) with the key
     # and the body it read; a comment, not a docstring, which would become the OpenAPI description.
     if needs_database(body.damper):
-        job = await run_in_threadpool(prepare_simulation, settings, team, body)
+        job = await run_in_threadpool(KINDS["simulation"].prepare, settings, team, body)
     else:  # a preset or inline damper: a fraction of a millisecond, cheaper than a thread hop
-        job = prepare_simulation(settings, team, body)
+        job = KINDS["simulation"].prepare(settings, team, body)
     return await accepted(writer, job)
 
 

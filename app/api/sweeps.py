@@ -15,7 +15,7 @@ from ..errors import problem_responses
 from ..schemas.jobs import JobOut, SweepCreate
 from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too, queued_response
 from ..storage import repo
-from ..submissions import prepare_sweep
+from ..jobs.kinds import KINDS
 from ..version import MODEL_VERSION
 from .formats import FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
 from .jobs import accepted
@@ -29,7 +29,7 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
              summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers")
 async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep,
                        writer: WriterDep):
-    return await accepted(writer, await run_in_threadpool(prepare_sweep, settings, team, body))
+    return await accepted(writer, await run_in_threadpool(KINDS["sweep"].prepare, settings, team, body))
 
 
 @router.get("/{job_id}/result", operation_id="getSweepResult", response_model=SweepResultOut,

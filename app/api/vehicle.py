@@ -13,7 +13,7 @@ from ..schemas.jobs import JobOut
 from ..schemas.results import VehicleResultOut, csv_too, figure, queued_response
 from ..schemas.vehicle import VehicleSimulationCreate
 from ..storage import repo
-from ..vehicle_service import prepare_vehicle_simulation
+from ..jobs.kinds import KINDS
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
@@ -27,7 +27,7 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
              summary="Queue a quarter-car run (eqs 2.1-2.2) with a linear or the model's characteristic damper")
 async def create_vehicle_simulation(body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep,
                                     writer: WriterDep):
-    return await accepted(writer, await run_in_threadpool(prepare_vehicle_simulation, settings, team, body))
+    return await accepted(writer, await run_in_threadpool(KINDS["vehicle"].prepare, settings, team, body))
 
 
 def _output(settings, team: str, job_id: str):

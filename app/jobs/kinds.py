@@ -1,7 +1,12 @@
 """The job-kind registry: each kind of job in one place, with the typed model of its stored inputs
 (`app.jobs.inputs`), what a task of it computes, how the outcome is saved, and where its result
-is read. The worker (`worker.jobs`) runs tasks through it and the API links results from it; a
-kind it does not name is refused (:class:`UnknownJobKind`), never run as another.
+is read, and the submission function that checks a request and builds the job's rows. The API
+submits (``prepare``) and links results through it, and the worker (`worker.jobs`) runs tasks
+through it; a kind it does not name is refused (:class:`UnknownJobKind`), never run as another.
+
+``prepare(settings, team_id, request, ...)`` resolves and checks a validated request against
+every bound before anything is stored, and returns the job (`app.storage.repo.NewJob`) whose
+stored inputs the kind's model reads back exactly (tests/service/test_contract.py).
 
 ``compute(task, inputs)`` calls the physics (or the dyno, design, sheet and vehicle libraries
 built on it) and reports the fraction done [-] through ``task.monitor`` between chunks of work;
@@ -23,6 +28,11 @@ from pydantic import BaseModel, ValidationError
 from app import sheets, vehicle
 from app.config import Settings
 from app.core.read_limits import ReadLimits
+from app.design_service import prepare_design
+from app.dyno_service import prepare_calibration, prepare_correlation
+from app.sheets_service import prepare_setup_sheet
+from app.submissions import prepare_simulation, prepare_sweep
+from app.vehicle_service import prepare_vehicle_simulation
 from app.design import search as design_search
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
@@ -71,6 +81,8 @@ class JobKind:
     save: Callable[[Any, TaskRun, Any, Any], None]
     result_link: str
     """Path of the job's result, ``{id}`` standing for the job id."""
+    prepare: Callable[..., Any]
+    """The submission side: a validated request -> the job to store and queue (`repo.NewJob`)."""
 
     def load(self, request: dict) -> BaseModel:
         """The stored inputs as this kind's model; StoredInputsInvalid naming the first bad field."""
@@ -289,11 +301,16 @@ def _vehicle(task: TaskRun, inputs: VehicleInputs):
 
 
 KINDS: dict[str, JobKind] = {kind.name: kind for kind in (
-    JobKind("simulation", SimulationInputs, _simulation, _save_simulation, "/v1/simulations/{id}/result"),
-    JobKind("sweep", SweepInputs, _sweep_chunk, _save_sweep, "/v1/sweeps/{id}/result"),
-    JobKind("correlation", CorrelationInputs, _correlation, _save_correlation, "/v1/correlations/{id}"),
-    JobKind("calibration", CalibrationInputs, _calibration, _save_calibration, "/v1/calibrations/{id}"),
-    JobKind("design", DesignInputs, _design, _save_design, "/v1/designs/{id}"),
-    JobKind("setup_sheet", SetupSheetInputs, _setup_sheet, _save_setup_sheet, "/v1/setup-sheets/{id}/result"),
-    JobKind("vehicle", VehicleInputs, _vehicle, _save_simulation, "/v1/vehicle-simulations/{id}/result"),
+    JobKind("simulation", SimulationInputs, _simulation, _save_simulation, "/v1/simulations/{id}/result",
+            prepare_simulation),
+    JobKind("sweep", SweepInputs, _sweep_chunk, _save_sweep, "/v1/sweeps/{id}/result", prepare_sweep),
+    JobKind("correlation", CorrelationInputs, _correlation, _save_correlation, "/v1/correlations/{id}",
+            prepare_correlation),
+    JobKind("calibration", CalibrationInputs, _calibration, _save_calibration, "/v1/calibrations/{id}",
+            prepare_calibration),
+    JobKind("design", DesignInputs, _design, _save_design, "/v1/designs/{id}", prepare_design),
+    JobKind("setup_sheet", SetupSheetInputs, _setup_sheet, _save_setup_sheet, "/v1/setup-sheets/{id}/result",
+            prepare_setup_sheet),
+    JobKind("vehicle", VehicleInputs, _vehicle, _save_simulation, "/v1/vehicle-simulations/{id}/result",
+            prepare_vehicle_simulation),
 )}

@@ -198,16 +198,13 @@ def test_stored_inputs_that_do_not_fit_their_kind_fail_naming_the_field(settings
 
 
 def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, list[repo.NewJob]]:
-    """What each submit really stores, built by the submit code itself."""
-    from app.design_service import prepare_design
-    from app.dyno_service import prepare_calibration, prepare_correlation
+    """What each submit really stores, built by the submit code itself: each kind's `prepare` in the
+    registry, which the routes call."""
     from app.physics import AdjusterSettings, preset_data
     from app.schemas.design import DesignCreate
     from app.schemas.dyno import CalibrationCreate, CorrelationCreate
     from app.schemas.jobs import SweepCreate
     from app.schemas.vehicle import VehicleSimulationCreate
-    from app.submissions import prepare_sweep
-    from app.vehicle_service import prepare_vehicle_simulation
 
     from .test_dyno_api import slider_crank_log
 
@@ -224,20 +221,21 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
     displacement = {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.001, 0.0, -0.001]}
     return {
         "simulation": [
-            prepare_simulation(settings, team, SimulationCreate.model_validate(SIMULATION)),
-            prepare_simulation(settings, team, SimulationCreate.model_validate(
+            KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(SIMULATION)),
+            KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(
                 {**SIMULATION, "overrides": {"valves.compression.spring_stiffness_n_m": 30000}})),
-            prepare_simulation(settings, team, SimulationCreate.model_validate({**SIMULATION, "motion": displacement})),
+            KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(
+                {**SIMULATION, "motion": displacement})),
         ],
-        "sweep": [prepare_sweep(settings, team, SweepCreate.model_validate({
+        "sweep": [KINDS["sweep"].prepare(settings, team, SweepCreate.model_validate({
             "damper": {"preset": preset}, "motion": SIMULATION["motion"],
             "vary": {"settings.hs_compression_turns": [0, 1], "settings.ls_compression_clicks": [0, 6]}}))],
-        "correlation": [prepare_correlation(settings, team, CorrelationCreate.model_validate(
+        "correlation": [KINDS["correlation"].prepare(settings, team, CorrelationCreate.model_validate(
             {"dyno_file_id": dyno_file.id, "damper": {"preset": preset}}))],
-        "calibration": [prepare_calibration(settings, team, CalibrationCreate.model_validate({
+        "calibration": [KINDS["calibration"].prepare(settings, team, CalibrationCreate.model_validate({
             "damper": {"preset": preset}, "cases": [{"dyno_file_id": dyno_file.id, "settings": {}}],
             "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}}}))],
-        "design": [prepare_design(settings, team, DesignCreate.model_validate({
+        "design": [KINDS["design"].prepare(settings, team, DesignCreate.model_validate({
             "damper": {"preset": preset},
             "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}], "rebound": []},
             "adjusters": {"turn_step": 1},
@@ -248,7 +246,7 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
                                     request={"filename": "car.csv", "content_b64": base64.b64encode(sheet).decode(),
                                              "dampers": {preset: {"preset": preset, "parameters": preset_data(preset)}},
                                              "setups": 1})],
-        "vehicle": [prepare_vehicle_simulation(settings, team, VehicleSimulationCreate.model_validate(
+        "vehicle": [KINDS["vehicle"].prepare(settings, team, VehicleSimulationCreate.model_validate(
             {**vehicle, "damper": damper})) for damper in (
                 {"kind": "linear", "coefficient_n_s_m": 1500.0},
                 {"kind": "points", "velocities_m_s": [0.1, 0.5], "compression_forces_n": [100.0, 300.0],
