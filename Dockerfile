@@ -43,8 +43,9 @@ RUN groupadd --system --gid 10001 damper \
 
 COPY --from=builder /opt/venv /opt/venv
 
-# /app holds no code (it is in /opt/venv); it is writable only so that the default SQLite file
-# (./var/damper.db) works when the image is run without DATABASE_URL.
+# /app holds no code (it is in /opt/venv); it is the service user's home and writable only so
+# that the default SQLite file (DATA_DIR = ~/.local/share/damper) works when the image is run
+# without DATABASE_URL.
 WORKDIR /app
 RUN chown damper:damper /app
 

@@ -8,25 +8,63 @@ import json
 import sys
 from pathlib import Path
 
-SERVICE_COMMANDS = {"db", "keys", "openapi"}
+from sqlalchemy.exc import OperationalError, ProgrammingError
+
+_DATABASE_ERRORS = (OperationalError, ProgrammingError)
+
+SERVICE_COMMANDS = {
+    "db": "database schema: `db upgrade` applies the migrations to DATABASE_URL",
+    "keys": "API keys of the teams: `keys create --team T`, `keys list`, `keys revoke KEY`",
+    "openapi": "the OpenAPI document: `openapi write [--output PATH]`",
+}
+EXIT_DATABASE = 3
+"""Exit status of a service command whose database cannot be used as it is."""
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or argv[0] not in SERVICE_COMMANDS:
+    if argv in ([], ["-h"], ["--help"]):
+        print(full_help())
+        return 0 if argv else 2
+    if argv[0] not in SERVICE_COMMANDS:
         from app.physics.cli import main as physics_main
 
         return physics_main(argv)
     args = _service_parser().parse_args(argv)
-    return args.run(args)
+    try:
+        return args.run(args)
+    except _DATABASE_ERRORS as exc:
+        return _database_error(exc)
+
+
+def full_help() -> str:
+    """The physics commands' help, then the service commands: `damper --help` names every command."""
+    from app.physics.cli import build_parser
+
+    lines = [build_parser().format_help().rstrip(), "", "service commands (see `damper COMMAND --help`):"]
+    lines += [f"    {name:<9} {text}" for name, text in SERVICE_COMMANDS.items()]
+    return "\n".join(lines)
+
+
+def _database_error(exc: Exception) -> int:
+    """One line naming DATABASE_URL and what to do, instead of SQLAlchemy's traceback."""
+    from app.config import get_settings
+
+    url = get_settings().database_url
+    reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
+    hint = ("run `damper db upgrade` first, or set DATABASE_URL to the service's database"
+            if "no such table" in reason or "does not exist" in reason else
+            "check DATABASE_URL (and that the database server is running)")
+    print(f"damper: error: the database at DATABASE_URL={url} cannot be used ({reason}): {hint}", file=sys.stderr)
+    return EXIT_DATABASE
 
 
 def _service_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="damper", description="Service administration.")
     commands = parser.add_subparsers(dest="command", required=True)
-    db = commands.add_parser("db", help="database schema").add_subparsers(dest="action", required=True)
+    db = commands.add_parser("db", help=SERVICE_COMMANDS["db"]).add_subparsers(dest="action", required=True)
     db.add_parser("upgrade", help="apply the migrations (DATABASE_URL)").set_defaults(run=_db_upgrade)
-    keys = commands.add_parser("keys", help="API keys").add_subparsers(dest="action", required=True)
+    keys = commands.add_parser("keys", help=SERVICE_COMMANDS["keys"]).add_subparsers(dest="action", required=True)
     create = keys.add_parser("create", help="print a new API key for a team, alone on its last line")
     create.add_argument("--team", required=True, help="team name (created if new)")
     create.set_defaults(run=_keys_create)
@@ -34,7 +72,8 @@ def _service_parser() -> argparse.ArgumentParser:
     revoke.add_argument("key", help="the key, or its first 12 characters as `keys list` shows them")
     revoke.set_defaults(run=_keys_revoke)
     keys.add_parser("list", help="every key: prefix, team, created, revoked").set_defaults(run=_keys_list)
-    spec = commands.add_parser("openapi", help="OpenAPI document").add_subparsers(dest="action", required=True)
+    spec = commands.add_parser("openapi", help=SERVICE_COMMANDS["openapi"]).add_subparsers(dest="action",
+                                                                                      required=True)
     write = spec.add_parser("write", help="write the OpenAPI document")
     write.add_argument("--output", default="openapi/openapi.json")
     write.set_defaults(run=_openapi_write)

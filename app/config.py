@@ -1,15 +1,28 @@
 """Service settings, from the environment, with safe defaults for one machine.
 
 Every setting carries its unit in its name. The defaults run the whole stack on one machine:
-a SQLite file under ./var and a Redis on localhost.
+a SQLite file under DATA_DIR (the checkout's var/) and a Redis on localhost.
 """
 
 from __future__ import annotations
 
+import os
 from functools import lru_cache
+from pathlib import Path
 
-from pydantic import Field
+from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+def default_data_dir() -> Path:
+    """Where the service keeps its files when DATA_DIR is not set, as an absolute path: the
+    checkout's ``var/`` when the code runs from a source checkout (what ./scripts/serve uses),
+    else ``$XDG_DATA_HOME/damper`` (``~/.local/share/damper``). A relative default made every
+    command run outside the repository's root open an empty ./var/damper.db of its own."""
+    checkout = Path(__file__).resolve().parents[1]
+    if (checkout / "pyproject.toml").is_file():
+        return checkout / "var"
+    return Path(os.environ.get("XDG_DATA_HOME") or Path.home() / ".local" / "share") / "damper"
 
 from .core.read_limits import DEFAULT_LIMITS
 
@@ -17,7 +30,10 @@ from .core.read_limits import DEFAULT_LIMITS
 class Settings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="", case_sensitive=False, extra="ignore")
 
-    database_url: str = Field("sqlite:///./var/damper.db", description="SQLAlchemy URL of the database.")
+    data_dir: Path = Field(default_factory=default_data_dir,
+                           description="Folder of the service's own files (the default SQLite database).")
+    database_url: str = Field(
+        "", description="SQLAlchemy URL of the database; default: the SQLite file DATA_DIR/damper.db.")
     redis_url: str = Field("redis://127.0.0.1:6379/0", description="Redis that dispatches work.")
     queue_name: str = Field("damper", description="RQ queue the workers listen on.")
     redis_timeout_s: float = Field(2.0, gt=0, description="Redis connect and socket timeout [s].")
@@ -89,6 +105,13 @@ class Settings(BaseSettings):
     submit_fast_path: bool = Field(
         True, description="Answer plain POST /v1/simulations beside FastAPI's layers (app.fast_submit)."
     )
+
+
+    @model_validator(mode="after")
+    def _default_database(self) -> Settings:
+        if not self.database_url:
+            self.database_url = f"sqlite:///{(self.data_dir / 'damper.db').resolve()}"
+        return self
 
 
 @lru_cache
