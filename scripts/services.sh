@@ -32,5 +32,8 @@ ensure_redis() {  # $1: a redis:// URL on this machine; started (and installed) 
 }
 
 ensure_chromium() {  # the report test renders pages in headless Chromium
-  command -v chromium >/dev/null || apt_install chromium
+  command -v chromium >/dev/null && return 0
+  echo "the report test renders its pages in headless Chromium, which is missing: installing Debian's" \
+    "chromium with apt (about 110 packages, once)"
+  apt_install chromium
 }
