@@ -236,3 +236,18 @@ def _pings(client) -> bool:
         return bool(client.ping())
     except redis.RedisError:
         return False
+
+
+def migrated_settings(tmp: Path, name: str, **overrides):
+    """Settings of an in-process test (no stack): a migrated SQLite file in ``tmp``, the test Redis
+    and a queue of its own named after the test module; ``overrides`` are Settings fields."""
+    import pytest
+
+    from app.config import Settings
+    from app.storage.migrate import upgrade
+
+    if not redis_reachable(REDIS_URL):
+        pytest.fail(f"no Redis at {REDIS_URL}")
+    url = f"sqlite:///{tmp / 'damper.db'}"
+    upgrade(url)
+    return Settings(database_url=url, redis_url=REDIS_URL, queue_name=f"test-{name}-{uuid.uuid4().hex}", **overrides)

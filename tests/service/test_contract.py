@@ -8,7 +8,6 @@ from __future__ import annotations
 import base64
 import dataclasses
 import json
-import uuid
 
 import httpx
 import pytest
@@ -25,12 +24,11 @@ from app.schemas.jobs import SimulationCreate
 from app.sheets import SheetError
 from app.storage import repo
 from app.storage.db import session_scope
-from app.storage.migrate import upgrade
 from app.storage.models import Job
 from app.submissions import prepare_simulation
 from app.vehicle import VehicleIntegrationError
 
-from .live import REDIS_URL, redis_reachable
+from .live import migrated_settings
 
 SIMULATION = {"damper": {"preset": "cane-creek-double-barrel"},
               "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64}}
@@ -51,12 +49,7 @@ ERRORS = {
 
 @pytest.fixture
 def settings(tmp_path) -> Settings:
-    if not redis_reachable(REDIS_URL):
-        pytest.fail(f"no Redis at {REDIS_URL}")
-    url = f"sqlite:///{tmp_path / 'damper.db'}"
-    upgrade(url)
-    return Settings(database_url=url, redis_url=REDIS_URL, queue_name=f"test-contract-{uuid.uuid4().hex}",
-                    redis_timeout_s=0.5)
+    return migrated_settings(tmp_path, "contract", redis_timeout_s=0.5)
 
 
 @pytest.fixture

@@ -19,10 +19,9 @@ from app.config import Settings
 from app.jobs import RUN_TASK, RUN_TASKS
 from app.storage import repo
 from app.storage.db import session_scope
-from app.storage.migrate import upgrade
 from app.storage.models import Task, utc_now
 
-from .live import REDIS_URL, redis_reachable
+from .live import migrated_settings
 
 
 def _job(kind: str, tasks: int = 1) -> repo.NewJob:
@@ -55,12 +54,7 @@ def test_sweep_chunks_and_other_kinds_always_go_alone():
 
 @pytest.fixture
 def settings(tmp_path) -> Settings:
-    if not redis_reachable():
-        pytest.fail(f"no Redis at {REDIS_URL}")
-    url = f"sqlite:///{tmp_path / 'damper.db'}"
-    upgrade(url)
-    return Settings(database_url=url, redis_url=REDIS_URL, queue_name=f"test-dispatch-{uuid.uuid4().hex}",
-                    task_heartbeat_timeout_s=30.0)
+    return migrated_settings(tmp_path, "dispatch", task_heartbeat_timeout_s=30.0)
 
 
 @pytest.fixture

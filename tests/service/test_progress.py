@@ -9,7 +9,6 @@ from __future__ import annotations
 import dataclasses
 import threading
 import time
-import uuid
 
 import pytest
 
@@ -18,11 +17,10 @@ from app.jobs.kinds import KINDS
 from app.schemas.jobs import SimulationCreate
 from app.storage import repo
 from app.storage.db import session_scope
-from app.storage.migrate import upgrade
 from app.storage.models import Job
 from app.submissions import prepare_simulation
 
-from .live import REDIS_URL, redis_reachable, wait_for
+from .live import migrated_settings, wait_for
 
 PRESET = "cane-creek-double-barrel"
 SWEEP = {  # one task (SWEEP_CHUNK_CONFIGURATIONS below) of 3,125 configurations x 4,000 steps: seconds
@@ -65,12 +63,7 @@ def test_a_running_sweep_shows_progress_elapsed_time_and_time_left(lone_stack):
 
 @pytest.fixture
 def settings(tmp_path) -> Settings:
-    if not redis_reachable(REDIS_URL):
-        pytest.fail(f"no Redis at {REDIS_URL}")
-    url = f"sqlite:///{tmp_path / 'damper.db'}"
-    upgrade(url)
-    return Settings(database_url=url, redis_url=REDIS_URL, queue_name=f"test-progress-{uuid.uuid4().hex}",
-                    redis_timeout_s=0.5, task_heartbeat_interval_s=0.05)
+    return migrated_settings(tmp_path, "progress", redis_timeout_s=0.5, task_heartbeat_interval_s=0.05)
 
 
 def test_a_canceled_task_stops_at_its_monitor_and_never_inside_a_finally(settings, monkeypatch):
