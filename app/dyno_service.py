@@ -9,7 +9,8 @@ from app.physics.fitting import bounded_start
 
 from .config import Settings
 from .core.bounded_pool import BoundedPool
-from .core.uploads import StagedUpload, dyno_summary, read_limits, run_reader
+from .core.read_limits import ReadLimits
+from .core.uploads import StagedUpload, dyno_summary, run_reader
 from .errors import Conflict, LimitExceeded, NotFound, PayloadTooLarge
 from .schemas.dyno import CalibrationCreate, CorrelationCreate
 from .storage import repo
@@ -33,7 +34,7 @@ def upload_dyno_file(settings: Settings, pool: BoundedPool, team_id: str, filena
             raise Conflict(f"this file was uploaded already as {existing.id} ({existing.filename})",
                            existing_id=existing.id, location=f"/v1/dyno-files/{existing.id}")
     # raises DynoFormatError / CharacterisationError as the reader did, or a bound's service error
-    summary = run_reader(pool, dyno_summary, upload.path, filename, hints, read_limits(settings))
+    summary = run_reader(pool, dyno_summary, upload.path, filename, hints, ReadLimits.of(settings))
     content = upload.read_bytes()
     with session_scope(settings.database_url) as session:
         return repo.create_dyno_file(session, team_id, filename, content, hints, summary)

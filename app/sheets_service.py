@@ -9,7 +9,8 @@ from app.physics import preset_data, preset_names
 
 from .config import Settings
 from .core.bounded_pool import BoundedPool
-from .core.uploads import StagedUpload, read_limits, run_reader, setup_sheet_dampers
+from .core.read_limits import ReadLimits
+from .core.uploads import StagedUpload, run_reader, setup_sheet_dampers
 from .errors import PayloadTooLarge
 from .storage import repo
 from .storage.repo import NewJob
@@ -45,7 +46,7 @@ def prepare_setup_sheet(settings: Settings, pool: BoundedPool, team_id: str, fil
         raise PayloadTooLarge(f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes",
                               limit="MAX_BODY_BYTES")
     used, setups = run_reader(pool, setup_sheet_dampers, upload.path, filename, settings.database_url, team_id,
-                              read_limits(settings))
+                              ReadLimits.of(settings))
     request = {
         "filename": filename, "content_b64": base64.b64encode(upload.read_bytes()).decode(), "dampers": used,
         "setups": setups,

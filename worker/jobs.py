@@ -110,7 +110,7 @@ def _run_task(task_id: str, waiting: Sequence[str], record: _TaskLog) -> str:
             kind = kind_of(kind_name)  # an unknown kind fails the job, readably
             inputs = kind.load(request)
             outcome = kind.compute(run, inputs)
-            heartbeat.monitor(1.0)  # a kind whose library takes no monitor yet still stops here
+            heartbeat.monitor(1.0)  # a task withdrawn during its last chunk stops before it saves
         except JobTimeoutException:
             timed_out = TaskTimedOut(f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
                                      limit="JOB_TIMEOUT_S", value=settings.job_timeout_s)

@@ -82,10 +82,6 @@ async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
             os.unlink(path)
 
 
-def read_limits(settings) -> ReadLimits:
-    return ReadLimits.of(settings)
-
-
 def make_pool(settings) -> BoundedPool:
     return BoundedPool(settings.parse_workers, settings.parse_queue_max, settings.parse_timeout_s,
                        settings.parse_memory_bytes, preload=READER_MODULES)

@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import base64
 import dataclasses
-import functools
-import inspect
 import math
 from collections.abc import Callable
 from typing import Any
@@ -102,19 +100,6 @@ def kind_of(name: str) -> JobKind:
     return kind
 
 
-@functools.cache
-def _takes_monitor(function: Callable) -> bool:
-    return "monitor" in inspect.signature(function).parameters
-
-
-def _monitored(function: Callable, monitor: Monitor | None, *args, **kwargs):
-    """Call ``function``, handing it the monitor when it takes one; one that does not yet runs
-    unmonitored (its progress then moves when it returns, and a cancel waits for its end)."""
-    if monitor is not None and _takes_monitor(function):
-        kwargs["monitor"] = monitor
-    return function(*args, **kwargs)
-
-
 def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
     """A monitor of one part of a task that spans [low, high] of the whole."""
     if monitor is None:
@@ -125,8 +110,8 @@ def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
 # --- simulation ---------------------------------------------------------------------------------
 
 def _simulation(task: TaskRun, inputs: SimulationInputs):
-    result = _monitored(simulate, task.monitor, inputs.damper, inputs.settings, inputs.motion, inputs.effects,
-                        inputs.solver)
+    result = simulate(inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver,
+                      monitor=task.monitor)
     return repo.packed_output(result.arrays, result.summary)
 
 
@@ -138,9 +123,8 @@ def _save_simulation(session, task: TaskRun, inputs, outcome) -> None:
 
 def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict], list[dict]]:
     _, settings, effects = apply_overrides(inputs.damper, inputs.settings, inputs.effects, {})
-    result = _monitored(run_sweep, task.monitor, inputs.damper, settings, effects, inputs.motion,
-                        SweepSpec(vary=inputs.vary, mode=inputs.mode), inputs.solver,
-                        indices=slice(task.start, task.stop))
+    result = run_sweep(inputs.damper, settings, effects, inputs.motion, SweepSpec(vary=inputs.vary, mode=inputs.mode),
+                       inputs.solver, indices=slice(task.start, task.stop), monitor=task.monitor)
     return result.configurations, [json_ready(summary) for summary in result.summaries]
 
 
@@ -166,8 +150,8 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
     _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
-    correlation = _monitored(correlate, _part(task.monitor, 0.1, 1.0), inputs.damper, inputs.settings, run.motion,
-                             run.measured_net_force_n, inputs.effects, inputs.solver)
+    correlation = correlate(inputs.damper, inputs.settings, run.motion, run.measured_net_force_n, inputs.effects,
+                            inputs.solver, monitor=_part(task.monitor, 0.1, 1.0))
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
@@ -185,8 +169,8 @@ def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
         run = pipeline.measured_run(characterisation)
         cases.append(CalibrationCase(run.motion, run.measured_net_force_n, case.settings, filename))
         task.report(0.1 * (i + 1) / len(inputs.cases))
-    result = _monitored(calibrate, _part(task.monitor, 0.1, 1.0), inputs.damper, cases, dict(inputs.parameters),
-                        inputs.effects, inputs.solver)
+    result = calibrate(inputs.damper, cases, dict(inputs.parameters), inputs.effects, inputs.solver,
+                       monitor=_part(task.monitor, 0.1, 1.0))
     return {"result": json_ready(result.to_dict()), "fitted_damper": result.fitted_damper}
 
 
@@ -217,13 +201,13 @@ def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
     data, settings, effects, target = inputs.damper, inputs.settings, inputs.effects, inputs.target
     if task.start < 0:
         bounds = dict(inputs.valving)
-        fit = _monitored(design_search.optimise_valving, task.monitor, data, settings, effects, target, bounds,
-                         inputs.solver)
+        fit = design_search.optimise_valving(data, settings, effects, target, bounds, inputs.solver,
+                                             monitor=task.monitor)
         return [_candidate(data, settings, effects, target, -1, "valving", fit.values, fit.rms_error_n, fit.forces_n,
                            standard_errors=fit.standard_errors, evaluations=fit.evaluations)]
     configurations = design_search.grid_slice(inputs.grid, task.start, task.stop)
-    scored = _monitored(design_search.score_configurations, _part(task.monitor, 0.0, 0.9), data, settings, effects,
-                        target, configurations, task.start, inputs.solver)
+    scored = design_search.score_configurations(data, settings, effects, target, configurations, task.start,
+                                                inputs.solver, monitor=_part(task.monitor, 0.0, 0.9))
     best = design_search.best(scored, inputs.top)
     candidates = []
     for i, s in enumerate(best):
@@ -259,7 +243,7 @@ def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, l
     content = base64.b64decode(inputs.content_b64)
     sheet = sheets.read_setup_sheet(content, inputs.filename, resolve, limits=ReadLimits.of(task.settings))
     task.report(0.1)
-    result = _monitored(sheets.evaluate, _part(task.monitor, 0.1, 0.9), sheet, resolve)
+    result = sheets.evaluate(sheet, resolve, monitor=_part(task.monitor, 0.1, 0.9))
     rows = [json_ready({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]
     return sheets.write_result_xlsx(sheet, result), sheets.write_result_csv(sheet, result), rows
 
@@ -284,16 +268,16 @@ def _vehicle(task: TaskRun, inputs: VehicleInputs):
         series = PeakVelocitySeries(amplitudes_m=[spec.amplitude_m] * len(spec.velocities_m_s),
                                     frequencies_hz=[v / (2 * math.pi * spec.amplitude_m) for v in spec.velocities_m_s],
                                     steps_per_cycle=400)
-        pvp = _monitored(peak_velocity_diagram, _part(task.monitor, 0.0, 0.2), physical, spec.settings, series,
-                         spec.effects)
+        pvp = peak_velocity_diagram(physical, spec.settings, series, spec.effects,
+                                    monitor=_part(task.monitor, 0.0, 0.2))
         row = pack(physical, spec.settings, spec.effects)
         damper = vehicle.CharacteristicDamper.from_peak_velocity_diagram(
             pvp, knee_velocity_compression_m_s=knee_velocity_m_s(row, "compression"),
             knee_velocity_rebound_m_s=knee_velocity_m_s(row, "rebound"))
         task.report(0.2)
         integration = _part(task.monitor, 0.2, 1.0)
-    result = _monitored(vehicle.simulate_quarter_car, integration, inputs.car, damper, inputs.excitation,
-                        inputs.duration_s, inputs.options)
+    result = vehicle.simulate_quarter_car(inputs.car, damper, inputs.excitation, inputs.duration_s, inputs.options,
+                                          monitor=integration)
     summary = json_ready({"metrics": dataclasses.asdict(result.metrics),
                           "integration": dataclasses.asdict(result.integration),
                           "damper": damper.model_dump(mode="json")})
