@@ -2,7 +2,7 @@
 # `docker compose run --rm migrate damper keys create --team NAME` and call http://localhost:8000.
 #
 # api, worker and migrate run the one image built from ./Dockerfile. Every variable in
-# x-app.environment is a field of app.config.Settings (tests/service/test_containers.py checks).
+# x-app.environment is a field of app.core.config.Settings (tests/service/test_containers.py checks).
 
 x-app: &app
   build:

@@ -8,10 +8,6 @@ import json
 import sys
 from pathlib import Path
 
-from sqlalchemy.exc import OperationalError, ProgrammingError
-
-_DATABASE_ERRORS = (OperationalError, ProgrammingError)
-
 SERVICE_COMMANDS = {
     "db": "database schema: `db upgrade` applies the migrations to DATABASE_URL",
     "keys": "API keys of the teams: `keys create --team T`, `keys list`, `keys revoke KEY`",
@@ -30,10 +26,12 @@ def main(argv: list[str] | None = None) -> int:
         from app.physics.cli import main as physics_main
 
         return physics_main(argv)
+    from app.storage.db import UNUSABLE_DATABASE
+
     args = _service_parser().parse_args(argv)
     try:
         return args.run(args)
-    except _DATABASE_ERRORS as exc:
+    except UNUSABLE_DATABASE as exc:
         return _database_error(exc)
 
 
@@ -48,13 +46,15 @@ def full_help() -> str:
 
 def _database_error(exc: Exception) -> int:
     """One line naming DATABASE_URL and what to do, instead of SQLAlchemy's traceback."""
-    from app.config import get_settings
+    from app.core.config import get_settings
 
     url = get_settings().database_url
     reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
-    hint = ("run `damper db upgrade` first, or set DATABASE_URL to the service's database"
-            if "no such table" in reason or "does not exist" in reason else
-            "check DATABASE_URL (and that the database server is running)")
+    hint = (
+        "run `damper db upgrade` first, or set DATABASE_URL to the service's database"
+        if "no such table" in reason or "does not exist" in reason
+        else "check DATABASE_URL (and that the database server is running)"
+    )
     print(f"damper: error: the database at DATABASE_URL={url} cannot be used ({reason}): {hint}", file=sys.stderr)
     return EXIT_DATABASE
 
@@ -72,8 +72,7 @@ def _service_parser() -> argparse.ArgumentParser:
     revoke.add_argument("key", help="the key, or its first 12 characters as `keys list` shows them")
     revoke.set_defaults(run=_keys_revoke)
     keys.add_parser("list", help="every key: prefix, team, created, revoked").set_defaults(run=_keys_list)
-    spec = commands.add_parser("openapi", help=SERVICE_COMMANDS["openapi"]).add_subparsers(dest="action",
-                                                                                      required=True)
+    spec = commands.add_parser("openapi", help=SERVICE_COMMANDS["openapi"]).add_subparsers(dest="action", required=True)
     write = spec.add_parser("write", help="write the OpenAPI document")
     write.add_argument("--output", default="openapi/openapi.json")
     write.set_defaults(run=_openapi_write)
@@ -81,7 +80,7 @@ def _service_parser() -> argparse.ArgumentParser:
 
 
 def _db_upgrade(args) -> int:
-    from app.config import get_settings
+    from app.core.config import get_settings
     from app.storage.migrate import upgrade
 
     upgrade(get_settings().database_url)
@@ -90,7 +89,7 @@ def _db_upgrade(args) -> int:
 
 
 def _keys_create(args) -> int:
-    from app.config import get_settings
+    from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
 
@@ -102,7 +101,7 @@ def _keys_create(args) -> int:
 
 
 def _keys_revoke(args) -> int:
-    from app.config import get_settings
+    from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
 
@@ -116,14 +115,16 @@ def _keys_revoke(args) -> int:
 
 
 def _keys_list(args) -> int:
-    from app.config import get_settings
+    from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
 
     with session_scope(get_settings().database_url, write=False) as session:
         for prefix, team, created, revoked in repo.list_api_keys(session):
-            print(f"{prefix}  {team}  created {created:%Y-%m-%d %H:%M}  "
-                  f"{'revoked ' + format(revoked, '%Y-%m-%d %H:%M') if revoked else 'live'}")
+            print(
+                f"{prefix}  {team}  created {created:%Y-%m-%d %H:%M}  "
+                f"{'revoked ' + format(revoked, '%Y-%m-%d %H:%M') if revoked else 'live'}"
+            )
     return 0
 
 

@@ -8,21 +8,32 @@ from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
 
-from . import access_log, errors
+from app.api import access_log, errors
+from app.api.body_limit import BodySizeLimit
+from app.api.deps import KeyCache
+from app.api.fast_submit import SubmitFastPath
+from app.core.config import Settings, get_settings
+from app.core.version import MODEL_VERSION
+from app.jobs.events import JobEvents
+from app.jobs.reaper import Reaper
+from app.jobs.writer import JobWriter
+from app.services.uploads import make_pool
+
 from .api import (
-    calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, setup_sheets, simulations, sweeps,
+    calibrations,
+    correlations,
+    dampers,
+    designs,
+    dyno_files,
+    health,
+    jobs,
+    presets,
+    setup_sheets,
+    simulations,
+    sweeps,
     vehicle,
 )
-from .config import Settings, get_settings
-from .core.uploads import make_pool
-from .deps import KeyCache
-from .fast_submit import SubmitFastPath
-from .job_events import JobEvents
-from .job_writer import JobWriter
-from .limits import BodySizeLimit
-from .reaper import Reaper
 from .storage.db import start_checkpointer
-from .version import MODEL_VERSION
 
 API_VERSION = "1.0.0"
 
@@ -70,14 +81,30 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.key_cache = KeyCache()
     app.state.job_events = JobEvents(settings)
     app.state.access_log = access_log.AccessLogWriter()
-    app.state.parse_pool = make_pool(settings)  # uploads are parsed in these processes (app.core.uploads)
-    app.state.fast_submits = 0  # how many submits app.fast_submit answered
+    app.state.parse_pool = make_pool(settings)  # uploads are parsed in these processes (app.services.uploads)
+    app.state.fast_submits = 0  # how many submits app.api.fast_submit answered
     errors.install(app)
-    for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
-                   designs, setup_sheets, vehicle):
+    for module in (
+        health,
+        presets,
+        dampers,
+        simulations,
+        sweeps,
+        jobs,
+        dyno_files,
+        correlations,
+        calibrations,
+        designs,
+        setup_sheets,
+        vehicle,
+    ):
         app.include_router(module.router)
-    app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes, upload_paths=("/v1/dyno-files",),
-                       max_upload_bytes=settings.max_upload_bytes)
+    app.add_middleware(
+        BodySizeLimit,
+        max_body_bytes=settings.max_body_bytes,
+        upload_paths=("/v1/dyno-files",),
+        max_upload_bytes=settings.max_upload_bytes,
+    )
     if settings.submit_fast_path:
         app.add_middleware(SubmitFastPath, state=app.state)
     if settings.access_log:

@@ -20,19 +20,24 @@ from scipy.optimize import least_squares
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from app.physics.chapter6 import THESIS_FIGURES, model_figures, orifice_study  # noqa: E402
-from app.physics.presets import preset_data  # noqa: E402
+from app.physics.chapter6 import THESIS_FIGURES, model_figures, orifice_study
+from app.physics.presets import preset_data
 
 # (dotted path(s) sharing one value, lower bound, upper bound)
 FITTED = {
     "fluid.dynamic_viscosity_pa_s": (("fluid.dynamic_viscosity_pa_s",), 0.005, 0.5),
     "pressure_area_m2": (("valves.compression.pressure_area_m2", "valves.rebound.pressure_area_m2"), 3e-5, 6e-4),
     "valve_discharge_coefficient": (
-        ("valves.compression.valve_discharge_coefficient", "valves.rebound.valve_discharge_coefficient"), 0.3, 1.0),
+        ("valves.compression.valve_discharge_coefficient", "valves.rebound.valve_discharge_coefficient"),
+        0.3,
+        1.0,
+    ),
     "piston_length_m": (("piston_length_m",), 1e-4, 2e-2),
     "closed_lift_m": (
         ("valves.compression.low_speed_adjuster.closed_lift_m", "valves.rebound.low_speed_adjuster.closed_lift_m"),
-        2e-5, 2e-3),
+        2e-5,
+        2e-3,
+    ),
     "gas.volume_m3": (("gas.volume_m3",), 3e-6, 5e-5),
     "passage.length_m": (("passage.length_m",), 0.03, 0.2),
     "orifice_area_m2": (("valves.compression.orifice_area_m2", "valves.rebound.orifice_area_m2"), 3.1e-6, 2e-5),
@@ -55,7 +60,7 @@ def _set(data, path, value):
 
 def _apply(base: dict, log_values: np.ndarray) -> dict:
     data = copy.deepcopy(base)
-    for (paths, _, _), lv in zip(FITTED.values(), log_values):
+    for (paths, _, _), lv in zip(FITTED.values(), log_values, strict=True):
         for path in paths:
             _set(data, path, float(math.exp(lv)))
     return data
@@ -100,7 +105,7 @@ def main() -> None:
         hi = np.log([b[2] for b in FITTED.values()])
         fit = least_squares(_residuals, np.clip(x0, lo, hi), bounds=(lo, hi), args=(base,), diff_step=1e-3)
         print(f"fit: cost {fit.cost:.4g}, {fit.nfev} evaluations, {fit.message}")
-        for name, lv in zip(FITTED, fit.x):
+        for name, lv in zip(FITTED, fit.x, strict=True):
             print(f"  {name} = {math.exp(lv):.6g}")
         base = _apply(base, fit.x)
     report(base)

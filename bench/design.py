@@ -23,15 +23,19 @@ PRESET = "cane-creek-double-barrel"
 
 
 def main() -> None:
-    target = target_of(load_preset(PRESET), AdjusterSettings(ls_compression_clicks=9, hs_compression_turns=1,
-                                                              ls_rebound_clicks=20, hs_rebound_turns=3))
+    target = target_of(
+        load_preset(PRESET),
+        AdjusterSettings(ls_compression_clicks=9, hs_compression_turns=1, ls_rebound_clicks=20, hs_rebound_turns=3),
+    )
     data = preset_data(PRESET)
     grid = settings_grid(data)
     score_configurations(data, AdjusterSettings(), Effects(), target, grid_slice(grid, 0, 10))  # warm-up
     start = time.perf_counter()
     score_configurations(data, AdjusterSettings(), Effects(), target, grid_slice(grid, 0, grid_size(grid)))
-    print(f"in-process: {grid_size(grid)} combinations x {len(target.forces_n())} points scored in "
-          f"{time.perf_counter() - start:.2f} s")
+    print(
+        f"in-process: {grid_size(grid)} combinations x {len(target.forces_n())} points scored in "
+        f"{time.perf_counter() - start:.2f} s"
+    )
     with running_stack(2) as stack:
         with stack.client() as client:
             body = {"damper": {"preset": PRESET}, "target": target.model_dump(), "effects": {"inertia": False}}
@@ -43,9 +47,11 @@ def main() -> None:
                 times.append(time.perf_counter() - start)
                 assert job["status"] == "succeeded", job
             best = client.get(f"/v1/designs/{job_id}").json()["candidates"][0]
-        print(f"service, 2 workers: full grid of {grid_size(grid)} against {len(target.forces_n())} points, "
-              f"{job['tasks']} tasks: POST to succeeded {min(times):.2f} s best, {sorted(times)[1]:.2f} s median "
-              f"(target < 60 s); best candidate {best['overrides']} at {best['rms_error_n']:.2e} N RMS")
+        print(
+            f"service, 2 workers: full grid of {grid_size(grid)} against {len(target.forces_n())} points, "
+            f"{job['tasks']} tasks: POST to succeeded {min(times):.2f} s best, {sorted(times)[1]:.2f} s median "
+            f"(target < 60 s); best candidate {best['overrides']} at {best['rms_error_n']:.2e} N RMS"
+        )
 
 
 if __name__ == "__main__":

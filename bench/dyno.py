@@ -41,8 +41,12 @@ def write_log(path: Path) -> None:
     log = synthesise(1_000_000)
     out = io.StringIO()
     out.write("Time [s],Position [mm],Force [N],Temp (C)\n")
-    np.savetxt(out, np.column_stack([log.t_s, log.x_m * 1e3 + 120.0, log.force_n, log.temperature_k - 273.15]),
-               delimiter=",", fmt=["%.5f", "%.4f", "%.3f", "%.3f"])
+    np.savetxt(
+        out,
+        np.column_stack([log.t_s, log.x_m * 1e3 + 120.0, log.force_n, log.temperature_k - 273.15]),
+        delimiter=",",
+        fmt=["%.5f", "%.4f", "%.3f", "%.3f"],
+    )
     path.write_text(out.getvalue())
 
 
@@ -58,9 +62,11 @@ def bench_pipeline(tmp: Path) -> None:
     best = min(r[2] for r in runs)
     peak_mib = max(r[3] for r in runs) / 2**20
     rss_mib = max(r[4] for r in runs) / 1024
-    print(f"(1) parse + characterise {samples:,} samples ({path.stat().st_size / 1e6:.0f} MB CSV, {segments} segments):"
-          f" best of 3 {best:.2f} s (target < 2 s); tracemalloc peak {peak_mib:.0f} MiB, max RSS {rss_mib:.0f} MiB "
-          f"with the interpreter and the file's bytes (target < 500 MB)")
+    print(
+        f"(1) parse + characterise {samples:,} samples ({path.stat().st_size / 1e6:.0f} MB CSV, {segments} segments):"
+        f" best of 3 {best:.2f} s (target < 2 s); tracemalloc peak {peak_mib:.0f} MiB, max RSS {rss_mib:.0f} MiB "
+        f"with the interpreter and the file's bytes (target < 500 MB)"
+    )
 
 
 def bench_calibration() -> None:
@@ -70,16 +76,23 @@ def bench_calibration() -> None:
     from app.physics.paths import set_paths
     from tests.service.test_dyno_api import slider_crank_log
 
-    truth = {"valves.compression.bleed_discharge_coefficient": 0.60, "valves.rebound.bleed_discharge_coefficient": 0.74,
-             "valves.compression.orifice_discharge_coefficient": 0.60, "valves.compression.pressure_area_m2": 1.1e-4}
+    truth = {
+        "valves.compression.bleed_discharge_coefficient": 0.60,
+        "valves.rebound.bleed_discharge_coefficient": 0.74,
+        "valves.compression.orifice_discharge_coefficient": 0.60,
+        "valves.compression.pressure_area_m2": 1.1e-4,
+    }
     base = preset_data("cane-creek-double-barrel")
     base["friction_rebound_n"] = base["friction_compression_n"]
-    runs = [(AdjusterSettings(), 1.6), (AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8),
-            (AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2)]
+    runs = [
+        (AdjusterSettings(), 1.6),
+        (AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8),
+        (AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2),
+    ]
     files = [slider_crank_log(set_paths(base, truth), s, f, cycles=10, seed=i) for i, (s, f) in enumerate(runs)]
     start = time.perf_counter()
     cases = []
-    for i, ((settings, _), content) in enumerate(zip(runs, files)):
+    for i, ((settings, _), content) in enumerate(zip(runs, files, strict=True)):
         _, characterisation = read(content, f"run{i}.csv")
         run = measured_run(characterisation)
         cases.append(CalibrationCase(run.motion, run.measured_net_force_n, settings))
@@ -87,9 +100,11 @@ def bench_calibration() -> None:
     result = calibrate(base, cases, bounds, Effects(inertia=False))
     elapsed = time.perf_counter() - start
     worst = max(abs(p.fitted / truth[p.path] - 1) for p in result.parameters)
-    print(f"(2) calibrate 4 parameters on 3 logs of 10 cycles: {elapsed:.2f} s with parsing and characterising "
-          f"(target < 30 s); {result.evaluations} evaluations; largest relative error of a fitted value "
-          f"{100 * worst:.2f} %; RMSE after {', '.join(f'{m.rmse_n:.2f}' for m in result.after)} N")
+    print(
+        f"(2) calibrate 4 parameters on 3 logs of 10 cycles: {elapsed:.2f} s with parsing and characterising "
+        f"(target < 30 s); {result.evaluations} evaluations; largest relative error of a fitted value "
+        f"{100 * worst:.2f} %; RMSE after {', '.join(f'{m.rmse_n:.2f}' for m in result.after)} N"
+    )
 
 
 def main() -> None:

@@ -54,14 +54,19 @@ def make(case: str) -> str:
     if case == "d":
         base = np.datetime64("2024-05-01T10:15:02.123456")
         stamps = np.datetime_as_string(base + (t * 1e6).astype("timedelta64[us]"), unit="us")
-        rows = [f"{s},{b:.4f},{c:.2f}" for s, b, c in zip(stamps, x, f)]
+        rows = [f"{s},{b:.4f},{c:.2f}" for s, b, c in zip(stamps, x, f, strict=True)]
         lines = ["Timestamp,Position (mm),Force (N)", *rows]
     else:
-        rows = [f"{a:.4f},{b:.4f},{c:.2f}" for a, b, c in zip(t, x, f)]
+        rows = [f"{a:.4f},{b:.4f},{c:.2f}" for a, b, c in zip(t, x, f, strict=True)]
         lines = ["Time [s],Position [mm],Force [N]", *rows]
     if case == "b":
-        lines = ["Test: CCDB rebound", "Operator;John", "Date;2024-05-01", "",
-                 *(line.replace(",", ";").replace(".", ",") for line in lines)]
+        lines = [
+            "Test: CCDB rebound",
+            "Operator;John",
+            "Date;2024-05-01",
+            "",
+            *(line.replace(",", ";").replace(".", ",") for line in lines),
+        ]
     if case == "c":
         for k in range(len(lines) - 10_000, 0, -10_000):
             lines.insert(k, f"# event {k}")
@@ -91,12 +96,19 @@ def main() -> None:
             # generated in its own process: a child's max RSS on Linux starts from its parent's RSS
             subprocess.run([sys.executable, __file__, "--make", case, str(path)], check=True, cwd=ROOT)
             made = time.perf_counter() - start
-            out = subprocess.run([sys.executable, "-c", CHILD % (str(ROOT), N), str(path)],
-                                 capture_output=True, text=True, check=True, cwd=ROOT)
+            out = subprocess.run(
+                [sys.executable, "-c", CHILD % (str(ROOT), N), str(path)],
+                capture_output=True,
+                text=True,
+                check=True,
+                cwd=ROOT,
+            )
             best, median, max_rss_kib, size = out.stdout.split()
-            print(f"({case}) {LABELS[case]}: {N:,} samples, {int(size) / 1e6:.1f} MB: parse best {float(best):.3f} s, "
-                  f"median {float(median):.3f} s; max RSS {int(max_rss_kib) / 1024:.0f} MiB "
-                  f"(generated in {made:.1f} s)")
+            print(
+                f"({case}) {LABELS[case]}: {N:,} samples, {int(size) / 1e6:.1f} MB: parse best {float(best):.3f} s, "
+                f"median {float(median):.3f} s; max RSS {int(max_rss_kib) / 1024:.0f} MiB "
+                f"(generated in {made:.1f} s)"
+            )
 
 
 if __name__ == "__main__":

@@ -32,8 +32,10 @@ class LoadRun:
 def post_request(base_url: str, path: str, key: str, body: object) -> bytes:
     host = urlsplit(base_url).netloc
     payload = json.dumps(body).encode()
-    head = (f"POST {path} HTTP/1.1\r\nHost: {host}\r\nAuthorization: Bearer {key}\r\n"
-            f"Content-Type: application/json\r\nContent-Length: {len(payload)}\r\n\r\n")
+    head = (
+        f"POST {path} HTTP/1.1\r\nHost: {host}\r\nAuthorization: Bearer {key}\r\n"
+        f"Content-Type: application/json\r\nContent-Length: {len(payload)}\r\n\r\n"
+    )
     return head.encode() + payload
 
 
@@ -109,8 +111,15 @@ async def _drive(base_url: str, request: bytes, clients: int, timeout_s: float, 
     return run
 
 
-async def open_loop(base_url: str, request: bytes, rate_per_s: float, duration_s: float, clients: int,
-                    timeout_s: float, expect: int = 202) -> LoadRun:
+async def open_loop(
+    base_url: str,
+    request: bytes,
+    rate_per_s: float,
+    duration_s: float,
+    clients: int,
+    timeout_s: float,
+    expect: int = 202,
+) -> LoadRun:
     """Requests at a fixed total rate, spread over `clients` connections: request k is due at
     k / rate, and its latency counts from when it was due, so a slow answer that delays the next
     send is charged to the next one too (no coordinated omission)."""
@@ -126,8 +135,9 @@ async def open_loop(base_url: str, request: bytes, rate_per_s: float, duration_s
     return await _drive(base_url, request, clients, timeout_s, expect, paced)
 
 
-async def closed_loop(base_url: str, request: bytes, total: int, clients: int, timeout_s: float,
-                      expect: int = 202, ramp_up_s: float = 0.0) -> LoadRun:
+async def closed_loop(
+    base_url: str, request: bytes, total: int, clients: int, timeout_s: float, expect: int = 202, ramp_up_s: float = 0.0
+) -> LoadRun:
     """`clients` connections, each sending its next request when its last answer arrived, until
     `total` requests were measured. Requests sent in the first `ramp_up_s` seconds are sent but not
     measured: they include the connections' first wave, all sent at the same instant, which the

@@ -27,8 +27,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, preset_data, simulate  # noqa: E402
-from app.physics import kernel, thesis_system  # noqa: E402
+from app.physics import AdjusterSettings, Effects, SineMotion, kernel, load_preset, preset_data, simulate, thesis_system  # noqa: E402  # noqa: E402
 from app.physics.packing import pack  # noqa: E402
 from app.physics.solver import solve_rows  # noqa: E402
 from app.physics.sweep import SweepSpec, run_sweep  # noqa: E402
@@ -62,8 +61,10 @@ def bench_cycle() -> float:
     row, arrays = pack(damper, settings, effects), CYCLE.sample()
     solve_ms = _median_ms(lambda: solve_rows(row, arrays), 300)
     full_ms = _median_ms(lambda: simulate(damper, settings, CYCLE, effects), 300)
-    print(f"(a) 1000-step cycle, viscous + inertia: solve {solve_ms:.3f} ms, "
-          f"simulate() with packing and result arrays {full_ms:.3f} ms (target <= 5 ms)")
+    print(
+        f"(a) 1000-step cycle, viscous + inertia: solve {solve_ms:.3f} ms, "
+        f"simulate() with packing and result arrays {full_ms:.3f} ms (target <= 5 ms)"
+    )
     return solve_ms
 
 
@@ -71,16 +72,20 @@ def bench_sweep() -> None:
     data = preset_data("cane-creek-double-barrel")
     n_steps = SWEEP_MOTION.cycles * SWEEP_MOTION.steps_per_cycle
     run_sweep(data, AdjusterSettings(), Effects(), SWEEP_MOTION, SweepSpec(vary={"settings.hs_compression_turns": [1]}))
-    for label, effects in (("quasi-static", Effects(viscous=True, inertia=False)),
-                           ("with inertia", Effects(viscous=True, inertia=True))):
+    for label, effects in (
+        ("quasi-static", Effects(viscous=True, inertia=False)),
+        ("with inertia", Effects(viscous=True, inertia=True)),
+    ):
         start = time.perf_counter()
         result = run_sweep(data, AdjusterSettings(), effects, SWEEP_MOTION, SWEEP_SPEC)
         total = time.perf_counter() - start
         n_cfg = len(result.summaries)
         solves = n_cfg * n_steps
-        print(f"(b) sweep {n_cfg} x {n_steps} {label}: solve {result.solve_time_s:.3f} s = "
-              f"{solves / result.solve_time_s:,.0f} step-solves/s; end to end with validation and packing "
-              f"{total:.3f} s = {solves / total:,.0f} step-solves/s (target >= 1,000,000)")
+        print(
+            f"(b) sweep {n_cfg} x {n_steps} {label}: solve {result.solve_time_s:.3f} s = "
+            f"{solves / result.solve_time_s:,.0f} step-solves/s; end to end with validation and packing "
+            f"{total:.3f} s = {solves / total:,.0f} step-solves/s (target >= 1,000,000)"
+        )
 
 
 def bench_fsolve(compiled_ms: float) -> None:
@@ -95,8 +100,9 @@ def bench_fsolve(compiled_ms: float) -> None:
     for k in range(arrays.steps):
         v = float(arrays.v_m_s[k])
         inertia_on = q_prev is not None
-        step = thesis_system.step_inputs(row, v, float(arrays.x_m[k]), float(arrays.a_m_s2[k]),
-                                         q_prev or 0.0, dt, inertia_on, kernel.CLOSED)
+        step = thesis_system.step_inputs(
+            row, v, float(arrays.x_m[k]), float(arrays.a_m_s2[k]), q_prev or 0.0, dt, inertia_on, kernel.CLOSED
+        )
         if step.direction != direction_prev:
             u = np.array([0.0, 1e-5, 1e-7, 0.0, step.p_known_pa, step.p_known_pa, step.p_known_pa])
         with warnings.catch_warnings(record=True) as caught:
@@ -109,25 +115,29 @@ def bench_fsolve(compiled_ms: float) -> None:
         scale = abs(reference[k, kernel.O_P_C] - reference[k, kernel.O_P_R]) + 1e3
         worst = max(worst, abs(u[thesis_system.P_X] - reference[k, chamber]) / scale)
     elapsed_ms = 1e3 * (time.perf_counter() - start)
-    print(f"(c) same cycle by per-step fsolve on the thesis system: {elapsed_ms:.1f} ms; "
-          f"speed ratio {elapsed_ms / compiled_ms:,.0f}x (target >= 200x); "
-          f"largest chamber-pressure difference {worst:.2e} of the piston pressure difference; fsolve stalled "
-          f"at {stalled} step(s) (zero flow at reversal, where sqrt(dP) has no derivative)")
+    print(
+        f"(c) same cycle by per-step fsolve on the thesis system: {elapsed_ms:.1f} ms; "
+        f"speed ratio {elapsed_ms / compiled_ms:,.0f}x (target >= 200x); "
+        f"largest chamber-pressure difference {worst:.2e} of the piston pressure difference; fsolve stalled "
+        f"at {stalled} step(s) (zero flow at reversal, where sqrt(dP) has no derivative)"
+    )
 
 
 def bench_memory() -> None:
     code = (
-        "import resource, sys; sys.path.insert(0, %r)\n"
+        f"import resource, sys; sys.path.insert(0, {str(ROOT)!r})\n"
         "from bench.physics import SWEEP_MOTION, SWEEP_SPEC\n"
         "from app.physics import AdjusterSettings, Effects, preset_data\n"
         "from app.physics.sweep import run_sweep\n"
         "r = run_sweep(preset_data('cane-creek-double-barrel'), AdjusterSettings(), Effects(), SWEEP_MOTION, SWEEP_SPEC)\n"
         "print(len(r.summaries), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
-    ) % str(ROOT)
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     n_cfg, max_rss_kib = (int(v) for v in out.stdout.split())
-    print(f"(d) peak memory of the {n_cfg}-configuration summary-only sweep: max RSS {max_rss_kib / 1024:.0f} MiB "
-          f"(target < 2048 MiB)")
+    print(
+        f"(d) peak memory of the {n_cfg}-configuration summary-only sweep: max RSS {max_rss_kib / 1024:.0f} MiB "
+        f"(target < 2048 MiB)"
+    )
 
 
 class _Gaps:
@@ -166,9 +176,11 @@ def _alternated(plain, watched, repeats: int) -> tuple[float, float, float, floa
 
 
 def _cost(label: str, plain: float, watched: float, plain_cpu: float, watched_cpu: float, gaps: _Gaps) -> str:
-    return (f"(e) {label}: wall {1e3 * plain:.1f} ms plain, {1e3 * watched:.1f} ms with a monitor "
-            f"({100 * (watched / plain - 1):+.1f} %); CPU {1e3 * plain_cpu:.1f} / {1e3 * watched_cpu:.1f} ms "
-            f"({100 * (watched_cpu / plain_cpu - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.1f} ms")
+    return (
+        f"(e) {label}: wall {1e3 * plain:.1f} ms plain, {1e3 * watched:.1f} ms with a monitor "
+        f"({100 * (watched / plain - 1):+.1f} %); CPU {1e3 * plain_cpu:.1f} / {1e3 * watched_cpu:.1f} ms "
+        f"({100 * (watched_cpu / plain_cpu - 1):+.1f} %); {gaps.calls} calls, longest gap {1e3 * gaps.longest_s:.1f} ms"
+    )
 
 
 def bench_monitor() -> None:
@@ -176,14 +188,19 @@ def bench_monitor() -> None:
     long = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=40, steps_per_cycle=5000)
     for label, effects in (("quasi-static", Effects(inertia=False)), ("with inertia", Effects(inertia=True))):
         simulate(damper, AdjusterSettings(), long, effects)  # warm-up
-        figures = _alternated(lambda: simulate(damper, AdjusterSettings(), long, effects),
-                              lambda m: simulate(damper, AdjusterSettings(), long, effects, monitor=m), 15)
+        figures = _alternated(
+            lambda effects=effects: simulate(damper, AdjusterSettings(), long, effects),
+            lambda m, effects=effects: simulate(damper, AdjusterSettings(), long, effects, monitor=m),
+            15,
+        )
         print(_cost(f"simulate {long.steps:,} steps {label}", *figures))
     data = preset_data("cane-creek-double-barrel")
     quasi_static = Effects(viscous=True, inertia=False)
     figures = _alternated(
         lambda: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC),
-        lambda m: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC, monitor=m), 5)
+        lambda m: run_sweep(data, AdjusterSettings(), quasi_static, SWEEP_MOTION, SWEEP_SPEC, monitor=m),
+        5,
+    )
     print(_cost("sweep 10000 x 500 quasi-static end to end", *figures))
 
 

@@ -32,9 +32,11 @@ def main() -> None:
                 times.append(time.perf_counter() - start)
                 assert job["status"] == "succeeded" and filled.status_code == 200, job
         warm = times[2:]
-        print(f"4-corner setup sheet end to end (upload, job, filled XLSX {len(filled.content) / 1e3:.0f} kB): "
-              f"first {times[0]:.3f} s, then median {statistics.median(warm):.3f} s, max {max(warm):.3f} s "
-              f"over {len(warm)} (target < 2 s)")
+        print(
+            f"4-corner setup sheet end to end (upload, job, filled XLSX {len(filled.content) / 1e3:.0f} kB): "
+            f"first {times[0]:.3f} s, then median {statistics.median(warm):.3f} s, max {max(warm):.3f} s "
+            f"over {len(warm)} (target < 2 s)"
+        )
 
 
 if __name__ == "__main__":

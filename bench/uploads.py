@@ -71,8 +71,9 @@ class Watch:
 def post(stack, path: str, name: str, content: bytes, timeout_s: float):
     start = time.perf_counter()
     try:
-        with httpx.Client(base_url=stack.base_url, headers={"Authorization": f"Bearer {stack.key('alpha')}"},
-                          timeout=timeout_s) as client:
+        with httpx.Client(
+            base_url=stack.base_url, headers={"Authorization": f"Bearer {stack.key('alpha')}"}, timeout=timeout_s
+        ) as client:
             r = client.post(path, files={"file": (name, content)})
         limit = r.json().get("limit") if r.headers.get("content-type", "").endswith("json") else None
         outcome = (str(r.status_code), limit or (r.json().get("title") if r.status_code >= 400 else ""))
@@ -87,8 +88,10 @@ def attacks():
     yield "zip bomb: one 2 GiB inline string", [("bomb.xlsx", A.inline_string_bomb_xlsx())]
     yield "CSV of 1,000,000 columns", [("wide.csv", A.wide_csv(1_000_000))]
     yield "setup-sheet CSV of 18,279 columns", [("wide-sheet.csv", A.wide_csv(18_279))]
-    yield "three ~94 MB dyno CSVs at once", [(f"long{i}.csv", A.long_dyno_csv(94_000_000, tag=str(i)))
-                                           for i in range(3)]
+    yield (
+        "three ~94 MB dyno CSVs at once",
+        [(f"long{i}.csv", A.long_dyno_csv(94_000_000, tag=str(i))) for i in range(3)],
+    )
     yield "a good log: 1,000,000 samples (33 MB)", [("good.csv", good_log())]
 
 
@@ -121,15 +124,18 @@ def main() -> None:
                 pid = stack.api.pid
                 before = rss_kib(pid)
                 with Watch(stack, kill_kib) as watch, ThreadPoolExecutor(len(files)) as pool:
-                    results = list(pool.map(lambda f: post(stack, path, f[0], f[1], args.timeout_s), files))
+                    results = list(pool.map(lambda f, path=path: post(stack, path, f[0], f[1], args.timeout_s), files))
                 hwm = rss_kib(pid, "VmHWM")
                 statuses = ", ".join(sorted({f"{s} {what}".strip() for (s, what), _ in results}))
                 slowest = max(t for _, t in results)
                 killed = f" (API killed past {args.kill_rss_mb:.0f} MB)" if watch.killed else ""
-                rows.append((title, endpoint, statuses + killed, slowest, before / 1024, watch.peak_kib / 1024,
-                             hwm / 1024))
+                rows.append(
+                    (title, endpoint, statuses + killed, slowest, before / 1024, watch.peak_kib / 1024, hwm / 1024)
+                )
                 print(f"{title} -> {endpoint}: {statuses}{killed}, {slowest:.2f} s", file=sys.stderr)
-    print("| attack | endpoint | status (limit) | time [s] | API RSS before [MB] | API RSS peak [MB] | VmHWM after [MB] |")
+    print(
+        "| attack | endpoint | status (limit) | time [s] | API RSS before [MB] | API RSS peak [MB] | VmHWM after [MB] |"
+    )
     print("| --- | --- | --- | --- | --- | --- | --- |")
     for title, endpoint, status, seconds, before, peak, hwm in rows:
         print(f"| {title} | {endpoint} | {status} | {seconds:.2f} | {before:.0f} | {peak:.0f} | {hwm:.0f} |")

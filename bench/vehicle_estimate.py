@@ -10,6 +10,7 @@ past MAX_VEHICLE_RUN_ESTIMATE_S.
 
 from __future__ import annotations
 
+import contextlib
 import sys
 import time
 from pathlib import Path
@@ -19,9 +20,10 @@ sys.path.insert(0, str(ROOT))
 
 from pydantic import ValidationError  # noqa: E402
 
-from app.config import Settings  # noqa: E402
-from app.errors import LimitExceeded  # noqa: E402
+from app.core.config import Settings  # noqa: E402
 from app.schemas.vehicle import VehicleSimulationCreate  # noqa: E402
+from app.services.problems import LimitExceeded  # noqa: E402
+from app.services.vehicle import check_run_time  # noqa: E402
 from app.vehicle import (  # noqa: E402
     Iso8608Road,
     LinearDamper,
@@ -34,7 +36,6 @@ from app.vehicle import (  # noqa: E402
     simulate_quarter_car,
     thesis_quarter_car,
 )
-from app.vehicle_service import check_run_time  # noqa: E402
 
 CAR = thesis_quarter_car()
 STIFF = QuarterCar(sprung_mass_kg=60.0, unsprung_mass_kg=12.0, spring_stiffness_n_m=20_000.0, tyre_stiffness_n_m=1e8)
@@ -45,8 +46,12 @@ CASES = {
     "ISO 8608 C at 50 m/s": (CAR, Iso8608Road(road_class="C", speed_m_s=50.0), 2.0),
     "bump 0.5 m at 10 m/s": (CAR, RoadBump(height_m=0.03, length_m=0.5, speed_m_s=10.0), 2.0),
 }
-BODY = {"car": CAR.model_dump(), "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
-        "excitation": {"kind": "step_force", "force_n": 1e300}, "duration_s": 1.0}
+BODY = {
+    "car": CAR.model_dump(),
+    "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
+    "excitation": {"kind": "step_force", "force_n": 1e300},
+    "duration_s": 1.0,
+}
 
 
 def main() -> None:
@@ -59,27 +64,30 @@ def main() -> None:
             start = time.perf_counter()
             steps = simulate_quarter_car(car, damper, excitation, duration, options).integration.steps
             wall = time.perf_counter() - start
-            print(f"{name:24s} {method:7s} {steps:7d} {steps / (duration * estimate.fastest_hz):10.1f} "
-                  f"{wall / steps * 1e6:8.1f} {estimate.steps / steps:15.2f}")
+            print(
+                f"{name:24s} {method:7s} {steps:7d} {steps / (duration * estimate.fastest_hz):10.1f} "
+                f"{wall / steps * 1e6:8.1f} {estimate.steps / steps:15.2f}"
+            )
 
     runs = 2_000
     start = time.perf_counter()
     for _ in range(runs):
-        try:
+        with contextlib.suppress(ValidationError):
             VehicleSimulationCreate.model_validate(BODY)
-        except ValidationError:
-            pass
     print(f"\nrefusing a 1e300 N step force (validation): {(time.perf_counter() - start) / runs * 1e6:.0f} us")
-    long_radau = VehicleSimulationCreate.model_validate({
-        **BODY, "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 50.0}, "duration_s": 120.0,
-        "options": {"method": "Radau"}})
+    long_radau = VehicleSimulationCreate.model_validate(
+        {
+            **BODY,
+            "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 50.0},
+            "duration_s": 120.0,
+            "options": {"method": "Radau"},
+        }
+    )
     settings = Settings()
     start = time.perf_counter()
     for _ in range(runs):
-        try:
+        with contextlib.suppress(LimitExceeded):
             check_run_time(settings, long_radau)
-        except LimitExceeded:
-            pass
     print(f"refusing 120 s of a 50 Hz sine on Radau (estimate): {(time.perf_counter() - start) / runs * 1e6:.0f} us")
 
 

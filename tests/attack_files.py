@@ -18,8 +18,10 @@ CONTENT_TYPES = """<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
 <Override PartName="/xl/workbook.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sheet.main+xml"/>
 <Override PartName="/xl/worksheets/sheet1.xml" ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.worksheet+xml"/>
 {shared_override}</Types>"""
-SHARED_OVERRIDE = ('<Override PartName="/xl/sharedStrings.xml" '
-                   'ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sharedStrings+xml"/>\n')
+SHARED_OVERRIDE = (
+    '<Override PartName="/xl/sharedStrings.xml" '
+    'ContentType="application/vnd.openxmlformats-officedocument.spreadsheetml.sharedStrings+xml"/>\n'
+)
 RELS = """<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
 <Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">
 <Relationship Id="rId1" Type="http://schemas.openxmlformats.org/officeDocument/2006/relationships/officeDocument" Target="xl/workbook.xml"/>
@@ -32,11 +34,15 @@ WORKBOOK_RELS = """<?xml version="1.0" encoding="UTF-8" standalone="yes"?>
 <Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships">
 <Relationship Id="rId1" Type="http://schemas.openxmlformats.org/officeDocument/2006/relationships/worksheet" Target="worksheets/sheet1.xml"/>
 {shared_rel}</Relationships>"""
-SHARED_REL = ('<Relationship Id="rId2" Type="http://schemas.openxmlformats.org/officeDocument/2006/relationships/'
-              'sharedStrings" Target="sharedStrings.xml"/>\n')
-SHEET_HEAD = ('<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n'
-              '<worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main">'
-              '<dimension ref="{dimension}"/><sheetData>')
+SHARED_REL = (
+    '<Relationship Id="rId2" Type="http://schemas.openxmlformats.org/officeDocument/2006/relationships/'
+    'sharedStrings" Target="sharedStrings.xml"/>\n'
+)
+SHEET_HEAD = (
+    '<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n'
+    '<worksheet xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main">'
+    '<dimension ref="{dimension}"/><sheetData>'
+)
 SHEET_TAIL = "</sheetData></worksheet>"
 
 
@@ -96,10 +102,18 @@ def dyno_rows(count: int = 200) -> dict[int, dict[int, object]]:
 
 def setup_rows() -> dict[int, dict[int, object]]:
     """A setups header and one setup of the Cane Creek preset."""
-    header = ["setup", "damper", "ls_compression_clicks", "hs_compression_turns", "ls_rebound_clicks",
-              "hs_rebound_turns"]
-    return {1: dict(enumerate(header, start=1)),
-            2: dict(enumerate(["FL", "cane-creek-double-barrel", 12, 2, 12, 2], start=1))}
+    header = [
+        "setup",
+        "damper",
+        "ls_compression_clicks",
+        "hs_compression_turns",
+        "ls_rebound_clicks",
+        "hs_rebound_turns",
+    ]
+    return {
+        1: dict(enumerate(header, start=1)),
+        2: dict(enumerate(["FL", "cane-creek-double-barrel", 12, 2, 12, 2], start=1)),
+    }
 
 
 def declared_dimension_xlsx() -> bytes:
@@ -118,7 +132,7 @@ def far_cell_sheet_xlsx() -> bytes:
 
 def inline_string_bomb_xlsx(string_bytes: int = 2 << 30, chunk_bytes: int = 1 << 20) -> bytes:
     """~2 MB zip bomb: the sheet holds one inline string of ``string_bytes`` (2 GiB) characters."""
-    head = SHEET_HEAD.format(dimension="A1:B2") + sheet_rows_xml(setup_rows())[:-len("</row>")]
+    head = SHEET_HEAD.format(dimension="A1:B2") + sheet_rows_xml(setup_rows())[: -len("</row>")]
     chunk = b"a" * chunk_bytes
 
     def parts():
@@ -132,9 +146,11 @@ def inline_string_bomb_xlsx(string_bytes: int = 2 << 30, chunk_bytes: int = 1 <<
 
 def shared_string_bomb_xlsx(string_bytes: int) -> bytes:
     """The same bomb in the shared-strings table (which openpyxl reads whole when it opens a book)."""
-    shared = (b'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n'
-              b'<sst xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main" count="1" uniqueCount="1">'
-              b"<si><t>" + b"a" * string_bytes + b"</t></si></sst>")
+    shared = (
+        b'<?xml version="1.0" encoding="UTF-8" standalone="yes"?>\n'
+        b'<sst xmlns="http://schemas.openxmlformats.org/spreadsheetml/2006/main" count="1" uniqueCount="1">'
+        b"<si><t>" + b"a" * string_bytes + b"</t></si></sst>"
+    )
     body = sheet_rows_xml(setup_rows()).replace("</row>", '<c r="G2" t="s"><v>0</v></c></row>', 1)
     return _archive([SHEET_HEAD.format(dimension="A1:G2"), body, SHEET_TAIL], "Setups", shared)
 

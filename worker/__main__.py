@@ -4,15 +4,16 @@ It runs jobs in its own process (RQ's SimpleWorker) so the compiled solver, load
 stays warm; job timeouts still apply. A reaper thread recovers tasks of workers that died.
 
 The worker outlives Redis. Every Redis call is retried by redis-py for about a second
-(`app.queue.new_redis_connection`); past that, RQ's loop ends (RQ quits its loop on any error it
+(`app.jobs.queue.new_redis_connection`); past that, RQ's loop ends (RQ quits its loop on any error it
 does not handle itself) and this module's loop waits for Redis with a capped backoff and starts
 a new RQ worker under a new name, so a worker never exits because Redis went away, whether it was
 idle, busy or still starting. Only SIGTERM / SIGINT end it. A presence thread marks the process
-alive in Redis (`app.queue.announce_worker`, what `/v1/ready` counts) and puts RQ's registration
+alive in Redis (`app.jobs.queue.announce_worker`, what `/v1/ready` counts) and puts RQ's registration
 back after a restart erased it."""
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import signal
@@ -26,10 +27,10 @@ from redis.exceptions import RedisError
 from rq import Queue, SimpleWorker, worker_registration
 from rq.serializers import JSONSerializer
 
-from app import queue
-from app.config import Settings, get_settings
+from app.core.config import Settings, get_settings
+from app.jobs import queue
+from app.jobs.reaper import Reaper
 from app.physics import SineMotion, load_preset, simulate
-from app.reaper import Reaper
 from app.storage.db import start_checkpointer
 
 log = logging.getLogger("worker")
@@ -74,7 +75,8 @@ class DamperWorker(SimpleWorker):
         self.pubsub = self.connection.pubsub()
         self.pubsub.subscribe(**{self.pubsub_channel_name: self.handle_payload})
         self.pubsub_thread = self.pubsub.run_in_thread(
-            sleep_time=PUBSUB_POLL_S, daemon=True, exception_handler=self._pubsub_exception_handler)
+            sleep_time=PUBSUB_POLL_S, daemon=True, exception_handler=self._pubsub_exception_handler
+        )
 
     def register_death(self):
         with self.registration_lock:
@@ -84,12 +86,14 @@ class DamperWorker(SimpleWorker):
 
 def warm_up() -> None:
     """Load the compiled solver (from numba's cache, or compile it) before the first job."""
-    simulate(load_preset("cane-creek-double-barrel"), motion=SineMotion(amplitude_m=0.01, frequency_hz=1.0,
-                                                                        steps_per_cycle=16))
+    simulate(
+        load_preset("cane-creek-double-barrel"),
+        motion=SineMotion(amplitude_m=0.01, frequency_hz=1.0, steps_per_cycle=16),
+    )
 
 
 class Presence(threading.Thread):
-    """Every TASK_HEARTBEAT_INTERVAL_S: marks the current RQ worker alive (`app.queue`), and
+    """Every TASK_HEARTBEAT_INTERVAL_S: marks the current RQ worker alive (`app.jobs.queue`), and
     registers it with RQ again when Redis lost its registration (a restart), so RQ's tools and
     the reaper's check of a started job's worker see it. Never raises: a missed refresh is tried
     again at the next interval."""
@@ -108,10 +112,8 @@ class Presence(threading.Thread):
         """Announce this RQ worker from now on (None: none, while Redis is away)."""
         previous, self.worker = self.worker, worker
         if previous is not None and (worker is None or previous.name != worker.name):
-            try:
+            with contextlib.suppress(RedisError):  # its key expires on its own
                 queue.withdraw_worker(self.settings, previous.name)
-            except RedisError:  # its key expires on its own
-                pass
 
     def run(self) -> None:
         while True:
@@ -126,10 +128,14 @@ class Presence(threading.Thread):
         try:
             queue.announce_worker(self.settings, worker.name)
             self._register_again(worker)
-        except Exception as exc:  # noqa: BLE001 - this thread must outlive anything a refresh meets
+        except Exception as exc:
             if not self._failing:
-                log.warning("presence of %s not refreshed (%s); trying every %.1f s", worker.name, exc,
-                            self.settings.task_heartbeat_interval_s)
+                log.warning(
+                    "presence of %s not refreshed (%s); trying every %.1f s",
+                    worker.name,
+                    exc,
+                    self.settings.task_heartbeat_interval_s,
+                )
             self._failing = True
             return
         if self._failing:
@@ -186,8 +192,7 @@ def _wait_for_redis(connection: Redis, stopping: threading.Event) -> bool:
             return True
         except RedisError as exc:
             if not said:
-                log.warning("waiting for Redis (%s); trying every %.2f-%.1f s", exc, RECONNECT_FIRST_S,
-                            RECONNECT_MAX_S)
+                log.warning("waiting for Redis (%s); trying every %.2f-%.1f s", exc, RECONNECT_FIRST_S, RECONNECT_MAX_S)
                 said = True
         stopping.wait(wait_s)
         wait_s = min(RECONNECT_MAX_S, wait_s * 2)
@@ -214,9 +219,13 @@ def serve(settings: Settings, stopping: threading.Event) -> None:
             worker: DamperWorker | None = None
             try:
                 # A name per RQ worker: RQ refuses to start one whose name still has a live key.
-                worker = DamperWorker([Queue(settings.queue_name, connection=connection, serializer=JSONSerializer)],
-                                      connection=connection, serializer=JSONSerializer,
-                                      name=f"{base_name}.{incarnation}", stopping=stopping)
+                worker = DamperWorker(
+                    [Queue(settings.queue_name, connection=connection, serializer=JSONSerializer)],
+                    connection=connection,
+                    serializer=JSONSerializer,
+                    name=f"{base_name}.{incarnation}",
+                    stopping=stopping,
+                )
                 presence.follow(worker)
                 presence.refresh()
                 worker.work(with_scheduler=False, logging_level="WARNING")
@@ -231,8 +240,9 @@ def serve(settings: Settings, stopping: threading.Event) -> None:
             if worker is not None and _wait_for_redis(connection, stopping):
                 _forget(worker, connection)
             pause_s = RECONNECT_FIRST_S if time.monotonic() - began > STEADY_S else min(RECONNECT_MAX_S, pause_s * 2)
-            log.warning("RQ worker %s: %s; starting another in %.2f s", worker.name if worker else base_name,
-                        outcome, pause_s)
+            log.warning(
+                "RQ worker %s: %s; starting another in %.2f s", worker.name if worker else base_name, outcome, pause_s
+            )
             stopping.wait(pause_s)
     finally:
         presence.stop()

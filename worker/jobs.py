@@ -2,7 +2,7 @@
 model, runs the kind's computation (`app.jobs.kinds`) with a monitor that records progress and
 stops a withdrawn task between chunks of its work, and writes the results in the same
 transaction that marks the task done: a result is either complete and visible, or absent. A
-failure leaves the problem body the API would answer (`app.problems`). Redis only carried the id."""
+failure leaves the problem body the API would answer (`app.services.problems`). Redis only carried the id."""
 
 from __future__ import annotations
 
@@ -13,11 +13,11 @@ from collections.abc import Sequence
 
 from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
 
-from app.config import Settings, get_settings
-from app.job_events import publish_job_event
+from app.core.config import Settings, get_settings
+from app.jobs.events import publish_job_event
 from app.jobs.kinds import TaskRun, kind_of
 from app.physics import ConvergenceError
-from app.problems import TaskTimedOut, internal_problem, problem_body
+from app.services.problems import TaskTimedOut, internal_problem, problem_body
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Task
@@ -47,8 +47,14 @@ class _TaskLog:
         log.info("task start: job %s task %s kind %s", self.job_id, self.task_id, kind)
 
     def end(self, outcome: str) -> None:
-        log.info("task end: job %s task %s kind %s outcome %s duration %.3f s", self.job_id, self.task_id,
-                 self.kind, outcome, time.monotonic() - self.started)
+        log.info(
+            "task end: job %s task %s kind %s outcome %s duration %.3f s",
+            self.job_id,
+            self.task_id,
+            self.kind,
+            outcome,
+            time.monotonic() - self.started,
+        )
 
 
 def run_task(task_id: str, waiting: Sequence[str] = ()) -> str:
@@ -71,7 +77,7 @@ def run_task(task_id: str, waiting: Sequence[str] = ()) -> str:
 
 
 def run_tasks(task_ids: list[str]) -> list[str]:
-    """Run a bundle (`app.queue`): its tasks one after another, each with its own JOB_TIMEOUT_S and
+    """Run a bundle (`app.jobs.queue`): its tasks one after another, each with its own JOB_TIMEOUT_S and
     its own outcome, as if each were an RQ job of its own. A task that raises does not stop the
     ones after it; the first such error is raised again at the end, for RQ's failed registry.
     Each claim stamps the tasks still waiting, so a worker that dies mid-bundle leaves them to
@@ -82,7 +88,7 @@ def run_tasks(task_ids: list[str]) -> list[str]:
     for i, tid in enumerate(task_ids):
         try:
             with UnixSignalDeathPenalty(settings.job_timeout_s, JobTimeoutException, job_id=tid):
-                outcomes.append(run_task(tid, task_ids[i + 1:]))
+                outcomes.append(run_task(tid, task_ids[i + 1 :]))
         except Exception as exc:  # run_task recorded the task failed (or the reaper will find it)
             log.exception("task %s of a bundle raised", tid)
             outcomes.append("failed")
@@ -112,8 +118,11 @@ def _run_task(task_id: str, waiting: Sequence[str], record: _TaskLog) -> str:
             outcome = kind.compute(run, inputs)
             heartbeat.monitor(1.0)  # a task withdrawn during its last chunk stops before it saves
         except JobTimeoutException:
-            timed_out = TaskTimedOut(f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
-                                     limit="JOB_TIMEOUT_S", value=settings.job_timeout_s)
+            timed_out = TaskTimedOut(
+                f"the task exceeded JOB_TIMEOUT_S = {settings.job_timeout_s} s",
+                limit="JOB_TIMEOUT_S",
+                value=settings.job_timeout_s,
+            )
             return _fail(settings, task_id, problem_body(timed_out, job_path(task.job_id)))
         except Exception as exc:
             try:
@@ -139,7 +148,7 @@ def job_path(job_id: str) -> str:
 
 
 def failure_problem(exc: BaseException, job_id: str, first_configuration: int = 0) -> dict:
-    """The problem body a task's error leaves on its job: the API's own (`app.problems`), with the
+    """The problem body a task's error leaves on its job: the API's own (`app.services.problems`), with the
     job as its instance; LookupError for an error the table does not map."""
     body = problem_body(exc, job_path(job_id))
     if isinstance(exc, ConvergenceError):  # a sweep chunk counts its configurations from its first

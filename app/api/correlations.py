@@ -6,12 +6,13 @@ from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import HTMLResponse
 
+from app.api.deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
+from app.api.errors import problem_responses
 from app.dyno.figures import FIGURES, render_figure
 from app.dyno.report import render_report
+from app.services.problems import NotFound
 
-from ..deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
 from ..jobs.kinds import KINDS
-from ..errors import NotFound, problem_responses
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
 from ..schemas.results import CorrelationResultOut, figure, queued_response
@@ -25,16 +26,24 @@ router = APIRouter(prefix="/v1/correlations", tags=["correlations"])
 MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createCorrelation",
-             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)}, response_model=JobOut,
-             summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)")
-async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep,
-                             writer: WriterDep):
+@router.post(
+    "",
+    status_code=status.HTTP_202_ACCEPTED,
+    operation_id="createCorrelation",
+    responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)},
+    response_model=JobOut,
+    summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)",
+)
+async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
     return await accepted(writer, await run_in_threadpool(KINDS["correlation"].prepare, settings, team, body))
 
 
-@router.get("", operation_id="listCorrelations", responses=problem_responses(401, 422),
-            summary="The team's correlations, by damper or dyno file")
+@router.get(
+    "",
+    operation_id="listCorrelations",
+    responses=problem_responses(401, 422),
+    summary="The team's correlations, by damper or dyno file",
+)
 def list_correlations(
     team: TeamDep,
     settings: SettingsDep,
@@ -47,8 +56,13 @@ def list_correlations(
         rows = repo.list_correlations(session, team, damper_id, dyno_file_id, limit, offset)
         items = [
             CorrelationSummary(
-                id=job.id, status=job.status, created_at=job.created_at, dyno_file_id=job.request["dyno_file_id"],
-                damper_id=job.damper_id, damper_version=job.damper_version, preset=job.preset,
+                id=job.id,
+                status=job.status,
+                created_at=job.created_at,
+                dyno_file_id=job.request["dyno_file_id"],
+                damper_id=job.damper_id,
+                damper_version=job.damper_version,
+                preset=job.preset,
                 rmse_n=((out.result.get("overall") or {}).get("rmse_n") if out else None),
             )
             for job, out in rows
@@ -77,26 +91,42 @@ def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
         return out.result, provenance
 
 
-@router.get("/{job_id}", operation_id="getCorrelation", response_model=CorrelationResultOut,
-            responses=problem_responses(401, 404, 409, 422), summary="Metrics, series and provenance of a correlation")
+@router.get(
+    "/{job_id}",
+    operation_id="getCorrelation",
+    response_model=CorrelationResultOut,
+    responses=problem_responses(401, 404, 409, 422),
+    summary="Metrics, series and provenance of a correlation",
+)
 def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep):
     result, provenance = _result(settings, team, job_id)
     return json_response({"id": job_id, "provenance": provenance, **result})
 
 
-@router.get("/{job_id}/report", operation_id="getCorrelationReport", responses=problem_responses(401, 404, 409, 422),
-            response_class=HTMLResponse,
-            summary="The correlation report: figures and the metrics table, as one HTML page")
+@router.get(
+    "/{job_id}/report",
+    operation_id="getCorrelationReport",
+    responses=problem_responses(401, 404, 409, 422),
+    response_class=HTMLResponse,
+    summary="The correlation report: figures and the metrics table, as one HTML page",
+)
 def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLResponse:
     result, provenance = _result(settings, team, job_id)
-    context = {**provenance, "title": f"Correlation {job_id}",
-               "figure_url": f"/v1/correlations/{job_id}/figures/{{name}}.{{fmt}}"}
+    context = {
+        **provenance,
+        "title": f"Correlation {job_id}",
+        "figure_url": f"/v1/correlations/{job_id}/figures/{{name}}.{{fmt}}",
+    }
     return HTMLResponse(render_report(result, context))
 
 
-@router.get("/{job_id}/figures/{name}.{fmt}", operation_id="getCorrelationFigure",
-            summary="One figure of the report as PNG or SVG",
-            responses={**figure(), **problem_responses(401, 404, 409, 422)}, response_class=Response)
+@router.get(
+    "/{job_id}/figures/{name}.{fmt}",
+    operation_id="getCorrelationFigure",
+    summary="One figure of the report as PNG or SVG",
+    responses={**figure(), **problem_responses(401, 404, 409, 422)},
+    response_class=Response,
+)
 def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep) -> Response:
     if name not in FIGURES:
         raise NotFound(f"no figure {name!r}; the report has {', '.join(FIGURES)}")

@@ -4,8 +4,10 @@ from typing import Annotated
 
 from fastapi import APIRouter, Query, Response, status
 
-from ..deps import Limit, Offset, SettingsDep, TeamDep
-from ..errors import NotFound, problem_responses
+from app.api.deps import Limit, Offset, SettingsDep, TeamDep
+from app.api.errors import problem_responses
+from app.services.problems import NotFound
+
 from ..schemas.dampers import DamperCreate, DamperList, DamperOut, DamperSummary, DamperUpdate
 from ..schemas.results import created_response
 from ..storage import repo
@@ -15,13 +17,24 @@ router = APIRouter(prefix="/v1/dampers", tags=["dampers"])
 
 
 def _out(damper, version) -> DamperOut:
-    return DamperOut(id=damper.id, name=damper.name, version=version.version, latest_version=damper.latest_version,
-                     created_at=damper.created_at, updated_at=damper.updated_at, parameters=version.parameters)
+    return DamperOut(
+        id=damper.id,
+        name=damper.name,
+        version=version.version,
+        latest_version=damper.latest_version,
+        created_at=damper.created_at,
+        updated_at=damper.updated_at,
+        parameters=version.parameters,
+    )
 
 
-@router.post("", status_code=status.HTTP_201_CREATED, operation_id="createDamper",
-             responses={**created_response("damper"), **problem_responses(400, 401, 413, 422)},
-             summary="Save a damper (version 1)")
+@router.post(
+    "",
+    status_code=status.HTTP_201_CREATED,
+    operation_id="createDamper",
+    responses={**created_response("damper"), **problem_responses(400, 401, 413, 422)},
+    summary="Save a damper (version 1)",
+)
 def create_damper(body: DamperCreate, team: TeamDep, settings: SettingsDep, response: Response) -> DamperOut:
     with session_scope(settings.database_url) as session:
         damper = repo.create_damper(session, team, body.name, body.parameters.model_dump(mode="json"))
@@ -39,13 +52,19 @@ def list_dampers(
     offset: Offset = 0,
 ) -> DamperList:
     with session_scope(settings.database_url, write=False) as session:
-        items = [DamperSummary.model_validate(d, from_attributes=True)
-                 for d in repo.list_dampers(session, team, limit, offset)]
+        items = [
+            DamperSummary.model_validate(d, from_attributes=True)
+            for d in repo.list_dampers(session, team, limit, offset)
+        ]
     return DamperList(items=items, limit=limit, offset=offset)
 
 
-@router.get("/{damper_id}", operation_id="getDamper", responses=problem_responses(401, 404, 422),
-            summary="A damper at its latest or a given version")
+@router.get(
+    "/{damper_id}",
+    operation_id="getDamper",
+    responses=problem_responses(401, 404, 422),
+    summary="A damper at its latest or a given version",
+)
 def get_damper(
     damper_id: str,
     team: TeamDep,
@@ -62,8 +81,12 @@ def get_damper(
         return _out(damper, stored)
 
 
-@router.put("/{damper_id}", operation_id="updateDamper", responses=problem_responses(400, 401, 404, 413, 422),
-            summary="Save a new version of a damper")
+@router.put(
+    "/{damper_id}",
+    operation_id="updateDamper",
+    responses=problem_responses(400, 401, 404, 413, 422),
+    summary="Save a new version of a damper",
+)
 def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: SettingsDep) -> DamperOut:
     with session_scope(settings.database_url) as session:
         damper = repo.get_damper(session, team, damper_id)
@@ -76,9 +99,13 @@ def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: S
         return _out(damper, version)
 
 
-@router.delete("/{damper_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDamper",
-               responses=problem_responses(401, 404, 422),
-               summary="Delete a damper (its versions stay for the results that used them)")
+@router.delete(
+    "/{damper_id}",
+    status_code=status.HTTP_204_NO_CONTENT,
+    operation_id="deleteDamper",
+    responses=problem_responses(401, 404, 422),
+    summary="Delete a damper (its versions stay for the results that used them)",
+)
 def delete_damper(damper_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:
         damper = repo.get_damper(session, team, damper_id)

@@ -5,29 +5,44 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import Limit, Offset, SettingsDep, TeamDep
-from .downloads import content_disposition
-from ..core.uploads import ReadersBusy, busy_response, staged
-from ..dyno_service import upload_dyno_file
-from ..errors import NotFound, problem_responses
+from app.api.deps import Limit, Offset, SettingsDep, TeamDep
+from app.api.errors import busy_response, problem_responses
+from app.services.dyno import upload_dyno_file
+from app.services.problems import NotFound
+from app.services.uploads import ReadersBusy, staged
+
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
 from ..schemas.results import binary, created_response
 from ..storage import repo
 from ..storage.db import session_scope
+from .downloads import content_disposition
 
 router = APIRouter(prefix="/v1/dyno-files", tags=["dyno files"])
 
 
 def _out(row) -> DynoFileOut:
     s = row.summary
-    return DynoFileOut(id=row.id, filename=row.filename, content_sha256=row.content_sha256, size_bytes=row.size_bytes,
-                       created_at=row.created_at, kind=s["kind"], samples=s["samples"], detected=s["detected"],
-                       metadata=s["metadata"], characterisation=s.get("characterisation"))
+    return DynoFileOut(
+        id=row.id,
+        filename=row.filename,
+        content_sha256=row.content_sha256,
+        size_bytes=row.size_bytes,
+        created_at=row.created_at,
+        kind=s["kind"],
+        samples=s["samples"],
+        detected=s["detected"],
+        metadata=s["metadata"],
+        characterisation=s.get("characterisation"),
+    )
 
 
-@router.post("", status_code=status.HTTP_201_CREATED, operation_id="uploadDynoFile",
-             responses={**created_response("dyno file"), **problem_responses(400, 401, 409, 413, 422, 503)},
-             summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)")
+@router.post(
+    "",
+    status_code=status.HTTP_201_CREATED,
+    operation_id="uploadDynoFile",
+    responses={**created_response("dyno file"), **problem_responses(400, 401, 409, 413, 422, 503)},
+    summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)",
+)
 async def upload(
     team: TeamDep,
     settings: SettingsDep,
@@ -38,19 +53,32 @@ async def upload(
     position_unit: Annotated[Literal["m", "mm", "cm", "in"] | None, Form(description="Unit of position.")] = None,
     force_unit: Annotated[Literal["N", "kN", "lbf", "kgf"] | None, Form(description="Unit of force.")] = None,
     velocity_unit: Annotated[Literal["m/s", "mm/s", "in/s"] | None, Form(description="Unit of velocity.")] = None,
-    sign_convention: Annotated[Literal["auto", "compression_positive", "compression_negative"],
-                               Form(description="Whether compression force is positive in the file.")] = "auto",
-    sample_rate_hz: Annotated[float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")]
-    = None,
+    sign_convention: Annotated[
+        Literal["auto", "compression_positive", "compression_negative"],
+        Form(description="Whether compression force is positive in the file."),
+    ] = "auto",
+    sample_rate_hz: Annotated[
+        float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")
+    ] = None,
 ) -> DynoFileOut:
-    hints = {k: v for k, v in {"time_unit": time_unit, "position_unit": position_unit, "force_unit": force_unit,
-                               "velocity_unit": velocity_unit, "sign_convention": sign_convention,
-                               "sample_rate_hz": sample_rate_hz}.items() if v is not None}
-    # The event loop only hands the file on: a reader process parses it (app.core.uploads).
+    hints = {
+        k: v
+        for k, v in {
+            "time_unit": time_unit,
+            "position_unit": position_unit,
+            "force_unit": force_unit,
+            "velocity_unit": velocity_unit,
+            "sign_convention": sign_convention,
+            "sample_rate_hz": sample_rate_hz,
+        }.items()
+        if v is not None
+    }
+    # The event loop only hands the file on: a reader process parses it (app.services.uploads).
     async with staged(file, settings.max_upload_bytes) as upload:
         try:
-            row = await run_in_threadpool(upload_dyno_file, settings, request.app.state.parse_pool, team,
-                                          file.filename or "upload", upload, hints)
+            row = await run_in_threadpool(
+                upload_dyno_file, settings, request.app.state.parse_pool, team, file.filename or "upload", upload, hints
+            )
         except ReadersBusy as exc:
             return busy_response(exc, request.url.path)
     response.headers["Location"] = f"/v1/dyno-files/{row.id}"
@@ -65,13 +93,19 @@ def list_files(
     offset: Offset = 0,
 ) -> DynoFileList:
     with session_scope(settings.database_url, write=False) as session:
-        items = [DynoFileSummary.model_validate(r, from_attributes=True)
-                 for r in repo.list_dyno_files(session, team, limit, offset)]
+        items = [
+            DynoFileSummary.model_validate(r, from_attributes=True)
+            for r in repo.list_dyno_files(session, team, limit, offset)
+        ]
     return DynoFileList(items=items, limit=limit, offset=offset)
 
 
-@router.get("/{file_id}", operation_id="getDynoFile", responses=problem_responses(401, 404, 422),
-            summary="What was parsed and measured in a dyno file")
+@router.get(
+    "/{file_id}",
+    operation_id="getDynoFile",
+    responses=problem_responses(401, 404, 422),
+    summary="What was parsed and measured in a dyno file",
+)
 def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
     with session_scope(settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, team, file_id)
@@ -80,21 +114,32 @@ def get_file(file_id: str, team: TeamDep, settings: SettingsDep) -> DynoFileOut:
         return _out(row)
 
 
-@router.get("/{file_id}/content", operation_id="getDynoFileContent", summary="The original bytes of a dyno file",
-            responses={**binary("application/octet-stream", "The file's original bytes"),
-                       **problem_responses(401, 404, 422)}, response_class=Response)
+@router.get(
+    "/{file_id}/content",
+    operation_id="getDynoFileContent",
+    summary="The original bytes of a dyno file",
+    responses={**binary("application/octet-stream", "The file's original bytes"), **problem_responses(401, 404, 422)},
+    response_class=Response,
+)
 def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, team, file_id)
         if row is None:
             raise NotFound(f"no dyno file {file_id}")
-        return Response(row.content, media_type="application/octet-stream",
-                        headers={"Content-Disposition": content_disposition(row.filename)})
+        return Response(
+            row.content,
+            media_type="application/octet-stream",
+            headers={"Content-Disposition": content_disposition(row.filename)},
+        )
 
 
-@router.delete("/{file_id}", status_code=status.HTTP_204_NO_CONTENT, operation_id="deleteDynoFile",
-               responses=problem_responses(401, 404, 422),
-               summary="Delete a dyno file (correlations keep its hash)")
+@router.delete(
+    "/{file_id}",
+    status_code=status.HTTP_204_NO_CONTENT,
+    operation_id="deleteDynoFile",
+    responses=problem_responses(401, 404, 422),
+    summary="Delete a dyno file (correlations keep its hash)",
+)
 def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:
         row = repo.get_dyno_file(session, team, file_id)

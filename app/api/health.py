@@ -3,14 +3,14 @@ from __future__ import annotations
 from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 from redis.exceptions import RedisError
-from sqlalchemy import text
-from sqlalchemy.exc import SQLAlchemyError
 
-from .. import queue
-from ..deps import SettingsDep, TeamDep
-from ..errors import problem, problem_response, problem_responses
+from app.api.deps import SettingsDep, TeamDep
+from app.api.errors import problem_response, problem_responses
+from app.jobs import queue
+from app.services.problems import problem
+from app.storage.db import DatabaseError, ping
+
 from ..schemas.results import Readiness
-from ..storage.db import session_scope
 
 router = APIRouter(prefix="/v1", tags=["health"])
 
@@ -30,13 +30,12 @@ def health() -> dict[str, str]:
 def ready(settings: SettingsDep, _team: TeamDep):
     checks: dict[str, object] = {}
     try:
-        with session_scope(settings.database_url, write=False) as session:
-            session.execute(text("SELECT 1"))
+        ping(settings.database_url)
         checks["database"] = "ok"
-    except SQLAlchemyError as exc:
+    except DatabaseError as exc:
         checks["database"] = f"unavailable: {type(exc).__name__}"
     try:
-        # Presence keys each worker refreshes (app.queue), not RQ's registration: a Redis restart
+        # Presence keys each worker refreshes (app.jobs.queue), not RQ's registration: a Redis restart
         # erases them for one refresh at most, where RQ's stayed gone for good.
         checks["workers"] = queue.live_workers(settings)
         checks["redis"] = "ok"
@@ -47,5 +46,6 @@ def ready(settings: SettingsDep, _team: TeamDep):
     missing = [name for name in ("database", "redis") if checks[name] != "ok"] + (
         [] if checks["workers"] else ["a live worker"]
     )
-    return problem_response(problem(503, "not-ready", "Not ready", "missing: " + ", ".join(missing), "/v1/ready",
-                                    checks=checks))
+    return problem_response(
+        problem(503, "not-ready", "Not ready", "missing: " + ", ".join(missing), "/v1/ready", checks=checks)
+    )

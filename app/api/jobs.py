@@ -7,10 +7,12 @@ from typing import Annotated
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import SettingsDep, TeamDep
-from ..errors import Conflict, NotFound, problem_responses
-from ..job_events import publish_job_event
-from ..job_writer import JobWriter
+from app.api.deps import SettingsDep, TeamDep
+from app.api.errors import problem_responses
+from app.jobs.events import publish_job_event
+from app.jobs.writer import JobWriter
+from app.services.problems import Conflict, NotFound
+
 from ..jobs.kinds import KINDS
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
@@ -26,16 +28,27 @@ POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
 def job_out(job, progress: float, attempts: int) -> JobOut:
     elapsed_s, eta_s = timing(job.status, job.started_at, job.finished_at, progress)
     return JobOut(
-        id=job.id, kind=job.kind, status=job.status, progress=progress, created_at=job.created_at,
-        started_at=job.started_at, finished_at=job.finished_at, elapsed_s=elapsed_s, eta_s=eta_s, error=job.error,
+        id=job.id,
+        kind=job.kind,
+        status=job.status,
+        progress=progress,
+        created_at=job.created_at,
+        started_at=job.started_at,
+        finished_at=job.finished_at,
+        elapsed_s=elapsed_s,
+        eta_s=eta_s,
+        error=job.error,
         damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
-        model_version=job.model_version, tasks=job.task_count, attempts=attempts,
+        model_version=job.model_version,
+        tasks=job.task_count,
+        attempts=attempts,
         links={"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
     )
 
 
-def timing(status: str, started_at: datetime | None, finished_at: datetime | None,
-           progress: float) -> tuple[float | None, float | None]:
+def timing(
+    status: str, started_at: datetime | None, finished_at: datetime | None, progress: float
+) -> tuple[float | None, float | None]:
     """(elapsed [s], estimated time left [s]) of a job. The estimate assumes the rest goes at the
     pace so far: elapsed x (1 - progress) / progress."""
     if started_at is None:
@@ -63,19 +76,24 @@ def job_view(settings, team_id: str, job_id: str) -> JobOut:
 
 
 async def accepted(writer: JobWriter, job: NewJob) -> Response:
-    """Store and queue the job (with whatever other submits are waiting: `app.job_writer`), then
+    """Store and queue the job (with whatever other submits are waiting: `app.jobs.writer`), then
     202 Accepted with the job as it was submitted (queued) and its Location; no second read."""
     await writer.accept(job)
     return accepted_response(job)
 
 
 def accepted_response(job: NewJob) -> Response:
-    return Response(job_out(job, 0.0, 0).model_dump_json(), 202, {"Location": f"/v1/jobs/{job.id}"},
-                    media_type="application/json")
+    return Response(
+        job_out(job, 0.0, 0).model_dump_json(), 202, {"Location": f"/v1/jobs/{job.id}"}, media_type="application/json"
+    )
 
 
-@router.get("/{job_id}", operation_id="getJob", responses=problem_responses(401, 404, 422),
-            summary="Status, progress and error of a job")
+@router.get(
+    "/{job_id}",
+    operation_id="getJob",
+    responses=problem_responses(401, 404, 422),
+    summary="Status, progress and error of a job",
+)
 async def get_job(
     job_id: str,
     team: TeamDep,
@@ -94,8 +112,12 @@ async def get_job(
         pause = min(pause * POLL_GROWTH, POLL_MAX_S)
 
 
-@router.delete("/{job_id}", operation_id="cancelJob", responses=problem_responses(401, 404, 409, 422),
-               summary="Cancel a queued or running job")
+@router.delete(
+    "/{job_id}",
+    operation_id="cancelJob",
+    responses=problem_responses(401, 404, 409, 422),
+    summary="Cancel a queued or running job",
+)
 def cancel_job(job_id: str, team: TeamDep, settings: SettingsDep) -> JobOut:
     with session_scope(settings.database_url) as session:
         job = repo.get_job(session, team, job_id)

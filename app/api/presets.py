@@ -2,10 +2,11 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from app.physics import DamperParameters, DamperInputError, load_preset, preset_names
+from app.api.deps import TeamDep
+from app.api.errors import problem_responses
+from app.physics import DamperInputError, DamperParameters, load_preset, preset_names
+from app.services.problems import NotFound
 
-from ..deps import TeamDep
-from ..errors import NotFound, problem_responses
 from ..schemas.dampers import PresetSummary
 
 router = APIRouter(prefix="/v1/presets", tags=["presets"])
@@ -19,8 +20,12 @@ def list_presets(_team: TeamDep) -> list[PresetSummary]:
     ]
 
 
-@router.get("/{name}", operation_id="getPreset", responses=problem_responses(401, 404, 422),
-            summary="A preset's full parameters")
+@router.get(
+    "/{name}",
+    operation_id="getPreset",
+    responses=problem_responses(401, 404, 422),
+    summary="A preset's full parameters",
+)
 def get_preset(name: str, _team: TeamDep) -> DamperParameters:
     try:
         return load_preset(name)

@@ -3,7 +3,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-from ..errors import Conflict, NotFound
+from app.services.problems import Conflict, NotFound
+
 from ..storage import repo
 from ..storage.db import session_scope
 
@@ -16,6 +17,7 @@ def finished_job(settings, team_id: str, job_id: str, kind: str) -> Iterator:
         if job is None or job.kind != kind:
             raise NotFound(f"no {kind} {job_id}")
         if job.status != repo.SUCCEEDED:
-            raise Conflict(f"{kind} {job_id} is {job.status}; results exist only for succeeded jobs",
-                           job_status=job.status)
+            raise Conflict(
+                f"{kind} {job_id} is {job.status}; results exist only for succeeded jobs", job_status=job.status
+            )
         yield session, job

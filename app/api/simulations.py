@@ -3,14 +3,15 @@ from __future__ import annotations
 from fastapi import APIRouter, Request, status
 from fastapi.concurrency import run_in_threadpool
 
-from ..deps import SettingsDep, TeamDep, WriterDep
-from ..errors import problem_responses
+from app.api.deps import SettingsDep, TeamDep, WriterDep
+from app.api.errors import problem_responses
+from app.api.submit import SubmitRoute, reads_its_own_body
+from app.services.submissions import needs_database
+
+from ..jobs.kinds import KINDS
 from ..schemas.jobs import JobOut, SimulationCreate
 from ..schemas.results import SimulationResultOut, csv_too, queued_response
 from ..storage import repo
-from ..jobs.kinds import KINDS
-from ..submissions import needs_database
-from ..submit import SubmitRoute, reads_its_own_body
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
 from .jobs import accepted
 from .results import finished_job
@@ -18,13 +19,17 @@ from .results import finished_job
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=SubmitRoute)
 
 
-@router.post("", status_code=status.HTTP_202_ACCEPTED, operation_id="createSimulation",
-             responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)},
-             summary="Queue a solve of one damper over one motion", response_model=JobOut)
+@router.post(
+    "",
+    status_code=status.HTTP_202_ACCEPTED,
+    operation_id="createSimulation",
+    responses={**queued_response(), **problem_responses(400, 401, 404, 413, 422, 503)},
+    summary="Queue a solve of one damper over one motion",
+    response_model=JobOut,
+)
 @reads_its_own_body
-async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep,
-                            writer: WriterDep):
-    # Called by app.submit.submit_simulation (for the fast path and this route alike) with the key
+async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+    # Called by app.api.submit.submit_simulation (for the fast path and this route alike) with the key
     # and the body it read; a comment, not a docstring, which would become the OpenAPI description.
     if needs_database(body.damper):
         job = await run_in_threadpool(KINDS["simulation"].prepare, settings, team, body)
@@ -33,11 +38,16 @@ async def create_simulation(body: SimulationCreate, team: TeamDep, settings: Set
     return await accepted(writer, job)
 
 
-@router.get("/{job_id}/result", operation_id="getSimulationResult", response_model=SimulationResultOut,
-            responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
-            summary="Per-step arrays and summary of a finished simulation (JSON or CSV)")
-def get_simulation_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request,
-                          format: FormatQuery = None):
+@router.get(
+    "/{job_id}/result",
+    operation_id="getSimulationResult",
+    response_model=SimulationResultOut,
+    responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
+    summary="Per-step arrays and summary of a finished simulation (JSON or CSV)",
+)
+def get_simulation_result(
+    job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None
+):
     with finished_job(settings, team, job_id, "simulation") as (session, job):
         output = repo.get_simulation_output(session, job.id)
         arrays = repo.unpack_arrays(output.arrays_npz)

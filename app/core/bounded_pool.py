@@ -73,8 +73,9 @@ def _ready() -> bool:
 class BoundedPool:
     """See the module docstring. ``preload``: modules the fork server imports once."""
 
-    def __init__(self, workers: int, queue_max: int, timeout_s: float, memory_bytes: int,
-                 preload: Iterable[str] = ()) -> None:
+    def __init__(
+        self, workers: int, queue_max: int, timeout_s: float, memory_bytes: int, preload: Iterable[str] = ()
+    ) -> None:
         self.workers, self.queue_max = workers, queue_max
         self.timeout_s, self.memory_bytes = timeout_s, memory_bytes
         self._preload = list(preload)
@@ -85,8 +86,9 @@ class BoundedPool:
     def start(self) -> None:
         context = multiprocessing.get_context("forkserver")
         context.set_forkserver_preload(self._preload)
-        self._pool = ProcessPool(max_workers=self.workers, initializer=_limit_memory,
-                                 initargs=(self.memory_bytes,), context=context)
+        self._pool = ProcessPool(
+            max_workers=self.workers, initializer=_limit_memory, initargs=(self.memory_bytes,), context=context
+        )
         # The fork server imports the readers (~2 s) on the first task; pay that now, off the
         # requests. A failure shows on the first upload instead.
         self._pool.schedule(_ready)
@@ -111,7 +113,8 @@ class BoundedPool:
                 raise PoolBusy(
                     f"all {self.workers} file readers (PARSE_WORKERS) are busy and {self.queue_max} files "
                     f"wait already (PARSE_QUEUE_MAX); send the file again later",
-                    retry_after_s=max(1, round(self.timeout_s / 4)))
+                    retry_after_s=max(1, round(self.timeout_s / 4)),
+                )
             self._admitted += 1
         try:
             future = self._pool.schedule(function, args=args, timeout=self.timeout_s)
@@ -119,12 +122,14 @@ class BoundedPool:
                 return future.result()
             except concurrent.futures.TimeoutError:
                 raise BudgetExceeded(
-                    f"reading the file took longer than PARSE_TIMEOUT_S = {self.timeout_s} s; its reader was "
-                    "stopped", limit="PARSE_TIMEOUT_S") from None
+                    f"reading the file took longer than PARSE_TIMEOUT_S = {self.timeout_s} s; its reader was stopped",
+                    limit="PARSE_TIMEOUT_S",
+                ) from None
             except MemoryError:
                 raise BudgetExceeded(
                     f"reading the file needs more memory than PARSE_MEMORY_BYTES = {self.memory_bytes} bytes",
-                    limit="PARSE_MEMORY_BYTES") from None
+                    limit="PARSE_MEMORY_BYTES",
+                ) from None
             except concurrent.futures.BrokenExecutor as exc:
                 # Every new reader died before it could take a task (its initializer or the fork
                 # server failed): no upload can be read until that is fixed.
@@ -134,7 +139,9 @@ class BoundedPool:
                 # stack's) end the child instead; nothing else a reader does kills it.
                 raise BudgetExceeded(
                     f"the file's reader process ended ({exc}) before it finished, most likely beyond "
-                    f"PARSE_MEMORY_BYTES = {self.memory_bytes} bytes", limit="PARSE_MEMORY_BYTES") from None
+                    f"PARSE_MEMORY_BYTES = {self.memory_bytes} bytes",
+                    limit="PARSE_MEMORY_BYTES",
+                ) from None
         finally:
             with self._lock:
                 self._admitted -= 1

@@ -15,7 +15,7 @@ from typing import Literal
 
 @dataclass(frozen=True)
 class ReadLimits:
-    """What one file may hold; the defaults are the service's (``app.config``)."""
+    """What one file may hold; the defaults are the service's (``app.core.config``)."""
 
     max_file_columns: int = 256
     """Cells one row (line) may have [-]: a dyno rig logs tens of channels, a setup sheet a few
@@ -70,7 +70,10 @@ def _rebuild(message: str, limit: str, kind: str, line: int | None) -> ReadLimit
 def too_many_columns(count: int, maximum: int, line: int | None) -> ReadLimitExceeded:
     return ReadLimitExceeded(
         f"{count} columns in one row; at most MAX_FILE_COLUMNS = {maximum}",
-        limit="MAX_FILE_COLUMNS", kind="count", line=line)
+        limit="MAX_FILE_COLUMNS",
+        kind="count",
+        line=line,
+    )
 
 
 def too_many_rows(count: int | str, maximum: int, setting: str) -> ReadLimitExceeded:

@@ -36,12 +36,18 @@ def check_archive(content: bytes, limits: ReadLimits) -> None:
         if info.file_size > budget:
             raise ReadLimitExceeded(
                 f"the workbook's member {info.filename!r} unpacks to {info.file_size} bytes; "
-                f"at most MAX_XLSX_UNCOMPRESSED_BYTES = {budget}", limit="MAX_XLSX_UNCOMPRESSED_BYTES", kind="size")
+                f"at most MAX_XLSX_UNCOMPRESSED_BYTES = {budget}",
+                limit="MAX_XLSX_UNCOMPRESSED_BYTES",
+                kind="size",
+            )
         total += info.file_size
     if total > budget:
         raise ReadLimitExceeded(
             f"the workbook unpacks to {total} bytes in {len(members)} members; "
-            f"at most MAX_XLSX_UNCOMPRESSED_BYTES = {budget}", limit="MAX_XLSX_UNCOMPRESSED_BYTES", kind="size")
+            f"at most MAX_XLSX_UNCOMPRESSED_BYTES = {budget}",
+            limit="MAX_XLSX_UNCOMPRESSED_BYTES",
+            kind="size",
+        )
 
 
 def bounded_rows(sheet, limits: ReadLimits, max_rows: int, rows_setting: str) -> Iterator[tuple]:

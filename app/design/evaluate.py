@@ -10,16 +10,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.physics import MotionArrays, SolverOptions
-from app.physics import kernel
+from app.physics import MotionArrays, SolverOptions, kernel
 from app.physics.solver import solve_rows
 
 
 def point_motion(velocities_m_s: np.ndarray) -> MotionArrays:
     """Independent steps at the given signed speeds, at midstroke with no acceleration."""
     n = velocities_m_s.size
-    return MotionArrays(t_s=np.arange(n) * 1e-3, x_m=np.zeros(n), v_m_s=np.asarray(velocities_m_s, dtype=float),
-                        a_m_s2=np.zeros(n), periodic=False, cycles=1.0)
+    return MotionArrays(
+        t_s=np.arange(n) * 1e-3,
+        x_m=np.zeros(n),
+        v_m_s=np.asarray(velocities_m_s, dtype=float),
+        a_m_s2=np.zeros(n),
+        periodic=False,
+        cycles=1.0,
+    )
 
 
 def peak_forces_n(rows: np.ndarray, velocities_m_s: np.ndarray, options: SolverOptions | None = None) -> np.ndarray:

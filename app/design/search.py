@@ -31,7 +31,7 @@ def settings_grid(damper_data: dict, turn_step: float = 1.0) -> dict[str, list]:
         circuit = getattr(damper.valves, direction)
         grid[f"ls_{direction}_clicks"] = list(range(circuit.low_speed_adjuster.max_clicks + 1))
         turns = circuit.high_speed_adjuster.max_turns
-        grid[f"hs_{direction}_turns"] = [round(i * turn_step, 9) for i in range(int(math.floor(turns / turn_step)) + 1)]
+        grid[f"hs_{direction}_turns"] = [round(i * turn_step, 9) for i in range(math.floor(turns / turn_step) + 1)]
     return {name: grid[name] for name in SETTING_NAMES}
 
 
@@ -43,7 +43,7 @@ def grid_slice(grid: dict[str, list], start: int, stop: int) -> list[dict[str, o
     """Settings overrides (``settings.*`` paths) of combinations [start, stop) of the grid."""
     names = list(grid)
     combos = itertools.islice(itertools.product(*grid.values()), start, stop)
-    return [{f"settings.{n}": v for n, v in zip(names, combo)} for combo in combos]
+    return [{f"settings.{n}": v for n, v in zip(names, combo, strict=True)} for combo in combos]
 
 
 @dataclass(frozen=True)
@@ -59,10 +59,17 @@ DESIGN_CHUNK_CONFIGURATIONS = 2000
 (~40 ms: packing dominates, ~20 us a configuration)."""
 
 
-def score_configurations(damper_data: dict, settings: AdjusterSettings, effects: Effects, target: Target,
-                         configurations: list[dict], first_index: int = 0,
-                         options: SolverOptions | None = None, *,
-                         monitor: Callable[[float], None] | None = None) -> list[Scored]:
+def score_configurations(
+    damper_data: dict,
+    settings: AdjusterSettings,
+    effects: Effects,
+    target: Target,
+    configurations: list[dict],
+    first_index: int = 0,
+    options: SolverOptions | None = None,
+    *,
+    monitor: Callable[[float], None] | None = None,
+) -> list[Scored]:
     """Force at every target point for each configuration, solved as batches of
     DESIGN_CHUNK_CONFIGURATIONS (a configuration's forces do not depend on the batch).
 
@@ -77,13 +84,15 @@ def score_configurations(damper_data: dict, settings: AdjusterSettings, effects:
     wanted, weights = target.forces_n(), target.weights()
     scored: list[Scored] = []
     for a in range(0, len(configurations), DESIGN_CHUNK_CONFIGURATIONS):
-        chunk = configurations[a:a + DESIGN_CHUNK_CONFIGURATIONS]
-        rows = pack_configurations(damper_data, settings, quasi_static, chunk, point_motion(speeds),
-                                   first_index=first_index + a)
+        chunk = configurations[a : a + DESIGN_CHUNK_CONFIGURATIONS]
+        rows = pack_configurations(
+            damper_data, settings, quasi_static, chunk, point_motion(speeds), first_index=first_index + a
+        )
         forces = peak_forces_n(rows, speeds, options)
         rms = weighted_rms_n(forces, wanted, weights)
-        scored.extend(Scored(first_index + a + i, chunk[i], float(rms[i]), forces[i].tolist())
-                      for i in range(len(chunk)))
+        scored.extend(
+            Scored(first_index + a + i, chunk[i], float(rms[i]), forces[i].tolist()) for i in range(len(chunk))
+        )
         if monitor is not None:
             monitor((a + len(chunk)) / len(configurations))
     return scored
@@ -100,8 +109,11 @@ def curve(damper_data: dict, settings: AdjusterSettings, effects: Effects, overr
     rows = pack_configurations(damper_data, settings, quasi_static, [overrides], point_motion(speeds))
     forces = peak_forces_n(rows, speeds)[0]
     n = CURVE_SPEEDS_M_S.size
-    return {"velocity_m_s": CURVE_SPEEDS_M_S.tolist(), "compression_force_n": forces[:n].tolist(),
-            "rebound_force_n": forces[n:].tolist()}
+    return {
+        "velocity_m_s": CURVE_SPEEDS_M_S.tolist(),
+        "compression_force_n": forces[:n].tolist(),
+        "rebound_force_n": forces[n:].tolist(),
+    }
 
 
 @dataclass(frozen=True)
@@ -118,9 +130,16 @@ VALVING_MAX_EVALUATIONS = 300
 """Most evaluations of the valving fit's residual [-], not counting its Jacobian's (scipy max_nfev)."""
 
 
-def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Effects, target: Target,
-                     bounds: dict[str, tuple[float, float]], options: SolverOptions | None = None, *,
-                     monitor: Callable[[float], None] | None = None) -> ValvingFit:
+def optimise_valving(
+    damper_data: dict,
+    settings: AdjusterSettings,
+    effects: Effects,
+    target: Target,
+    bounds: dict[str, tuple[float, float]],
+    options: SolverOptions | None = None,
+    *,
+    monitor: Callable[[float], None] | None = None,
+) -> ValvingFit:
     """Valving parameters (dotted paths, SI) within bounds that best give the target (least squares
     on the weighted errors, started from the damper's own values clipped into the bounds).
 
@@ -141,7 +160,7 @@ def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Eff
 
     def forces(values: np.ndarray) -> np.ndarray:
         nonlocal evaluations
-        data = set_paths(damper_data, dict(zip(paths, map(float, values))))
+        data = set_paths(damper_data, dict(zip(paths, map(float, values), strict=True)))
         rows = pack_configurations(data, settings, quasi_static, [{}], motion)
         result = peak_forces_n(rows, speeds, options)[0]
         evaluations += 1
@@ -149,12 +168,24 @@ def optimise_valving(damper_data: dict, settings: AdjusterSettings, effects: Eff
             monitor(min(evaluations / most_evaluations, 1.0))
         return result
 
-    fit = least_squares(lambda v: weights * (forces(v) - wanted), start, bounds=(lower, upper), x_scale="jac",
-                        diff_step=1e-4, max_nfev=VALVING_MAX_EVALUATIONS)
+    fit = least_squares(
+        lambda v: weights * (forces(v) - wanted),
+        start,
+        bounds=(lower, upper),
+        x_scale="jac",
+        diff_step=1e-4,
+        max_nfev=VALVING_MAX_EVALUATIONS,
+    )
     errors = standard_errors(fit)
     final = forces(fit.x)
     if monitor is not None:
         monitor(1.0)
     rms = float(weighted_rms_n(final[None, :], wanted, target.weights())[0])
-    return ValvingFit(dict(zip(paths, map(float, fit.x))), dict(zip(paths, errors)), rms, final.tolist(),
-                      int(fit.nfev), str(fit.message))
+    return ValvingFit(
+        dict(zip(paths, map(float, fit.x), strict=True)),
+        dict(zip(paths, errors, strict=True)),
+        rms,
+        final.tolist(),
+        int(fit.nfev),
+        str(fit.message),
+    )

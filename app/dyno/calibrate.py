@@ -20,12 +20,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from app.physics import AdjusterSettings, Effects, MotionArrays, SolverOptions
-from app.physics.packing import pack
+from app.physics import AdjusterSettings, Effects, MotionArrays, SolverOptions, kernel
 from app.physics.fitting import bounded_start, standard_errors
+from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides
 from app.physics.solver import check_travel, solve_rows
-from app.physics import kernel
 
 from .correlate import Metrics, error_metrics
 
@@ -121,7 +120,7 @@ def calibrate(
     weights = [1.0 / math.sqrt(c.motion.steps) for c in fit_cases]
 
     def with_values(values: np.ndarray) -> dict:
-        return _with(damper_data, dict(zip(paths, map(float, values))))
+        return _with(damper_data, dict(zip(paths, map(float, values), strict=True)))
 
     def case_residuals(data: dict, case: CalibrationCase) -> np.ndarray:
         error = model_force_n(data, case, effects, options) - case.measured_net_force_n
@@ -130,29 +129,43 @@ def calibrate(
     def residual(values: np.ndarray) -> np.ndarray:
         nonlocal evaluations
         data = with_values(values)
-        stacked = np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights)])
+        stacked = np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights, strict=True)])
         evaluations += 1
         if monitor is not None:
             monitor(min(evaluations / most_evaluations, 1.0))
         return stacked
 
-    fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4,
-                        max_nfev=max_evaluations)
+    fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4, max_nfev=max_evaluations)
     errors = standard_errors(fit)
     fitted_data = with_values(fit.x)
     width = upper - lower
     parameters = [
-        FittedParameter(p, float(initial[i]), float(fit.x[i]), float(lower[i]), float(upper[i]),
-                        errors[i], bool(min(fit.x[i] - lower[i], upper[i] - fit.x[i]) < 1e-6 * width[i]))
+        FittedParameter(
+            p,
+            float(initial[i]),
+            float(fit.x[i]),
+            float(lower[i]),
+            float(upper[i]),
+            errors[i],
+            bool(min(fit.x[i] - lower[i], upper[i] - fit.x[i]) < 1e-6 * width[i]),
+        )
         for i, p in enumerate(paths)
     ]
     before = [_metrics(damper_data, c, effects, options, fit_offsets) for c in cases]
     after_pairs = [_metrics(fitted_data, c, effects, options, fit_offsets) for c in cases]
     if monitor is not None:
         monitor(1.0)
-    return CalibrationResult(parameters, fitted_data, [m for m, _ in before], [m for m, _ in after_pairs],
-                             int(fit.nfev), float(fit.cost), fit.message, bool(fit.success),
-                             [shift for _, shift in after_pairs])
+    return CalibrationResult(
+        parameters,
+        fitted_data,
+        [m for m, _ in before],
+        [m for m, _ in after_pairs],
+        int(fit.nfev),
+        float(fit.cost),
+        fit.message,
+        bool(fit.success),
+        [shift for _, shift in after_pairs],
+    )
 
 
 def _metrics(data, case, effects, options, fit_offsets: bool) -> tuple[Metrics | None, float]:

@@ -308,7 +308,7 @@ class Characterisation:
     warnings: tuple[str, ...]
     options: CharacteriseOptions
 
-    def to_dict(self, max_diagram_points: int | None | Literal["default"] = "default") -> dict[str, Any]:
+    def to_dict(self, max_diagram_points: int | Literal["default"] | None = "default") -> dict[str, Any]:
         """Plain JSON types. Each segment's ``continuous_velocity_diagram`` and ``work_diagram``
         keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
         options' value by default, None keeps all); the per-sample series itself is left out."""
@@ -693,7 +693,7 @@ def _trimmed(
     """The complement of the segments in the log, with the detected cycles that are in no segment
     (``runs`` are the segments' half-open ranges of cycle indices, of ``cycle_count`` cycles)."""
     n_log = ch.original_t_s.size
-    bounds = [(sg.start_index, sg.end_index, a, b) for sg, (a, b) in zip(segments, runs)]
+    bounds = [(sg.start_index, sg.end_index, a, b) for sg, (a, b) in zip(segments, runs, strict=True)]
     bounds.append((n_log, n_log, cycle_count, cycle_count))
     out: list[TrimmedRange] = []
     cursor, cycle_cursor = 0, 0

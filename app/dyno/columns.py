@@ -96,8 +96,12 @@ def classify(name: str, unit: str | None) -> tuple[str | None, bool]:
     for quantity, pattern in _PATTERNS:
         if not pattern.search(key):
             continue
-        if quantity in ("compression_force", "rebound_force") and unit and not raw \
-                and U.canonical("force", unit) is None:
+        if (
+            quantity in ("compression_force", "rebound_force")
+            and unit
+            and not raw
+            and U.canonical("force", unit) is None
+        ):
             continue  # 'Extension (mm)' is a position, not a rebound force
         return quantity, raw
     if unit:
@@ -107,8 +111,9 @@ def classify(name: str, unit: str | None) -> tuple[str | None, bool]:
     return None, raw
 
 
-def from_header(names: list[str], units_row: list[str] | None, header_line: int,
-                units_line: int | None) -> list[Column]:
+def from_header(
+    names: list[str], units_row: list[str] | None, header_line: int, units_line: int | None
+) -> list[Column]:
     """Columns described by a names row (and a units row under it, if any)."""
     columns = []
     seen: set[str] = set()
@@ -123,15 +128,18 @@ def from_header(names: list[str], units_row: list[str] | None, header_line: int,
             if unit is not None and U.normalise(unit) != U.normalise(row_unit):
                 raise DynoFormatError(
                     f"the header says {unit!r} for {header!r} but the units row says {row_unit!r}",
-                    line=units_line, column=j + 1)
+                    line=units_line,
+                    column=j + 1,
+                )
             unit, source, line = row_unit, "units row", units_line
         quantity, raw = classify(name, unit) if name else (None, False)
         label = header or f"column {j + 1}"
         if label in seen:  # names are the keys of detected["columns"]: keep them unique
             label = f"{label} (column {j + 1})"
         seen.add(label)
-        columns.append(Column(index=j, name=label, quantity=quantity, raw=raw,
-                              unit_text=unit, unit_source=source, unit_line=line))
+        columns.append(
+            Column(index=j, name=label, quantity=quantity, raw=raw, unit_text=unit, unit_source=source, unit_line=line)
+        )
     return columns
 
 
@@ -145,7 +153,9 @@ def headerless(ncols: int, first_line: int) -> list[Column]:
         raise DynoFormatError(
             f"a table without a names row needs 2 columns (position, force, with ParseHints.sample_rate_hz) "
             f"or 3 (time, position, force); this one has {ncols}: add a names row such as "
-            f"'Time [s];Position [mm];Force [N]'", line=first_line)
+            f"'Time [s];Position [mm];Force [N]'",
+            line=first_line,
+        )
     return [Column(index=j, name=f"column {j + 1}", quantity=q) for j, q in enumerate(order)]
 
 
@@ -189,7 +199,10 @@ def require(selection: Selection, quantity: str, header_line: int | None, wanted
         col = selection.raw[quantity]
         raise DynoFormatError(
             f"{quantity} is only given as the raw channel {col.name!r}: the parser never reads volts or "
-            f"counts; export the converted {quantity} channel as well", line=header_line, column=col.number)
+            f"counts; export the converted {quantity} channel as well",
+            line=header_line,
+            column=col.number,
+        )
     raise DynoFormatError(f"no {quantity} column: expected a name like {wanted}", line=header_line)
 
 
@@ -204,7 +217,10 @@ def unit_of(col: Column, values: np.ndarray, hints: ParseHints) -> dict[str, str
         if unit is None:
             raise DynoFormatError(
                 f"unknown {quantity} unit {col.unit_text!r} for column {col.name!r}: expected one of "
-                f"{U.expected(quantity)}", line=col.unit_line, column=col.number)
+                f"{U.expected(quantity)}",
+                line=col.unit_line,
+                column=col.number,
+            )
         entry = {"unit": unit, "source": col.unit_source or "header"}
         if hinted and hinted != unit:
             entry["hint_ignored"] = hinted  # the file says its unit; a hint only replaces a guess

@@ -98,7 +98,7 @@ def window_extrema(y: np.ndarray, starts: np.ndarray, stops: np.ndarray, maximum
     """Index of the maximum (or minimum) of ``y`` in each window [start, stop) (integer arrays)."""
     out = np.empty(starts.size, dtype=np.int64)
     pick = np.argmax if maximum else np.argmin
-    for n, (a, b) in enumerate(zip(starts, stops)):
+    for n, (a, b) in enumerate(zip(starts, stops, strict=True)):
         a, b = max(int(a), 0), min(int(b), y.size)
         out[n] = a + int(pick(y[a:b]))
     return out

@@ -46,7 +46,9 @@ class FloatParser:
         try:
             value = float(cell)
         except ValueError:
-            return f"expected a number, got {cell.strip()!r}" if cell.strip() else "expected a number, got an empty cell"
+            return (
+                f"expected a number, got {cell.strip()!r}" if cell.strip() else "expected a number, got an empty cell"
+            )
         if not np.isfinite(value):
             return f"expected a finite number, got {cell.strip()!r}"
         return None
@@ -79,14 +81,20 @@ def _fast(source: Source, start: int, ncols: int, parsers: dict[int, CellParser]
     filled = lengths > 0
     blank = len(lines) - int(np.count_nonzero(filled))
     if blank:
-        lines = [line for line, keep in zip(lines, filled.tolist()) if keep]
+        lines = [line for line, keep in zip(lines, filled.tolist(), strict=True) if keep]
     sep = source.sep
     whitespace = sep == " "
     if not whitespace and lines[0].rstrip().endswith(sep):
         lines = [line.rstrip()[:-1] if line.rstrip().endswith(sep) else line for line in lines]
     try:
-        table = np.loadtxt(lines, delimiter=None if whitespace else sep, comments=None, dtype=np.float64,
-                           ndmin=2, **({} if whitespace else {"quotechar": '"'}))
+        table = np.loadtxt(
+            lines,
+            delimiter=None if whitespace else sep,
+            comments=None,
+            dtype=np.float64,
+            ndmin=2,
+            **({} if whitespace else {"quotechar": '"'}),
+        )
     except (ValueError, TypeError, IndexError):
         return None
     if table.shape != (len(lines), ncols):
@@ -98,8 +106,15 @@ def _fast(source: Source, start: int, ncols: int, parsers: dict[int, CellParser]
     return Block(values={j: np.ascontiguousarray(table[:, j]) for j in used}, lines=line_numbers, blank_lines=blank)
 
 
-def _chunk(source: Source, a: int, rows: list[list[str]], ncols: int, parsers: dict[int, CellParser],
-           names: dict[int, str], block: Block) -> tuple[dict[int, np.ndarray], np.ndarray]:
+def _chunk(
+    source: Source,
+    a: int,
+    rows: list[list[str]],
+    ncols: int,
+    parsers: dict[int, CellParser],
+    names: dict[int, str],
+    block: Block,
+) -> tuple[dict[int, np.ndarray], np.ndarray]:
     m = len(rows)
     dc = source.decimal_comma
     lengths = np.fromiter(map(len, rows), dtype=np.int64, count=m)
@@ -131,7 +146,7 @@ def _chunk(source: Source, a: int, rows: list[list[str]], ncols: int, parsers: d
     enabled = gc.isenabled()
     gc.disable()
     try:
-        columns = list(zip(*good)) if good else [()] * ncols
+        columns = list(zip(*good, strict=True)) if good else [()] * ncols
     finally:
         if enabled:
             gc.enable()
@@ -173,12 +188,13 @@ def _chunk(source: Source, a: int, rows: list[list[str]], ncols: int, parsers: d
     for j, parser in parsers.items():
         values = converted[j]
         if values is None:
-            cells = [cell for cell, ok in zip(columns[j], keep.tolist()) if ok]
+            cells = [cell for cell, ok in zip(columns[j], keep.tolist(), strict=True) if ok]
             try:
                 values = parser.convert(cells)
             except ValueError as exc:  # a parser whose convert and problem disagree
-                raise DynoFormatError(_describe(f"could not convert the column: {exc}", names, j),
-                                      line=a + 1, column=j + 1) from None
+                raise DynoFormatError(
+                    _describe(f"could not convert the column: {exc}", names, j), line=a + 1, column=j + 1
+                ) from None
         elif events.any():
             values = values[keep]
         result[j] = values

@@ -95,8 +95,9 @@ def _first_too_wide(lines: list[str], sep: str, maximum: int) -> int | None:
     out every line of a usual log, and only long lines are counted."""
     if max(map(len, lines), default=0) < maximum:
         return None
-    return next((i for i, line in enumerate(lines)
-                 if len(line) >= maximum and not _cells_within(line, sep, maximum)), None)
+    return next(
+        (i for i, line in enumerate(lines) if len(line) >= maximum and not _cells_within(line, sep, maximum)), None
+    )
 
 
 def _widest(lines: list[str], sample: list[str], maximum: int):
@@ -158,7 +159,9 @@ class TextSource:
             first = next(i for i, line in enumerate(lines) if line.strip())
             raise DynoFormatError(
                 "no data rows: expected rows of at least two numbers separated by commas, semicolons, "
-                "tabs or whitespace", line=first + 1)
+                "tabs or whitespace",
+                line=first + 1,
+            )
         sep = best[2]
         over = _first_too_wide(lines, sep, limits.max_file_columns)
         if over is not None:
@@ -169,7 +172,8 @@ class TextSource:
             rows = [_merge_date_time(row) for row in rows]
         decimal_comma = sep != "," and any(
             C.is_data_row(row, decimal_comma=True) and any("," in c and C.is_number(c, decimal_comma=True) for c in row)
-            for row in rows)
+            for row in rows
+        )
         return cls(lines=lines, sep=sep, decimal_comma=decimal_comma, merge_date_time=merge)
 
     @property

@@ -14,14 +14,16 @@ def decode(content: bytes) -> tuple[str, str]:
         try:
             return content.decode("utf-16"), "utf-16"
         except UnicodeDecodeError as exc:
-            raise DynoFormatError(f"the file starts with a UTF-16 byte-order mark but is not UTF-16: {exc.reason}") from None
+            raise DynoFormatError(
+                f"the file starts with a UTF-16 byte-order mark but is not UTF-16: {exc.reason}"
+            ) from None
     if b"\x00" in content[:4096]:
         raise DynoFormatError("binary file: expected a delimited text export (CSV, TSV, TXT) or an XLSX workbook")
     if content.startswith(codecs.BOM_UTF8):
         try:
-            return content[len(codecs.BOM_UTF8):].decode("utf-8"), "utf-8-sig"
+            return content[len(codecs.BOM_UTF8) :].decode("utf-8"), "utf-8-sig"
         except UnicodeDecodeError:
-            return content[len(codecs.BOM_UTF8):].decode("latin-1"), "latin-1"
+            return content[len(codecs.BOM_UTF8) :].decode("latin-1"), "latin-1"
     try:
         return content.decode("utf-8"), "utf-8"
     except UnicodeDecodeError:

@@ -93,8 +93,10 @@ def peak_velocity_points(
 def _series(correlation: dict) -> dict[str, np.ndarray]:
     try:
         series = correlation["series"]
-        return {key: np.asarray(series[key], dtype=float)
-                for key in ("x_m", "v_m_s", "measured_force_n", "model_force_n", "error_n")}
+        return {
+            key: np.asarray(series[key], dtype=float)
+            for key in ("x_m", "v_m_s", "measured_force_n", "model_force_n", "error_n")
+        }
     except (KeyError, TypeError) as exc:
         raise ValueError(f"correlation has no complete 'series' (missing {exc})") from None
 
@@ -116,17 +118,16 @@ def _axes_style(ax, xlabel: str, ylabel: str, title: str) -> None:
 
 
 def _draw_cvp(ax, s: dict, correlation: dict) -> None:
-    ax.plot(s["v_m_s"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6,
-            label="measured")
+    ax.plot(s["v_m_s"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
     ax.plot(s["v_m_s"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
     knee_c = _knee(correlation, "knee_velocity_compression_m_s")
     knee_r = _knee(correlation, "knee_velocity_rebound_m_s")
     if knee_c is not None:
-        ax.axvline(knee_c, color=KNEE_COLOUR, linestyle="--", linewidth=1.0,
-                   label=f"knee, compression {knee_c:.3f} m/s")
+        ax.axvline(
+            knee_c, color=KNEE_COLOUR, linestyle="--", linewidth=1.0, label=f"knee, compression {knee_c:.3f} m/s"
+        )
     if knee_r is not None:
-        ax.axvline(-knee_r, color=KNEE_COLOUR, linestyle=":", linewidth=1.2,
-                   label=f"knee, rebound {-knee_r:.3f} m/s")
+        ax.axvline(-knee_r, color=KNEE_COLOUR, linestyle=":", linewidth=1.2, label=f"knee, rebound {-knee_r:.3f} m/s")
     _axes_style(ax, "Velocity [m/s] (compression +)", "Force [N] (compression +)", TITLES["cvp"])
 
 
@@ -134,17 +135,35 @@ def _draw_pvp(ax, s: dict, correlation: dict) -> None:
     points = peak_velocity_points(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
     for direction, marker in (("compression", "o"), ("rebound", "s")):
         p = points[direction]
-        ax.plot(p.speed_m_s, p.measured_force_n, marker, linestyle="none", color=MEASURED_COLOUR, markersize=5,
-                label=f"measured, {direction}")
-        ax.plot(p.speed_m_s, p.model_force_n, "-", marker=marker, color=MODEL_COLOUR, markersize=3.5,
-                markerfacecolor="none", linewidth=1.2, label=f"model, {direction}")
-    _axes_style(ax, f"Speed |v| [m/s] (bin centre, {PVP_BINS} bins)",
-                "Peak force [N] (compression +, rebound -)", TITLES["pvp"])
+        ax.plot(
+            p.speed_m_s,
+            p.measured_force_n,
+            marker,
+            linestyle="none",
+            color=MEASURED_COLOUR,
+            markersize=5,
+            label=f"measured, {direction}",
+        )
+        ax.plot(
+            p.speed_m_s,
+            p.model_force_n,
+            "-",
+            marker=marker,
+            color=MODEL_COLOUR,
+            markersize=3.5,
+            markerfacecolor="none",
+            linewidth=1.2,
+            label=f"model, {direction}",
+        )
+    _axes_style(
+        ax, f"Speed |v| [m/s] (bin centre, {PVP_BINS} bins)", "Peak force [N] (compression +, rebound -)", TITLES["pvp"]
+    )
 
 
 def _draw_variance(ax, s: dict, correlation: dict) -> None:
-    ax.plot(s["v_m_s"], s["error_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.7,
-            label="error, measured - model")
+    ax.plot(
+        s["v_m_s"], s["error_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.7, label="error, measured - model"
+    )
     overall = correlation.get("overall") or {}
     bias = overall.get("bias_n")
     if isinstance(bias, (int, float)) and math.isfinite(bias):
@@ -153,8 +172,7 @@ def _draw_variance(ax, s: dict, correlation: dict) -> None:
 
 
 def _draw_work(ax, s: dict, correlation: dict) -> None:
-    ax.plot(s["x_m"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6,
-            label="measured")
+    ax.plot(s["x_m"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
     ax.plot(s["x_m"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
     _axes_style(ax, "Displacement [m]", "Force [N] (compression +)", TITLES["work"])
 

@@ -108,8 +108,12 @@ def _is_aside(source: Source, i: int, ncols: int) -> bool:
     or a single text cell in a wider table (an event marker such as 'EVENT: start 0.8Hz')."""
     text = source.raw(i)
     filled = [c for c in source.cells(i) if c.strip()]
-    return (not filled or C.is_comment(text) or _is_rule(text)
-            or (ncols >= 2 and len(filled) == 1 and not C.is_value(filled[0], source.decimal_comma)))
+    return (
+        not filled
+        or C.is_comment(text)
+        or _is_rule(text)
+        or (ncols >= 2 and len(filled) == 1 and not C.is_value(filled[0], source.decimal_comma))
+    )
 
 
 def _key_value(source: Source, i: int) -> tuple[str | None, str]:
@@ -127,7 +131,7 @@ def _key_value(source: Source, i: int) -> tuple[str | None, str]:
         return None, text
     pos, delimiter = min(found)
     key = text[:pos].strip().strip('"').rstrip(":").strip()
-    value = text[pos + len(delimiter):].strip().strip(";,\t").strip().strip('"')
+    value = text[pos + len(delimiter) :].strip().strip(";,\t").strip().strip('"')
     return (key or None), value
 
 
@@ -185,9 +189,12 @@ def locate(source: Source) -> Layout:
     if k < len(head):
         last = head[k]
         cells = source.header_cells(last, ncols)
-        above = next((j for j in head[k + 1:] if not _is_blank(source, j)), None)
-        if above is not None and _is_units_row(cells, ncols, dc) and \
-                _names_row(source.header_cells(above, ncols), ncols, dc) != "no":
+        above = next((j for j in head[k + 1 :] if not _is_blank(source, j)), None)
+        if (
+            above is not None
+            and _is_units_row(cells, ncols, dc)
+            and _names_row(source.header_cells(above, ncols), ncols, dc) != "no"
+        ):
             layout.units, layout.units_line = cells, last + 1
             last = above
             cells = source.header_cells(above, ncols)
@@ -195,7 +202,9 @@ def locate(source: Source) -> Layout:
         if verdict == "mismatch":
             raise DynoFormatError(
                 f"the names row has {len(C.strip_trailing(cells))} names but the data rows (from line {start + 1}) "
-                f"have {ncols} columns", line=last + 1)
+                f"have {ncols} columns",
+                line=last + 1,
+            )
         if verdict == "yes":  # (a units row was only taken with a names row above it)
             layout.names, layout.header_line = cells, last + 1
             preamble_stop = last

@@ -15,7 +15,9 @@ class DynoFormatError(ValueError):
 
     def __init__(self, message: str, *, line: int | None = None, column: int | str | None = None) -> None:
         self.message, self.line, self.column = message, line, column
-        where = ", ".join(part for part in (f"line {line}" if line else "", f"column {column}" if column else "") if part)
+        where = ", ".join(
+            part for part in (f"line {line}" if line else "", f"column {column}" if column else "") if part
+        )
         super().__init__(f"{where}: {message}" if where else message)
 
 

@@ -65,8 +65,9 @@ def _text_source(content: bytes, limits: ReadLimits) -> tuple[TextSource, str]:
     return TextSource.from_text(text, limits), encoding
 
 
-def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = None,
-                    limits: ReadLimits = DEFAULT_LIMITS) -> DynoLog:
+def parse_dyno_file(
+    content: bytes, filename: str, hints: ParseHints | None = None, limits: ReadLimits = DEFAULT_LIMITS
+) -> DynoLog:
     """Parse an uploaded dyno file (delimited text or XLSX) into SI arrays.
 
     content : bytes
@@ -96,16 +97,20 @@ def parse_dyno_file(content: bytes, filename: str, hints: ParseHints | None = No
         warnings = []
     detected["decimal"] = "," if source.decimal_comma else "."
     layout = locate(source)
-    detected.update(header_line=layout.header_line, units_line=layout.units_line,
-                    trailing_separator=layout.trailing_separator, skipped_rows=list(layout.skipped))
+    detected.update(
+        header_line=layout.header_line,
+        units_line=layout.units_line,
+        trailing_separator=layout.trailing_separator,
+        skipped_rows=list(layout.skipped),
+    )
     if layout.names is not None:
         columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
         detected["columns_source"] = "header"
     else:
         columns = headerless(layout.ncols, layout.data_start + 1)
-        detected["columns_source"] = (
-            f"inferred: {layout.ncols} columns without a names row read as "
-            + ", ".join(c.quantity for c in columns))
+        detected["columns_source"] = f"inferred: {layout.ncols} columns without a names row read as " + ", ".join(
+            c.quantity for c in columns
+        )
     selection = select(columns)
     detected["kind"] = selection.kind
     detected["ignored_columns"] = dict(selection.ignored)

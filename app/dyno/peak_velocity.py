@@ -19,8 +19,9 @@ from .model import DynoFormatError, DynoLog, ParseHints
 from .sign import peak_velocity_forces
 
 
-def build(source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict,
-          names: dict[int, str]) -> DynoLog:
+def build(
+    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict, names: dict[int, str]
+) -> DynoLog:
     velocity = require(selection, "velocity", layout.header_line, "Velocity, Vel, Speed or v")
     compression = selection.used["compression_force"]
     rebound = selection.used["rebound_force"]
@@ -46,12 +47,22 @@ def build(source: Source, layout: Layout, selection: Selection, hints: ParseHint
             k = int(np.flatnonzero(np.sign(v) == -first)[0])
             raise DynoFormatError(
                 f"peak velocities change sign ({block.values[velocity.index][k]:g}): expected magnitudes, one "
-                f"row per test speed", line=int(block.lines[k]), column=velocity.number)
+                f"row per test speed",
+                line=int(block.lines[k]),
+                column=velocity.number,
+            )
     comp = U.to_si(block.values[compression.index], "force", units["compression_force"]["unit"])
     reb = U.to_si(block.values[rebound.index], "force", units["rebound_force"]["unit"])
     comp, reb, detected["sign_convention"], detected["rebound_force"] = peak_velocity_forces(
-        comp, reb, hints.sign_convention)
+        comp, reb, hints.sign_convention
+    )
     if comp.size and float(np.median(comp)) < 0:
         detected["warnings"].append("compression forces are negative after the sign convention was applied")
-    return DynoLog(kind="peak_velocity", pv_velocity_m_s=v, pv_compression_force_n=comp,
-                   pv_rebound_force_n=reb, metadata=layout.metadata, detected=detected)
+    return DynoLog(
+        kind="peak_velocity",
+        pv_velocity_m_s=v,
+        pv_compression_force_n=comp,
+        pv_rebound_force_n=reb,
+        metadata=layout.metadata,
+        detected=detected,
+    )

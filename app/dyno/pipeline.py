@@ -25,8 +25,9 @@ class MeasuredRun:
     segments: list[int]
 
 
-def read(content: bytes, filename: str, hints: dict | None = None,
-         limits: ReadLimits = DEFAULT_LIMITS) -> tuple[DynoLog, Characterisation | None]:
+def read(
+    content: bytes, filename: str, hints: dict | None = None, limits: ReadLimits = DEFAULT_LIMITS
+) -> tuple[DynoLog, Characterisation | None]:
     """Parse and, for a time series, characterise a file (peak-velocity tables have no motion)."""
     log = parse_dyno_file(content, filename, ParseHints(**(hints or {})), limits)
     if log.kind != "time_series":

@@ -126,9 +126,11 @@ def _band_label(band: str, knee_m_s) -> str:
     lo, hi = KNEE_BAND
     if isinstance(knee_m_s, (int, float)) and math.isfinite(knee_m_s):
         edges = f"{lo * knee_m_s:.3f}", f"{hi * knee_m_s:.3f}"
-        return {"below_knee": f"below the knee (|v| &lt; {edges[0]} m/s)",
-                "knee": f"knee ({edges[0]} to {edges[1]} m/s)",
-                "above_knee": f"above the knee (|v| &gt; {edges[1]} m/s)"}.get(band, escape(band))
+        return {
+            "below_knee": f"below the knee (|v| &lt; {edges[0]} m/s)",
+            "knee": f"knee ({edges[0]} to {edges[1]} m/s)",
+            "above_knee": f"above the knee (|v| &gt; {edges[1]} m/s)",
+        }.get(band, escape(band))
     return {"below_knee": "below the knee", "knee": "knee", "above_knee": "above the knee"}.get(band, escape(band))
 
 
@@ -153,19 +155,24 @@ def _metric_rows(correlation: dict) -> list[tuple[str, str, dict | None]]:
 
 
 def _metrics_table(correlation: dict) -> str:
-    header = "".join(f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>'
-                     for _, title, unit, _ in METRICS)
+    header = "".join(
+        f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>' for _, title, unit, _ in METRICS
+    )
     body = []
     for css, label, metrics in _metric_rows(correlation):
         if isinstance(metrics, dict):
-            cells = "".join(f'<td data-metric="{key}">{escape(format_value(metrics.get(key), decimals))}</td>'
-                            for key, _, _, decimals in METRICS)
+            cells = "".join(
+                f'<td data-metric="{key}">{escape(format_value(metrics.get(key), decimals))}</td>'
+                for key, _, _, decimals in METRICS
+            )
         else:
             cells = f'<td colspan="{len(METRICS)}" class="note">fewer than two samples</td>'
         body.append(f'<tr class="{css}"><th scope="row">{label}</th>{cells}</tr>')
     rows = "\n".join(body)
-    return (f'<table class="metrics">\n<thead><tr><th scope="col">samples</th>{header}</tr></thead>\n'
-            f"<tbody>\n{rows}\n</tbody>\n</table>")
+    return (
+        f'<table class="metrics">\n<thead><tr><th scope="col">samples</th>{header}</tr></thead>\n'
+        f"<tbody>\n{rows}\n</tbody>\n</table>"
+    )
 
 
 def _figure(correlation: dict, name: str, figure_url: str | None) -> str:
@@ -173,10 +180,13 @@ def _figure(correlation: dict, name: str, figure_url: str | None) -> str:
     title = TITLES[name]
     links = ""
     if figure_url:
-        links = "".join(f' <a href="{escape(figure_url.format(name=name, fmt=fmt))}">{fmt.upper()}</a>'
-                        for fmt in ("png", "svg"))
-    return (f'<figure id="figure-{name}">\n<img src="data:image/png;base64,{png}" alt="{escape(title)}, '
-            f'measured and model">\n<figcaption>{escape(title)}{links}</figcaption>\n</figure>')
+        links = "".join(
+            f' <a href="{escape(figure_url.format(name=name, fmt=fmt))}">{fmt.upper()}</a>' for fmt in ("png", "svg")
+        )
+    return (
+        f'<figure id="figure-{name}">\n<img src="data:image/png;base64,{png}" alt="{escape(title)}, '
+        f'measured and model">\n<figcaption>{escape(title)}{links}</figcaption>\n</figure>'
+    )
 
 
 def render_report(correlation: dict, context: dict, include_check_script: bool = False) -> str:
@@ -193,10 +203,12 @@ def render_report(correlation: dict, context: dict, include_check_script: bool =
         title = f"{title} {context['correlation_id']}"
     figure_url = context.get("figure_url")
     overall = correlation.get("overall") or {}
-    summary = (f'<p>{escape(format_value(overall.get("n"), None))} samples; RMSE '
-               f'{escape(format_value(overall.get("rmse_n"), 2))} N, R² '
-               f'{escape(format_value(overall.get("r2"), 4))}, bias '
-               f'{escape(format_value(overall.get("bias_n"), 2))} N (measured - model).</p>')
+    summary = (
+        f"<p>{escape(format_value(overall.get('n'), None))} samples; RMSE "
+        f"{escape(format_value(overall.get('rmse_n'), 2))} N, R² "
+        f"{escape(format_value(overall.get('r2'), 4))}, bias "
+        f"{escape(format_value(overall.get('bias_n'), 2))} N (measured - model).</p>"
+    )
     figures = "\n".join(_figure(correlation, name, figure_url) for name in FIGURES)
     script = _CHECK_SCRIPT if include_check_script else ""
     return f"""<!DOCTYPE html>

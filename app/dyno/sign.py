@@ -42,11 +42,18 @@ def time_series_force(force_n: np.ndarray, x_m: np.ndarray, convention: SignConv
     work, total = work_j(x_m, force_n)
     evidence = f"work over the log was {work:.4g} J ({(work / total if total else 0.0):+.0%} of the absolute work)"
     if total == 0.0 or abs(work) < MIN_WORK_FRACTION * total:
-        return force_n, {"value": "compression_positive", "source": "undetermined",
-                         "evidence": f"{evidence}; needs more than {MIN_WORK_FRACTION:.0%} to decide: kept as in the file"}
+        return force_n, {
+            "value": "compression_positive",
+            "source": "undetermined",
+            "evidence": f"{evidence}; needs more than {MIN_WORK_FRACTION:.0%} to decide: kept as in the file",
+        }
     if work < 0:
-        return -force_n, {"value": "compression_negative", "source": "detected", "evidence": evidence,
-                          "applied": "force negated"}
+        return -force_n, {
+            "value": "compression_negative",
+            "source": "detected",
+            "evidence": evidence,
+            "applied": "force negated",
+        }
     return force_n, {"value": "compression_positive", "source": "detected", "evidence": evidence}
 
 
@@ -63,8 +70,9 @@ def velocity_against_position(v_m_s: np.ndarray, t_s: np.ndarray, x_m: np.ndarra
     return v_m_s, {"flipped": False, "evidence": f"correlation with dx/dt was {r:.3f}"}
 
 
-def peak_velocity_forces(compression_n: np.ndarray, rebound_n: np.ndarray,
-                         convention: SignConvention) -> tuple[np.ndarray, np.ndarray, dict, str]:
+def peak_velocity_forces(
+    compression_n: np.ndarray, rebound_n: np.ndarray, convention: SignConvention
+) -> tuple[np.ndarray, np.ndarray, dict, str]:
     """(compression > 0, rebound < 0, sign record, note on the rebound column)."""
     if convention == "compression_negative":
         compression_n, rebound_n = -compression_n, -rebound_n
@@ -73,12 +81,20 @@ def peak_velocity_forces(compression_n: np.ndarray, rebound_n: np.ndarray,
         record = {"value": convention, "source": "hint"}
     elif compression_n.size and float(np.median(compression_n)) < 0:
         compression_n, rebound_n = -compression_n, -rebound_n
-        record = {"value": "compression_negative", "source": "detected", "applied": "forces negated",
-                  "evidence": f"compression forces were negative (median {-float(np.median(compression_n)):.4g} N)"}
+        record = {
+            "value": "compression_negative",
+            "source": "detected",
+            "applied": "forces negated",
+            "evidence": f"compression forces were negative (median {-float(np.median(compression_n)):.4g} N)",
+        }
     else:
-        record = {"value": "compression_positive", "source": "detected",
-                  "evidence": f"compression forces are positive (median {float(np.median(compression_n)):.4g} N)"
-                  if compression_n.size else "no rows"}
+        record = {
+            "value": "compression_positive",
+            "source": "detected",
+            "evidence": f"compression forces are positive (median {float(np.median(compression_n)):.4g} N)"
+            if compression_n.size
+            else "no rows",
+        }
     if rebound_n.size and float(np.median(rebound_n)) > 0:
         return compression_n, -rebound_n, record, "given as magnitudes: made negative"
     return compression_n, rebound_n, record, "given negative"

@@ -61,8 +61,11 @@ class IsoDateTimeParser:
                 return None
             except ValueError:
                 pass
-        return f"expected a date-time like {self.example}, got {cell.strip()!r}" if cell.strip() else \
-            f"expected a date-time like {self.example}, got an empty cell"
+        return (
+            f"expected a date-time like {self.example}, got {cell.strip()!r}"
+            if cell.strip()
+            else f"expected a date-time like {self.example}, got an empty cell"
+        )
 
 
 class DottedDateTimeParser(IsoDateTimeParser):
@@ -76,8 +79,10 @@ class DottedDateTimeParser(IsoDateTimeParser):
         if m is None:
             return cell
         day, month, year, hour, minute, second, fraction = m.groups()
-        return (f"{year}-{int(month):02d}-{int(day):02d}T{int(hour):02d}:{minute}:{second or '00'}"
-                f"{(fraction or '').replace(',', '.')}")
+        return (
+            f"{year}-{int(month):02d}-{int(day):02d}T{int(hour):02d}:{minute}:{second or '00'}"
+            f"{(fraction or '').replace(',', '.')}"
+        )
 
     def convert(self, cells: Sequence[str]) -> np.ndarray:
         return _datetimes([self._to_iso(c) for c in cells])
@@ -127,10 +132,12 @@ def parser_for(first_cell: str, line: int, column: int):
     if kind == "time_of_day":
         return TimeOfDayParser(), "time of day"
     if kind == "date":
-        raise DynoFormatError(f"the time column holds dates without a time of day ({first_cell.strip()!r})",
-                              line=line, column=column)
-    raise DynoFormatError(f"expected a time (a number or a date-time), got {first_cell.strip()!r}",
-                          line=line, column=column)
+        raise DynoFormatError(
+            f"the time column holds dates without a time of day ({first_cell.strip()!r})", line=line, column=column
+        )
+    raise DynoFormatError(
+        f"expected a time (a number or a date-time), got {first_cell.strip()!r}", line=line, column=column
+    )
 
 
 def datetimes_to_seconds(values: np.ndarray, time_of_day: bool) -> np.ndarray:
@@ -153,4 +160,6 @@ def check_increasing(t: np.ndarray, lines: np.ndarray, column: int | None, note:
         k = int(bad[0]) + 1
         raise DynoFormatError(
             f"time does not increase: {t[k]:.9g} s after {t[k - 1]:.9g} s (from line {int(lines[k - 1])}){note}",
-            line=int(lines[k]), column=column)
+            line=int(lines[k]),
+            column=column,
+        )

@@ -27,8 +27,9 @@ def _first_cell(source: Source, layout: Layout, index: int) -> str:
     return cells[index] if index < len(cells) else ""
 
 
-def build(source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict,
-          names: dict[int, str]) -> DynoLog:
+def build(
+    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict, names: dict[int, str]
+) -> DynoLog:
     header_line = layout.header_line
     position = require(selection, "position", header_line, POSITION_NAMES)
     force = require(selection, "force", header_line, FORCE_NAMES)
@@ -50,17 +51,23 @@ def build(source: Source, layout: Layout, selection: Selection, hints: ParseHint
     parsers: dict[int, CellParser] = {c.index: FloatParser() for c in used}
     time_format = None
     if time is not None:
-        parser, time_format = timebase.parser_for(_first_cell(source, layout, time.index),
-                                                  layout.data_start + 1, time.number)
+        parser, time_format = timebase.parser_for(
+            _first_cell(source, layout, time.index), layout.data_start + 1, time.number
+        )
         if time.quantity == "date" and time_format == "number":
-            raise DynoFormatError(f"the column {time.name!r} holds numbers, not date-times: name the time "
-                                  f"column 'Time' (with its unit) instead", line=header_line, column=time.number)
+            raise DynoFormatError(
+                f"the column {time.name!r} holds numbers, not date-times: name the time "
+                f"column 'Time' (with its unit) instead",
+                line=header_line,
+                column=time.number,
+            )
         parsers[time.index] = parser
     block = extract(source, layout.data_start, layout.ncols, parsers, names)
     report(block, detected)
     if block.rows < 2:
-        raise DynoFormatError(f"expected at least two data rows, found {block.rows}",
-                              line=int(block.lines[0]) if block.rows else None)
+        raise DynoFormatError(
+            f"expected at least two data rows, found {block.rows}", line=int(block.lines[0]) if block.rows else None
+        )
 
     units: dict[str, dict[str, str]] = {}
     note = " (column 1 was taken as time: the table has no names row)" if header_line is None else ""
@@ -83,10 +90,12 @@ def build(source: Source, layout: Layout, selection: Selection, hints: ParseHint
         timebase.check_increasing(t_s, block.lines, time.number, note)
     else:
         if hints.sample_rate_hz is None:
-            what = ("a table without a names row and with 2 columns is read as position, force"
-                    if header_line is None else "the file has no time column")
-            raise DynoFormatError(f"{what}: give its sampling rate as ParseHints.sample_rate_hz [Hz]",
-                                  line=header_line)
+            what = (
+                "a table without a names row and with 2 columns is read as position, force"
+                if header_line is None
+                else "the file has no time column"
+            )
+            raise DynoFormatError(f"{what}: give its sampling rate as ParseHints.sample_rate_hz [Hz]", line=header_line)
         t_s = np.arange(block.rows, dtype=np.float64) / hints.sample_rate_hz
         detected["time_format"] = "sample rate"
         detected["sample_rate_hz"] = float(hints.sample_rate_hz)
@@ -100,20 +109,29 @@ def build(source: Source, layout: Layout, selection: Selection, hints: ParseHint
 
     raw_f = block.values[force.index]
     units["force"] = unit_of(force, raw_f, hints)
-    force_n, detected["sign_convention"] = time_series_force(U.to_si(raw_f, "force", units["force"]["unit"]),
-                                                             x_m, hints.sign_convention)
+    force_n, detected["sign_convention"] = time_series_force(
+        U.to_si(raw_f, "force", units["force"]["unit"]), x_m, hints.sign_convention
+    )
     v_m_s = None
     if velocity is not None:
         raw_v = block.values[velocity.index]
         units["velocity"] = unit_of(velocity, raw_v, hints)
         v_m_s, detected["velocity_sign"] = velocity_against_position(
-            U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m)
+            U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m
+        )
     temperature_k = None
     if temperature is not None:
         raw_temp = block.values[temperature.index]
         units["temperature"] = unit_of(temperature, raw_temp, hints)
         temperature_k = U.to_si(raw_temp, "temperature", units["temperature"]["unit"])
     detected["units"] = units
-    return DynoLog(kind="time_series", t_s=t_s, x_m=x_m, v_m_s=v_m_s, force_n=force_n,
-                   temperature_k=temperature_k, metadata=layout.metadata, detected=detected)
-
+    return DynoLog(
+        kind="time_series",
+        t_s=t_s,
+        x_m=x_m,
+        v_m_s=v_m_s,
+        force_n=force_n,
+        temperature_k=temperature_k,
+        metadata=layout.metadata,
+        detected=detected,
+    )

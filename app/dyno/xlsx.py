@@ -106,8 +106,7 @@ class SheetSource:
         title, rows, text_numbers = chosen
         # numbers stored as floats are written with a point by repr; only text cells tell the mark
         decimal_comma = any("," in t for t in text_numbers) and not any("." in t for t in text_numbers)
-        return cls(rows=rows, sheet=title, decimal_comma=decimal_comma,
-                   warnings=[str(w.message) for w in caught])
+        return cls(rows=rows, sheet=title, decimal_comma=decimal_comma, warnings=[str(w.message) for w in caught])
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -126,4 +125,3 @@ class SheetSource:
         if self.decimal_comma:
             rows = [[c.replace(",", ".") for c in row] for row in rows]
         return rows
-

@@ -1,5 +1,5 @@
 """Typed models of what each kind of job stores as its inputs (`Job.request`): the fully resolved
-inputs the submit wrote (`app.submissions` and the other ``*_service`` modules), which a worker
+inputs the submit wrote (`app.services.submissions` and the other ``*_service`` modules), which a worker
 validates on load instead of reading raw dicts or parsing them through an HTTP request schema.
 
 A damper is typed as :class:`DamperParameters` where the job solves it as stored; it stays JSON
@@ -80,7 +80,8 @@ class DesignInputs(StoredInputs):
     settings: AdjusterSettings
     effects: Effects
     grid: dict[str, list[int | float]] | None = Field(
-        description="Adjuster -> values of the searched grid (clicks as integers); None: no search.")
+        description="Adjuster -> values of the searched grid (clicks as integers); None: no search."
+    )
     valving: dict[str, Bounds] = Field(description="Dotted path -> (lower, upper) of each optimised valving value.")
     top: int = Field(ge=1, description="Candidates each grid chunk keeps [-].")
     solver: SolverOptions

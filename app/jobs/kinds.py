@@ -24,13 +24,8 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from app import sheets, vehicle
-from app.config import Settings
+from app.core.config import Settings
 from app.core.read_limits import ReadLimits
-from app.design_service import prepare_design
-from app.dyno_service import prepare_calibration, prepare_correlation
-from app.sheets_service import prepare_setup_sheet
-from app.submissions import prepare_simulation, prepare_sweep
-from app.vehicle_service import prepare_vehicle_simulation
 from app.design import search as design_search
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
@@ -43,13 +38,25 @@ from app.physics.paths import apply_overrides
 from app.physics.results import knee_velocity_m_s
 from app.physics.sweep import SweepSpec, run_sweep
 from app.physics.tables import json_ready
-from app.problems import StoredInputsInvalid, UnknownJobKind
+from app.services.design import prepare_design
+from app.services.dyno import prepare_calibration, prepare_correlation
+from app.services.problems import StoredInputsInvalid, UnknownJobKind
+from app.services.sheets import prepare_setup_sheet
+from app.services.submissions import prepare_simulation, prepare_sweep
+from app.services.vehicle import prepare_vehicle_simulation
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Job
 
-from .inputs import (CalibrationInputs, CorrelationInputs, DesignInputs, SetupSheetInputs, SimulationInputs,
-                     SweepInputs, VehicleInputs)
+from .inputs import (
+    CalibrationInputs,
+    CorrelationInputs,
+    DesignInputs,
+    SetupSheetInputs,
+    SimulationInputs,
+    SweepInputs,
+    VehicleInputs,
+)
 
 Monitor = Callable[[float], None]
 """Called with the fraction of a task done [-], 0 to 1, between chunks of its work."""
@@ -89,8 +96,9 @@ class JobKind:
         except ValidationError as exc:
             first = exc.errors()[0]
             field = ".".join(str(p) for p in first["loc"])
-            raise StoredInputsInvalid(f"the stored inputs of this {self.name} job do not fit its model: "
-                                      f"{field}: {first['msg']}", field=field) from None
+            raise StoredInputsInvalid(
+                f"the stored inputs of this {self.name} job do not fit its model: {field}: {first['msg']}", field=field
+            ) from None
 
 
 def kind_of(name: str) -> JobKind:
@@ -109,9 +117,11 @@ def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
 
 # --- simulation ---------------------------------------------------------------------------------
 
+
 def _simulation(task: TaskRun, inputs: SimulationInputs):
-    result = simulate(inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver,
-                      monitor=task.monitor)
+    result = simulate(
+        inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver, monitor=task.monitor
+    )
     return repo.packed_output(result.arrays, result.summary)
 
 
@@ -121,10 +131,19 @@ def _save_simulation(session, task: TaskRun, inputs, outcome) -> None:
 
 # --- sweep --------------------------------------------------------------------------------------
 
+
 def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict], list[dict]]:
     _, settings, effects = apply_overrides(inputs.damper, inputs.settings, inputs.effects, {})
-    result = run_sweep(inputs.damper, settings, effects, inputs.motion, SweepSpec(vary=inputs.vary, mode=inputs.mode),
-                       inputs.solver, indices=slice(task.start, task.stop), monitor=task.monitor)
+    result = run_sweep(
+        inputs.damper,
+        settings,
+        effects,
+        inputs.motion,
+        SweepSpec(vary=inputs.vary, mode=inputs.mode),
+        inputs.solver,
+        indices=slice(task.start, task.stop),
+        monitor=task.monitor,
+    )
     return result.configurations, [json_ready(summary) for summary in result.summaries]
 
 
@@ -133,6 +152,7 @@ def _save_sweep(session, task: TaskRun, inputs, outcome) -> None:
 
 
 # --- correlation and calibration ----------------------------------------------------------------
+
 
 def _characterised(task: TaskRun, file_id: str):
     """(filename, characterisation) of a stored dyno file, read again with the bounds the upload
@@ -150,8 +170,15 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
     _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
-    correlation = correlate(inputs.damper, inputs.settings, run.motion, run.measured_net_force_n, inputs.effects,
-                            inputs.solver, monitor=_part(task.monitor, 0.1, 1.0))
+    correlation = correlate(
+        inputs.damper,
+        inputs.settings,
+        run.motion,
+        run.measured_net_force_n,
+        inputs.effects,
+        inputs.solver,
+        monitor=_part(task.monitor, 0.1, 1.0),
+    )
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
@@ -169,8 +196,14 @@ def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
         run = pipeline.measured_run(characterisation)
         cases.append(CalibrationCase(run.motion, run.measured_net_force_n, case.settings, filename))
         task.report(0.1 * (i + 1) / len(inputs.cases))
-    result = calibrate(inputs.damper, cases, dict(inputs.parameters), inputs.effects, inputs.solver,
-                       monitor=_part(task.monitor, 0.1, 1.0))
+    result = calibrate(
+        inputs.damper,
+        cases,
+        dict(inputs.parameters),
+        inputs.effects,
+        inputs.solver,
+        monitor=_part(task.monitor, 0.1, 1.0),
+    )
     return {"result": json_ready(result.to_dict()), "fitted_damper": result.fitted_damper}
 
 
@@ -196,35 +229,72 @@ def _save_fitted_damper(session, task: TaskRun, inputs: CalibrationInputs, outco
 
 # --- design -------------------------------------------------------------------------------------
 
+
 def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
     """A chunk of the adjuster grid (its best ``top`` combinations), or the valving fit."""
     data, settings, effects, target = inputs.damper, inputs.settings, inputs.effects, inputs.target
     if task.start < 0:
         bounds = dict(inputs.valving)
-        fit = design_search.optimise_valving(data, settings, effects, target, bounds, inputs.solver,
-                                             monitor=task.monitor)
-        return [_candidate(data, settings, effects, target, -1, "valving", fit.values, fit.rms_error_n, fit.forces_n,
-                           standard_errors=fit.standard_errors, evaluations=fit.evaluations)]
+        fit = design_search.optimise_valving(
+            data, settings, effects, target, bounds, inputs.solver, monitor=task.monitor
+        )
+        return [
+            _candidate(
+                data,
+                settings,
+                effects,
+                target,
+                -1,
+                "valving",
+                fit.values,
+                fit.rms_error_n,
+                fit.forces_n,
+                standard_errors=fit.standard_errors,
+                evaluations=fit.evaluations,
+            )
+        ]
     configurations = design_search.grid_slice(inputs.grid, task.start, task.stop)
-    scored = design_search.score_configurations(data, settings, effects, target, configurations, task.start,
-                                                inputs.solver, monitor=_part(task.monitor, 0.0, 0.9))
+    scored = design_search.score_configurations(
+        data,
+        settings,
+        effects,
+        target,
+        configurations,
+        task.start,
+        inputs.solver,
+        monitor=_part(task.monitor, 0.0, 0.9),
+    )
     best = design_search.best(scored, inputs.top)
     candidates = []
     for i, s in enumerate(best):
-        candidates.append(_candidate(data, settings, effects, target, s.index, "adjusters", s.overrides,
-                                     s.rms_error_n, s.forces_n))
+        candidates.append(
+            _candidate(data, settings, effects, target, s.index, "adjusters", s.overrides, s.rms_error_n, s.forces_n)
+        )
         task.report(0.9 + 0.1 * (i + 1) / len(best))
     return candidates
 
 
 def _candidate(data, settings, effects, target, index, kind, overrides, rms, forces, **extra) -> dict:
     wanted = target.forces_n()
-    return json_ready({
-        "index": index, "kind": kind, "overrides": overrides, "rms_error_n": rms,
-        "points": [{"velocity_m_s": float(v), "target_force_n": float(t), "model_force_n": float(f),
-                    "error_n": float(f - t)} for v, t, f in zip(target.velocities_m_s(), wanted, forces)],
-        "curve": design_search.curve(data, settings, effects, overrides), **extra,
-    })
+    return json_ready(
+        {
+            "index": index,
+            "kind": kind,
+            "overrides": overrides,
+            "rms_error_n": rms,
+            "points": [
+                {
+                    "velocity_m_s": float(v),
+                    "target_force_n": float(t),
+                    "model_force_n": float(f),
+                    "error_n": float(f - t),
+                }
+                for v, t, f in zip(target.velocities_m_s(), wanted, forces, strict=True)
+            ],
+            "curve": design_search.curve(data, settings, effects, overrides),
+            **extra,
+        }
+    )
 
 
 def _save_design(session, task: TaskRun, inputs, outcome) -> None:
@@ -232,6 +302,7 @@ def _save_design(session, task: TaskRun, inputs, outcome) -> None:
 
 
 # --- setup sheet --------------------------------------------------------------------------------
+
 
 def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, list]:
     """Fill the sheet in, on the dampers pinned at submission."""
@@ -254,6 +325,7 @@ def _save_setup_sheet(session, task: TaskRun, inputs, outcome) -> None:
 
 # --- vehicle ------------------------------------------------------------------------------------
 
+
 def _vehicle(task: TaskRun, inputs: VehicleInputs):
     """A quarter-car run; a model damper becomes the look-up table of its peak-velocity diagram."""
     spec = inputs.damper
@@ -261,40 +333,84 @@ def _vehicle(task: TaskRun, inputs: VehicleInputs):
     if spec.kind == "linear":
         damper = vehicle.LinearDamper(coefficient_n_s_m=spec.coefficient_n_s_m)
     elif spec.kind == "points":
-        damper = vehicle.CharacteristicDamper.from_points(spec.velocities_m_s, spec.compression_forces_n,
-                                                          spec.rebound_forces_n)
+        damper = vehicle.CharacteristicDamper.from_points(
+            spec.velocities_m_s, spec.compression_forces_n, spec.rebound_forces_n
+        )
     else:
         physical = spec.parameters_used
-        series = PeakVelocitySeries(amplitudes_m=[spec.amplitude_m] * len(spec.velocities_m_s),
-                                    frequencies_hz=[v / (2 * math.pi * spec.amplitude_m) for v in spec.velocities_m_s],
-                                    steps_per_cycle=400)
-        pvp = peak_velocity_diagram(physical, spec.settings, series, spec.effects,
-                                    monitor=_part(task.monitor, 0.0, 0.2))
+        series = PeakVelocitySeries(
+            amplitudes_m=[spec.amplitude_m] * len(spec.velocities_m_s),
+            frequencies_hz=[v / (2 * math.pi * spec.amplitude_m) for v in spec.velocities_m_s],
+            steps_per_cycle=400,
+        )
+        pvp = peak_velocity_diagram(
+            physical, spec.settings, series, spec.effects, monitor=_part(task.monitor, 0.0, 0.2)
+        )
         row = pack(physical, spec.settings, spec.effects)
         damper = vehicle.CharacteristicDamper.from_peak_velocity_diagram(
-            pvp, knee_velocity_compression_m_s=knee_velocity_m_s(row, "compression"),
-            knee_velocity_rebound_m_s=knee_velocity_m_s(row, "rebound"))
+            pvp,
+            knee_velocity_compression_m_s=knee_velocity_m_s(row, "compression"),
+            knee_velocity_rebound_m_s=knee_velocity_m_s(row, "rebound"),
+        )
         task.report(0.2)
         integration = _part(task.monitor, 0.2, 1.0)
-    result = vehicle.simulate_quarter_car(inputs.car, damper, inputs.excitation, inputs.duration_s, inputs.options,
-                                          monitor=integration)
-    summary = json_ready({"metrics": dataclasses.asdict(result.metrics),
-                          "integration": dataclasses.asdict(result.integration),
-                          "damper": damper.model_dump(mode="json")})
+    result = vehicle.simulate_quarter_car(
+        inputs.car, damper, inputs.excitation, inputs.duration_s, inputs.options, monitor=integration
+    )
+    summary = json_ready(
+        {
+            "metrics": dataclasses.asdict(result.metrics),
+            "integration": dataclasses.asdict(result.integration),
+            "damper": damper.model_dump(mode="json"),
+        }
+    )
     return repo.packed_output(result.series.columns(), summary)
 
 
-KINDS: dict[str, JobKind] = {kind.name: kind for kind in (
-    JobKind("simulation", SimulationInputs, _simulation, _save_simulation, "/v1/simulations/{id}/result",
-            prepare_simulation),
-    JobKind("sweep", SweepInputs, _sweep_chunk, _save_sweep, "/v1/sweeps/{id}/result", prepare_sweep),
-    JobKind("correlation", CorrelationInputs, _correlation, _save_correlation, "/v1/correlations/{id}",
-            prepare_correlation),
-    JobKind("calibration", CalibrationInputs, _calibration, _save_calibration, "/v1/calibrations/{id}",
-            prepare_calibration),
-    JobKind("design", DesignInputs, _design, _save_design, "/v1/designs/{id}", prepare_design),
-    JobKind("setup_sheet", SetupSheetInputs, _setup_sheet, _save_setup_sheet, "/v1/setup-sheets/{id}/result",
-            prepare_setup_sheet),
-    JobKind("vehicle", VehicleInputs, _vehicle, _save_simulation, "/v1/vehicle-simulations/{id}/result",
-            prepare_vehicle_simulation),
-)}
+KINDS: dict[str, JobKind] = {
+    kind.name: kind
+    for kind in (
+        JobKind(
+            "simulation",
+            SimulationInputs,
+            _simulation,
+            _save_simulation,
+            "/v1/simulations/{id}/result",
+            prepare_simulation,
+        ),
+        JobKind("sweep", SweepInputs, _sweep_chunk, _save_sweep, "/v1/sweeps/{id}/result", prepare_sweep),
+        JobKind(
+            "correlation",
+            CorrelationInputs,
+            _correlation,
+            _save_correlation,
+            "/v1/correlations/{id}",
+            prepare_correlation,
+        ),
+        JobKind(
+            "calibration",
+            CalibrationInputs,
+            _calibration,
+            _save_calibration,
+            "/v1/calibrations/{id}",
+            prepare_calibration,
+        ),
+        JobKind("design", DesignInputs, _design, _save_design, "/v1/designs/{id}", prepare_design),
+        JobKind(
+            "setup_sheet",
+            SetupSheetInputs,
+            _setup_sheet,
+            _save_setup_sheet,
+            "/v1/setup-sheets/{id}/result",
+            prepare_setup_sheet,
+        ),
+        JobKind(
+            "vehicle",
+            VehicleInputs,
+            _vehicle,
+            _save_simulation,
+            "/v1/vehicle-simulations/{id}/result",
+            prepare_vehicle_simulation,
+        ),
+    )
+}

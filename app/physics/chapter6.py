@@ -21,6 +21,8 @@ REFERENCE_SETTINGS = AdjusterSettings(
     ls_compression_clicks=12, hs_compression_turns=2.0, ls_rebound_clicks=12, hs_rebound_turns=2.0
 )
 TEST_MOTION = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=1, steps_per_cycle=1000)
+THESIS_EFFECTS = Effects()
+"""The thesis model: every effect beyond it off."""
 BAR_PA = 1e5
 
 
@@ -54,7 +56,7 @@ THESIS_FIGURES: tuple[Figure, ...] = (
 )
 
 
-def _force_at_vmax(data: dict, settings=REFERENCE_SETTINGS, effects=Effects(), motion=TEST_MOTION):
+def _force_at_vmax(data: dict, settings=REFERENCE_SETTINGS, effects=THESIS_EFFECTS, motion=TEST_MOTION):
     result = simulate(parse_damper(data), settings, motion, effects)
     return float(result.force_net_n[0]), result
 
@@ -84,7 +86,7 @@ def model_figures(data: dict, settings: AdjusterSettings = REFERENCE_SETTINGS) -
 
     none = Effects(viscous=False, inertia=False)
     f_none, r_none = _force_at_vmax(data, settings, none)
-    f_both, r_both = _force_at_vmax(data, settings, Effects(viscous=True, inertia=True))
+    _f_both, r_both = _force_at_vmax(data, settings, Effects(viscous=True, inertia=True))
     _, r_inertia = _force_at_vmax(data, settings, Effects(viscous=False, inertia=True))
     gain = r_both.force_net_n - r_none.force_net_n
     at = int(np.argmax(np.abs(gain)))

@@ -70,7 +70,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_configuration_options(solve)
     _add_motion_options(solve)
     solve.add_argument(
-        "--format", choices=("json", "csv"), default="json",
+        "--format",
+        choices=("json", "csv"),
+        default="json",
         help="json: one object of arrays plus 'summary' (default); " + _SOLVE_CSV_HELP,
     )
     _add_output_option(solve)
@@ -82,16 +84,23 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_configuration_options(sweep)
     sweep.add_argument(
-        "--vary", action="append", required=True, metavar="PATH=V1,V2,...",
+        "--vary",
+        action="append",
+        required=True,
+        metavar="PATH=V1,V2,...",
         help="values of one parameter path (also settings.* and effects.*); repeat for more paths",
     )
     sweep.add_argument(
-        "--mode", choices=("grid", "one-at-a-time"), default="grid",
+        "--mode",
+        choices=("grid", "one-at-a-time"),
+        default="grid",
         help="grid: every combination (default); one-at-a-time: each path alone, the others at the base",
     )
     _add_motion_options(sweep)
     sweep.add_argument(
-        "--format", choices=("csv", "json"), default="csv",
+        "--format",
+        choices=("csv", "json"),
+        default="csv",
         help="csv: header and one row per configuration (default); json: a list of row objects",
     )
     _add_output_option(sweep)
@@ -103,7 +112,10 @@ def _add_configuration_options(parser: argparse.ArgumentParser) -> None:
     source.add_argument("--preset", metavar="NAME", help="a preset name (see 'damper presets')")
     source.add_argument("--damper", metavar="FILE.json", help="parameters as printed by 'damper show'")
     parser.add_argument(
-        "--set", action="append", default=[], metavar="PATH=VALUE",
+        "--set",
+        action="append",
+        default=[],
+        metavar="PATH=VALUE",
         help="override one parameter by dotted path (also settings.* and effects.*); repeatable, applied last",
     )
     for name, (flag, kind, metavar, text) in _SETTING_FLAGS.items():
@@ -111,11 +123,15 @@ def _add_configuration_options(parser: argparse.ArgumentParser) -> None:
         parser.add_argument(flag, dest=name, type=kind, metavar=metavar, help=f"{text}; default {default}")
     parser.add_argument("--architecture", choices=("monotube", "twin_tube"), help="override the architecture")
     parser.add_argument(
-        "--viscous", action=argparse.BooleanOptionalAction, default=True,
+        "--viscous",
+        action=argparse.BooleanOptionalAction,
+        default=True,
         help="viscous drop in the external passage (twin tube; default on)",
     )
     parser.add_argument(
-        "--inertia", action=argparse.BooleanOptionalAction, default=True,
+        "--inertia",
+        action=argparse.BooleanOptionalAction,
+        default=True,
         help="fluid inertia in the external passage (twin tube; default on)",
     )
 
@@ -245,7 +261,7 @@ def output_stream(path: str | None) -> Iterator[TextIO]:
         yield sys.stdout
         return
     try:
-        stream = open(path, "w", newline="")
+        stream = open(path, "w", newline="")  # noqa: SIM115 (opened apart so an unwritable path is a named input error)
     except OSError as exc:
         raise DamperInputError("--output", path, f"must be a writable file ({exc.strerror})") from None
     with stream:

@@ -10,10 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import kernel
 from .motion import MotionArrays, PeakVelocitySeries
 from .packing import pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
-from . import kernel
 from .results import SimulationResult
 from .solver import Monitor, check_travel, solve_rows
 

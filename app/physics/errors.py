@@ -81,9 +81,14 @@ class ConvergenceError(PhysicsError, ArithmeticError):
     def shifted(self, offset: int) -> ConvergenceError:
         """The same failure with its configuration counted ``offset`` further (a batch solved in
         chunks names the index in the whole batch, not in its chunk)."""
-        return ConvergenceError(configuration=self.configuration + offset, step=self.step, time_s=self.time_s,
-                                residual_m3_s=self.residual_m3_s, tolerance_m3_s=self.tolerance_m3_s,
-                                iterations=self.iterations)
+        return ConvergenceError(
+            configuration=self.configuration + offset,
+            step=self.step,
+            time_s=self.time_s,
+            residual_m3_s=self.residual_m3_s,
+            tolerance_m3_s=self.tolerance_m3_s,
+            iterations=self.iterations,
+        )
 
 
 def unknown_name_error(field: str, value: str, known: Iterable[str]) -> DamperInputError:

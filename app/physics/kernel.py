@@ -222,7 +222,7 @@ def passage_drop(p, q, q_prev, dt, inertia_on):
 @njit(cache=True)
 def volume_residual(p, b, regime, th, absv, q_prev, dt, inertia_on):
     """Volume balance r [m^3/s] and dr/dth for the regime's unknown."""
-    q, dq, drop, ddrop, s, q_v, q_b, y = circuit_state(p, b, regime, th)
+    q, dq, drop, ddrop, _s, _q_v, _q_b, _y = circuit_state(p, b, regime, th)
     dp, ddp = passage_drop(p, q, q_prev, dt, inertia_on)
     leak_p = p[LEAK_P]
     r = q + leak_p * (drop + dp) + p[LEAK_C] * absv - p[b + A_FLOW] * absv
@@ -440,8 +440,28 @@ def march(p, t, x, v, a, periodic, block_start, start, stop, eps, delta, max_it,
 
 
 @njit(cache=True, nogil=True)
-def solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store,
-               out, summ, fail, state):
+def solve_item(
+    params,
+    t,
+    x,
+    v,
+    a,
+    periodic,
+    item,
+    item_cfg,
+    item_lo,
+    item_hi,
+    w0,
+    w1,
+    eps,
+    delta,
+    max_it,
+    store,
+    out,
+    summ,
+    fail,
+    state,
+):
     """March the steps [w0, w1) of work item ``item``: block [item_lo, item_hi) of configuration row
     ``item_cfg`` of ``params`` over its motion row (or the shared row 0)."""
     i = item_cfg[item]
@@ -453,33 +473,90 @@ def solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w
     m = 0 if t.shape[0] == 1 else i
     row = i if store else 0
     march(
-        params[i], t[m], x[m], v[m], a[m], periodic, lo, start, stop, eps, delta, max_it, store,
-        out[row], summ[item], fail[item], state[item],
+        params[i],
+        t[m],
+        x[m],
+        v[m],
+        a[m],
+        periodic,
+        lo,
+        start,
+        stop,
+        eps,
+        delta,
+        max_it,
+        store,
+        out[row],
+        summ[item],
+        fail[item],
+        state[item],
     )
 
 
 # nogil: a solve in one of the API's threads leaves the event loop and the other threads running.
 @njit(cache=True, parallel=True, nogil=True)
-def solve_batch(params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store,
-                out, summ, fail, state):
+def solve_batch(
+    params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store, out, summ, fail, state
+):
     """March the steps [w0, w1) of every work item (see :func:`solve_item`), items in parallel.
 
     ``summ``, ``fail`` and ``state`` have one row per work item and carry a block from one window
     to the next. Which thread takes an item changes nothing: each item is marched alone, in order.
     """
     for item in prange(item_cfg.shape[0]):
-        solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
-                   store, out, summ, fail, state)
+        solve_item(
+            params,
+            t,
+            x,
+            v,
+            a,
+            periodic,
+            item,
+            item_cfg,
+            item_lo,
+            item_hi,
+            w0,
+            w1,
+            eps,
+            delta,
+            max_it,
+            store,
+            out,
+            summ,
+            fail,
+            state,
+        )
 
 
 @njit(cache=True, nogil=True)
-def solve_batch_serial(params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
-                       store, out, summ, fail, state):
+def solve_batch_serial(
+    params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store, out, summ, fail, state
+):
     """:func:`solve_batch` on the calling thread alone, which any number of threads may run at once
     whatever numba's threading layer (its "workqueue" aborts on concurrent parallel launches)."""
     for item in range(item_cfg.shape[0]):
-        solve_item(params, t, x, v, a, periodic, item, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it,
-                   store, out, summ, fail, state)
+        solve_item(
+            params,
+            t,
+            x,
+            v,
+            a,
+            periodic,
+            item,
+            item_cfg,
+            item_lo,
+            item_hi,
+            w0,
+            w1,
+            eps,
+            delta,
+            max_it,
+            store,
+            out,
+            summ,
+            fail,
+            state,
+        )
 
 
 @njit(cache=True)
@@ -493,11 +570,17 @@ def combine_blocks(summ, first_item, combined):
         for item in range(first + 1, end):
             part = summ[item]
             for column in range(N_SUM):
-                if column == S_PEAK_COMP or column == S_MAX_ITER or column == S_MAX_DP_PASSAGE or \
-                        column == S_MAX_RE or column == S_MAX_LIFT_COMP or column == S_MAX_LIFT_REB or \
-                        column == S_MAX_RESIDUAL_REL:
+                if column in (
+                    S_PEAK_COMP,
+                    S_MAX_ITER,
+                    S_MAX_DP_PASSAGE,
+                    S_MAX_RE,
+                    S_MAX_LIFT_COMP,
+                    S_MAX_LIFT_REB,
+                    S_MAX_RESIDUAL_REL,
+                ):
                     combined[i, column] = max(combined[i, column], part[column])
-                elif column == S_PEAK_REB or column == S_MIN_MARGIN:
+                elif column in (S_PEAK_REB, S_MIN_MARGIN):
                     combined[i, column] = min(combined[i, column], part[column])
                 else:
                     combined[i, column] += part[column]

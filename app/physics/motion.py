@@ -15,7 +15,6 @@ from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 
 from .parameters import _Strict
 
-
 MAX_MOTION_VELOCITY_M_S = 100.0
 """Fastest damper motion a solve takes [m/s]: dyno tests reach ~5 m/s, a race car's kerb strike ~10."""
 MAX_MOTION_ACCELERATION_M_S2 = 1e6
@@ -98,7 +97,7 @@ class PeakVelocitySeries(_Strict):
     def tests(self) -> list[SineMotion]:
         return [
             SineMotion(amplitude_m=a, frequency_hz=f, cycles=self.cycles, steps_per_cycle=self.steps_per_cycle)
-            for a, f in zip(self.amplitudes_m, self.frequencies_hz)
+            for a, f in zip(self.amplitudes_m, self.frequencies_hz, strict=True)
         ]
 
 

@@ -137,7 +137,9 @@ def _pack_circuit(
 ) -> None:
     root = math.sqrt(2.0 / rho)
     bleed_area = circuit.low_speed_adjuster.area_m2(clicks)
-    c_v = circuit.valve_discharge_coefficient * circuit.flow_correction_alpha * math.pi * circuit.valve_diameter_m * root
+    c_v = (
+        circuit.valve_discharge_coefficient * circuit.flow_correction_alpha * math.pi * circuit.valve_diameter_m * root
+    )
     row[base + TOPOLOGY] = SERIES if circuit.topology == "series" else PARALLEL
     row[base + C_O] = circuit.orifice_discharge_coefficient * circuit.orifice_area_m2 * root
     row[base + C_B] = circuit.bleed_discharge_coefficient * bleed_area * root
@@ -160,4 +162,6 @@ def bleed_area_m2(damper: DamperParameters, settings: AdjusterSettings, directio
 def preload_n(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> float:
     """Valve preload of one direction at the given settings [N]."""
     circuit: ValveCircuit = getattr(damper.valves, direction)
-    return circuit.high_speed_adjuster.preload_n(getattr(settings, f"hs_{direction}_turns"), circuit.spring_stiffness_n_m)
+    return circuit.high_speed_adjuster.preload_n(
+        getattr(settings, f"hs_{direction}_turns"), circuit.spring_stiffness_n_m
+    )

@@ -66,14 +66,28 @@ class GasChamber(_Strict):
     floating_piston_mass_kg: NonNegativeFloat = Field(0.0, description="Floating piston mass [kg] (eq 4.34).")
 
     # The JSON schema states what _one_size checks, so that a schema-valid chamber is a valid one.
-    model_config = ConfigDict(json_schema_extra={"oneOf": [
-        {"title": "By volume", "required": ["volume_m3"],
-         "properties": {"volume_m3": {"type": "number", "description": "Gas volume [m^3]."},
-                        "length_m": {"type": "null"}}},
-        {"title": "By length", "required": ["length_m"],
-         "properties": {"length_m": {"type": "number", "description": "Gas column length [m]."},
-                        "volume_m3": {"type": "null"}}},
-    ]})
+    model_config = ConfigDict(
+        json_schema_extra={
+            "oneOf": [
+                {
+                    "title": "By volume",
+                    "required": ["volume_m3"],
+                    "properties": {
+                        "volume_m3": {"type": "number", "description": "Gas volume [m^3]."},
+                        "length_m": {"type": "null"},
+                    },
+                },
+                {
+                    "title": "By length",
+                    "required": ["length_m"],
+                    "properties": {
+                        "length_m": {"type": "number", "description": "Gas column length [m]."},
+                        "volume_m3": {"type": "null"},
+                    },
+                },
+            ]
+        }
+    )
 
     @model_validator(mode="after")
     def _one_size(self) -> GasChamber:
@@ -187,7 +201,7 @@ class TablePreloadAdjuster(_Strict):
     def _matched(self) -> TablePreloadAdjuster:
         if len(self.turns) != len(self.preloads_n):
             raise ValueError("turns and preloads_n must have the same length")
-        if any(b <= a for a, b in zip(self.turns, self.turns[1:])):
+        if any(b <= a for a, b in zip(self.turns, self.turns[1:], strict=True)):
             raise ValueError("turns must be strictly increasing")
         return self
 
@@ -264,8 +278,9 @@ class DamperParameters(_Strict):
         try:
             return self._check_physical()
         except OverflowError as exc:  # e.g. a diameter of 1e300 m: its area is beyond a float
-            raise _Constraint("damper", None, "values so large that its areas and volumes overflow a float "
-                              f"({exc})") from exc
+            raise _Constraint(
+                "damper", None, f"values so large that its areas and volumes overflow a float ({exc})"
+            ) from exc
 
     def _check_physical(self) -> DamperParameters:
         if self.rod_diameter_m >= self.piston_diameter_m:
@@ -342,13 +357,15 @@ class SolverOptions(_Strict):
     residual_tolerance: Annotated[float, Field(gt=0.0, lt=1e-2)] = Field(
         1e-11, description="delta of eq 4.51, relative to the displaced flow [-]."
     )
-    max_iterations: Annotated[int, Field(ge=5, le=500)] = Field(100, description="Newton iterations a step may take [-].")
+    max_iterations: Annotated[int, Field(ge=5, le=500)] = Field(
+        100, description="Newton iterations a step may take [-]."
+    )
 
 
 def _interp(x: float, xs: list[float], ys: list[float]) -> float:
     if x <= xs[0]:
         return ys[0]
-    for (x0, y0), (x1, y1) in zip(zip(xs, ys), zip(xs[1:], ys[1:])):
+    for (x0, y0), (x1, y1) in zip(zip(xs, ys, strict=True), zip(xs[1:], ys[1:], strict=True), strict=True):
         if x <= x1:
             return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     return ys[-1]
@@ -375,7 +392,7 @@ def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
     ctx_error = (error.get("ctx") or {}).get("error")
     if isinstance(ctx_error, _Constraint):
         return DamperInputError(prefix + ctx_error.field, ctx_error.value, ctx_error.constraint)
-    loc = [str(part) for part in error["loc"] if not str(part) in ("needle", "table", "thread")]
+    loc = [str(part) for part in error["loc"] if str(part) not in ("needle", "table", "thread")]
     field = prefix + ".".join(loc) if loc else prefix.rstrip(".") or "damper"
     message = error["msg"].removeprefix("Value error, ")
     return DamperInputError(field, error.get("input"), message)

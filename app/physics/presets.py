@@ -158,18 +158,18 @@ def preset_data(name: str) -> dict:
     return json.loads(_preset_json(name))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _preset_json(name: str) -> str:
     return json.dumps(_PRESETS[name])
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def preset_dump(name: str) -> dict:
     """`load_preset(name).model_dump(mode="json")`, computed once: shared, so never to be changed."""
     return load_preset(name).model_dump(mode="json")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def load_preset(name: str) -> DamperParameters:
     """The validated preset (cached: the model is frozen, so sharing it is safe)."""
     return parse_damper(preset_data(name))

@@ -10,7 +10,17 @@ import numpy as np
 from . import kernel
 from .motion import MotionArrays
 from .packing import (
-    A_FLOW, A_V, C_B, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, LEAK_C, LEAK_P, PASS_K_TURB, PASS_R_LAM, STATIC_FORCE_REF,
+    A_FLOW,
+    A_V,
+    C_B,
+    CIRCUIT_BASE,
+    CIRCUIT_SIZE,
+    F_PRELOAD,
+    LEAK_C,
+    LEAK_P,
+    PASS_K_TURB,
+    PASS_R_LAM,
+    STATIC_FORCE_REF,
 )
 from .parameters import AdjusterSettings, DamperParameters, Effects
 

@@ -129,8 +129,25 @@ def solve_rows(
         nonlocal elapsed
         start = time.perf_counter()
         solve(
-            rows, t, x, v, a, motion.periodic, item_cfg, item_lo, item_hi, w0, w1, options.step_tolerance,
-            options.residual_tolerance, options.max_iterations, store_steps, out, summ, fail, state,
+            rows,
+            t,
+            x,
+            v,
+            a,
+            motion.periodic,
+            item_cfg,
+            item_lo,
+            item_hi,
+            w0,
+            w1,
+            options.step_tolerance,
+            options.residual_tolerance,
+            options.max_iterations,
+            store_steps,
+            out,
+            summ,
+            fail,
+            state,
         )
         elapsed += time.perf_counter() - start
 

@@ -19,12 +19,11 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from . import kernel
 from .errors import ConvergenceError, DamperInputError
-from .motion import SineMotion
+from .motion import MotionArrays, SineMotion
 from .packing import ROW_SIZE, pack_base, pack_settings
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from .paths import apply_damper_overrides, apply_setting_overrides, check_path, known_paths, split_overrides
 from .results import summary_from_row
-from .motion import MotionArrays
 from .solver import Monitor, check_travel, solve_rows
 from .tables import write_rows_csv
 
@@ -69,7 +68,7 @@ def expand(spec: SweepSpec, indices: slice | None = None) -> list[dict[str, obje
         combinations = itertools.product(*spec.vary.values())
         if indices is not None:
             combinations = itertools.islice(combinations, *indices.indices(configuration_count(spec)))
-        return [dict(zip(paths, combination)) for combination in combinations]
+        return [dict(zip(paths, combination, strict=True)) for combination in combinations]
     every = [{path: value} for path, values in spec.vary.items() for value in values]
     return every if indices is None else every[indices]
 
@@ -92,7 +91,7 @@ class SweepResult:
         """Per configuration: the varied paths (None where left at the base value), then the summary."""
         return [
             {**{path: overrides.get(path) for path in self.paths}, **summary}
-            for overrides, summary in zip(self.configurations, self.summaries)
+            for overrides, summary in zip(self.configurations, self.summaries, strict=True)
         ]
 
     def to_csv(self, file: TextIO | str | os.PathLike) -> None:
@@ -164,8 +163,9 @@ def run_sweep(
     pack_cost = PACKING_COST_STEP_SOLVES * n_cfg
     total_cost = max(pack_cost + n_cfg * n_steps, 1)
     pack_monitor = None if monitor is None else (lambda fraction: monitor(fraction * pack_cost / total_cost))
-    rows = pack_configurations(damper_data, settings, effects, configurations, arrays, first_index=first,
-                               monitor=pack_monitor)
+    rows = pack_configurations(
+        damper_data, settings, effects, configurations, arrays, first_index=first, monitor=pack_monitor
+    )
     chunk = max(1, SWEEP_CHUNK_STEP_SOLVES // max(n_steps, 1))
     summary = np.empty((n_cfg, kernel.N_SUM))
     solve_time_s = 0.0
@@ -179,9 +179,7 @@ def run_sweep(
         solve_time_s += solution.solve_time_s
         if monitor is not None:
             monitor((pack_cost + b * n_steps) / total_cost)
-    summaries = [
-        summary_from_row(summary[index], rows[index], arrays, solve_time_s) for index in range(n_cfg)
-    ]
+    summaries = [summary_from_row(summary[index], rows[index], arrays, solve_time_s) for index in range(n_cfg)]
     return SweepResult(list(spec.vary), configurations, summaries, solve_time_s)
 
 
@@ -204,8 +202,9 @@ def pack_configurations(
     dampers: dict[str, DamperParameters] = {}
     bases: dict[tuple[str, str], np.ndarray] = {}
     for index, overrides in enumerate(configurations):
-        rows[index] = _pack_configuration(first_index + index, damper_data, settings, effects, motion, overrides,
-                                          dampers, bases)
+        rows[index] = _pack_configuration(
+            first_index + index, damper_data, settings, effects, motion, overrides, dampers, bases
+        )
         if monitor is not None and (index + 1) % PACK_MONITOR_CONFIGURATIONS == 0:
             monitor((index + 1) / len(configurations))
     if monitor is not None:

@@ -52,7 +52,7 @@ def write_arrays_csv(arrays: Mapping[str, np.ndarray], summary: Mapping[str, obj
     writer = csv.writer(stream, lineterminator="\n")
     writer.writerow(names)
     columns = [np.asarray(arrays[name]).tolist() for name in names]
-    for row in zip(*columns):
+    for row in zip(*columns, strict=True):
         writer.writerow([csv_cell(value) for value in row])
 
 

@@ -22,8 +22,22 @@ from scipy.optimize import fsolve
 
 from . import kernel
 from .packing import (
-    A_FLOW, A_V, BETA, C_B, C_O, C_V, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, GAS_INERTIA, K_SPRING, LEAK_C,
-    LEAK_P, TOPOLOGY, TWIN, Y_MAX,
+    A_FLOW,
+    A_V,
+    BETA,
+    C_B,
+    C_O,
+    C_V,
+    CIRCUIT_BASE,
+    CIRCUIT_SIZE,
+    F_PRELOAD,
+    GAS_INERTIA,
+    K_SPRING,
+    LEAK_C,
+    LEAK_P,
+    TOPOLOGY,
+    TWIN,
+    Y_MAX,
 )
 
 Q_V, Q_B, Q_LP, Y, P_X, P_V, P_T = range(7)

@@ -7,7 +7,6 @@ from typing import Any, Generic, TypeVar
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
-
 T = TypeVar("T")
 
 
@@ -28,10 +27,18 @@ class Strict(BaseModel):
         found = first_non_finite(data)
         if found is not None:
             path, value = found
-            raise ValidationError.from_exception_data(cls.__name__, [InitErrorDetails(
-                type=PydanticCustomError("finite_number", "Input should be a finite number, not {value}",
-                                         {"value": repr(value)}),
-                loc=path, input=repr(value))])
+            raise ValidationError.from_exception_data(
+                cls.__name__,
+                [
+                    InitErrorDetails(
+                        type=PydanticCustomError(
+                            "finite_number", "Input should be a finite number, not {value}", {"value": repr(value)}
+                        ),
+                        loc=path,
+                        input=repr(value),
+                    )
+                ],
+            )
         return data
 
 
@@ -50,9 +57,9 @@ def first_non_finite(data: Any) -> tuple[tuple[str | int, ...], float] | None:
         for key, item in items:
             if isinstance(item, float):
                 if not math.isfinite(item):
-                    return path + (key,), item
+                    return (*path, key), item
             elif isinstance(item, (dict, list, tuple)):
-                nested.append((path + (key,), item))
+                nested.append(((*path, key), item))
         # Containers after the numbers beside them; document order among themselves.
         stack.extend(reversed(nested))
     return None

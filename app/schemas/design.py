@@ -19,13 +19,15 @@ class AdjusterSearch(Strict):
 class DesignCreate(Strict):
     damper: DamperRef
     target: Target
-    settings: AdjusterSettings = Field(default_factory=AdjusterSettings,
-                                       description="Settings for the valving search (and the base of the grid).")
+    settings: AdjusterSettings = Field(
+        default_factory=AdjusterSettings, description="Settings for the valving search (and the base of the grid)."
+    )
     effects: Effects = Field(default_factory=Effects)
     adjusters: AdjusterSearch | None = Field(
         default_factory=AdjusterSearch, description="Search the adjuster grid (null: do not)."
     )
-    valving: dict[str, Bounds] = Field(default_factory=dict, max_length=12,
-                                       description="Valving parameters to optimise: dotted path -> bounds.")
+    valving: dict[str, Bounds] = Field(
+        default_factory=dict, max_length=12, description="Valving parameters to optimise: dotted path -> bounds."
+    )
     top: int = Field(10, ge=1, le=100, description="Candidates kept [-].")
     solver: SolverOptions = Field(default_factory=SolverOptions)

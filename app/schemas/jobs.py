@@ -63,17 +63,28 @@ def _without_choice_in_paths(value: Any, handler: Any) -> Any:
     try:
         return handler(value)
     except ValidationError as exc:
-        raise ValidationError.from_exception_data("DamperRef", [InitErrorDetails(
-            type=PydanticCustomError(e["type"], e["msg"]),
-            loc=e["loc"][1:] if e["loc"] and e["loc"][0] in _DAMPER_CHOICES else e["loc"],
-            input=e["input"]) for e in exc.errors()]) from None
+        raise ValidationError.from_exception_data(
+            "DamperRef",
+            [
+                InitErrorDetails(
+                    type=PydanticCustomError(e["type"], e["msg"]),
+                    loc=e["loc"][1:] if e["loc"] and e["loc"][0] in _DAMPER_CHOICES else e["loc"],
+                    input=e["input"],
+                )
+                for e in exc.errors()
+            ],
+        ) from None
 
 
 DamperRef = Annotated[
-    Annotated[PresetRef, Tag("preset")] | Annotated[SavedDamperRef, Tag("id")]
+    Annotated[PresetRef, Tag("preset")]
+    | Annotated[SavedDamperRef, Tag("id")]
     | Annotated[InlineDamperRef, Tag("parameters")],
-    Discriminator(_damper_choice, custom_error_type="damper_choice",
-                  custom_error_message="give exactly one of preset, id (with an optional version) or parameters"),
+    Discriminator(
+        _damper_choice,
+        custom_error_type="damper_choice",
+        custom_error_message="give exactly one of preset, id (with an optional version) or parameters",
+    ),
     WrapValidator(_without_choice_in_paths),
 ]
 """Which damper: exactly one of a preset name, a saved damper (id, optional version) or inline
@@ -113,16 +124,24 @@ class JobOut(BaseModel):
     id: str
     kind: Literal["simulation", "sweep", "correlation", "calibration", "design", "setup_sheet", "vehicle"]
     status: JobStatus
-    progress: float = Field(description="Fraction done [-], 0 to 1: finished tasks and what the running ones "
-                                        "reported at their last heartbeat.")
+    progress: float = Field(
+        description="Fraction done [-], 0 to 1: finished tasks and what the running ones "
+        "reported at their last heartbeat."
+    )
     created_at: datetime
     started_at: datetime | None
     finished_at: datetime | None
-    elapsed_s: float | None = Field(None, description="Time since the job started running, or that it ran for "
-                                                      "when it has ended [s]; null before it started.")
-    eta_s: float | None = Field(None, description="Estimated time left [s], from the elapsed time and the progress "
-                                                  "so far; 0 once succeeded; null when unknown (not running, or no "
-                                                  "progress reported yet).")
+    elapsed_s: float | None = Field(
+        None,
+        description="Time since the job started running, or that it ran for "
+        "when it has ended [s]; null before it started.",
+    )
+    eta_s: float | None = Field(
+        None,
+        description="Estimated time left [s], from the elapsed time and the progress "
+        "so far; 0 once succeeded; null when unknown (not running, or no "
+        "progress reported yet).",
+    )
     error: dict[str, Any] | None = Field(None, description="Problem details (RFC 9457) of a failed job.")
     damper: DamperUsed
     model_version: str

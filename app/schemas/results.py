@@ -56,7 +56,8 @@ class SweepResultOut(BaseModel):
     paths: list[str] = Field(description="The dotted paths the sweep varied, in the order of `vary`.")
     mode: Literal["grid", "one-at-a-time"]
     rows: list[dict[str, Any]] = Field(
-        description=f"Per configuration: `index` [-], the value of each varied path, then its summary {_BY_SUFFIX}.")
+        description=f"Per configuration: `index` [-], the value of each varied path, then its summary {_BY_SUFFIX}."
+    )
 
 
 class SweepRunResultOut(BaseModel):
@@ -104,11 +105,13 @@ class CorrelationResultOut(BaseModel):
     provenance: CorrelationProvenance
     overall: ErrorMetrics | None
     by_band: dict[str, ErrorMetrics | None] = Field(
-        description="Per direction (compression, rebound) and band (`.below_knee`, `.knee`, `.above_knee`).")
+        description="Per direction (compression, rebound) and band (`.below_knee`, `.knee`, `.above_knee`)."
+    )
     knee_velocity_compression_m_s: float | None = Field(description="Valve crack speed, compression [m/s].")
     knee_velocity_rebound_m_s: float | None = Field(description="Valve crack speed, rebound [m/s].")
     series: dict[str, list[float | None]] = Field(
-        description=f"t_s, x_m, v_m_s, measured_force_n, model_force_n, error_n, decimated alike {_BY_SUFFIX}.")
+        description=f"t_s, x_m, v_m_s, measured_force_n, model_force_n, error_n, decimated alike {_BY_SUFFIX}."
+    )
     model_summary: SUMMARY = _summary_field("Summary of the model's run on the measured motion")
 
 
@@ -178,7 +181,8 @@ class SetupSheetResultOut(BaseModel):
     job_id: str
     dampers: dict[str, dict[str, Any]] = Field(description="Damper name -> the damper (id, version or preset) used.")
     setups: list[dict[str, Any]] = Field(
-        description=f"Per setup: its `row` [-] in the sheet, `setup` name and the cells filled in {_BY_SUFFIX}.")
+        description=f"Per setup: its `row` [-] in the sheet, `setup` name and the cells filled in {_BY_SUFFIX}."
+    )
 
 
 class VehicleResultOut(BaseModel):
@@ -204,13 +208,21 @@ CSV = {"schema": {"type": "string", "description": "Comma-separated, a header ro
 
 def csv_too() -> dict:
     """The 200 response of a result that is JSON (its response_model) by default and CSV on request."""
-    return {200: {"description": "JSON by default; CSV with `Accept: text/csv` or `?format=csv`",
-                  "content": {"text/csv": CSV}}}
+    return {
+        200: {
+            "description": "JSON by default; CSV with `Accept: text/csv` or `?format=csv`",
+            "content": {"text/csv": CSV},
+        }
+    }
 
 
 def figure() -> dict:
-    return {200: {"description": "The figure", "content": {"image/png": {"schema": BINARY},
-                                                           "image/svg+xml": {"schema": BINARY}}}}
+    return {
+        200: {
+            "description": "The figure",
+            "content": {"image/png": {"schema": BINARY}, "image/svg+xml": {"schema": BINARY}},
+        }
+    }
 
 
 def binary(media_type: str, description: str) -> dict:
@@ -219,11 +231,27 @@ def binary(media_type: str, description: str) -> dict:
 
 def created_response(what: str) -> dict:
     """The 201 of a create: the new resource, and where it lives."""
-    return {201: {"description": f"The new {what}", "headers": {"Location": {
-        "description": f"Path of the new {what}.", "required": True, "schema": {"type": "string"}}}}}
+    return {
+        201: {
+            "description": f"The new {what}",
+            "headers": {
+                "Location": {"description": f"Path of the new {what}.", "required": True, "schema": {"type": "string"}}
+            },
+        }
+    }
 
 
 def queued_response() -> dict:
     """The 202 of a submit: the job as queued, and where to follow it."""
-    return {202: {"description": "The job, queued", "headers": {"Location": {
-        "description": "Path of the job: /v1/jobs/{id}.", "required": True, "schema": {"type": "string"}}}}}
+    return {
+        202: {
+            "description": "The job, queued",
+            "headers": {
+                "Location": {
+                    "description": "Path of the job: /v1/jobs/{id}.",
+                    "required": True,
+                    "schema": {"type": "string"},
+                }
+            },
+        }
+    }

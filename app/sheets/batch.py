@@ -85,12 +85,21 @@ def peak_velocity_batch(
             cycles=motions[0].cycles,
         )
         try:
-            solution = solve_rows(rows[index // m], motion, store_steps=True, options=options,
-                                  monitor=_block_monitor(monitor, start, index.size, pairs))
+            solution = solve_rows(
+                rows[index // m],
+                motion,
+                store_steps=True,
+                options=options,
+                monitor=_block_monitor(monitor, start, index.size, pairs),
+            )
         except ConvergenceError as exc:
             raise ConvergenceError(
-                configuration=int(index[exc.configuration]), step=exc.step, time_s=exc.time_s,
-                residual_m3_s=exc.residual_m3_s, tolerance_m3_s=exc.tolerance_m3_s, iterations=exc.iterations,
+                configuration=int(index[exc.configuration]),
+                step=exc.step,
+                time_s=exc.time_s,
+                residual_m3_s=exc.residual_m3_s,
+                tolerance_m3_s=exc.tolerance_m3_s,
+                iterations=exc.iterations,
             ) from exc
         forces = solution.steps[:, :, kernel.O_FORCE_NET]
         compression[index], rebound[index] = forces[:, peak_c], forces[:, peak_r]

@@ -42,7 +42,7 @@ def add_charts_sheet(book: Workbook, result: SheetResult) -> None:
     chart.y_axis.delete = False
     chart.height, chart.width = 12, 22
     x_values = Reference(sheet, min_col=1, min_row=2, max_row=last)
-    for index, setup in enumerate(result.setups, start=2):
+    for index in range(2, 2 + len(result.setups)):
         values = Reference(sheet, min_col=index, min_row=1, max_row=last)
         series = Series(values, x_values, title_from_data=True)
         series.marker.symbol = "circle"

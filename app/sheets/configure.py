@@ -81,8 +81,9 @@ class DamperLookup:
     def _unknown(self, name: str) -> str:
         presets = ", ".join(preset_names())
         wanted = name.lower()
-        close = [p for p in self._presets if wanted in p] or difflib.get_close_matches(wanted, list(self._presets), n=1,
-                                                                                        cutoff=0.5)
+        close = [p for p in self._presets if wanted in p] or difflib.get_close_matches(
+            wanted, list(self._presets), n=1, cutoff=0.5
+        )
         hint = f"; did you mean {self._presets[close[0]]!r}?" if close else ""
         if self._resolve is None:
             return f"unknown preset {name!r} (presets: {presets}; saved damper ids need the service's look-up){hint}"

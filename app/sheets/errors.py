@@ -1,7 +1,7 @@
 """Errors of the setup sheets: every one names the spreadsheet cell it is about.
 
-    SheetError (ValueError)     a sheet that cannot be read or a row that cannot be configured
-    └── SheetSolveError         a row whose solve did not converge (wraps the physics ConvergenceError)
+SheetError (ValueError)     a sheet that cannot be read or a row that cannot be configured
+└── SheetSolveError         a row whose solve did not converge (wraps the physics ConvergenceError)
 """
 
 from __future__ import annotations

@@ -72,7 +72,10 @@ def result_headers(options: SheetOptions) -> tuple[str, ...]:
 
 
 def evaluate(
-    sheet: SetupSheet, resolve: Resolver | None = None, *, solver_options: SolverOptions | None = None,
+    sheet: SetupSheet,
+    resolve: Resolver | None = None,
+    *,
+    solver_options: SolverOptions | None = None,
     monitor: Monitor | None = None,
 ) -> SheetResult:
     """Solve every setup of ``sheet`` at every report velocity as one batch.
@@ -102,7 +105,9 @@ def evaluate(
             f"{exc.step} (t = {exc.time_s:.6g} s): volume-balance residual {exc.residual_m3_s:.3e} m^3/s > "
             f"tolerance {exc.tolerance_m3_s:.3e} m^3/s after {exc.iterations} iterations",
             velocity_m_s=float(options.velocities_m_s[test]),
-            row=where.row, column=where.column, header=where.header,
+            row=where.row,
+            column=where.column,
+            header=where.header,
         ) from exc
 
     to_force = 1.0 / FORCE_UNITS[options.force_unit]
@@ -129,7 +134,16 @@ def evaluate(
             "; ".join(warnings),
         ]
         results.append(
-            SetupResult(row.row, row.setup, compression, rebound, knee_c, knee_r, energy, warnings,
-                        dict(zip(headers, values)))
+            SetupResult(
+                row.row,
+                row.setup,
+                compression,
+                rebound,
+                knee_c,
+                knee_r,
+                energy,
+                warnings,
+                dict(zip(headers, values, strict=True)),
+            )
         )
     return SheetResult(options, headers, tuple(results), batch.solve_time_s)

@@ -35,62 +35,114 @@ def instruction_rows() -> list[tuple[str, str | None]]:
     setting = {name: field.description for name, field in AdjusterSettings.model_fields.items()}
     rows: list[tuple[str, str | None]] = [
         ("Setup sheet", None),
-        ("What it does", _text(
-            "One row per setup (for instance one per corner) on the 'Setups' sheet names a damper, its four",
-            "adjuster settings and optional parameter overrides. The result is this workbook with result columns",
-            "filled in and a 'Charts' sheet: the damper force at the velocities of the 'Options' sheet, from a",
-            "peak-velocity diagram (thesis section 2.3) of that damper at those settings.")),
-        ("Layout", _text(
-            "The first row of 'Setups' that is neither blank nor a comment is the header; every later row is a",
-            f"setup. Blank rows and rows whose first cell starts with '{COMMENT}' are skipped. Column order is",
-            "free; headers are matched case-insensitively.")),
+        (
+            "What it does",
+            _text(
+                "One row per setup (for instance one per corner) on the 'Setups' sheet names a damper, its four",
+                "adjuster settings and optional parameter overrides. The result is this workbook with result columns",
+                "filled in and a 'Charts' sheet: the damper force at the velocities of the 'Options' sheet, from a",
+                "peak-velocity diagram (thesis section 2.3) of that damper at those settings.",
+            ),
+        ),
+        (
+            "Layout",
+            _text(
+                "The first row of 'Setups' that is neither blank nor a comment is the header; every later row is a",
+                f"setup. Blank rows and rows whose first cell starts with '{COMMENT}' are skipped. Column order is",
+                "free; headers are matched case-insensitively.",
+            ),
+        ),
         ("Columns", None),
         (SETUP, "Required. Name of the setup (FL, FR, RL, RR ...); unique within the sheet."),
         (DAMPER, f"Required. A preset name ({', '.join(preset_names())}) or the id of a damper saved in the service."),
-        (ls_c, _text(f"Required. {setting[ls_c]} A whole number; 0 = fully closed (full stiff).",
-                     f"The {EXAMPLE_PRESET} preset has 0 to {clicks} clicks.")),
-        (hs_c, _text(f"Required. {setting[hs_c]} 0 = softest preload. The {EXAMPLE_PRESET} preset has",
-                     f"0 to {turns:g} turns; fractions of a turn are allowed.")),
+        (
+            ls_c,
+            _text(
+                f"Required. {setting[ls_c]} A whole number; 0 = fully closed (full stiff).",
+                f"The {EXAMPLE_PRESET} preset has 0 to {clicks} clicks.",
+            ),
+        ),
+        (
+            hs_c,
+            _text(
+                f"Required. {setting[hs_c]} 0 = softest preload. The {EXAMPLE_PRESET} preset has",
+                f"0 to {turns:g} turns; fractions of a turn are allowed.",
+            ),
+        ),
         (ls_r, f"Required. {setting[ls_r]} As for compression."),
         (hs_r, f"Required. {setting[hs_r]} As for compression."),
         (NOTES, "Optional free text, kept as it is."),
-        ("<dotted parameter path>", _text(
-            "Optional override columns, any number: the header is the dotted path of one damper parameter (for",
-            "instance valves.compression.spring_stiffness_n_m), the cell its value for that row. An empty cell",
-            "keeps the damper's own value. Values are SI, with the unit in the path name (_m metres, _m2 square",
-            "metres, _n newtons, _n_m N/m, _pa_gauge Pa gauge, _kg kilograms ...). effects.viscous and",
-            "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube. The paths of the preset are",
-            "listed at the end of this sheet; a path a row's damper lacks is rejected for that row.")),
+        (
+            "<dotted parameter path>",
+            _text(
+                "Optional override columns, any number: the header is the dotted path of one damper parameter (for",
+                "instance valves.compression.spring_stiffness_n_m), the cell its value for that row. An empty cell",
+                "keeps the damper's own value. Values are SI, with the unit in the path name (_m metres, _m2 square",
+                "metres, _n newtons, _n_m N/m, _pa_gauge Pa gauge, _kg kilograms ...). effects.viscous and",
+                "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube. The paths of the preset are",
+                "listed at the end of this sheet; a path a row's damper lacks is rejected for that row.",
+            ),
+        ),
         ("Units", None),
         ("Parameters", "SI in the override columns (unit in each path name); clicks and turns are counts."),
-        ("Velocities", _text("The 'velocities' option and the knee velocities are in the sheet's velocity_unit",
-                             f"({', '.join(VELOCITY_UNITS)}; 1 in/s = 0.0254 m/s).")),
-        ("Forces", _text(
-            f"Result forces are in the sheet's force_unit ({', '.join(FORCE_UNITS)}; 1 lbf = 4.4482216152605 N,",
-            "1 kgf = 9.80665 N): the force without the static gas force, compression positive, rebound negative",
-            "(thesis sign convention).")),
+        (
+            "Velocities",
+            _text(
+                "The 'velocities' option and the knee velocities are in the sheet's velocity_unit",
+                f"({', '.join(VELOCITY_UNITS)}; 1 in/s = 0.0254 m/s).",
+            ),
+        ),
+        (
+            "Forces",
+            _text(
+                f"Result forces are in the sheet's force_unit ({', '.join(FORCE_UNITS)}; 1 lbf = 4.4482216152605 N,",
+                "1 kgf = 9.80665 N): the force without the static gas force, compression positive, rebound negative",
+                "(thesis sign convention).",
+            ),
+        ),
         ("Energy", "Energy per cycle in J, always."),
         ("Options (sheet 'Options': name in column A, value in column B)", None),
         *((name, description) for name, (_, description) in OPTION_DOCS.items()),
         ("In a CSV file", f"Lines '{COMMENT} name=value' above the header, e.g. '{COMMENT} velocity_unit=mm/s'."),
         ("Results (written after your columns)", None),
-        ("F_comp@<v> <unit> [<force unit>]", _text(
-            "Force at peak compression velocity v of a sine test of amplitude amplitude_mm and frequency",
-            "v / (2 pi A); one column per velocity.")),
+        (
+            "F_comp@<v> <unit> [<force unit>]",
+            _text(
+                "Force at peak compression velocity v of a sine test of amplitude amplitude_mm and frequency",
+                "v / (2 pi A); one column per velocity.",
+            ),
+        ),
         ("F_reb@<v> <unit> [<force unit>]", "Force at peak rebound velocity v (negative)."),
-        ("knee_v_comp / knee_v_reb [<unit>]", _text(
-            "Piston speed at which the compression / rebound valve cracks open (quasi-static), in the velocity",
-            "unit.")),
-        ("energy@<v> <unit> [J]", _text(
-            "Energy dissipated in one cycle of the test at the middle velocity (the lower of the two middle ones",
-            "for an even count).")),
+        (
+            "knee_v_comp / knee_v_reb [<unit>]",
+            _text(
+                "Piston speed at which the compression / rebound valve cracks open (quasi-static), in the velocity",
+                "unit.",
+            ),
+        ),
+        (
+            "energy@<v> <unit> [J]",
+            _text(
+                "Energy dissipated in one cycle of the test at the middle velocity (the lower of the two middle ones",
+                "for an even count).",
+            ),
+        ),
         (WARNINGS, "Notes of the solver (cavitation, passage flow beyond the laminar law ...), if any."),
-        ("Resubmitting", _text("A result workbook or CSV can be edited and submitted again: result columns are",
-                               "ignored when a sheet is read, and written anew.")),
-        ("Errors", _text(
-            "A sheet that cannot be used is rejected with the row and column of the first problem: unknown or",
-            "missing columns (with the closest known name), bad numbers, settings outside the damper's adjuster",
-            "range, unknown dampers, values the model rejects.")),
+        (
+            "Resubmitting",
+            _text(
+                "A result workbook or CSV can be edited and submitted again: result columns are",
+                "ignored when a sheet is read, and written anew.",
+            ),
+        ),
+        (
+            "Errors",
+            _text(
+                "A sheet that cannot be used is rejected with the row and column of the first problem: unknown or",
+                "missing columns (with the closest known name), bad numbers, settings outside the damper's adjuster",
+                "range, unknown dampers, values the model rejects.",
+            ),
+        ),
         (f"Override paths of {EXAMPLE_PRESET}", None),
     ]
     for path, description, value in parameter_glossary(example):

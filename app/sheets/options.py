@@ -47,18 +47,35 @@ STEPS_RANGE = (100, 20_000)
 OPTION_DOCS: dict[str, tuple[str, str]] = {
     "velocities": (
         "velocity_unit",
-        ("Damper velocities at which the force is reported, each in compression and in rebound: the peak "
-        "velocity of one sine test per value. Separate values with ';' (or ',' when they use decimal "
-        "points). 1 to 20 positive, distinct values. Default 0.025; 0.05; 0.1; 0.2; 0.3 m/s "
-        "(25; 50; 100; 200; 300 mm/s, 1; 2; 4; 8; 12 in/s)."),
+        (
+            "Damper velocities at which the force is reported, each in compression and in rebound: the peak "
+            "velocity of one sine test per value. Separate values with ';' (or ',' when they use decimal "
+            "points). 1 to 20 positive, distinct values. Default 0.025; 0.05; 0.1; 0.2; 0.3 m/s "
+            "(25; 50; 100; 200; 300 mm/s, 1; 2; 4; 8; 12 in/s)."
+        ),
     ),
-    "velocity_unit": ("", ("Unit of 'velocities' and of the knee velocities in the results: m/s, mm/s or in/s "
-                          "(1 in/s = 0.0254 m/s). Default m/s.")),
-    "force_unit": ("", ("Unit of the result forces: N, lbf (1 lbf = 4.4482216152605 N) or kgf "
-                       "(1 kgf = 9.80665 N). Default N. Energy is always in J.")),
-    "amplitude_mm": ("mm", ("Displacement amplitude A of every sine test [mm]; a test of peak velocity v runs at "
-                           "f = v / (2 pi A). Must stay within half the damper's stroke. Default 13 mm, the "
-                           "amplitude of the thesis's standard dyno test.")),
+    "velocity_unit": (
+        "",
+        (
+            "Unit of 'velocities' and of the knee velocities in the results: m/s, mm/s or in/s "
+            "(1 in/s = 0.0254 m/s). Default m/s."
+        ),
+    ),
+    "force_unit": (
+        "",
+        (
+            "Unit of the result forces: N, lbf (1 lbf = 4.4482216152605 N) or kgf "
+            "(1 kgf = 9.80665 N). Default N. Energy is always in J."
+        ),
+    ),
+    "amplitude_mm": (
+        "mm",
+        (
+            "Displacement amplitude A of every sine test [mm]; a test of peak velocity v runs at "
+            "f = v / (2 pi A). Must stay within half the damper's stroke. Default 13 mm, the "
+            "amplitude of the thesis's standard dyno test."
+        ),
+    ),
     "steps_per_cycle": ("", "Time steps per sine cycle: an even whole number from 100 to 20000. Default 400."),
 }
 OPTION_NAMES = tuple(OPTION_DOCS)
@@ -151,14 +168,16 @@ def _check_test_speeds(options: SheetOptions, given: dict[str, OptionEntry]) -> 
     fastest_m_s = float(options.velocities_m_s.max())
     if fastest_m_s > MAX_MOTION_VELOCITY_M_S:
         where = given.get("velocities")
-        raise where.value_cell.error(f"a velocity of {fastest_m_s:.3g} m/s is beyond the "
-                                     f"{MAX_MOTION_VELOCITY_M_S:g} m/s a solve takes")
+        raise where.value_cell.error(
+            f"a velocity of {fastest_m_s:.3g} m/s is beyond the {MAX_MOTION_VELOCITY_M_S:g} m/s a solve takes"
+        )
     acceleration_m_s2 = fastest_m_s**2 / options.amplitude_m  # peak acceleration of a sine, v^2 / A
     if acceleration_m_s2 > MAX_MOTION_ACCELERATION_M_S2:
         entry = given.get("amplitude_mm") or given.get("velocities")
         raise entry.value_cell.error(
             f"the {fastest_m_s:.3g} m/s test at {options.amplitude_mm:.3g} mm peaks at {acceleration_m_s2:.3g} m/s^2, "
-            f"beyond the {MAX_MOTION_ACCELERATION_M_S2:g} m/s^2 a solve takes: raise amplitude_mm")
+            f"beyond the {MAX_MOTION_ACCELERATION_M_S2:g} m/s^2 a solve takes: raise amplitude_mm"
+        )
 
 
 def _blank(entry: OptionEntry | None) -> bool:

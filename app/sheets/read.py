@@ -40,7 +40,11 @@ MAX_SETUPS = 1000
 
 
 def read_setup_sheet(
-    content: bytes, filename: str, resolve: Resolver | None = None, *, max_setups: int = MAX_SETUPS,
+    content: bytes,
+    filename: str,
+    resolve: Resolver | None = None,
+    *,
+    max_setups: int = MAX_SETUPS,
     limits: ReadLimits = DEFAULT_LIMITS,
 ) -> SetupSheet:
     """Read and validate a setup sheet.
@@ -63,7 +67,7 @@ def read_setup_sheet(
     header_row = header_index + 1
     body = [
         (index + 1, cells)
-        for index, cells in enumerate(grid.rows[header_index + 1:], start=header_index + 1)
+        for index, cells in enumerate(grid.rows[header_index + 1 :], start=header_index + 1)
         if not _skipped(cells)
     ]
     columns = _columns(grid.rows[header_index], header_row, body)
@@ -134,8 +138,9 @@ def _columns(header: list[object], header_row: int, body: list[tuple[int, list[o
             continue
         key = written.lower()
         if key in seen:
-            raise SheetError(f"duplicate column; also column {seen[key].letter}", row=header_row, column=letter,
-                             header=written)
+            raise SheetError(
+                f"duplicate column; also column {seen[key].letter}", row=header_row, column=letter, header=written
+            )
         kind = _fixed_kind(key)
         column = Column(index, letter, written, key, kind or "override")
         seen[key] = column
@@ -165,8 +170,12 @@ def _require(columns: list[Column], by_key: dict[str, Column], header_row: int) 
             continue
         for column in columns:
             if column.kind == "override" and difflib.get_close_matches(column.key, [name], n=1, cutoff=0.8):
-                raise SheetError(f"unknown column; did you mean {name!r}?", row=header_row, column=column.letter,
-                                 header=column.header)
+                raise SheetError(
+                    f"unknown column; did you mean {name!r}?",
+                    row=header_row,
+                    column=column.letter,
+                    header=column.header,
+                )
         raise SheetError(
             f"missing required column {name!r} (the header must name {', '.join(REQUIRED_COLUMNS)})", row=header_row
         )

@@ -77,8 +77,9 @@ def _xlsx(content: bytes, limits: ReadLimits) -> Source:
                 raise SheetError(f"the workbook has no {SETUPS_SHEET!r} sheet")
             setups = others[0]
         options = by_name.get(OPTIONS_SHEET.lower())
-        return Source("xlsx", _sheet_grid(setups, limits),
-                      _sheet_grid(options, limits) if options is not None else None)
+        return Source(
+            "xlsx", _sheet_grid(setups, limits), _sheet_grid(options, limits) if options is not None else None
+        )
     finally:
         book.close()  # read-only mode keeps the archive open until then
 

@@ -37,10 +37,22 @@ def template_xlsx() -> bytes:
     for index, name in enumerate(header, start=1):
         sheet.column_dimensions[sheet.cell(row=1, column=index).column_letter].width = widths.get(name, 22)
     sheet.freeze_panes = "A2"
-    clicks = DataValidation(type="whole", operator="greaterThanOrEqual", formula1="0", allow_blank=False,
-                            promptTitle="clicks", prompt="Whole clicks out from fully closed (0 = full stiff).")
-    turns = DataValidation(type="decimal", operator="greaterThanOrEqual", formula1="0", allow_blank=False,
-                           promptTitle="turns", prompt="Turns in from the softest preload (0 = softest).")
+    clicks = DataValidation(
+        type="whole",
+        operator="greaterThanOrEqual",
+        formula1="0",
+        allow_blank=False,
+        promptTitle="clicks",
+        prompt="Whole clicks out from fully closed (0 = full stiff).",
+    )
+    turns = DataValidation(
+        type="decimal",
+        operator="greaterThanOrEqual",
+        formula1="0",
+        allow_blank=False,
+        promptTitle="turns",
+        prompt="Turns in from the softest preload (0 = softest).",
+    )
     sheet.add_data_validation(clicks)
     sheet.add_data_validation(turns)
     for index, name in enumerate(header, start=1):

@@ -36,7 +36,7 @@ def add_options_sheet(book: Workbook, options: SheetOptions) -> Worksheet:
         unit = options.velocity_unit if unit == "velocity_unit" else unit
         number = _number_or_text(value)
         sheet.append([name, number, unit, description])
-    for letter, width in zip("ABCD", (18, 28, 8, 110)):
+    for letter, width in zip("ABCD", (18, 28, 8, 110), strict=True):
         sheet.column_dimensions[letter].width = width
     return sheet
 

@@ -32,10 +32,18 @@ from functools import lru_cache
 from pathlib import Path
 
 import orjson
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Engine, create_engine, event, text
+from sqlalchemy.exc import DataError, OperationalError, ProgrammingError, SQLAlchemyError
 from sqlalchemy.orm import Session, sessionmaker
 
 log = logging.getLogger(__name__)
+
+# Only this package speaks SQL: the rest of the service catches these names, never SQLAlchemy's.
+DatabaseError = SQLAlchemyError
+"""Any failure of the database: unreachable, locked past its timeout, a refused statement."""
+UNUSABLE_DATABASE = (OperationalError, ProgrammingError)
+"""What a database that cannot be opened or has no schema raises (the CLI names DATABASE_URL)."""
+__all__ = ["UNUSABLE_DATABASE", "DataError", "DatabaseError", "Session", "ping", "session_scope"]
 
 
 def _json_dumps(value: object) -> str:
@@ -188,3 +196,9 @@ def session_scope(url: str, *, write: bool = True) -> Iterator[Session]:
             raise
         finally:
             session.close()
+
+
+def ping(url: str) -> None:
+    """One round trip to the database; DatabaseError when it does not answer."""
+    with session_scope(url, write=False) as session:
+        session.execute(text("SELECT 1"))

@@ -5,9 +5,19 @@ from __future__ import annotations
 
 import uuid
 from datetime import UTC, datetime
+from typing import Any, ClassVar
 
 from sqlalchemy import (
-    JSON, DateTime, Float, ForeignKey, Integer, LargeBinary, String, Text, TypeDecorator, UniqueConstraint,
+    JSON,
+    DateTime,
+    Float,
+    ForeignKey,
+    Integer,
+    LargeBinary,
+    String,
+    Text,
+    TypeDecorator,
+    UniqueConstraint,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
@@ -38,7 +48,7 @@ class UtcDateTime(TypeDecorator):
 
 
 class Base(DeclarativeBase):
-    type_annotation_map = {datetime: UtcDateTime, dict: JSON, list: JSON}
+    type_annotation_map: ClassVar[dict[type, Any]] = {datetime: UtcDateTime, dict: JSON, list: JSON}
 
 
 class Team(Base):
@@ -119,7 +129,7 @@ class Task(Base):
     finished_at: Mapped[datetime | None] = mapped_column(default=None)
     error: Mapped[dict | None] = mapped_column(JSON, default=None)
     queue_job: Mapped[str | None] = mapped_column(String(80), default=None)
-    """Id of the RQ job that carries the task (app.queue: a bundle carries several)."""
+    """Id of the RQ job that carries the task (app.jobs.queue: a bundle carries several)."""
 
 
 class SimulationOutput(Base):

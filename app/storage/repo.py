@@ -18,12 +18,25 @@ import numpy as np
 from sqlalchemy import bindparam, case, delete, func, insert, select, update
 from sqlalchemy.orm import Session
 
-from ..jobs import lone_job_id
-from ..problems import problem
+from app.core.job_names import lone_job_id
+from app.core.problem import problem
+
 from .models import (
-    ApiKey, CalibrationOutput, CorrelationOutput, Damper, DamperVersion, DesignCandidate, DynoFile, Job,
-    SheetOutput, SimulationOutput, SweepRun,
-    Task, Team, new_id, utc_now,
+    ApiKey,
+    CalibrationOutput,
+    CorrelationOutput,
+    Damper,
+    DamperVersion,
+    DesignCandidate,
+    DynoFile,
+    Job,
+    SheetOutput,
+    SimulationOutput,
+    SweepRun,
+    Task,
+    Team,
+    new_id,
+    utc_now,
 )
 
 QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded", "failed", "canceled"
@@ -53,25 +66,27 @@ def create_api_key(session: Session, team_name: str) -> str:
 
 def revoke_api_key(session: Session, key_or_prefix: str) -> int:
     """Revoke the live key given whole or by its 12-character prefix; how many were revoked."""
-    match = ApiKey.key_hash == hash_key(key_or_prefix) if len(key_or_prefix) > 12 else \
-        ApiKey.prefix == key_or_prefix
+    match = ApiKey.key_hash == hash_key(key_or_prefix) if len(key_or_prefix) > 12 else ApiKey.prefix == key_or_prefix
     return session.execute(
         update(ApiKey).where(match, ApiKey.revoked_at.is_(None)).values(revoked_at=utc_now())
     ).rowcount
 
 
 def list_api_keys(session: Session) -> list[tuple[str, str, datetime, datetime | None]]:
-    return list(session.execute(
-        select(ApiKey.prefix, Team.name, ApiKey.created_at, ApiKey.revoked_at)
-        .join(Team, Team.id == ApiKey.team_id).order_by(Team.name, ApiKey.created_at)
-    ).tuples())
+    return list(
+        session.execute(
+            select(ApiKey.prefix, Team.name, ApiKey.created_at, ApiKey.revoked_at)
+            .join(Team, Team.id == ApiKey.team_id)
+            .order_by(Team.name, ApiKey.created_at)
+        ).tuples()
+    )
 
 
 def team_for_key(session: Session, key: str) -> Team | None:
     row = session.execute(
-        select(Team).join(ApiKey, ApiKey.team_id == Team.id).where(
-            ApiKey.key_hash == hash_key(key), ApiKey.revoked_at.is_(None)
-        )
+        select(Team)
+        .join(ApiKey, ApiKey.team_id == Team.id)
+        .where(ApiKey.key_hash == hash_key(key), ApiKey.revoked_at.is_(None))
     ).scalar_one_or_none()
     return row
 
@@ -134,7 +149,7 @@ def task_id(job_id: str, index: int) -> str:
 @dataclass
 class NewJob:
     """A job accepted for writing: its row and its tasks' rows, built without a session so that
-    many can be written in one transaction (the API's group commit, `app.job_writer`). Its
+    many can be written in one transaction (the API's group commit, `app.jobs.writer`). Its
     attributes read like a stored `Job`'s, so the 202 answer is built from it without a re-read."""
 
     team_id: str
@@ -162,9 +177,17 @@ class NewJob:
 
     def job_row(self) -> dict:
         return {
-            "id": self.id, "team_id": self.team_id, "kind": self.kind, "status": QUEUED, "request": self.request,
-            "damper_id": self.damper_id, "damper_version": self.damper_version, "preset": self.preset,
-            "model_version": self.model_version, "task_count": self.task_count, "tasks_done": 0,
+            "id": self.id,
+            "team_id": self.team_id,
+            "kind": self.kind,
+            "status": QUEUED,
+            "request": self.request,
+            "damper_id": self.damper_id,
+            "damper_version": self.damper_version,
+            "preset": self.preset,
+            "model_version": self.model_version,
+            "task_count": self.task_count,
+            "tasks_done": 0,
             "created_at": self.created_at,
         }
 
@@ -172,8 +195,19 @@ class NewJob:
         rows = []
         for i, (a, b) in enumerate(self.chunks):
             tid = task_id(self.id, i)
-            rows.append({"id": tid, "job_id": self.id, "index": i, "start": a, "stop": b, "status": QUEUED,
-                         "attempts": 0, "progress": 0.0, "queue_job": queue_jobs.get(tid)})
+            rows.append(
+                {
+                    "id": tid,
+                    "job_id": self.id,
+                    "index": i,
+                    "start": a,
+                    "stop": b,
+                    "status": QUEUED,
+                    "attempts": 0,
+                    "progress": 0.0,
+                    "queue_job": queue_jobs.get(tid),
+                }
+            )
         return rows
 
 
@@ -219,25 +253,54 @@ def most_attempts(session: Session, job_id: str) -> int:
 # 3.5 to 1.1 ms of CPU, saving a simulation's result from 4.2 to 1.3 ms (the sessions hold no
 # objects these updates would have to refresh).
 _LOCK_JOB = select(Job.id).where(Job.id == bindparam("job_id")).with_for_update()
-_MARK_TAKEN = (update(Task).where(Task.id.in_(bindparam("tids", expanding=True)), Task.status == QUEUED)
-               .values(heartbeat_at=bindparam("now")))
-_CLAIM_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == QUEUED)
-               .values(status=RUNNING, attempts=Task.attempts + 1, started_at=bindparam("now"),
-                       heartbeat_at=bindparam("now"), progress=0.0)
-               .returning(Task.job_id, Task.start, Task.stop))
-_START_JOB = (update(Job).where(Job.id == bindparam("job_id"))
-              .values(status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
-                      started_at=func.coalesce(Job.started_at, bindparam("now"))))
+_MARK_TAKEN = (
+    update(Task)
+    .where(Task.id.in_(bindparam("tids", expanding=True)), Task.status == QUEUED)
+    .values(heartbeat_at=bindparam("now"))
+)
+_CLAIM_TASK = (
+    update(Task)
+    .where(Task.id == bindparam("tid"), Task.status == QUEUED)
+    .values(
+        status=RUNNING,
+        attempts=Task.attempts + 1,
+        started_at=bindparam("now"),
+        heartbeat_at=bindparam("now"),
+        progress=0.0,
+    )
+    .returning(Task.job_id, Task.start, Task.stop)
+)
+_START_JOB = (
+    update(Job)
+    .where(Job.id == bindparam("job_id"))
+    .values(
+        status=case((Job.status == QUEUED, RUNNING), else_=Job.status),
+        started_at=func.coalesce(Job.started_at, bindparam("now")),
+    )
+)
 _JOB_INPUTS = select(Job.kind, Job.request, Job.team_id).where(Job.id == bindparam("job_id"))
 _BEAT = update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING).values(heartbeat_at=bindparam("now"))
-_BEAT_PROGRESS = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
-                  .values(heartbeat_at=bindparam("now"), progress=bindparam("progress")))
-_FINISH_TASK = (update(Task).where(Task.id == bindparam("tid"), Task.status == RUNNING)
-                .values(status=SUCCEEDED, finished_at=bindparam("now"), progress=1.0))
-_COUNT_DONE = (update(Job).where(Job.id == bindparam("job_id")).values(tasks_done=Job.tasks_done + 1)
-               .returning(Job.tasks_done, Job.task_count, Job.status))
-_FINISH_JOB = (update(Job).where(Job.id == bindparam("job_id"), Job.status == RUNNING)
-               .values(status=SUCCEEDED, finished_at=bindparam("now")))
+_BEAT_PROGRESS = (
+    update(Task)
+    .where(Task.id == bindparam("tid"), Task.status == RUNNING)
+    .values(heartbeat_at=bindparam("now"), progress=bindparam("progress"))
+)
+_FINISH_TASK = (
+    update(Task)
+    .where(Task.id == bindparam("tid"), Task.status == RUNNING)
+    .values(status=SUCCEEDED, finished_at=bindparam("now"), progress=1.0)
+)
+_COUNT_DONE = (
+    update(Job)
+    .where(Job.id == bindparam("job_id"))
+    .values(tasks_done=Job.tasks_done + 1)
+    .returning(Job.tasks_done, Job.task_count, Job.status)
+)
+_FINISH_JOB = (
+    update(Job)
+    .where(Job.id == bindparam("job_id"), Job.status == RUNNING)
+    .values(status=SUCCEEDED, finished_at=bindparam("now"))
+)
 
 
 def lock_job(session: Session, job_id: str) -> None:
@@ -315,8 +378,9 @@ def fail_task(session: Session, task: Task, error: dict) -> None:
     lock_job(session, task.job_id)
     now = utc_now()
     session.execute(
-        update(Task).where(Task.id == task.id, Task.status == RUNNING).values(status=FAILED, finished_at=now,
-                                                                             error=error)
+        update(Task)
+        .where(Task.id == task.id, Task.status == RUNNING)
+        .values(status=FAILED, finished_at=now, error=error)
     )
     _end_job(session, task.job_id, FAILED, error)
 
@@ -353,14 +417,26 @@ def any_lost_tasks(session: Session, silence: timedelta) -> bool:
     return session.scalar(select(Task.id).where(*_silent_since(utc_now() - silence)).limit(1)) is not None
 
 
+def unclaimed_queued_tasks(session: Session, created_before: datetime) -> list[tuple[str, int, str | None]]:
+    """Queued tasks no worker has taken, of jobs created before a time: (task id, attempts so far,
+    the RQ job meant to carry it, None for a task queued alone under `lone_job_id`)."""
+    rows = session.execute(
+        select(Task.id, Task.attempts, Task.queue_job)
+        .join(Job, Job.id == Task.job_id)
+        .where(Task.status == QUEUED, Task.heartbeat_at.is_(None), Job.created_at < created_before)
+    ).all()
+    return [(task_id, attempts, queue_job) for task_id, attempts, queue_job in rows]
+
+
 def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> list[tuple[str, int]]:
     """Tasks whose worker went silent: requeue those with attempts left, fail the rest with a
     reason the user can read. A queued task that a worker took in a bundle and never reached is
     requeued as well (it used no attempt). Returns (task id, attempt) of each, to be put on the
     queue alone as RQ job ``<task id>-<attempt>`` (recorded in queue_job here)."""
     cutoff = utc_now() - silence
-    lost = list(session.scalars(select(Task).where(*_silent_since(cutoff))
-                                .order_by(Task.job_id, Task.index)))  # one lock order for every reaper
+    lost = list(
+        session.scalars(select(Task).where(*_silent_since(cutoff)).order_by(Task.job_id, Task.index))
+    )  # one lock order for every reaper
     requeue = []
     for task in lost:
         lock_job(session, task.job_id)
@@ -368,19 +444,23 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
         if was == QUEUED or task.attempts < max_attempts:
             next_attempt = task.attempts + 1
             moved = session.execute(
-                update(Task).where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
+                update(Task)
+                .where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
                 .values(status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=lone_job_id(task.id, next_attempt))
             ).rowcount
             if moved:
                 requeue.append((task.id, next_attempt))
         else:
             error = problem(
-                500, "worker-lost", "The worker running this job stopped",
+                500,
+                "worker-lost",
+                "The worker running this job stopped",
                 f"task {task.index} of the job was running on a worker that stopped answering "
                 f"(killed or out of memory) {task.attempts} time(s); no partial result was kept",
             )
             if session.execute(
-                update(Task).where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
+                update(Task)
+                .where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
                 .values(status=FAILED, finished_at=utc_now(), error=error)
             ).rowcount:
                 _end_job(session, task.job_id, FAILED, error)
@@ -414,8 +494,10 @@ def packed_output(arrays: dict[str, np.ndarray], summary: dict) -> tuple[bytes, 
 
 
 def save_simulation_output(session: Session, job_id: str, arrays_npz: bytes, steps: int, summary: dict) -> None:
-    session.connection().execute(insert(SimulationOutput), {"job_id": job_id, "steps": steps, "arrays_npz": arrays_npz,
-                                                            "summary": summary, "created_at": utc_now()})
+    session.connection().execute(
+        insert(SimulationOutput),
+        {"job_id": job_id, "steps": steps, "arrays_npz": arrays_npz, "summary": summary, "created_at": utc_now()},
+    )
 
 
 def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | None:
@@ -452,13 +534,23 @@ def sha256_hex(content: bytes) -> str:
 
 
 def find_dyno_file_by_hash(session: Session, team_id: str, content_sha256: str) -> DynoFile | None:
-    return session.scalar(select(DynoFile).where(DynoFile.team_id == team_id, DynoFile.content_sha256 == content_sha256))
+    return session.scalar(
+        select(DynoFile).where(DynoFile.team_id == team_id, DynoFile.content_sha256 == content_sha256)
+    )
 
 
-def create_dyno_file(session: Session, team_id: str, filename: str, content: bytes, hints: dict,
-                     summary: dict) -> DynoFile:
-    row = DynoFile(team_id=team_id, filename=filename, content_sha256=sha256_hex(content), size_bytes=len(content),
-                   content=content, hints=hints, summary=summary)
+def create_dyno_file(
+    session: Session, team_id: str, filename: str, content: bytes, hints: dict, summary: dict
+) -> DynoFile:
+    row = DynoFile(
+        team_id=team_id,
+        filename=filename,
+        content_sha256=sha256_hex(content),
+        size_bytes=len(content),
+        content=content,
+        hints=hints,
+        summary=summary,
+    )
     session.add(row)
     session.flush()
     return row
@@ -469,28 +561,41 @@ def get_dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile | No
 
 
 def list_dyno_files(session: Session, team_id: str, limit: int, offset: int) -> list[DynoFile]:
-    return list(session.scalars(select(DynoFile).where(DynoFile.team_id == team_id)
-                                .order_by(DynoFile.created_at, DynoFile.id).limit(limit).offset(offset)))
+    return list(
+        session.scalars(
+            select(DynoFile)
+            .where(DynoFile.team_id == team_id)
+            .order_by(DynoFile.created_at, DynoFile.id)
+            .limit(limit)
+            .offset(offset)
+        )
+    )
 
 
 def delete_dyno_file(session: Session, row: DynoFile) -> None:
     session.delete(row)
 
 
-def save_correlation_output(session: Session, job_id: str, dyno_file_id: str, content_sha256: str,
-                            result: dict) -> None:
-    session.add(CorrelationOutput(job_id=job_id, dyno_file_id=dyno_file_id, content_sha256=content_sha256,
-                                  result=result))
+def save_correlation_output(
+    session: Session, job_id: str, dyno_file_id: str, content_sha256: str, result: dict
+) -> None:
+    session.add(
+        CorrelationOutput(job_id=job_id, dyno_file_id=dyno_file_id, content_sha256=content_sha256, result=result)
+    )
 
 
 def get_correlation_output(session: Session, job_id: str) -> CorrelationOutput | None:
     return session.get(CorrelationOutput, job_id)
 
 
-def list_correlations(session: Session, team_id: str, damper_id: str | None, dyno_file_id: str | None,
-                      limit: int, offset: int) -> list[tuple[Job, CorrelationOutput | None]]:
-    query = (select(Job, CorrelationOutput).outerjoin(CorrelationOutput, CorrelationOutput.job_id == Job.id)
-             .where(Job.team_id == team_id, Job.kind == "correlation"))
+def list_correlations(
+    session: Session, team_id: str, damper_id: str | None, dyno_file_id: str | None, limit: int, offset: int
+) -> list[tuple[Job, CorrelationOutput | None]]:
+    query = (
+        select(Job, CorrelationOutput)
+        .outerjoin(CorrelationOutput, CorrelationOutput.job_id == Job.id)
+        .where(Job.team_id == team_id, Job.kind == "correlation")
+    )
     if damper_id is not None:
         query = query.where(Job.damper_id == damper_id)
     if dyno_file_id is not None:
@@ -498,10 +603,12 @@ def list_correlations(session: Session, team_id: str, damper_id: str | None, dyn
     return list(session.execute(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)).tuples())
 
 
-def save_calibration_output(session: Session, job_id: str, result: dict, damper_id: str | None,
-                            version: int | None) -> None:
-    session.add(CalibrationOutput(job_id=job_id, result=result, fitted_damper_id=damper_id,
-                                  fitted_damper_version=version))
+def save_calibration_output(
+    session: Session, job_id: str, result: dict, damper_id: str | None, version: int | None
+) -> None:
+    session.add(
+        CalibrationOutput(job_id=job_id, result=result, fitted_damper_id=damper_id, fitted_damper_version=version)
+    )
 
 
 def get_calibration_output(session: Session, job_id: str) -> CalibrationOutput | None:
@@ -510,14 +617,24 @@ def get_calibration_output(session: Session, job_id: str) -> CalibrationOutput |
 
 def save_design_candidates(session: Session, job_id: str, candidates: list[dict]) -> None:
     if candidates:
-        session.execute(insert(DesignCandidate), [
-            {"job_id": job_id, "index": c["index"], "rms_error_n": c["rms_error_n"], "payload": c} for c in candidates
-        ])
+        session.execute(
+            insert(DesignCandidate),
+            [
+                {"job_id": job_id, "index": c["index"], "rms_error_n": c["rms_error_n"], "payload": c}
+                for c in candidates
+            ],
+        )
 
 
 def best_design_candidates(session: Session, job_id: str, top: int) -> list[DesignCandidate]:
-    return list(session.scalars(select(DesignCandidate).where(DesignCandidate.job_id == job_id)
-                                .order_by(DesignCandidate.rms_error_n, DesignCandidate.index).limit(top)))
+    return list(
+        session.scalars(
+            select(DesignCandidate)
+            .where(DesignCandidate.job_id == job_id)
+            .order_by(DesignCandidate.rms_error_n, DesignCandidate.index)
+            .limit(top)
+        )
+    )
 
 
 def save_sheet_output(session: Session, job_id: str, xlsx: bytes, csv_text: str, rows: list) -> None:

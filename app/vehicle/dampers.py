@@ -91,7 +91,9 @@ class CharacteristicDamper(Strict):
         """(v, fc, fr, slopes beyond the table) as Python floats, built on first use (not a field)."""
         v, fc, fr = self._tables()
         return (
-            tuple(v.tolist()), tuple(fc.tolist()), tuple(fr.tolist()),
+            tuple(v.tolist()),
+            tuple(fc.tolist()),
+            tuple(fr.tolist()),
             (_extrapolation_slope(v, fc), _extrapolation_slope(v, fr)),
         )
 
@@ -100,7 +102,7 @@ class CharacteristicDamper(Strict):
         n = len(self.velocities_m_s)
         if len(self.compression_forces_n) != n or len(self.rebound_forces_n) != n:
             raise ValueError("velocities_m_s, compression_forces_n and rebound_forces_n must have the same length")
-        if any(b <= a for a, b in zip(self.velocities_m_s, self.velocities_m_s[1:])):
+        if any(b <= a for a, b in zip(self.velocities_m_s, self.velocities_m_s[1:], strict=True)):
             raise ValueError("velocities_m_s must be strictly increasing")
         return self
 
@@ -155,7 +157,9 @@ class CharacteristicDamper(Strict):
             return np.add.reduceat(a, groups) / counts
 
         return cls.from_points(
-            mean(v), mean(fc), mean(fr),
+            mean(v),
+            mean(fc),
+            mean(fr),
             knee_velocity_compression_m_s=knee_velocity_compression_m_s,
             knee_velocity_rebound_m_s=knee_velocity_rebound_m_s,
         )

@@ -1,8 +1,8 @@
 """Errors raised by the quarter-car model.
 
-    PhysicsError                     (app.physics.errors)
-    ├── DamperInputError             bad input: names the field, the value and the constraint (reused)
-    └── VehicleIntegrationError      the ODE integrator gave up: names the time, the segment and the tolerances
+PhysicsError                     (app.physics.errors)
+├── DamperInputError             bad input: names the field, the value and the constraint (reused)
+└── VehicleIntegrationError      the ODE integrator gave up: names the time, the segment and the tolerances
 """
 
 from __future__ import annotations

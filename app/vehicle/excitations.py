@@ -99,8 +99,11 @@ class StepForce(Strict):
     """A force step on the sprung mass (thesis section 2.1: 200 N; section 6.5: 300 N)."""
 
     kind: Literal["step_force"] = "step_force"
-    force_n: float = Field(ge=-MAX_FORCE_N, le=MAX_FORCE_N,
-                           description="Force on the sprung mass from at_s on, positive up [N]; |F| <= 1e5 N.")
+    force_n: float = Field(
+        ge=-MAX_FORCE_N,
+        le=MAX_FORCE_N,
+        description="Force on the sprung mass from at_s on, positive up [N]; |F| <= 1e5 N.",
+    )
     at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time of the step [s]; 0 to 120 s.")
 
     def signals(self) -> ExcitationSignals:
@@ -114,14 +117,19 @@ class UnsprungStepForce(Strict):
     """A force step on the unsprung mass (geometric load transfer through the links, section 2.1)."""
 
     kind: Literal["unsprung_step_force"] = "unsprung_step_force"
-    force_n: float = Field(ge=-MAX_FORCE_N, le=MAX_FORCE_N,
-                           description="Force on the unsprung mass from at_s on, positive up [N]; |F| <= 1e5 N.")
+    force_n: float = Field(
+        ge=-MAX_FORCE_N,
+        le=MAX_FORCE_N,
+        description="Force on the unsprung mass from at_s on, positive up [N]; |F| <= 1e5 N.",
+    )
     at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time of the step [s]; 0 to 120 s.")
 
     def signals(self) -> ExcitationSignals:
         f, at = self.force_n, self.at_s
         return ExcitationSignals(
-            unsprung_force_n=lambda t: f * _after(t, at), breakpoints_s=(at,), step=StepTarget(at_s=at, unsprung_force_n=f)
+            unsprung_force_n=lambda t: f * _after(t, at),
+            breakpoints_s=(at,),
+            step=StepTarget(at_s=at, unsprung_force_n=f),
         )
 
 
@@ -129,11 +137,14 @@ class RoadStep(Strict):
     """A step in the road of ``height_m``; ideal (rise_time_s = 0) or a half-cosine ramp over rise_time_s."""
 
     kind: Literal["road_step"] = "road_step"
-    height_m: float = Field(ge=-MAX_ROAD_HEIGHT_M, le=MAX_ROAD_HEIGHT_M,
-                            description="Step height, positive up [m]; |h| <= 1 m.")
+    height_m: float = Field(
+        ge=-MAX_ROAD_HEIGHT_M, le=MAX_ROAD_HEIGHT_M, description="Step height, positive up [m]; |h| <= 1 m."
+    )
     at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time the tyre reaches the step [s]; 0 to 120 s.")
     rise_time_s: float = Field(
-        0.0, ge=0.0, le=MAX_INPUT_TIME_S,
+        0.0,
+        ge=0.0,
+        le=MAX_INPUT_TIME_S,
         description="Duration of a half-cosine ramp [s]; 0 = ideal step (a C_t impulse if the tyre is damped), "
         "else 1e-4 to 120 s.",
     )
@@ -155,7 +166,9 @@ class RoadStep(Strict):
         def road(t):
             tau = np.clip((np.asarray(t, dtype=float) - at) / rise, 0.0, 1.0)
             inside = (tau > 0.0) & (tau < 1.0)
-            return 0.5 * h * (1.0 - np.cos(np.pi * tau)), np.where(inside, 0.5 * h * np.pi / rise * np.sin(np.pi * tau), 0.0)
+            return 0.5 * h * (1.0 - np.cos(np.pi * tau)), np.where(
+                inside, 0.5 * h * np.pi / rise * np.sin(np.pi * tau), 0.0
+            )
 
         return ExcitationSignals(road=road, breakpoints_s=(at, at + rise), time_scale_s=rise, step=target)
 
@@ -168,12 +181,14 @@ class RoadBump(Strict):
     """
 
     kind: Literal["road_bump"] = "road_bump"
-    height_m: float = Field(ge=-MAX_ROAD_HEIGHT_M, le=MAX_ROAD_HEIGHT_M,
-                            description="Bump height, positive up (negative = pothole) [m]; |h| <= 1 m.")
+    height_m: float = Field(
+        ge=-MAX_ROAD_HEIGHT_M,
+        le=MAX_ROAD_HEIGHT_M,
+        description="Bump height, positive up (negative = pothole) [m]; |h| <= 1 m.",
+    )
     length_m: float = Field(ge=0.01, le=1000.0, description="Bump length along the road [m]; 0.01 to 1000 m.")
     speed_m_s: float = Field(ge=0.1, le=MAX_SPEED_M_S, description="Vehicle speed [m/s]; 0.1 to 150 m/s.")
-    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S,
-                        description="Time the tyre reaches the bump [s]; 0 to 120 s.")
+    at_s: float = Field(0.0, ge=0.0, le=MAX_INPUT_TIME_S, description="Time the tyre reaches the bump [s]; 0 to 120 s.")
     shape: Literal["half_sine", "cosine"] = Field("half_sine", description="Bump shape.")
 
     @property
@@ -190,7 +205,9 @@ class RoadBump(Strict):
             # On the bump from its start (right-continuous slope) to just before its end: flat road outside.
             on = (t >= at) & (tau < 1.0)
             if half:
-                return np.where(on, h * np.sin(np.pi * tau), 0.0), np.where(on, h * np.pi / dur * np.cos(np.pi * tau), 0.0)
+                return np.where(on, h * np.sin(np.pi * tau), 0.0), np.where(
+                    on, h * np.pi / dur * np.cos(np.pi * tau), 0.0
+                )
             return (
                 np.where(on, 0.5 * h * (1.0 - np.cos(2.0 * np.pi * tau)), 0.0),
                 np.where(on, h * np.pi / dur * np.sin(2.0 * np.pi * tau), 0.0),
@@ -204,8 +221,9 @@ class SineRoad(Strict):
 
     kind: Literal["sine_road"] = "sine_road"
     amplitude_m: float = Field(gt=0.0, le=MAX_ROAD_HEIGHT_M, description="Road amplitude A [m]; at most 1 m.")
-    frequency_hz: float = Field(ge=1e-3, le=1000.0,
-                                description="Input frequency f [Hz] (vehicle speed / wavelength); 1e-3 to 1000 Hz.")
+    frequency_hz: float = Field(
+        ge=1e-3, le=1000.0, description="Input frequency f [Hz] (vehicle speed / wavelength); 1e-3 to 1000 Hz."
+    )
 
     def signals(self) -> ExcitationSignals:
         a, w = self.amplitude_m, 2.0 * math.pi * self.frequency_hz
@@ -229,15 +247,18 @@ class Iso8608Road(Strict):
     speed_m_s: float = Field(ge=0.1, le=MAX_SPEED_M_S, description="Vehicle speed [m/s]; 0.1 to 150 m/s.")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the random phases (numpy default_rng) [-].")
     min_spatial_frequency_cycles_m: float = Field(
-        0.011, ge=1e-3, le=100.0,
+        0.011,
+        ge=1e-3,
+        le=100.0,
         description="Lowest spatial frequency of the band [cycles/m] (ISO 8608 range 0.011 .. 2.83); 1e-3 to 100.",
     )
     max_spatial_frequency_cycles_m: float = Field(
         2.83, ge=1e-3, le=100.0, description="Highest spatial frequency of the band [cycles/m]; at most 100 (1 cm)."
     )
     components: PositiveInt = Field(1000, le=20_000, description="Number of sinusoids (equal bins) [-].")
-    waviness: float = Field(2.0, ge=1.0, le=4.0,
-                            description="Exponent w of G_d(n) = G_d(n0) (n/n0)^-w [-]; ISO 8608 takes 2; 1 to 4.")
+    waviness: float = Field(
+        2.0, ge=1.0, le=4.0, description="Exponent w of G_d(n) = G_d(n0) (n/n0)^-w [-]; ISO 8608 takes 2; 1 to 4."
+    )
 
     @model_validator(mode="after")
     def _band(self) -> Iso8608Road:
@@ -245,8 +266,10 @@ class Iso8608Road(Strict):
             raise ValueError("max_spatial_frequency_cycles_m must be above min_spatial_frequency_cycles_m")
         rms = float(np.sqrt(0.5 * np.sum(self.profile().amplitude_m ** 2)))
         if not rms <= MAX_ROAD_RMS_M:
-            raise ValueError(f"the road's RMS height is {rms:.3g} m; at most {MAX_ROAD_RMS_M:g} m (a rougher class, "
-                             f"a lower min_spatial_frequency_cycles_m or a higher waviness than any road)")
+            raise ValueError(
+                f"the road's RMS height is {rms:.3g} m; at most {MAX_ROAD_RMS_M:g} m (a rougher class, "
+                f"a lower min_spatial_frequency_cycles_m or a higher waviness than any road)"
+            )
         return self
 
     def profile(self):

@@ -32,9 +32,7 @@ CLASS_PSD_AT_N0_M3: dict[str, float] = {c: 16e-6 * 4.0**i for i, c in enumerate(
 """Geometric mean of G_d(n0) of each ISO 8608 class [m^3] (A 16e-6 ... H 262,144e-6)."""
 
 
-def road_psd_m3(
-    road_class: str, spatial_frequency_cycles_m: np.ndarray | float, waviness: float = 2.0
-) -> np.ndarray:
+def road_psd_m3(road_class: str, spatial_frequency_cycles_m: np.ndarray | float, waviness: float = 2.0) -> np.ndarray:
     """One-sided displacement PSD G_d(n) of an ISO 8608 class [m^3] at spatial frequency n [cycles/m]."""
     n = np.asarray(spatial_frequency_cycles_m, dtype=float)
     return CLASS_PSD_AT_N0_M3[road_class] * (n / REFERENCE_SPATIAL_FREQUENCY_CYCLES_M) ** (-waviness)

@@ -64,4 +64,3 @@ def sprung_damping_ratio(car: QuarterCar, damper: LinearDamper | CharacteristicD
         rebound=reb * mr2 / c_crit,
         critical_coefficient_n_s_m=c_crit,
     )
-

@@ -62,22 +62,28 @@ class QuarterCar(Strict):
         ge=1.0, le=10_000.0, description="Sprung mass on this corner, m_s [kg]; 1 to 10,000 kg."
     )
     unsprung_mass_kg: float = Field(
-        ge=0.1, le=2_000.0,
+        ge=0.1,
+        le=2_000.0,
         description="Unsprung mass (wheel, tyre, upright, half the links), m_us [kg]; 0.1 to 2,000 kg.",
     )
     spring_stiffness_n_m: float = Field(
-        ge=10.0, le=1e7,
+        ge=10.0,
+        le=1e7,
         description="Suspension spring rate at the damper, k [N/m]; the wheel rate is k MR^2; 10 N/m to 1e7 N/m.",
     )
     tyre_stiffness_n_m: float = Field(
-        ge=1e3, le=1e9, description="Tyre vertical stiffness, K_t [N/m]; 1e3 to 1e9 N/m (a very stiff tyre "
-        "approximates a single-mass system)."
+        ge=1e3,
+        le=1e9,
+        description="Tyre vertical stiffness, K_t [N/m]; 1e3 to 1e9 N/m (a very stiff tyre "
+        "approximates a single-mass system).",
     )
     tyre_damping_n_s_m: NonNegativeFloat = Field(
         0.0, le=1e5, description="Tyre damping, C_t [N s/m]; the thesis neglects it (0); at most 1e5 N s/m."
     )
     motion_ratio: float = Field(
-        1.0, ge=0.1, le=5.0,
+        1.0,
+        ge=0.1,
+        le=5.0,
         description="Damper (and spring) travel per wheel travel, MR [-]; 1 = spring and damper at the wheel; "
         "0.1 to 5.",
     )
@@ -85,17 +91,33 @@ class QuarterCar(Strict):
     @model_validator(mode="after")
     def _ratios(self) -> QuarterCar:
         ratios = (
-            ("tyre_stiffness_n_m", self.tyre_stiffness_n_m / self.wheel_rate_n_m, MAX_TYRE_TO_WHEEL_RATE,
-             "tyre stiffness / wheel rate (k MR^2)"),
-            ("unsprung_mass_kg", self.sprung_mass_kg / self.unsprung_mass_kg, MAX_SPRUNG_TO_UNSPRUNG_MASS,
-             "sprung / unsprung mass"),
-            ("unsprung_mass_kg", self.unsprung_mass_kg / self.sprung_mass_kg, MAX_UNSPRUNG_TO_SPRUNG_MASS,
-             "unsprung / sprung mass"),
+            (
+                "tyre_stiffness_n_m",
+                self.tyre_stiffness_n_m / self.wheel_rate_n_m,
+                MAX_TYRE_TO_WHEEL_RATE,
+                "tyre stiffness / wheel rate (k MR^2)",
+            ),
+            (
+                "unsprung_mass_kg",
+                self.sprung_mass_kg / self.unsprung_mass_kg,
+                MAX_SPRUNG_TO_UNSPRUNG_MASS,
+                "sprung / unsprung mass",
+            ),
+            (
+                "unsprung_mass_kg",
+                self.unsprung_mass_kg / self.sprung_mass_kg,
+                MAX_UNSPRUNG_TO_SPRUNG_MASS,
+                "unsprung / sprung mass",
+            ),
         )
         for field, ratio, bound, name in ratios:
             if ratio > bound:
-                raise _field_error(field, f"{name} is {ratio:.4g}; at most {bound:g} (the system is stiffer than "
-                                   f"the integrator is bounded for)", getattr(self, field))
+                raise _field_error(
+                    field,
+                    f"{name} is {ratio:.4g}; at most {bound:g} (the system is stiffer than "
+                    f"the integrator is bounded for)",
+                    getattr(self, field),
+                )
         return self
 
     @property
@@ -141,8 +163,10 @@ class QuarterCar(Strict):
 
 def _field_error(field: str, message: str, value: float) -> ValidationError:
     """A validation error at ``field`` itself (a model validator's own would sit at the model)."""
-    return ValidationError.from_exception_data("QuarterCar", [InitErrorDetails(
-        type=PydanticCustomError("stiffness_ratio", message), loc=(field,), input=value)])
+    return ValidationError.from_exception_data(
+        "QuarterCar",
+        [InitErrorDetails(type=PydanticCustomError("stiffness_ratio", message), loc=(field,), input=value)],
+    )
 
 
 @dataclass(frozen=True, eq=False)

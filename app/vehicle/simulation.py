@@ -70,18 +70,25 @@ class SimulationOptions(Strict):
 
     method: Literal["LSODA", "Radau", "BDF", "DOP853", "RK45"] = Field("LSODA", description="solve_ivp method.")
     rtol: float = Field(1e-8, ge=1e-12, lt=1e-2, description="Relative tolerance [-]; 1e-12 to 1e-2.")
-    atol: float = Field(1e-12, ge=1e-15, le=1.0,
-                        description="Absolute tolerance on every state [m and m/s]; 1e-15 to 1.")
+    atol: float = Field(
+        1e-12, ge=1e-15, le=1.0, description="Absolute tolerance on every state [m and m/s]; 1e-15 to 1."
+    )
     max_step_s: float | None = Field(
-        None, gt=0.0, le=120.0,
+        None,
+        gt=0.0,
+        le=120.0,
         description="Largest integrator step [s]; default a tenth of the input's time scale (none for steps).",
     )
     output_step_s: float | None = Field(
-        None, gt=0.0, le=120.0,
+        None,
+        gt=0.0,
+        le=120.0,
         description="Output sample spacing [s]; default min(1 ms, wheel-hop period / 20, input time scale / 20).",
     )
     metrics_start_s: float = Field(
-        0.0, ge=0.0, le=120.0,
+        0.0,
+        ge=0.0,
+        le=120.0,
         description="RMS, peak and time-above-knee metrics use t >= this [s] (skip a start-up transient).",
     )
     settling_band: float = Field(0.05, gt=0.0, lt=1.0, description="Settling band, fraction of the step [-].")
@@ -134,8 +141,14 @@ def simulate_quarter_car(
         )
     _check_outputs_finite(series, metrics, run, duration_s)
     stats = IntegrationStats(
-        method=options.method, rtol=options.rtol, atol=options.atol, max_step_s=max_step,
-        segments=len(edges) - 1, steps=run.steps, rhs_evaluations=run.nfev, jacobian_evaluations=run.njev,
+        method=options.method,
+        rtol=options.rtol,
+        atol=options.atol,
+        max_step_s=max_step,
+        segments=len(edges) - 1,
+        steps=run.steps,
+        rhs_evaluations=run.nfev,
+        jacobian_evaluations=run.njev,
     )
     return QuarterCarResult(series=series, metrics=metrics, integration=stats)
 
@@ -146,11 +159,18 @@ def _check_outputs_finite(series: QuarterCarSeries, metrics, run: _Run, duration
     storing infinities (JSON nulls) as a result."""
     bad = next((name for name, column in series.columns().items() if not np.all(np.isfinite(column))), None)
     if bad is None:
-        bad = next((name for name, value in dataclasses.asdict(metrics).items()
-                    if isinstance(value, float) and not math.isfinite(value)), None)
+        bad = next(
+            (
+                name
+                for name, value in dataclasses.asdict(metrics).items()
+                if isinstance(value, float) and not math.isfinite(value)
+            ),
+            None,
+        )
     if bad is not None:
-        run._fail(duration_s, f"{bad} is not finite: the response overflows (an input or a car beyond any "
-                              f"physical range)")
+        run._fail(
+            duration_s, f"{bad} is not finite: the response overflows (an input or a car beyond any physical range)"
+        )
 
 
 MONITOR_INTERVAL_S = 0.25
@@ -160,8 +180,13 @@ STALL_CHECK_STEPS = 10_000
 STALL_FACTOR = 4.0
 """A run whose projected steps exceed this times MAX_INTEGRATOR_STEPS stops at once [-]."""
 
-_SOLVERS = {"LSODA": scipy.integrate.LSODA, "Radau": scipy.integrate.Radau, "BDF": scipy.integrate.BDF,
-            "DOP853": scipy.integrate.DOP853, "RK45": scipy.integrate.RK45}
+_SOLVERS = {
+    "LSODA": scipy.integrate.LSODA,
+    "Radau": scipy.integrate.Radau,
+    "BDF": scipy.integrate.BDF,
+    "DOP853": scipy.integrate.DOP853,
+    "RK45": scipy.integrate.RK45,
+}
 
 
 class _Run:
@@ -181,16 +206,26 @@ class _Run:
         self.segment_index = self.segment_steps = 0
         self.reported_at = time.monotonic()
 
-    def segment(self, k: int, rhs, jac, a: float, b: float, y: np.ndarray, max_step: float,
-                grid: np.ndarray, inside: np.ndarray, states: np.ndarray) -> np.ndarray:
+    def segment(
+        self,
+        k: int,
+        rhs,
+        jac,
+        a: float,
+        b: float,
+        y: np.ndarray,
+        max_step: float,
+        grid: np.ndarray,
+        inside: np.ndarray,
+        states: np.ndarray,
+    ) -> np.ndarray:
         """Integrate [a, b] from ``y``, write the state at ``grid[inside]`` into ``states``; the end state."""
         opts = self.options
         self.segment_index, self.segment_steps = k, 0
         extra = {} if opts.method in ("RK45", "DOP853") else {"jac": jac}
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):  # checked below, step by step
             try:
-                solver = _SOLVERS[opts.method](rhs, a, y, b, rtol=opts.rtol, atol=opts.atol, max_step=max_step,
-                                               **extra)
+                solver = _SOLVERS[opts.method](rhs, a, y, b, rtol=opts.rtol, atol=opts.atol, max_step=max_step, **extra)
             except (ArithmeticError, ValueError, np.linalg.LinAlgError) as exc:
                 self._fail(a, f"the integrator could not start: {type(exc).__name__}: {exc}")
             times, sampled = grid[inside], 0
@@ -229,9 +264,12 @@ class _Run:
         # Far past the cap, not just past it: the first steps of a segment are short, and a run
         # estimated near the cap must not fail on its start-up's pace.
         if self.steps - self.segment_steps + projected > STALL_FACTOR * MAX_INTEGRATOR_STEPS:
-            self._fail(t, f"at this pace the segment needs ~{projected:.3g} steps; the run may take at most "
-                          f"MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS} (the step size collapsed: an input or a "
-                          f"car beyond any physical range, or a tolerance too tight)")
+            self._fail(
+                t,
+                f"at this pace the segment needs ~{projected:.3g} steps; the run may take at most "
+                f"MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS} (the step size collapsed: an input or a "
+                f"car beyond any physical range, or a tolerance too tight)",
+            )
 
     def _report(self, t: float) -> None:
         self.monitor(min(max(t / self.duration_s, 0.0), 1.0))
@@ -239,8 +277,15 @@ class _Run:
 
     def _fail(self, t: float, reason: str):
         opts = self.options
-        raise VehicleIntegrationError(time_s=float(t), segment=self.segment_index, steps=self.segment_steps,
-                                      method=opts.method, rtol=opts.rtol, atol=opts.atol, reason=reason)
+        raise VehicleIntegrationError(
+            time_s=float(t),
+            segment=self.segment_index,
+            steps=self.segment_steps,
+            method=opts.method,
+            rtol=opts.rtol,
+            atol=opts.atol,
+            reason=reason,
+        )
 
 
 @dataclass(frozen=True)
@@ -280,15 +325,22 @@ ISO8608_COMPONENTS_PER_STEP_COST = 250.0
 """An ISO 8608 road of this many sinusoids doubles a step's cost [-] (1000 components: 5x, measured)."""
 EXPLICIT_STABILITY_LIMIT = {"RK45": 3.3, "DOP853": 6.0}
 """|lambda h| an explicit method stays stable within [-]: its steps are at least duration |lambda_max| / this."""
-_TIME_SCALE_FIELDS = {"road_step": "excitation.rise_time_s", "road_bump": "excitation.length_m",
-                      "sine_road": "excitation.frequency_hz",
-                      "iso8608_road": "excitation.max_spatial_frequency_cycles_m"}
+_TIME_SCALE_FIELDS = {
+    "road_step": "excitation.rise_time_s",
+    "road_bump": "excitation.length_m",
+    "sine_road": "excitation.frequency_hz",
+    "iso8608_road": "excitation.max_spatial_frequency_cycles_m",
+}
 """The input field that sets each excitation's time scale (and so its content and default max step)."""
 
 
-def check_run_size(car: QuarterCar, excitation: Excitations, duration_s: float,
-                   options: SimulationOptions | None = None,
-                   damper: LinearDamper | CharacteristicDamper | None = None) -> RunEstimate:
+def check_run_size(
+    car: QuarterCar,
+    excitation: Excitations,
+    duration_s: float,
+    options: SimulationOptions | None = None,
+    damper: LinearDamper | CharacteristicDamper | None = None,
+) -> RunEstimate:
     """Refuse (DamperInputError) a run whose output grid, forced integrator steps or estimated
     steps are beyond the limits, without integrating; else its :class:`RunEstimate`. The service
     checks this at submission (and compares ``seconds`` with its own limit).
@@ -322,7 +374,8 @@ def check_run_size(car: QuarterCar, excitation: Excitations, duration_s: float,
         cost *= 1.0 + excitation.components / ISO8608_COMPONENTS_PER_STEP_COST
     if steps > MAX_INTEGRATOR_STEPS:
         raise DamperInputError(
-            field, _field_value(field, car, excitation, options),
+            field,
+            _field_value(field, car, excitation, options),
             f"the run needs ~{steps:.3g} integrator steps ({duration_s:g} s of content up to {fastest_hz:.4g} Hz "
             f"with {method}); at most MAX_INTEGRATOR_STEPS = {MAX_INTEGRATOR_STEPS}: shorten duration_s or "
             f"slow the input",
@@ -339,8 +392,13 @@ def _field_value(field: str, car: QuarterCar, excitation: Excitations, options: 
     return getattr(excitation, field.removeprefix("excitation."), None)
 
 
-def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
-              options: SimulationOptions, excitation: Excitations | None = None) -> tuple[int, float]:
+def _run_size(
+    car: QuarterCar,
+    signals: ExcitationSignals,
+    duration_s: float,
+    options: SimulationOptions,
+    excitation: Excitations | None = None,
+) -> tuple[int, float]:
     """(output samples, largest integrator step [s])."""
     # The field that sets the output step, for an error that names what the user can change.
     field = "options.output_step_s"
@@ -352,8 +410,12 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
         except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # matrices that overflowed
             hop_hz = math.nan
         if not (math.isfinite(hop_hz) and hop_hz > 0.0):
-            raise DamperInputError("car", hop_hz, "must have a positive, finite wheel-hop frequency: the masses and "
-                                   "stiffnesses are out of any physical range")
+            raise DamperInputError(
+                "car",
+                hop_hz,
+                "must have a positive, finite wheel-hop frequency: the masses and "
+                "stiffnesses are out of any physical range",
+            )
         dt, field = min((1e-3, "duration_s"), (1.0 / (20.0 * hop_hz), "car"))
         if signals.time_scale_s and signals.time_scale_s / 20.0 < dt:
             dt = signals.time_scale_s / 20.0
@@ -361,9 +423,10 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
     samples = duration_s / dt
     n = max(math.ceil(samples - 1e-9), 1) if samples < MAX_OUTPUT_SAMPLES else math.inf
     if n + 1 > MAX_OUTPUT_SAMPLES:
-        default = "" if field == "options.output_step_s" else f" (the default output step; set options.output_step_s)"
+        default = "" if field == "options.output_step_s" else " (the default output step; set options.output_step_s)"
         raise DamperInputError(
-            field, dt if field == "options.output_step_s" else _field_value(field, car, excitation, options),
+            field,
+            dt if field == "options.output_step_s" else _field_value(field, car, excitation, options),
             f"gives an output step of {dt:.3g} s{default}: {samples + 1:.6g} samples over {duration_s} s; at most "
             f"{MAX_OUTPUT_SAMPLES}",
         )
@@ -373,9 +436,12 @@ def _run_size(car: QuarterCar, signals: ExcitationSignals, duration_s: float,
         field = "options.max_step_s"
         if options.max_step_s is None and excitation is not None:
             field = _TIME_SCALE_FIELDS.get(excitation.kind, "excitation")
-        raise DamperInputError(field, max_step if field == "options.max_step_s" else getattr(
-            excitation, field.removeprefix("excitation."), None), f"forces at least {duration_s / max_step:.3g} "
-            f"steps over {duration_s} s (max step {max_step:.3g} s); at most {MAX_INTEGRATOR_STEPS}")
+        raise DamperInputError(
+            field,
+            max_step if field == "options.max_step_s" else getattr(excitation, field.removeprefix("excitation."), None),
+            f"forces at least {duration_s / max_step:.3g} "
+            f"steps over {duration_s} s (max step {max_step:.3g} s); at most {MAX_INTEGRATOR_STEPS}",
+        )
     return n + 1, max_step
 
 

@@ -16,11 +16,18 @@ SPEEDS = [0.02, 0.05, 0.1, 0.2, 0.3]
 
 
 def target_of(damper, settings: AdjusterSettings) -> Target:
-    series = PeakVelocitySeries(amplitudes_m=[0.013] * len(SPEEDS),
-                                frequencies_hz=[v / (2 * np.pi * 0.013) for v in SPEEDS], steps_per_cycle=400)
+    series = PeakVelocitySeries(
+        amplitudes_m=[0.013] * len(SPEEDS),
+        frequencies_hz=[v / (2 * np.pi * 0.013) for v in SPEEDS],
+        steps_per_cycle=400,
+    )
     pvp = peak_velocity_diagram(damper, settings, series, Effects(inertia=False))
-    return Target(compression=[TargetPoint(velocity_m_s=v, force_n=f) for v, f in zip(SPEEDS, pvp.compression_force_n)],
-                  rebound=[TargetPoint(velocity_m_s=v, force_n=f) for v, f in zip(SPEEDS, pvp.rebound_force_n)])
+    return Target(
+        compression=[
+            TargetPoint(velocity_m_s=v, force_n=f) for v, f in zip(SPEEDS, pvp.compression_force_n, strict=True)
+        ],
+        rebound=[TargetPoint(velocity_m_s=v, force_n=f) for v, f in zip(SPEEDS, pvp.rebound_force_n, strict=True)],
+    )
 
 
 def test_point_solve_equals_the_peak_of_a_whole_dyno_cycle():
@@ -41,8 +48,12 @@ def test_the_full_grid_finds_the_setting_that_made_the_curve():
     assert grid_size(grid) == 25 * 5 * 25 * 5
     scored = score_configurations(data, AdjusterSettings(), Effects(), target, grid_slice(grid, 0, grid_size(grid)))
     winner = best(scored, 3)[0]
-    assert winner.overrides == {"settings.ls_compression_clicks": 7, "settings.hs_compression_turns": 3.0,
-                                "settings.ls_rebound_clicks": 15, "settings.hs_rebound_turns": 1.0}
+    assert winner.overrides == {
+        "settings.ls_compression_clicks": 7,
+        "settings.hs_compression_turns": 3.0,
+        "settings.ls_rebound_clicks": 15,
+        "settings.hs_rebound_turns": 1.0,
+    }
     assert winner.rms_error_n < 1e-6
     assert best(scored, 3)[1].rms_error_n > 0.1  # the next-best combination is clearly worse
 
@@ -54,9 +65,16 @@ def test_valving_optimisation_recovers_known_parameters():
     from app.physics.paths import set_paths
 
     target = target_of(parse_damper(set_paths(data, truth)), AdjusterSettings())
-    fit = optimise_valving(data, AdjusterSettings(), Effects(), target,
-                           {"valves.compression.pressure_area_m2": (5e-5, 3e-4),
-                            "valves.compression.orifice_discharge_coefficient": (0.4, 0.95)})
+    fit = optimise_valving(
+        data,
+        AdjusterSettings(),
+        Effects(),
+        target,
+        {
+            "valves.compression.pressure_area_m2": (5e-5, 3e-4),
+            "valves.compression.orifice_discharge_coefficient": (0.4, 0.95),
+        },
+    )
     for path, value in truth.items():
         assert fit.values[path] == pytest.approx(value, rel=1e-4)
     assert fit.rms_error_n < 1e-3
@@ -77,8 +95,9 @@ def test_scoring_in_batches_reports_each_and_gives_the_same_scores(monkeypatch):
     whole = score_configurations(data, AdjusterSettings(), Effects(), target, configurations, 100)
     monkeypatch.setattr(search, "DESIGN_CHUNK_CONFIGURATIONS", 7)
     calls: list[float] = []
-    batched = score_configurations(data, AdjusterSettings(), Effects(), target, configurations, 100,
-                                   monitor=calls.append)
+    batched = score_configurations(
+        data, AdjusterSettings(), Effects(), target, configurations, 100, monitor=calls.append
+    )
     assert batched == whole
     assert [s.index for s in batched] == list(range(100, 130))
     assert calls == [pytest.approx(n / 30) for n in (7, 14, 21, 28)] + [1.0]
@@ -96,8 +115,9 @@ def test_what_the_scoring_monitor_raises_propagates(monkeypatch):
         raise stop
 
     with pytest.raises(Stop) as raised:
-        score_configurations(data, AdjusterSettings(), Effects(), target, grid_slice(settings_grid(data), 0, 20),
-                             monitor=cancel)
+        score_configurations(
+            data, AdjusterSettings(), Effects(), target, grid_slice(settings_grid(data), 0, 20), monitor=cancel
+        )
     assert raised.value is stop
 
 
@@ -126,7 +146,13 @@ def test_what_the_valving_monitor_raises_propagates():
             raise stop
 
     with pytest.raises(Stop) as raised:
-        optimise_valving(data, AdjusterSettings(), Effects(), target, {"valves.compression.pressure_area_m2": (5e-5, 3e-4)},
-                         monitor=cancel_at_third)
+        optimise_valving(
+            data,
+            AdjusterSettings(),
+            Effects(),
+            target,
+            {"valves.compression.pressure_area_m2": (5e-5, 3e-4)},
+            monitor=cancel_at_third,
+        )
     assert raised.value is stop
     assert len(calls) == 3

@@ -178,7 +178,7 @@ def test_three_speed_log_is_split_into_three_segments():
     rng = np.random.default_rng(3)
     result = characterise(log_of(t, x + rng.normal(0, 5e-6, t.size), linear_damper(v) + rng.normal(0, 2, t.size)))
     assert [round(s.frequency_hz, 3) for s in result.segments] == [0.8, 1.6, 3.2]
-    for segment, (f, amplitude, steady), start in zip(result.segments, plan, steady_starts):
+    for segment, (f, amplitude, steady), start in zip(result.segments, plan, steady_starts, strict=True):
         assert segment.frequency_hz == pytest.approx(f, rel=0.005)
         assert segment.stroke_m == pytest.approx(2 * amplitude, rel=0.005)
         assert segment.cycle_count == steady
@@ -373,7 +373,7 @@ def test_to_dict_is_plain_json_with_decimated_diagrams():
     result = characterise(log_of(t, x, linear_damper(v), temperature_k=np.full(t.size, 300.0)))
     data = json.loads(json.dumps(result.to_dict(), allow_nan=False))
     assert len(data["segments"]) == 2
-    for segment, source in zip(data["segments"], result.segments):
+    for segment, source in zip(data["segments"], result.segments, strict=True):
         cvp, work = segment["continuous_velocity_diagram"], segment["work_diagram"]
         assert len(cvp["velocity_m_s"]) == len(cvp["force_n"]) == len(work["displacement_m"]) <= 4000
         assert segment["diagram_stride"] == -(-source.series.t_s.size // 4000)

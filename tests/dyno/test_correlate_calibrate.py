@@ -44,21 +44,30 @@ def _log(data: dict, settings: AdjusterSettings, frequency_hz: float, rng) -> Ca
 def test_calibration_recovers_known_parameters_from_noisy_logs():
     rng = np.random.default_rng(3)
     base = preset_data("cane-creek-double-barrel")
-    truth = {"valves.compression.bleed_discharge_coefficient": 0.61, "valves.rebound.bleed_discharge_coefficient": 0.73,
-             "valves.compression.orifice_discharge_coefficient": 0.62, "friction_compression_n": 45.0}
+    truth = {
+        "valves.compression.bleed_discharge_coefficient": 0.61,
+        "valves.rebound.bleed_discharge_coefficient": 0.73,
+        "valves.compression.orifice_discharge_coefficient": 0.62,
+        "friction_compression_n": 45.0,
+    }
     true_data = set_paths(base, truth)
-    cases = [_log(true_data, AdjusterSettings(), 1.6, rng),
-             _log(true_data, AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8, rng),
-             _log(true_data, AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2, rng)]
-    bounds = {"valves.compression.bleed_discharge_coefficient": (0.4, 0.95),
-              "valves.rebound.bleed_discharge_coefficient": (0.4, 0.95),
-              "valves.compression.orifice_discharge_coefficient": (0.4, 0.95), "friction_compression_n": (0.0, 100.0)}
+    cases = [
+        _log(true_data, AdjusterSettings(), 1.6, rng),
+        _log(true_data, AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8, rng),
+        _log(true_data, AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2, rng),
+    ]
+    bounds = {
+        "valves.compression.bleed_discharge_coefficient": (0.4, 0.95),
+        "valves.rebound.bleed_discharge_coefficient": (0.4, 0.95),
+        "valves.compression.orifice_discharge_coefficient": (0.4, 0.95),
+        "friction_compression_n": (0.0, 100.0),
+    }
     result = calibrate(base, cases, bounds, Effects(inertia=False))
     fitted = {p.path: p for p in result.parameters}
     for path, value in truth.items():
         assert fitted[path].fitted == pytest.approx(value, rel=0.02), path
         assert fitted[path].standard_error is not None and fitted[path].standard_error < 0.02 * value
-    assert all(a.rmse_n < b.rmse_n for a, b in zip(result.after, result.before))
+    assert all(a.rmse_n < b.rmse_n for a, b in zip(result.after, result.before, strict=True))
     assert all(a.rmse_n < 2.5 for a in result.after)  # down to the 2 N noise
     assert result.fitted_damper["friction_compression_n"] == pytest.approx(45.0, rel=0.02)
 

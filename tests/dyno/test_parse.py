@@ -37,7 +37,7 @@ def sine_rows(sep: str = ",", n: int = 201, force_sign: float = 1.0) -> list[str
     x = 13.0 * np.sin(2 * np.pi * 1.6 * t)
     v = np.cos(2 * np.pi * 1.6 * t)
     f = force_sign * np.where(v >= 0, 23 + 277 * np.abs(v) ** 0.6, 23 - 273 * np.abs(v) ** 0.6)
-    return [sep.join((f"{a:.5f}", f"{b:.4f}", f"{c:.1f}")) for a, b, c in zip(t, x, f)]
+    return [sep.join((f"{a:.5f}", f"{b:.4f}", f"{c:.1f}")) for a, b, c in zip(t, x, f, strict=True)]
 
 
 def assert_standard(log, x_scale_m: float = 0.013) -> None:
@@ -94,6 +94,7 @@ def test_broken_message_reads_like_the_issue():
 
 # ----------------------------------------------------------------------------- 1. separators, decimals
 
+
 def test_comma_separated():
     log = parse("comma.csv")
     assert_standard(log)
@@ -102,8 +103,11 @@ def test_comma_separated():
     assert d["separator"] == "comma" and d["decimal"] == "."
     assert d["header_line"] == 1 and d["units_line"] is None and d["data_lines"] == [2, 202]
     assert d["columns"] == {"Time [s]": "time", "Position [mm]": "position", "Force [N]": "force"}
-    assert d["units"] == {"time": {"unit": "s", "source": "header"}, "position": {"unit": "mm", "source": "header"},
-                          "force": {"unit": "N", "source": "header"}}
+    assert d["units"] == {
+        "time": {"unit": "s", "source": "header"},
+        "position": {"unit": "mm", "source": "header"},
+        "force": {"unit": "N", "source": "header"},
+    }
     assert d["time_format"] == "seconds" and d["skipped_rows"] == [] and d["position_offset_m"] == 0.0
     json.dumps(d)  # the summary goes out as JSON
 
@@ -131,16 +135,22 @@ def test_whitespace_aligned_columns():
 
 
 def test_whitespace_names_with_spaces_and_date_times():
-    text = "Time       Position [mm]   Force [N]\n" + "\n".join(
-        f"2024-05-01 10:15:0{k}.5   {k:.1f}   {10 * k:.1f}" for k in range(4)) + "\n"
+    text = (
+        "Time       Position [mm]   Force [N]\n"
+        + "\n".join(f"2024-05-01 10:15:0{k}.5   {k:.1f}   {10 * k:.1f}" for k in range(4))
+        + "\n"
+    )
     log = parse_text(text, "log.txt")
     assert log.detected["columns"] == {"Time": "time", "Position [mm]": "position", "Force [N]": "force"}
     assert log.t_s.tolist() == [0.0, 1.0, 2.0, 3.0]
 
 
 def test_pipe_and_quoted_cells():
-    text = '"Time [s]"|"Position [mm]"|"Force [N]"\n' + "\n".join(
-        f'"{r.split(",")[0]}"|"{r.split(",")[1]}"|"{r.split(",")[2]}"' for r in sine_rows()) + "\n"
+    text = (
+        '"Time [s]"|"Position [mm]"|"Force [N]"\n'
+        + "\n".join(f'"{r.split(",")[0]}"|"{r.split(",")[1]}"|"{r.split(",")[2]}"' for r in sine_rows())
+        + "\n"
+    )
     log = parse_text(text)
     assert_standard(log)
     assert log.detected["separator"] == "pipe"
@@ -148,11 +158,17 @@ def test_pipe_and_quoted_cells():
 
 # ----------------------------------------------------------------------------- 2. preamble
 
+
 def test_key_value_preamble_goes_to_metadata():
     log = parse("preamble.csv")
     assert_standard(log)
-    assert log.metadata == {"Test": "CCDB rebound", "Operator": "John", "Date": "2024-05-01",
-                            "Frequency [Hz]": "1.6", "Amplitude [mm]": "13"}
+    assert log.metadata == {
+        "Test": "CCDB rebound",
+        "Operator": "John",
+        "Date": "2024-05-01",
+        "Frequency [Hz]": "1.6",
+        "Amplitude [mm]": "13",
+    }
     assert log.detected["header_line"] == 7 and log.detected["data_lines"][0] == 8
 
 
@@ -162,6 +178,7 @@ def test_preamble_line_without_key_is_kept_by_line_number():
 
 
 # ----------------------------------------------------------------------------- 3. units
+
 
 def test_units_row_under_the_names():
     log = parse("units_row.csv")
@@ -194,9 +211,11 @@ def test_kgf_and_header_unit_conflicting_with_units_row():
 
 def test_hints_replace_guesses_but_not_units_in_the_file():
     guessed = parse("headerless.csv")
-    assert guessed.detected["units"] == {"time": {"unit": "s", "source": "guessed"},
-                                         "position": {"unit": "mm", "source": "guessed"},
-                                         "force": {"unit": "N", "source": "guessed"}}
+    assert guessed.detected["units"] == {
+        "time": {"unit": "s", "source": "guessed"},
+        "position": {"unit": "mm", "source": "guessed"},
+        "force": {"unit": "N", "source": "guessed"},
+    }
     hinted = parse("headerless.csv", time_unit="ms", position_unit="in", force_unit="lbf")
     assert hinted.detected["units"]["position"] == {"unit": "in", "source": "hint"}
     assert hinted.x_m[25] == pytest.approx(13 * 0.0254)
@@ -251,6 +270,7 @@ def test_column_names_are_recognised(header, quantity, unit, raw):
 
 
 # ----------------------------------------------------------------------------- 4. trailing separators
+
 
 def test_trailing_separators_are_ignored():
     log = parse("trailing_separator.csv")
@@ -315,6 +335,7 @@ def test_a_row_of_nan_is_garbage_not_an_event():
 
 # ----------------------------------------------------------------------------- 6. headerless
 
+
 def test_headerless_three_columns_are_time_position_force():
     log = parse("headerless.csv")
     assert_standard(log)
@@ -325,7 +346,7 @@ def test_headerless_three_columns_are_time_position_force():
 
 
 def test_headerless_two_columns_need_the_sample_rate():
-    with pytest.raises(DynoFormatError, match="ParseHints.sample_rate_hz"):
+    with pytest.raises(DynoFormatError, match=r"ParseHints.sample_rate_hz"):
         parse("headerless_2col.txt")
     log = parse("headerless_2col.txt", sample_rate_hz=160)
     assert_standard(log)
@@ -334,7 +355,7 @@ def test_headerless_two_columns_need_the_sample_rate():
 
 
 def test_headerless_four_columns_are_refused():
-    with pytest.raises(DynoFormatError, match="needs 2 columns .* or 3"):
+    with pytest.raises(DynoFormatError, match=r"needs 2 columns .* or 3"):
         parse_text("\n".join(r + ",1.0" for r in sine_rows()))
 
 
@@ -347,6 +368,7 @@ def test_headerless_time_that_is_not_time():
 
 
 # ----------------------------------------------------------------------------- 7. time formats
+
 
 def test_date_times_with_microseconds():
     log = parse("time_datetime.csv")
@@ -392,6 +414,7 @@ def test_time_that_goes_backwards_names_the_line():
 
 # ----------------------------------------------------------------------------- 8. raw volts
 
+
 def test_converted_channels_are_used_never_volts():
     log = parse("volts.csv")
     assert_standard(log)
@@ -403,6 +426,7 @@ def test_converted_channels_are_used_never_volts():
 
 # ----------------------------------------------------------------------------- 9. absolute position
 
+
 def test_absolute_position_is_centred():
     log = parse("absolute_position.csv")
     assert_standard(log)
@@ -411,6 +435,7 @@ def test_absolute_position_is_centred():
 
 
 # ----------------------------------------------------------------------------- 10. XLSX
+
 
 def test_xlsx_first_sheet_with_data():
     log = parse("dyno.xlsx")
@@ -434,6 +459,7 @@ def test_xlsx_that_is_not_a_workbook():
 
 # ----------------------------------------------------------------------------- 11. peak velocity
 
+
 def test_peak_velocity_imperial_magnitudes():
     log = parse("peak_velocity_imperial.csv")
     assert log.kind == "peak_velocity" and log.samples == 9
@@ -443,8 +469,11 @@ def test_peak_velocity_imperial_magnitudes():
     assert np.all(log.pv_rebound_force_n < 0) and np.all(log.pv_compression_force_n > 0)
     d = log.detected
     assert d["rebound_force"] == "given as magnitudes: made negative"
-    assert d["columns"] == {"Velocity (in/s)": "velocity", "Comp (lbf)": "compression_force",
-                            "Reb (lbf)": "rebound_force"}
+    assert d["columns"] == {
+        "Velocity (in/s)": "velocity",
+        "Comp (lbf)": "compression_force",
+        "Reb (lbf)": "rebound_force",
+    }
     assert d["units"]["compression_force"] == {"unit": "lbf", "source": "header"}
     json.dumps(d)
 
@@ -469,6 +498,7 @@ def test_peak_velocity_written_compression_negative():
 
 # ----------------------------------------------------------------------------- velocity, temperature
 
+
 def test_velocity_and_temperature_channels():
     log = parse("velocity_temperature.csv")
     assert_standard(log)
@@ -485,7 +515,7 @@ def test_velocity_of_the_opposite_sign_is_flipped_and_fahrenheit_read():
     rows = [r.split(",") for r in sine_rows()]
     t = np.arange(201) / 160.0
     v = -13.0 * 2 * np.pi * 1.6 * np.cos(2 * np.pi * 1.6 * t)
-    body = "\n".join(f"{a},{b},{vv:.3f},{c},212" for (a, b, c), vv in zip(rows, v))
+    body = "\n".join(f"{a},{b},{vv:.3f},{c},212" for (a, b, c), vv in zip(rows, v, strict=True))
     log = parse_text("t [s],x [mm],Vel [mm/s],F [N],T_oil [F]\n" + body)
     assert log.detected["velocity_sign"]["flipped"] is True
     assert log.v_m_s[0] == pytest.approx(0.13069, abs=1e-6)
@@ -493,6 +523,7 @@ def test_velocity_of_the_opposite_sign_is_flipped_and_fahrenheit_read():
 
 
 # ----------------------------------------------------------------------------- sign convention
+
 
 def test_auto_sign_flips_a_compression_negative_file():
     log = parse("compression_negative.csv")
@@ -510,8 +541,11 @@ def test_auto_sign_leaves_a_normal_file():
 def test_sign_hint_is_applied_as_given():
     log = parse("comma.csv", sign_convention="compression_negative")
     assert log.force_n[0] == pytest.approx(-300.0)
-    assert log.detected["sign_convention"] == {"value": "compression_negative", "source": "hint",
-                                               "applied": "force negated"}
+    assert log.detected["sign_convention"] == {
+        "value": "compression_negative",
+        "source": "hint",
+        "applied": "force negated",
+    }
     log = parse("compression_negative.csv", sign_convention="compression_positive")
     assert log.force_n[0] == pytest.approx(-300.0)
 
@@ -519,13 +553,14 @@ def test_sign_hint_is_applied_as_given():
 def test_sign_undetermined_for_a_spring():
     t = np.arange(201) / 160.0
     x = 13 * np.sin(2 * np.pi * 1.6 * t)
-    body = "\n".join(f"{a:.5f},{b:.4f},{-20 * b:.4f}" for a, b in zip(t, x))  # F = k x: no work
+    body = "\n".join(f"{a:.5f},{b:.4f},{-20 * b:.4f}" for a, b in zip(t, x, strict=True))  # F = k x: no work
     log = parse_text("Time [s],Position [mm],Force [N]\n" + body)
     assert log.detected["sign_convention"]["source"] == "undetermined"
     assert log.force_n[25] == pytest.approx(-260.0)
 
 
 # ----------------------------------------------------------------------------- bad input
+
 
 @pytest.mark.parametrize("content", [b"", b"  \n\n", b"\xef\xbb\xbf\n"])
 def test_empty_file(content):
@@ -567,8 +602,10 @@ def test_binary_file():
         parse_dyno_file(b"\x00\x01\x02abc", "log.bin")
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in DATA.iterdir()
-                                        if p.suffix in {".csv", ".tsv", ".txt", ".xlsx"} and "broken" not in p.name))
+@pytest.mark.parametrize(
+    "name",
+    sorted(p.name for p in DATA.iterdir() if p.suffix in {".csv", ".tsv", ".txt", ".xlsx"} and "broken" not in p.name),
+)
 def test_every_good_sample_parses_to_json_able_detections(name):
     log = parse(name, **({"sample_rate_hz": 160} if "2col" in name else {}))
     json.dumps(log.detected)

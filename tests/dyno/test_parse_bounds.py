@@ -9,7 +9,7 @@ import zipfile
 
 import pytest
 
-from app.config import Settings
+from app.core.config import Settings
 from app.core.read_limits import DEFAULT_LIMITS, SETTING_NAMES, ReadLimitExceeded, ReadLimits
 from app.dyno.delimited import least_lines, split_lines
 from app.dyno.model import DynoFormatError
@@ -48,8 +48,11 @@ def test_member_beyond_uncompressed_budget_refused_before_reading(bomb):
     """Guards against the zip bomb (one huge inline or shared string): the member's declared size
     is checked before openpyxl opens the archive, so nothing is inflated."""
     string_bytes = 3_000_000
-    content = (A.inline_string_bomb_xlsx(string_bytes, chunk_bytes=1_000_000) if bomb == "inline"
-               else A.shared_string_bomb_xlsx(string_bytes))
+    content = (
+        A.inline_string_bomb_xlsx(string_bytes, chunk_bytes=1_000_000)
+        if bomb == "inline"
+        else A.shared_string_bomb_xlsx(string_bytes)
+    )
     assert len(content) < 100_000  # the point of a bomb: small on the wire
     limits = ReadLimits(max_xlsx_uncompressed_bytes=2_000_000)
     with pytest.raises(ReadLimitExceeded) as caught:
@@ -126,7 +129,12 @@ def test_limit_error_keeps_its_fields_across_processes():
     error = ReadLimitExceeded("too wide", limit="MAX_FILE_COLUMNS", kind="count", line=7)
     again = pickle.loads(pickle.dumps(error))
     assert (again.message, again.limit, again.kind, again.line, str(again)) == (
-        "too wide", "MAX_FILE_COLUMNS", "count", 7, "line 7: too wide")
+        "too wide",
+        "MAX_FILE_COLUMNS",
+        "count",
+        7,
+        "line 7: too wide",
+    )
 
 
 def test_settings_and_reader_defaults_agree():

@@ -36,9 +36,18 @@ from app.physics import (
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 HOSTILE_NAME = "<script>alert(1)</script>.csv"
-CHROMIUM_FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                  "--disable-default-apps", "--hide-scrollbars")
+CHROMIUM_FLAGS = (
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-default-apps",
+    "--hide-scrollbars",
+)
 
 
 @pytest.fixture(scope="module")
@@ -176,7 +185,7 @@ def test_report_embeds_the_four_figures_as_png_data_uris_with_alt_text_and_links
     for image in page.images:
         prefix = "data:image/png;base64,"
         assert image["src"].startswith(prefix)
-        assert base64.b64decode(image["src"][len(prefix):]).startswith(PNG_SIGNATURE)
+        assert base64.b64decode(image["src"][len(prefix) :]).startswith(PNG_SIGNATURE)
         assert image.get("alt")
     expected = {f"/v1/correlations/c0ffee01/figures/{name}.{fmt}" for name in FIGURES for fmt in ("png", "svg")}
     assert set(page.links) == expected
@@ -194,8 +203,14 @@ def test_report_escapes_a_hostile_file_name(correlation, context):
     assert HOSTILE_NAME not in html
     assert "<script" not in html  # no check script asked for, so no script at all
     assert "&lt;script&gt;alert(1)&lt;/script&gt;.csv" in html
-    for value in ("ab" * 32, "Cane Creek Double Barrel", "d42", "0.1.0", "2026-01-01T12:00:00+00:00",
-                  "&quot;ls_compression_clicks&quot;: 10"):
+    for value in (
+        "ab" * 32,
+        "Cane Creek Double Barrel",
+        "d42",
+        "0.1.0",
+        "2026-01-01T12:00:00+00:00",
+        "&quot;ls_compression_clicks&quot;: 10",
+    ):
         assert value in html
 
 
@@ -213,9 +228,11 @@ def _chromium() -> str | None:
         return found
     if os.environ.get("DAMPER_SKIP_BROWSER_TESTS") == "1":
         pytest.skip("DAMPER_SKIP_BROWSER_TESTS=1 and no chromium on PATH")
-    pytest.fail("headless Chromium is needed for the report test and is not installed: "
-                "run `apt-get update && apt-get install -y chromium` (Debian), "
-                "or set DAMPER_SKIP_BROWSER_TESTS=1 to skip the browser tests")
+    pytest.fail(
+        "headless Chromium is needed for the report test and is not installed: "
+        "run `apt-get update && apt-get install -y chromium` (Debian), "
+        "or set DAMPER_SKIP_BROWSER_TESTS=1 to skip the browser tests"
+    )
 
 
 def _run_chromium(binary: str, profile, *args: str) -> subprocess.CompletedProcess:
@@ -230,8 +247,9 @@ def test_every_figure_loads_in_headless_chromium(correlation, context, tmp_path)
     page = tmp_path / "report.html"
     page.write_text(render_report(correlation, context, include_check_script=True), encoding="utf-8")
 
-    dom = _run_chromium(binary, tmp_path / "profile-dom", "--dump-dom", "--virtual-time-budget=5000",
-                        page.as_uri()).stdout
+    dom = _run_chromium(
+        binary, tmp_path / "profile-dom", "--dump-dom", "--virtual-time-budget=5000", page.as_uri()
+    ).stdout
     body = re.search(r"<body[^>]*>", dom)
     assert body, f"no <body> in the DOM Chromium dumped:\n{dom[:500]}"
     images = re.search(r'data-images="(\d+)"', body.group(0))
@@ -241,8 +259,7 @@ def test_every_figure_loads_in_headless_chromium(correlation, context, tmp_path)
     assert int(loaded.group(1)) == len(FIGURES), "some figures did not decode (naturalWidth == 0)"
 
     shot = tmp_path / "report.png"
-    _run_chromium(binary, tmp_path / "profile-shot", f"--screenshot={shot}", "--window-size=1200,2400",
-                  page.as_uri())
+    _run_chromium(binary, tmp_path / "profile-shot", f"--screenshot={shot}", "--window-size=1200,2400", page.as_uri())
     with Image.open(shot) as image:
         assert image.size == (1200, 2400)
         colours = image.convert("RGB").getcolors(maxcolors=1 << 20)

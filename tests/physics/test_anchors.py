@@ -7,9 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from app.physics import AdjusterSettings, Effects, MotionArrays, SineMotion, parse_damper, preset_data, simulate
-from app.physics import kernel
-from app.physics.packing import CIRCUIT_BASE, C_B, gas_pressure_pa_gauge, pack, static_force_n
+from app.physics import AdjusterSettings, Effects, MotionArrays, SineMotion, kernel, parse_damper, preset_data, simulate
+from app.physics.packing import C_B, CIRCUIT_BASE, gas_pressure_pa_gauge, pack, static_force_n
 
 
 def test_static_force_at_4_6_bar_with_8_mm_rod(twin_tube):
@@ -38,8 +37,12 @@ def test_gas_pressure_swing_over_the_stroke(twin_tube):
     P(-13) = 5.214709 / 9.943451e-6 = 5.24437e5 Pa abs, swing 0.79358 bar; thesis 6.3 reports about 0.85 bar at a 5 bar charge."""
     swing = gas_pressure_pa_gauge(twin_tube, 0.013) - gas_pressure_pa_gauge(twin_tube, -0.013)
     assert swing == pytest.approx(0.79358e5, rel=1e-4)
-    at_5_bar = parse_damper({**preset_data("cane-creek-double-barrel"), "gas": {
-        **preset_data("cane-creek-double-barrel")["gas"], "charge_pressure_pa_gauge": 5e5}})
+    at_5_bar = parse_damper(
+        {
+            **preset_data("cane-creek-double-barrel"),
+            "gas": {**preset_data("cane-creek-double-barrel")["gas"], "charge_pressure_pa_gauge": 5e5},
+        }
+    )
     swing_5 = gas_pressure_pa_gauge(at_5_bar, 0.013) - gas_pressure_pa_gauge(at_5_bar, -0.013)
     assert swing_5 == pytest.approx(0.85e5, rel=0.02)
 
@@ -47,8 +50,9 @@ def test_gas_pressure_swing_over_the_stroke(twin_tube):
 def test_damper_at_rest_gives_the_gas_force(twin_tube):
     """v = 0, a = 0: no flow, every chamber at gas pressure, F = P_g(x) A_rod (eq 4.1)."""
     x = np.array([-0.02, 0.0, 0.02])
-    motion = MotionArrays(t_s=np.array([0.0, 0.1, 0.2]), x_m=x, v_m_s=np.zeros(3), a_m_s2=np.zeros(3),
-                          periodic=False, cycles=1.0)
+    motion = MotionArrays(
+        t_s=np.array([0.0, 0.1, 0.2]), x_m=x, v_m_s=np.zeros(3), a_m_s2=np.zeros(3), periodic=False, cycles=1.0
+    )
     result = simulate(twin_tube, AdjusterSettings(), motion, Effects(viscous=True, inertia=False))
     expected = gas_pressure_pa_gauge(twin_tube, x) * twin_tube.rod_area_m2
     np.testing.assert_allclose(result.force_n, expected, rtol=1e-12)

@@ -56,8 +56,9 @@ def test_monotube_at_5_bar_cavitates_and_twin_tube_does_not():
     """6.3: the monotube makes compression force by lowering P_r, the twin tube by raising P_c."""
     twin = simulate(_with_charge("cane-creek-double-barrel", 5), CAVITATION_SETTINGS, TEST_MOTION, NO_PASSAGE)
     mono = simulate(_with_charge("cane-creek-double-barrel-monotube", 5), CAVITATION_SETTINGS, TEST_MOTION, NO_PASSAGE)
-    mono10 = simulate(_with_charge("cane-creek-double-barrel-monotube", 10), CAVITATION_SETTINGS, TEST_MOTION,
-                      NO_PASSAGE)
+    mono10 = simulate(
+        _with_charge("cane-creek-double-barrel-monotube", 10), CAVITATION_SETTINGS, TEST_MOTION, NO_PASSAGE
+    )
     assert twin.summary["cavitation_steps"] == 0
     assert np.all(twin.p_compression_pa >= twin.p_gas_pa.min() - 1.0)  # never below the gas charge
     assert mono.summary["cavitation_steps"] > 0
@@ -92,8 +93,11 @@ def test_valve_stiffness_effect_is_linear():
     forces = []
     for k in (20_000.0, 40_000.0, 60_000.0):
         data["valves"]["compression"]["spring_stiffness_n_m"] = k
-        data["valves"]["compression"]["high_speed_adjuster"] = {"kind": "table", "turns": [0, 1],
-                                                                "preloads_n": [preload, preload]}
+        data["valves"]["compression"]["high_speed_adjuster"] = {
+            "kind": "table",
+            "turns": [0, 1],
+            "preloads_n": [preload, preload],
+        }
         settings = REFERENCE_SETTINGS.model_copy(update={"hs_compression_turns": 0.0})
         forces.append(simulate(parse_damper(data), settings, TEST_MOTION).force_net_n[0])
     first, second = forces[1] - forces[0], forces[2] - forces[1]

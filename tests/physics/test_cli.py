@@ -20,13 +20,32 @@ STEPS_PER_CYCLE = 200
 MOTION = ["--frequency-hz", "3.2", "--amplitude-mm", "13", "--steps-per-cycle", str(STEPS_PER_CYCLE)]
 
 CONTRACT_ARRAYS = [
-    "t_s", "x_m", "v_m_s", "a_m_s2", "force_n", "force_net_n", "p_compression_pa", "p_rebound_pa",
-    "p_gas_pa", "p_valve_pa", "p_passage_pa", "q_valve_m3_s", "q_bleed_m3_s", "q_leak_m3_s", "lift_m",
-    "valve_open", "cavitation", "iterations",
+    "t_s",
+    "x_m",
+    "v_m_s",
+    "a_m_s2",
+    "force_n",
+    "force_net_n",
+    "p_compression_pa",
+    "p_rebound_pa",
+    "p_gas_pa",
+    "p_valve_pa",
+    "p_passage_pa",
+    "q_valve_m3_s",
+    "q_bleed_m3_s",
+    "q_leak_m3_s",
+    "lift_m",
+    "valve_open",
+    "cavitation",
+    "iterations",
 ]
 SUMMARY_KEYS = [
-    "peak_compression_force_n", "peak_rebound_force_n", "knee_velocity_compression_m_s",
-    "knee_velocity_rebound_m_s", "energy_per_cycle_j", "static_force_n",
+    "peak_compression_force_n",
+    "peak_rebound_force_n",
+    "knee_velocity_compression_m_s",
+    "knee_velocity_rebound_m_s",
+    "energy_per_cycle_j",
+    "static_force_n",
 ]
 
 
@@ -125,7 +144,7 @@ def test_solve_csv_has_summary_comments_then_one_row_per_step(capsys):
     comments = [line for line in lines if line.startswith("# ")]
     assert lines[: len(comments)] == comments  # comments only before the header
     summary = dict(line[2:].split("=", 1) for line in comments)
-    table = list(csv.reader(io.StringIO("\n".join(lines[len(comments):]))))
+    table = list(csv.reader(io.StringIO("\n".join(lines[len(comments) :]))))
     header, rows = table[0], table[1:]
     json_data = solve_json(capsys, "--preset", TWIN_TUBE)
     assert header == [name for name in json_data if name != "summary"]
@@ -186,7 +205,9 @@ def test_amplitude_beyond_half_the_stroke_names_the_motion(capsys):
 def test_unknown_set_path_suggests_the_closest(capsys):
     argv = ["solve", "--preset", TWIN_TUBE, "--set", "valves.compresion.orifice_area_m2=1e-5", *MOTION]
     assert_one_line_error(
-        capsys, argv, "valves.compresion.orifice_area_m2: unknown parameter path",
+        capsys,
+        argv,
+        "valves.compresion.orifice_area_m2: unknown parameter path",
         "did you mean 'valves.compression.orifice_area_m2'",
     )
 
@@ -220,7 +241,7 @@ def test_invalid_json_damper_file_is_a_one_line_error(capsys, tmp_path):
 
 
 def test_damper_file_with_an_invalid_field_names_it(capsys, tmp_path):
-    status, shown, _ = run(capsys, "show", TWIN_TUBE)
+    _status, shown, _ = run(capsys, "show", TWIN_TUBE)
     data = json.loads(shown)
     data["gas"]["polytropic_exponent"] = 3.0
     path = tmp_path / "damper.json"
@@ -246,8 +267,10 @@ def sweep_csv(capsys, *argv: str) -> list[dict[str, str]]:
 def test_sweep_grid_prints_one_row_per_combination(capsys):
     rows = sweep_csv(
         capsys,
-        "--vary", "passage.model=thesis,annulus",
-        "--vary", "settings.hs_compression_turns=0,2,4",
+        "--vary",
+        "passage.model=thesis,annulus",
+        "--vary",
+        "settings.hs_compression_turns=0,2,4",
     )
     assert len(rows) == 6
     assert list(rows[0])[:3] == ["passage.model", "settings.hs_compression_turns", "peak_compression_force_n"]
@@ -259,9 +282,12 @@ def test_sweep_grid_prints_one_row_per_combination(capsys):
 def test_sweep_one_at_a_time_prints_one_row_per_value(capsys):
     rows = sweep_csv(
         capsys,
-        "--mode", "one-at-a-time",
-        "--vary", "effects.viscous=true,false",
-        "--vary", "settings.ls_compression_clicks=0,12,24",
+        "--mode",
+        "one-at-a-time",
+        "--vary",
+        "effects.viscous=true,false",
+        "--vary",
+        "settings.ls_compression_clicks=0,12,24",
     )
     assert len(rows) == 5
     assert [row["effects.viscous"] for row in rows] == ["1", "0", "", "", ""]
@@ -270,8 +296,15 @@ def test_sweep_one_at_a_time_prints_one_row_per_value(capsys):
 
 def test_sweep_row_equals_solve_of_that_configuration(capsys):
     status, out, _ = run(
-        capsys, "sweep", "--preset", TWIN_TUBE, *MOTION, "--format", "json",
-        "--vary", "valves.rebound.spring_stiffness_n_m=15000,30000",
+        capsys,
+        "sweep",
+        "--preset",
+        TWIN_TUBE,
+        *MOTION,
+        "--format",
+        "json",
+        "--vary",
+        "valves.rebound.spring_stiffness_n_m=15000,30000",
     )
     assert status == 0
     rows = json.loads(out)

@@ -10,12 +10,13 @@ from app.physics.diagrams import continuous_velocity_diagram, peak_velocity_diag
 
 
 def test_peak_velocity_diagram_matches_single_solves(twin_tube):
-    series = PeakVelocitySeries(amplitudes_m=[0.013, 0.013, 0.013, 0.026],
-                                frequencies_hz=[0.8, 1.6, 3.2, 3.2], steps_per_cycle=200)
+    series = PeakVelocitySeries(
+        amplitudes_m=[0.013, 0.013, 0.013, 0.026], frequencies_hz=[0.8, 1.6, 3.2, 3.2], steps_per_cycle=200
+    )
     pvp = peak_velocity_diagram(twin_tube, AdjusterSettings(), series, Effects())
     np.testing.assert_allclose(pvp.peak_velocity_m_s, 2 * np.pi * pvp.frequency_hz * pvp.amplitude_m)
     assert np.all(np.diff(pvp.compression_force_n) > 0) and np.all(np.diff(pvp.rebound_force_n) < 0)
-    for i, (a, f) in enumerate(zip(series.amplitudes_m, series.frequencies_hz)):
+    for i, (a, f) in enumerate(zip(series.amplitudes_m, series.frequencies_hz, strict=True)):
         single = simulate(twin_tube, AdjusterSettings(), SineMotion(amplitude_m=a, frequency_hz=f, steps_per_cycle=200))
         assert pvp.compression_force_n[i] == pytest.approx(single.force_net_n[0], rel=1e-9)
         assert pvp.rebound_force_n[i] == pytest.approx(single.force_net_n[100], rel=1e-9)
@@ -49,7 +50,11 @@ def test_summary_warns_when_the_laminar_passage_law_is_out_of_range():
 
 def test_summary_warns_about_cavitation(monotube):
     stiff = AdjusterSettings(hs_compression_turns=4.0)
-    result = simulate(monotube, stiff, SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=200),
-                      Effects(viscous=False, inertia=False))
+    result = simulate(
+        monotube,
+        stiff,
+        SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=200),
+        Effects(viscous=False, inertia=False),
+    )
     assert result.summary["cavitation_steps"] > 0
     assert any("vapour pressure" in note for note in result.summary["warnings"])

@@ -5,10 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.physics import AdjusterSettings, Effects, MotionArrays, simulate, solve_rows
-from app.physics import kernel, thesis_system
+from app.physics import AdjusterSettings, Effects, MotionArrays, kernel, simulate, solve_rows, thesis_system
 from app.physics.packing import (
-    A_V, BETA, C_V, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, K_SPRING, TWIN, Y_MAX, pack,
+    A_V,
+    BETA,
+    C_V,
+    CIRCUIT_BASE,
+    CIRCUIT_SIZE,
+    F_PRELOAD,
+    K_SPRING,
+    TWIN,
+    Y_MAX,
+    pack,
 )
 
 SETTINGS = [
@@ -104,8 +112,9 @@ def test_pressures_ordered_along_the_flow_path(twin_tube, monotube, dyno_test):
 
 def _speeds_motion(speeds: np.ndarray) -> MotionArrays:
     n = speeds.size
-    return MotionArrays(t_s=np.arange(n) * 1e-3, x_m=np.zeros(n), v_m_s=speeds, a_m_s2=np.zeros(n),
-                        periodic=False, cycles=1.0)
+    return MotionArrays(
+        t_s=np.arange(n) * 1e-3, x_m=np.zeros(n), v_m_s=speeds, a_m_s2=np.zeros(n), periodic=False, cycles=1.0
+    )
 
 
 @pytest.mark.parametrize("direction", ["compression", "rebound"])

@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, preset_data, simulate
-from app.physics import solver, sweep
+from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, preset_data, simulate, solver, sweep
 from app.physics.sweep import SweepSpec, run_sweep
 
 PRESET = "cane-creek-double-barrel"
@@ -29,8 +28,9 @@ def assert_same_result(a, b) -> None:
     assert a.arrays.keys() == b.arrays.keys()
     for name in a.arrays:
         np.testing.assert_array_equal(a.arrays[name], b.arrays[name], err_msg=name)
-    assert {k: v for k, v in a.summary.items() if k != "solve_time_s"} == \
-        {k: v for k, v in b.summary.items() if k != "solve_time_s"}
+    assert {k: v for k, v in a.summary.items() if k != "solve_time_s"} == {
+        k: v for k, v in b.summary.items() if k != "solve_time_s"
+    }
 
 
 @pytest.mark.parametrize("inertia", [False, True])
@@ -92,17 +92,24 @@ def test_run_sweep_with_a_monitor_gives_the_same_bits_in_any_chunks(monkeypatch)
         assert_fractions(calls)
         chunks = -(-6 // max(1, chunk_step_solves // motion.steps))
         assert len(calls) == 1 + chunks  # packing done, then each chunk solved
-        for a, b in zip(plain.summaries, watched.summaries):
-            assert {k: v for k, v in a.items() if k != "solve_time_s"} == \
-                {k: v for k, v in b.items() if k != "solve_time_s"}
+        for a, b in zip(plain.summaries, watched.summaries, strict=True):
+            assert {k: v for k, v in a.items() if k != "solve_time_s"} == {
+                k: v for k, v in b.items() if k != "solve_time_s"
+            }
 
 
 def test_run_sweep_monitor_reports_while_packing_many_configurations(monkeypatch):
     monkeypatch.setattr(sweep, "PACK_MONITOR_CONFIGURATIONS", 4)
     spec = SweepSpec(vary={"settings.ls_compression_clicks": list(range(10))})
     calls: list[float] = []
-    run_sweep(preset_data(PRESET), AdjusterSettings(), Effects(), SineMotion(amplitude_m=0.013, frequency_hz=3.2,
-              steps_per_cycle=100), spec, monitor=calls.append)
+    run_sweep(
+        preset_data(PRESET),
+        AdjusterSettings(),
+        Effects(),
+        SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=100),
+        spec,
+        monitor=calls.append,
+    )
     # 10 configurations packed at 100 step-solves each, then 10 x 100 step-solves in one chunk:
     # packing is half the work, reported after 4, 8 and all 10 configurations.
     assert sweep.PACKING_COST_STEP_SOLVES == 100
@@ -120,8 +127,14 @@ def test_what_the_sweep_monitor_raises_propagates(monkeypatch):
             raise stop
 
     with pytest.raises(Stop) as raised:
-        run_sweep(preset_data(PRESET), AdjusterSettings(), Effects(), SineMotion(amplitude_m=0.013, frequency_hz=3.2),
-                  SweepSpec(vary={"settings.hs_compression_turns": [0, 1, 2, 3]}), monitor=cancel_after_packing)
+        run_sweep(
+            preset_data(PRESET),
+            AdjusterSettings(),
+            Effects(),
+            SineMotion(amplitude_m=0.013, frequency_hz=3.2),
+            SweepSpec(vary={"settings.hs_compression_turns": [0, 1, 2, 3]}),
+            monitor=cancel_after_packing,
+        )
     assert raised.value is stop
     assert len(calls) == 2
 
@@ -131,11 +144,16 @@ def test_physics_imports_no_web_sql_or_queue_code():
     import ast
     from pathlib import Path
 
-    banned = ("fastapi", "starlette", "sqlalchemy", "redis", "rq", "app.storage", "app.api", "worker", "app.queue")
+    banned = ("fastapi", "starlette", "sqlalchemy", "redis", "rq", "app.storage", "app.api", "worker", "app.jobs.queue")
     for path in Path(solver.__file__).parent.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
-                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             for name in names:
                 assert not any(name == b or name.startswith(b + ".") for b in banned), (path.name, name)
 

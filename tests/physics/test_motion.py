@@ -46,5 +46,5 @@ def test_history_must_increase_in_time_and_stay_in_the_stroke(twin_tube):
     with pytest.raises(ValueError, match="strictly increasing"):
         DisplacementHistory(t_s=[0.0, 0.2, 0.1], x_m=[0.0, 0.0, 0.0])
     far = DisplacementHistory(t_s=[0.0, 0.1, 0.2, 0.3], x_m=[0.0, 0.01, 0.03, 0.0])
-    with pytest.raises(DamperInputError, match="motion.amplitude_m"):
+    with pytest.raises(DamperInputError, match=r"motion.amplitude_m"):
         simulate(twin_tube, AdjusterSettings(), far)

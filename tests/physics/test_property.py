@@ -84,9 +84,12 @@ def test_every_valid_damper_converges_or_is_refused_by_name(data, frequency_hz, 
     motion = SineMotion(amplitude_m=travel * data["stroke_m"] / 2, frequency_hz=frequency_hz, steps_per_cycle=steps)
     try:
         damper = parse_damper(data)
-        result = simulate(damper, AdjusterSettings(ls_compression_clicks=0, ls_rebound_clicks=0,
-                                                   hs_compression_turns=0, hs_rebound_turns=0),
-                          motion, Effects(viscous=viscous, inertia=inertia))
+        result = simulate(
+            damper,
+            AdjusterSettings(ls_compression_clicks=0, ls_rebound_clicks=0, hs_compression_turns=0, hs_rebound_turns=0),
+            motion,
+            Effects(viscous=viscous, inertia=inertia),
+        )
     except DamperInputError as error:
         assert error.field in {"gas.volume_m3", "motion.amplitude_m"}
         return

@@ -10,10 +10,17 @@ import pytest
 from scipy.optimize import brentq
 
 from app.physics import (
-    AdjusterSettings, ConvergenceError, Effects, MotionArrays, SolverOptions, parse_damper, preset_data,
+    AdjusterSettings,
+    ConvergenceError,
+    Effects,
+    MotionArrays,
+    SolverOptions,
+    kernel,
+    parse_damper,
+    preset_data,
     solve_rows,
+    thesis_system,
 )
-from app.physics import kernel, thesis_system
 from app.physics.packing import CIRCUIT_BASE, CIRCUIT_SIZE, pack
 
 DIRECTIONS = [(1.0, CIRCUIT_BASE), (-1.0, CIRCUIT_BASE + CIRCUIT_SIZE)]
@@ -80,18 +87,21 @@ def _brentq_step(damper, settings, direction: str, speed: float) -> dict:
     turns = getattr(settings, f"hs_{direction}_turns")
     c_b = circuit.bleed_discharge_coefficient * circuit.low_speed_adjuster.area_m2(clicks) * root
     c_o = circuit.orifice_discharge_coefficient * circuit.orifice_area_m2 * root
-    c_v = circuit.valve_discharge_coefficient * circuit.flow_correction_alpha * math.pi * circuit.valve_diameter_m * root
+    c_v = (
+        circuit.valve_discharge_coefficient * circuit.flow_correction_alpha * math.pi * circuit.valve_diameter_m * root
+    )
     preload = circuit.high_speed_adjuster.preload_n(turns, circuit.spring_stiffness_n_m)
     k, a_v, y_max = circuit.spring_stiffness_n_m, circuit.pressure_area_m2, circuit.max_lift_m
     momentum = rho * circuit.momentum_coefficient / circuit.orifice_area_m2
     twin = damper.architecture == "twin_tube"
     a_flow = damper.compression_area_m2 if (twin and direction == "compression") else damper.rebound_area_m2
-    b, l, d_p = damper.piston_leakage_gap_m, damper.piston_length_m, damper.piston_diameter_m
+    b, length, d_p = damper.piston_leakage_gap_m, damper.piston_length_m, damper.piston_diameter_m
     passage = damper.passage
     r_passage = 8 * mu * passage.length_m / (math.pi * passage.width_m**4) if twin else 0.0  # eq 4.44
 
     def valve_drop(q: float) -> tuple[float, float]:
         """(s, y) passing q through valve and bleed in series topology."""
+
         def force(y: float) -> float:
             s = q**2 / (c_v * y + c_b) ** 2
             return k * y + preload - s * a_v - momentum * (c_v * y) ** 2 * s
@@ -104,7 +114,7 @@ def _brentq_step(damper, settings, direction: str, speed: float) -> dict:
         return q**2 / (c_v * y + c_b) ** 2, y
 
     def circuit_flow(dp: float) -> float:
-        return a_flow * speed - (math.pi * d_p * (dp * b**3 / (12 * mu * l) + speed * b / 2))
+        return a_flow * speed - (math.pi * d_p * (dp * b**3 / (12 * mu * length) + speed * b / 2))
 
     def mismatch(dp: float) -> float:
         q = circuit_flow(dp)
@@ -126,8 +136,14 @@ def test_newton_agrees_with_brentq_to_1e_8(architecture, direction, speed):
     effects = Effects(viscous=True, inertia=False)
     row = pack(damper, settings, effects)
     sign = 1.0 if direction == "compression" else -1.0
-    motion = MotionArrays(t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=np.full(2, sign * speed),
-                          a_m_s2=np.zeros(2), periodic=False, cycles=1.0)
+    motion = MotionArrays(
+        t_s=np.array([0.0, 1e-3]),
+        x_m=np.zeros(2),
+        v_m_s=np.full(2, sign * speed),
+        a_m_s2=np.zeros(2),
+        periodic=False,
+        cycles=1.0,
+    )
     out = solve_rows(row, motion).steps[0, 0]
     ref = _brentq_step(damper, settings, direction, speed)
     piston_dp = sign * (out[kernel.O_P_C] - out[kernel.O_P_R])
@@ -157,8 +173,14 @@ def test_non_converging_step_names_time_step_residual_and_tolerance(twin_tube):
 def test_fsolve_baseline_solves_the_same_step(twin_tube):
     """The benchmark's per-step fsolve on the thesis system lands on the compiled solution."""
     row = pack(twin_tube, AdjusterSettings(), Effects(inertia=False))
-    motion = MotionArrays(t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=np.full(2, 0.2),
-                          a_m_s2=np.zeros(2), periodic=False, cycles=1.0)
+    motion = MotionArrays(
+        t_s=np.array([0.0, 1e-3]),
+        x_m=np.zeros(2),
+        v_m_s=np.full(2, 0.2),
+        a_m_s2=np.zeros(2),
+        periodic=False,
+        cycles=1.0,
+    )
     out = solve_rows(row, motion).steps[0, 0]
     step = thesis_system.step_inputs(row, 0.2, 0.0, 0.0, 0.0, 1e-3, False, kernel.CLOSED)
     guess = np.array([0.0, 9e-5, 1e-6, 0.0, 5e5, 5e5, 4.6e5])

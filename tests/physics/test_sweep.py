@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 
 import numpy as np
 import pytest
@@ -42,7 +43,10 @@ def test_set_path_replaces_one_leaf_of_a_copy(twin_tube_data):
 
 
 def test_set_path_indexes_list_items(twin_tube_data):
-    twin_tube_data["valves"]["compression"]["low_speed_adjuster"] = {"kind": "table", "areas_m2": [1e-7, 2e-7, 3e-7, 4e-7]}
+    twin_tube_data["valves"]["compression"]["low_speed_adjuster"] = {
+        "kind": "table",
+        "areas_m2": [1e-7, 2e-7, 3e-7, 4e-7],
+    }
     updated = set_path(twin_tube_data, "valves.compression.low_speed_adjuster.areas_m2.3", 9e-7)
     assert updated["valves"]["compression"]["low_speed_adjuster"]["areas_m2"] == [1e-7, 2e-7, 3e-7, 9e-7]
 
@@ -81,8 +85,18 @@ def test_leaf_paths_of_a_small_document():
 
 @pytest.mark.parametrize(
     ("text", "value"),
-    [("40000", 40000), ("1.5e-6", 1.5e-6), ("-1", -1), ("true", True), ("false", False), ("null", None),
-     ("annulus", "annulus"), ("twin_tube", "twin_tube"), ("NaN", "NaN"), ("", "")],
+    [
+        ("40000", 40000),
+        ("1.5e-6", 1.5e-6),
+        ("-1", -1),
+        ("true", True),
+        ("false", False),
+        ("null", None),
+        ("annulus", "annulus"),
+        ("twin_tube", "twin_tube"),
+        ("NaN", "NaN"),
+        ("", ""),
+    ],
 )
 def test_parse_value_reads_json_literals_else_text(text, value):
     assert parse_value(text) == value
@@ -99,7 +113,7 @@ def test_split_overrides_by_prefix():
 
 
 def test_split_overrides_refuses_unknown_settings_with_the_closest():
-    with pytest.raises(DamperInputError, match="did you mean 'settings.hs_rebound_turns'") as error:
+    with pytest.raises(DamperInputError, match=r"did you mean 'settings.hs_rebound_turns'") as error:
         split_overrides({"settings.hs_rebound_turn": 1.0})
     assert error.value.field == "settings.hs_rebound_turn"
 
@@ -136,8 +150,12 @@ def test_apply_overrides_names_the_rejected_field(twin_tube_data, overrides, fie
 def test_grid_is_the_cartesian_product_in_the_order_given():
     spec = SweepSpec(vary={"a": [1, 2], "b": ["x", "y", "z"]})
     assert expand(spec) == [
-        {"a": 1, "b": "x"}, {"a": 1, "b": "y"}, {"a": 1, "b": "z"},
-        {"a": 2, "b": "x"}, {"a": 2, "b": "y"}, {"a": 2, "b": "z"},
+        {"a": 1, "b": "x"},
+        {"a": 1, "b": "y"},
+        {"a": 1, "b": "z"},
+        {"a": 2, "b": "x"},
+        {"a": 2, "b": "y"},
+        {"a": 2, "b": "z"},
     ]
 
 
@@ -165,8 +183,11 @@ def test_grid_sweep_gives_one_summary_per_configuration(twin_tube_data):
 
 
 def test_one_at_a_time_rows_leave_unvaried_paths_empty(twin_tube_data):
-    result = sweep(twin_tube_data, {"effects.inertia": [True, False], "valves.rebound.max_lift_m": [1e-3, 2e-3, 3e-3]},
-                   mode="one-at-a-time")
+    result = sweep(
+        twin_tube_data,
+        {"effects.inertia": [True, False], "valves.rebound.max_lift_m": [1e-3, 2e-3, 3e-3]},
+        mode="one-at-a-time",
+    )
     rows = result.rows()
     assert len(rows) == 5
     assert [row["effects.inertia"] for row in rows] == [True, False, None, None, None]
@@ -175,22 +196,29 @@ def test_one_at_a_time_rows_leave_unvaried_paths_empty(twin_tube_data):
 
 def test_batched_sweep_equals_single_solves(twin_tube_data):
     """Twin tube and monotube, with and without inertia, in one batch: each row as its own solve."""
-    vary = {"architecture": ["twin_tube", "monotube"], "effects.inertia": [True, False],
-            "settings.ls_compression_clicks": [4, 20]}
+    vary = {
+        "architecture": ["twin_tube", "monotube"],
+        "effects.inertia": [True, False],
+        "settings.ls_compression_clicks": [4, 20],
+    }
     result = sweep(twin_tube_data, vary)
     assert len(result.summaries) == 8
-    for overrides, summary in zip(result.configurations, result.summaries):
+    for overrides, summary in zip(result.configurations, result.summaries, strict=True):
         damper, settings, effects = apply_overrides(twin_tube_data, AdjusterSettings(), Effects(), overrides)
         single = simulate(damper, settings, MOTION, effects).summary
-        for key in ("peak_compression_force_n", "peak_rebound_force_n", "energy_per_cycle_j",
-                    "knee_velocity_compression_m_s"):
+        for key in (
+            "peak_compression_force_n",
+            "peak_rebound_force_n",
+            "energy_per_cycle_j",
+            "knee_velocity_compression_m_s",
+        ):
             assert summary[key] == pytest.approx(single[key], rel=1e-9), (overrides, key)
 
 
 def test_more_high_speed_compression_turns_raise_the_knee_velocity(twin_tube_data):
     result = sweep(twin_tube_data, {"settings.hs_compression_turns": [0.0, 1.0, 2.0, 3.0, 4.0]})
     knees_m_s = [summary["knee_velocity_compression_m_s"] for summary in result.summaries]
-    assert all(lower < higher for lower, higher in zip(knees_m_s, knees_m_s[1:]))
+    assert all(lower < higher for lower, higher in itertools.pairwise(knees_m_s))
     rebound_knees_m_s = {summary["knee_velocity_rebound_m_s"] for summary in result.summaries}
     assert len(rebound_knees_m_s) == 1  # the rebound adjuster was not touched
 
@@ -226,15 +254,16 @@ def test_travel_is_checked_against_each_configurations_stroke(twin_tube_data):
 
 
 def test_unknown_vary_path_is_refused_before_solving(twin_tube_data):
-    with pytest.raises(DamperInputError, match="did you mean 'valves.rebound.max_lift_m'") as error:
+    with pytest.raises(DamperInputError, match=r"did you mean 'valves.rebound.max_lift_m'") as error:
         sweep(twin_tube_data, {"valves.rebound.max_lift": [1e-3]})
     assert error.value.field == "valves.rebound.max_lift"
 
 
 def test_too_many_configurations_are_refused(twin_tube_data):
     with pytest.raises(DamperInputError) as error:
-        sweep(twin_tube_data, {"stroke_m": [0.05, 0.06], "valves.rebound.max_lift_m": [1e-3, 2e-3]},
-              max_configurations=3)
+        sweep(
+            twin_tube_data, {"stroke_m": [0.05, 0.06], "valves.rebound.max_lift_m": [1e-3, 2e-3]}, max_configurations=3
+        )
     assert (error.value.field, error.value.value) == ("sweep.vary", 4)
 
 
@@ -245,8 +274,16 @@ def test_packed_sweep_rows_equal_packing_each_configuration_alone():
     from app.physics.paths import apply_overrides
     from app.physics.sweep import expand, pack_configurations, parse_sweep_spec
 
-    spec = parse_sweep_spec({"vary": {"settings.ls_compression_clicks": [0, 5, 24], "effects.inertia": [True, False],
-                                      "valves.rebound.spring_stiffness_n_m": [30_000.0, 50_000.0]}, "mode": "grid"})
+    spec = parse_sweep_spec(
+        {
+            "vary": {
+                "settings.ls_compression_clicks": [0, 5, 24],
+                "effects.inertia": [True, False],
+                "valves.rebound.spring_stiffness_n_m": [30_000.0, 50_000.0],
+            },
+            "mode": "grid",
+        }
+    )
     configurations = expand(spec)
     data = preset_data("cane-creek-double-barrel")
     arrays = SineMotion(amplitude_m=0.01, frequency_hz=1.0, steps_per_cycle=50).sample()
@@ -282,8 +319,9 @@ FEW = {"settings.hs_compression_turns": [0, 2], "settings.ls_rebound_clicks": [6
 
 @pytest.mark.parametrize("inertia", [False, True])
 @pytest.mark.parametrize("motion", [MOTION, LONG_MOTION], ids=["200 steps", "9000 steps"])
-def test_a_sweep_of_few_configurations_is_bit_identical_on_1_and_2_threads(twin_tube_data, two_threads, inertia,
-                                                                             motion):
+def test_a_sweep_of_few_configurations_is_bit_identical_on_1_and_2_threads(
+    twin_tube_data, two_threads, inertia, motion
+):
     """Guards against the split of the work following the thread count: quasi-static rows of a
     small batch were cut into ceil(2 x threads / N) time chunks, each started cold and summed, so
     energy, mean power and mean iterations differed between 1 and 2 threads."""
@@ -293,7 +331,7 @@ def test_a_sweep_of_few_configurations_is_bit_identical_on_1_and_2_threads(twin_
         two_threads(threads)
         results.append(run_sweep(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia), motion, spec))
     assert len(results[0].summaries) == 2
-    for one, two in zip(*(r.summaries for r in results)):
+    for one, two in zip(*(r.summaries for r in results), strict=True):
         assert _without_time(one) == _without_time(two)
 
 
@@ -307,11 +345,13 @@ def test_a_sweep_solved_in_chunks_equals_the_sweep_solved_whole(twin_tube_data, 
     whole = run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec)
     monkeypatch.setattr(sweep_module, "SWEEP_CHUNK_STEP_SOLVES", 3 * LONG_MOTION.steps)  # chunks of 3 rows
     chunked = run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec)
-    parts = [run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec, indices=slice(a, a + 4))
-             for a in range(0, 10, 4)]  # a worker's chunks
+    parts = [
+        run_sweep(twin_tube_data, AdjusterSettings(), effects, LONG_MOTION, spec, indices=slice(a, a + 4))
+        for a in range(0, 10, 4)
+    ]  # a worker's chunks
     from_parts = [summary for part in parts for summary in part.summaries]
     assert len(from_parts) == 10
-    for a, b, c in zip(whole.summaries, chunked.summaries, from_parts):
+    for a, b, c in zip(whole.summaries, chunked.summaries, from_parts, strict=True):
         assert _without_time(a) == _without_time(b) == _without_time(c)
 
 
@@ -324,9 +364,10 @@ def test_a_lone_simulate_equals_its_sweep_row_bit_for_bit(twin_tube_data, two_th
     result = run_sweep(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia), motion, SweepSpec(vary=FEW))
     for threads, parallel in ((1, True), (2, True), (2, False)):
         two_threads(threads)
-        for overrides, row in zip(result.configurations, result.summaries):
-            damper, settings, effects = apply_overrides(twin_tube_data, AdjusterSettings(), Effects(inertia=inertia),
-                                                        overrides)
+        for overrides, row in zip(result.configurations, result.summaries, strict=True):
+            damper, settings, effects = apply_overrides(
+                twin_tube_data, AdjusterSettings(), Effects(inertia=inertia), overrides
+            )
             lone = simulate(damper, settings, motion, effects, parallel=parallel).summary
             assert _without_time(row) == {k: lone[k] for k in _without_time(row)}, (threads, parallel, overrides)
 

@@ -16,10 +16,16 @@ def stack(request, tmp_path_factory):
         pytest.fail(f"no Redis at {REDIS_URL}: start one (see README) or set TEST_REDIS_URL")
     if request.param == "postgresql" and not postgres_reachable():
         pytest.skip(f"no PostgreSQL at {POSTGRES_URL}")
-    stack, cleanup = make_stack(tmp_path_factory.mktemp(request.param), request.param,
-                                SWEEP_CHUNK_CONFIGURATIONS="4", MAX_STEPS_PER_SOLVE="50000",
-                                MAX_SWEEP_CONFIGURATIONS="50000", MAX_BODY_BYTES="2000000",
-                                MAX_UPLOAD_BYTES="2000000", API_KEY_CACHE_S="0.5")
+    stack, cleanup = make_stack(
+        tmp_path_factory.mktemp(request.param),
+        request.param,
+        SWEEP_CHUNK_CONFIGURATIONS="4",
+        MAX_STEPS_PER_SOLVE="50000",
+        MAX_SWEEP_CONFIGURATIONS="50000",
+        MAX_BODY_BYTES="2000000",
+        MAX_UPLOAD_BYTES="2000000",
+        API_KEY_CACHE_S="0.5",
+    )
     try:
         stack.start_api()
         stack.start_worker()
@@ -36,8 +42,15 @@ def lone_stack(tmp_path, request):
     """A stack of its own (API + one worker) whose worker the test may kill; ``request.param``
     holds extra settings (indirect parametrisation)."""
     extra = getattr(request, "param", {})
-    stack, cleanup = make_stack(tmp_path, **{"TASK_MAX_ATTEMPTS": "2", "SWEEP_CHUNK_CONFIGURATIONS": "100000",
-                                             "MAX_SWEEP_STEP_SOLVES": "100000000", **extra})
+    stack, cleanup = make_stack(
+        tmp_path,
+        **{
+            "TASK_MAX_ATTEMPTS": "2",
+            "SWEEP_CHUNK_CONFIGURATIONS": "100000",
+            "MAX_SWEEP_STEP_SOLVES": "100000000",
+            **extra,
+        },
+    )
     try:
         stack.start_api()
         stack.start_worker()

@@ -71,8 +71,15 @@ class Stack:
     keys: dict[str, str] = field(default_factory=dict)
 
     def run(self, *args: str) -> str:
-        out = subprocess.run([sys.executable, "-m", "app.cli", *args], env=self.env, cwd=ROOT, capture_output=True,
-                             text=True, check=True, timeout=120)
+        out = subprocess.run(
+            [sys.executable, "-m", "app.cli", *args],
+            env=self.env,
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=120,
+        )
         return out.stdout
 
     def key(self, team: str) -> str:
@@ -81,8 +88,9 @@ class Stack:
         return self.keys[team]
 
     def client(self, team: str = "alpha", **kwargs) -> httpx.Client:
-        return httpx.Client(base_url=self.base_url, headers={"Authorization": f"Bearer {self.key(team)}"},
-                            timeout=60, **kwargs)
+        return httpx.Client(
+            base_url=self.base_url, headers={"Authorization": f"Bearer {self.key(team)}"}, timeout=60, **kwargs
+        )
 
     def _spawn(self, args: list[str], log_name: str) -> subprocess.Popen:
         with open(self.tmp / f"{log_name}.log", "ab") as log:  # the child keeps its own descriptor
@@ -167,8 +175,15 @@ def _database(kind: str, tmp: Path):
 
 def make_stack(tmp: Path, kind: str = "sqlite", redis_url: str = REDIS_URL, **settings: str):
     url, cleanup = _database(kind, tmp)
-    env = {**os.environ, "DATABASE_URL": url, "REDIS_URL": redis_url, "QUEUE_NAME": f"test-{uuid.uuid4().hex[:8]}",
-           "PYTHONPATH": str(ROOT), **FAST_RECOVERY, **settings}
+    env = {
+        **os.environ,
+        "DATABASE_URL": url,
+        "REDIS_URL": redis_url,
+        "QUEUE_NAME": f"test-{uuid.uuid4().hex[:8]}",
+        "PYTHONPATH": str(ROOT),
+        **FAST_RECOVERY,
+        **settings,
+    }
     stack = Stack(env=env, tmp=tmp)
     stack.run("db", "upgrade")
     return stack, cleanup
@@ -217,8 +232,22 @@ class RedisServer:
 
     def start(self) -> None:
         self.process = subprocess.Popen(
-            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
-             "--dir", str(self.tmp_path)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            [
+                "redis-server",
+                "--port",
+                str(self.port),
+                "--bind",
+                "127.0.0.1",
+                "--save",
+                "",
+                "--appendonly",
+                "no",
+                "--dir",
+                str(self.tmp_path),
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         import redis
 
         wait_for(lambda: _pings(redis.Redis(port=self.port, socket_connect_timeout=0.2)), 20, "redis-server")
@@ -243,7 +272,7 @@ def migrated_settings(tmp: Path, name: str, **overrides):
     and a queue of its own named after the test module; ``overrides`` are Settings fields."""
     import pytest
 
-    from app.config import Settings
+    from app.core.config import Settings
     from app.storage.migrate import upgrade
 
     if not redis_reachable(REDIS_URL):

@@ -3,9 +3,9 @@ PostgreSQL where reachable."""
 
 from __future__ import annotations
 
+import csv
 import io
 from concurrent.futures import ThreadPoolExecutor
-import csv
 
 import httpx
 import numpy as np
@@ -60,8 +60,7 @@ def test_a_revoked_key_stops_working_once_the_cache_forgets_it(stack):
         assert f"revoked 1 key(s) starting with {key[:12]!r}" in out
         wait_for(lambda: client.get("/v1/presets").status_code == 401, 10, "the revoked key to be refused")
     listing = stack.run("keys", "list")
-    assert any(line.startswith(key[:12]) and "revokers" in line and "revoked" in line
-               for line in listing.splitlines())
+    assert any(line.startswith(key[:12]) and "revokers" in line and "revoked" in line for line in listing.splitlines())
 
 
 def test_concurrent_submits_are_each_stored_queued_and_solved(stack):
@@ -75,15 +74,20 @@ def test_concurrent_submits_are_each_stored_queued_and_solved(stack):
     assert len(ids) == 48 and finished == ["succeeded"] * 48
 
 
-@pytest.mark.parametrize("motion", [
-    {"kind": "sine", "amplitude_m": 0.05, "frequency_hz": 1.0, "steps_per_cycle": 100},
-    {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.01, -0.05, 0.0]},
-])
+@pytest.mark.parametrize(
+    "motion",
+    [
+        {"kind": "sine", "amplitude_m": 0.05, "frequency_hz": 1.0, "steps_per_cycle": 100},
+        {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.01, -0.05, 0.0]},
+    ],
+)
 def test_a_motion_beyond_half_the_stroke_is_refused_naming_the_field(stack, motion):
     with stack.client() as client:
         answer = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": motion})
-        sweep = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": motion,
-                                                "vary": {"settings.ls_compression_clicks": [0, 1]}})
+        sweep = client.post(
+            "/v1/sweeps",
+            json={"damper": {"preset": PRESET}, "motion": motion, "vary": {"settings.ls_compression_clicks": [0, 1]}},
+        )
     assert answer.status_code == 422 and answer.json()["field"] == "motion.amplitude_m", answer.text
     assert "half the stroke" in answer.json()["detail"]
     assert sweep.status_code == 422
@@ -103,7 +107,8 @@ def test_nul_characters_in_ids_and_names_never_cause_a_server_error(stack):
         assert answer.status_code < 500, answer.text
         if answer.status_code == 422:
             assert answer.json()["type"].endswith("/unstorable-value") or answer.json()["type"].endswith(
-                "/validation-error"), answer.text
+                "/validation-error"
+            ), answer.text
     if stack.env["DATABASE_URL"].startswith("postgresql"):
         assert [a.status_code for a in answers] == [422, 422, 422, 422]
         assert "NUL" in answers[0].json()["detail"]
@@ -120,8 +125,11 @@ def test_presets(stack):
 
 def test_simulation_of_a_preset_matches_the_physics_core(stack):
     with stack.client() as client:
-        job_id = submit(client, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION,
-                                                    "settings": {"hs_compression_turns": 3}})
+        job_id = submit(
+            client,
+            "/v1/simulations",
+            {"damper": {"preset": PRESET}, "motion": MOTION, "settings": {"hs_compression_turns": 3}},
+        )
         job = wait(client, job_id)
         assert job["status"] == "succeeded" and job["progress"] == 1.0
         assert job["damper"] == {"id": None, "version": None, "preset": PRESET}
@@ -145,8 +153,13 @@ def test_damper_versions_and_results_name_the_version(stack):
         assert created.status_code == 201, created.text
         damper = created.json()
         assert created.headers["location"] == f"/v1/dampers/{damper['id']}" and damper["version"] == 1
-        stiffer = {**data, "valves": {**data["valves"], "compression": {
-            **data["valves"]["compression"], "spring_stiffness_n_m": 40_000.0}}}
+        stiffer = {
+            **data,
+            "valves": {
+                **data["valves"],
+                "compression": {**data["valves"]["compression"], "spring_stiffness_n_m": 40_000.0},
+            },
+        }
         updated = client.put(f"/v1/dampers/{damper['id']}", json={"parameters": stiffer}).json()
         assert updated["version"] == 2 and updated["latest_version"] == 2
         v1 = client.get(f"/v1/dampers/{damper['id']}", params={"version": 1}).json()
@@ -192,8 +205,9 @@ def test_sweep_fans_out_in_chunks_and_each_run_can_be_fetched(stack):
         run = client.get(f"/v1/sweeps/{job_id}/runs/7/result").json()
         as_csv = client.get(f"/v1/sweeps/{job_id}/result", params={"format": "csv"}).text
     assert rows[7]["settings.hs_compression_turns"] == 3 and rows[7]["settings.ls_compression_clicks"] == 12
-    local = simulate(load_preset(PRESET), AdjusterSettings(hs_compression_turns=3, ls_compression_clicks=12),
-                     SineMotion(**MOTION))
+    local = simulate(
+        load_preset(PRESET), AdjusterSettings(hs_compression_turns=3, ls_compression_clicks=12), SineMotion(**MOTION)
+    )
     assert rows[7]["peak_compression_force_n"] == pytest.approx(local.summary["peak_compression_force_n"], rel=1e-12)
     np.testing.assert_allclose(run["arrays"]["force_n"], local.force_n, rtol=1e-12)
     assert as_csv.splitlines()[0].startswith("index,settings.hs_compression_turns,settings.ls_compression_clicks")
@@ -201,8 +215,11 @@ def test_sweep_fans_out_in_chunks_and_each_run_can_be_fetched(stack):
 
 
 def test_cancel_a_queued_or_running_job(stack):
-    big = {"settings.ls_compression_clicks": list(range(25)), "settings.ls_rebound_clicks": list(range(25)),
-           "settings.hs_rebound_turns": [0, 1, 2, 3, 4]}
+    big = {
+        "settings.ls_compression_clicks": list(range(25)),
+        "settings.ls_rebound_clicks": list(range(25)),
+        "settings.hs_rebound_turns": [0, 1, 2, 3, 4],
+    }
     with stack.client() as client:
         job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION, "vary": big})
         canceled = client.delete(f"/v1/jobs/{job_id}")
@@ -217,14 +234,24 @@ def test_cancel_a_queued_or_running_job(stack):
 
 def test_invalid_input_names_the_field(stack):
     with stack.client() as client:
-        bad_motion = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
-                                                          "motion": {**MOTION, "frequency_hz": -1}})
-        too_far = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
-                                                       "motion": {**MOTION, "amplitude_m": 0.04}})
-        bad_click = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": MOTION,
-                                                         "settings": {"ls_rebound_clicks": 30}})
-        bad_path = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION,
-                                                   "vary": {"valves.compression.spring_stifness_n_m": [1.0]}})
+        bad_motion = client.post(
+            "/v1/simulations", json={"damper": {"preset": PRESET}, "motion": {**MOTION, "frequency_hz": -1}}
+        )
+        too_far = client.post(
+            "/v1/simulations", json={"damper": {"preset": PRESET}, "motion": {**MOTION, "amplitude_m": 0.04}}
+        )
+        bad_click = client.post(
+            "/v1/simulations",
+            json={"damper": {"preset": PRESET}, "motion": MOTION, "settings": {"ls_rebound_clicks": 30}},
+        )
+        bad_path = client.post(
+            "/v1/sweeps",
+            json={
+                "damper": {"preset": PRESET},
+                "motion": MOTION,
+                "vary": {"valves.compression.spring_stifness_n_m": [1.0]},
+            },
+        )
         two_refs = client.post("/v1/simulations", json={"damper": {"preset": PRESET, "id": "x"}, "motion": MOTION})
     assert bad_motion.status_code == 422
     assert bad_motion.json()["errors"][0]["loc"][:3] == ["body", "motion", "sine"]
@@ -236,13 +263,23 @@ def test_invalid_input_names_the_field(stack):
 
 def test_limits_answer_413_or_422_naming_the_limit(stack):
     with stack.client() as client:
-        steps = client.post("/v1/simulations", json={"damper": {"preset": PRESET},
-                                                     "motion": {**MOTION, "steps_per_cycle": 60_000}})
-        configurations = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION, "vary": {
-            "settings.hs_compression_turns": list(np.linspace(0, 4, 300)), "settings.hs_rebound_turns":
-            list(np.linspace(0, 4, 300))}})
-        body = client.post("/v1/simulations", content=b"{" + b" " * 2_100_000 + b"}",
-                           headers={"content-type": "application/json"})
+        steps = client.post(
+            "/v1/simulations", json={"damper": {"preset": PRESET}, "motion": {**MOTION, "steps_per_cycle": 60_000}}
+        )
+        configurations = client.post(
+            "/v1/sweeps",
+            json={
+                "damper": {"preset": PRESET},
+                "motion": MOTION,
+                "vary": {
+                    "settings.hs_compression_turns": list(np.linspace(0, 4, 300)),
+                    "settings.hs_rebound_turns": list(np.linspace(0, 4, 300)),
+                },
+            },
+        )
+        body = client.post(
+            "/v1/simulations", content=b"{" + b" " * 2_100_000 + b"}", headers={"content-type": "application/json"}
+        )
     assert steps.status_code == 422 and steps.json()["limit"] == "MAX_STEPS_PER_SOLVE"
     assert configurations.status_code == 422 and configurations.json()["limit"] == "MAX_SWEEP_CONFIGURATIONS"
     assert body.status_code == 413 and body.json()["limit"] == "MAX_BODY_BYTES"
@@ -251,8 +288,15 @@ def test_limits_answer_413_or_422_naming_the_limit(stack):
 def test_result_of_an_unfinished_or_unknown_job(stack):
     with stack.client() as client:
         assert client.get("/v1/simulations/nope/result").status_code == 404
-        job_id = submit(client, "/v1/sweeps", {"damper": {"preset": PRESET}, "motion": MOTION,
-                                               "vary": {"settings.ls_compression_clicks": list(range(25))}})
+        job_id = submit(
+            client,
+            "/v1/sweeps",
+            {
+                "damper": {"preset": PRESET},
+                "motion": MOTION,
+                "vary": {"settings.ls_compression_clicks": list(range(25))},
+            },
+        )
         wait(client, job_id)
         assert client.get(f"/v1/simulations/{job_id}/result").status_code == 404  # a sweep, not a simulation
 
@@ -260,8 +304,10 @@ def test_result_of_an_unfinished_or_unknown_job(stack):
 def test_sweep_with_an_empty_value_list_is_refused(stack):
     """Guards the fuzzer's find: an empty list of values in `vary` answered 500 instead of 422."""
     with stack.client() as client:
-        response = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": MOTION,
-                                                   "vary": {"settings.hs_compression_turns": []}})
+        response = client.post(
+            "/v1/sweeps",
+            json={"damper": {"preset": PRESET}, "motion": MOTION, "vary": {"settings.hs_compression_turns": []}},
+        )
     assert response.status_code == 422
     assert response.json()["errors"][0]["loc"][:2] == ["body", "vary"]
 
@@ -271,8 +317,9 @@ def test_a_solve_that_does_not_converge_fails_its_job_with_step_and_residual(sta
     failed, naming the time step, the residual and the tolerance, and keep no result."""
     demanding = {"max_iterations": 5, "residual_tolerance": 1e-16, "step_tolerance": 1e-16}
     with stack.client() as client:
-        job_id = submit(client, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION,
-                                                    "solver": demanding})
+        job_id = submit(
+            client, "/v1/simulations", {"damper": {"preset": PRESET}, "motion": MOTION, "solver": demanding}
+        )
         job = wait(client, job_id)
         result = client.get(f"/v1/simulations/{job_id}/result")
     assert job["status"] == "failed"

@@ -30,13 +30,19 @@ READY_AFTER_REDIS_S = 10.0
 SWEEP = {
     "damper": {"preset": PRESET},
     "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 4000},
-    "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
-             "settings.ls_rebound_clicks": list(range(25)), "settings.hs_rebound_turns": [0, 1, 2, 3, 4]},
+    "vary": {
+        "settings.ls_compression_clicks": list(range(25)),
+        "settings.hs_compression_turns": [0, 1, 2, 3, 4],
+        "settings.ls_rebound_clicks": list(range(25)),
+        "settings.hs_rebound_turns": [0, 1, 2, 3, 4],
+    },
 }
 SWEEP_ROWS = 25 * 5 * 25 * 5
 BACKLOG_JOBS = 155
-BACKLOG_SIMULATION = {"damper": {"preset": PRESET},
-                      "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 20_000}}
+BACKLOG_SIMULATION = {
+    "damper": {"preset": PRESET},
+    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 20_000},
+}
 
 
 def _start(tmp_path, workers: int, server: RedisServer):
@@ -178,8 +184,9 @@ def test_a_backlog_queued_through_a_restart_all_finishes(chaos_stack):
     stack, server = chaos_stack
     with stack.client() as client:
         with ThreadPoolExecutor(8) as pool:  # concurrent submits: the API's writer bundles some of them
-            answers = list(pool.map(lambda _: client.post("/v1/simulations", json=BACKLOG_SIMULATION),
-                                    range(BACKLOG_JOBS)))
+            answers = list(
+                pool.map(lambda _: client.post("/v1/simulations", json=BACKLOG_SIMULATION), range(BACKLOG_JOBS))
+            )
         assert [a.status_code for a in answers] == [202] * BACKLOG_JOBS
         job_ids = [a.json()["id"] for a in answers]
         queued = sum(client.get(f"/v1/jobs/{job_id}").json()["status"] == "queued" for job_id in job_ids)
@@ -198,29 +205,37 @@ def test_a_backlog_queued_through_a_restart_all_finishes(chaos_stack):
 
 @pytest.fixture
 def queue_settings(tmp_path, redis_server):
-    from app.config import Settings
+    from app.core.config import Settings
     from app.storage.migrate import upgrade
 
     url = f"sqlite:///{tmp_path / 'damper.db'}"
     upgrade(url)
     # A heartbeat timeout far longer than the test: the periodic check would not look at its jobs.
-    return Settings(database_url=url, redis_url=redis_server.url, queue_name=f"test-chaos-{uuid.uuid4().hex[:8]}",
-                    task_heartbeat_timeout_s=300.0, redis_timeout_s=1.0)
+    return Settings(
+        database_url=url,
+        redis_url=redis_server.url,
+        queue_name=f"test-chaos-{uuid.uuid4().hex[:8]}",
+        task_heartbeat_timeout_s=300.0,
+        redis_timeout_s=1.0,
+    )
 
 
 def test_the_first_reaper_pass_after_a_restart_queues_every_task_again_however_new(queue_settings, redis_server):
     """Guards against a backlog left queued after a restart: the marker pass looked only at jobs
     older than TASK_HEARTBEAT_TIMEOUT_S, so jobs submitted just before the restart waited for
     a later periodic check (and only one reaper ever saw the marker missing)."""
-    from app import job_writer, reaper
+    from app.jobs import reaper
+    from app.jobs import writer as job_writer
     from app.storage import repo
     from app.storage.db import session_scope
 
     with session_scope(queue_settings.database_url) as session:
         repo.create_api_key(session, "alpha")
         team = session.scalars(select(repo.Team.id)).one()
-    jobs = [repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
-            for _ in range(6)]
+    jobs = [
+        repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
+        for _ in range(6)
+    ]
     job_writer.write_jobs(queue_settings, jobs)  # in bundles, as concurrent submits are
     assert reaper.reap_once(queue_settings, check_forgotten=False) == 0  # all of them are in Redis
 
@@ -234,7 +249,7 @@ def test_the_first_reaper_pass_after_a_restart_queues_every_task_again_however_n
 
 def test_a_worker_counts_while_its_presence_key_lives(queue_settings, redis_server):
     """Guards against /v1/ready counting RQ's registration, which a restart erased for good."""
-    from app import queue
+    from app.jobs import queue
 
     queue.announce_worker(queue_settings, "w1")
     queue.announce_worker(queue_settings, "w2")

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from app import cli
-from app.config import Settings, default_data_dir
+from app.core.config import Settings, default_data_dir
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -38,17 +38,26 @@ def test_the_default_database_is_an_absolute_path_under_the_data_directory(monke
     assert Settings().database_url == "sqlite:////elsewhere/x.db"
 
 
-@pytest.mark.parametrize("url, words", [
-    ("sqlite:///{tmp}/empty.db", "run `damper db upgrade` first"),
-    ("postgresql+psycopg://nobody@127.0.0.1:1/none", "check DATABASE_URL"),
-])
+@pytest.mark.parametrize(
+    "url, words",
+    [
+        ("sqlite:///{tmp}/empty.db", "run `damper db upgrade` first"),
+        ("postgresql+psycopg://nobody@127.0.0.1:1/none", "check DATABASE_URL"),
+    ],
+)
 def test_a_database_that_cannot_be_used_is_one_line_naming_database_url(tmp_path, url, words):
     """Guards against `damper keys create` printing SQLAlchemy's traceback (run outside the
     repository's root, it met an empty ./var/damper.db)."""
     url = url.format(tmp=tmp_path)
     env = {**os.environ, "DATABASE_URL": url, "PYTHONPATH": str(ROOT)}
-    done = subprocess.run([sys.executable, "-m", "app.cli", "keys", "create", "--team", "t"], cwd=tmp_path, env=env,
-                          capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-m", "app.cli", "keys", "create", "--team", "t"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert done.returncode == cli.EXIT_DATABASE
     assert done.stdout == "" and "Traceback" not in done.stderr
     (line,) = done.stderr.strip().splitlines()

@@ -204,11 +204,11 @@ def test_app_cli_has_a_db_upgrade_command():
 
 @pytest.mark.parametrize("name", APP_SERVICES)
 def test_app_service_environment_is_made_of_settings_fields(services, name):
-    from app.config import Settings
+    from app.core.config import Settings
 
     fields = {f.lower() for f in Settings.model_fields}
     unknown = sorted(k for k in environment_of(services[name]) if k.lower() not in fields)
-    assert not unknown, f"{name} sets {unknown}, which app.config.Settings does not read"
+    assert not unknown, f"{name} sets {unknown}, which app.core.config.Settings does not read"
 
 
 def test_app_services_use_postgres_and_redis(services):
@@ -224,8 +224,7 @@ def test_app_services_use_postgres_and_redis(services):
 def test_api_and_worker_wait_for_healthy_stores_and_the_migration(services, name):
     depends = services[name].get("depends_on")
     assert isinstance(depends, dict), f"{name} depends_on must be the long form with conditions"
-    expected = {"redis": "service_healthy", "postgres": "service_healthy",
-                "migrate": "service_completed_successfully"}
+    expected = {"redis": "service_healthy", "postgres": "service_healthy", "migrate": "service_completed_successfully"}
     actual = {dep: (depends.get(dep) or {}).get("condition") for dep in expected}
     assert actual == expected, f"{name} depends_on conditions are {actual}, expected {expected}"
 
@@ -252,7 +251,10 @@ def test_postgres_credentials_match_database_url(services):
     url = environment_of(services["api"])["DATABASE_URL"]
     user, password, database = re.fullmatch(r"postgresql\+psycopg://([^:]+):([^@]+)@postgres:5432/(\w+)", url).groups()
     assert (env.get("POSTGRES_USER"), env.get("POSTGRES_PASSWORD"), env.get("POSTGRES_DB")) == (
-        user, password, database), f"postgres environment {env} does not match DATABASE_URL {url}"
+        user,
+        password,
+        database,
+    ), f"postgres environment {env} does not match DATABASE_URL {url}"
 
 
 def test_api_healthcheck_hits_v1_health(services):
@@ -270,9 +272,11 @@ def test_non_api_services_switch_off_the_image_healthcheck(services, name):
 def test_postgres_data_is_on_a_named_volume(compose, services):
     named = set(compose.get("volumes") or {})
     mounts = services["postgres"].get("volumes", [])
-    sources = {str(m).split(":")[0] if isinstance(m, str) else m.get("source")
-               for m in mounts
-               if (str(m).split(":")[1] if isinstance(m, str) else m.get("target")) == "/var/lib/postgresql/data"}
+    sources = {
+        str(m).split(":")[0] if isinstance(m, str) else m.get("source")
+        for m in mounts
+        if (str(m).split(":")[1] if isinstance(m, str) else m.get("target")) == "/var/lib/postgresql/data"
+    }
     assert sources and sources <= named, (
         f"postgres data mounts {sources or 'nothing'} on /var/lib/postgresql/data; expected one of the named volumes "
         f"{sorted(named)}"
@@ -384,13 +388,29 @@ def dockerignored(path: str) -> bool:
 
 
 def test_dockerignore_keeps_the_sources_and_drops_the_rest():
-    needed = ["pyproject.toml", "README.md", "app/main.py", "app/storage/migrations/alembic.ini",
-              "app/storage/migrations/script.py.mako", "worker/__main__.py"]
+    needed = [
+        "pyproject.toml",
+        "README.md",
+        "app/main.py",
+        "app/storage/migrations/alembic.ini",
+        "app/storage/migrations/script.py.mako",
+        "worker/__main__.py",
+    ]
     needed += [p.relative_to(ROOT).as_posix() for p in (ROOT / "app/storage/migrations/versions").glob("*.py")]
     dropped = [p for p in needed if dockerignored(p)]
     assert not dropped, f".dockerignore leaves out {dropped}, which the image needs"
-    kept = [p for p in [".git/config", ".venv/bin/python", "tests/conftest.py", "var/damper.db",
-                        "app/__pycache__/main.cpython-311.pyc", ".env"] if not dockerignored(p)]
+    kept = [
+        p
+        for p in [
+            ".git/config",
+            ".venv/bin/python",
+            "tests/conftest.py",
+            "var/damper.db",
+            "app/__pycache__/main.cpython-311.pyc",
+            ".env",
+        ]
+        if not dockerignored(p)
+    ]
     assert not kept, f".dockerignore lets {kept} into the build context"
 
 
@@ -398,8 +418,12 @@ def test_package_data_ships_every_migration_file(pyproject):
     # The image installs the project non-editable: Alembic's files must be package data.
     patterns = pyproject["tool"]["setuptools"]["package-data"].get("app.storage", [])
     base = ROOT / "app" / "storage"
-    files = [p.relative_to(base).as_posix() for p in (base / "migrations").rglob("*")
-             if p.is_file() and "__pycache__" not in p.parts]
-    unshipped = [f for f in files if not any(fnmatch(f, pattern) and f.count("/") == pattern.count("/")
-                                             for pattern in patterns)]
+    files = [
+        p.relative_to(base).as_posix()
+        for p in (base / "migrations").rglob("*")
+        if p.is_file() and "__pycache__" not in p.parts
+    ]
+    unshipped = [
+        f for f in files if not any(fnmatch(f, pattern) and f.count("/") == pattern.count("/") for pattern in patterns)
+    ]
     assert not unshipped, f"pyproject package-data of app.storage {patterns} leaves out {unshipped}"

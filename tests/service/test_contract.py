@@ -1,4 +1,4 @@
-"""One contract for the API and the workers: an error has one problem body (`app.problems`),
+"""One contract for the API and the workers: an error has one problem body (`app.services.problems`),
 whether the API answers it or a worker leaves it on a failed job; and one registry of job kinds.
 In-process: the FastAPI app over httpx's ASGI transport, and `worker.jobs.run_task` called in
 this process on a SQLite file (the test Redis only carries best-effort job events)."""
@@ -12,38 +12,49 @@ import json
 import httpx
 import pytest
 
-from app.config import Settings
+from app.core.config import Settings
 from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.jobs.kinds import KINDS, TaskRun, _characterised
 from app.main import create_app
 from app.physics import ConvergenceError, DamperInputError
-from app.problems import problem_body
 from app.schemas.jobs import SimulationCreate
+from app.services.problems import problem_body
+from app.services.submissions import prepare_simulation
 from app.sheets import SheetError
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Job
-from app.submissions import prepare_simulation
 from app.vehicle import VehicleIntegrationError
 
 from .live import migrated_settings
 
-SIMULATION = {"damper": {"preset": "cane-creek-double-barrel"},
-              "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64}}
+SIMULATION = {
+    "damper": {"preset": "cane-creek-double-barrel"},
+    "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64},
+}
 
 ERRORS = {
     "dyno-format": DynoFormatError("no time column found", line=3, column=2),
     "characterisation": CharacterisationError("the log holds no complete cycle"),
     "sheet": SheetError("unknown damper 'rear'", row=4, column="B", header="damper"),
     "damper-input": DamperInputError("valves.compression.orifice_diameter_m", float("nan"), "must be > 0"),
-    "convergence": ConvergenceError(configuration=0, step=12, time_s=0.01, residual_m3_s=1e-9,
-                                    tolerance_m3_s=1e-12, iterations=5),
-    "read-limit": ReadLimitExceeded("3000001 lines; at most MAX_DYNO_ROWS = 2000000", limit="MAX_DYNO_ROWS",
-                                    kind="count", line=2000001),
-    "vehicle-integration": VehicleIntegrationError(time_s=0.5, segment=1, steps=100, method="Radau", rtol=1e-6,
-                                                   atol=1e-9, reason="the step size fell below its minimum"),
+    "convergence": ConvergenceError(
+        configuration=0, step=12, time_s=0.01, residual_m3_s=1e-9, tolerance_m3_s=1e-12, iterations=5
+    ),
+    "read-limit": ReadLimitExceeded(
+        "3000001 lines; at most MAX_DYNO_ROWS = 2000000", limit="MAX_DYNO_ROWS", kind="count", line=2000001
+    ),
+    "vehicle-integration": VehicleIntegrationError(
+        time_s=0.5,
+        segment=1,
+        steps=100,
+        method="Radau",
+        rtol=1e-6,
+        atol=1e-9,
+        reason="the step size fell below its minimum",
+    ),
 }
 
 
@@ -125,13 +136,16 @@ def test_a_job_failing_on_a_worker_carries_the_problem_the_api_answers(settings,
 def test_the_locating_fields_of_each_error_reach_the_body():
     """What the worker used to drop: line and column of a dyno file, constraint and value of a
     damper input (a NaN as its text, which JSON can carry)."""
-    from app.problems import problem_body
+    from app.services.problems import problem_body
 
     dyno = problem_body(ERRORS["dyno-format"])
     assert (dyno["line"], dyno["column"], dyno["title"]) == (3, 2, "The dyno file cannot be read")
     damper = problem_body(ERRORS["damper-input"])
     assert (damper["field"], damper["constraint"], damper["value"]) == (
-        "valves.compression.orifice_diameter_m", "must be > 0", "nan")
+        "valves.compression.orifice_diameter_m",
+        "must be > 0",
+        "nan",
+    )
     sheet = problem_body(ERRORS["sheet"])
     assert (sheet["row"], sheet["column"], sheet["header"]) == (4, "B", "damper")
 
@@ -140,17 +154,20 @@ def test_a_sweep_chunk_names_the_configuration_of_the_whole_sweep():
     """A chunk's solve counts configurations from 0; the job's error must count from the sweep's."""
     from worker.jobs import failure_problem
 
-    body = failure_problem(ConvergenceError(configuration=7, step=1, time_s=0.0, residual_m3_s=1.0,
-                                            tolerance_m3_s=0.1, iterations=3), "job", first_configuration=2000)
+    body = failure_problem(
+        ConvergenceError(configuration=7, step=1, time_s=0.0, residual_m3_s=1.0, tolerance_m3_s=0.1, iterations=3),
+        "job",
+        first_configuration=2000,
+    )
     assert body["configuration"] == 2007 and body["instance"] == "/v1/jobs/job"
 
 
 def test_the_problem_table_imports_no_web_framework():
-    """app.problems is shared with the workers and the storage layer: no FastAPI or Starlette."""
+    """app.services.problems is shared with the workers and the storage layer: no FastAPI or Starlette."""
     import subprocess
     import sys
 
-    code = "import sys, app.problems; print(sorted({m.split('.')[0] for m in sys.modules} & {'fastapi', 'starlette'}))"
+    code = "import sys, app.services.problems; print(sorted({m.split('.')[0] for m in sys.modules} & {'fastapi', 'starlette'}))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 
@@ -204,47 +221,118 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
     preset = "cane-creek-double-barrel"
     log = slider_crank_log(preset_data(preset), AdjusterSettings(), 1.6, cycles=3)
     with session_scope(settings.database_url) as session:  # what an upload stores, without its parse
-        dyno_file = repo.create_dyno_file(session, team, "run.csv", log, {"position_unit": "mm"},
-                                          {"kind": "time_series", "characterisation": {"segments": []}})
-    car = {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
-           "tyre_stiffness_n_m": 120_000.0}
+        dyno_file = repo.create_dyno_file(
+            session,
+            team,
+            "run.csv",
+            log,
+            {"position_unit": "mm"},
+            {"kind": "time_series", "characterisation": {"segments": []}},
+        )
+    car = {
+        "sprung_mass_kg": 60.0,
+        "unsprung_mass_kg": 12.0,
+        "spring_stiffness_n_m": 20_000.0,
+        "tyre_stiffness_n_m": 120_000.0,
+    }
     vehicle = {"car": car, "excitation": {"kind": "step_force", "force_n": -300.0}, "duration_s": 0.5}
-    sheet = (b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
-             b"FL,cane-creek-double-barrel,12,2,12,2\n")
+    sheet = (
+        b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+        b"FL,cane-creek-double-barrel,12,2,12,2\n"
+    )
     displacement = {"kind": "history", "t_s": [0.0, 0.01, 0.02, 0.03], "x_m": [0.0, 0.001, 0.0, -0.001]}
     return {
         "simulation": [
             KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(SIMULATION)),
-            KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(
-                {**SIMULATION, "overrides": {"valves.compression.spring_stiffness_n_m": 30000}})),
-            KINDS["simulation"].prepare(settings, team, SimulationCreate.model_validate(
-                {**SIMULATION, "motion": displacement})),
+            KINDS["simulation"].prepare(
+                settings,
+                team,
+                SimulationCreate.model_validate(
+                    {**SIMULATION, "overrides": {"valves.compression.spring_stiffness_n_m": 30000}}
+                ),
+            ),
+            KINDS["simulation"].prepare(
+                settings, team, SimulationCreate.model_validate({**SIMULATION, "motion": displacement})
+            ),
         ],
-        "sweep": [KINDS["sweep"].prepare(settings, team, SweepCreate.model_validate({
-            "damper": {"preset": preset}, "motion": SIMULATION["motion"],
-            "vary": {"settings.hs_compression_turns": [0, 1], "settings.ls_compression_clicks": [0, 6]}}))],
-        "correlation": [KINDS["correlation"].prepare(settings, team, CorrelationCreate.model_validate(
-            {"dyno_file_id": dyno_file.id, "damper": {"preset": preset}}))],
-        "calibration": [KINDS["calibration"].prepare(settings, team, CalibrationCreate.model_validate({
-            "damper": {"preset": preset}, "cases": [{"dyno_file_id": dyno_file.id, "settings": {}}],
-            "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}}}))],
-        "design": [KINDS["design"].prepare(settings, team, DesignCreate.model_validate({
-            "damper": {"preset": preset},
-            "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}], "rebound": []},
-            "adjusters": {"turn_step": 1},
-            "valving": {"valves.compression.pressure_area_m2": {"lower": 5e-5, "upper": 3e-4}}}))],
-        # built as app.sheets_service stores it (its reader, being moved out of the API process, is not
+        "sweep": [
+            KINDS["sweep"].prepare(
+                settings,
+                team,
+                SweepCreate.model_validate(
+                    {
+                        "damper": {"preset": preset},
+                        "motion": SIMULATION["motion"],
+                        "vary": {"settings.hs_compression_turns": [0, 1], "settings.ls_compression_clicks": [0, 6]},
+                    }
+                ),
+            )
+        ],
+        "correlation": [
+            KINDS["correlation"].prepare(
+                settings,
+                team,
+                CorrelationCreate.model_validate({"dyno_file_id": dyno_file.id, "damper": {"preset": preset}}),
+            )
+        ],
+        "calibration": [
+            KINDS["calibration"].prepare(
+                settings,
+                team,
+                CalibrationCreate.model_validate(
+                    {
+                        "damper": {"preset": preset},
+                        "cases": [{"dyno_file_id": dyno_file.id, "settings": {}}],
+                        "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}},
+                    }
+                ),
+            )
+        ],
+        "design": [
+            KINDS["design"].prepare(
+                settings,
+                team,
+                DesignCreate.model_validate(
+                    {
+                        "damper": {"preset": preset},
+                        "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}], "rebound": []},
+                        "adjusters": {"turn_step": 1},
+                        "valving": {"valves.compression.pressure_area_m2": {"lower": 5e-5, "upper": 3e-4}},
+                    }
+                ),
+            )
+        ],
+        # built as app.services.sheets stores it (its reader, being moved out of the API process, is not
         # called here): the sheet's bytes and the dampers it names, pinned
-        "setup_sheet": [repo.NewJob(team_id=team, kind="setup_sheet", model_version="test", chunks=[(0, 1)],
-                                    request={"filename": "car.csv", "content_b64": base64.b64encode(sheet).decode(),
-                                             "dampers": {preset: {"preset": preset, "parameters": preset_data(preset)}},
-                                             "setups": 1})],
-        "vehicle": [KINDS["vehicle"].prepare(settings, team, VehicleSimulationCreate.model_validate(
-            {**vehicle, "damper": damper})) for damper in (
+        "setup_sheet": [
+            repo.NewJob(
+                team_id=team,
+                kind="setup_sheet",
+                model_version="test",
+                chunks=[(0, 1)],
+                request={
+                    "filename": "car.csv",
+                    "content_b64": base64.b64encode(sheet).decode(),
+                    "dampers": {preset: {"preset": preset, "parameters": preset_data(preset)}},
+                    "setups": 1,
+                },
+            )
+        ],
+        "vehicle": [
+            KINDS["vehicle"].prepare(
+                settings, team, VehicleSimulationCreate.model_validate({**vehicle, "damper": damper})
+            )
+            for damper in (
                 {"kind": "linear", "coefficient_n_s_m": 1500.0},
-                {"kind": "points", "velocities_m_s": [0.1, 0.5], "compression_forces_n": [100.0, 300.0],
-                 "rebound_forces_n": [-150.0, -400.0]},
-                {"kind": "model", "damper": {"preset": preset}})],
+                {
+                    "kind": "points",
+                    "velocities_m_s": [0.1, 0.5],
+                    "compression_forces_n": [100.0, 300.0],
+                    "rebound_forces_n": [-150.0, -400.0],
+                },
+                {"kind": "model", "damper": {"preset": preset}},
+            )
+        ],
     }
 
 
@@ -268,8 +356,9 @@ def test_a_worker_reads_a_stored_file_again_with_the_settings_bounds(settings, t
     """Guards against a worker re-reading a stored dyno file with the readers' built-in bounds
     instead of the settings the upload was read with: raised limits made a job refuse a file the
     API had taken (as an internal error: the readers' error was not in the problem table)."""
-    from .test_dyno_api import PRESET, slider_crank_log
     from app.physics import AdjusterSettings, preset_data
+
+    from .test_dyno_api import PRESET, slider_crank_log
 
     content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 2.0, cycles=4, rate_hz=200.0)
     lines = content.count(b"\n")

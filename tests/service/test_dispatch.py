@@ -1,4 +1,4 @@
-"""How tasks reach the queue (app.queue): short tasks bundled several to an RQ job when many
+"""How tasks reach the queue (app.jobs.queue): short tasks bundled several to an RQ job when many
 arrive at once, every other task alone; and how the reaper recovers a bundle's tasks (a worker
 that died before reaching them, an RQ job Redis forgot). Without a running stack: a SQLite file
 and the test Redis under a queue name of its own."""
@@ -14,9 +14,10 @@ from rq import Queue
 from rq.job import Job as RqJob
 from sqlalchemy import select, update
 
-from app import job_writer, queue, reaper
-from app.config import Settings
-from app.jobs import RUN_TASK, RUN_TASKS
+from app.core.config import Settings
+from app.core.job_names import RUN_TASK, RUN_TASKS
+from app.jobs import queue, reaper
+from app.jobs import writer as job_writer
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Task, utc_now
@@ -25,18 +26,22 @@ from .live import migrated_settings
 
 
 def _job(kind: str, tasks: int = 1) -> repo.NewJob:
-    return repo.NewJob(team_id="t", kind=kind, request={}, model_version="test",
-                       chunks=[(i, i + 1) for i in range(tasks)])
+    return repo.NewJob(
+        team_id="t", kind=kind, request={}, model_version="test", chunks=[(i, i + 1) for i in range(tasks)]
+    )
 
 
-@pytest.mark.parametrize("simulations, bundle_max, sizes", [
-    (1, 8, [1]),
-    (4, 8, [1, 1, 1, 1]),  # a few submits still spread over as many workers
-    (5, 8, [2, 2, 1]),
-    (20, 8, [5, 5, 5, 5]),
-    (50, 8, [8, 8, 8, 8, 8, 8, 2]),
-    (50, 1, [1] * 50),  # DISPATCH_BUNDLE_MAX=1: no bundles
-])
+@pytest.mark.parametrize(
+    "simulations, bundle_max, sizes",
+    [
+        (1, 8, [1]),
+        (4, 8, [1, 1, 1, 1]),  # a few submits still spread over as many workers
+        (5, 8, [2, 2, 1]),
+        (20, 8, [5, 5, 5, 5]),
+        (50, 8, [8, 8, 8, 8, 8, 8, 2]),
+        (50, 1, [1] * 50),  # DISPATCH_BUNDLE_MAX=1: no bundles
+    ],
+)
 def test_simulations_are_bundled_only_when_many_arrive_at_once(simulations, bundle_max, sizes):
     jobs = [_job("simulation") for _ in range(simulations)]
     bundles = queue.plan_bundles(jobs, bundle_max)
@@ -79,11 +84,20 @@ def _tasks(settings: Settings) -> dict[str, Task]:
 
 
 def _submit(settings: Settings, team: str, simulations: int, sweep_tasks: int = 0) -> list[repo.NewJob]:
-    jobs = [repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
-            for _ in range(simulations)]
+    jobs = [
+        repo.NewJob(team_id=team, kind="simulation", request={}, model_version="test", chunks=[(0, 1)])
+        for _ in range(simulations)
+    ]
     if sweep_tasks:
-        jobs.append(repo.NewJob(team_id=team, kind="sweep", request={}, model_version="test",
-                                chunks=[(i, i + 1) for i in range(sweep_tasks)]))
+        jobs.append(
+            repo.NewJob(
+                team_id=team,
+                kind="sweep",
+                request={},
+                model_version="test",
+                chunks=[(i, i + 1) for i in range(sweep_tasks)],
+            )
+        )
     job_writer.write_jobs(settings, jobs)
     return jobs
 
@@ -121,10 +135,16 @@ def test_tasks_a_dead_worker_took_in_a_bundle_and_never_claimed_are_queued_again
     rq_queue.empty()
     assert reaper.reap_once(settings, check_forgotten=False) == 2
     tasks = _tasks(settings)
-    assert (tasks[bundle[0]].status, tasks[bundle[0]].attempts, tasks[bundle[0]].queue_job) == \
-        ("queued", 1, f"{bundle[0]}-2")
-    assert (tasks[bundle[1]].status, tasks[bundle[1]].attempts, tasks[bundle[1]].queue_job) == \
-        ("queued", 0, f"{bundle[1]}-1")  # it never ran: no attempt used
+    assert (tasks[bundle[0]].status, tasks[bundle[0]].attempts, tasks[bundle[0]].queue_job) == (
+        "queued",
+        1,
+        f"{bundle[0]}-2",
+    )
+    assert (tasks[bundle[1]].status, tasks[bundle[1]].attempts, tasks[bundle[1]].queue_job) == (
+        "queued",
+        0,
+        f"{bundle[1]}-1",
+    )  # it never ran: no attempt used
     assert tasks[bundle[1]].heartbeat_at is None
     assert sorted(rq_queue.job_ids) == sorted([f"{bundle[0]}-2", f"{bundle[1]}-1"])
     assert reaper.reap_once(settings, check_forgotten=False) == 0  # queued once, not again each pass
@@ -201,18 +221,22 @@ def test_a_task_of_a_bundle_that_raises_does_not_stop_the_others(monkeypatch):
     assert ran == [("a", ("b", "c")), ("b", ("c",)), ("c", ())]
 
 
-@pytest.mark.parametrize("status, worker_alive, requeued", [
-    ("started", False, True),  # a worker took it from Redis and died before its claim was written
-    ("started", True, False),  # a live worker is about to claim it
-    ("failed", None, True),  # RQ gave up on it (e.g. its cleanup of a dead worker's jobs)
-    ("queued", None, False),  # still waiting in the queue
-])
+@pytest.mark.parametrize(
+    "status, worker_alive, requeued",
+    [
+        ("started", False, True),  # a worker took it from Redis and died before its claim was written
+        ("started", True, False),  # a live worker is about to claim it
+        ("failed", None, True),  # RQ gave up on it (e.g. its cleanup of a dead worker's jobs)
+        ("queued", None, False),  # still waiting in the queue
+    ],
+)
 def test_an_rq_job_that_will_never_run_its_task_is_replaced(settings, rq_queue, status, worker_alive, requeued):
     """A worker that died between taking an RQ job and claiming its task is known dead by its
     presence key (gone TASK_HEARTBEAT_TIMEOUT_S after its last refresh): RQ's own worker key lives
     ~7 minutes, and the task waited that long."""
-    from app import queue as app_queue
     from rq import Worker
+
+    from app.jobs import queue as app_queue
 
     jobs = _submit(settings, _team(settings), simulations=1)
     tid = jobs[0].task_ids[0]

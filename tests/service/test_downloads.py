@@ -12,10 +12,9 @@ from app.physics import AdjusterSettings, preset_data
 
 from .test_dyno_api import PRESET, slider_crank_log
 
-
 TOKEN = r"[!#$%&'*+\-.^_`|~0-9A-Za-z]+"
 PARAM = re.compile(rf';\s*({TOKEN})=("(?:[^"\\]|\\.)*"|{TOKEN})')
-HEADER = re.compile(rf'attachment(?:{PARAM.pattern})*')
+HEADER = re.compile(rf"attachment(?:{PARAM.pattern})*")
 
 
 def params(header: str) -> list[tuple[str, str]]:
@@ -67,16 +66,27 @@ def _multipart(filename_param: bytes, content: bytes) -> tuple[bytes, str]:
     """A multipart body written by hand, so the filename reaches the server exactly as some
     clients send it (httpx would percent-encode the quote)."""
     boundary = "damper-test-boundary"
-    body = (b"--" + boundary.encode() + b"\r\nContent-Disposition: form-data; name=\"file\"; filename=\""
-            + filename_param + b"\"\r\nContent-Type: text/csv\r\n\r\n" + content + b"\r\n--" + boundary.encode()
-            + b"--\r\n")
+    body = (
+        b"--"
+        + boundary.encode()
+        + b'\r\nContent-Disposition: form-data; name="file"; filename="'
+        + filename_param
+        + b'"\r\nContent-Type: text/csv\r\n\r\n'
+        + content
+        + b"\r\n--"
+        + boundary.encode()
+        + b"--\r\n"
+    )
     return body, f"multipart/form-data; boundary={boundary}"
 
 
-@pytest.mark.parametrize("sent,stored", [
-    ("Dämpfer 減衰.csv".encode(), "Dämpfer 減衰.csv"),
-    (b'a\\"; size=1; x=\\"y.csv', 'a"; size=1; x="y.csv'),
-])
+@pytest.mark.parametrize(
+    "sent,stored",
+    [
+        ("Dämpfer 減衰.csv".encode(), "Dämpfer 減衰.csv"),
+        (b'a\\"; size=1; x=\\"y.csv', 'a"; size=1; x="y.csv'),
+    ],
+)
 def test_a_stored_file_downloads_under_its_own_name(stack, sent, stored):
     """Guards against the permanent 500 of a non-Latin-1 filename's content download and against a
     quote in the filename injecting parameters into Content-Disposition."""

@@ -19,8 +19,17 @@ PRESET = "cane-creek-double-barrel"
 DATA = Path(__file__).resolve().parents[1] / "data" / "dyno"
 
 
-def slider_crank_log(damper_data: dict, settings: AdjusterSettings, frequency_hz: float, *, cycles: int = 10,
-                     rate_hz: float = 500.0, noise_n: float = 2.0, seed: int = 0, offset_mm: float = 130.0) -> bytes:
+def slider_crank_log(
+    damper_data: dict,
+    settings: AdjusterSettings,
+    frequency_hz: float,
+    *,
+    cycles: int = 10,
+    rate_hz: float = 500.0,
+    noise_n: float = 2.0,
+    seed: int = 0,
+    offset_mm: float = 130.0,
+) -> bytes:
     """A dyno export as a rig would write it: slider-crank motion (stroke 26 mm, rod 4 cranks),
     absolute position in mm, force in N with the gas force in it and noise, 500 Hz (thesis 5.1)."""
     r, rod = 0.013, 0.052
@@ -90,8 +99,10 @@ def test_correlation_report_and_figures(stack):
     content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 1.6)
     with stack.client("dyno-d") as client:
         file_id = upload(client, "ccdb_1p6hz.csv", content).json()["id"]
-        job = client.post("/v1/correlations", json={"dyno_file_id": file_id, "damper": {"preset": PRESET},
-                                                    "effects": {"inertia": False}})
+        job = client.post(
+            "/v1/correlations",
+            json={"dyno_file_id": file_id, "damper": {"preset": PRESET}, "effects": {"inertia": False}},
+        )
         assert job.status_code == 202, job.text
         done = wait(client, job.json()["id"], 60)
         assert done["status"] == "succeeded", done
@@ -114,25 +125,34 @@ def test_correlation_report_and_figures(stack):
 
 
 def test_calibration_round_trip_recovers_parameters_and_saves_a_version(stack):
-    truth = {"valves.compression.bleed_discharge_coefficient": 0.60,
-             "valves.rebound.bleed_discharge_coefficient": 0.74,
-             "valves.compression.orifice_discharge_coefficient": 0.60,
-             "valves.compression.pressure_area_m2": 1.1e-4}
+    truth = {
+        "valves.compression.bleed_discharge_coefficient": 0.60,
+        "valves.rebound.bleed_discharge_coefficient": 0.74,
+        "valves.compression.orifice_discharge_coefficient": 0.60,
+        "valves.compression.pressure_area_m2": 1.1e-4,
+    }
     base = preset_data(PRESET)
     base["friction_rebound_n"] = base["friction_compression_n"]  # the symmetric static-force estimate is exact then
     true_data = set_paths(base, truth)
-    runs = [(AdjusterSettings(), 1.6), (AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8),
-            (AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2)]
+    runs = [
+        (AdjusterSettings(), 1.6),
+        (AdjusterSettings(ls_compression_clicks=6, ls_rebound_clicks=18), 0.8),
+        (AdjusterSettings(hs_compression_turns=4, hs_rebound_turns=1), 3.2),
+    ]
     with stack.client("dyno-e") as client:
         damper = client.post("/v1/dampers", json={"name": "to fit", "parameters": base}).json()
         cases = []
         for i, (settings, f) in enumerate(runs):
             file_id = upload(client, f"run{i}.csv", slider_crank_log(true_data, settings, f, seed=i)).json()["id"]
             cases.append({"dyno_file_id": file_id, "settings": settings.model_dump()})
-        bounds = {path: ({"lower": 0.4, "upper": 0.95} if "coefficient" in path else {"lower": 5e-5, "upper": 2e-4})
-                  for path in truth}
-        job = client.post("/v1/calibrations", json={"damper": {"id": damper["id"]}, "cases": cases,
-                                                    "parameters": bounds, "effects": {"inertia": False}})
+        bounds = {
+            path: ({"lower": 0.4, "upper": 0.95} if "coefficient" in path else {"lower": 5e-5, "upper": 2e-4})
+            for path in truth
+        }
+        job = client.post(
+            "/v1/calibrations",
+            json={"damper": {"id": damper["id"]}, "cases": cases, "parameters": bounds, "effects": {"inertia": False}},
+        )
         assert job.status_code == 202, job.text
         done = wait(client, job.json()["id"], 120)
         assert done["status"] == "succeeded", done
@@ -143,9 +163,10 @@ def test_calibration_round_trip_recovers_parameters_and_saves_a_version(stack):
         # stated tolerance: 2 % (the fit lands within 0.7 % on these logs; 2 N noise, SG velocities)
         assert fitted[path]["fitted"] == pytest.approx(value, rel=0.02), path
         assert fitted[path]["standard_error"] < 0.02 * value
-    assert all(a["rmse_n"] < b["rmse_n"] for a, b in zip(result["after"], result["before"]))
+    assert all(a["rmse_n"] < b["rmse_n"] for a, b in zip(result["after"], result["before"], strict=True))
     assert all(a["rmse_n"] < 5.0 for a in result["after"])
     assert len(result["static_force_corrections_n"]) == 3
     assert result["fitted_damper"] == {"id": damper["id"], "version": 2} and saved["version"] == 2
     assert saved["parameters"]["valves"]["compression"]["bleed_discharge_coefficient"] == pytest.approx(
-        fitted["valves.compression.bleed_discharge_coefficient"]["fitted"])
+        fitted["valves.compression.bleed_discharge_coefficient"]["fitted"]
+    )

@@ -1,6 +1,6 @@
-"""POST /v1/simulations answered by app.fast_submit beside FastAPI: the same answers as the route
+"""POST /v1/simulations answered by app.api.fast_submit beside FastAPI: the same answers as the route
 gives (same status, headers and body) for good and bad submits alike, both through the one
-`app.submit.submit_simulation`; bodies beyond the limit left to `app.limits`; nothing stored
+`app.api.submit.submit_simulation`; bodies beyond the limit left to `app.api.body_limit`; nothing stored
 twice or left stored when the queue refuses. In-process apps (httpx's ASGI transport) on
 a SQLite file and the test Redis; no worker is needed to accept a job."""
 
@@ -14,7 +14,7 @@ import orjson
 import pytest
 from sqlalchemy import func, select
 
-from app.config import Settings
+from app.core.config import Settings
 from app.main import create_app
 from app.physics.presets import preset_names
 from app.storage import repo
@@ -24,8 +24,10 @@ from app.storage.models import Job
 
 from .live import REDIS_URL, free_port, redis_reachable
 
-SIMULATION = {"damper": {"preset": "cane-creek-double-barrel"},
-              "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64}}
+SIMULATION = {
+    "damper": {"preset": "cane-creek-double-barrel"},
+    "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64},
+}
 VOLATILE = ("id", "created_at", "links")
 pytestmark = pytest.mark.anyio
 
@@ -51,18 +53,25 @@ def key(database_url) -> str:
 def _app(database_url: str, fast: bool, redis_url: str = REDIS_URL):
     if not redis_reachable(REDIS_URL):
         pytest.fail(f"no Redis at {REDIS_URL}")
-    settings = Settings(database_url=database_url, redis_url=redis_url, queue_name=f"test-fast-{uuid.uuid4().hex}",
-                        submit_fast_path=fast, redis_timeout_s=0.5)
+    settings = Settings(
+        database_url=database_url,
+        redis_url=redis_url,
+        queue_name=f"test-fast-{uuid.uuid4().hex}",
+        submit_fast_path=fast,
+        redis_timeout_s=0.5,
+    )
     return create_app(settings, run_reaper=False)
 
 
-async def _post(app, key: str, body, content_type: str | None = "application/json",
-                authorization: str | None = "") -> httpx.Response:
+async def _post(
+    app, key: str, body, content_type: str | None = "application/json", authorization: str | None = ""
+) -> httpx.Response:
     content = body if isinstance(body, bytes) else httpx.Request("POST", "/", json=body).content
     headers = {"Authorization": f"Bearer {key}" if authorization == "" else authorization, "Content-Type": content_type}
     async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://test") as client:
-        return await client.post("/v1/simulations", content=content,
-                                 headers={k: v for k, v in headers.items() if v is not None})
+        return await client.post(
+            "/v1/simulations", content=content, headers={k: v for k, v in headers.items() if v is not None}
+        )
 
 
 def _jobs(database_url: str) -> int:
@@ -93,26 +102,37 @@ async def test_a_plain_submit_is_answered_beside_fastapi_as_the_route_answers_it
     route.state.job_writer.stop()
 
 
-@pytest.mark.parametrize("body, content_type, status", [
-    ({**SIMULATION, "motion": {**SIMULATION["motion"], "amplitude_m": "far"}}, "application/json", 422),
-    ({**SIMULATION, "settings": {"ls_compression_clicks": 999}}, "application/json", 422),
-    ({**SIMULATION, "damper": {"id": "no-such-damper"}}, "application/json", 404),
-    ({**SIMULATION, "colour": "red"}, "application/json", 422),
-    (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": ', "application/json", 422),
-    (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": NaN, '
-     b'"frequency_hz": 2.0, "steps_per_cycle": 64}}', "application/json", 422),
-    (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": 0.01, '
-     b'"frequency_hz": 2.0, "steps_per_cycle": 123456789012345678901234567890}}', "application/json", 422),
-    (b"\xff\xfe{}", "application/json", 422),
-    (b"[" * 100_000 + b"]" * 100_000, "application/json", 422),  # deeper than either JSON parser goes
-    (b"", "application/json", 422),
-    (SIMULATION, "text/plain", 422),
-    (SIMULATION, None, 422),
-    ({**SIMULATION, "damper": {"preset": "cane-creek-double-barrel", "id": "x"}}, "application/json", 422),
-])
+@pytest.mark.parametrize(
+    "body, content_type, status",
+    [
+        ({**SIMULATION, "motion": {**SIMULATION["motion"], "amplitude_m": "far"}}, "application/json", 422),
+        ({**SIMULATION, "settings": {"ls_compression_clicks": 999}}, "application/json", 422),
+        ({**SIMULATION, "damper": {"id": "no-such-damper"}}, "application/json", 404),
+        ({**SIMULATION, "colour": "red"}, "application/json", 422),
+        (b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": ', "application/json", 422),
+        (
+            b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": NaN, '
+            b'"frequency_hz": 2.0, "steps_per_cycle": 64}}',
+            "application/json",
+            422,
+        ),
+        (
+            b'{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", "amplitude_m": 0.01, '
+            b'"frequency_hz": 2.0, "steps_per_cycle": 123456789012345678901234567890}}',
+            "application/json",
+            422,
+        ),
+        (b"\xff\xfe{}", "application/json", 422),
+        (b"[" * 100_000 + b"]" * 100_000, "application/json", 422),  # deeper than either JSON parser goes
+        (b"", "application/json", 422),
+        (SIMULATION, "text/plain", 422),
+        (SIMULATION, None, 422),
+        ({**SIMULATION, "damper": {"preset": "cane-creek-double-barrel", "id": "x"}}, "application/json", 422),
+    ],
+)
 async def test_a_refused_submit_gets_the_same_answer_from_both_paths(database_url, key, body, content_type, status):
     """Guards against the fast path and the route each reading the key and the body their own way:
-    both now call app.submit.submit_simulation, and the fast path answers the refusals itself."""
+    both now call app.api.submit.submit_simulation, and the fast path answers the refusals itself."""
     fast, route = _app(database_url, True), _app(database_url, False)
     await _post(fast, key, SIMULATION)  # caches the key
     answers = [await _post(fast, key, body, content_type), await _post(route, key, body, content_type)]
@@ -208,15 +228,16 @@ def test_an_unchanged_preset_packs_for_every_setting_its_adjusters_allow(preset)
     damper = load_preset(preset)
     c, r = damper.valves.compression, damper.valves.rebound
     for lc, hc, lr, hr in itertools.product(clicks(c), turns(c), clicks(r), turns(r)):
-        settings = AdjusterSettings(ls_compression_clicks=lc, hs_compression_turns=hc, ls_rebound_clicks=lr,
-                                    hs_rebound_turns=hr)
+        settings = AdjusterSettings(
+            ls_compression_clicks=lc, hs_compression_turns=hc, ls_rebound_clicks=lr, hs_rebound_turns=hr
+        )
         for effects in (Effects(), Effects(viscous=False, inertia=False)):
             assert np.isfinite(pack(damper, settings, effects)).all()
 
 
 @pytest.mark.parametrize("content_type", ["application/json; charset=utf-8", "Application/JSON", "application/x+json"])
 async def test_a_json_body_under_any_json_media_type_is_accepted_by_both_paths(database_url, key, content_type):
-    """The JSON media-type test (app.submit) is FastAPI's: parameters and case aside, */json or +json."""
+    """The JSON media-type test (app.api.submit) is FastAPI's: parameters and case aside, */json or +json."""
     fast, route = _app(database_url, True), _app(database_url, False)
     answers = [await _post(app, key, SIMULATION, content_type) for app in (fast, route)]
     assert [a.status_code for a in answers] == [202, 202] and fast.state.fast_submits == 1

@@ -30,7 +30,6 @@ import time
 import typing
 
 import jsonschema_rs
-import pytest
 import requests
 import schemathesis
 from hypothesis import HealthCheck, Phase, given, settings
@@ -39,7 +38,10 @@ from pydantic_core.core_schema import ErrorType
 from schemathesis import GenerationMode
 from schemathesis.checks import not_a_server_error
 from schemathesis.specs.openapi.checks import (
-    content_type_conformance, response_headers_conformance, response_schema_conformance, status_code_conformance,
+    content_type_conformance,
+    response_headers_conformance,
+    response_schema_conformance,
+    status_code_conformance,
 )
 
 from app.cli import openapi_document
@@ -55,9 +57,9 @@ JOB_WAIT_S = float(os.environ.get("FUZZ_JOB_WAIT_S", "60"))
 
 SEMANTIC_RULES = {
     "limit-exceeded": "a configured limit of the deployment (MAX_STEPS_PER_SOLVE, MAX_SWEEP_CONFIGURATIONS, "
-                      "MAX_SWEEP_STEP_SOLVES ...): the schema bounds each field, not their product or the settings",
+    "MAX_SWEEP_STEP_SOLVES ...): the schema bounds each field, not their product or the settings",
     "invalid-damper-input": "the physics across fields: a rod narrower than the piston, settings within the "
-                            "damper's adjusters, overrides naming real parameter paths, a motion the damper can reach",
+    "damper's adjusters, overrides naming real parameter paths, a motion the damper can reach",
     "invalid-dyno-file": "the content of an uploaded dyno file",
     "dyno-file-unusable": "a dyno log too short or too flat to characterise",
     "invalid-setup-sheet": "the cells of an uploaded setup sheet",
@@ -112,19 +114,31 @@ def schema_valid_is_accepted(ctx, response, case) -> None:
         return None
     refused = response.status_code in (400, 413) or (response.status_code == 422 and not is_semantic_rule(response))
     if refused:
-        raise AssertionError(f"a schema-valid request was refused with {response.status_code}: "
-                             f"{response.content[:600]!r}")
+        raise AssertionError(
+            f"a schema-valid request was refused with {response.status_code}: {response.content[:600]!r}"
+        )
     return None
 
 
-CHECKS = [not_a_server_error, status_code_conformance, content_type_conformance, response_schema_conformance,
-          response_headers_conformance, schema_valid_is_accepted]
+CHECKS = [
+    not_a_server_error,
+    status_code_conformance,
+    content_type_conformance,
+    response_schema_conformance,
+    response_headers_conformance,
+    schema_valid_is_accepted,
+]
 
 
 def fuzz_operation(operation, mode, headers, accepted: list[str]) -> None:
     @given(case=operation.as_strategy(generation_mode=mode))
-    @settings(max_examples=EXAMPLES_PER_OPERATION, deadline=None, suppress_health_check=list(HealthCheck),
-              database=None, phases=[Phase.explicit, Phase.generate])  # no shrinking: its re-sends cost minutes
+    @settings(
+        max_examples=EXAMPLES_PER_OPERATION,
+        deadline=None,
+        suppress_health_check=list(HealthCheck),
+        database=None,
+        phases=[Phase.explicit, Phase.generate],
+    )  # no shrinking: its re-sends cost minutes
     def run(case):
         response = case.call(headers=headers, timeout=60)
         if response.status_code == 202:
@@ -140,8 +154,9 @@ def follow_jobs(base_url: str, headers: dict, ids: list[str]) -> tuple[dict[str,
     ended: dict[str, dict] = {}
     for job_id in ids:
         left = deadline - time.monotonic()
-        job = requests.get(f"{base_url}/v1/jobs/{job_id}", params={"wait": max(0.0, min(left, 30.0))},
-                           headers=headers, timeout=90).json()
+        job = requests.get(
+            f"{base_url}/v1/jobs/{job_id}", params={"wait": max(0.0, min(left, 30.0))}, headers=headers, timeout=90
+        ).json()
         if job["status"] in ("succeeded", "failed", "canceled"):
             ended[job_id] = job
     running = [job_id for job_id in ids if job_id not in ended]
@@ -174,16 +189,24 @@ def test_generated_requests_get_what_the_document_promises(stack):
         seconds[operation.label] = time.monotonic() - started
 
     ended, running = follow_jobs(stack.base_url, headers, accepted)
-    internal = {job_id: job["error"] for job_id, job in ended.items() if job["status"] == "failed" and (
-        (job["error"] or {}).get("status", 500) >= 500 or problem_type_of(job["error"]) in INTERNAL)}
+    internal = {
+        job_id: job["error"]
+        for job_id, job in ended.items()
+        if job["status"] == "failed"
+        and ((job["error"] or {}).get("status", 500) >= 500 or problem_type_of(job["error"]) in INTERNAL)
+    }
     reasons = collections.Counter(problem_type_of(j["error"]) for j in ended.values() if j["status"] == "failed")
-    print(f"fuzz: {len(operations)} operations, {len(accepted)} jobs accepted, {len(ended)} ended "
-          f"(failed: {dict(reasons) or 0}), {len(running)} canceled at the deadline")
+    print(
+        f"fuzz: {len(operations)} operations, {len(accepted)} jobs accepted, {len(ended)} ended "
+        f"(failed: {dict(reasons) or 0}), {len(running)} canceled at the deadline"
+    )
     slowest = sorted(seconds.items(), key=lambda item: -item[1])[:5]
     print("fuzz: slowest operations " + ", ".join(f"{label} {s:.1f} s" for label, s in slowest))
     assert not failures, "\n\n".join(failures)
     assert not internal, f"accepted jobs that ended with an internal error: {internal}"
-    assert ended or not accepted, f"none of the {len(accepted)} accepted jobs ended within FUZZ_JOB_WAIT_S = {JOB_WAIT_S} s"
+    assert ended or not accepted, (
+        f"none of the {len(accepted)} accepted jobs ended within FUZZ_JOB_WAIT_S = {JOB_WAIT_S} s"
+    )
 
 
 def problem_type_of(error: dict | None) -> str:
@@ -207,36 +230,62 @@ def test_finished_results_are_what_their_typed_schemas_say(stack):
     run to its end here and its answer checked against the document."""
     document = openapi_document()
     submits = {
-        "/v1/simulations": ("/v1/simulations/{job_id}/result",
-                            {"damper": {"preset": PRESET}, "motion": MOTION}),
-        "/v1/sweeps": ("/v1/sweeps/{job_id}/result",
-                       {"damper": {"preset": PRESET}, "motion": MOTION,
-                        "vary": {"settings.ls_compression_clicks": [0, 12]}}),
-        "/v1/vehicle-simulations": ("/v1/vehicle-simulations/{job_id}/result",
-                                    {"car": {"sprung_mass_kg": 60, "unsprung_mass_kg": 12,
-                                             "spring_stiffness_n_m": 20000, "tyre_stiffness_n_m": 120000},
-                                     "damper": {"kind": "linear", "coefficient_n_s_m": 1500},
-                                     "excitation": {"kind": "step_force", "force_n": -300}, "duration_s": 0.5}),
-        "/v1/designs": ("/v1/designs/{job_id}",
-                        {"damper": {"preset": PRESET}, "adjusters": {"turn_step": 2},
-                         "target": {"compression": [{"velocity_m_s": 0.05, "force_n": 180}],
-                                    "rebound": [{"velocity_m_s": 0.05, "force_n": -150}]}}),
+        "/v1/simulations": ("/v1/simulations/{job_id}/result", {"damper": {"preset": PRESET}, "motion": MOTION}),
+        "/v1/sweeps": (
+            "/v1/sweeps/{job_id}/result",
+            {"damper": {"preset": PRESET}, "motion": MOTION, "vary": {"settings.ls_compression_clicks": [0, 12]}},
+        ),
+        "/v1/vehicle-simulations": (
+            "/v1/vehicle-simulations/{job_id}/result",
+            {
+                "car": {
+                    "sprung_mass_kg": 60,
+                    "unsprung_mass_kg": 12,
+                    "spring_stiffness_n_m": 20000,
+                    "tyre_stiffness_n_m": 120000,
+                },
+                "damper": {"kind": "linear", "coefficient_n_s_m": 1500},
+                "excitation": {"kind": "step_force", "force_n": -300},
+                "duration_s": 0.5,
+            },
+        ),
+        "/v1/designs": (
+            "/v1/designs/{job_id}",
+            {
+                "damper": {"preset": PRESET},
+                "adjusters": {"turn_step": 2},
+                "target": {
+                    "compression": [{"velocity_m_s": 0.05, "force_n": 180}],
+                    "rebound": [{"velocity_m_s": 0.05, "force_n": -150}],
+                },
+            },
+        ),
     }
-    sheet = (b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
-             b"FL," + PRESET.encode() + b",12,2,12,2\n")
+    sheet = (
+        b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+        b"FL," + PRESET.encode() + b",12,2,12,2\n"
+    )
     log = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 1.6, cycles=4)
     checked = {}
     with stack.client("typed-results") as client:
         dyno = client.post("/v1/dyno-files", files={"file": ("typed.csv", log, "text/csv")})
         assert dyno.status_code == 201, dyno.text
         file_id = dyno.json()["id"]
-        submits["/v1/correlations"] = ("/v1/correlations/{job_id}", {
-            "dyno_file_id": file_id, "damper": {"preset": PRESET}, "effects": {"inertia": False}})
-        submits["/v1/calibrations"] = ("/v1/calibrations/{job_id}", {
-            "damper": {"preset": PRESET}, "cases": [{"dyno_file_id": file_id}], "effects": {"inertia": False},
-            "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}}})
+        submits["/v1/correlations"] = (
+            "/v1/correlations/{job_id}",
+            {"dyno_file_id": file_id, "damper": {"preset": PRESET}, "effects": {"inertia": False}},
+        )
+        submits["/v1/calibrations"] = (
+            "/v1/calibrations/{job_id}",
+            {
+                "damper": {"preset": PRESET},
+                "cases": [{"dyno_file_id": file_id}],
+                "effects": {"inertia": False},
+                "parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": 0.4, "upper": 0.95}},
+            },
+        )
         jobs = {}
-        for submit, (result_path, body) in submits.items():
+        for submit, (_result_path, body) in submits.items():
             answer = client.post(submit, json=body)
             assert answer.status_code == 202, answer.text
             jobs[submit] = answer.json()["id"]
@@ -250,7 +299,8 @@ def test_finished_results_are_what_their_typed_schemas_say(stack):
             result_path = submits[submit][0]
             checked[result_path.split("?")[0]] = client.get(result_path.format(job_id=job_id)).json()
         checked["/v1/sweeps/{job_id}/runs/{index}/result"] = client.get(
-            f"/v1/sweeps/{jobs['/v1/sweeps']}/runs/1/result").json()
+            f"/v1/sweeps/{jobs['/v1/sweeps']}/runs/1/result"
+        ).json()
         checked["/v1/ready"] = client.get("/v1/ready").json()
     wrong = {}
     for path, body in checked.items():
@@ -265,11 +315,18 @@ def test_an_integer_beyond_64_bits_is_read_as_an_integer(stack):
     (found by the fuzzing): orjson read `cycles` = 18321762805264553401647104 as a float and the
     model refused it as 'Unable to parse input string as an integer', while POST /v1/sweeps read
     the same motion and answered with the limit it exceeds."""
-    motion = {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 1.6, "steps_per_cycle": 100,
-              "cycles": 18321762805264553401647104}
+    motion = {
+        "kind": "sine",
+        "amplitude_m": 0.013,
+        "frequency_hz": 1.6,
+        "steps_per_cycle": 100,
+        "cycles": 18321762805264553401647104,
+    }
     with stack.client("big-integers") as client:
-        sweep = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "motion": motion,
-                                                "vary": {"settings.ls_compression_clicks": [0]}})
+        sweep = client.post(
+            "/v1/sweeps",
+            json={"damper": {"preset": PRESET}, "motion": motion, "vary": {"settings.ls_compression_clicks": [0]}},
+        )
         simulation = client.post("/v1/simulations", json={"damper": {"preset": PRESET}, "motion": motion})
     assert sweep.status_code == 422 and sweep.json()["limit"] == "MAX_STEPS_PER_SOLVE", sweep.text
     assert simulation.status_code == 422 and simulation.json().get("limit") == "MAX_STEPS_PER_SOLVE", simulation.text

@@ -1,5 +1,5 @@
-"""The submit path's parts, without a running stack: group commit (app.job_writer), the SQLite
-writer lock and WAL checkpointer (app.storage.db), and the API key cache (app.deps)."""
+"""The submit path's parts, without a running stack: group commit (app.jobs.writer), the SQLite
+writer lock and WAL checkpointer (app.storage.db), and the API key cache (app.api.deps)."""
 
 from __future__ import annotations
 
@@ -12,11 +12,11 @@ import pytest
 from redis import Redis
 from sqlalchemy import func, select, text
 
-from app import job_writer
-from app.config import Settings
-from app.deps import KeyCache
-from app.errors import ServiceUnavailable
+from app.api.deps import KeyCache
+from app.core.config import Settings
+from app.jobs import writer as job_writer
 from app.physics import preset_data
+from app.services.problems import ServiceUnavailable
 from app.storage import repo
 from app.storage.db import Checkpointer, WriterLock, session_scope
 from app.storage.migrate import upgrade
@@ -45,8 +45,14 @@ def _team(settings: Settings) -> str:
 
 
 def _new_job(team_id: str, tasks: int = 1) -> repo.NewJob:
-    return repo.NewJob(team_id=team_id, kind="sweep", request={"n": tasks}, model_version="test",
-                       chunks=[(i, i + 1) for i in range(tasks)], preset="cane-creek-double-barrel")
+    return repo.NewJob(
+        team_id=team_id,
+        kind="sweep",
+        request={"n": tasks},
+        model_version="test",
+        chunks=[(i, i + 1) for i in range(tasks)],
+        preset="cane-creek-double-barrel",
+    )
 
 
 def _counts(settings: Settings) -> tuple[int, int]:
@@ -64,8 +70,11 @@ def test_jobs_and_tasks_are_inserted_together(settings):
         stored = repo.get_job(session, team, jobs[1].id)
         tasks = repo.tasks_of(session, jobs[1].id)
     assert stored.status == "queued" and stored.task_count == 3 and stored.request == {"n": 3}
-    assert [(t.index, t.start, t.stop, t.status) for t in tasks] == [(0, 0, 1, "queued"), (1, 1, 2, "queued"),
-                                                                      (2, 2, 3, "queued")]
+    assert [(t.index, t.start, t.stop, t.status) for t in tasks] == [
+        (0, 0, 1, "queued"),
+        (1, 1, 2, "queued"),
+        (2, 2, 3, "queued"),
+    ]
     assert stored.created_at == jobs[1].created_at
     assert _counts(settings) == (3, 6)
 
@@ -142,11 +151,10 @@ def test_writer_lock_excludes_other_threads_and_is_reentrant(tmp_path):
 
     thread = threading.Thread(target=other)
     thread.start()
-    with lock.held():
-        with lock.held():  # the same thread again: no deadlock
-            inside.set()
-            time.sleep(0.2)  # the other thread is blocked on the flock meanwhile
-            order.append("owner")
+    with lock.held(), lock.held():  # the same thread again: no deadlock
+        inside.set()
+        time.sleep(0.2)  # the other thread is blocked on the flock meanwhile
+        order.append("owner")
     thread.join(5)
     assert order == ["owner", "other"]
 
@@ -181,7 +189,7 @@ def test_preset_data_is_a_fresh_copy_each_time():
 
 
 def test_a_published_job_event_wakes_the_long_polls_of_that_job_only():
-    from app.job_events import JobEvents, channel, publish_job_event
+    from app.jobs.events import JobEvents, channel, publish_job_event
 
     from .live import REDIS_URL
 
@@ -246,8 +254,7 @@ def test_an_unknown_key_is_not_cached_and_a_failed_lookup_reaches_every_waiter()
 
         first = await cache.team_of("hash-x", 60, unknown)
         second = await cache.team_of("hash-x", 60, unknown)  # looked up again: a new key works at once
-        failed = await asyncio.gather(*(cache.team_of("hash-y", 60, broken) for _ in range(3)),
-                                      return_exceptions=True)
+        failed = await asyncio.gather(*(cache.team_of("hash-y", 60, broken) for _ in range(3)), return_exceptions=True)
         return first, second, calls, failed
 
     first, second, calls, failed = asyncio.run(scenario())
@@ -256,7 +263,7 @@ def test_an_unknown_key_is_not_cached_and_a_failed_lookup_reaches_every_waiter()
 
 
 def test_a_key_past_half_its_ttl_is_served_and_checked_again_in_the_background(monkeypatch):
-    from app import deps
+    from app.api import deps
 
     clock = [1000.0]
     monkeypatch.setattr(deps.time, "monotonic", lambda: clock[0])

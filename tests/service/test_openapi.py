@@ -11,8 +11,8 @@ import json
 import re
 from pathlib import Path
 
-import pytest
 import jsonschema_rs
+import pytest
 from fastapi.routing import APIRoute, iter_route_contexts
 from pydantic import ValidationError
 
@@ -98,8 +98,17 @@ def test_committed_openapi_document_is_current(document):
     assert COMMITTED.is_file(), f"{COMMITTED.relative_to(ROOT)} is missing: run `damper openapi write`"
     committed, fresh = COMMITTED.read_text(), serialise(document)
     if committed != fresh:
-        diff = "".join(list(difflib.unified_diff(committed.splitlines(True), fresh.splitlines(True),
-                                                 "openapi/openapi.json (committed)", "app (now)", n=1))[:60])
+        diff = "".join(
+            list(
+                difflib.unified_diff(
+                    committed.splitlines(True),
+                    fresh.splitlines(True),
+                    "openapi/openapi.json (committed)",
+                    "app (now)",
+                    n=1,
+                )
+            )[:60]
+        )
         pytest.fail(f"openapi/openapi.json is stale: run `damper openapi write` and commit it.\n{diff}")
 
 
@@ -110,8 +119,11 @@ def api_routes() -> list[APIRoute]:
     """Every APIRoute of the app, inside its included routers (``app.routes`` holds the routers)."""
     from app.main import create_app
 
-    return [c.original_route for c in iter_route_contexts(create_app(run_reaper=False).routes)
-            if isinstance(c.original_route, APIRoute)]
+    return [
+        c.original_route
+        for c in iter_route_contexts(create_app(run_reaper=False).routes)
+        if isinstance(c.original_route, APIRoute)
+    ]
 
 
 def test_every_route_sets_its_operation_id_explicitly():
@@ -122,8 +134,11 @@ def test_every_route_sets_its_operation_id_explicitly():
 
 
 def test_operation_ids_are_camel_case(document):
-    bad = [(f"{m.upper()} {p}", o.get("operationId")) for p, m, o in operations(document)
-           if not CAMEL_CASE.match(o.get("operationId") or "")]
+    bad = [
+        (f"{m.upper()} {p}", o.get("operationId"))
+        for p, m, o in operations(document)
+        if not CAMEL_CASE.match(o.get("operationId") or "")
+    ]
     assert not bad, f"operationIds must be camelCase: {bad}"
 
 
@@ -187,18 +202,25 @@ def properties_without_unit(document: dict) -> dict[str, str]:
 
 def test_numeric_properties_are_found(document):
     # Guards the walk itself: a few properties known to be numeric must be seen.
-    found = {name for schema_name, schema in document["components"]["schemas"].items()
-             for name, _ in numeric_properties(schema, schema_name)}
-    for expected in ("SineMotion.amplitude_m", "DamperParameters.piston_diameter_m", "JobOut.progress",
-                     "DisplacementHistory.t_s", "SavedDamperRef.version"):
+    found = {
+        name
+        for schema_name, schema in document["components"]["schemas"].items()
+        for name, _ in numeric_properties(schema, schema_name)
+    }
+    for expected in (
+        "SineMotion.amplitude_m",
+        "DamperParameters.piston_diameter_m",
+        "JobOut.progress",
+        "DisplacementHistory.t_s",
+        "SavedDamperRef.version",
+    ):
         assert expected in found, f"the walk over components.schemas missed {expected}"
 
 
 def test_every_numeric_schema_property_states_its_unit(document):
     missing = properties_without_unit(document)
     assert not missing, (
-        "numeric properties whose description has no [unit] ([-] when dimensionless), "
-        f"name: description: {missing}"
+        f"numeric properties whose description has no [unit] ([-] when dimensionless), name: description: {missing}"
     )
 
 
@@ -207,7 +229,8 @@ def test_every_numeric_parameter_states_its_unit(document):
         (f"{m.upper()} {p}", param["name"], param.get("description", ""))
         for p, m, o in operations(document)
         for param in o.get("parameters", [])
-        if param.get("in") in ("query", "path") and is_numeric(param.get("schema", {}))
+        if param.get("in") in ("query", "path")
+        and is_numeric(param.get("schema", {}))
         and not UNIT.search(param.get("description") or param.get("schema", {}).get("description", ""))
     ]
     assert not missing, f"numeric query/path parameters without a [unit] in their description: {missing}"
@@ -223,8 +246,11 @@ def test_bearer_scheme_is_declared(document):
 
 
 def test_every_endpoint_but_health_requires_the_bearer_key(document):
-    unprotected = [f"{m.upper()} {p}" for p, m, o in operations(document)
-                   if p not in PUBLIC_PATHS and {BEARER: []} not in (o.get("security") or [])]
+    unprotected = [
+        f"{m.upper()} {p}"
+        for p, m, o in operations(document)
+        if p not in PUBLIC_PATHS and {BEARER: []} not in (o.get("security") or [])
+    ]
     assert not unprotected, f"endpoints without the {BEARER} security requirement: {unprotected}"
 
 
@@ -242,9 +268,12 @@ def test_health_requires_no_authentication(document):
 def test_every_error_response_is_a_problem(document):
     """Guards against error responses documented as application/json or with an empty schema
     (FastAPI's `model=` and its own HTTPValidationError put them there)."""
-    wrong = {f"{m.upper()} {p} {status}": response.get("content")
-             for p, m, o in operations(document) for status, response in o["responses"].items()
-             if int(status) >= 400 and response.get("content") != {PROBLEM_JSON: {"schema": PROBLEM_REF}}}
+    wrong = {
+        f"{m.upper()} {p} {status}": response.get("content")
+        for p, m, o in operations(document)
+        for status, response in o["responses"].items()
+        if int(status) >= 400 and response.get("content") != {PROBLEM_JSON: {"schema": PROBLEM_REF}}
+    }
     assert not wrong, f"error responses that are not exactly problem+json with the Problem schema: {wrong}"
     assert "HTTPValidationError" not in document["components"]["schemas"]
 
@@ -265,7 +294,7 @@ def test_every_operation_documents_the_errors_it_can_answer(document):
             expected |= {"404", "409"}
         if method == "post" and path.count("/") == 2 and path not in ("/v1/dampers",):
             expected.add("503")  # a submit: the queue (Redis) or the readers' pool can be unavailable
-        if (gone := expected - set(operation["responses"])):
+        if gone := expected - set(operation["responses"]):
             missing.append(f"{method.upper()} {path}: {sorted(gone)}")
     assert not missing, f"operations that leave out error statuses they can answer: {missing}"
 
@@ -295,14 +324,17 @@ def test_every_success_response_has_a_schema(document):
     """Guards against the empty `{}` schemas results, figures and files had: every 2xx content has
     a schema, JSON ones a named model (not a bare object), files and figures a binary string."""
     empty = []
-    for path, method, operation in operations(document):
+    for path, _method, operation in operations(document):
         for status, response in operation["responses"].items():
             if not status.startswith("2"):
                 continue
             for media, content in (response.get("content") or {}).items():
                 schema = content.get("schema") or {}
-                if media == "application/json" and path != "/v1/health" and not (
-                        "$ref" in schema or schema.get("type") == "array" and "$ref" in schema.get("items", {})):
+                if (
+                    media == "application/json"
+                    and path != "/v1/health"
+                    and not ("$ref" in schema or (schema.get("type") == "array" and "$ref" in schema.get("items", {})))
+                ):
                     empty.append(f"{operation['operationId']} {media}: {schema}")
                 elif media.startswith("image/") or "spreadsheetml" in media or media == "application/octet-stream":
                     if schema != BINARY:
@@ -331,7 +363,7 @@ def test_a_damper_is_one_of_a_preset_a_saved_damper_or_parameters(document):
     choice = schemas["SimulationCreate"]["properties"]["damper"]
     refs = [alternative["$ref"].rsplit("/", 1)[-1] for alternative in choice["oneOf"]]
     assert refs == ["PresetRef", "SavedDamperRef", "InlineDamperRef"]
-    for name, field in zip(refs, ("preset", "id", "parameters")):
+    for name, field in zip(refs, ("preset", "id", "parameters"), strict=True):
         assert schemas[name]["additionalProperties"] is False and schemas[name]["required"] == [field]
     for create in ("SweepCreate", "CorrelationCreate", "CalibrationCreate", "DesignCreate", "ModelDamperIn"):
         assert schemas[create]["properties"]["damper"] == choice, create
@@ -350,10 +382,26 @@ def ccdb() -> dict:
 
 def damper_refs() -> list[object]:
     parameters = ccdb()
-    return [{"preset": "cane-creek-double-barrel"}, {"id": "d1"}, {"id": "d1", "version": 3}, {"id": "d1", "version": None},
-            {"parameters": parameters}, {}, {"preset": "x", "id": "d1"}, {"preset": "x", "version": 1},
-            {"version": 1}, {"id": "d1", "version": 0}, {"preset": None}, {"preset": "x", "id": None},
-            {"parameters": parameters, "preset": "x"}, {"preset": 3}, {"preset": "x", "other": 1}, "x", None, []]
+    return [
+        {"preset": "cane-creek-double-barrel"},
+        {"id": "d1"},
+        {"id": "d1", "version": 3},
+        {"id": "d1", "version": None},
+        {"parameters": parameters},
+        {},
+        {"preset": "x", "id": "d1"},
+        {"preset": "x", "version": 1},
+        {"version": 1},
+        {"id": "d1", "version": 0},
+        {"preset": None},
+        {"preset": "x", "id": None},
+        {"parameters": parameters, "preset": "x"},
+        {"preset": 3},
+        {"preset": "x", "other": 1},
+        "x",
+        None,
+        [],
+    ]
 
 
 def test_damper_validation_and_schema_agree(document):
@@ -383,9 +431,15 @@ def test_gas_chamber_validation_and_schema_agree(document):
     gas = base["gas"]
     assert gas is not None, "the preset has a gas chamber to vary"
     volume = gas["volume_m3"] or 1e-5
-    variants = [{"volume_m3": volume, "length_m": None}, {"volume_m3": None, "length_m": 0.05},
-                {"volume_m3": volume}, {"length_m": 0.05}, {"volume_m3": volume, "length_m": 0.05},
-                {"volume_m3": None, "length_m": None}, {}]
+    variants = [
+        {"volume_m3": volume, "length_m": None},
+        {"volume_m3": None, "length_m": 0.05},
+        {"volume_m3": volume},
+        {"length_m": 0.05},
+        {"volume_m3": volume, "length_m": 0.05},
+        {"volume_m3": None, "length_m": None},
+        {},
+    ]
     disagree = []
     for sizes in variants:
         chamber = {k: v for k, v in gas.items() if k not in ("volume_m3", "length_m")} | sizes
@@ -400,13 +454,16 @@ def test_gas_chamber_validation_and_schema_agree(document):
     assert not disagree, f"gas chambers only one of model and schema accept: {disagree}"
 
 
-@pytest.mark.parametrize(("damper", "path"), [
-    ({"preset": 3}, "damper.preset"),
-    ({"id": "d1", "version": 0}, "damper.version"),
-    ({"preset": "x", "version": 1}, "damper.version"),
-    ({"parameters": {"architecture": "twin_tube"}}, "damper.parameters.piston_diameter_m"),
-    ({}, "damper"),
-])
+@pytest.mark.parametrize(
+    ("damper", "path"),
+    [
+        ({"preset": 3}, "damper.preset"),
+        ({"id": "d1", "version": 0}, "damper.version"),
+        ({"preset": "x", "version": 1}, "damper.version"),
+        ({"parameters": {"architecture": "twin_tube"}}, "damper.parameters.piston_diameter_m"),
+        ({}, "damper"),
+    ],
+)
 def test_damper_errors_name_the_field_of_the_wire_format(damper, path):
     """Guards against the union's member names in error paths (damper.parameters.parameters.x)."""
     from app.schemas.jobs import SimulationCreate
@@ -434,9 +491,20 @@ def asgi(app, method: str, path: str, chunks: list[bytes], headers: dict[str, st
     async def send(message):
         sent.append(message)
 
-    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": method, "scheme": "http",
-             "path": path, "raw_path": path.encode(), "root_path": "", "query_string": b"", "client": ("test", 1),
-             "server": ("test", 80), "headers": [(k.lower().encode(), v.encode()) for k, v in headers.items()]}
+    scope = {
+        "type": "http",
+        "asgi": {"version": "3.0"},
+        "http_version": "1.1",
+        "method": method,
+        "scheme": "http",
+        "path": path,
+        "raw_path": path.encode(),
+        "root_path": "",
+        "query_string": b"",
+        "client": ("test", 1),
+        "server": ("test", 80),
+        "headers": [(k.lower().encode(), v.encode()) for k, v in headers.items()],
+    }
     asyncio.run(app(scope, receive, send))
     start = next(m for m in sent if m["type"] == "http.response.start")
     body = b"".join(m.get("body", b"") for m in sent if m["type"] == "http.response.body")
@@ -445,20 +513,31 @@ def asgi(app, method: str, path: str, chunks: list[bytes], headers: dict[str, st
 
 @pytest.fixture(scope="module", params=[True, False], ids=["fast-path", "routes-only"])
 def small_app(request, tmp_path_factory):
-    from app.config import Settings
+    from app.core.config import Settings
     from app.main import create_app
 
     url = f"sqlite:///{tmp_path_factory.mktemp('db') / 'never-written.db'}"
-    return create_app(Settings(database_url=url, max_body_bytes=4000, max_upload_bytes=4000, access_log=False,
-                               submit_fast_path=request.param), run_reaper=False)
+    return create_app(
+        Settings(
+            database_url=url,
+            max_body_bytes=4000,
+            max_upload_bytes=4000,
+            access_log=False,
+            submit_fast_path=request.param,
+        ),
+        run_reaper=False,
+    )
 
 
-@pytest.mark.parametrize(("path", "content_type", "limit"), [
-    ("/v1/dampers", "application/json", "MAX_BODY_BYTES"),
-    ("/v1/simulations", "application/json", "MAX_BODY_BYTES"),
-    ("/v1/setup-sheets", "multipart/form-data; boundary=b", "MAX_BODY_BYTES"),
-    ("/v1/dyno-files", "multipart/form-data; boundary=b", "MAX_UPLOAD_BYTES"),
-])
+@pytest.mark.parametrize(
+    ("path", "content_type", "limit"),
+    [
+        ("/v1/dampers", "application/json", "MAX_BODY_BYTES"),
+        ("/v1/simulations", "application/json", "MAX_BODY_BYTES"),
+        ("/v1/setup-sheets", "multipart/form-data; boundary=b", "MAX_BODY_BYTES"),
+        ("/v1/dyno-files", "multipart/form-data; boundary=b", "MAX_UPLOAD_BYTES"),
+    ],
+)
 def test_a_chunked_body_over_the_limit_answers_413(small_app, path, content_type, limit):
     """Guards against the 400 "There was an error parsing the body" a chunked body past the limit
     got: FastAPI's body reader and the multipart parser turned the limit's exception into it."""
@@ -472,17 +551,21 @@ def test_a_chunked_body_over_the_limit_answers_413(small_app, path, content_type
 
 
 def test_a_chunked_body_within_the_limit_reaches_the_route(small_app):
-    status, _, body = asgi(small_app, "POST", "/v1/dampers", [b'{"name": ', b'"x"}'],
-                           {"content-type": "application/json"})
+    status, _, body = asgi(
+        small_app, "POST", "/v1/dampers", [b'{"name": ', b'"x"}'], {"content-type": "application/json"}
+    )
     assert status == 401, body  # read whole and handed on: the route then asks for the key
 
 
-@pytest.mark.parametrize(("method", "path", "allow"), [
-    ("PATCH", "/v1/dampers", "GET, POST"),
-    ("POST", "/v1/dampers/d1", "DELETE, GET, PUT"),
-    ("PUT", "/v1/jobs/j1", "DELETE, GET"),
-    ("DELETE", "/v1/health", "GET"),
-])
+@pytest.mark.parametrize(
+    ("method", "path", "allow"),
+    [
+        ("PATCH", "/v1/dampers", "GET, POST"),
+        ("POST", "/v1/dampers/d1", "DELETE, GET, PUT"),
+        ("PUT", "/v1/jobs/j1", "DELETE, GET"),
+        ("DELETE", "/v1/health", "GET"),
+    ],
+)
 def test_405_names_every_method_the_path_allows(small_app, method, path, allow):
     """Guards against a 405 without Allow, or with only the first route's methods (Starlette's)."""
     status, headers, body = asgi(small_app, method, path, [b""], {})
@@ -494,26 +577,33 @@ def test_405_names_every_method_the_path_allows(small_app, method, path, allow):
 def test_every_discriminator_property_is_required(document):
     """Guards against a tag with a default left out of `required` (an adjuster's `kind`): the
     schema allowed leaving it out, the discriminated union then answered 422."""
-    from app.openapi import _discriminated
+    from app.api.openapi_doc import _discriminated
 
     schemas = document["components"]["schemas"]
     choices = list(_discriminated(document))
     assert len(choices) >= 4, "the walk found the discriminated unions (adjusters, motions, excitations, dampers)"
-    optional = [f"{alt['$ref']}.{c['discriminator']['propertyName']}" for c in choices for alt in c["oneOf"]
-                if c["discriminator"]["propertyName"] not in schemas[alt["$ref"].rsplit("/", 1)[-1]].get("required", [])]
+    optional = [
+        f"{alt['$ref']}.{c['discriminator']['propertyName']}"
+        for c in choices
+        for alt in c["oneOf"]
+        if c["discriminator"]["propertyName"] not in schemas[alt["$ref"].rsplit("/", 1)[-1]].get("required", [])
+    ]
     assert not optional, f"discriminator properties an alternative does not require: {optional}"
 
 
 def test_no_form_field_is_nullable(document):
     """Guards against `null` in a multipart form's schema: a form has no null, so a client that
     sent the text `null` for an optional unit was answered 422."""
-    from app.openapi import _form_schemas
+    from app.api.openapi_doc import _form_schemas
 
     forms = list(_form_schemas(document))
     assert sorted(forms) == ["Body_createSetupSheet", "Body_uploadDynoFile"]
-    nullable = [f"{form}.{name}" for form in forms
-                for name, field in document["components"]["schemas"][form]["properties"].items()
-                if {"type": "null"} in field.get("anyOf", []) or field.get("type") == "null"]
+    nullable = [
+        f"{form}.{name}"
+        for form in forms
+        for name, field in document["components"]["schemas"][form]["properties"].items()
+        if {"type": "null"} in field.get("anyOf", []) or field.get("type") == "null"
+    ]
     assert not nullable, f"form fields the schema lets be null: {nullable}"
 
 

@@ -12,13 +12,13 @@ import time
 
 import pytest
 
-from app.config import Settings
+from app.core.config import Settings
 from app.jobs.kinds import KINDS
 from app.schemas.jobs import SimulationCreate
+from app.services.submissions import prepare_simulation
 from app.storage import repo
 from app.storage.db import session_scope
 from app.storage.models import Job
-from app.submissions import prepare_simulation
 
 from .live import migrated_settings, wait_for
 
@@ -26,8 +26,11 @@ PRESET = "cane-creek-double-barrel"
 SWEEP = {  # one task (SWEEP_CHUNK_CONFIGURATIONS below) of 3,125 configurations x 4,000 steps: seconds
     "damper": {"preset": PRESET},
     "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 4000},
-    "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
-             "settings.ls_rebound_clicks": list(range(25))},
+    "vary": {
+        "settings.ls_compression_clicks": list(range(25)),
+        "settings.hs_compression_turns": [0, 1, 2, 3, 4],
+        "settings.ls_rebound_clicks": list(range(25)),
+    },
 }
 
 
@@ -94,8 +97,12 @@ def test_a_canceled_task_stops_at_its_monitor_and_never_inside_a_finally(setting
     monkeypatch.setitem(KINDS, "simulation", dataclasses.replace(KINDS["simulation"], compute=chunked))
     with session_scope(settings.database_url) as session:
         team = repo.team_for_key(session, repo.create_api_key(session, "alpha")).id
-    body = SimulationCreate.model_validate({"damper": {"preset": PRESET}, "motion": {
-        "kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64}})
+    body = SimulationCreate.model_validate(
+        {
+            "damper": {"preset": PRESET},
+            "motion": {"kind": "sine", "amplitude_m": 0.01, "frequency_hz": 2.0, "steps_per_cycle": 64},
+        }
+    )
     job = prepare_simulation(settings, team, body)
     with session_scope(settings.database_url) as session:
         repo.insert_jobs(session, [job])

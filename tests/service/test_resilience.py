@@ -16,11 +16,17 @@ PRESET = "cane-creek-double-barrel"
 LONG_SWEEP = {
     "damper": {"preset": PRESET},
     "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 2000},
-    "vary": {"settings.ls_compression_clicks": list(range(25)), "settings.hs_compression_turns": [0, 1, 2, 3, 4],
-             "settings.ls_rebound_clicks": list(range(25)), "settings.hs_rebound_turns": [0, 1, 2, 3, 4]},
+    "vary": {
+        "settings.ls_compression_clicks": list(range(25)),
+        "settings.hs_compression_turns": [0, 1, 2, 3, 4],
+        "settings.ls_rebound_clicks": list(range(25)),
+        "settings.hs_rebound_turns": [0, 1, 2, 3, 4],
+    },
 }
-SHORT = {"damper": {"preset": PRESET},
-         "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 100}}
+SHORT = {
+    "damper": {"preset": PRESET},
+    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 100},
+}
 
 
 def _running(client: httpx.Client, job_id: str) -> bool:
@@ -43,24 +49,26 @@ def test_worker_killed_mid_job_is_retried_and_completes(lone_stack):
 
 
 # 8 simulations of 200,000 steps: a bundle of two is a second or more of a worker's time.
-BUNDLED = {"damper": {"preset": PRESET},
-           "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 200_000}}
+BUNDLED = {
+    "damper": {"preset": PRESET},
+    "motion": {"kind": "sine", "amplitude_m": 0.013, "frequency_hz": 3.2, "steps_per_cycle": 200_000},
+}
 
 
 def _stack_settings(stack):
-    from app.config import Settings
+    from app.core.config import Settings
 
     return Settings(**{name: stack.env[name.upper()] for name in Settings.model_fields if name.upper() in stack.env})
 
 
 def _submit_bundled(stack, count: int) -> list[str]:
     """Submit `count` simulations in one batch, as the API's writer does with concurrent submits:
-    they are queued in bundles (app.queue.plan_bundles); returns the job ids."""
-    from app import job_writer
+    they are queued in bundles (app.jobs.queue.plan_bundles); returns the job ids."""
+    from app.jobs import writer as job_writer
     from app.schemas.jobs import SimulationCreate
+    from app.services.submissions import prepare_simulation
     from app.storage import repo
     from app.storage.db import session_scope
-    from app.submissions import prepare_simulation
 
     settings = _stack_settings(stack)
     with session_scope(settings.database_url, write=False) as session:
@@ -109,11 +117,16 @@ def test_worker_killed_with_no_attempt_left_fails_with_a_reason(lone_stack):
 
 # About 1.9 million forced integrator steps in Python: tens of seconds of one worker's time.
 LONG_QUARTER_CAR = {
-    "car": {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
-            "tyre_stiffness_n_m": 120_000.0},
+    "car": {
+        "sprung_mass_kg": 60.0,
+        "unsprung_mass_kg": 12.0,
+        "spring_stiffness_n_m": 20_000.0,
+        "tyre_stiffness_n_m": 120_000.0,
+    },
     "damper": {"kind": "linear", "coefficient_n_s_m": 1500.0},
     "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 2.0},
-    "duration_s": 38.0, "options": {"max_step_s": 2e-5},
+    "duration_s": 38.0,
+    "options": {"max_step_s": 2e-5},
 }
 
 

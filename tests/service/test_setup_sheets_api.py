@@ -42,24 +42,34 @@ def test_template_filled_uploaded_and_read_back(stack):
     result = openpyxl.load_workbook(io.BytesIO(xlsx.content))
     sheet = result["Setups"]
     header = [c.value for c in sheet[1]]
-    fl = dict(zip(header, [c.value for c in sheet[2]]))
+    fl = dict(zip(header, [c.value for c in sheet[2]], strict=True))
     force_column = next(h for h in header if h and h.startswith("F_comp@0.1"))
-    series = PeakVelocitySeries(amplitudes_m=[0.013], frequencies_hz=[0.1 / (2 * 3.141592653589793 * 0.013)],
-                                steps_per_cycle=400)
-    direct = peak_velocity_diagram(load_preset("cane-creek-double-barrel"),
-                                   AdjusterSettings(hs_compression_turns=3), series)
+    series = PeakVelocitySeries(
+        amplitudes_m=[0.013], frequencies_hz=[0.1 / (2 * 3.141592653589793 * 0.013)], steps_per_cycle=400
+    )
+    direct = peak_velocity_diagram(
+        load_preset("cane-creek-double-barrel"), AdjusterSettings(hs_compression_turns=3), series
+    )
     assert fl[force_column] == pytest.approx(float(direct.compression_force_n[0]), rel=1e-9)
     assert "Charts" in result.sheetnames
     assert len(as_json["setups"]) == 4 and as_json["dampers"][saved.json()["id"]]["version"] == 1
-    assert force_column in as_csv.text.splitlines()[[i for i, l in enumerate(as_csv.text.splitlines())
-                                                       if l.startswith("setup,")][0]]
+    assert (
+        force_column
+        in as_csv.text.splitlines()[
+            next(i for i, line in enumerate(as_csv.text.splitlines()) if line.startswith("setup,"))
+        ]
+    )
 
 
 def test_a_bad_sheet_names_row_and_column(stack):
-    csv = b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n" \
-          b"FL,cane-creek-double-barrel,12,2,12,2\nFR,cane-creek-double-barrel,soft,2,12,2\n"
-    unknown = b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n" \
-              b"FL,no-such-damper,12,2,12,2\n"
+    csv = (
+        b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+        b"FL,cane-creek-double-barrel,12,2,12,2\nFR,cane-creek-double-barrel,soft,2,12,2\n"
+    )
+    unknown = (
+        b"setup,damper,ls_compression_clicks,hs_compression_turns,ls_rebound_clicks,hs_rebound_turns\n"
+        b"FL,no-such-damper,12,2,12,2\n"
+    )
     with stack.client("sheets") as client:
         bad = client.post("/v1/setup-sheets", files={"file": ("car.csv", csv, "text/csv")})
         missing = client.post("/v1/setup-sheets", files={"file": ("car.csv", unknown, "text/csv")})

@@ -12,9 +12,9 @@ from concurrent.futures import ThreadPoolExecutor
 import pytest
 from sqlalchemy import update
 
+from app.core.version import MODEL_VERSION
 from app.storage.db import session_scope
 from app.storage.models import Job
-from app.version import MODEL_VERSION
 
 from .live import redis_reachable, running_stack
 
@@ -89,8 +89,14 @@ def test_a_sweep_made_by_another_model_version_is_not_re_solved(sweep_stack):
     """Guards against re-solving with today's model the run of a sweep another model made: the
     arrays would not be that run's. The answer is a 409 naming both versions."""
     with sweep_stack.client() as client:
-        created = client.post("/v1/sweeps", json={"damper": {"preset": PRESET}, "vary": {"settings.hs_compression_turns": [1]},
-                                                  "motion": {**MOTION, "steps_per_cycle": 200}})
+        created = client.post(
+            "/v1/sweeps",
+            json={
+                "damper": {"preset": PRESET},
+                "vary": {"settings.hs_compression_turns": [1]},
+                "motion": {**MOTION, "steps_per_cycle": 200},
+            },
+        )
         assert created.status_code == 202, created.text
         job_id = created.json()["id"]
         assert client.get(f"/v1/jobs/{job_id}", params={"wait": 60}).json()["status"] == "succeeded"

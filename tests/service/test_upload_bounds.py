@@ -16,9 +16,10 @@ from concurrent.futures import ThreadPoolExecutor
 import httpx
 import pytest
 
+from app.api.errors import busy_response
 from app.core.bounded_pool import BoundedPool, BudgetExceeded, PoolBusy
-from app.core.uploads import ReadersBusy, busy_response, run_reader
-from app.problems import LimitExceeded, PayloadTooLarge
+from app.services.problems import LimitExceeded, PayloadTooLarge
+from app.services.uploads import ReadersBusy, run_reader
 from tests import attack_files as A
 
 from .live import make_stack, redis_reachable
@@ -42,8 +43,9 @@ def stack(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def client(stack):
-    with httpx.Client(base_url=stack.base_url, headers={"Authorization": f"Bearer {stack.key('alpha')}"},
-                      timeout=120) as client:
+    with httpx.Client(
+        base_url=stack.base_url, headers={"Authorization": f"Bearer {stack.key('alpha')}"}, timeout=120
+    ) as client:
         warm = client.post("/v1/dyno-files", files={"file": ("warm.csv", "t [s],x [mm],F [N]\n0,1,2\n")})
         assert warm.status_code == 422  # one sample: read (by a started reader) and refused
         yield client
@@ -82,14 +84,26 @@ def _post(client, path: str, name: str, content: bytes) -> httpx.Response:
 
 DYNO, SHEET = "/v1/dyno-files", "/v1/setup-sheets"
 ATTACKS = {
-    "far_cell": (A.far_cell_sheet_xlsx, "far.xlsx", {DYNO: (422, "MAX_FILE_COLUMNS"),
-                                                      SHEET: (422, "MAX_FILE_COLUMNS")}),
-    "inline_bomb": (A.inline_string_bomb_xlsx, "bomb.xlsx", {DYNO: (413, "MAX_XLSX_UNCOMPRESSED_BYTES"),
-                                                            SHEET: (413, "MAX_XLSX_UNCOMPRESSED_BYTES")}),
-    "million_columns": (lambda: A.wide_csv(1_000_000), "wide.csv", {DYNO: (422, "MAX_FILE_COLUMNS"),
-                                                                    SHEET: (422, "MAX_FILE_COLUMNS")}),
-    "sheet_columns": (lambda: A.wide_csv(18_279), "wide.csv", {DYNO: (422, "MAX_FILE_COLUMNS"),
-                                                               SHEET: (422, "MAX_FILE_COLUMNS")}),
+    "far_cell": (
+        A.far_cell_sheet_xlsx,
+        "far.xlsx",
+        {DYNO: (422, "MAX_FILE_COLUMNS"), SHEET: (422, "MAX_FILE_COLUMNS")},
+    ),
+    "inline_bomb": (
+        A.inline_string_bomb_xlsx,
+        "bomb.xlsx",
+        {DYNO: (413, "MAX_XLSX_UNCOMPRESSED_BYTES"), SHEET: (413, "MAX_XLSX_UNCOMPRESSED_BYTES")},
+    ),
+    "million_columns": (
+        lambda: A.wide_csv(1_000_000),
+        "wide.csv",
+        {DYNO: (422, "MAX_FILE_COLUMNS"), SHEET: (422, "MAX_FILE_COLUMNS")},
+    ),
+    "sheet_columns": (
+        lambda: A.wide_csv(18_279),
+        "wide.csv",
+        {DYNO: (422, "MAX_FILE_COLUMNS"), SHEET: (422, "MAX_FILE_COLUMNS")},
+    ),
 }
 
 
@@ -156,8 +170,13 @@ def allocate(megabytes: int) -> int:
 
 
 def _started(timeout_s: float) -> BoundedPool:
-    pool = BoundedPool(workers=1, queue_max=1, timeout_s=timeout_s, memory_bytes=900_000_000,
-                       preload=["tests.service.test_upload_bounds"])
+    pool = BoundedPool(
+        workers=1,
+        queue_max=1,
+        timeout_s=timeout_s,
+        memory_bytes=900_000_000,
+        preload=["tests.service.test_upload_bounds"],
+    )
     pool.start()
     return pool
 
@@ -179,7 +198,7 @@ def patient_pool():
 
 def test_pool_kills_and_replaces_a_reader_past_its_time(pool):
     """A reader past PARSE_TIMEOUT_S is killed and replaced: the next task runs."""
-    with pytest.raises(BudgetExceeded, match="PARSE_TIMEOUT_S = 1.0 s") as caught:
+    with pytest.raises(BudgetExceeded, match=r"PARSE_TIMEOUT_S = 1.0 s") as caught:
         pool.run(nap, 30)
     assert caught.value.limit == "PARSE_TIMEOUT_S"
     assert pool.run(nap, 0) == 0

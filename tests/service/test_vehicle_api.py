@@ -6,14 +6,22 @@ import pytest
 
 from .test_api import wait
 
-CAR = {"sprung_mass_kg": 60.0, "unsprung_mass_kg": 12.0, "spring_stiffness_n_m": 20_000.0,
-       "tyre_stiffness_n_m": 120_000.0}
+CAR = {
+    "sprung_mass_kg": 60.0,
+    "unsprung_mass_kg": 12.0,
+    "spring_stiffness_n_m": 20_000.0,
+    "tyre_stiffness_n_m": 120_000.0,
+}
 
 
 @pytest.mark.parametrize(("coefficient", "ratio"), [(660.0, 0.3), (1530.0, 0.7), (2630.0, 1.2)])
 def test_section_2_1_linear_dampers(stack, coefficient, ratio):
-    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": coefficient},
-            "excitation": {"kind": "step_force", "force_n": -200.0}, "duration_s": 1.5}
+    body = {
+        "car": CAR,
+        "damper": {"kind": "linear", "coefficient_n_s_m": coefficient},
+        "excitation": {"kind": "step_force", "force_n": -200.0},
+        "duration_s": 1.5,
+    }
     with stack.client("vehicle") as client:
         job = client.post("/v1/vehicle-simulations", json=body)
         assert job.status_code == 202, job.text
@@ -30,9 +38,16 @@ def test_section_2_1_linear_dampers(stack, coefficient, ratio):
 
 
 def test_section_6_5_model_damper(stack):
-    body = {"car": CAR, "damper": {"kind": "model", "damper": {"preset": "cane-creek-double-barrel"},
-                                   "settings": {"ls_compression_clicks": 24, "ls_rebound_clicks": 24}},
-            "excitation": {"kind": "step_force", "force_n": -300.0}, "duration_s": 1.0}
+    body = {
+        "car": CAR,
+        "damper": {
+            "kind": "model",
+            "damper": {"preset": "cane-creek-double-barrel"},
+            "settings": {"ls_compression_clicks": 24, "ls_rebound_clicks": 24},
+        },
+        "excitation": {"kind": "step_force", "force_n": -300.0},
+        "duration_s": 1.0,
+    }
     with stack.client("vehicle") as client:
         done = wait(client, client.post("/v1/vehicle-simulations", json=body).json()["id"], 60)
         assert done["status"] == "succeeded", done
@@ -50,12 +65,30 @@ def test_a_bad_characteristic_is_refused_at_submission(stack):
     compression forces was accepted, then failed on the worker."""
     base = {"car": CAR, "excitation": {"kind": "step_force", "force_n": -200.0}, "duration_s": 0.5}
     with stack.client("vehicle") as client:
-        uneven = client.post("/v1/vehicle-simulations", json={**base, "damper": {
-            "kind": "points", "velocities_m_s": [0.1, 0.2], "compression_forces_n": [100.0],
-            "rebound_forces_n": [-80.0, -120.0]}})
-        wrong_sign = client.post("/v1/vehicle-simulations", json={**base, "damper": {
-            "kind": "points", "velocities_m_s": [0.1, 0.2], "compression_forces_n": [-100.0, 150.0],
-            "rebound_forces_n": [-80.0, -120.0]}})
+        uneven = client.post(
+            "/v1/vehicle-simulations",
+            json={
+                **base,
+                "damper": {
+                    "kind": "points",
+                    "velocities_m_s": [0.1, 0.2],
+                    "compression_forces_n": [100.0],
+                    "rebound_forces_n": [-80.0, -120.0],
+                },
+            },
+        )
+        wrong_sign = client.post(
+            "/v1/vehicle-simulations",
+            json={
+                **base,
+                "damper": {
+                    "kind": "points",
+                    "velocities_m_s": [0.1, 0.2],
+                    "compression_forces_n": [-100.0, 150.0],
+                    "rebound_forces_n": [-80.0, -120.0],
+                },
+            },
+        )
     assert uneven.status_code == 422 and "one value per speed" in uneven.text
     assert wrong_sign.status_code == 422
 
@@ -63,10 +96,18 @@ def test_a_bad_characteristic_is_refused_at_submission(stack):
 def test_a_car_out_of_any_physical_range_is_refused_at_submission(stack):
     """Found by the fuzzer: each number valid alone, the matrices overflow; the answer was a 500
     (a NaN in the problem body), then a 422 naming the car; now each number's own bound refuses it."""
-    body = {"duration_s": 26.6, "excitation": {"kind": "unsprung_step_force", "force_n": -2.9e16},
-            "damper": {"coefficient_n_s_m": 3.8e307, "kind": "linear"},
-            "car": {"sprung_mass_kg": 1.8e-268, "motion_ratio": 3.59, "unsprung_mass_kg": 4.9e307,
-                    "spring_stiffness_n_m": 9.97e307, "tyre_stiffness_n_m": 1.69e308}}
+    body = {
+        "duration_s": 26.6,
+        "excitation": {"kind": "unsprung_step_force", "force_n": -2.9e16},
+        "damper": {"coefficient_n_s_m": 3.8e307, "kind": "linear"},
+        "car": {
+            "sprung_mass_kg": 1.8e-268,
+            "motion_ratio": 3.59,
+            "unsprung_mass_kg": 4.9e307,
+            "spring_stiffness_n_m": 9.97e307,
+            "tyre_stiffness_n_m": 1.69e308,
+        },
+    }
     with stack.client("vehicle") as client:
         answer = client.post("/v1/vehicle-simulations", json=body)
     assert answer.status_code == 422, answer.text
@@ -78,8 +119,12 @@ def test_a_car_out_of_any_physical_range_is_refused_at_submission(stack):
 def test_a_step_force_of_1e300_n_is_refused_at_submission(stack):
     """Guards a worker held for its whole JOB_TIMEOUT_S (LSODA stepped at t = 0 forever): the force's
     bound refuses it before anything is queued, naming the field and the bound."""
-    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
-            "excitation": {"kind": "step_force", "force_n": 1e300}, "duration_s": 1.0}
+    body = {
+        "car": CAR,
+        "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
+        "excitation": {"kind": "step_force", "force_n": 1e300},
+        "duration_s": 1.0,
+    }
     with stack.client("vehicle") as client:
         answer = client.post("/v1/vehicle-simulations", json=body)
     assert answer.status_code == 422, answer.text
@@ -91,9 +136,13 @@ def test_a_step_force_of_1e300_n_is_refused_at_submission(stack):
 def test_a_run_estimated_past_the_worker_time_limit_is_refused_naming_limit_and_input(stack):
     """A long sine road on Radau would hold a worker for ~13 minutes: refused with the limit, the
     input that sets the pace and the estimate."""
-    body = {"car": CAR, "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
-            "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 50.0}, "duration_s": 120.0,
-            "options": {"method": "Radau"}}
+    body = {
+        "car": CAR,
+        "damper": {"kind": "linear", "coefficient_n_s_m": 1530.0},
+        "excitation": {"kind": "sine_road", "amplitude_m": 0.01, "frequency_hz": 50.0},
+        "duration_s": 120.0,
+        "options": {"method": "Radau"},
+    }
     with stack.client("vehicle") as client:
         answer = client.post("/v1/vehicle-simulations", json=body)
     assert answer.status_code == 422, answer.text
@@ -103,24 +152,49 @@ def test_a_run_estimated_past_the_worker_time_limit_is_refused_naming_limit_and_
 
 
 NAN_BODIES = [
-    ("POST", "/v1/simulations", '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
-     '"amplitude_m": 0.013, "frequency_hz": 3.2}, "overrides": {"valves.compression.spring_stiffness_n_m": NaN}}',
-     ["body", "overrides", "valves.compression.spring_stiffness_n_m"]),
-    ("POST", "/v1/sweeps", '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
-     '"amplitude_m": 0.013, "frequency_hz": 3.2}, "vary": {"settings.ls_compression_clicks": [0, Infinity]}}',
-     ["body", "vary", "settings.ls_compression_clicks", 1]),
-    ("POST", "/v1/correlations", '{"dyno_file_id": "f", "damper": {"preset": "cane-creek-double-barrel"}, '
-     '"settings": {"hs_compression_turns": -Infinity}}', ["body", "settings", "hs_compression_turns"]),
-    ("POST", "/v1/calibrations", '{"damper": {"preset": "cane-creek-double-barrel"}, "cases": [{"dyno_file_id": "f"}], '
-     '"parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": NaN, "upper": 0.9}}}',
-     ["body", "parameters", "valves.compression.bleed_discharge_coefficient", "lower"]),
-    ("POST", "/v1/designs", '{"damper": {"preset": "cane-creek-double-barrel"}, '
-     '"target": {"compression": [{"velocity_m_s": 0.05, "force_n": NaN}]}}',
-     ["body", "target", "compression", 0, "force_n"]),
-    ("POST", "/v1/vehicle-simulations", '{"car": {"sprung_mass_kg": 60, "unsprung_mass_kg": 12, '
-     '"spring_stiffness_n_m": 20000, "tyre_stiffness_n_m": 1e999}, "damper": {"kind": "linear", '
-     '"coefficient_n_s_m": 1530}, "excitation": {"kind": "step_force", "force_n": -300}, "duration_s": 1}',
-     ["body", "car", "tyre_stiffness_n_m"]),
+    (
+        "POST",
+        "/v1/simulations",
+        '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
+        '"amplitude_m": 0.013, "frequency_hz": 3.2}, "overrides": {"valves.compression.spring_stiffness_n_m": NaN}}',
+        ["body", "overrides", "valves.compression.spring_stiffness_n_m"],
+    ),
+    (
+        "POST",
+        "/v1/sweeps",
+        '{"damper": {"preset": "cane-creek-double-barrel"}, "motion": {"kind": "sine", '
+        '"amplitude_m": 0.013, "frequency_hz": 3.2}, "vary": {"settings.ls_compression_clicks": [0, Infinity]}}',
+        ["body", "vary", "settings.ls_compression_clicks", 1],
+    ),
+    (
+        "POST",
+        "/v1/correlations",
+        '{"dyno_file_id": "f", "damper": {"preset": "cane-creek-double-barrel"}, '
+        '"settings": {"hs_compression_turns": -Infinity}}',
+        ["body", "settings", "hs_compression_turns"],
+    ),
+    (
+        "POST",
+        "/v1/calibrations",
+        '{"damper": {"preset": "cane-creek-double-barrel"}, "cases": [{"dyno_file_id": "f"}], '
+        '"parameters": {"valves.compression.bleed_discharge_coefficient": {"lower": NaN, "upper": 0.9}}}',
+        ["body", "parameters", "valves.compression.bleed_discharge_coefficient", "lower"],
+    ),
+    (
+        "POST",
+        "/v1/designs",
+        '{"damper": {"preset": "cane-creek-double-barrel"}, '
+        '"target": {"compression": [{"velocity_m_s": 0.05, "force_n": NaN}]}}',
+        ["body", "target", "compression", 0, "force_n"],
+    ),
+    (
+        "POST",
+        "/v1/vehicle-simulations",
+        '{"car": {"sprung_mass_kg": 60, "unsprung_mass_kg": 12, '
+        '"spring_stiffness_n_m": 20000, "tyre_stiffness_n_m": 1e999}, "damper": {"kind": "linear", '
+        '"coefficient_n_s_m": 1530}, "excitation": {"kind": "step_force", "force_n": -300}, "duration_s": 1}',
+        ["body", "car", "tyre_stiffness_n_m"],
+    ),
     ("POST", "/v1/dampers", '{"name": "x", "parameters": {"stroke_m": NaN}}', ["body", "parameters", "stroke_m"]),
     ("PUT", "/v1/dampers/nonexistent", '{"parameters": {"stroke_m": Infinity}}', ["body", "parameters", "stroke_m"]),
 ]

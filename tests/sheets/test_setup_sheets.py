@@ -93,7 +93,7 @@ def _result_row(sheet, setup: str) -> dict[str, object]:
     header = [cell.value for cell in sheet[1]]
     for row in sheet.iter_rows(min_row=2, values_only=True):
         if row[0] == setup:
-            return dict(zip(header, row))
+            return dict(zip(header, row, strict=True))
     raise AssertionError(setup)
 
 
@@ -103,8 +103,13 @@ def test_template_has_the_corners_options_and_instructions():
     header = [cell.value for cell in book["Setups"][1]]
     assert header[:6] == HEADER.split(",")
     options = {row[0]: row[1] for row in book["Options"].iter_rows(min_row=2, values_only=True)}
-    assert options == {"velocities": "0.025; 0.05; 0.1; 0.2; 0.3", "velocity_unit": "m/s", "force_unit": "N",
-                       "amplitude_mm": 13, "steps_per_cycle": 400}
+    assert options == {
+        "velocities": "0.025; 0.05; 0.1; 0.2; 0.3",
+        "velocity_unit": "m/s",
+        "force_unit": "N",
+        "amplitude_mm": 13,
+        "steps_per_cycle": 400,
+    }
     documented = {row[0] for row in book["Instructions"].iter_rows(values_only=True)}
     assert set(header) | set(options) | {SPRING, "effects.inertia"} <= documented
 
@@ -174,7 +179,8 @@ def _options_sheet(velocities: str, velocity_unit: str, force_unit: str) -> byte
     for row in options.iter_rows(min_row=2):
         name = row[0].value
         row[1].value = {"velocities": velocities, "velocity_unit": velocity_unit, "force_unit": force_unit}.get(
-            name, row[1].value)
+            name, row[1].value
+        )
     return _save(book)
 
 
@@ -211,8 +217,9 @@ def test_a_monitored_evaluation_reports_its_batch_and_gives_the_same_result():
     assert [s.cells for s in watched.setups] == [s.cells for s in plain.setups]
     assert calls[-1] == 1.0 and calls == sorted(calls) and all(0.0 <= f <= 1.0 for f in calls)
 
-    rows = np.stack([pack(load_preset(PRESET), AdjusterSettings(ls_compression_clicks=c), Effects())
-                     for c in (0, 8, 16)])
+    rows = np.stack(
+        [pack(load_preset(PRESET), AdjusterSettings(ls_compression_clicks=c), Effects()) for c in (0, 8, 16)]
+    )
     series = sheet.options.series()
     whole = peak_velocity_batch(rows, series)
     blocks: list[float] = []
@@ -231,13 +238,14 @@ def test_a_csv_sheet_works_the_same(round_trip):
     assert sheet.kind == "csv" and [r.row for r in sheet.rows] == [2, 3, 4, 5]
     result = evaluate(sheet)
     numbers = [header for header in result.headers if header != "warnings"]
-    for mine, theirs in zip(result.setups, xlsx_result.setups):
+    for mine, theirs in zip(result.setups, xlsx_result.setups, strict=True):
         assert [mine.cells[h] for h in numbers] == pytest.approx([theirs.cells[h] for h in numbers], rel=1e-12)
     text = write_result_csv(sheet, result)
     assert text.startswith("# velocities=0.025; 0.05; 0.1; 0.2; 0.3\n")
     lines = [line for line in text.splitlines() if not line.startswith("#")]
     table = list(csv.DictReader(lines))
     assert float(table[0]["F_comp@0.05 m/s [N]"]) == result.setups[0].compression_force_n[1]
+
     def content_of(rows):
         return [(r.setup, r.damper, r.settings, r.overrides, r.notes) for r in rows]
 
@@ -258,8 +266,12 @@ def test_csv_options_and_a_semicolon_export_with_decimal_commas():
     assert sheet.options.velocities == (50.0, 150.0) and sheet.options.amplitude_mm == 10.0
     assert sheet.rows[0].row == 5 and sheet.rows[0].settings["hs_compression_turns"] == 2.5
     result = evaluate(sheet)
-    direct = peak_velocity_diagram(load_preset(PRESET), AdjusterSettings(hs_compression_turns=2.5),
-                                   _series([0.05, 0.15], amplitude_m=0.010), Effects())
+    direct = peak_velocity_diagram(
+        load_preset(PRESET),
+        AdjusterSettings(hs_compression_turns=2.5),
+        _series([0.05, 0.15], amplitude_m=0.010),
+        Effects(),
+    )
     np.testing.assert_allclose(result.setups[0].compression_force_n, direct.compression_force_n, rtol=1e-9)
 
 
@@ -288,8 +300,13 @@ def _xlsx_with(row: int, header: str, value: object) -> bytes:
 @pytest.mark.parametrize(
     ("content", "filename", "row", "column", "words"),
     [
-        (_xlsx_with(4, "ls_compression_clicks", "soft"), "s.xlsx", 4, "C",
-         "expected a whole number of clicks, got 'soft'"),
+        (
+            _xlsx_with(4, "ls_compression_clicks", "soft"),
+            "s.xlsx",
+            4,
+            "C",
+            "expected a whole number of clicks, got 'soft'",
+        ),
         (_xlsx_with(3, "ls_rebound_clicks", 12.5), "s.xlsx", 3, "E", "expected a whole number of clicks, got 12.5"),
         (_xlsx_with(2, "hs_compression_turns", "two"), "s.xlsx", 2, "D", "expected a number of turns"),
         (_xlsx_with(3, "ls_compression_clicks", 30), "s.xlsx", 3, "C", "must be between 0 and 24 clicks (got 30)"),
@@ -300,22 +317,58 @@ def _xlsx_with(row: int, header: str, value: object) -> bytes:
         (_xlsx_with(3, "setup", "FL"), "s.xlsx", 3, "A", "already named in row 2"),
         (_csv_sheet(f"FL,{PRESET},12,2,12,2,abc"), "s.csv", 2, "G", "expected a number"),
         (_csv_sheet(f"FL,{PRESET},12,2,12,2,-5"), "s.csv", 2, "G", "greater than 0"),
-        (_csv_sheet(f"FL,{PRESET},12,2,12,2,", options="# amplitude_mm=40\n"), "s.csv", 3, "B",
-         "exceeds half the stroke"),
-        ((HEADER + ",valves.compression.spring_stiffnes_n_m\n" + f"FL,{PRESET},12,2,12,2,1\n").encode(), "s.csv", 1,
-         "G", f"unknown column; did you mean {SPRING!r}?"),
-        ((HEADER.replace("ls_rebound_clicks", "ls_rebound_click") + f"\nFL,{PRESET},12,2,12,2\n").encode(), "s.csv", 1,
-         "E", "did you mean 'ls_rebound_clicks'?"),
-        ((HEADER.replace(",hs_rebound_turns", "") + f"\nFL,{PRESET},12,2,12\n").encode(), "s.csv", 1, None,
-         "missing required column 'hs_rebound_turns'"),
+        (
+            _csv_sheet(f"FL,{PRESET},12,2,12,2,", options="# amplitude_mm=40\n"),
+            "s.csv",
+            3,
+            "B",
+            "exceeds half the stroke",
+        ),
+        (
+            (HEADER + ",valves.compression.spring_stiffnes_n_m\n" + f"FL,{PRESET},12,2,12,2,1\n").encode(),
+            "s.csv",
+            1,
+            "G",
+            f"unknown column; did you mean {SPRING!r}?",
+        ),
+        (
+            (HEADER.replace("ls_rebound_clicks", "ls_rebound_click") + f"\nFL,{PRESET},12,2,12,2\n").encode(),
+            "s.csv",
+            1,
+            "E",
+            "did you mean 'ls_rebound_clicks'?",
+        ),
+        (
+            (HEADER.replace(",hs_rebound_turns", "") + f"\nFL,{PRESET},12,2,12\n").encode(),
+            "s.csv",
+            1,
+            None,
+            "missing required column 'hs_rebound_turns'",
+        ),
         (b"", "s.csv", 1, None, "the sheet is empty"),
         (b"\n\n", "s.xlsx.csv", 1, None, "the sheet is empty"),
         ((HEADER + "\n").encode(), "s.csv", 2, None, "no setup rows"),
     ],
-    ids=["word-for-clicks", "fractional-clicks", "word-for-turns", "clicks-out-of-range", "turns-out-of-range",
-         "negative-clicks", "unknown-preset", "empty-setup", "duplicate-setup", "bad-override-number",
-         "override-rejected-by-the-model", "amplitude-beyond-stroke", "unknown-path-column",
-         "typo-in-a-required-column", "missing-column", "empty-file", "blank-file", "header-only"],
+    ids=[
+        "word-for-clicks",
+        "fractional-clicks",
+        "word-for-turns",
+        "clicks-out-of-range",
+        "turns-out-of-range",
+        "negative-clicks",
+        "unknown-preset",
+        "empty-setup",
+        "duplicate-setup",
+        "bad-override-number",
+        "override-rejected-by-the-model",
+        "amplitude-beyond-stroke",
+        "unknown-path-column",
+        "typo-in-a-required-column",
+        "missing-column",
+        "empty-file",
+        "blank-file",
+        "header-only",
+    ],
 )
 def test_bad_sheets_name_the_row_and_column(content, filename, row, column, words):
     with pytest.raises(SheetError) as error:
@@ -342,12 +395,16 @@ def test_an_empty_workbook_is_rejected():
 
 @pytest.mark.parametrize(
     ("name", "value", "words"),
-    [("velocity_unit", "km/h", "must be one of m/s, mm/s, in/s"), ("velocities", "0.1; fast", "'fast'"),
-     ("force_unit", "kN", "must be one of N, lbf, kgf"), ("steps_per_cycle", 401, "even whole number"),
-     ("amplitude_mm", 0, "positive amplitude"),
-     # a sine of either made its frequency overflow on the worker
-     ("velocities", "0.1; 1e300", "beyond the 100 m/s a solve takes"),
-     ("amplitude_mm", 1e-300, "raise amplitude_mm")],
+    [
+        ("velocity_unit", "km/h", "must be one of m/s, mm/s, in/s"),
+        ("velocities", "0.1; fast", "'fast'"),
+        ("force_unit", "kN", "must be one of N, lbf, kgf"),
+        ("steps_per_cycle", 401, "even whole number"),
+        ("amplitude_mm", 0, "positive amplitude"),
+        # a sine of either made its frequency overflow on the worker
+        ("velocities", "0.1; 1e300", "beyond the 100 m/s a solve takes"),
+        ("amplitude_mm", 1e-300, "raise amplitude_mm"),
+    ],
 )
 def test_bad_options_name_the_options_cell(name, value, words):
     book = _book(template_xlsx())
@@ -372,8 +429,9 @@ def test_a_monotube_batch_equals_its_single_diagram():
     monotube = "cane-creek-double-barrel-monotube"
     sheet = read_setup_sheet(_csv_sheet(f"F,{monotube},6,1.5,18,3,", f"R,{PRESET},12,2,12,2,"), "s.csv")
     result = evaluate(sheet)
-    settings = AdjusterSettings(ls_compression_clicks=6, hs_compression_turns=1.5, ls_rebound_clicks=18,
-                                hs_rebound_turns=3.0)
+    settings = AdjusterSettings(
+        ls_compression_clicks=6, hs_compression_turns=1.5, ls_rebound_clicks=18, hs_rebound_turns=3.0
+    )
     direct = peak_velocity_diagram(load_preset(monotube), settings, _series(VELOCITIES_M_S), Effects())
     np.testing.assert_allclose(result.setups[0].compression_force_n, direct.compression_force_n, rtol=1e-9)
     np.testing.assert_allclose(result.setups[0].rebound_force_n, direct.rebound_force_n, rtol=1e-9)
@@ -404,7 +462,7 @@ def test_options_above_the_header_of_a_workbook_read_back_from_its_result():
     again = read_setup_sheet(result, "result.xlsx")
     assert again.options == sheet.options
     filled_in = _book(result)["Setups"]
-    row = dict(zip([cell.value for cell in filled_in[2]], [cell.value for cell in filled_in[3]]))
+    row = dict(zip([cell.value for cell in filled_in[2]], [cell.value for cell in filled_in[3]], strict=True))
     assert row["F_comp@0.1 m/s [kgf]"] * 9.80665 == pytest.approx(evaluate(sheet).setups[0].compression_force_n[2])
 
 

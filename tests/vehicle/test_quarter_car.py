@@ -51,6 +51,7 @@ def expm_response(car: QuarterCar, coefficient: float, t: np.ndarray, u: np.ndar
 
 # --- section 2.1 anchors -------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("coefficient, zeta", [(660.0, 0.3), (1530.0, 0.7), (2630.0, 1.2)])
 def test_thesis_coefficients_give_the_stated_damping_ratios(coefficient, zeta):
     """Section 2.1: 660, 1530, 2630 N s/m on 60 kg and 20,000 N/m are zeta 0.3, 0.7, 1.2 (eqs 2.3-2.5)."""
@@ -114,8 +115,9 @@ def test_unsprung_force_step_settles_on_the_tyre_alone():
 def test_a_very_stiff_tyre_gives_the_single_mass_second_order_response():
     """K_t -> infinity: z_s(t) = F/k [1 - e^{-zeta wn t} (cos wd t + zeta / sqrt(1 - zeta^2) sin wd t)] (eqs 2.4-2.6)."""
     car = QuarterCar(sprung_mass_kg=60.0, unsprung_mass_kg=12.0, spring_stiffness_n_m=20_000.0, tyre_stiffness_n_m=1e8)
-    result = simulate_quarter_car(car, LinearDamper(coefficient_n_s_m=660.0), StepForce(force_n=200.0), 1.0,
-                                  SimulationOptions(output_step_s=1e-3))
+    result = simulate_quarter_car(
+        car, LinearDamper(coefficient_n_s_m=660.0), StepForce(force_n=200.0), 1.0, SimulationOptions(output_step_s=1e-3)
+    )
     t = result.series.t_s
     wn, zeta = math.sqrt(20_000.0 / 60.0), 660.0 / (2 * math.sqrt(20_000.0 * 60.0))
     wd = wn * math.sqrt(1 - zeta**2)
@@ -127,7 +129,9 @@ def test_more_damping_settles_the_thesis_car_faster_with_less_overshoot():
     """Section 2.1, figure 2.4: zeta 0.7 settles faster and overshoots less than 0.3; 1.2 does not overshoot."""
     figures = {}
     for coefficient in (660.0, 1530.0, 2630.0):
-        m = simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=coefficient), StepForce(force_n=200.0), 2.0).metrics
+        m = simulate_quarter_car(
+            CAR, LinearDamper(coefficient_n_s_m=coefficient), StepForce(force_n=200.0), 2.0
+        ).metrics
         figures[coefficient] = (m.overshoot_percent, m.settling_time_s)
     (os_03, ts_03), (os_07, ts_07), (os_12, _) = figures[660.0], figures[1530.0], figures[2630.0]
     assert ts_07 < ts_03 and os_07 < os_03
@@ -164,13 +168,16 @@ def test_a_later_step_is_the_same_response_shifted():
 
 # --- motion ratio ----------------------------------------------------------------------------------
 
+
 def test_motion_ratio_acts_as_wheel_rate_k_mr2_and_damper_rate_c_mr2():
     """MR 0.6 with k and c is the same car at the wheel as MR 1 with 0.36 k and 0.36 c."""
     mr = 0.6
-    geared = QuarterCar(sprung_mass_kg=60, unsprung_mass_kg=12, spring_stiffness_n_m=20_000,
-                        tyre_stiffness_n_m=120_000, motion_ratio=mr)
-    at_wheel = QuarterCar(sprung_mass_kg=60, unsprung_mass_kg=12, spring_stiffness_n_m=20_000 * mr**2,
-                          tyre_stiffness_n_m=120_000)
+    geared = QuarterCar(
+        sprung_mass_kg=60, unsprung_mass_kg=12, spring_stiffness_n_m=20_000, tyre_stiffness_n_m=120_000, motion_ratio=mr
+    )
+    at_wheel = QuarterCar(
+        sprung_mass_kg=60, unsprung_mass_kg=12, spring_stiffness_n_m=20_000 * mr**2, tyre_stiffness_n_m=120_000
+    )
     a = simulate_quarter_car(geared, LinearDamper(coefficient_n_s_m=2000.0), StepForce(force_n=200.0), 1.0)
     b = simulate_quarter_car(at_wheel, LinearDamper(coefficient_n_s_m=2000.0 * mr**2), StepForce(force_n=200.0), 1.0)
     np.testing.assert_allclose(a.series.z_sprung_m, b.series.z_sprung_m, rtol=0, atol=1e-9)
@@ -181,6 +188,7 @@ def test_motion_ratio_acts_as_wheel_rate_k_mr2_and_damper_rate_c_mr2():
 
 
 # --- characteristic damper -----------------------------------------------------------------------
+
 
 def test_characteristic_interpolates_its_points_through_zero_and_is_asymmetric():
     v = [0.4, 0.05, 0.1]  # any order
@@ -206,15 +214,23 @@ def test_characteristic_interpolates_its_points_through_zero_and_is_asymmetric()
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.lists(st.tuples(st.floats(1e-3, 5.0), st.floats(0.0, 5e3), st.floats(0.0, 5e3)), min_size=1, max_size=8,
-                unique_by=lambda p: round(p[0], 6)))
+@given(
+    st.lists(
+        st.tuples(st.floats(1e-3, 5.0), st.floats(0.0, 5e3), st.floats(0.0, 5e3)),
+        min_size=1,
+        max_size=8,
+        unique_by=lambda p: round(p[0], 6),
+    )
+)
 def test_any_characteristic_is_continuous_dissipative_and_exact_at_its_points(points):
-    v, fc, fr = (np.array(x) for x in zip(*points))
+    v, fc, fr = (np.array(x) for x in zip(*points, strict=True))
     damper = CharacteristicDamper.from_points(v, fc, -fr)
     np.testing.assert_allclose(damper.force_n(v), fc, rtol=1e-9, atol=1e-9)
     np.testing.assert_allclose(damper.force_n(-v), -fr, rtol=1e-9, atol=1e-9)
     knots, eps = np.concatenate([[0.0], np.sort(v)]), 1e-9
-    steepest = max(np.max(np.abs(np.diff(np.concatenate([[0.0], f[np.argsort(v)]])) / np.diff(knots))) for f in (fc, fr))
+    steepest = max(
+        np.max(np.abs(np.diff(np.concatenate([[0.0], f[np.argsort(v)]])) / np.diff(knots))) for f in (fc, fr)
+    )
     for side in (1.0, -1.0):  # continuous at every knot, from both sides
         jump = damper.force_n(side * (knots + eps)) - damper.force_n(side * np.maximum(knots - eps, 0.0))
         assert np.all(np.abs(jump) <= 2.01 * eps * steepest + 1e-9)
@@ -271,11 +287,13 @@ def test_section_6_5_step_with_the_damper_model_characteristic(twin_tube):
     from app.physics import AdjusterSettings, PeakVelocitySeries
     from app.physics.diagrams import peak_velocity_diagram
 
-    series = PeakVelocitySeries(amplitudes_m=[0.013] * 7, frequencies_hz=[0.1, 0.25, 0.5, 0.8, 1.6, 3.2, 4.8],
-                                steps_per_cycle=200)
+    series = PeakVelocitySeries(
+        amplitudes_m=[0.013] * 7, frequencies_hz=[0.1, 0.25, 0.5, 0.8, 1.6, 3.2, 4.8], steps_per_cycle=200
+    )
     pvp = peak_velocity_diagram(twin_tube, AdjusterSettings(), series)
     damper = CharacteristicDamper.from_peak_velocity_diagram(
-        pvp, knee_velocity_compression_m_s=0.04, knee_velocity_rebound_m_s=0.04)
+        pvp, knee_velocity_compression_m_s=0.04, knee_velocity_rebound_m_s=0.04
+    )
     np.testing.assert_allclose(damper.force_n(pvp.peak_velocity_m_s), pvp.compression_force_n, rtol=1e-12)
     np.testing.assert_allclose(damper.force_n(-pvp.peak_velocity_m_s), pvp.rebound_force_n, rtol=1e-12)
     result = simulate_quarter_car(CAR, damper, StepForce(force_n=-300.0), 1.0)  # load onto the corner: down
@@ -294,6 +312,7 @@ def test_section_6_5_step_with_the_damper_model_characteristic(twin_tube):
 
 # --- road inputs -------------------------------------------------------------------------------------
 
+
 def test_ideal_road_step_with_tyre_damping_matches_the_matrix_exponential():
     """The C_t impulse of an ideal step is a jump C_t h / m_us of the unsprung velocity, then free response."""
     car = QuarterCar(**{**CAR.model_dump(), "tyre_damping_n_s_m": 150.0})
@@ -309,8 +328,9 @@ def test_ideal_road_step_with_tyre_damping_matches_the_matrix_exponential():
 
 
 def test_ramped_road_step_settles_on_the_new_level():
-    result = simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0),
-                                  RoadStep(height_m=0.02, at_s=0.1, rise_time_s=0.02), 3.0)
+    result = simulate_quarter_car(
+        CAR, LinearDamper(coefficient_n_s_m=1530.0), RoadStep(height_m=0.02, at_s=0.1, rise_time_s=0.02), 3.0
+    )
     assert result.series.z_sprung_m[-1] == pytest.approx(0.02, rel=1e-5)
     assert result.metrics.settling_time_s is not None and result.integration.segments == 3
 
@@ -333,7 +353,9 @@ def test_a_bump_leaves_no_tyre_load_variation_far_after_it(shape):
 def test_sine_road_reaches_the_linear_frequency_response():
     """Steady-state amplitude of z_s under z_road = A sin(2 pi f t) equals |H(j w)| A of the state space."""
     c, f, amp = 1530.0, 4.0, 0.005
-    result = simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=c), SineRoad(amplitude_m=amp, frequency_hz=f), 4.0)
+    result = simulate_quarter_car(
+        CAR, LinearDamper(coefficient_n_s_m=c), SineRoad(amplitude_m=amp, frequency_hz=f), 4.0
+    )
     ss = linear_state_space(CAR, c)
     w = 2 * math.pi * f
     x = np.linalg.solve(1j * w * np.eye(4) - ss.a, ss.b @ np.array([0.0, 0.0, 1.0, 1j * w]))
@@ -357,17 +379,20 @@ def test_iso8608_class_levels_and_class_c_psd_of_the_generated_profile():
     assert np.mean(g[near_n0] * (n[near_n0] / 0.1) ** 2) == pytest.approx(256e-6, rel=0.2)
     assert z[0] == pytest.approx(0.0, abs=1e-15)
     assert Iso8608Road(road_class="C", speed_m_s=20.0, seed=7, components=500).profile().phase_rad == pytest.approx(
-        road.profile().phase_rad)  # seeded
+        road.profile().phase_rad
+    )  # seeded
 
 
 def test_iso8608_road_run_is_the_profile_at_vehicle_speed():
     road = Iso8608Road(road_class="B", speed_m_s=15.0, seed=3, components=200)
-    result = simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), road, 1.0,
-                                  SimulationOptions(metrics_start_s=0.5))
+    result = simulate_quarter_car(
+        CAR, LinearDamper(coefficient_n_s_m=1530.0), road, 1.0, SimulationOptions(metrics_start_s=0.5)
+    )
     s, m = result.series, result.metrics
     np.testing.assert_allclose(s.z_road_m, road.profile().height_m(15.0 * s.t_s))
-    np.testing.assert_allclose(np.gradient(s.z_road_m, s.t_s)[1:-1], s.v_road_m_s[1:-1], rtol=0,
-                               atol=0.02 * np.max(np.abs(s.v_road_m_s)))
+    np.testing.assert_allclose(
+        np.gradient(s.z_road_m, s.t_s)[1:-1], s.v_road_m_s[1:-1], rtol=0, atol=0.02 * np.max(np.abs(s.v_road_m_s))
+    )
     assert m.rms_sprung_acceleration_m_s2 > 0 and m.peak_tyre_load_variation_n >= m.rms_tyre_load_variation_n
     assert m.rms_tyre_load_variation_n == pytest.approx(np.sqrt(np.mean(s.tyre_load_variation_n[s.t_s >= 0.5] ** 2)))
     assert m.overshoot_percent is None and m.fraction_above_knee is None and 0.0 <= m.tyre_lift_fraction <= 1.0
@@ -375,6 +400,7 @@ def test_iso8608_road_run_is_the_profile_at_vehicle_speed():
 
 
 # --- contract ------------------------------------------------------------------------------------
+
 
 def test_an_integrator_failure_names_time_segment_and_tolerances(monkeypatch):
     """A solver that gives up after one step at t = 0.3 s: the error carries where and with which tolerances."""
@@ -388,7 +414,7 @@ def test_an_integrator_failure_names_time_segment_and_tolerances(monkeypatch):
             return (False, "Required step size is less than spacing between numbers.") if self.t_old else (True, None)
 
     monkeypatch.setitem(simulation._SOLVERS, "LSODA", Stopped)
-    with pytest.raises(VehicleIntegrationError, match="t = 0.3 s.*spacing between numbers") as caught:
+    with pytest.raises(VehicleIntegrationError, match=r"t = 0.3 s.*spacing between numbers") as caught:
         simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), 1.0)
     assert (caught.value.segment, caught.value.rtol, caught.value.atol, caught.value.steps) == (0, 1e-8, 1e-12, 1)
 
@@ -408,8 +434,9 @@ def test_inputs_and_dampers_parse_from_json_by_kind():
     with pytest.raises(DamperInputError, match="duration_s"):
         simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), -1.0)
     with pytest.raises(DamperInputError, match="samples"):
-        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), 1e4,
-                             SimulationOptions(output_step_s=1e-3))
+        simulate_quarter_car(
+            CAR, LinearDamper(coefficient_n_s_m=660), StepForce(force_n=1.0), 1e4, SimulationOptions(output_step_s=1e-3)
+        )
 
 
 def test_runs_beyond_the_limits_are_refused_before_integrating():
@@ -417,8 +444,14 @@ def test_runs_beyond_the_limits_are_refused_before_integrating():
     and runs whose forced integrator steps or samples are beyond the limits."""
     from app.vehicle import check_run_size
 
-    values = dict(sprung_mass_kg=4.3e16, unsprung_mass_kg=6.2e307, spring_stiffness_n_m=4.4e307,
-                  tyre_stiffness_n_m=5e-324, tyre_damping_n_s_m=0.886, motion_ratio=5e-324)
+    values = {
+        "sprung_mass_kg": 4.3e16,
+        "unsprung_mass_kg": 6.2e307,
+        "spring_stiffness_n_m": 4.4e307,
+        "tyre_stiffness_n_m": 5e-324,
+        "tyre_damping_n_s_m": 0.886,
+        "motion_ratio": 5e-324,
+    }
     with pytest.raises(ValidationError, match="sprung_mass_kg"):  # the car's own bounds refuse it now
         QuarterCar(**values)
     absurd = QuarterCar.model_construct(**values)  # and the integrator's guard still holds without them
@@ -436,6 +469,7 @@ def test_runs_beyond_the_limits_are_refused_before_integrating():
 
 # --- guards on the worker: monitor, non-finite states, collapsed steps, the step estimate --------------
 
+
 def test_a_monitor_sees_the_run_advance_and_changes_nothing(monkeypatch):
     """The worker's progress and cancel hook: called between steps with a non-decreasing fraction
     ending at 1, and the result is bit for bit the run without it."""
@@ -448,7 +482,7 @@ def test_a_monitor_sees_the_run_advance_and_changes_nothing(monkeypatch):
     watched = simulate_quarter_car(CAR, damper, road, 1.0, monitor=seen.append)
     plain = simulate_quarter_car(CAR, damper, road, 1.0)
     assert len(seen) >= watched.integration.steps
-    assert seen == sorted(seen) and 0.0 <= seen[0] and seen[-1] == 1.0
+    assert seen == sorted(seen) and seen[0] >= 0.0 and seen[-1] == 1.0
     for name, column in plain.series.columns().items():
         np.testing.assert_array_equal(watched.series.columns()[name], column, err_msg=name)
     assert watched.integration == plain.integration
@@ -466,8 +500,9 @@ def test_what_the_monitor_raises_propagates():
             raise Withdrawn(fraction)
 
     with pytest.raises(Withdrawn):
-        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), RoadStep(height_m=0.01, at_s=0.5), 1.0,
-                             monitor=cancel)
+        simulate_quarter_car(
+            CAR, LinearDamper(coefficient_n_s_m=1530.0), RoadStep(height_m=0.01, at_s=0.5), 1.0, monitor=cancel
+        )
 
 
 class _RunawayDamper:
@@ -485,8 +520,9 @@ def test_a_non_finite_state_ends_the_run_with_an_integration_error():
     is a VehicleIntegrationError naming the time and segment (the worker answers 422 not-converged)."""
     for method in ("LSODA", "Radau", "RK45"):
         with pytest.raises(VehicleIntegrationError) as caught:
-            simulate_quarter_car(CAR, _RunawayDamper(), StepForce(force_n=-300.0, at_s=0.1), 1.0,
-                                 SimulationOptions(method=method))
+            simulate_quarter_car(
+                CAR, _RunawayDamper(), StepForce(force_n=-300.0, at_s=0.1), 1.0, SimulationOptions(method=method)
+            )
         assert caught.value.segment == 1 and 0.1 <= caught.value.time_s < 1.0, (method, caught.value)
         # scipy's own methods reject the step and their step size collapses; LSODA accepts it and the
         # check after the step stops it.
@@ -513,8 +549,9 @@ def test_the_step_estimate_bounds_the_steps_taken(method, case):
     or a refused run would have been fine and an accepted one could exceed what was promised."""
     from app.vehicle import check_run_size
 
-    stiff = QuarterCar(sprung_mass_kg=60.0, unsprung_mass_kg=12.0, spring_stiffness_n_m=20_000.0,
-                       tyre_stiffness_n_m=1e8)
+    stiff = QuarterCar(
+        sprung_mass_kg=60.0, unsprung_mass_kg=12.0, spring_stiffness_n_m=20_000.0, tyre_stiffness_n_m=1e8
+    )
     car, excitation, duration = {
         "step": (CAR, StepForce(force_n=-300.0), 1.0),
         "stiff tyre": (stiff, StepForce(force_n=-300.0), 0.3),
@@ -543,6 +580,7 @@ def test_a_run_heading_past_the_step_cap_stops_naming_the_cap(monkeypatch):
 
     monkeypatch.setattr(simulation, "MAX_INTEGRATOR_STEPS", 200)
     with pytest.raises(VehicleIntegrationError, match="MAX_INTEGRATOR_STEPS = 200") as caught:
-        simulate_quarter_car(CAR, LinearDamper(coefficient_n_s_m=1530.0), SineRoad(amplitude_m=0.01, frequency_hz=5.0),
-                             2.0)
+        simulate_quarter_car(
+            CAR, LinearDamper(coefficient_n_s_m=1530.0), SineRoad(amplitude_m=0.01, frequency_hz=5.0), 2.0
+        )
     assert caught.value.steps == 201

@@ -40,7 +40,7 @@ def num(value: float, decimals: int, comma: bool = False) -> str:
 
 
 def rows(*columns: list[str]) -> list[list[str]]:
-    return [list(r) for r in zip(*columns)]
+    return [list(r) for r in zip(*columns, strict=True)]
 
 
 def col(values: np.ndarray, decimals: int, comma: bool = False) -> list[str]:
@@ -89,8 +89,7 @@ def main() -> None:
     write("whitespace_broken.txt", [aligned(["time_s", "disp_mm", "force_N"]), *(aligned(r) for r in broken)])
 
     # 2. key/value preamble --------------------------------------------------------------------
-    preamble = ["Test: CCDB rebound", "Operator;John", "Date,2024-05-01", "Frequency [Hz],1.6",
-                "Amplitude [mm],13", ""]
+    preamble = ["Test: CCDB rebound", "Operator;John", "Date,2024-05-01", "Frequency [Hz],1.6", "Amplitude [mm],13", ""]
     write("preamble.csv", preamble + table(["Time [s]", "Position [mm]", "Force [N]"], standard()))
     write("preamble_broken.csv", preamble + table(["Time [s]", "Force [N]"], standard()))  # line 7: 2 names
 
@@ -106,22 +105,24 @@ def main() -> None:
 
     # 4. trailing separators -------------------------------------------------------------------
     body = standard()
-    write("trailing_separator.csv", [line + ";" for line in table(["Time [s]", "Position [mm]", "Force [N]"], body, ";")])
+    write(
+        "trailing_separator.csv", [line + ";" for line in table(["Time [s]", "Position [mm]", "Force [N]"], body, ";")]
+    )
     lines = [line + ";" for line in table(["Time [s]", "Position [mm]", "Force [N]"], body, ";")]
     lines[21] = lines[21] + "7;"  # line 22: a value in the 4th column
     write("trailing_separator_broken.csv", lines)
 
     # 5. inline event and comment rows ---------------------------------------------------------
     lines = table(["Time [s]", "Position [mm]", "Force [N]"], standard(), ";")
-    lines.insert(61, "# valve change")          # line 62
-    lines.insert(122, "EVENT: start 0.8Hz")     # line 123
-    lines.insert(153, ";;;Marker")              # line 154
-    lines.insert(180, "")                       # line 181 (blank)
-    lines.append("Marker;;")                    # line 206
+    lines.insert(61, "# valve change")  # line 62
+    lines.insert(122, "EVENT: start 0.8Hz")  # line 123
+    lines.insert(153, ";;;Marker")  # line 154
+    lines.insert(180, "")  # line 181 (blank)
+    lines.append("Marker;;")  # line 206
     write("events.csv", lines)
     lines = table(["Time [s]", "Position [mm]", "Force [N]"], standard(), ";")
     lines.insert(61, "# valve change")
-    lines.insert(100, "Marker 2;0.35;")         # line 101, column 1: text with a number is not an event
+    lines.insert(100, "Marker 2;0.35;")  # line 101, column 1: text with a number is not an event
     write("events_broken.csv", lines)
 
     # 6. headerless tables ---------------------------------------------------------------------
@@ -144,8 +145,14 @@ def main() -> None:
 
     # 8. raw-volt columns beside converted ones ------------------------------------------------
     header = ["Time [s]", "Position_V", "Position (mm)", "Force (V)", "Force (N)", "LoadCell_raw"]
-    body = rows(col(T_S, 5), col(X_MM / AMPLITUDE_MM * 5, 4), col(X_MM, 4), col(F_N / 100, 4), col(F_N, 1),
-                [str(round(f * 10 + 32768)) for f in F_N])
+    body = rows(
+        col(T_S, 5),
+        col(X_MM / AMPLITUDE_MM * 5, 4),
+        col(X_MM, 4),
+        col(F_N / 100, 4),
+        col(F_N, 1),
+        [str(round(f * 10 + 32768)) for f in F_N],
+    )
     write("volts.csv", table(header, body))
     body = rows(col(T_S, 5), col(X_MM, 4), col(F_N / 100, 4))
     write("volts_broken.csv", table(["Time [s]", "Position (mm)", "Force (V)"], body))  # line 1, column 3
@@ -165,7 +172,7 @@ def main() -> None:
     v_in = [0.5, 1, 2, 3, 4, 5, 6, 8, 10]
     comp = [20.0, 35.5, 55.2, 68.0, 78.9, 88.1, 100.0, 112.4, 124.0]
     reb = [18.0, 30.2, 47.1, 60.0, 70.3, 79.0, 87.5, 99.2, 110.0]
-    body = [[f"{v:g}", f"{c:.1f}", f"{r:.1f}"] for v, c, r in zip(v_in, comp, reb)]
+    body = [[f"{v:g}", f"{c:.1f}", f"{r:.1f}"] for v, c, r in zip(v_in, comp, reb, strict=True)]
     write("peak_velocity_imperial.csv", table(["Velocity (in/s)", "Comp (lbf)", "Reb (lbf)"], body))
     broken = [r[:] for r in body]
     broken[3][2] = ""  # line 5, column 3: missing rebound force
@@ -173,7 +180,7 @@ def main() -> None:
     v_si = [0.025, 0.05, 0.1, 0.13, 0.2, 0.3]
     comp_n = [95.0, 160.5, 255.0, 300.0, 352.4, 410.0]
     reb_n = [-80.0, -140.2, -215.0, -250.0, -301.7, -355.0]
-    body = [[num(v, 3, True), num(c, 1, True), num(r, 1, True)] for v, c, r in zip(v_si, comp_n, reb_n)]
+    body = [[num(v, 3, True), num(c, 1, True), num(r, 1, True)] for v, c, r in zip(v_si, comp_n, reb_n, strict=True)]
     write("peak_velocity_si.csv", table(["v [m/s]", "F_bump [N]", "F_rebound [N]"], body, ";"))
 
     # velocity and temperature channels (Latin-1, as Windows dyno software writes a degree sign) -
@@ -211,7 +218,7 @@ def write_xlsx(name: str, broken_row: int | None) -> None:
     log.append(["Damper", "CCDB"])
     log.append([])
     log.append(["Time", "Position [mm]", "Force [N]"])
-    for k, (t, x, f) in enumerate(zip(t_s, x_mm, f_n)):
+    for k, (_t, x, f) in enumerate(zip(t_s, x_mm, f_n, strict=True)):
         force: object = f"{f:.1f}" if k % 10 == 0 else float(f)
         if broken_row is not None and k + 4 == broken_row:
             force = "abc"

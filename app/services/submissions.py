@@ -1,5 +1,5 @@
 """From a validated request to a job ready to be accepted: resolve the damper, check the physics
-inputs and the limits, and build the job's rows. `app.job_writer` stores and queues it."""
+inputs and the limits, and build the job's rows. `app.jobs.writer` stores and queues it."""
 
 from __future__ import annotations
 
@@ -8,24 +8,22 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 
 import numpy as np
-from sqlalchemy.orm import Session
 
+from app.core.config import Settings
+from app.core.version import MODEL_VERSION
 from app.physics import DamperInputError, load_preset, preset_data
-from app.physics.parameters import check_settings
-from app.physics.presets import preset_dump
-from app.physics.packing import pack
-from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
-from app.physics.solver import check_reach
 from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, SineMotion
+from app.physics.packing import pack
+from app.physics.parameters import check_settings
+from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
+from app.physics.presets import preset_dump
+from app.physics.solver import check_reach
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
-
-from .config import Settings
-from .errors import LimitExceeded, NotFound
-from .schemas.jobs import DamperRef, SimulationCreate, SweepCreate
-from .storage import repo
-from .storage.db import session_scope
-from .storage.repo import NewJob
-from .version import MODEL_VERSION
+from app.schemas.jobs import DamperRef, SimulationCreate, SweepCreate
+from app.services.problems import LimitExceeded, NotFound
+from app.storage import repo
+from app.storage.db import Session, session_scope
+from app.storage.repo import NewJob
 
 
 def resolve_damper(session: Session, team_id: str, ref: DamperRef, *, need_data: bool = True) -> tuple[dict, dict]:
@@ -50,7 +48,8 @@ def _check_steps(settings: Settings, steps: int) -> None:
     if steps > settings.max_steps_per_solve:
         raise LimitExceeded(
             f"the motion has {steps} time steps; the limit MAX_STEPS_PER_SOLVE is {settings.max_steps_per_solve}",
-            limit="MAX_STEPS_PER_SOLVE", value=steps,
+            limit="MAX_STEPS_PER_SOLVE",
+            value=steps,
         )
 
 
@@ -67,11 +66,15 @@ def check_motion_speed(motion) -> None:
             speed, acceleration = float(np.max(np.abs(v))), float(np.max(np.abs(a)))
         field = "motion.t_s"
     if not speed <= MAX_MOTION_VELOCITY_M_S:
-        raise DamperInputError(field, speed, f"gives a peak velocity of {speed:.3g} m/s; at most "
-                                             f"{MAX_MOTION_VELOCITY_M_S:g} m/s")
+        raise DamperInputError(
+            field, speed, f"gives a peak velocity of {speed:.3g} m/s; at most {MAX_MOTION_VELOCITY_M_S:g} m/s"
+        )
     if not acceleration <= MAX_MOTION_ACCELERATION_M_S2:
-        raise DamperInputError(field, acceleration, f"gives a peak acceleration of {acceleration:.3g} m/s^2; at most "
-                                                    f"{MAX_MOTION_ACCELERATION_M_S2:g} m/s^2")
+        raise DamperInputError(
+            field,
+            acceleration,
+            f"gives a peak acceleration of {acceleration:.3g} m/s^2; at most {MAX_MOTION_ACCELERATION_M_S2:g} m/s^2",
+        )
 
 
 def check_fit_bounds(data: dict, adjusters, effects, bounds: dict[str, tuple[float, float]], prefix: str) -> None:
@@ -86,8 +89,9 @@ def check_fit_bounds(data: dict, adjusters, effects, bounds: dict[str, tuple[flo
             except DamperInputError as exc:
                 raise DamperInputError(f"{prefix}.{path}.{end}", value, exc.constraint) from exc
             except (OverflowError, ZeroDivisionError) as exc:
-                raise DamperInputError(f"{prefix}.{path}.{end}", value,
-                                       f"the damper cannot be computed with it ({exc})") from exc
+                raise DamperInputError(
+                    f"{prefix}.{path}.{end}", value, f"the damper cannot be computed with it ({exc})"
+                ) from exc
 
 
 def needs_database(ref: DamperRef) -> bool:
@@ -105,8 +109,9 @@ def prepare_simulation(settings: Settings, team_id: str, body: SimulationCreate)
     check_reach(damper, body.motion.reach_m)
     check_packs(damper, adjusters, effects, body.damper.preset)
     request = _inputs(damper, adjusters, effects, body, overrides=body.overrides)
-    return NewJob(team_id=team_id, kind="simulation", request=request, model_version=MODEL_VERSION,
-                  chunks=[(0, 1)], **provenance)
+    return NewJob(
+        team_id=team_id, kind="simulation", request=request, model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance
+    )
 
 
 @contextmanager
@@ -125,7 +130,9 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
     if count > settings.max_sweep_configurations:
         raise LimitExceeded(
             f"the sweep has {count} configurations; the limit MAX_SWEEP_CONFIGURATIONS is "
-            f"{settings.max_sweep_configurations}", limit="MAX_SWEEP_CONFIGURATIONS", value=count,
+            f"{settings.max_sweep_configurations}",
+            limit="MAX_SWEEP_CONFIGURATIONS",
+            value=count,
         )
     steps = body.motion.steps
     _check_steps(settings, steps)
@@ -133,7 +140,9 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
     if count * steps > settings.max_sweep_step_solves:
         raise LimitExceeded(
             f"the sweep needs {count * steps} step-solves; the limit MAX_SWEEP_STEP_SOLVES is "
-            f"{settings.max_sweep_step_solves}", limit="MAX_SWEEP_STEP_SOLVES", value=count * steps,
+            f"{settings.max_sweep_step_solves}",
+            limit="MAX_SWEEP_STEP_SOLVES",
+            value=count * steps,
         )
     with read_scope(settings, body.damper) as session:
         data, provenance = resolve_damper(session, team_id, body.damper)
@@ -143,8 +152,9 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
     request = _inputs(damper, adjusters, effects, body, vary=body.vary, mode=body.mode)
     size = settings.sweep_chunk_configurations
     chunks = [(a, min(a + size, count)) for a in range(0, count, size)]
-    return NewJob(team_id=team_id, kind="sweep", request=request, model_version=MODEL_VERSION, chunks=chunks,
-                  **provenance)
+    return NewJob(
+        team_id=team_id, kind="sweep", request=request, model_version=MODEL_VERSION, chunks=chunks, **provenance
+    )
 
 
 def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):

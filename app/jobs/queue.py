@@ -26,10 +26,9 @@ from redis.retry import Retry
 from rq import Queue
 from rq.serializers import JSONSerializer
 
-from .config import Settings
-from .errors import ServiceUnavailable
-from .jobs import RUN_TASK, RUN_TASKS, lone_job_id
-
+from app.core.config import Settings
+from app.core.job_names import RUN_TASK, RUN_TASKS, lone_job_id
+from app.services.problems import ServiceUnavailable
 
 RETRY_BASE_S, RETRY_CAP_S, RETRIES = 0.05, 0.5, 4
 """redis-py's own retry of a command whose connection failed: waits of up to 0.1, 0.2, 0.4 and
@@ -42,7 +41,10 @@ def new_redis_connection(url: str, timeout_s: float) -> Redis:
     """A client with its own pool (RQ's worker raises its pool's socket timeout to cover a
     blocking dequeue, which must not reach the calls that have to fail fast)."""
     return Redis.from_url(
-        url, socket_connect_timeout=timeout_s, socket_timeout=timeout_s, socket_keepalive=True,
+        url,
+        socket_connect_timeout=timeout_s,
+        socket_timeout=timeout_s,
+        socket_keepalive=True,
         retry=Retry(ExponentialWithJitterBackoff(base=RETRY_BASE_S, cap=RETRY_CAP_S), RETRIES),
         retry_on_error=[RedisConnectionError, RedisTimeoutError],
     )
@@ -71,7 +73,7 @@ def plan_bundles(jobs: Sequence, bundle_max: int) -> list[list[str]]:
     short = [tid for job in jobs if job.kind in BUNDLED_KINDS for tid in job.task_ids]
     alone = [[tid] for job in jobs if job.kind not in BUNDLED_KINDS for tid in job.task_ids]
     size = max(1, min(bundle_max, math.ceil(len(short) / BUNDLE_SPREAD)))
-    return [short[i:i + size] for i in range(0, len(short), size)] + alone
+    return [short[i : i + size] for i in range(0, len(short), size)] + alone
 
 
 def queue_job_id(bundle: Sequence[str], attempt: int = 1) -> str:
@@ -105,8 +107,9 @@ def _enqueue(settings: Settings, bundles: Sequence[tuple[Sequence[str], int]], m
                     RUN_TASK if lone else RUN_TASKS,
                     args=(bundle[0],) if lone else (list(bundle),),
                     job_id=queue_job_id(bundle, attempt),
-                    timeout=settings.job_timeout_s if lone else
-                    settings.job_timeout_s * len(bundle) + BUNDLE_TIMEOUT_MARGIN_S,
+                    timeout=settings.job_timeout_s
+                    if lone
+                    else settings.job_timeout_s * len(bundle) + BUNDLE_TIMEOUT_MARGIN_S,
                     result_ttl=600,
                     failure_ttl=86_400,
                     pipeline=pipe,

@@ -19,8 +19,8 @@ from collections import defaultdict
 import redis.asyncio as aioredis
 from redis.exceptions import RedisError
 
-from . import queue
-from .config import Settings
+from app.core.config import Settings
+from app.jobs import queue
 
 log = logging.getLogger(__name__)
 RECONNECT_S = 1.0
@@ -83,9 +83,12 @@ class JobEvents:
         while True:
             # The health check pings an idle subscription, so a connection that died without a
             # word (a Redis host gone, not restarted) is found within it instead of never.
-            client = aioredis.Redis.from_url(self.settings.redis_url,
-                                             socket_connect_timeout=self.settings.redis_timeout_s,
-                                             socket_keepalive=True, health_check_interval=HEALTH_CHECK_S)
+            client = aioredis.Redis.from_url(
+                self.settings.redis_url,
+                socket_connect_timeout=self.settings.redis_timeout_s,
+                socket_keepalive=True,
+                health_check_interval=HEALTH_CHECK_S,
+            )
             try:
                 async with client.pubsub(ignore_subscribe_messages=True) as pubsub:
                     await pubsub.subscribe(channel(self.settings))

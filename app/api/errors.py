@@ -1,7 +1,7 @@
-"""Errors of the service and their RFC 9457 problem details, from one mapping table (`app.problems`,
+"""Errors of the service and their RFC 9457 problem details, from one mapping table (`app.services.problems`,
 shared with the workers; this module adds FastAPI's validation error and the handlers).
 
-The exception hierarchy and what each answers are drawn once, in `app.problems`.
+The exception hierarchy and what each answers are drawn once, in `app.services.problems`.
 
 Physics input errors (:class:`app.physics.DamperInputError`) answer 422 naming the field;
 FastAPI's own validation errors answer 422 keeping their field paths. A value the database
@@ -21,10 +21,14 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from . import openapi, problems
-from .problems import (  # noqa: F401  (the names this module's importers use)
-    Conflict, LimitExceeded, NotFound, PayloadTooLarge, ProblemType, ServiceError, ServiceUnavailable, Unauthorized,
-    internal_problem, jsonable as _jsonable, problem,
+from app.api import openapi_doc as openapi
+from app.services import problems
+from app.services.problems import (
+    ProblemType,
+    ServiceUnavailable,
+    Unauthorized,
+    internal_problem,
+    problem,
 )
 
 log = logging.getLogger(__name__)
@@ -37,7 +41,7 @@ def _validation(exc: RequestValidationError) -> tuple[str, dict]:
     return f"{'.'.join(str(p) for p in first['loc'])}: {first['msg']}", {"errors": errors}
 
 
-# The one table (`app.problems.PROBLEMS`, shared with the workers) plus FastAPI's own validation error.
+# The one table (`app.services.problems.PROBLEMS`, shared with the workers) plus FastAPI's own validation error.
 PROBLEMS: dict[type[BaseException], ProblemType] = {
     **problems.PROBLEMS,
     RequestValidationError: ProblemType(422, "validation-error", "Invalid request", _validation),
@@ -58,8 +62,16 @@ def _problem_response_doc(description: str, headers: dict | None = None) -> dict
 
 ERROR_RESPONSES = {
     400: _problem_response_doc("A body that cannot be read as sent: a broken multipart form or body stream"),
-    401: _problem_response_doc("Missing or invalid API key", {"WWW-Authenticate": {
-        "description": "The scheme to authenticate with: Bearer.", "required": True, "schema": {"type": "string"}}}),
+    401: _problem_response_doc(
+        "Missing or invalid API key",
+        {
+            "WWW-Authenticate": {
+                "description": "The scheme to authenticate with: Bearer.",
+                "required": True,
+                "schema": {"type": "string"},
+            }
+        },
+    ),
     404: _problem_response_doc("Unknown id, or one of another team"),
     409: _problem_response_doc("Not possible in the current state (e.g. a result of a job that has not succeeded)"),
     413: _problem_response_doc("Body beyond MAX_BODY_BYTES (uploads: MAX_UPLOAD_BYTES), chunked or not"),
@@ -67,11 +79,18 @@ ERROR_RESPONSES = {
         "Invalid input naming the field (FastAPI's field paths in `errors`), or a rule the schema cannot state: "
         "a configured limit (named in `limit`), the physics across fields (`field`, `constraint`), a rule across "
         "fields of the request (`errors` of type value_error), the content of an uploaded file (`line`, "
-        "`column`, `row`), a solve that does not converge"),
+        "`column`, `row`), a solve that does not converge"
+    ),
     500: _problem_response_doc("Internal error"),
-    503: _problem_response_doc("Redis or the database unavailable, or every reader of uploads busy", {"Retry-After": {
-        "description": "Seconds [s] after which to try again, when the service can tell (a busy reader pool).",
-        "schema": {"type": "integer", "minimum": 0}}}),
+    503: _problem_response_doc(
+        "Redis or the database unavailable, or every reader of uploads busy",
+        {
+            "Retry-After": {
+                "description": "Seconds [s] after which to try again, when the service can tell (a busy reader pool).",
+                "schema": {"type": "integer", "minimum": 0},
+            }
+        },
+    ),
 }
 """Every error status an operation can answer; routes pick theirs with :func:`problem_responses`."""
 
@@ -92,8 +111,11 @@ def allowed_methods(app: FastAPI, scope: dict) -> str:
     """The methods some route serves this path with, asked of the router itself: Starlette's own
     Allow names only the first route's, and a path here is often served by several routes (GET
     and POST of /v1/dampers)."""
-    return ", ".join(method for method in HTTP_METHODS if any(
-        route.matches({**scope, "method": method})[0] is Match.FULL for route in app.router.routes))
+    return ", ".join(
+        method
+        for method in HTTP_METHODS
+        if any(route.matches({**scope, "method": method})[0] is Match.FULL for route in app.router.routes)
+    )
 
 
 async def _for(request: Request, exc: Exception) -> JSONResponse:
@@ -119,10 +141,17 @@ def install(app: FastAPI) -> None:
         headers = dict(getattr(exc, "headers", None) or {})
         if exc.status_code == 405:
             headers["Allow"] = allowed_methods(request.app, request.scope)
-        return problem_response(problem(exc.status_code, slug, str(exc.detail), str(exc.detail), request.url.path),
-                                headers or None)
+        return problem_response(
+            problem(exc.status_code, slug, str(exc.detail), str(exc.detail), request.url.path), headers or None
+        )
 
     @app.exception_handler(Exception)
     async def _internal(request: Request, exc: Exception) -> JSONResponse:
         log.exception("unhandled error on %s", request.url.path)
         return problem_response(internal_problem(request.url.path))
+
+
+def busy_response(exc: ServiceUnavailable, path: str) -> JSONResponse:
+    """The 503 problem response of a full waiting line of readers (`app.services.uploads.ReadersBusy`), with ``Retry-After`` [s]."""
+    body, _ = problem_of(exc, path)
+    return problem_response(body, {"Retry-After": str(exc.extra["retry_after_s"])})

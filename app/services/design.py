@@ -5,19 +5,18 @@ from __future__ import annotations
 
 import math
 
+from app.core.config import Settings
+from app.core.version import MODEL_VERSION
 from app.design.search import grid_size, settings_grid
 from app.design.target import Target
 from app.physics import DamperInputError
-from app.physics.packing import pack
 from app.physics.fitting import bounded_start
-
-from .config import Settings
-from .errors import LimitExceeded
-from .schemas.design import DesignCreate
-from .storage.db import session_scope
-from .storage.repo import NewJob
-from .submissions import check_fit_bounds, configuration, resolve_damper
-from .version import MODEL_VERSION
+from app.physics.packing import pack
+from app.schemas.design import DesignCreate
+from app.services.problems import LimitExceeded
+from app.services.submissions import check_fit_bounds, configuration, resolve_damper
+from app.storage.db import session_scope
+from app.storage.repo import NewJob
 
 VALVING_TASK = -1
 """``start`` of the task that runs the valving optimisation."""
@@ -40,9 +39,13 @@ def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJ
             # Counted before it is built: a turn_step of 1e-9 is a list of 4e9 turns.
             count = _grid_count(damper, body.adjusters.turn_step)
             if count > settings.max_sweep_configurations:
-                raise LimitExceeded(f"the adjuster grid has {count} combinations; the limit MAX_SWEEP_CONFIGURATIONS "
-                                    f"is {settings.max_sweep_configurations}", limit="MAX_SWEEP_CONFIGURATIONS",
-                                    value=count, field="adjusters.turn_step")
+                raise LimitExceeded(
+                    f"the adjuster grid has {count} combinations; the limit MAX_SWEEP_CONFIGURATIONS "
+                    f"is {settings.max_sweep_configurations}",
+                    limit="MAX_SWEEP_CONFIGURATIONS",
+                    value=count,
+                    field="adjusters.turn_step",
+                )
             grid = settings_grid(data, body.adjusters.turn_step)
             count = grid_size(grid)
             size = settings.sweep_chunk_configurations * 4  # a design point is 2 steps, not a cycle
@@ -50,13 +53,18 @@ def prepare_design(settings: Settings, team_id: str, body: DesignCreate) -> NewJ
         if body.valving:
             chunks.append((VALVING_TASK, VALVING_TASK))
         request = {
-            "damper": data, "target": body.target.model_dump(mode="json"),
-            "settings": adjusters.model_dump(mode="json"), "effects": effects.model_dump(mode="json"),
-            "grid": grid, "valving": {p: [b.lower, b.upper] for p, b in body.valving.items()},
-            "top": body.top, "solver": body.solver.model_dump(mode="json"),
+            "damper": data,
+            "target": body.target.model_dump(mode="json"),
+            "settings": adjusters.model_dump(mode="json"),
+            "effects": effects.model_dump(mode="json"),
+            "grid": grid,
+            "valving": {p: [b.lower, b.upper] for p, b in body.valving.items()},
+            "top": body.top,
+            "solver": body.solver.model_dump(mode="json"),
         }
-        return NewJob(team_id=team_id, kind="design", request=request, model_version=MODEL_VERSION,
-                      chunks=chunks, **provenance)
+        return NewJob(
+            team_id=team_id, kind="design", request=request, model_version=MODEL_VERSION, chunks=chunks, **provenance
+        )
 
 
 MAX_TARGET_FORCE_N = 1e6
@@ -69,11 +77,13 @@ def _check_target(target: Target) -> None:
     for direction in ("compression", "rebound"):
         for i, point in enumerate(getattr(target, direction)):
             if abs(point.force_n) > MAX_TARGET_FORCE_N:
-                raise DamperInputError(f"target.{direction}.{i}.force_n", point.force_n,
-                                       f"must be within +-{MAX_TARGET_FORCE_N:g} N")
+                raise DamperInputError(
+                    f"target.{direction}.{i}.force_n", point.force_n, f"must be within +-{MAX_TARGET_FORCE_N:g} N"
+                )
             if point.weight > MAX_TARGET_WEIGHT:
-                raise DamperInputError(f"target.{direction}.{i}.weight", point.weight,
-                                       f"must be at most {MAX_TARGET_WEIGHT:g}")
+                raise DamperInputError(
+                    f"target.{direction}.{i}.weight", point.weight, f"must be at most {MAX_TARGET_WEIGHT:g}"
+                )
 
 
 def _grid_count(damper, turn_step: float) -> int:

@@ -1,10 +1,10 @@
 """One submit of POST /v1/simulations, from what arrived to the answer: the bearer key, the JSON
-body and the prepared job. The fast path beside FastAPI (`app.fast_submit`) and the route
+body and the prepared job. The fast path beside FastAPI (`app.api.fast_submit`) and the route
 (`app.api.simulations`, whose FastAPI parameters are the OpenAPI contract) both call
 :func:`submit_simulation`, so their answers cannot drift apart. Errors leave as the exceptions of
-the problem table (`app.errors`): Unauthorized, FastAPI's RequestValidationError with its
+the problem table (`app.api.errors`): Unauthorized, FastAPI's RequestValidationError with its
 ``body.*`` field paths, the physics' and the limits' own. The body size limit stays with
-`app.limits.BodySizeLimit`, the one place that answers 413."""
+`app.api.body_limit.BodySizeLimit`, the one place that answers 413."""
 
 from __future__ import annotations
 
@@ -19,10 +19,10 @@ from fastapi.security.utils import get_authorization_scheme_param
 from pydantic import ValidationError
 from starlette.responses import Response
 
-from .deps import key_lookup
-from .errors import Unauthorized
-from .schemas.jobs import SimulationCreate
-from .storage.repo import hash_key
+from app.api.deps import key_lookup
+from app.schemas.jobs import SimulationCreate
+from app.services.problems import Unauthorized
+from app.storage.repo import hash_key
 
 
 async def team_of(state, authorization: str | None) -> str:
@@ -50,8 +50,9 @@ def parse_simulation(content_type: str | None, body: bytes) -> SimulationCreate:
     try:
         return SimulationCreate.model_validate(data)
     except ValidationError as exc:
-        raise RequestValidationError([{**e, "loc": ("body", *e["loc"])} for e in exc.errors(include_url=False)]) \
-            from None
+        raise RequestValidationError(
+            [{**e, "loc": ("body", *e["loc"])} for e in exc.errors(include_url=False)]
+        ) from None
 
 
 _LONG_DIGIT_RUN = re.compile(rb"\d{20}")
@@ -69,17 +70,41 @@ def _json(body: bytes) -> object:
     try:
         return json.loads(body)
     except json.JSONDecodeError as exc:
-        raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.pos),
-                                       "msg": "JSON decode error", "input": {},
-                                       "ctx": {"error": exc.msg}}]) from None
+        raise RequestValidationError(
+            [
+                {
+                    "type": "json_invalid",
+                    "loc": ("body", exc.pos),
+                    "msg": "JSON decode error",
+                    "input": {},
+                    "ctx": {"error": exc.msg},
+                }
+            ]
+        ) from None
     except UnicodeDecodeError as exc:
-        raise RequestValidationError([{"type": "json_invalid", "loc": ("body", exc.start),
-                                       "msg": "JSON decode error", "input": {},
-                                       "ctx": {"error": "the body is not UTF-8"}}]) from None
+        raise RequestValidationError(
+            [
+                {
+                    "type": "json_invalid",
+                    "loc": ("body", exc.start),
+                    "msg": "JSON decode error",
+                    "input": {},
+                    "ctx": {"error": "the body is not UTF-8"},
+                }
+            ]
+        ) from None
     except RecursionError:  # arrays or objects nested beyond the interpreter's stack
-        raise RequestValidationError([{"type": "json_invalid", "loc": ("body",),
-                                       "msg": "JSON decode error", "input": {},
-                                       "ctx": {"error": "nested too deeply"}}]) from None
+        raise RequestValidationError(
+            [
+                {
+                    "type": "json_invalid",
+                    "loc": ("body",),
+                    "msg": "JSON decode error",
+                    "input": {},
+                    "ctx": {"error": "nested too deeply"},
+                }
+            ]
+        ) from None
 
 
 def _is_json(content_type: str | None) -> bool:
@@ -95,7 +120,7 @@ async def submit_simulation(state, authorization: str | None, content_type: str 
     """Bytes and key -> the job prepared, stored and queued, and its 202 (the route's own endpoint,
     `app.api.simulations.create_simulation`, with what was read here); or the exception of the
     problem that refuses it."""
-    from .api.simulations import create_simulation  # the route module imports this one
+    from app.api.simulations import create_simulation  # the route module imports this one
 
     team_id = await team_of(state, authorization)
     request = parse_simulation(content_type, body)
@@ -118,7 +143,11 @@ class SubmitRoute(APIRoute):
             return super().get_route_handler()
 
         async def handler(request: Request) -> Response:
-            return await submit_simulation(request.app.state, request.headers.get("authorization"),
-                                           request.headers.get("content-type"), await request.body())
+            return await submit_simulation(
+                request.app.state,
+                request.headers.get("authorization"),
+                request.headers.get("content-type"),
+                await request.body(),
+            )
 
         return handler

@@ -14,11 +14,11 @@ from fastapi import Depends, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
-from .config import Settings
-from .errors import Unauthorized
-from .job_writer import JobWriter
-from .storage import repo
-from .storage.db import session_scope
+from app.core.config import Settings
+from app.jobs.writer import JobWriter
+from app.services.problems import Unauthorized
+from app.storage import repo
+from app.storage.db import session_scope
 
 _bearer = HTTPBearer(auto_error=False, description="API key of a team: `Authorization: Bearer KEY`.")
 KEY_CACHE_SIZE = 4096

@@ -2,17 +2,16 @@
 
 from __future__ import annotations
 
+from app.core.config import Settings
+from app.core.version import MODEL_VERSION
 from app.physics import DamperInputError
 from app.physics.packing import pack
+from app.schemas.vehicle import LinearDamperIn, ModelDamperIn, PointsDamperIn, VehicleSimulationCreate
+from app.services.problems import LimitExceeded
+from app.services.submissions import configuration, resolve_damper
+from app.storage.db import session_scope
+from app.storage.repo import NewJob
 from app.vehicle import CharacteristicDamper, LinearDamper, check_run_size
-
-from .config import Settings
-from .errors import LimitExceeded
-from .schemas.vehicle import LinearDamperIn, ModelDamperIn, PointsDamperIn, VehicleSimulationCreate
-from .storage.db import session_scope
-from .storage.repo import NewJob
-from .submissions import configuration, resolve_damper
-from .version import MODEL_VERSION
 
 
 def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSimulationCreate) -> NewJob:
@@ -22,16 +21,19 @@ def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSi
         provenance: dict = {}
         if isinstance(body.damper, ModelDamperIn):
             data, provenance = resolve_damper(session, team_id, body.damper.damper)
-            damper, adjusters, effects = configuration(body.damper.damper, data, body.damper.settings,
-                                                       body.damper.effects, {})
+            damper, adjusters, effects = configuration(
+                body.damper.damper, data, body.damper.settings, body.damper.effects, {}
+            )
             pack(damper, adjusters, effects)
             travel = body.damper.amplitude_m
             if travel > damper.stroke_m / 2:
-                raise DamperInputError("damper.amplitude_m", travel,
-                                       f"must be within half the stroke ({damper.stroke_m / 2:g} m)")
+                raise DamperInputError(
+                    "damper.amplitude_m", travel, f"must be within half the stroke ({damper.stroke_m / 2:g} m)"
+                )
             request["damper"]["parameters_used"] = damper.model_dump(mode="json")
-        return NewJob(team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION,
-                      chunks=[(0, 1)], **provenance)
+        return NewJob(
+            team_id=team_id, kind="vehicle", request=request, model_version=MODEL_VERSION, chunks=[(0, 1)], **provenance
+        )
 
 
 def check_run_time(settings: Settings, body: VehicleSimulationCreate) -> None:
@@ -43,8 +45,9 @@ def check_run_time(settings: Settings, body: VehicleSimulationCreate) -> None:
     if isinstance(body.damper, LinearDamperIn):
         damper = LinearDamper(coefficient_n_s_m=body.damper.coefficient_n_s_m)
     elif isinstance(body.damper, PointsDamperIn):
-        damper = CharacteristicDamper.from_points(body.damper.velocities_m_s, body.damper.compression_forces_n,
-                                                  body.damper.rebound_forces_n)
+        damper = CharacteristicDamper.from_points(
+            body.damper.velocities_m_s, body.damper.compression_forces_n, body.damper.rebound_forces_n
+        )
     estimate = check_run_size(body.car, body.excitation, body.duration_s, body.options, damper)
     if estimate.seconds > settings.max_vehicle_run_estimate_s:
         raise LimitExceeded(
@@ -52,5 +55,7 @@ def check_run_time(settings: Settings, body: VehicleSimulationCreate) -> None:
             f"{estimate.fastest_hz:.4g} Hz with {body.options.method}), ~{estimate.seconds:.3g} s of a worker; the "
             f"limit MAX_VEHICLE_RUN_ESTIMATE_S is {settings.max_vehicle_run_estimate_s:g} s: shorten duration_s"
             f" or slow the input ({estimate.field}){'' if body.options.method == 'LSODA' else ', or use LSODA'}",
-            limit="MAX_VEHICLE_RUN_ESTIMATE_S", value=round(estimate.seconds, 3), field=estimate.field,
+            limit="MAX_VEHICLE_RUN_ESTIMATE_S",
+            value=round(estimate.seconds, 3),
+            field=estimate.field,
         )

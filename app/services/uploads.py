@@ -25,15 +25,14 @@ import tempfile
 from collections.abc import AsyncIterator
 from dataclasses import dataclass
 
-from starlette.concurrency import run_in_threadpool
+import anyio.to_thread
 
-from app.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
-
-from .bounded_pool import BoundedPool, BudgetExceeded, PoolBroken, PoolBusy
-from .read_limits import ReadLimitExceeded, ReadLimits
+from app.core.bounded_pool import BoundedPool, BudgetExceeded, PoolBroken, PoolBusy
+from app.core.read_limits import ReadLimitExceeded, ReadLimits
+from app.services.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
 
 COPY_CHUNK_BYTES = 1 << 20
-READER_MODULES = ("app.core.uploads", "app.dyno.pipeline", "app.sheets", "app.sheets_service", "openpyxl")
+READER_MODULES = ("app.services.uploads", "app.dyno.pipeline", "app.sheets", "app.services.sheets", "openpyxl")
 """What the reader processes' fork server imports once, so that no task pays for the imports."""
 
 
@@ -75,7 +74,7 @@ async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
     fd, path = tempfile.mkstemp(prefix="damper-upload-")
     try:
         with os.fdopen(fd, "wb") as target:
-            size, digest = await run_in_threadpool(_copy, upload.file, target, max_bytes)
+            size, digest = await anyio.to_thread.run_sync(_copy, upload.file, target, max_bytes)
         yield StagedUpload(path, size, digest)
     finally:
         with contextlib.suppress(FileNotFoundError):
@@ -83,8 +82,13 @@ async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
 
 
 def make_pool(settings) -> BoundedPool:
-    return BoundedPool(settings.parse_workers, settings.parse_queue_max, settings.parse_timeout_s,
-                       settings.parse_memory_bytes, preload=READER_MODULES)
+    return BoundedPool(
+        settings.parse_workers,
+        settings.parse_queue_max,
+        settings.parse_timeout_s,
+        settings.parse_memory_bytes,
+        preload=READER_MODULES,
+    )
 
 
 def run_reader(pool: BoundedPool, function, *args):
@@ -102,14 +106,6 @@ def run_reader(pool: BoundedPool, function, *args):
         raise ReadersBusy(str(exc), limit="PARSE_QUEUE_MAX", retry_after_s=exc.retry_after_s) from None
     except PoolBroken as exc:
         raise ServiceUnavailable(str(exc)) from None
-
-
-def busy_response(exc: ReadersBusy, path: str):
-    """The 503 problem response of a full waiting line, with ``Retry-After`` [s]."""
-    from app.errors import problem_of, problem_response
-
-    body, _ = problem_of(exc, path)
-    return problem_response(body, {"Retry-After": str(exc.extra["retry_after_s"])})
 
 
 # --- reader tasks: these run in a reader process -------------------------------------------------
@@ -132,12 +128,13 @@ def dyno_summary(path: str, filename: str, hints: dict, limits: ReadLimits) -> d
     }
 
 
-def setup_sheet_dampers(path: str, filename: str, database_url: str, team_id: str,
-                        limits: ReadLimits) -> tuple[dict[str, dict], int]:
+def setup_sheet_dampers(
+    path: str, filename: str, database_url: str, team_id: str, limits: ReadLimits
+) -> tuple[dict[str, dict], int]:
     """Read and validate a setup sheet against the team's dampers as they are now (read through
     this process's own session); (every damper the sheet names, as pinned for the job; setups)."""
+    from app.services.sheets import team_resolver
     from app.sheets import read_setup_sheet
-    from app.sheets_service import team_resolver
     from app.storage.db import session_scope
 
     with open(path, "rb") as f:

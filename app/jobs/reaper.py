@@ -24,16 +24,14 @@ from datetime import timedelta
 
 from redis.exceptions import RedisError
 from rq.job import Job as RqJob
-from sqlalchemy import select
-from sqlalchemy.exc import SQLAlchemyError
 
-from . import queue
-from .config import Settings
-from .errors import ServiceUnavailable
-from .jobs import lone_job_id
-from .storage import repo
-from .storage.db import session_scope
-from .storage.models import Task, utc_now
+from app.core.config import Settings
+from app.core.job_names import lone_job_id
+from app.jobs import queue
+from app.services.problems import ServiceUnavailable
+from app.storage import repo
+from app.storage.db import DatabaseError, session_scope
+from app.storage.models import utc_now
 
 log = logging.getLogger(__name__)
 
@@ -66,7 +64,8 @@ def reap_once(settings: Settings, check_forgotten: bool = True) -> int:
             requeue = repo.reap_lost_tasks(session, silence, settings.task_max_attempts)
     connection = queue.queue(settings).connection
     rebuild = not connection.exists(redis_marker(settings)) and bool(
-        connection.set(rebuild_lock(settings), "1", nx=True, ex=REBUILD_LOCK_S))
+        connection.set(rebuild_lock(settings), "1", nx=True, ex=REBUILD_LOCK_S)
+    )
     try:
         if rebuild:
             orphans = _forgotten_by_redis(settings, min_age=timedelta(0))
@@ -95,7 +94,7 @@ def _forgotten_by_redis(settings: Settings, min_age: timedelta | None = None) ->
     """Queued tasks, not taken by any worker, whose RQ job will never run them: (task id, attempt).
     That is an RQ job Redis no longer has (Redis restarted), one that ended without claiming the
     task, or one a worker started and died on before its claim reached the database (RQ still
-    says "started", but the worker's presence key, `app.queue.presence_key`, is gone: it expires
+    says "started", but the worker's presence key, `app.jobs.queue.presence_key`, is gone: it expires
     TASK_HEARTBEAT_TIMEOUT_S after the worker's last refresh, where RQ's own worker key lives
     WORKER_TTL, ~7 minutes, and kept such a task waiting that long).
     Only tasks of jobs older than min_age (default TASK_HEARTBEAT_TIMEOUT_S) are looked at."""
@@ -103,10 +102,7 @@ def _forgotten_by_redis(settings: Settings, min_age: timedelta | None = None) ->
         min_age = timedelta(seconds=settings.task_heartbeat_timeout_s)
     cutoff = utc_now() - min_age
     with session_scope(settings.database_url, write=False) as session:
-        queued = session.execute(
-            select(Task.id, Task.attempts, Task.queue_job).join(repo.Job, repo.Job.id == Task.job_id)
-            .where(Task.status == repo.QUEUED, Task.heartbeat_at.is_(None), repo.Job.created_at < cutoff)
-        ).all()
+        queued = repo.unclaimed_queued_tasks(session, created_before=cutoff)
     carrier_of = {tid: queue_job or lone_job_id(tid, attempts + 1) for tid, attempts, queue_job in queued}
     carriers = sorted(set(carrier_of.values()))
     connection = queue.queue(settings).connection
@@ -141,7 +137,7 @@ class Reaper(threading.Thread):
             passes += 1
             try:
                 reap_once(self.settings, check_forgotten=passes % FORGOTTEN_CHECK_EVERY == 0)
-            except (RedisError, SQLAlchemyError, ServiceUnavailable) as exc:
+            except (RedisError, DatabaseError, ServiceUnavailable) as exc:
                 log.warning("reaper pass skipped: %s", exc)
             except Exception:  # a bug in a pass must not end the recovery of every later one
                 log.exception("reaper pass failed")

@@ -5,16 +5,15 @@ from __future__ import annotations
 
 import base64
 
+from app.core.bounded_pool import BoundedPool
+from app.core.config import Settings
+from app.core.read_limits import ReadLimits
+from app.core.version import MODEL_VERSION
 from app.physics import preset_data, preset_names
-
-from .config import Settings
-from .core.bounded_pool import BoundedPool
-from .core.read_limits import ReadLimits
-from .core.uploads import StagedUpload, run_reader, setup_sheet_dampers
-from .errors import PayloadTooLarge
-from .storage import repo
-from .storage.repo import NewJob
-from .version import MODEL_VERSION
+from app.services.problems import PayloadTooLarge
+from app.services.uploads import StagedUpload, run_reader, setup_sheet_dampers
+from app.storage import repo
+from app.storage.repo import NewJob
 
 
 def team_resolver(session, team_id: str, used: dict[str, dict]):
@@ -38,17 +37,22 @@ def team_resolver(session, team_id: str, used: dict[str, dict]):
     return resolve
 
 
-def prepare_setup_sheet(settings: Settings, pool: BoundedPool, team_id: str, filename: str,
-                        upload: StagedUpload) -> NewJob:
-    """Read and validate the sheet in a reader process (``app.core.uploads``: bounded in rows,
+def prepare_setup_sheet(
+    settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload
+) -> NewJob:
+    """Read and validate the sheet in a reader process (``app.services.uploads``: bounded in rows,
     columns, time and memory), which also pins the team's dampers it names; the job carries them."""
     if upload.size_bytes > settings.max_body_bytes:
-        raise PayloadTooLarge(f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes",
-                              limit="MAX_BODY_BYTES")
-    used, setups = run_reader(pool, setup_sheet_dampers, upload.path, filename, settings.database_url, team_id,
-                              ReadLimits.of(settings))
+        raise PayloadTooLarge(
+            f"the sheet exceeds MAX_BODY_BYTES = {settings.max_body_bytes} bytes", limit="MAX_BODY_BYTES"
+        )
+    used, setups = run_reader(
+        pool, setup_sheet_dampers, upload.path, filename, settings.database_url, team_id, ReadLimits.of(settings)
+    )
     request = {
-        "filename": filename, "content_b64": base64.b64encode(upload.read_bytes()).decode(), "dampers": used,
+        "filename": filename,
+        "content_b64": base64.b64encode(upload.read_bytes()).decode(),
+        "dampers": used,
         "setups": setups,
     }
     return NewJob(team_id=team_id, kind="setup_sheet", request=request, model_version=MODEL_VERSION, chunks=[(0, 1)])

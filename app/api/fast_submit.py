@@ -4,13 +4,13 @@ Under 50 concurrent submitters the API process is held to one core by the GIL, a
 profile put half of a submit's time in FastAPI's and Starlette's layers (middleware stack, route
 matching over every route, dependency solving, response rendering) rather than in the work.
 This outermost ASGI middleware (inside the access log) reads the body and calls
-`app.submit.submit_simulation`, the function the route calls too: the same key check, JSON
+`app.api.submit.submit_simulation`, the function the route calls too: the same key check, JSON
 reading, validation, preparation and 202, so the two paths cannot drift apart in what they answer.
 Its errors are answered here from the same mapping table (`errors.problem_of`) FastAPI's
 exception handlers use.
 
 A body without a Content-Length, beyond MAX_BODY_BYTES, or one the client did not finish sending
-is handed to the FastAPI app untouched (what was read replayed to it), where `app.limits` answers
+is handed to the FastAPI app untouched (what was read replayed to it), where `app.api.body_limit` answers
 413 and the route the rest: the limit has one owner.
 
 The route stays in the OpenAPI document as the contract; SUBMIT_FAST_PATH=false turns this off.
@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import logging
 
-from .errors import internal_problem, problem_of, problem_response
-from .submit import submit_simulation
+from app.api.errors import problem_of, problem_response
+from app.api.submit import submit_simulation
+from app.services.problems import internal_problem
 
 log = logging.getLogger(__name__)
 PATH = "/v1/simulations"

@@ -16,7 +16,7 @@ from collections.abc import Iterator
 
 from fastapi import FastAPI
 
-from .schemas.common import Problem
+from app.schemas.common import Problem
 
 REF = "#/components/schemas/"
 

@@ -1,5 +1,5 @@
 """RFC 9457 problem details: the one table of the service's errors and the body builder, used by
-the API (`app.errors`, which adds FastAPI's own validation error) and by the workers
+the API (`app.api.errors`, which adds FastAPI's own validation error) and by the workers
 (`worker.jobs`), so a job that fails on a worker carries exactly the body the API would have
 answered for the same error. Plain dicts, no web framework imports: the storage layer and the
 workers build bodies too.
@@ -25,24 +25,14 @@ import math
 from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
-from sqlalchemy.exc import DataError
-
+from app.core.problem import TYPE_BASE, problem  # noqa: F401  (importers take them from here too)
 from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
 from app.physics.errors import ConvergenceError, DamperInputError
 from app.sheets.errors import SheetError
+from app.storage.db import DataError
 from app.vehicle.errors import VehicleIntegrationError
-
-TYPE_BASE = "https://damper.example/problems/"
-
-
-def problem(status: int, slug: str, title: str, detail: str, instance: str | None = None, **extra) -> dict:
-    body = {"type": TYPE_BASE + slug, "title": title, "status": status, "detail": detail}
-    if instance:
-        body["instance"] = instance
-    body.update(extra)
-    return body
 
 
 class ServiceError(Exception):
@@ -118,14 +108,25 @@ def _plain(exc: BaseException) -> tuple[str, dict]:
 
 
 def _converge(exc: ConvergenceError) -> tuple[str, dict]:
-    return str(exc), {"configuration": exc.configuration, "step": exc.step, "time_s": jsonable(exc.time_s),
-                      "residual_m3_s": jsonable(exc.residual_m3_s), "tolerance_m3_s": jsonable(exc.tolerance_m3_s),
-                      "iterations": exc.iterations}
+    return str(exc), {
+        "configuration": exc.configuration,
+        "step": exc.step,
+        "time_s": jsonable(exc.time_s),
+        "residual_m3_s": jsonable(exc.residual_m3_s),
+        "tolerance_m3_s": jsonable(exc.tolerance_m3_s),
+        "iterations": exc.iterations,
+    }
 
 
 def _vehicle(exc: VehicleIntegrationError) -> tuple[str, dict]:
-    return str(exc), {"time_s": jsonable(exc.time_s), "segment": exc.segment, "steps": exc.steps,
-                      "method": exc.method, "rtol": jsonable(exc.rtol), "atol": jsonable(exc.atol)}
+    return str(exc), {
+        "time_s": jsonable(exc.time_s),
+        "segment": exc.segment,
+        "steps": exc.steps,
+        "method": exc.method,
+        "rtol": jsonable(exc.rtol),
+        "atol": jsonable(exc.atol),
+    }
 
 
 def _read_limit(exc: ReadLimitExceeded) -> tuple[str, dict]:
@@ -158,11 +159,13 @@ PROBLEMS: dict[type[BaseException], ProblemType] = {
     CharacterisationError: ProblemType(422, "dyno-file-unusable", "The dyno log cannot be characterised", _plain),
     SheetError: ProblemType(422, "invalid-setup-sheet", "The setup sheet cannot be used", _sheet),
     ConvergenceError: ProblemType(422, "not-converged", "The solve did not converge", _converge),
-    VehicleIntegrationError: ProblemType(422, "vehicle-not-converged", "The quarter-car integration did not converge",
-                                         _vehicle),
+    VehicleIntegrationError: ProblemType(
+        422, "vehicle-not-converged", "The quarter-car integration did not converge", _vehicle
+    ),
     DataError: ProblemType(422, "unstorable-value", "A value of the request the database cannot take", _data),
-    OverflowError: ProblemType(422, "number-out-of-range", "A number of the request is too large to compute with",
-                               _overflow),
+    OverflowError: ProblemType(
+        422, "number-out-of-range", "A number of the request is too large to compute with", _overflow
+    ),
 }
 
 
@@ -174,8 +177,9 @@ def problem_type(exc: BaseException, table: Mapping[type[BaseException], Problem
     raise LookupError(type(exc))
 
 
-def problem_body(exc: BaseException, instance: str | None = None,
-                 table: Mapping[type[BaseException], ProblemType] = PROBLEMS) -> dict:
+def problem_body(
+    exc: BaseException, instance: str | None = None, table: Mapping[type[BaseException], ProblemType] = PROBLEMS
+) -> dict:
     """The problem body of a mapped error; LookupError for one the table does not map."""
     kind = problem_type(exc, table)
     detail, extras = kind.describe(exc)

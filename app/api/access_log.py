@@ -41,9 +41,18 @@ class AccessLog:
             if kind == "http.response.start":
                 status = message["status"]
             elif kind == "http.response.body" and not message.get("more_body", False):
-                self.sink.entries.append((time.time(), scope.get("client"), scope["method"], scope["path"],
-                                          scope.get("query_string", b""), scope.get("http_version", "1.1"), status,
-                                          time.perf_counter() - start))
+                self.sink.entries.append(
+                    (
+                        time.time(),
+                        scope.get("client"),
+                        scope["method"],
+                        scope["path"],
+                        scope.get("query_string", b""),
+                        scope.get("http_version", "1.1"),
+                        status,
+                        time.perf_counter() - start,
+                    )
+                )
             await send(message)
 
         await self.app(scope, receive, recorded)
@@ -62,8 +71,7 @@ class AccessLogWriter:
 
     def start(self) -> None:
         self._stopping = threading.Event()
-        self._thread = threading.Thread(target=self._run, args=(self._stopping,), name="damper-access-log",
-                                        daemon=True)
+        self._thread = threading.Thread(target=self._run, args=(self._stopping,), name="damper-access-log", daemon=True)
         self._thread.start()
 
     def stop(self, timeout_s: float = 5.0) -> None:

@@ -3,36 +3,40 @@ naming its line and column and nothing is stored), and the correlation and calib
 
 from __future__ import annotations
 
+from app.core.bounded_pool import BoundedPool
+from app.core.config import Settings
+from app.core.read_limits import ReadLimits
+from app.core.version import MODEL_VERSION
 from app.dyno.model import DynoFormatError
-from app.physics.packing import pack
 from app.physics.fitting import bounded_start
-
-from .config import Settings
-from .core.bounded_pool import BoundedPool
-from .core.read_limits import ReadLimits
-from .core.uploads import StagedUpload, dyno_summary, run_reader
-from .errors import Conflict, LimitExceeded, NotFound, PayloadTooLarge
-from .schemas.dyno import CalibrationCreate, CorrelationCreate
-from .storage import repo
-from .storage.db import session_scope
-from .storage.repo import NewJob
-from .submissions import check_fit_bounds, configuration, resolve_damper
-from .version import MODEL_VERSION
+from app.physics.packing import pack
+from app.schemas.dyno import CalibrationCreate, CorrelationCreate
+from app.services.problems import Conflict, LimitExceeded, NotFound, PayloadTooLarge
+from app.services.submissions import check_fit_bounds, configuration, resolve_damper
+from app.services.uploads import StagedUpload, dyno_summary, run_reader
+from app.storage import repo
+from app.storage.db import session_scope
+from app.storage.repo import NewJob
 
 
-def upload_dyno_file(settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload,
-                     hints: dict):
+def upload_dyno_file(
+    settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload, hints: dict
+):
     """Parse and characterise a staged upload in a reader process (bounded in rows, columns,
-    time and memory: ``app.core.uploads``), then store its bytes and summary; a duplicate answers
+    time and memory: ``app.services.uploads``), then store its bytes and summary; a duplicate answers
     409 before it is parsed."""
     if upload.size_bytes > settings.max_upload_bytes:
-        raise PayloadTooLarge(f"the file exceeds MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes",
-                              limit="MAX_UPLOAD_BYTES")
+        raise PayloadTooLarge(
+            f"the file exceeds MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes", limit="MAX_UPLOAD_BYTES"
+        )
     with session_scope(settings.database_url, write=False) as session:
         existing = repo.find_dyno_file_by_hash(session, team_id, upload.sha256)
         if existing is not None:
-            raise Conflict(f"this file was uploaded already as {existing.id} ({existing.filename})",
-                           existing_id=existing.id, location=f"/v1/dyno-files/{existing.id}")
+            raise Conflict(
+                f"this file was uploaded already as {existing.id} ({existing.filename})",
+                existing_id=existing.id,
+                location=f"/v1/dyno-files/{existing.id}",
+            )
     # raises DynoFormatError / CharacterisationError as the reader did, or a bound's service error
     summary = run_reader(pool, dyno_summary, upload.path, filename, hints, ReadLimits.of(settings))
     content = upload.read_bytes()
@@ -45,8 +49,9 @@ def _dyno_file(session, team_id: str, file_id: str):
     if row is None:
         raise NotFound(f"no dyno file {file_id}")
     if row.summary["kind"] != "time_series":
-        raise DynoFormatError("a peak-velocity table has no motion to simulate; upload a time series",
-                              column="dyno_file_id")
+        raise DynoFormatError(
+            "a peak-velocity table has no motion to simulate; upload a time series", column="dyno_file_id"
+        )
     return row
 
 
@@ -57,7 +62,10 @@ def _check_samples(settings: Settings, rows, field: str) -> None:
     if total > settings.max_job_dyno_samples:
         raise LimitExceeded(
             f"the job's dyno files hold {total} samples in all; the limit MAX_JOB_DYNO_SAMPLES is "
-            f"{settings.max_job_dyno_samples}", limit="MAX_JOB_DYNO_SAMPLES", value=total, field=field,
+            f"{settings.max_job_dyno_samples}",
+            limit="MAX_JOB_DYNO_SAMPLES",
+            value=total,
+            field=field,
         )
 
 
@@ -71,16 +79,27 @@ def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreat
         if body.segment is not None:
             segments = len((row.summary.get("characterisation") or {}).get("segments", []))
             if body.segment >= segments:
-                raise DynoFormatError(f"the file has {segments} segment(s); segment must be below that",
-                                      column="segment")
+                raise DynoFormatError(
+                    f"the file has {segments} segment(s); segment must be below that", column="segment"
+                )
         request = {
-            "dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,
-            "damper": damper.model_dump(mode="json"), "settings": adjusters.model_dump(mode="json"),
-            "effects": effects.model_dump(mode="json"), "segment": body.segment,
+            "dyno_file_id": row.id,
+            "content_sha256": row.content_sha256,
+            "filename": row.filename,
+            "damper": damper.model_dump(mode="json"),
+            "settings": adjusters.model_dump(mode="json"),
+            "effects": effects.model_dump(mode="json"),
+            "segment": body.segment,
             "solver": body.solver.model_dump(mode="json"),
         }
-        return NewJob(team_id=team_id, kind="correlation", request=request, model_version=MODEL_VERSION,
-                      chunks=[(0, 1)], **provenance)
+        return NewJob(
+            team_id=team_id,
+            kind="correlation",
+            request=request,
+            model_version=MODEL_VERSION,
+            chunks=[(0, 1)],
+            **provenance,
+        )
 
 
 def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreate) -> NewJob:
@@ -91,18 +110,32 @@ def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreat
         cases = []
         rows = [_dyno_file(session, team_id, case.dyno_file_id) for case in body.cases]
         _check_samples(settings, rows, "cases")
-        for row, case in zip(rows, body.cases):
+        for row, case in zip(rows, body.cases, strict=True):
             damper, adjusters, effects = configuration(body.damper, data, case.settings, body.effects, {})
             pack(damper, adjusters, effects)
             if not cases:  # the bounds' ends with the first case's settings: enough to know they are parameters
                 check_fit_bounds(data, adjusters, effects, bounds, "parameters")
-            cases.append({"dyno_file_id": row.id, "content_sha256": row.content_sha256, "filename": row.filename,
-                          "settings": adjusters.model_dump(mode="json")})
+            cases.append(
+                {
+                    "dyno_file_id": row.id,
+                    "content_sha256": row.content_sha256,
+                    "filename": row.filename,
+                    "settings": adjusters.model_dump(mode="json"),
+                }
+            )
         request = {
-            "damper": data, "cases": cases, "effects": body.effects.model_dump(mode="json"),
+            "damper": data,
+            "cases": cases,
+            "effects": body.effects.model_dump(mode="json"),
             "parameters": {p: [b.lower, b.upper] for p, b in body.parameters.items()},
-            "solver": body.solver.model_dump(mode="json"), "save_as_new_version": body.save_as_new_version,
+            "solver": body.solver.model_dump(mode="json"),
+            "save_as_new_version": body.save_as_new_version,
         }
-        return NewJob(team_id=team_id, kind="calibration", request=request, model_version=MODEL_VERSION,
-                      chunks=[(0, 1)], **provenance)
-
+        return NewJob(
+            team_id=team_id,
+            kind="calibration",
+            request=request,
+            model_version=MODEL_VERSION,
+            chunks=[(0, 1)],
+            **provenance,
+        )

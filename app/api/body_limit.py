@@ -3,7 +3,8 @@ sent a Content-Length, before the application reads them."""
 
 from __future__ import annotations
 
-from .errors import PROBLEM_JSON, problem
+from app.api.errors import PROBLEM_JSON
+from app.services.problems import problem
 
 
 class BodySizeLimit:
@@ -58,8 +59,21 @@ class BodySizeLimit:
     async def _refuse(self, scope, send, limit: int, name: str):
         import json
 
-        body = json.dumps(problem(413, "payload-too-large", "Request body too large",
-                                  f"the body exceeds {name} = {limit} bytes", scope.get("path"), limit=name)).encode()
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())]})
+        body = json.dumps(
+            problem(
+                413,
+                "payload-too-large",
+                "Request body too large",
+                f"the body exceeds {name} = {limit} bytes",
+                scope.get("path"),
+                limit=name,
+            )
+        ).encode()
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 413,
+                "headers": [(b"content-type", PROBLEM_JSON.encode()), (b"content-length", str(len(body)).encode())],
+            }
+        )
         await send({"type": "http.response.body", "body": body})

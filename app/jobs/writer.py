@@ -5,7 +5,7 @@ queue. One transaction and one Redis pipeline a submit made 50 concurrent submit
 SQLite's single write lock (and PostgreSQL's commits) one by one, each holding it while the GIL
 went elsewhere. Here one writer thread per API process takes whatever submits are waiting,
 writes them in one transaction (two multi-row INSERTs), queues all their tasks in one pipeline
-(short ones bundled several to an RQ job: `app.queue`), then answers them all: group commit.
+(short ones bundled several to an RQ job: `app.jobs.queue`), then answers them all: group commit.
 Nothing waits on purpose: an idle writer writes a lone submit at once, and a busy one's next
 batch is what arrived while it wrote the last.
 
@@ -16,15 +16,16 @@ one submit alone would: a job is never left stored and unqueued.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import logging
 import queue as thread_queue
 import threading
 from collections.abc import Sequence
 
-from . import queue
-from .config import Settings
-from .storage import repo
-from .storage.db import session_scope
+from app.core.config import Settings
+from app.jobs import queue
+from app.storage import repo
+from app.storage.db import session_scope
 
 log = logging.getLogger(__name__)
 
@@ -104,10 +105,8 @@ class JobWriter:
             if not isinstance(exc, Exception):
                 log.exception("job writer: %d submit(s) failed", len(batch))
         for _, loop, done in batch:
-            try:
+            with contextlib.suppress(RuntimeError):  # that request's event loop closed (shutdown): nobody waits
                 loop.call_soon_threadsafe(_settle, done, error)
-            except RuntimeError:  # that request's event loop has closed (shutdown): nobody waits
-                pass
 
 
 def _settle(done: asyncio.Future, error: BaseException | None) -> None:
