@@ -11,13 +11,15 @@ RUN python -m venv /opt/venv
 ENV PATH=/opt/venv/bin:$PATH
 
 WORKDIR /src
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md requirements.lock ./
 COPY app ./app
 COPY worker ./worker
 # Non-editable: the code and the Alembic migrations (package data of app.storage) are copied into
 # site-packages, so the runtime stage needs nothing from /src. The check runs from / so that it
 # imports the installed package, not ./app.
-RUN pip install --no-cache-dir . \
+# The exact versions of requirements.lock (hashes checked), then the project without resolving again.
+RUN pip install --no-cache-dir --require-hashes -r requirements.lock \
+    && pip install --no-cache-dir --no-deps . \
     && cd / && python -c "import app.storage.migrate as m; assert (m.MIGRATIONS / 'script.py.mako').is_file(); assert (m.MIGRATIONS / 'alembic.ini').is_file()"
 
 # --- runtime

@@ -74,11 +74,13 @@ types (lists, floats, None for NaN), with diagram arrays decimated to ``max_diag
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, is_dataclass
+from dataclasses import dataclass, fields
 from typing import Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
+
+from app.physics.tables import json_ready
 
 from . import cycles as cyc
 from . import diagrams as dia
@@ -313,44 +315,24 @@ class Characterisation:
         keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
         options' value by default, None keeps all); the per-sample series itself is left out."""
         limit = self.options.max_diagram_points if max_diagram_points == "default" else max_diagram_points
-        out = {f.name: _jsonable(getattr(self, f.name)) for f in fields(self) if f.name not in ("segments", "options")}
+        out = {f.name: json_ready(getattr(self, f.name)) for f in fields(self) if f.name not in ("segments", "options")}
         out["options"] = self.options.model_dump(mode="json")
         out["segments"] = [_segment_dict(segment, limit) for segment in self.segments]
         return out
 
 
 def _segment_dict(segment: Segment, max_points: int | None) -> dict[str, Any]:
-    out = {f.name: _jsonable(getattr(segment, f.name)) for f in fields(segment) if f.name != "series"}
+    out = {f.name: json_ready(getattr(segment, f.name)) for f in fields(segment) if f.name != "series"}
     series = segment.series
     stride = dia.decimation_stride(series.t_s.size, max_points)
     pick = slice(None, None, stride)
     out["diagram_stride"] = stride
     out["continuous_velocity_diagram"] = {
-        "velocity_m_s": _jsonable(series.v_m_s[pick]),
-        "force_n": _jsonable(series.force_n[pick]),
+        "velocity_m_s": json_ready(series.v_m_s[pick]),
+        "force_n": json_ready(series.force_n[pick]),
     }
-    out["work_diagram"] = {"displacement_m": _jsonable(series.x_m[pick]), "force_n": _jsonable(series.force_n[pick])}
+    out["work_diagram"] = {"displacement_m": json_ready(series.x_m[pick]), "force_n": json_ready(series.force_n[pick])}
     return out
-
-
-def _jsonable(value: Any) -> Any:
-    if isinstance(value, np.ndarray):
-        if value.dtype.kind == "f":
-            return [None if not math.isfinite(v) else v for v in value.tolist()]
-        return value.tolist()
-    if is_dataclass(value) and not isinstance(value, type):
-        return {f.name: _jsonable(getattr(value, f.name)) for f in fields(value)}
-    if isinstance(value, (tuple, list)):
-        return [_jsonable(v) for v in value]
-    if isinstance(value, BaseModel):
-        return value.model_dump(mode="json")
-    if isinstance(value, (np.floating, float)):
-        return float(value) if math.isfinite(value) else None
-    if isinstance(value, np.integer):
-        return int(value)
-    if isinstance(value, np.bool_):
-        return bool(value)
-    return value
 
 
 # --------------------------------------------------------------------------------------------------

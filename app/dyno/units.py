@@ -32,9 +32,7 @@ import re
 
 import numpy as np
 
-LBF_N = 4.4482216152605  # 1 lbf [N] (exact by definition: 0.45359237 kg x 9.80665 m/s^2)
-KGF_N = 9.80665  # 1 kgf [N] (exact by definition)
-INCH_M = 0.0254  # 1 in [m] (exact by definition)
+from app.core.units import INCH_M, KGF_N, LBF_N
 
 QUANTITIES = ("time", "position", "force", "velocity", "temperature")
 

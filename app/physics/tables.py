@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import fields, is_dataclass
 from typing import TextIO
 
 import numpy as np
@@ -25,7 +26,9 @@ def csv_cell(value: object) -> object:
 
 
 def json_ready(value: object) -> object:
-    """Plain JSON values: numpy scalars and arrays as Python ones, non-finite numbers as null."""
+    """Plain JSON values: numpy scalars and arrays as Python ones, non-finite numbers as null,
+    dataclasses and pydantic models as objects of their fields. The one sanitiser of the service:
+    results, characterisations and stored rows all go through it."""
     kind = type(value)
     if kind is float:  # by far the most common leaf (a sweep has ~20 a configuration): checked first
         return value if math.isfinite(value) else None
@@ -41,6 +44,11 @@ def json_ready(value: object) -> object:
         value = value.item()
     if isinstance(value, float) and not math.isfinite(value):
         return None
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: json_ready(getattr(value, f.name)) for f in fields(value)}
+    dump = getattr(value, "model_dump", None)  # a pydantic model, without importing pydantic here
+    if callable(dump):
+        return json_ready(dump(mode="json"))
     return value
 
 

@@ -5,12 +5,7 @@ The sheets are the only edge where these conversions happen; everything behind t
 
 from __future__ import annotations
 
-INCH_M = 0.0254
-"""1 in [m] (exact by definition)."""
-LBF_N = 4.4482216152605
-"""1 lbf [N] (exact by definition: 0.45359237 kg x 9.80665 m/s^2)."""
-KGF_N = 9.80665
-"""1 kgf [N] (exact by definition)."""
+from app.core.units import INCH_M, KGF_N, LBF_N
 
 VELOCITY_UNITS: dict[str, float] = {"m/s": 1.0, "mm/s": 1e-3, "in/s": INCH_M}
 """Velocity unit -> metres per second in one unit [m/s]."""

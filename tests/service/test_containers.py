@@ -427,3 +427,37 @@ def test_package_data_ships_every_migration_file(pyproject):
         f for f in files if not any(fnmatch(f, pattern) and f.count("/") == pattern.count("/") for pattern in patterns)
     ]
     assert not unshipped, f"pyproject package-data of app.storage {patterns} leaves out {unshipped}"
+
+
+def test_the_image_and_the_venv_install_the_locked_versions(stages):
+    """Both installs take the lock files' exact versions with their hashes, and each lock pins every
+    dependency that pyproject.toml names (a dependency added without ./scripts/lock fails here)."""
+    runs = [run for stage in stages for run in stage.all("RUN")]
+    assert any(re.search(r"pip install\b[^&;]*--require-hashes[^&;]*-r requirements\.lock", run) for run in runs), runs
+    assert any(re.search(r"pip install\b[^&;]*--no-deps[^&;]*\s\.(\s|$)", run) for run in runs), runs
+    copied = {part for stage in stages for args in stage.all("COPY") for part in args.split()}
+    assert "requirements.lock" in copied, "the Dockerfile does not COPY requirements.lock"
+    venv = (ROOT / "scripts" / "venv.sh").read_text()
+    assert re.search(r"pip install\b[^\n]*--require-hashes[^\n]*-r requirements-dev\.lock", venv), venv
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    for lock_name, names in (
+        ("requirements.lock", project["dependencies"]),
+        ("requirements-dev.lock", [d for extra in ("test", "dev") for d in project["optional-dependencies"][extra]]),
+    ):
+        lock = (ROOT / lock_name).read_text()
+        pinned = {
+            canonical(line.split("==")[0]) for line in lock.splitlines() if "==" in line and not line.startswith(" ")
+        }
+        wanted = {canonical(re.split(r"[\[<>=!~ ;]", spec, maxsplit=1)[0]) for spec in names}
+        assert wanted <= pinned, f"{lock_name} lacks {sorted(wanted - pinned)}: run ./scripts/lock"
+        unhashed = [
+            line
+            for line in lock.splitlines()
+            if "==" in line and "--hash" not in line and not line.rstrip().endswith("\\")
+        ]
+        assert not unhashed, f"{lock_name} has pins without hashes: {unhashed[:3]}"
+
+
+def canonical(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
