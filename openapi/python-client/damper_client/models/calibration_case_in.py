@@ -1,0 +1,68 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.adjuster_settings import AdjusterSettings
+
+
+T = TypeVar("T", bound="CalibrationCaseIn")
+
+
+@_attrs_define
+class CalibrationCaseIn:
+    """
+    Attributes:
+        dyno_file_id (str):
+        settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
+            closed (0 = full stiff);
+            turns count in from the softest preload (0 = softest).
+    """
+
+    dyno_file_id: str
+    settings: AdjusterSettings | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        dyno_file_id = self.dyno_file_id
+
+        settings: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.settings, Unset):
+            settings = self.settings.to_dict()
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "dyno_file_id": dyno_file_id,
+            }
+        )
+        if settings is not UNSET:
+            field_dict["settings"] = settings
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.adjuster_settings import AdjusterSettings  # noqa: PLC0415
+
+        d = dict(src_dict)
+        dyno_file_id = d.pop("dyno_file_id")
+
+        _settings = d.pop("settings", UNSET)
+        settings: AdjusterSettings | Unset
+        if isinstance(_settings, Unset):
+            settings = UNSET
+        else:
+            settings = AdjusterSettings.from_dict(_settings)
+
+        calibration_case_in = cls(
+            dyno_file_id=dyno_file_id,
+            settings=settings,
+        )
+
+        return calibration_case_in

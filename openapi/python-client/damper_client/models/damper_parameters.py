@@ -1,0 +1,212 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+
+from ..models.damper_parameters_architecture import DamperParametersArchitecture
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.by_length import ByLength
+    from ..models.by_volume import ByVolume
+    from ..models.damper_parameters_provenance import DamperParametersProvenance
+    from ..models.fluid_properties import FluidProperties
+    from ..models.passage import Passage
+    from ..models.valves import Valves
+
+
+T = TypeVar("T", bound="DamperParameters")
+
+
+@_attrs_define
+class DamperParameters:
+    """A damper: geometry, fluid, gas, friction, passage and both valve circuits.
+
+    Attributes:
+        architecture (DamperParametersArchitecture): Where the valving and gas act.
+        fluid (FluidProperties): Damper oil at the test temperature.
+        friction_compression_n (float): Coulomb friction in compression F_fc [N].
+        friction_rebound_n (float): Coulomb friction in rebound F_fr [N].
+        gas (ByLength | ByVolume): Gas spring behind the floating piston (thesis section 4.2.7, eqs 4.28-4.34).
+
+            Give the chamber either by ``volume_m3`` or by ``length_m`` (gas column length, so that the
+            volume is the floating-piston area times it), both at ``charge_position_m``.
+        passage (Passage): External annular passage of a modern twin tube (thesis section 4.4); ignored for a monotube.
+
+            ``model``: ``none`` (no passage loss), ``thesis`` (eq 4.44: circular-pipe Hagen-Poiseuille with
+            D = 2 b_t, laminar only, to reproduce chapter 6), ``annulus`` (thin-annulus laminar law
+            Q = pi D_m b_t^3 dP / (12 mu L) with a Blasius turbulent branch above Re ~ 2000).
+        piston_diameter_m (float): Main piston diameter D_p [m].
+        piston_leakage_gap_m (float): Radial clearance b of the piston [m] (eq 4.23).
+        piston_length_m (float): Length l of the piston leakage gap [m] (eq 4.23).
+        rod_diameter_m (float): Rod diameter D_rod [m].
+        rod_piston_mass_kg (float): Moving mass m_rp of rod and piston [kg] (eq 4.3).
+        stroke_m (float): Total stroke [m]; x spans -stroke/2 .. +stroke/2.
+        valves (Valves):
+        name (str | Unset): Free-text name. Default: 'custom'.
+        provenance (DamperParametersProvenance | Unset): Where values come from, by dotted path (thesis section or
+            estimate).
+    """
+
+    architecture: DamperParametersArchitecture
+    fluid: FluidProperties
+    friction_compression_n: float
+    friction_rebound_n: float
+    gas: ByLength | ByVolume
+    passage: Passage
+    piston_diameter_m: float
+    piston_leakage_gap_m: float
+    piston_length_m: float
+    rod_diameter_m: float
+    rod_piston_mass_kg: float
+    stroke_m: float
+    valves: Valves
+    name: str | Unset = "custom"
+    provenance: DamperParametersProvenance | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.by_volume import ByVolume  # noqa: PLC0415
+
+        architecture = self.architecture.value
+
+        fluid = self.fluid.to_dict()
+
+        friction_compression_n = self.friction_compression_n
+
+        friction_rebound_n = self.friction_rebound_n
+
+        gas: dict[str, Any]
+        if isinstance(self.gas, ByVolume):
+            gas = self.gas.to_dict()
+        else:
+            gas = self.gas.to_dict()
+
+        passage = self.passage.to_dict()
+
+        piston_diameter_m = self.piston_diameter_m
+
+        piston_leakage_gap_m = self.piston_leakage_gap_m
+
+        piston_length_m = self.piston_length_m
+
+        rod_diameter_m = self.rod_diameter_m
+
+        rod_piston_mass_kg = self.rod_piston_mass_kg
+
+        stroke_m = self.stroke_m
+
+        valves = self.valves.to_dict()
+
+        name = self.name
+
+        provenance: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.provenance, Unset):
+            provenance = self.provenance.to_dict()
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "architecture": architecture,
+                "fluid": fluid,
+                "friction_compression_n": friction_compression_n,
+                "friction_rebound_n": friction_rebound_n,
+                "gas": gas,
+                "passage": passage,
+                "piston_diameter_m": piston_diameter_m,
+                "piston_leakage_gap_m": piston_leakage_gap_m,
+                "piston_length_m": piston_length_m,
+                "rod_diameter_m": rod_diameter_m,
+                "rod_piston_mass_kg": rod_piston_mass_kg,
+                "stroke_m": stroke_m,
+                "valves": valves,
+            }
+        )
+        if name is not UNSET:
+            field_dict["name"] = name
+        if provenance is not UNSET:
+            field_dict["provenance"] = provenance
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.by_length import ByLength  # noqa: PLC0415
+        from ..models.by_volume import ByVolume  # noqa: PLC0415
+        from ..models.damper_parameters_provenance import DamperParametersProvenance  # noqa: PLC0415
+        from ..models.fluid_properties import FluidProperties  # noqa: PLC0415
+        from ..models.passage import Passage  # noqa: PLC0415
+        from ..models.valves import Valves  # noqa: PLC0415
+
+        d = dict(src_dict)
+        architecture = DamperParametersArchitecture(d.pop("architecture"))
+
+        fluid = FluidProperties.from_dict(d.pop("fluid"))
+
+        friction_compression_n = d.pop("friction_compression_n")
+
+        friction_rebound_n = d.pop("friction_rebound_n")
+
+        def _parse_gas(data: object) -> ByLength | ByVolume:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_gas_chamber_by_volume = ByVolume.from_dict(data)
+
+                return componentsschemas_gas_chamber_by_volume
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_gas_chamber_by_length = ByLength.from_dict(data)
+
+            return componentsschemas_gas_chamber_by_length
+
+        gas = _parse_gas(d.pop("gas"))
+
+        passage = Passage.from_dict(d.pop("passage"))
+
+        piston_diameter_m = d.pop("piston_diameter_m")
+
+        piston_leakage_gap_m = d.pop("piston_leakage_gap_m")
+
+        piston_length_m = d.pop("piston_length_m")
+
+        rod_diameter_m = d.pop("rod_diameter_m")
+
+        rod_piston_mass_kg = d.pop("rod_piston_mass_kg")
+
+        stroke_m = d.pop("stroke_m")
+
+        valves = Valves.from_dict(d.pop("valves"))
+
+        name = d.pop("name", UNSET)
+
+        _provenance = d.pop("provenance", UNSET)
+        provenance: DamperParametersProvenance | Unset
+        if isinstance(_provenance, Unset):
+            provenance = UNSET
+        else:
+            provenance = DamperParametersProvenance.from_dict(_provenance)
+
+        damper_parameters = cls(
+            architecture=architecture,
+            fluid=fluid,
+            friction_compression_n=friction_compression_n,
+            friction_rebound_n=friction_rebound_n,
+            gas=gas,
+            passage=passage,
+            piston_diameter_m=piston_diameter_m,
+            piston_leakage_gap_m=piston_leakage_gap_m,
+            piston_length_m=piston_length_m,
+            rod_diameter_m=rod_diameter_m,
+            rod_piston_mass_kg=rod_piston_mass_kg,
+            stroke_m=stroke_m,
+            valves=valves,
+            name=name,
+            provenance=provenance,
+        )
+
+        return damper_parameters

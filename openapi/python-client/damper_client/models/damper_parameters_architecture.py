@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class DamperParametersArchitecture(StrEnum):
+    MONOTUBE = "monotube"
+    TWIN_TUBE = "twin_tube"
+
+    def __str__(self) -> str:
+        return str(self.value)

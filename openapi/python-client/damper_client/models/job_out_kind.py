@@ -1,0 +1,14 @@
+from enum import StrEnum
+
+
+class JobOutKind(StrEnum):
+    CALIBRATION = "calibration"
+    CORRELATION = "correlation"
+    DESIGN = "design"
+    SETUP_SHEET = "setup_sheet"
+    SIMULATION = "simulation"
+    SWEEP = "sweep"
+    VEHICLE = "vehicle"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,98 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, Literal, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+T = TypeVar("T", bound="NeedleBleedAdjuster")
+
+
+@_attrs_define
+class NeedleBleedAdjuster:
+    """Low-speed adjuster: a conical needle in a sharp-edged bleed orifice (section 5.2).
+
+    Clicks count out from fully closed: click 0 is full stiff. The needle's retraction from the
+    sealing position is h = closed_lift_m + clicks * thread_pitch_m / clicks_per_turn; the open
+    area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
+    orifice area.
+
+        Attributes:
+            click_range (int): Clicks from fully closed to fully open [-].
+            clicks_per_turn (int): Detent clicks per turn [-].
+            closed_lift_m (float): Needle retraction at click 0 [m]; > 0 because the needle never seals the bleed.
+            kind (Literal['needle']):  Default: 'needle'.
+            needle_half_angle_deg (float): Half-angle phi of the needle cone [deg].
+            orifice_diameter_m (float): Bleed orifice diameter d_o [m].
+            thread_pitch_m (float): Needle thread pitch [m per turn].
+    """
+
+    click_range: int
+    clicks_per_turn: int
+    closed_lift_m: float
+    needle_half_angle_deg: float
+    orifice_diameter_m: float
+    thread_pitch_m: float
+    kind: Literal["needle"] = "needle"
+
+    def to_dict(self) -> dict[str, Any]:
+        click_range = self.click_range
+
+        clicks_per_turn = self.clicks_per_turn
+
+        closed_lift_m = self.closed_lift_m
+
+        kind = self.kind
+
+        needle_half_angle_deg = self.needle_half_angle_deg
+
+        orifice_diameter_m = self.orifice_diameter_m
+
+        thread_pitch_m = self.thread_pitch_m
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "click_range": click_range,
+                "clicks_per_turn": clicks_per_turn,
+                "closed_lift_m": closed_lift_m,
+                "kind": kind,
+                "needle_half_angle_deg": needle_half_angle_deg,
+                "orifice_diameter_m": orifice_diameter_m,
+                "thread_pitch_m": thread_pitch_m,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        click_range = d.pop("click_range")
+
+        clicks_per_turn = d.pop("clicks_per_turn")
+
+        closed_lift_m = d.pop("closed_lift_m")
+
+        kind = cast(Literal["needle"], d.pop("kind"))
+        if kind != "needle":
+            raise ValueError(f"kind must match const 'needle', got '{kind}'")
+
+        needle_half_angle_deg = d.pop("needle_half_angle_deg")
+
+        orifice_diameter_m = d.pop("orifice_diameter_m")
+
+        thread_pitch_m = d.pop("thread_pitch_m")
+
+        needle_bleed_adjuster = cls(
+            click_range=click_range,
+            clicks_per_turn=clicks_per_turn,
+            closed_lift_m=closed_lift_m,
+            kind=kind,
+            needle_half_angle_deg=needle_half_angle_deg,
+            orifice_diameter_m=orifice_diameter_m,
+            thread_pitch_m=thread_pitch_m,
+        )
+
+        return needle_bleed_adjuster

@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class SweepCreateMode(StrEnum):
+    GRID = "grid"
+    ONE_AT_A_TIME = "one-at-a-time"
+
+    def __str__(self) -> str:
+        return str(self.value)

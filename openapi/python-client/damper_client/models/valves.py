@@ -1,0 +1,62 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+
+if TYPE_CHECKING:
+    from ..models.valve_circuit import ValveCircuit
+
+
+T = TypeVar("T", bound="Valves")
+
+
+@_attrs_define
+class Valves:
+    """
+    Attributes:
+        compression (ValveCircuit): One direction's valving (thesis sections 4.2.3-4.2.5, eqs 4.13-4.22).
+
+            ``series`` (eq 4.15, Cane Creek): orifice first, then valve and bleed side by side.
+            ``parallel`` (eq 4.14): bleed beside the orifice-then-valve branch.
+        rebound (ValveCircuit): One direction's valving (thesis sections 4.2.3-4.2.5, eqs 4.13-4.22).
+
+            ``series`` (eq 4.15, Cane Creek): orifice first, then valve and bleed side by side.
+            ``parallel`` (eq 4.14): bleed beside the orifice-then-valve branch.
+    """
+
+    compression: ValveCircuit
+    rebound: ValveCircuit
+
+    def to_dict(self) -> dict[str, Any]:
+        compression = self.compression.to_dict()
+
+        rebound = self.rebound.to_dict()
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "compression": compression,
+                "rebound": rebound,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.valve_circuit import ValveCircuit  # noqa: PLC0415
+
+        d = dict(src_dict)
+        compression = ValveCircuit.from_dict(d.pop("compression"))
+
+        rebound = ValveCircuit.from_dict(d.pop("rebound"))
+
+        valves = cls(
+            compression=compression,
+            rebound=rebound,
+        )
+
+        return valves
