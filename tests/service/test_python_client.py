@@ -92,6 +92,13 @@ def test_a_solve_through_the_client_matches_the_physics_core(client):
                                                                          rel=1e-12)
     assert result.provenance.inputs["settings"]["hs_compression_turns"] == 3
 
+    # the CSV alternative, which the operation functions cannot parse, through the client's own httpx
+    # client (as the README says): same auth, same base URL
+    as_csv = client.get_httpx_client().get(job.links["result"], params={"format": "csv"})
+    assert as_csv.status_code == 200 and as_csv.headers["content-type"].startswith("text/csv")
+    rows = [line for line in as_csv.text.splitlines() if line and not line.startswith("#")]
+    assert len(rows) == 1 + MOTION["steps_per_cycle"]  # names row + one per step
+
 
 def test_a_dyno_upload_and_its_summary(client):
     content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 0.8, cycles=5)
