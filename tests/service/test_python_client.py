@@ -21,8 +21,8 @@ import pytest
 import yaml
 
 from app.core.read_limits import DEFAULT_LIMITS
-from app.core.uploads import dyno_summary
 from app.physics import AdjusterSettings, SineMotion, load_preset, preset_data, preset_names, simulate
+from app.services.uploads import dyno_summary
 
 from .test_dyno_api import slider_crank_log
 
@@ -55,8 +55,12 @@ PROBLEM_JSON = "application/problem+json"
 def client(stack):
     """A client of a team of its own (its uploads meet no other test's as duplicates); an answer
     the document does not list raises instead of parsing to None."""
-    with AuthenticatedClient(base_url=stack.base_url, token=stack.key("python-client"),
-                             timeout=httpx.Timeout(60.0), raise_on_unexpected_status=True) as client:
+    with AuthenticatedClient(
+        base_url=stack.base_url,
+        token=stack.key("python-client"),
+        timeout=httpx.Timeout(60.0),
+        raise_on_unexpected_status=True,
+    ) as client:
         yield client
 
 
@@ -66,12 +70,16 @@ def test_presets_are_listed(client):
     assert all(isinstance(p, api.PresetSummary) for p in response.parsed)
     assert [p.name for p in response.parsed] == preset_names()
     assert {p.name: p.architecture for p in response.parsed} == {
-        name: preset_data(name)["architecture"] for name in preset_names()}
+        name: preset_data(name)["architecture"] for name in preset_names()
+    }
 
 
 def test_a_solve_through_the_client_matches_the_physics_core(client):
-    body = api.SimulationCreate(damper=api.PresetRef(preset=PRESET), motion=api.SineMotion(**MOTION),
-                                settings=api.AdjusterSettings(hs_compression_turns=3))
+    body = api.SimulationCreate(
+        damper=api.PresetRef(preset=PRESET),
+        motion=api.SineMotion(**MOTION),
+        settings=api.AdjusterSettings(hs_compression_turns=3),
+    )
     created = create_simulation.sync_detailed(client=client, body=body)
     assert created.status_code == 202, created.content
     job = created.parsed
@@ -88,8 +96,9 @@ def test_a_solve_through_the_client_matches_the_physics_core(client):
     assert isinstance(result, api.SimulationResultOut) and result.job_id == job.id
     local = simulate(load_preset(PRESET), AdjusterSettings(hs_compression_turns=3), SineMotion(**MOTION))
     np.testing.assert_allclose(result.arrays["force_n"], local.force_n, rtol=1e-12)
-    assert result.summary["peak_compression_force_n"] == pytest.approx(local.summary["peak_compression_force_n"],
-                                                                         rel=1e-12)
+    assert result.summary["peak_compression_force_n"] == pytest.approx(
+        local.summary["peak_compression_force_n"], rel=1e-12
+    )
     assert result.provenance.inputs["settings"]["hs_compression_turns"] == 3
 
     # the CSV alternative, which the operation functions cannot parse, through the client's own httpx
@@ -102,8 +111,10 @@ def test_a_solve_through_the_client_matches_the_physics_core(client):
 
 def test_a_dyno_upload_and_its_summary(client):
     content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 0.8, cycles=5)
-    upload = api.DynoFileUpload(file=File(payload=BytesIO(content), file_name="ccdb_0p8hz.csv", mime_type="text/csv"),
-                                position_unit=api.DynoFileUploadPositionUnit.MM)
+    upload = api.DynoFileUpload(
+        file=File(payload=BytesIO(content), file_name="ccdb_0p8hz.csv", mime_type="text/csv"),
+        position_unit=api.DynoFileUploadPositionUnit.MM,
+    )
     created = upload_dyno_file.sync_detailed(client=client, body=upload)
     assert created.status_code == 201, created.content
     assert isinstance(created.parsed, api.DynoFileOut)
@@ -120,7 +131,10 @@ def test_a_dyno_upload_and_its_summary(client):
     assert stored.samples == local["samples"]
     assert stored.detected["separator"] == local["detected"]["separator"] == "comma"
     assert stored.detected["position_offset_m"] == pytest.approx(local["detected"]["position_offset_m"], rel=1e-12)
-    served, computed = stored.characterisation["peak_velocity_diagram"], local["characterisation"]["peak_velocity_diagram"]
+    served, computed = (
+        stored.characterisation["peak_velocity_diagram"],
+        local["characterisation"]["peak_velocity_diagram"],
+    )
     for name in ("frequency_hz", "stroke_m", "compression_force_n", "rebound_force_n"):
         assert served[name] == pytest.approx(computed[name], rel=1e-12), name
     assert served["static_force_n"] == pytest.approx(computed["static_force_n"], rel=1e-12)
@@ -128,8 +142,10 @@ def test_a_dyno_upload_and_its_summary(client):
     assert served["frequency_hz"][0] == pytest.approx(0.8, rel=1e-3)
     assert served["stroke_m"][0] == pytest.approx(0.026, rel=1e-3)
 
-    again = upload_dyno_file.sync_detailed(client=client, body=api.DynoFileUpload(
-        file=File(payload=BytesIO(content), file_name="same bytes.csv", mime_type="text/csv")))
+    again = upload_dyno_file.sync_detailed(
+        client=client,
+        body=api.DynoFileUpload(file=File(payload=BytesIO(content), file_name="same bytes.csv", mime_type="text/csv")),
+    )
     assert again.status_code == 409 and isinstance(again.parsed, api.Problem)
     # a member of the problem's own type survives the parse beside the standard ones
     assert again.parsed.additional_properties["existing_id"] == stored.id
@@ -142,15 +158,21 @@ def test_problems_parse_into_their_fields(client):
     assert isinstance(problem, api.Problem)
     assert problem.status == 404 and problem.title and problem.type_ and "no-such-job" in problem.detail
 
-    unknown = create_simulation.sync_detailed(client=client, body=api.SimulationCreate(
-        damper=api.PresetRef(preset="no-such-preset"), motion=api.SineMotion(**MOTION)))
+    unknown = create_simulation.sync_detailed(
+        client=client,
+        body=api.SimulationCreate(damper=api.PresetRef(preset="no-such-preset"), motion=api.SineMotion(**MOTION)),
+    )
     assert unknown.status_code == 422 and unknown.headers["content-type"] == PROBLEM_JSON
     assert isinstance(unknown.parsed, api.Problem) and unknown.parsed.status == 422
     assert PRESET in unknown.parsed.detail  # the known names are offered
 
     # FastAPI's own validation answer: the field paths arrive as parsed issues
-    invalid = create_simulation.sync_detailed(client=client, body=api.SimulationCreate(
-        damper=api.PresetRef(preset=PRESET), motion=api.SineMotion(**{**MOTION, "frequency_hz": -1.0})))
+    invalid = create_simulation.sync_detailed(
+        client=client,
+        body=api.SimulationCreate(
+            damper=api.PresetRef(preset=PRESET), motion=api.SineMotion(**{**MOTION, "frequency_hz": -1.0})
+        ),
+    )
     assert invalid.status_code == 422 and isinstance(invalid.parsed, api.Problem)
     assert invalid.parsed.errors is not UNSET
     assert all(isinstance(issue, api.ValidationIssue) for issue in invalid.parsed.errors)
@@ -162,9 +184,27 @@ def _generate(output: Path) -> subprocess.CompletedProcess:
     bin_dir = str(Path(sys.executable).parent)
     env = {**os.environ, "PATH": bin_dir + os.pathsep + os.environ.get("PATH", "")}
     return subprocess.run(
-        [sys.executable, "-m", "openapi_python_client", "generate", "--path", str(DOCUMENT), "--config", str(CONFIG),
-         "--meta", "pdm", "--fail-on-warning", "--output-path", str(output)],
-        env=env, cwd=ROOT, capture_output=True, text=True, timeout=300)
+        [
+            sys.executable,
+            "-m",
+            "openapi_python_client",
+            "generate",
+            "--path",
+            str(DOCUMENT),
+            "--config",
+            str(CONFIG),
+            "--meta",
+            "pdm",
+            "--fail-on-warning",
+            "--output-path",
+            str(output),
+        ],
+        env=env,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def _tree(root: Path) -> set[Path]:
@@ -178,11 +218,15 @@ def test_the_committed_client_is_what_the_generator_makes(tmp_path):
     run = _generate(fresh)
     assert run.returncode == 0, f"the generator failed or warned:\n{run.stdout}\n{run.stderr}"
     committed, generated = _tree(CLIENT), _tree(fresh)
-    versions = (f"openapi-python-client {importlib.metadata.version('openapi-python-client')}, "
-                f"ruff {importlib.metadata.version('ruff')}")
+    versions = (
+        f"openapi-python-client {importlib.metadata.version('openapi-python-client')}, "
+        f"ruff {importlib.metadata.version('ruff')}"
+    )
     hint = f"run scripts/client (made here with {versions}; pyproject.toml pins both)"
-    assert committed == generated, (f"files only in the committed client: {sorted(map(str, committed - generated))}; "
-                                    f"only in a fresh one: {sorted(map(str, generated - committed))}: {hint}")
+    assert committed == generated, (
+        f"files only in the committed client: {sorted(map(str, committed - generated))}; "
+        f"only in a fresh one: {sorted(map(str, generated - committed))}: {hint}"
+    )
     differing = [str(p) for p in sorted(committed) if not filecmp.cmp(CLIENT / p, fresh / p, shallow=False)]
     assert not differing, f"these files differ from a fresh generation: {differing}: {hint}"
 
@@ -195,6 +239,8 @@ def test_every_name_override_still_names_a_generated_class():
     for key, override in overrides.items():
         module = models / f"{override['module_name']}.py"
         assert module.is_file(), f"{key}: no {module.relative_to(ROOT)}"
-        assert f"\nclass {override['class_name']}(" in module.read_text() or \
-            f"\nclass {override['class_name']}:" in module.read_text(), f"{key}: no class {override['class_name']}"
+        assert (
+            f"\nclass {override['class_name']}(" in module.read_text()
+            or f"\nclass {override['class_name']}:" in module.read_text()
+        ), f"{key}: no class {override['class_name']}"
         assert hasattr(api, override["class_name"]), f"{key}: {override['class_name']} not exported by the models"
