@@ -37,3 +37,12 @@ ensure_chromium() {  # the report test renders pages in headless Chromium
     "chromium with apt (about 110 packages, once)"
   apt_install chromium
 }
+
+ensure_walkthrough_tools() {  # the README's walk-through (and its test) call curl and jq
+  local missing=()
+  command -v curl >/dev/null || missing+=(curl)
+  command -v jq >/dev/null || missing+=(jq)
+  [ ${#missing[@]} = 0 ] && return 0
+  echo "the README's walk-through, which a test runs, needs ${missing[*]}: installing Debian's with apt (one or two packages, once)"
+  apt_install "${missing[@]}"
+}
