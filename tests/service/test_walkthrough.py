@@ -62,7 +62,7 @@ def run(script: Script, path: Path, env: dict[str, str]) -> str:
     command that failed (from the ERR trap of ``TRAP``) with the script's stderr and stdout."""
     path.write_text(script.text)
     try:
-        done = subprocess.run(["bash", str(path)], cwd=ROOT, env=env, capture_output=True, text=True,
+        done = subprocess.run(["bash", str(path)], check=False, cwd=ROOT, env=env, capture_output=True, text=True,
                               timeout=WALKTHROUGH_TIMEOUT_S)
     except subprocess.TimeoutExpired as exc:
         pytest.fail(f"the walk-through did not end within {WALKTHROUGH_TIMEOUT_S} s; its output so far:\n"
@@ -85,7 +85,7 @@ def test_the_walkthrough_is_one_strict_bash_script():
     script = walkthrough(README.read_text())
     assert script.text.splitlines()[0] == "set -euo pipefail"
     assert len([line for line in README.read_text().splitlines() if line.strip() == FENCE]) >= 5
-    done = subprocess.run(["bash", "-n"], input=script.text, capture_output=True, text=True, timeout=30)
+    done = subprocess.run(["bash", "-n"], check=False, input=script.text, capture_output=True, text=True, timeout=30)
     assert done.returncode == 0, done.stderr
     for name in ("cane_creek_1p6hz.csv", "cane_creek_3p2hz.csv"):
         assert f"$SAMPLES/{name}" in script.text and (ROOT / "samples" / "dyno" / name).is_file()
@@ -129,7 +129,7 @@ def walk_stack(tmp_path):
 
 
 def _printed(out: str, label: str) -> str:
-    found = re.findall(rf"^{re.escape(label)}: (.+)$", out, re.M)
+    found = re.findall(rf"^{re.escape(label)}: (.+)$", out, re.MULTILINE)
     assert len(found) == 1, f"the walk-through printed {label!r} {len(found)} times:\n{out}"
     return found[0]
 
@@ -158,7 +158,7 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
     assert _number(out, "simulation peak compression force [N]") > 0
     assert _printed(out, "sweep configurations") == "25"  # the 5 x 5 grid the block asks for
     assert _printed(out, "the same file again") == "409"
-    assert re.search(r"^the original bytes are kept$", out, re.M)
+    assert re.search(r"^the original bytes are kept$", out, re.MULTILINE)
     rmse = _number(out, "correlation RMSE [N]")
     assert rmse > 0
     assert 0 < _number(out, "correlation R^2") <= 1
@@ -166,7 +166,7 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
     after = [float(v) for v in _printed(out, "calibration RMSE after [N]").split()]
     assert len(before) == len(after) == 2
     assert all(a < b for a, b in zip(after, before)), (before, after)
-    versions = [int(v) for v in re.findall(r"^damper version (\d+): compression bleed coefficient", out, re.M)]
+    versions = [int(v) for v in re.findall(r"^damper version (\d+): compression bleed coefficient", out, re.MULTILINE)]
     assert versions[0] == 1 and versions[1] > 1
     assert int(_printed(out, "design saved as damper version")) == versions[1] + 1
     assert _printed(out, "setup sheet rows") == "3"
