@@ -1,5 +1,5 @@
-"""The `damper` console script. Physics commands (presets, show, solve, sweep) need nothing but
-the physics core; `db upgrade`, `keys create` and `openapi write` act on the service."""
+"""The `damper` console script. Physics commands (presets, show, solve, sweep) and `export` need
+nothing but the physics core; `db upgrade`, `keys create` and `openapi write` act on the service."""
 
 from __future__ import annotations
 
@@ -17,6 +17,9 @@ SERVICE_COMMANDS = {
     "keys": "API keys of the teams: `keys create --team T`, `keys list`, `keys revoke KEY`",
     "openapi": "the OpenAPI document: `openapi write [--output PATH]`",
 }
+EXPORT_COMMANDS = {
+    "export": "a damper's force-velocity characteristic per setting: `export adams` (.dpr) or `export csv`",
+}
 EXIT_DATABASE = 3
 """Exit status of a service command whose database cannot be used as it is."""
 
@@ -26,6 +29,11 @@ def main(argv: list[str] | None = None) -> int:
     if argv in ([], ["-h"], ["--help"]):
         print(full_help())
         return 0 if argv else 2
+    if argv[0] in EXPORT_COMMANDS:
+        from app.exports.cli import main as export_main
+        from app.version import MODEL_VERSION
+
+        return export_main(argv[1:], model_version=MODEL_VERSION)
     if argv[0] not in SERVICE_COMMANDS:
         from app.physics.cli import main as physics_main
 
@@ -41,7 +49,9 @@ def full_help() -> str:
     """The physics commands' help, then the service commands: `damper --help` names every command."""
     from app.physics.cli import build_parser
 
-    lines = [build_parser().format_help().rstrip(), "", "service commands (see `damper COMMAND --help`):"]
+    lines = [build_parser().format_help().rstrip(), "", "export commands (see `damper export --help`):"]
+    lines += [f"    {name:<9} {text}" for name, text in EXPORT_COMMANDS.items()]
+    lines += ["", "service commands (see `damper COMMAND --help`):"]
     lines += [f"    {name:<9} {text}" for name, text in SERVICE_COMMANDS.items()]
     return "\n".join(lines)
 

@@ -10,8 +10,8 @@ from fastapi import FastAPI
 
 from . import access_log, errors
 from .api import (
-    calibrations, correlations, dampers, designs, dyno_files, health, jobs, presets, setup_sheets, simulations, sweeps,
-    vehicle,
+    calibrations, correlations, dampers, designs, dyno_files, exports, health, jobs, presets, setup_sheets, simulations,
+    sweeps, vehicle,
 )
 from .config import Settings, get_settings
 from .core.uploads import make_pool
@@ -74,7 +74,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     app.state.fast_submits = 0  # how many submits app.fast_submit answered
     errors.install(app)
     for module in (health, presets, dampers, simulations, sweeps, jobs, dyno_files, correlations, calibrations,
-                   designs, setup_sheets, vehicle):
+                   designs, setup_sheets, vehicle, exports):
         app.include_router(module.router)
     app.add_middleware(BodySizeLimit, max_body_bytes=settings.max_body_bytes, upload_paths=("/v1/dyno-files",),
                        max_upload_bytes=settings.max_upload_bytes)

@@ -30,6 +30,7 @@ from sqlalchemy.exc import DataError
 from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
+from app.exports.errors import ExportError
 from app.physics.errors import ConvergenceError, DamperInputError
 from app.sheets.errors import SheetError
 from app.vehicle.errors import VehicleIntegrationError
@@ -113,6 +114,10 @@ def _sheet(exc: SheetError) -> tuple[str, dict]:
     return str(exc), exc.to_dict()
 
 
+def _export(exc: ExportError) -> tuple[str, dict]:
+    return str(exc), {"field": exc.field, "constraint": exc.constraint, "value": jsonable(exc.value)}
+
+
 def _plain(exc: BaseException) -> tuple[str, dict]:
     return str(exc), {}
 
@@ -157,6 +162,7 @@ PROBLEMS: dict[type[BaseException], ProblemType] = {
     DynoFormatError: ProblemType(422, "invalid-dyno-file", "The dyno file cannot be read", _dyno_format),
     CharacterisationError: ProblemType(422, "dyno-file-unusable", "The dyno log cannot be characterised", _plain),
     SheetError: ProblemType(422, "invalid-setup-sheet", "The setup sheet cannot be used", _sheet),
+    ExportError: ProblemType(422, "not-exportable", "The result cannot be exported in this form", _export),
     ConvergenceError: ProblemType(422, "not-converged", "The solve did not converge", _converge),
     VehicleIntegrationError: ProblemType(422, "vehicle-not-converged", "The quarter-car integration did not converge",
                                          _vehicle),

@@ -16,7 +16,7 @@ from app.physics.presets import preset_dump
 from app.physics.packing import pack
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.solver import check_reach
-from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, SineMotion
+from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, PeakVelocitySeries, SineMotion
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
 
 from .config import Settings
@@ -59,6 +59,11 @@ def check_motion_speed(motion) -> None:
     if isinstance(motion, SineMotion):
         w = 2.0 * math.pi * motion.frequency_hz
         speed, acceleration, field = w * motion.amplitude_m, w * w * motion.amplitude_m, "motion.frequency_hz"
+    elif isinstance(motion, PeakVelocitySeries):  # the fastest of its tests
+        with np.errstate(over="ignore", invalid="ignore"):
+            w, a = 2.0 * math.pi * np.asarray(motion.frequencies_hz), np.asarray(motion.amplitudes_m)
+            speed, acceleration = float(np.max(w * a)), float(np.max(w * w * a))
+        field = "motion.frequencies_hz"
     else:
         t, x = np.asarray(motion.t_s, dtype=float), np.asarray(motion.x_m, dtype=float)
         with np.errstate(over="ignore", invalid="ignore", divide="ignore"):

@@ -110,6 +110,10 @@ def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
 # --- simulation ---------------------------------------------------------------------------------
 
 def _simulation(task: TaskRun, inputs: SimulationInputs):
+    if isinstance(inputs.motion, PeakVelocitySeries):  # one value per test, not per step
+        pvp = peak_velocity_diagram(inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver,
+                                    monitor=task.monitor)
+        return repo.packed_output(pvp.arrays(), json_ready(pvp.summary()))
     result = simulate(inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver,
                       monitor=task.monitor)
     return repo.packed_output(result.arrays, result.summary)

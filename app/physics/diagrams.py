@@ -38,6 +38,18 @@ class PeakVelocityDiagram:
     compression_force_n: np.ndarray
     rebound_force_n: np.ndarray
 
+    def arrays(self) -> dict[str, np.ndarray]:
+        """One value per test, in the order of the series [m, Hz, m/s, N, N]."""
+        return {"amplitude_m": self.amplitude_m, "frequency_hz": self.frequency_hz,
+                "peak_velocity_m_s": self.peak_velocity_m_s, "compression_force_n": self.compression_force_n,
+                "rebound_force_n": self.rebound_force_n}
+
+    def summary(self) -> dict[str, float | int]:
+        """Tests [-] and the largest force of each direction [N] (rebound negative)."""
+        return {"tests": int(self.peak_velocity_m_s.shape[0]),
+                "peak_compression_force_n": float(np.max(self.compression_force_n)),
+                "peak_rebound_force_n": float(np.min(self.rebound_force_n))}
+
 
 def peak_velocity_diagram(
     damper: DamperParameters,

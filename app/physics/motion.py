@@ -95,6 +95,16 @@ class PeakVelocitySeries(_Strict):
             raise ValueError("amplitudes_m and frequencies_hz must have the same length")
         return self
 
+    @property
+    def steps(self) -> int:
+        """Time steps of all the tests together [-] (one batched solve)."""
+        return len(self.amplitudes_m) * self.cycles * self.steps_per_cycle
+
+    @property
+    def reach_m(self) -> float:
+        """Largest displacement from mid-stroke of any test [m] (the largest amplitude)."""
+        return max(self.amplitudes_m)
+
     def tests(self) -> list[SineMotion]:
         return [
             SineMotion(amplitude_m=a, frequency_hz=f, cycles=self.cycles, steps_per_cycle=self.steps_per_cycle)
@@ -147,4 +157,4 @@ class DisplacementHistory(_Strict):
         return MotionArrays(t_s=t, x_m=x, v_m_s=v, a_m_s2=a, periodic=False, cycles=1.0)
 
 
-Motion = Annotated[SineMotion | DisplacementHistory, Field(discriminator="kind")]
+Motion = Annotated[SineMotion | DisplacementHistory | PeakVelocitySeries, Field(discriminator="kind")]

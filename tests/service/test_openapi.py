@@ -34,6 +34,8 @@ OPERATIONS = {
     "deleteDamper": "DELETE /v1/dampers/{damper_id}",
     "createSimulation": "POST /v1/simulations",
     "getSimulationResult": "GET /v1/simulations/{job_id}/result",
+    "getSimulationCharacteristicDpr": "GET /v1/simulations/{job_id}/characteristic.dpr",
+    "getSimulationCharacteristicCsv": "GET /v1/simulations/{job_id}/characteristic.csv",
     "createSweep": "POST /v1/sweeps",
     "getSweepResult": "GET /v1/sweeps/{job_id}/result",
     "getSweepRunResult": "GET /v1/sweeps/{job_id}/runs/{index}/result",
@@ -288,6 +290,8 @@ MEDIA = {
     "getVehicleSimulationFigure": {"image/png", "image/svg+xml"},
     "getDynoFileContent": {"application/octet-stream"},
     "getSetupSheetTemplate": {"application/vnd.openxmlformats-officedocument.spreadsheetml.sheet"},
+    "getSimulationCharacteristicDpr": {"text/plain"},
+    "getSimulationCharacteristicCsv": {"text/csv"},
 }
 
 
