@@ -65,6 +65,7 @@ SEMANTIC_RULES = {
     "unstorable-value": "a character the database cannot store (NUL on PostgreSQL)",
     "not-converged": "a solve that does not converge at submit time",
     "vehicle-not-converged": "a quarter-car integration that does not converge",
+    "not-exportable": "a characteristic asked of a simulation whose motion is not a peak-velocity series",
 }
 """Problem types of 422s that a schema-valid request may get: rules a JSON schema cannot express."""
 
