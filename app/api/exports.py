@@ -51,8 +51,8 @@ def stored_characteristic(settings, team_id: str, job_id: str) -> Characteristic
                            job_status=job.status)
         arrays = repo.unpack_arrays(repo.get_simulation_output(session, job.id).arrays_npz)
         request, model_version, finished_at = job.request, job.model_version, repo.when(job.finished_at)
-        source = (f"preset {job.preset}" if job.preset else
-                  f"saved damper {job.damper_id} version {job.damper_version}" if job.damper_id else "inline parameters")
+        saved = f"saved damper {job.damper_id} version {job.damper_version}"
+        source = f"preset {job.preset}" if job.preset else saved if job.damper_id else "inline parameters"
     inputs = KINDS["simulation"].load(request)
     diagram = PeakVelocityDiagram(**{name: arrays[name] for name in PeakVelocityDiagram.__dataclass_fields__})
     notes = [("job", job_id), ("finished_at", finished_at or "")]

@@ -10,7 +10,9 @@ Pure: imports only `app.physics`, numpy and the standard library (no web, SQL or
 command line, the API and the tests write the very same bytes.
 """
 
-from .characteristic import Characteristic, ExportLimits, SettingCurve, characteristic_from_diagrams, solve_characteristic
+from .characteristic import (
+    Characteristic, ExportLimits, SettingCurve, characteristic_from_diagrams, solve_characteristic,
+)
 from .errors import ExportError, ExportLimitExceeded
 
 __all__ = [

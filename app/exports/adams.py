@@ -123,8 +123,8 @@ def write_dpr(characteristic: Characteristic, stream: TextIO, *, length_unit: st
             f"model: {_THESIS}; model version {c.model_version}",
             f"made by: {METHOD_TEXT}",
             f"tests: {c.peak_velocity_m_s.size} velocities, {c.cycles} cycle(s) of {c.steps_per_cycle} steps each",
-            f"passage effects: viscous {'on' if c.effects.viscous else 'off'}, "
-            f"inertia {'on' if c.effects.inertia else 'off'}",
+            f"passage effects: viscous {'on' if c.effects.viscous else 'off'}, inertia "
+            + ("on" if c.effects.inertia else "off"),
             f"sign: {SIGN_TEXT}",
             ORIGIN_TEXT,
             *(f"{name}: {text}" for name, text in c.notes),
@@ -154,7 +154,8 @@ def write_dpr(characteristic: Characteristic, stream: TextIO, *, length_unit: st
     lines += [_row(i + 1, *(getattr(curve.settings, name) for name in names)) for i, curve in enumerate(c.curves)]
     for i, curve in enumerate(c.curves):
         velocity, force = c.signed_curve(i)
-        lines += [banner("CURVE"), *comment_lines(f"setting {i + 1} of {len(c.curves)}: {setting_text(curve.settings)}"),
+        title = f"setting {i + 1} of {len(c.curves)}: {setting_text(curve.settings)}"
+        lines += [banner("CURVE"), *comment_lines(title),
                   *comment_lines(f"vel [{length_unit}/{TIME_UNIT}], force [{force_unit}]: compression positive"),
                   "[CURVE]", "{ vel force }"]
         lines += [_row(v * per_length, f * per_force) for v, f in zip(velocity, force)]

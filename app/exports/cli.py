@@ -36,10 +36,10 @@ DEFAULT_VELOCITY_COUNT = 20
 SETTING_NAMES = tuple(AdjusterSettings.model_fields)
 
 _FORMATS = {
-    "adams": ("an MSC Adams/Car damper property file (.dpr, TeimOrbit): [MDI_HEADER], [UNITS], one [CURVE] "
-              "{ vel force } per setting", "give one --setting per file for Adams/Car, which takes one curve a file"),
-    "csv": ("one CSV table in SI units: a setting column, then direction, velocity_m_s, force_n, amplitude_m, "
-            "frequency_hz; '# key=value' lines first say what made it", ""),
+    "adams": (("an MSC Adams/Car damper property file (.dpr, TeimOrbit): [MDI_HEADER], [UNITS], one [CURVE] "
+               "{ vel force } per setting"), "give one --setting per file for Adams/Car, which takes one curve a file"),
+    "csv": (("one CSV table in SI units: a setting column, then direction, velocity_m_s, force_n, amplitude_m, "
+             "frequency_hz; '# key=value' lines first say what made it"), ""),
 }
 
 

@@ -10,7 +10,9 @@ import math
 import numpy as np
 import pytest
 
-from app.exports import ExportError, ExportLimitExceeded, ExportLimits, characteristic_from_diagrams, solve_characteristic
+from app.exports import (
+    ExportError, ExportLimitExceeded, ExportLimits, characteristic_from_diagrams, solve_characteristic,
+)
 from app.exports import characteristic as characteristic_module
 from app.exports.adams import SIGNIFICANT_DIGITS, write_dpr
 from app.physics import AdjusterSettings, DamperInputError, Effects, PeakVelocitySeries, SineMotion, simulate
@@ -33,7 +35,8 @@ def characteristic(twin_tube):
 def diagrams(twin_tube):
     """The physics' own peak-velocity diagrams of the same tests, in increasing velocity."""
     v = np.sort(VELOCITIES_M_S)
-    series = PeakVelocitySeries(amplitudes_m=[AMPLITUDE_M] * v.size, frequencies_hz=list(v / (2 * math.pi * AMPLITUDE_M)),
+    series = PeakVelocitySeries(amplitudes_m=[AMPLITUDE_M] * v.size,
+                                frequencies_hz=list(v / (2 * math.pi * AMPLITUDE_M)),
                                 steps_per_cycle=200)
     return [peak_velocity_diagram(twin_tube, settings, series, Effects()) for settings in SETTINGS]
 

@@ -85,6 +85,7 @@ def test_invalid_input_exits_2_with_one_line_naming_it(capsys, argv, names):
 
 def test_the_console_script_runs_the_export():
     done = subprocess.run([sys.executable, "-m", "app.cli", "export", "csv", "--preset", PRESET,
-                           "--velocities-m-s", "0.1"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+                           "--velocities-m-s", "0.1"], check=False, cwd=ROOT, capture_output=True, text=True,
+                          timeout=300)
     assert done.returncode == 0, done.stderr
     assert "velocity_m_s,force_n" in done.stdout

@@ -40,7 +40,8 @@ def table(twin_tube):
 def test_the_table_reads_back_to_the_physics_diagram_exactly(twin_tube, table):
     _, rows = table
     v = np.sort(VELOCITIES_M_S)
-    series = PeakVelocitySeries(amplitudes_m=[AMPLITUDE_M] * v.size, frequencies_hz=list(v / (2 * math.pi * AMPLITUDE_M)),
+    series = PeakVelocitySeries(amplitudes_m=[AMPLITUDE_M] * v.size,
+                                frequencies_hz=list(v / (2 * math.pi * AMPLITUDE_M)),
                                 cycles=2, steps_per_cycle=100)
     assert len(rows) == len(SETTINGS) * (2 * v.size + 1)
     for index, settings in enumerate(SETTINGS, start=1):

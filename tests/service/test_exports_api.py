@@ -55,8 +55,9 @@ def test_dpr_reads_back_as_the_json_result(stack, finished, query):
     per_velocity, per_force = si_factors(parsed.block("UNITS"))
     arrays = {name: np.asarray(values) for name, values in result["arrays"].items()}
     order = np.argsort(arrays["peak_velocity_m_s"])
-    v, compression, rebound = (arrays[n][order] for n in ("peak_velocity_m_s", "compression_force_n", "rebound_force_n"))
-    table = parse(response.text).block("CURVE").table()
+    v, compression, rebound = (arrays[name][order]
+                               for name in ("peak_velocity_m_s", "compression_force_n", "rebound_force_n"))
+    table = parsed.block("CURVE").table()
     file_v = np.array(table.column("vel")) * per_velocity
     file_f = np.array(table.column("force")) * per_force
     # 8 significant digits are printed: each value within half a unit of the 8th.
@@ -66,7 +67,8 @@ def test_dpr_reads_back_as_the_json_result(stack, finished, query):
     model = parsed.block("MODEL").parameters
     assert model["DAMPER_SOURCE"] == f"preset {PRESET}" and model["JOB"] == job_id
     assert model["MODEL_VERSION"] == result["provenance"]["model_version"]
-    assert parsed.block("SETTINGS").table().rows == [[1.0, *(float(SETTINGS[k]) for k in AdjusterSettings.model_fields)]]
+    settings_row = [1.0, *(float(SETTINGS[name]) for name in AdjusterSettings.model_fields)]
+    assert parsed.block("SETTINGS").table().rows == [settings_row]
 
 
 def test_csv_reads_back_to_the_json_floats(stack, finished):
@@ -78,7 +80,8 @@ def test_csv_reads_back_to_the_json_floats(stack, finished):
     lines = response.text.splitlines()
     assert f"# job={job_id}" in lines
     rows = list(csv.DictReader(line for line in lines if not line.startswith("#")))
-    compression = sorted((float(r["velocity_m_s"]), float(r["force_n"])) for r in rows if r["direction"] == "compression")
+    compression = sorted((float(r["velocity_m_s"]), float(r["force_n"]))
+                         for r in rows if r["direction"] == "compression")
     arrays = result["arrays"]
     assert compression == sorted(zip(arrays["peak_velocity_m_s"], arrays["compression_force_n"]))
     rebound = sorted((-float(r["velocity_m_s"]), float(r["force_n"])) for r in rows if r["direction"] == "rebound")
