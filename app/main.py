@@ -25,6 +25,7 @@ from .api import (
     dampers,
     designs,
     dyno_files,
+    exports,
     health,
     jobs,
     presets,
@@ -97,6 +98,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
         designs,
         setup_sheets,
         vehicle,
+        exports,
     ):
         app.include_router(module.router)
     app.add_middleware(

@@ -111,7 +111,7 @@ def log_text(test: Test, index: int) -> str:
         f"Sample rate [Hz],{test.rate_hz:g}\n\n"
         "Time [s],Position [mm],Force [N]\n"
     )
-    for t, x, f in zip(motion.t_s, position_mm, force_n):
+    for t, x, f in zip(motion.t_s, position_mm, force_n, strict=True):
         out.write(f"{t:.3f},{x:.3f},{f:.2f}\n")
     return out.getvalue()
 

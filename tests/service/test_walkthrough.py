@@ -173,6 +173,7 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
 
     assert _number(out, "simulation peak compression force [N]") > 0
     assert _printed(out, "sweep configurations") == "25"  # the 5 x 5 grid the block asks for
+    assert _printed(out, "Adams/Car curve rows") == "9"  # 4 tests in compression, 4 in rebound, and (0, 0)
     assert _printed(out, "the same file again") == "409"
     assert re.search(r"^the original bytes are kept$", out, re.MULTILINE)
     rmse = _number(out, "correlation RMSE [N]")
@@ -181,7 +182,7 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
     before = [float(v) for v in _printed(out, "calibration RMSE before [N]").split()]
     after = [float(v) for v in _printed(out, "calibration RMSE after [N]").split()]
     assert len(before) == len(after) == 2
-    assert all(a < b for a, b in zip(after, before)), (before, after)
+    assert all(a < b for a, b in zip(after, before, strict=True)), (before, after)
     versions = [int(v) for v in re.findall(r"^damper version (\d+): compression bleed coefficient", out, re.MULTILINE)]
     assert versions[0] == 1 and versions[1] > 1
     assert int(_printed(out, "design saved as damper version")) == versions[1] + 1

@@ -56,6 +56,8 @@ from .effects import Effects
 from .error_metrics import ErrorMetrics
 from .fitted_parameter_out import FittedParameterOut
 from .fluid_properties import FluidProperties
+from .get_simulation_characteristic_dpr_force_unit import GetSimulationCharacteristicDprForceUnit
+from .get_simulation_characteristic_dpr_length_unit import GetSimulationCharacteristicDprLengthUnit
 from .health import Health
 from .inline_damper_ref import InlineDamperRef
 from .iso_8608_road import Iso8608Road
@@ -70,6 +72,7 @@ from .model_damper_in import ModelDamperIn
 from .needle_bleed_adjuster import NeedleBleedAdjuster
 from .passage import Passage
 from .passage_model import PassageModel
+from .peak_velocity_series import PeakVelocitySeries
 from .points_damper_in import PointsDamperIn
 from .preset_ref import PresetRef
 from .preset_summary import PresetSummary
@@ -189,6 +192,8 @@ __all__ = (
     "ErrorMetrics",
     "FittedParameterOut",
     "FluidProperties",
+    "GetSimulationCharacteristicDprForceUnit",
+    "GetSimulationCharacteristicDprLengthUnit",
     "Health",
     "InlineDamperRef",
     "Iso8608Road",
@@ -203,6 +208,7 @@ __all__ = (
     "NeedleBleedAdjuster",
     "Passage",
     "PassageModel",
+    "PeakVelocitySeries",
     "PointsDamperIn",
     "PresetRef",
     "PresetSummary",

@@ -12,6 +12,7 @@ if TYPE_CHECKING:
     from ..models.displacement_history import DisplacementHistory
     from ..models.effects import Effects
     from ..models.inline_damper_ref import InlineDamperRef
+    from ..models.peak_velocity_series import PeakVelocitySeries
     from ..models.preset_ref import PresetRef
     from ..models.saved_damper_ref import SavedDamperRef
     from ..models.simulation_create_overrides import SimulationCreateOverrides
@@ -27,7 +28,7 @@ class SimulationCreate:
     """
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
-        motion (DisplacementHistory | SineMotion):
+        motion (DisplacementHistory | PeakVelocitySeries | SineMotion):
         effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
         overrides (SimulationCreateOverrides | Unset): Parameter overrides by dotted path (settings.* and effects.*
             too).
@@ -44,13 +45,14 @@ class SimulationCreate:
     """
 
     damper: InlineDamperRef | PresetRef | SavedDamperRef
-    motion: DisplacementHistory | SineMotion
+    motion: DisplacementHistory | PeakVelocitySeries | SineMotion
     effects: Effects | Unset = UNSET
     overrides: SimulationCreateOverrides | Unset = UNSET
     settings: AdjusterSettings | Unset = UNSET
     solver: SolverOptions | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.displacement_history import DisplacementHistory  # noqa: PLC0415
         from ..models.preset_ref import PresetRef  # noqa: PLC0415
         from ..models.saved_damper_ref import SavedDamperRef  # noqa: PLC0415
         from ..models.sine_motion import SineMotion  # noqa: PLC0415
@@ -65,6 +67,8 @@ class SimulationCreate:
 
         motion: dict[str, Any]
         if isinstance(self.motion, SineMotion):
+            motion = self.motion.to_dict()
+        elif isinstance(self.motion, DisplacementHistory):
             motion = self.motion.to_dict()
         else:
             motion = self.motion.to_dict()
@@ -110,6 +114,7 @@ class SimulationCreate:
         from ..models.displacement_history import DisplacementHistory  # noqa: PLC0415
         from ..models.effects import Effects  # noqa: PLC0415
         from ..models.inline_damper_ref import InlineDamperRef  # noqa: PLC0415
+        from ..models.peak_velocity_series import PeakVelocitySeries  # noqa: PLC0415
         from ..models.preset_ref import PresetRef  # noqa: PLC0415
         from ..models.saved_damper_ref import SavedDamperRef  # noqa: PLC0415
         from ..models.simulation_create_overrides import SimulationCreateOverrides  # noqa: PLC0415
@@ -143,7 +148,7 @@ class SimulationCreate:
 
         damper = _parse_damper(d.pop("damper"))
 
-        def _parse_motion(data: object) -> DisplacementHistory | SineMotion:
+        def _parse_motion(data: object) -> DisplacementHistory | PeakVelocitySeries | SineMotion:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -152,11 +157,19 @@ class SimulationCreate:
                 return motion_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                motion_type_1 = DisplacementHistory.from_dict(data)
+
+                return motion_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            motion_type_1 = DisplacementHistory.from_dict(data)
+            motion_type_2 = PeakVelocitySeries.from_dict(data)
 
-            return motion_type_1
+            return motion_type_2
 
         motion = _parse_motion(d.pop("motion"))
 
