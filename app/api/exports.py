@@ -16,7 +16,7 @@ from fastapi import APIRouter, Query, Response
 from app.api.deps import SettingsDep, TeamDep
 from app.api.errors import problem_responses
 from app.exports import Characteristic, ExportError, characteristic_from_diagrams
-from app.exports.adams import FORCE_UNITS_N, LENGTH_UNITS_M, write_dpr
+from app.exports.adams import FORCE_UNITS_N, LENGTH_UNITS_M, PositiveVelocity, write_dpr
 from app.exports.tables import write_characteristic_csv
 from app.physics.diagrams import PeakVelocityDiagram
 from app.services.problems import Conflict, NotFound
@@ -88,7 +88,8 @@ def _download(text: str, media_type: str, filename: str) -> Response:
     responses={
         200: {
             "description": "MSC Adams/Car damper property file (TeimOrbit): [MDI_HEADER], [UNITS], "
-            "[MODEL], [TESTS], [SETTINGS], [CURVE] { vel force }, compression positive",
+            "[MODEL], [TESTS], [SETTINGS], [CURVE] { vel force }; rebound (extension) positive as "
+            "Adams/Car reads it, unless positive_velocity=compression",
             "content": {"text/plain": _TEXT},
         },
         **_ERRORS,
@@ -96,10 +97,28 @@ def _download(text: str, media_type: str, filename: str) -> Response:
     summary="The peak-velocity characteristic of a finished simulation as an Adams/Car damper file (.dpr)",
 )
 def get_characteristic_dpr(
-    job_id: str, team: TeamDep, settings: SettingsDep, length_unit: LengthUnit = "mm", force_unit: ForceUnit = "newton"
+    job_id: str,
+    team: TeamDep,
+    settings: SettingsDep,
+    length_unit: LengthUnit = "mm",
+    force_unit: ForceUnit = "newton",
+    positive_velocity: Annotated[
+        PositiveVelocity,
+        Query(
+            description="Which direction the file's velocity and force are positive in: extension "
+            "(rebound, the rate of change of the damper's length, as Adams/Car reads it) or compression "
+            "(the thesis's sign)."
+        ),
+    ] = "extension",
 ):
     buffer = io.StringIO()
-    write_dpr(stored_characteristic(settings, team, job_id), buffer, length_unit=length_unit, force_unit=force_unit)
+    write_dpr(
+        stored_characteristic(settings, team, job_id),
+        buffer,
+        length_unit=length_unit,
+        force_unit=force_unit,
+        positive_velocity=positive_velocity,
+    )
     return _download(buffer.getvalue(), "text/plain", f"{job_id}.dpr")
 
 

@@ -18,9 +18,12 @@ What this file holds, in order:
 - ``[TESTS]``: the sine tests behind every curve, ``{ vel amplitude frequency }``.
 - ``[SETTINGS]``: one row per curve, ``{ setting <the adjuster settings> }``.
 - one ``[CURVE]`` block per setting, in the order of ``[SETTINGS]``, each ``{ vel force }`` from
-  the fastest rebound test through (0, 0) to the fastest compression test: velocity strictly
-  increasing, compression positive (the thesis's sign, docs/physics.md). Adams/Car takes one curve
-  a damper file, so give one setting per file for Adams; a file of several is for review.
+  velocity strictly increasing through (0, 0). Adams/Car reads the damper's velocity as the rate
+  of change of its length, positive in extension, and the force as positive with it, so by default
+  rebound is positive (``POSITIVE_VELOCITY = 'extension'``): the thesis's sign (docs/physics.md,
+  compression positive) turned over on both axes. ``positive_velocity="compression"`` keeps the
+  thesis's sign, for tools that read it that way. Adams/Car takes one curve a damper file, so give
+  one setting per file for Adams; a file of several is for review.
 
 Numbers are written with :data:`SIGNIFICANT_DIGITS` significant digits; text is kept to printable
 ASCII on one line (a damper's free-text name cannot open a block of its own).
@@ -30,16 +33,17 @@ from __future__ import annotations
 
 import math
 import textwrap
-from typing import TextIO
+from typing import Literal, TextIO
 
+from app.core.units import INCH_M, KGF_N, LBF_N
 from app.physics import AdjusterSettings
 
 from .characteristic import METHOD, METHOD_TEXT, ORIGIN_TEXT, SIGN_TEXT, Characteristic
 from .errors import ExportError
 
-LENGTH_UNITS_M: dict[str, float] = {"mm": 1e-3, "cm": 1e-2, "meter": 1.0, "inch": 0.0254}
+LENGTH_UNITS_M: dict[str, float] = {"mm": 1e-3, "cm": 1e-2, "meter": 1.0, "inch": INCH_M}
 """TeimOrbit LENGTH unit -> metres per unit [m]."""
-FORCE_UNITS_N: dict[str, float] = {"newton": 1.0, "knewton": 1e3, "kg_force": 9.80665, "pound_force": 4.4482216152605}
+FORCE_UNITS_N: dict[str, float] = {"newton": 1.0, "knewton": 1e3, "kg_force": KGF_N, "pound_force": LBF_N}
 """TeimOrbit FORCE unit -> newtons per unit [N]."""
 TIME_UNIT = "second"
 """Every time and frequency is in seconds (1/second): the model's own unit."""
@@ -90,10 +94,27 @@ def setting_text(settings: AdjusterSettings) -> str:
     return ", ".join(f"{name} = {value:g}" for name, value in settings.model_dump().items())
 
 
+PositiveVelocity = Literal["extension", "compression"]
+POSITIVE_VELOCITY_TEXT: dict[str, str] = {
+    "extension": "velocity > 0 and force > 0 are rebound (extension, rod moving out: the rate of change of "
+    "the damper's length, as Adams/Car reads it); compression is negative",
+    "compression": SIGN_TEXT,
+}
+
+
 def write_dpr(
-    characteristic: Characteristic, stream: TextIO, *, length_unit: str = "mm", force_unit: str = "newton"
+    characteristic: Characteristic,
+    stream: TextIO,
+    *,
+    length_unit: str = "mm",
+    force_unit: str = "newton",
+    positive_velocity: PositiveVelocity = "extension",
 ) -> None:
-    """Write ``characteristic`` as a damper property file in the given LENGTH and FORCE units."""
+    """Write ``characteristic`` as a damper property file in the given LENGTH and FORCE units, with
+    rebound (``"extension"``, Adams/Car's reading) or compression positive."""
+    if positive_velocity not in POSITIVE_VELOCITY_TEXT:
+        raise ExportError("positive_velocity", positive_velocity, "must be 'extension' or 'compression'")
+    flip = positive_velocity == "extension"
     if length_unit not in LENGTH_UNITS_M:
         raise ExportError("length_unit", length_unit, f"must be one of {', '.join(LENGTH_UNITS_M)}")
     if force_unit not in FORCE_UNITS_N:
@@ -128,7 +149,7 @@ def write_dpr(
                 f"tests: {c.peak_velocity_m_s.size} velocities, {c.cycles} cycle(s) of {c.steps_per_cycle} steps each",
                 f"passage effects: viscous {'on' if c.effects.viscous else 'off'}, inertia "
                 + ("on" if c.effects.inertia else "off"),
-                f"sign: {SIGN_TEXT}",
+                f"sign: {POSITIVE_VELOCITY_TEXT[positive_velocity]}",
                 ORIGIN_TEXT,
                 *(f"{name}: {text}" for name, text in c.notes),
             )
@@ -141,7 +162,7 @@ def write_dpr(
         f"METHOD = '{METHOD}'",
         f"VISCOUS = '{'yes' if c.effects.viscous else 'no'}'",
         f"INERTIA = '{'yes' if c.effects.inertia else 'no'}'",
-        "COMPRESSION = 'positive'",
+        f"POSITIVE_VELOCITY = '{positive_velocity}'",
         f"CYCLES = {c.cycles}",
         f"STEPS_PER_CYCLE = {c.steps_per_cycle}",
         *(f"{_key(name)} = {quoted(text)}" for name, text in c.notes),
@@ -167,11 +188,13 @@ def write_dpr(
     lines += [_row(i + 1, *(getattr(curve.settings, name) for name in names)) for i, curve in enumerate(c.curves)]
     for i, curve in enumerate(c.curves):
         velocity, force = c.signed_curve(i)
+        if flip:  # both axes turn over; reversed so that velocity still increases
+            velocity, force = -velocity[::-1], -force[::-1]
         title = f"setting {i + 1} of {len(c.curves)}: {setting_text(curve.settings)}"
         lines += [
             banner("CURVE"),
             *comment_lines(title),
-            *comment_lines(f"vel [{length_unit}/{TIME_UNIT}], force [{force_unit}]: compression positive"),
+            *comment_lines(f"vel [{length_unit}/{TIME_UNIT}], force [{force_unit}]: {positive_velocity} positive"),
             "[CURVE]",
             "{ vel force }",
         ]

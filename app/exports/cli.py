@@ -121,6 +121,13 @@ def build_parser() -> argparse.ArgumentParser:
             sub.add_argument(
                 "--force-unit", choices=tuple(FORCE_UNITS_N), default="newton", help="FORCE of [UNITS] (default newton)"
             )
+            sub.add_argument(
+                "--positive-velocity",
+                choices=("extension", "compression"),
+                default="extension",
+                help="the direction the file's velocity and force are positive in: extension (rebound, as "
+                "Adams/Car reads a damper's velocity; default) or compression (the thesis's sign)",
+            )
         sub.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of stdout")
     return parser
 
@@ -192,7 +199,13 @@ def run_export(args: argparse.Namespace, model_version: str) -> None:
     )
     with output_stream(args.output) as stream:
         if args.format == "adams":
-            write_dpr(characteristic, stream, length_unit=args.length_unit, force_unit=args.force_unit)
+            write_dpr(
+                characteristic,
+                stream,
+                length_unit=args.length_unit,
+                force_unit=args.force_unit,
+                positive_velocity=args.positive_velocity,
+            )
         else:
             write_characteristic_csv(characteristic, stream)
 

@@ -58,6 +58,12 @@ def dpr(characteristic, **units) -> str:
     return buffer.getvalue()
 
 
+def physics_sign(parsed) -> int:
+    """+1 where the file's velocity is the physics' (compression positive), -1 where it is the
+    damper's rate of change of length (extension positive), read from the file itself."""
+    return {"compression": 1, "extension": -1}[parsed.block("MODEL").parameters["POSITIVE_VELOCITY"]]
+
+
 def half_last_digit(value: float) -> float:
     """Half a unit in the last of SIGNIFICANT_DIGITS significant digits of ``value``: the most an
     honest rounding to that precision can move it."""
@@ -75,7 +81,11 @@ def assert_printed(file_values, expected_si, per_file_unit: float) -> None:
 
 @pytest.mark.parametrize(
     "units",
-    [{}, {"length_unit": "meter", "force_unit": "pound_force"}, {"length_unit": "inch", "force_unit": "kg_force"}],
+    [
+        {},
+        {"length_unit": "meter", "force_unit": "pound_force"},
+        {"length_unit": "inch", "force_unit": "kg_force", "positive_velocity": "compression"},
+    ],
 )
 def test_every_curve_reads_back_as_the_physics_diagram_through_the_declared_units(characteristic, diagrams, units):
     parsed = parse(dpr(characteristic, **units))
@@ -88,6 +98,8 @@ def test_every_curve_reads_back_as_the_physics_diagram_through_the_declared_unit
         v, force = np.array(table.column("vel")), np.array(table.column("force"))
         expected_v = np.concatenate([-pvp.peak_velocity_m_s[::-1], [0.0], pvp.peak_velocity_m_s])
         expected_f = np.concatenate([pvp.rebound_force_n[::-1], [0.0], pvp.compression_force_n])
+        if physics_sign(parsed) < 0:  # rebound first in the physics' order is the file's last row
+            expected_v, expected_f = -expected_v[::-1], -expected_f[::-1]
         assert_printed(v, expected_v, per_velocity)
         assert_printed(force, expected_f, per_force)
 
@@ -136,11 +148,18 @@ def test_tests_block_holds_the_sine_tests_in_file_units(characteristic, diagrams
     assert_printed(table.column("frequency"), diagrams[0].frequency_hz, 1.0)
 
 
-def test_velocity_increases_and_compression_is_positive_as_in_the_physics(twin_tube, characteristic):
+@pytest.mark.parametrize(("positive_velocity", "sign"), [(None, -1), ("extension", -1), ("compression", 1)])
+def test_velocity_increases_and_each_direction_is_where_the_file_says(
+    twin_tube, characteristic, positive_velocity, sign
+):
     """The file's sign against the physics' own convention: a sine solved here starts at peak
     velocity with v > 0 (rod going in, docs/physics.md), and half a cycle later is at peak rebound
-    velocity. The file must put the first force at +v and the second at -v."""
-    parsed = parse(dpr(characteristic))
+    velocity. By default (Adams/Car reads a damper's velocity as the rate of change of its length)
+    the file puts the rebound force at +v, positive, and the compression force at -v, negative;
+    with compression positive, the other way round."""
+    options = {} if positive_velocity is None else {"positive_velocity": positive_velocity}
+    parsed = parse(dpr(characteristic, **options))
+    assert physics_sign(parsed) == sign
     per_velocity, per_force = si_factors(parsed.block("UNITS"))
     for curve, settings in zip(parsed.all("CURVE"), SETTINGS, strict=True):
         v = np.array(curve.table().column("vel")) * per_velocity
@@ -153,10 +172,10 @@ def test_velocity_increases_and_compression_is_positive_as_in_the_physics(twin_t
         compression_step, rebound_step = 0, 100
         assert solved.v_m_s[compression_step] > 0 > solved.v_m_s[rebound_step]
         for step in (compression_step, rebound_step):
-            row = int(np.argmin(np.abs(v - solved.v_m_s[step])))
-            assert v[row] == pytest.approx(solved.v_m_s[step], rel=1e-7)
-            assert force[row] == pytest.approx(solved.force_net_n[step], rel=1e-7)
-            assert np.sign(force[row]) == np.sign(solved.v_m_s[step])
+            row = int(np.argmin(np.abs(v - sign * solved.v_m_s[step])))
+            assert v[row] == pytest.approx(sign * solved.v_m_s[step], rel=1e-7)
+            assert force[row] == pytest.approx(sign * solved.force_net_n[step], rel=1e-7)
+            assert np.sign(force[row]) == np.sign(v[row])
 
 
 def test_free_text_cannot_break_the_file(twin_tube, diagrams):

@@ -48,7 +48,9 @@ def test_the_worker_stores_the_physics_peak_velocity_diagram(finished):
     assert result["summary"]["peak_rebound_force_n"] == pytest.approx(min(local.rebound_force_n), rel=1e-12)
 
 
-@pytest.mark.parametrize("query", [{}, {"length_unit": "meter", "force_unit": "knewton"}])
+@pytest.mark.parametrize(
+    "query", [{}, {"length_unit": "meter", "force_unit": "knewton", "positive_velocity": "compression"}]
+)
 def test_dpr_reads_back_as_the_json_result(stack, finished, query):
     job_id, result = finished
     with stack.client() as client:
@@ -67,8 +69,13 @@ def test_dpr_reads_back_as_the_json_result(stack, finished, query):
     file_v = np.array(table.column("vel")) * per_velocity
     file_f = np.array(table.column("force")) * per_force
     # 8 significant digits are printed: each value within half a unit of the 8th.
-    np.testing.assert_allclose(file_v, np.concatenate([-v[::-1], [0.0], v]), rtol=5e-8, atol=0)
-    np.testing.assert_allclose(file_f, np.concatenate([rebound[::-1], [0.0], compression]), rtol=5e-8, atol=0)
+    expected_v, expected_f = np.concatenate([-v[::-1], [0.0], v]), np.concatenate([rebound[::-1], [0.0], compression])
+    positive = query.get("positive_velocity", "extension")  # Adams/Car's reading by default
+    assert parsed.block("MODEL").parameters["POSITIVE_VELOCITY"] == positive
+    if positive == "extension":  # rebound positive: both axes turned over, still increasing
+        expected_v, expected_f = -expected_v[::-1], -expected_f[::-1]
+    np.testing.assert_allclose(file_v, expected_v, rtol=5e-8, atol=0)
+    np.testing.assert_allclose(file_f, expected_f, rtol=5e-8, atol=0)
     assert np.all(np.diff(file_v) > 0) and np.all(np.sign(file_f) == np.sign(file_v))
     model = parsed.block("MODEL").parameters
     assert model["DAMPER_SOURCE"] == f"preset {PRESET}" and model["JOB"] == job_id
