@@ -58,6 +58,7 @@ from .fitted_parameter_out import FittedParameterOut
 from .fluid_properties import FluidProperties
 from .get_simulation_characteristic_dpr_force_unit import GetSimulationCharacteristicDprForceUnit
 from .get_simulation_characteristic_dpr_length_unit import GetSimulationCharacteristicDprLengthUnit
+from .get_simulation_characteristic_dpr_positive_velocity import GetSimulationCharacteristicDprPositiveVelocity
 from .health import Health
 from .inline_damper_ref import InlineDamperRef
 from .iso_8608_road import Iso8608Road
@@ -194,6 +195,7 @@ __all__ = (
     "FluidProperties",
     "GetSimulationCharacteristicDprForceUnit",
     "GetSimulationCharacteristicDprLengthUnit",
+    "GetSimulationCharacteristicDprPositiveVelocity",
     "Health",
     "InlineDamperRef",
     "Iso8608Road",

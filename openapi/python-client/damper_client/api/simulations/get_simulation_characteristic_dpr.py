@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.get_simulation_characteristic_dpr_force_unit import GetSimulationCharacteristicDprForceUnit
 from ...models.get_simulation_characteristic_dpr_length_unit import GetSimulationCharacteristicDprLengthUnit
+from ...models.get_simulation_characteristic_dpr_positive_velocity import GetSimulationCharacteristicDprPositiveVelocity
 from ...models.problem import Problem
 from ...types import UNSET, Response, Unset
 
@@ -17,6 +18,8 @@ def _get_kwargs(
     *,
     length_unit: GetSimulationCharacteristicDprLengthUnit | Unset = GetSimulationCharacteristicDprLengthUnit.MM,
     force_unit: GetSimulationCharacteristicDprForceUnit | Unset = GetSimulationCharacteristicDprForceUnit.NEWTON,
+    positive_velocity: GetSimulationCharacteristicDprPositiveVelocity
+    | Unset = GetSimulationCharacteristicDprPositiveVelocity.EXTENSION,
 ) -> dict[str, Any]:
 
     params: dict[str, Any] = {}
@@ -32,6 +35,12 @@ def _get_kwargs(
         json_force_unit = force_unit.value
 
     params["force_unit"] = json_force_unit
+
+    json_positive_velocity: str | Unset = UNSET
+    if not isinstance(positive_velocity, Unset):
+        json_positive_velocity = positive_velocity.value
+
+    params["positive_velocity"] = json_positive_velocity
 
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
 
@@ -97,6 +106,8 @@ def sync_detailed(
     client: AuthenticatedClient,
     length_unit: GetSimulationCharacteristicDprLengthUnit | Unset = GetSimulationCharacteristicDprLengthUnit.MM,
     force_unit: GetSimulationCharacteristicDprForceUnit | Unset = GetSimulationCharacteristicDprForceUnit.NEWTON,
+    positive_velocity: GetSimulationCharacteristicDprPositiveVelocity
+    | Unset = GetSimulationCharacteristicDprPositiveVelocity.EXTENSION,
 ) -> Response[Problem | str]:
     """The peak-velocity characteristic of a finished simulation as an Adams/Car damper file (.dpr)
 
@@ -107,6 +118,10 @@ def sync_detailed(
             GetSimulationCharacteristicDprLengthUnit.MM.
         force_unit (GetSimulationCharacteristicDprForceUnit | Unset): FORCE of the file's [UNITS].
             Default: GetSimulationCharacteristicDprForceUnit.NEWTON.
+        positive_velocity (GetSimulationCharacteristicDprPositiveVelocity | Unset): Which
+            direction the file's velocity and force are positive in: extension (rebound, the rate of
+            change of the damper's length, as Adams/Car reads it) or compression (the thesis's sign).
+            Default: GetSimulationCharacteristicDprPositiveVelocity.EXTENSION.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -120,6 +135,7 @@ def sync_detailed(
         job_id=job_id,
         length_unit=length_unit,
         force_unit=force_unit,
+        positive_velocity=positive_velocity,
     )
 
     response = client.get_httpx_client().request(
@@ -135,6 +151,8 @@ def sync(
     client: AuthenticatedClient,
     length_unit: GetSimulationCharacteristicDprLengthUnit | Unset = GetSimulationCharacteristicDprLengthUnit.MM,
     force_unit: GetSimulationCharacteristicDprForceUnit | Unset = GetSimulationCharacteristicDprForceUnit.NEWTON,
+    positive_velocity: GetSimulationCharacteristicDprPositiveVelocity
+    | Unset = GetSimulationCharacteristicDprPositiveVelocity.EXTENSION,
 ) -> Problem | str | None:
     """The peak-velocity characteristic of a finished simulation as an Adams/Car damper file (.dpr)
 
@@ -145,6 +163,10 @@ def sync(
             GetSimulationCharacteristicDprLengthUnit.MM.
         force_unit (GetSimulationCharacteristicDprForceUnit | Unset): FORCE of the file's [UNITS].
             Default: GetSimulationCharacteristicDprForceUnit.NEWTON.
+        positive_velocity (GetSimulationCharacteristicDprPositiveVelocity | Unset): Which
+            direction the file's velocity and force are positive in: extension (rebound, the rate of
+            change of the damper's length, as Adams/Car reads it) or compression (the thesis's sign).
+            Default: GetSimulationCharacteristicDprPositiveVelocity.EXTENSION.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -159,6 +181,7 @@ def sync(
         client=client,
         length_unit=length_unit,
         force_unit=force_unit,
+        positive_velocity=positive_velocity,
     ).parsed
 
 
@@ -168,6 +191,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     length_unit: GetSimulationCharacteristicDprLengthUnit | Unset = GetSimulationCharacteristicDprLengthUnit.MM,
     force_unit: GetSimulationCharacteristicDprForceUnit | Unset = GetSimulationCharacteristicDprForceUnit.NEWTON,
+    positive_velocity: GetSimulationCharacteristicDprPositiveVelocity
+    | Unset = GetSimulationCharacteristicDprPositiveVelocity.EXTENSION,
 ) -> Response[Problem | str]:
     """The peak-velocity characteristic of a finished simulation as an Adams/Car damper file (.dpr)
 
@@ -178,6 +203,10 @@ async def asyncio_detailed(
             GetSimulationCharacteristicDprLengthUnit.MM.
         force_unit (GetSimulationCharacteristicDprForceUnit | Unset): FORCE of the file's [UNITS].
             Default: GetSimulationCharacteristicDprForceUnit.NEWTON.
+        positive_velocity (GetSimulationCharacteristicDprPositiveVelocity | Unset): Which
+            direction the file's velocity and force are positive in: extension (rebound, the rate of
+            change of the damper's length, as Adams/Car reads it) or compression (the thesis's sign).
+            Default: GetSimulationCharacteristicDprPositiveVelocity.EXTENSION.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -191,6 +220,7 @@ async def asyncio_detailed(
         job_id=job_id,
         length_unit=length_unit,
         force_unit=force_unit,
+        positive_velocity=positive_velocity,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -204,6 +234,8 @@ async def asyncio(
     client: AuthenticatedClient,
     length_unit: GetSimulationCharacteristicDprLengthUnit | Unset = GetSimulationCharacteristicDprLengthUnit.MM,
     force_unit: GetSimulationCharacteristicDprForceUnit | Unset = GetSimulationCharacteristicDprForceUnit.NEWTON,
+    positive_velocity: GetSimulationCharacteristicDprPositiveVelocity
+    | Unset = GetSimulationCharacteristicDprPositiveVelocity.EXTENSION,
 ) -> Problem | str | None:
     """The peak-velocity characteristic of a finished simulation as an Adams/Car damper file (.dpr)
 
@@ -214,6 +246,10 @@ async def asyncio(
             GetSimulationCharacteristicDprLengthUnit.MM.
         force_unit (GetSimulationCharacteristicDprForceUnit | Unset): FORCE of the file's [UNITS].
             Default: GetSimulationCharacteristicDprForceUnit.NEWTON.
+        positive_velocity (GetSimulationCharacteristicDprPositiveVelocity | Unset): Which
+            direction the file's velocity and force are positive in: extension (rebound, the rate of
+            change of the damper's length, as Adams/Car reads it) or compression (the thesis's sign).
+            Default: GetSimulationCharacteristicDprPositiveVelocity.EXTENSION.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -229,5 +265,6 @@ async def asyncio(
             client=client,
             length_unit=length_unit,
             force_unit=force_unit,
+            positive_velocity=positive_velocity,
         )
     ).parsed
