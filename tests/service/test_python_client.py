@@ -193,6 +193,8 @@ def _generate(output: Path) -> subprocess.CompletedProcess:
             str(DOCUMENT),
             "--config",
             str(CONFIG),
+            "--custom-template-path",
+            str(ROOT / "openapi" / "client-templates"),
             "--meta",
             "pdm",
             "--fail-on-warning",
