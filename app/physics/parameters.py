@@ -10,6 +10,7 @@ A_r = A_c - A_rod.
 
 from __future__ import annotations
 
+import itertools
 import math
 from typing import Annotated, Literal
 
@@ -201,7 +202,7 @@ class TablePreloadAdjuster(_Strict):
     def _matched(self) -> TablePreloadAdjuster:
         if len(self.turns) != len(self.preloads_n):
             raise ValueError("turns and preloads_n must have the same length")
-        if any(b <= a for a, b in zip(self.turns, self.turns[1:], strict=True)):
+        if any(b <= a for a, b in itertools.pairwise(self.turns)):
             raise ValueError("turns must be strictly increasing")
         return self
 
@@ -365,7 +366,7 @@ class SolverOptions(_Strict):
 def _interp(x: float, xs: list[float], ys: list[float]) -> float:
     if x <= xs[0]:
         return ys[0]
-    for (x0, y0), (x1, y1) in zip(zip(xs, ys, strict=True), zip(xs[1:], ys[1:], strict=True), strict=True):
+    for (x0, y0), (x1, y1) in itertools.pairwise(zip(xs, ys, strict=True)):
         if x <= x1:
             return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     return ys[-1]
