@@ -8,13 +8,16 @@ say which settings its chapter 6 figures used; these are the calibration's choic
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from .motion import SineMotion
 from .packing import gas_pressure_pa_gauge
 from .parameters import AdjusterSettings, Effects, parse_damper
+from .results import SimulationResult
 from .solver import simulate
 
 REFERENCE_SETTINGS = AdjusterSettings(
@@ -56,16 +59,21 @@ THESIS_FIGURES: tuple[Figure, ...] = (
 )
 
 
-def _force_at_vmax(data: dict, settings=REFERENCE_SETTINGS, effects=THESIS_EFFECTS, motion=TEST_MOTION):
+def _force_at_vmax(
+    data: dict[str, Any],
+    settings: AdjusterSettings = REFERENCE_SETTINGS,
+    effects: Effects = THESIS_EFFECTS,
+    motion: SineMotion = TEST_MOTION,
+) -> tuple[float, SimulationResult]:
     result = simulate(parse_damper(data), settings, motion, effects)
     return float(result.force_net_n[0]), result
 
 
-def _with(data: dict, path: str, value) -> dict:
+def _with(data: dict[str, Any], path: str, value: object) -> dict[str, Any]:
     import copy
 
     data = copy.deepcopy(data)
-    node = data
+    node: Any = data
     *parents, leaf = path.split(".")
     for key in parents:
         node = node[key]
@@ -73,7 +81,7 @@ def _with(data: dict, path: str, value) -> dict:
     return data
 
 
-def model_figures(data: dict, settings: AdjusterSettings = REFERENCE_SETTINGS) -> dict[str, float]:
+def model_figures(data: dict[str, Any], settings: AdjusterSettings = REFERENCE_SETTINGS) -> dict[str, float]:
     """This model's value of every figure in :data:`THESIS_FIGURES` for a damper (JSON form)."""
     damper = parse_damper(data)
     a = TEST_MOTION.amplitude_m
@@ -105,7 +113,9 @@ def model_figures(data: dict, settings: AdjusterSettings = REFERENCE_SETTINGS) -
         f_gap, _ = _force_at_vmax(_with(data, "piston_leakage_gap_m", float(gap_mm) * 1e-3), settings)
         out[f"leak_{gap_mm.replace('.', '')}_force_change_n"] = f_gap - f_base
     _, r_gap = _force_at_vmax(_with(data, "piston_leakage_gap_m", 0.10e-3), settings)
-    out["leak_010_compression_open_fraction"] = float(r_gap.summary["compression_valve_open_fraction"])
+    open_fraction = r_gap.summary["compression_valve_open_fraction"]
+    assert open_fraction is not None  # None only for a motion without compression; a sine has one
+    out["leak_010_compression_open_fraction"] = float(open_fraction)
 
     f_narrow, _ = _force_at_vmax(_with(data, "passage.width_m", 1.40e-3), settings)
     out["width_140_force_change_n"] = f_narrow - f_base
@@ -123,7 +133,11 @@ def model_figures(data: dict, settings: AdjusterSettings = REFERENCE_SETTINGS) -
     return out
 
 
-def orifice_study(data: dict, diameters_m=(2.0e-3, 2.5e-3, 3.0e-3, 3.5e-3, 4.0e-3), settings=REFERENCE_SETTINGS):
+def orifice_study(
+    data: dict[str, Any],
+    diameters_m: Sequence[float] = (2.0e-3, 2.5e-3, 3.0e-3, 3.5e-3, 4.0e-3),
+    settings: AdjusterSettings = REFERENCE_SETTINGS,
+) -> list[dict[str, float]]:
     """Section 6.4.2: compression force at maximum velocity and knee velocity per orifice diameter."""
     rows = []
     for d in diameters_m:

@@ -17,7 +17,7 @@ import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 import numpy as np
 from pydantic import ValidationError
@@ -161,13 +161,13 @@ def parse_arguments(argv: list[str] | None) -> argparse.Namespace:
 class Configuration:
     """The base damper (JSON form) with the settings, effects and overrides of the command line."""
 
-    damper_data: dict
+    damper_data: dict[str, Any]
     settings: AdjusterSettings
     effects: Effects
     overrides: dict[str, object]
 
 
-def load_damper_data(args: argparse.Namespace) -> dict:
+def load_damper_data(args: argparse.Namespace) -> dict[str, Any]:
     """The base damper's JSON form, from --preset or --damper."""
     if args.preset is not None:
         return preset_data(args.preset)
@@ -268,7 +268,7 @@ def output_stream(path: str | None) -> Iterator[TextIO]:
         yield stream
 
 
-def solve_result_data(result: SimulationResult) -> dict:
+def solve_result_data(result: SimulationResult) -> dict[str, Any]:
     """The JSON object of ``damper solve``: every per-step array, then ``summary``."""
     data = result.to_dict()
     for name, values in result.arrays.items():

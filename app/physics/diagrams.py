@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kernel
+from .arrays import AnyArray, FloatArray
 from .motion import MotionArrays, PeakVelocitySeries
 from .packing import pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
@@ -18,12 +19,12 @@ from .results import SimulationResult
 from .solver import Monitor, check_travel, solve_rows
 
 
-def continuous_velocity_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
+def continuous_velocity_diagram(result: SimulationResult) -> dict[str, AnyArray]:
     """CVP: force without the static gas force against velocity, every step [m/s, N]."""
     return {"velocity_m_s": result.v_m_s, "force_n": result.force_net_n}
 
 
-def work_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
+def work_diagram(result: SimulationResult) -> dict[str, AnyArray]:
     """Work diagram: force without the static gas force against displacement [m, N]."""
     return {"displacement_m": result.x_m, "force_n": result.force_net_n}
 
@@ -32,11 +33,11 @@ def work_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
 class PeakVelocityDiagram:
     """Force at the peak velocity of each sine test; rebound forces are negative (thesis sign)."""
 
-    amplitude_m: np.ndarray
-    frequency_hz: np.ndarray
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
+    amplitude_m: FloatArray
+    frequency_hz: FloatArray
+    peak_velocity_m_s: FloatArray
+    compression_force_n: FloatArray
+    rebound_force_n: FloatArray
 
 
 def peak_velocity_diagram(
@@ -74,7 +75,7 @@ def peak_velocity_diagram(
     solution = solve_rows(rows, stacked, store_steps=True, options=options, monitor=monitor)
     last_cycle = (series.cycles - 1) * series.steps_per_cycle
     peak_c, peak_r = last_cycle, last_cycle + series.steps_per_cycle // 2
-    forces = solution.steps[:, :, kernel.O_FORCE_NET]
+    forces = solution.stored_steps()[:, :, kernel.O_FORCE_NET]
     return PeakVelocityDiagram(
         amplitude_m=np.array(series.amplitudes_m),
         frequency_hz=np.array(series.frequencies_hz),

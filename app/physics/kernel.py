@@ -37,6 +37,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from .arrays import FloatArray, IntArray
 from .packing import (
     A_C,
     A_FLOW,
@@ -131,9 +132,14 @@ N_FAIL = 4
 ST_Q_PREV, ST_REGIME, ST_UNKNOWN, ST_DIRECTION = range(4)
 N_STATE = 4
 
+CircuitState = tuple[float, float, float, float, float, float, float, float]
+"""What :func:`circuit_state` returns: (Q_ext, dQ_ext/dth, drop, d drop/dth, s, Q_v, Q_b, y)."""
+StepSolution = tuple[int, float, int, float, float, bool]
+"""What :func:`solve_step` returns: (regime, unknown, iterations, residual, tolerance, converged)."""
+
 
 @njit(cache=True)
-def circuit_state(p, b, regime, th):
+def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState:
     """Circuit quantities for the regime's unknown ``th``.
 
     Returns (Q_ext, dQ_ext/dth, drop, d drop/dth, s, Q_v, Q_b, y) where Q_ext leaves the circuit
@@ -197,7 +203,7 @@ def circuit_state(p, b, regime, th):
 
 
 @njit(cache=True)
-def passage_drop(p, q, q_prev, dt, inertia_on):
+def passage_drop(p: FloatArray, q: float, q_prev: float, dt: float, inertia_on: bool) -> tuple[float, float]:
     """Pressure drop over the external passage for circuit flow q [m^3/s] and its derivative.
 
     Viscous: laminar R q (eq 4.44 or the annulus law), or Blasius when that is larger (annulus);
@@ -220,7 +226,9 @@ def passage_drop(p, q, q_prev, dt, inertia_on):
 
 
 @njit(cache=True)
-def volume_residual(p, b, regime, th, absv, q_prev, dt, inertia_on):
+def volume_residual(
+    p: FloatArray, b: int, regime: int, th: float, absv: float, q_prev: float, dt: float, inertia_on: bool
+) -> tuple[float, float]:
     """Volume balance r [m^3/s] and dr/dth for the regime's unknown."""
     q, dq, drop, ddrop, _s, _q_v, _q_b, _y = circuit_state(p, b, regime, th)
     dp, ddp = passage_drop(p, q, q_prev, dt, inertia_on)
@@ -231,7 +239,19 @@ def volume_residual(p, b, regime, th, absv, q_prev, dt, inertia_on):
 
 
 @njit(cache=True)
-def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, delta, max_it):
+def solve_step(
+    p: FloatArray,
+    b: int,
+    absv: float,
+    q_prev: float,
+    dt: float,
+    inertia_on: bool,
+    guess_regime: int,
+    guess: float,
+    eps: float,
+    delta: float,
+    max_it: int,
+) -> StepSolution:
     """One step: returns (regime, unknown, iterations, residual, tolerance, converged)."""
     inertia = inertia_on and p[PASS_INERTANCE] > 0.0
     a_flow = p[b + A_FLOW]
@@ -279,15 +299,29 @@ def solve_step(p, b, absv, q_prev, dt, inertia_on, guess_regime, guess, eps, del
 
 
 @njit(cache=True)
-def gas_pressure(p, x):
+def gas_pressure(p: FloatArray, x: float) -> float:
     """Gas pressure, gauge [Pa], at rod position x (eq 4.31 on absolute pressure, polytropic)."""
     v_ref = p[GAS_V_REF]
     volume = v_ref - p[A_ROD] * (x - p[GAS_X_REF])
-    return p[GAS_P_REF_ABS] * (v_ref / volume) ** p[GAS_N] - ATMOSPHERIC_PRESSURE_PA
+    pressure_pa: float = p[GAS_P_REF_ABS] * (v_ref / volume) ** p[GAS_N] - ATMOSPHERIC_PRESSURE_PA
+    return pressure_pa
 
 
 @njit(cache=True)
-def fill_outputs(p, b, dirn, regime, th, v, x, a, q_prev, dt, inertia_on, o):
+def fill_outputs(
+    p: FloatArray,
+    b: int,
+    dirn: float,
+    regime: int,
+    th: float,
+    v: float,
+    x: float,
+    a: float,
+    q_prev: float,
+    dt: float,
+    inertia_on: bool,
+    o: FloatArray,
+) -> None:
     """Write one step's physical outputs into the row ``o`` (signed: + = compression)."""
     q, _, drop, _, s, q_v, q_b, y = circuit_state(p, b, regime, th)
     dp, _ = passage_drop(p, q, q_prev, dt, inertia_on)
@@ -341,7 +375,7 @@ def fill_outputs(p, b, dirn, regime, th, v, x, a, q_prev, dt, inertia_on, o):
 
 
 @njit(cache=True)
-def _init_summary(summ):
+def _init_summary(summ: FloatArray) -> None:
     summ[:] = 0.0
     summ[S_PEAK_COMP] = -np.inf
     summ[S_PEAK_REB] = np.inf
@@ -350,7 +384,7 @@ def _init_summary(summ):
 
 
 @njit(cache=True)
-def _accumulate(summ, o, v, work):
+def _accumulate(summ: FloatArray, o: FloatArray, v: float, work: float) -> None:
     f_net = o[O_FORCE_NET]
     if v > 0.0:
         summ[S_PEAK_COMP] = max(summ[S_PEAK_COMP], f_net)
@@ -372,7 +406,25 @@ def _accumulate(summ, o, v, work):
 
 
 @njit(cache=True)
-def march(p, t, x, v, a, periodic, block_start, start, stop, eps, delta, max_it, store, out, summ, fail, state):
+def march(
+    p: FloatArray,
+    t: FloatArray,
+    x: FloatArray,
+    v: FloatArray,
+    a: FloatArray,
+    periodic: bool,
+    block_start: int,
+    start: int,
+    stop: int,
+    eps: float,
+    delta: float,
+    max_it: int,
+    store: bool,
+    out: FloatArray,
+    summ: FloatArray,
+    fail: FloatArray,
+    state: FloatArray,
+) -> None:
     """March steps [start, stop) of the block of one configuration that begins at ``block_start``;
     write rows of ``out`` when ``store``.
 
@@ -441,27 +493,27 @@ def march(p, t, x, v, a, periodic, block_start, start, stop, eps, delta, max_it,
 
 @njit(cache=True, nogil=True)
 def solve_item(
-    params,
-    t,
-    x,
-    v,
-    a,
-    periodic,
-    item,
-    item_cfg,
-    item_lo,
-    item_hi,
-    w0,
-    w1,
-    eps,
-    delta,
-    max_it,
-    store,
-    out,
-    summ,
-    fail,
-    state,
-):
+    params: FloatArray,
+    t: FloatArray,
+    x: FloatArray,
+    v: FloatArray,
+    a: FloatArray,
+    periodic: bool,
+    item: int,
+    item_cfg: IntArray,
+    item_lo: IntArray,
+    item_hi: IntArray,
+    w0: int,
+    w1: int,
+    eps: float,
+    delta: float,
+    max_it: int,
+    store: bool,
+    out: FloatArray,
+    summ: FloatArray,
+    fail: FloatArray,
+    state: FloatArray,
+) -> None:
     """March the steps [w0, w1) of work item ``item``: block [item_lo, item_hi) of configuration row
     ``item_cfg`` of ``params`` over its motion row (or the shared row 0)."""
     i = item_cfg[item]
@@ -496,8 +548,26 @@ def solve_item(
 # nogil: a solve in one of the API's threads leaves the event loop and the other threads running.
 @njit(cache=True, parallel=True, nogil=True)
 def solve_batch(
-    params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store, out, summ, fail, state
-):
+    params: FloatArray,
+    t: FloatArray,
+    x: FloatArray,
+    v: FloatArray,
+    a: FloatArray,
+    periodic: bool,
+    item_cfg: IntArray,
+    item_lo: IntArray,
+    item_hi: IntArray,
+    w0: int,
+    w1: int,
+    eps: float,
+    delta: float,
+    max_it: int,
+    store: bool,
+    out: FloatArray,
+    summ: FloatArray,
+    fail: FloatArray,
+    state: FloatArray,
+) -> None:
     """March the steps [w0, w1) of every work item (see :func:`solve_item`), items in parallel.
 
     ``summ``, ``fail`` and ``state`` have one row per work item and carry a block from one window
@@ -530,8 +600,26 @@ def solve_batch(
 
 @njit(cache=True, nogil=True)
 def solve_batch_serial(
-    params, t, x, v, a, periodic, item_cfg, item_lo, item_hi, w0, w1, eps, delta, max_it, store, out, summ, fail, state
-):
+    params: FloatArray,
+    t: FloatArray,
+    x: FloatArray,
+    v: FloatArray,
+    a: FloatArray,
+    periodic: bool,
+    item_cfg: IntArray,
+    item_lo: IntArray,
+    item_hi: IntArray,
+    w0: int,
+    w1: int,
+    eps: float,
+    delta: float,
+    max_it: int,
+    store: bool,
+    out: FloatArray,
+    summ: FloatArray,
+    fail: FloatArray,
+    state: FloatArray,
+) -> None:
     """:func:`solve_batch` on the calling thread alone, which any number of threads may run at once
     whatever numba's threading layer (its "workqueue" aborts on concurrent parallel launches)."""
     for item in range(item_cfg.shape[0]):
@@ -560,7 +648,7 @@ def solve_batch_serial(
 
 
 @njit(cache=True)
-def combine_blocks(summ, first_item, combined):
+def combine_blocks(summ: FloatArray, first_item: IntArray, combined: FloatArray) -> None:
     """Summary row per configuration from those of its blocks, items [first_item[i],
     first_item[i + 1]), folded in time order (so a configuration's sum never depends on how many
     others share its batch)."""

@@ -13,6 +13,7 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 
+from .arrays import FloatArray
 from .parameters import _Strict
 
 MAX_MOTION_VELOCITY_M_S = 100.0
@@ -29,10 +30,10 @@ class MotionArrays:
     ``periodic`` marks a whole number of cycles, so the work integral may close the loop;
     ``cycles`` is that number (1 for a non-periodic history)."""
 
-    t_s: np.ndarray
-    x_m: np.ndarray
-    v_m_s: np.ndarray
-    a_m_s2: np.ndarray
+    t_s: FloatArray
+    x_m: FloatArray
+    v_m_s: FloatArray
+    a_m_s2: FloatArray
     periodic: bool
     cycles: float
 

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from .arrays import FloatArray
 from .parameters import (
     ATMOSPHERIC_PRESSURE_PA,
     AdjusterSettings,
@@ -45,7 +46,7 @@ ROW_SIZE = CIRCUIT_BASE + 2 * CIRCUIT_SIZE
 SERIES, PARALLEL = 0.0, 1.0
 
 
-def gas_pressure_pa_gauge(damper: DamperParameters, x_m: np.ndarray | float) -> np.ndarray | float:
+def gas_pressure_pa_gauge(damper: DamperParameters, x_m: FloatArray | float) -> FloatArray | float:
     """Gas pressure at rod position x, gauge [Pa] (eq 4.31, polytropic).
 
     Deviation: eq 4.31 scales the gauge charge; an ideal gas obeys P V^n = const in absolute
@@ -63,14 +64,14 @@ def static_force_n(damper: DamperParameters, x_m: float = 0.0) -> float:
     return float(gas_pressure_pa_gauge(damper, x_m)) * damper.rod_area_m2
 
 
-def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> np.ndarray:
+def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> FloatArray:
     """The coefficient row for one configuration (checks the settings against the adjusters)."""
     row = pack_base(damper, effects)
     pack_settings(row, damper, settings)
     return row
 
 
-def pack_base(damper: DamperParameters, effects: Effects) -> np.ndarray:
+def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     """The part of the row that does not depend on the adjuster settings; `pack_settings` fills
     the rest. A sweep over settings packs this once and copies it (two thirds of `pack`'s time)."""
     row = np.zeros(ROW_SIZE)
@@ -96,7 +97,7 @@ def pack_base(damper: DamperParameters, effects: Effects) -> np.ndarray:
     return row
 
 
-def pack_settings(row: np.ndarray, damper: DamperParameters, settings: AdjusterSettings) -> None:
+def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterSettings) -> None:
     """Fill the valve circuits of a `pack_base` row for these settings (checked against the adjusters)."""
     check_settings(damper, settings)
     rho = damper.fluid.density_kg_m3
@@ -112,7 +113,7 @@ def pack_settings(row: np.ndarray, damper: DamperParameters, settings: AdjusterS
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
 
 
-def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
+def _pack_passage(row: FloatArray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
     passage = damper.passage
     if not active or passage.model == "none":
         return
@@ -133,7 +134,7 @@ def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *
 
 
 def _pack_circuit(
-    row: np.ndarray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
+    row: FloatArray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
 ) -> None:
     root = math.sqrt(2.0 / rho)
     bleed_area = circuit.low_speed_adjuster.area_m2(clicks)

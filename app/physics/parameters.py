@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Literal, TypeVar
 
 from pydantic import (
     BaseModel,
@@ -106,7 +106,9 @@ class GasChamber(_Strict):
         """V0 = A_gp L_g (eq 4.29) or the volume given [m^3]."""
         if self.volume_m3 is not None:
             return self.volume_m3
-        return self.floating_piston_area_m2 * float(self.length_m)
+        if self.length_m is None:  # never once validated: _one_size refuses a chamber given neither
+            raise ValueError("give exactly one of volume_m3 and length_m")
+        return self.floating_piston_area_m2 * self.length_m
 
 
 class Passage(_Strict):
@@ -381,7 +383,10 @@ def parse_settings(data: object) -> AdjusterSettings:
     return _parse(AdjusterSettings, data, prefix="settings.")
 
 
-def _parse(model: type[BaseModel], data: object, prefix: str):
+_Model = TypeVar("_Model", bound=BaseModel)
+
+
+def _parse(model: type[_Model], data: object, prefix: str) -> _Model:
     try:
         return model.model_validate(data)
     except ValidationError as exc:

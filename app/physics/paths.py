@@ -12,7 +12,8 @@ from __future__ import annotations
 import copy
 import difflib
 import json
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
+from typing import Any
 
 from pydantic import ValidationError
 
@@ -33,6 +34,7 @@ def _leaf_keys(data: object, prefix: str = "") -> dict[str, tuple[_Key, ...]]:
     The key tuple is kept because some keys contain dots themselves (``provenance`` is keyed by
     dotted paths), so a dotted path cannot simply be split to walk the data.
     """
+    items: Iterable[tuple[_Key, object]]
     if isinstance(data, Mapping):
         items = data.items()
     elif isinstance(data, list):
@@ -46,12 +48,12 @@ def _leaf_keys(data: object, prefix: str = "") -> dict[str, tuple[_Key, ...]]:
     return leaves
 
 
-def leaf_paths(data: dict) -> list[str]:
+def leaf_paths(data: Mapping[str, Any]) -> list[str]:
     """Dotted paths of every leaf (number, string, bool or null) of ``data``, in document order."""
     return list(_leaf_keys(data))
 
 
-def known_paths(damper_data: dict) -> list[str]:
+def known_paths(damper_data: Mapping[str, Any]) -> list[str]:
     """Every path an override may name: the damper's leaves, then settings.* and effects.*."""
     return leaf_paths(damper_data) + SETTINGS_PATHS + EFFECTS_PATHS
 
@@ -74,7 +76,7 @@ def check_path(path: str, value: object, known: list[str]) -> None:
         raise unknown_path_error(path, value, known)
 
 
-def set_paths(data: dict, values: Mapping[str, object]) -> dict:
+def set_paths(data: dict[str, Any], values: Mapping[str, object]) -> dict[str, Any]:
     """A deep copy of ``data`` with the leaf at each dotted path replaced (no new keys)."""
     leaves = _leaf_keys(data)
     updated = copy.deepcopy(data)
@@ -82,14 +84,14 @@ def set_paths(data: dict, values: Mapping[str, object]) -> dict:
         if path not in leaves:
             raise unknown_path_error(path, value, list(leaves))
         *parents, last = leaves[path]
-        node = updated
+        node: Any = updated  # a dict or a list, as the keys to the leaf say
         for key in parents:
             node = node[key]
         node[last] = value
     return updated
 
 
-def set_path(data: dict, path: str, value: object) -> dict:
+def set_path(data: dict[str, Any], path: str, value: object) -> dict[str, Any]:
     """A deep copy of ``data`` with the leaf at the dotted ``path`` replaced by ``value``."""
     return set_paths(data, {path: value})
 
@@ -133,7 +135,7 @@ def split_overrides(
 
 
 def apply_overrides(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
     overrides: Mapping[str, object],
@@ -149,7 +151,7 @@ def apply_overrides(
     return damper, settings, effects
 
 
-def apply_damper_overrides(damper_data: dict, damper_overrides: Mapping[str, object]) -> DamperParameters:
+def apply_damper_overrides(damper_data: dict[str, Any], damper_overrides: Mapping[str, object]) -> DamperParameters:
     """The validated damper with damper-path overrides (from :func:`split_overrides`) applied."""
     known = known_paths(damper_data)
     for path, value in damper_overrides.items():

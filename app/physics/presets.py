@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import functools
 import json
+from typing import Any
 
 from .errors import unknown_name_error
 from .parameters import DamperParameters, parse_damper
@@ -20,7 +21,7 @@ _ESTIMATE = "estimate"
 _CALIBRATED = "estimate, calibrated to chapter 6 (bench/calibrate_preset.py)"
 
 
-def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict:
+def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
     return {
         "topology": "series",
         "bleed_discharge_coefficient": bleed_cd,
@@ -78,7 +79,7 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
     }
 
 
-_CANE_CREEK: dict = {
+_CANE_CREEK: dict[str, Any] = {
     "name": "Cane Creek Double Barrel (thesis chapters 5-6)",
     "architecture": "twin_tube",
     "piston_diameter_m": 25.0e-3,
@@ -132,7 +133,7 @@ _CANE_CREEK: dict = {
 }
 
 
-def _monotube(twin: dict) -> dict:
+def _monotube(twin: dict[str, Any]) -> dict[str, Any]:
     data = copy.deepcopy(twin)
     data["name"] = "Cane Creek Double Barrel inputs built as a monotube (thesis 6.3)"
     data["architecture"] = "monotube"
@@ -140,7 +141,7 @@ def _monotube(twin: dict) -> dict:
     return data
 
 
-_PRESETS: dict[str, dict] = {
+_PRESETS: dict[str, dict[str, Any]] = {
     "cane-creek-double-barrel": _CANE_CREEK,
     "cane-creek-double-barrel-monotube": _monotube(_CANE_CREEK),
 }
@@ -150,12 +151,13 @@ def preset_names() -> list[str]:
     return sorted(_PRESETS)
 
 
-def preset_data(name: str) -> dict:
+def preset_data(name: str) -> dict[str, Any]:
     """The preset as JSON-like data (a fresh copy: parsing its JSON text is 5x cheaper than a deep
     copy, and every submit that names a preset asks for it)."""
     if name not in _PRESETS:
         raise unknown_name_error("preset", name, _PRESETS)
-    return json.loads(_preset_json(name))
+    data: dict[str, Any] = json.loads(_preset_json(name))
+    return data
 
 
 @functools.cache
@@ -164,7 +166,7 @@ def _preset_json(name: str) -> str:
 
 
 @functools.cache
-def preset_dump(name: str) -> dict:
+def preset_dump(name: str) -> dict[str, Any]:
     """`load_preset(name).model_dump(mode="json")`, computed once: shared, so never to be changed."""
     return load_preset(name).model_dump(mode="json")
 

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any, TypedDict
 
 import numpy as np
 
 from . import kernel
+from .arrays import AnyArray, FloatArray
 from .motion import MotionArrays
 from .packing import (
     A_FLOW,
@@ -23,6 +25,7 @@ from .packing import (
     STATIC_FORCE_REF,
 )
 from .parameters import AdjusterSettings, DamperParameters, Effects
+from .solver import BatchSolution
 
 # Output name -> kernel column, in the order of the JSON/CSV contract.
 STEP_COLUMNS: dict[str, int] = {
@@ -51,7 +54,7 @@ INT_COLUMNS = ("iterations",)
 MOTION_COLUMNS = ("t_s", "x_m", "v_m_s", "a_m_s2")
 
 
-def knee_velocity_m_s(row: np.ndarray, direction: str) -> float:
+def knee_velocity_m_s(row: FloatArray, direction: str) -> float:
     """Piston speed at which the valve of ``direction`` cracks open, quasi-static [m/s].
 
     At the crack point the bleed carries Q_b = C_b sqrt(F_p / A_v) and the volume balance gives
@@ -64,9 +67,48 @@ def knee_velocity_m_s(row: np.ndarray, direction: str) -> float:
     return float((q + row[LEAK_P] * (drop + dp)) / (row[b + A_FLOW] - row[LEAK_C]))
 
 
+class Summary(TypedDict):
+    """Summary of one configuration over one motion, in the order of the JSON/CSV contract.
+
+    None where a figure does not exist: a peak force or valve-open fraction of a direction the
+    motion never moves in, the mean power of a motion of no duration.
+    """
+
+    peak_compression_force_n: float | None
+    peak_rebound_force_n: float | None
+    knee_velocity_compression_m_s: float
+    knee_velocity_rebound_m_s: float
+    energy_per_cycle_j: float
+    mean_power_w: float | None
+    max_iterations: int
+    mean_iterations: float
+    max_residual_relative: float
+    min_cavitation_margin_pa: float
+    cavitation_steps: int
+    compression_valve_open_fraction: float | None
+    rebound_valve_open_fraction: float | None
+    max_lift_compression_m: float
+    max_lift_rebound_m: float
+    max_passage_pressure_drop_pa: float
+    max_passage_reynolds: float
+    static_force_n: float
+    solve_time_s: float
+    warnings: list[str]
+
+
+class SimulationSummary(Summary):
+    """A :class:`Summary` with the damping slopes of a solve whose per-step outputs were kept
+    [N s/m]; None where fewer than three steps, or steps of one velocity, fall in the range."""
+
+    low_speed_slope_compression_n_s_m: float | None
+    high_speed_slope_compression_n_s_m: float | None
+    low_speed_slope_rebound_n_s_m: float | None
+    high_speed_slope_rebound_n_s_m: float | None
+
+
 def summary_from_row(
-    summary_row: np.ndarray, coefficients: np.ndarray, motion: MotionArrays, solve_time_s: float
-) -> dict[str, float | int | None]:
+    summary_row: FloatArray, coefficients: FloatArray, motion: MotionArrays, solve_time_s: float
+) -> Summary:
     """Summary of one configuration from the kernel's accumulated summary row."""
     duration = float(motion.t_s[-1] - motion.t_s[0])
     if motion.periodic:
@@ -103,7 +145,7 @@ LAMINAR_REYNOLDS_LIMIT = 2300.0
 """Upper Reynolds number of laminar pipe flow (thesis 4.4)."""
 
 
-def _warnings(summary_row: np.ndarray, coefficients: np.ndarray) -> list[str]:
+def _warnings(summary_row: FloatArray, coefficients: FloatArray) -> list[str]:
     """Plain-language notes on results a user should not take at face value."""
     notes = []
     reynolds = float(summary_row[kernel.S_MAX_RE])
@@ -122,7 +164,7 @@ def _warnings(summary_row: np.ndarray, coefficients: np.ndarray) -> list[str]:
     return notes
 
 
-def _fraction(summary_row: np.ndarray, count: int, total: int) -> float | None:
+def _fraction(summary_row: FloatArray, count: int, total: int) -> float | None:
     steps = summary_row[total]
     return float(summary_row[count] / steps) if steps else None
 
@@ -137,55 +179,74 @@ class SimulationResult:
     settings: AdjusterSettings
     effects: Effects
     motion: MotionArrays
-    arrays: dict[str, np.ndarray]
-    summary: dict[str, float | int | None]
+    arrays: dict[str, AnyArray]
+    summary: SimulationSummary
     static_force_n: float
-    coefficients: np.ndarray = field(repr=False)
+    coefficients: FloatArray = field(repr=False)
 
     @classmethod
-    def from_solution(cls, damper, settings, effects, row, motion: MotionArrays, solution) -> SimulationResult:
-        steps = solution.steps[0]
-        arrays: dict[str, np.ndarray] = {name: getattr(motion, name) for name in MOTION_COLUMNS}
+    def from_solution(
+        cls,
+        damper: DamperParameters,
+        settings: AdjusterSettings,
+        effects: Effects,
+        row: FloatArray,
+        motion: MotionArrays,
+        solution: BatchSolution,
+    ) -> SimulationResult:
+        """The result of configuration ``row`` (its packed coefficients) from the first row of a
+        solve that kept its per-step outputs (else ValueError)."""
+        steps = solution.stored_steps()[0]
+        arrays: dict[str, AnyArray] = {name: getattr(motion, name) for name in MOTION_COLUMNS}
         for name, column in STEP_COLUMNS.items():
-            values = steps[:, column]
+            values: AnyArray = steps[:, column]
             if name in BOOL_COLUMNS:
                 values = values > 0.5
             elif name in INT_COLUMNS:
                 values = values.astype(np.int64)
             arrays[name] = values
         summary = summary_from_row(solution.summary[0], row, motion, solution.solve_time_s)
-        summary.update(_slopes(arrays, summary))
-        return cls(damper, settings, effects, motion, arrays, summary, float(row[STATIC_FORCE_REF]), row)
+        with_slopes = _with_slopes(arrays, summary)
+        return cls(damper, settings, effects, motion, arrays, with_slopes, float(row[STATIC_FORCE_REF]), row)
 
-    def __getattr__(self, name: str) -> np.ndarray:
+    def __getattr__(self, name: str) -> AnyArray:
+        arrays: dict[str, AnyArray] = self.__dict__["arrays"]
         try:
-            return self.__dict__["arrays"][name]
+            return arrays[name]
         except KeyError:
             raise AttributeError(name) from None
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         """JSON-ready: every array as a list, plus the summary."""
-        data = {name: values.tolist() for name, values in self.arrays.items()}
+        data: dict[str, Any] = {name: values.tolist() for name, values in self.arrays.items()}
         data["summary"] = dict(self.summary)
         return data
 
 
-def _slopes(arrays: dict[str, np.ndarray], summary: dict) -> dict[str, float | None]:
-    """Low- and high-speed damping slopes per direction [N s/m]: least-squares lines of force_net
-    against velocity below and above the knee velocity."""
+def _with_slopes(arrays: dict[str, AnyArray], summary: Summary) -> SimulationSummary:
+    """The summary and the low- and high-speed damping slopes per direction [N s/m]:
+    least-squares lines of force_net against velocity below and above the knee velocity."""
     v, f = arrays["v_m_s"], arrays["force_net_n"]
-    out: dict[str, float | None] = {}
-    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
-        speed = sign * v
-        knee = summary[f"knee_velocity_{direction}_m_s"]
-        low = (speed > 0.05 * knee) & (speed < 0.95 * knee)
-        high = speed > 1.05 * knee
-        out[f"low_speed_slope_{direction}_n_s_m"] = _fit_slope(v[low], f[low])
-        out[f"high_speed_slope_{direction}_n_s_m"] = _fit_slope(v[high], f[high])
-    return out
+    low_c, high_c = _slopes(v, f, 1.0, summary["knee_velocity_compression_m_s"])
+    low_r, high_r = _slopes(v, f, -1.0, summary["knee_velocity_rebound_m_s"])
+    return SimulationSummary(
+        **summary,
+        low_speed_slope_compression_n_s_m=low_c,
+        high_speed_slope_compression_n_s_m=high_c,
+        low_speed_slope_rebound_n_s_m=low_r,
+        high_speed_slope_rebound_n_s_m=high_r,
+    )
 
 
-def _fit_slope(v: np.ndarray, f: np.ndarray) -> float | None:
+def _slopes(v: FloatArray, f: FloatArray, sign: float, knee: float) -> tuple[float | None, float | None]:
+    """(low-speed, high-speed) slope of one direction (``sign`` +1 compression, -1 rebound)."""
+    speed = sign * v
+    low = (speed > 0.05 * knee) & (speed < 0.95 * knee)
+    high = speed > 1.05 * knee
+    return _fit_slope(v[low], f[low]), _fit_slope(v[high], f[high])
+
+
+def _fit_slope(v: FloatArray, f: FloatArray) -> float | None:
     if v.size < 3 or np.ptp(v) <= 0:
         return None
     return float(np.polyfit(v, f, 1)[0])

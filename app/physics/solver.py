@@ -9,15 +9,20 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numba
 import numpy as np
 
 from . import kernel
+from .arrays import FloatArray, IntArray
 from .errors import ConvergenceError, DamperInputError
-from .motion import MotionArrays, SineMotion
+from .motion import DisplacementHistory, MotionArrays, SineMotion
 from .packing import PASS_INERTANCE, pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
+
+if TYPE_CHECKING:
+    from .results import SimulationResult
 
 TIME_BLOCK_STEPS = 4096
 """Steps of one block of a configuration without fluid inertia [-]: its steps do not couple, so a
@@ -43,17 +48,23 @@ class BatchSolution:
     ``summary`` has shape (N, kernel.N_SUM); ``solve_time_s`` is the wall time of the solve [s].
     """
 
-    steps: np.ndarray | None
-    summary: np.ndarray
+    steps: FloatArray | None
+    summary: FloatArray
     solve_time_s: float
 
+    def stored_steps(self) -> FloatArray:
+        """``steps``, which a solve with ``store_steps=False`` did not keep (then ValueError)."""
+        if self.steps is None:
+            raise ValueError("the solve kept no per-step outputs (store_steps=False)")
+        return self.steps
 
-def _as_batch(values: np.ndarray) -> np.ndarray:
+
+def _as_batch(values: FloatArray) -> FloatArray:
     values = np.ascontiguousarray(values, dtype=float)
     return values[None, :] if values.ndim == 1 else values
 
 
-def _work_items(rows: np.ndarray, n_steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _work_items(rows: FloatArray, n_steps: int) -> tuple[IntArray, IntArray, IntArray, IntArray]:
     """(configuration, first step, end step) of every work item and each configuration's first item.
 
     A configuration with fluid inertia is one item (each step needs the previous passage flow);
@@ -71,7 +82,7 @@ def _work_items(rows: np.ndarray, n_steps: int) -> tuple[np.ndarray, np.ndarray,
 
 
 def solve_rows(
-    rows: np.ndarray,
+    rows: FloatArray,
     motion: MotionArrays,
     *,
     store_steps: bool = True,
@@ -167,7 +178,7 @@ def solve_rows(
     return BatchSolution(steps=out if store_steps else None, summary=summary, solve_time_s=elapsed)
 
 
-def _raise_first_failure(fail: np.ndarray, item_cfg: np.ndarray, t: np.ndarray) -> None:
+def _raise_first_failure(fail: FloatArray, item_cfg: IntArray, t: FloatArray) -> None:
     failed = np.flatnonzero(fail[:, kernel.F_STEP] >= 0)
     if failed.size:
         item = int(failed[0])
@@ -185,13 +196,13 @@ def _raise_first_failure(fail: np.ndarray, item_cfg: np.ndarray, t: np.ndarray) 
 def simulate(
     damper: DamperParameters,
     settings: AdjusterSettings | None = None,
-    motion: SineMotion | MotionArrays | None = None,
+    motion: SineMotion | DisplacementHistory | MotionArrays | None = None,
     effects: Effects | None = None,
     options: SolverOptions | None = None,
     *,
     monitor: Monitor | None = None,
     parallel: bool = True,
-):
+) -> SimulationResult:
     """Solve one damper at one setting over a motion; returns a :class:`~.results.SimulationResult`.
 
     Parameters

@@ -10,25 +10,26 @@ import itertools
 import json
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Annotated, Literal, TextIO
+from typing import Annotated, Any, Final, Literal, TextIO
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from . import kernel
+from .arrays import FloatArray
 from .errors import ConvergenceError, DamperInputError
 from .motion import MotionArrays, SineMotion
 from .packing import ROW_SIZE, pack_base, pack_settings
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from .paths import apply_damper_overrides, apply_setting_overrides, check_path, known_paths, split_overrides
-from .results import summary_from_row
+from .results import Summary, summary_from_row
 from .solver import Monitor, check_travel, solve_rows
 from .tables import write_rows_csv
 
-GRID = "grid"
-ONE_AT_A_TIME = "one-at-a-time"
+GRID: Final = "grid"
+ONE_AT_A_TIME: Final = "one-at-a-time"
 
 
 class SweepSpec(BaseModel):
@@ -40,7 +41,7 @@ class SweepSpec(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    vary: Annotated[dict[str, Annotated[list, Field(min_length=1)]], Field(min_length=1)]
+    vary: Annotated[dict[str, Annotated[list[Any], Field(min_length=1)]], Field(min_length=1)]
     mode: Literal["grid", "one-at-a-time"] = GRID
 
 
@@ -65,7 +66,7 @@ def expand(spec: SweepSpec, indices: slice | None = None) -> list[dict[str, obje
     ``indices`` when given (a worker's chunk need not build the whole sweep)."""
     if spec.mode == GRID:
         paths = list(spec.vary)
-        combinations = itertools.product(*spec.vary.values())
+        combinations: Iterator[tuple[Any, ...]] = itertools.product(*spec.vary.values())
         if indices is not None:
             combinations = itertools.islice(combinations, *indices.indices(configuration_count(spec)))
         return [dict(zip(paths, combination, strict=True)) for combination in combinations]
@@ -84,7 +85,7 @@ class SweepResult:
 
     paths: list[str]
     configurations: list[dict[str, object]]
-    summaries: list[dict[str, object]]
+    summaries: list[Summary]
     solve_time_s: float
 
     def rows(self) -> list[dict[str, object]]:
@@ -94,7 +95,7 @@ class SweepResult:
             for overrides, summary in zip(self.configurations, self.summaries, strict=True)
         ]
 
-    def to_csv(self, file: TextIO | str | os.PathLike) -> None:
+    def to_csv(self, file: TextIO | str | os.PathLike[str]) -> None:
         """Write a header and one line per configuration (None as empty, booleans as 0/1)."""
         if isinstance(file, (str, os.PathLike)):
             with open(file, "w", newline="") as stream:
@@ -118,7 +119,7 @@ PACK_MONITOR_CONFIGURATIONS = 2000
 
 
 def run_sweep(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
     motion: SineMotion,
@@ -162,7 +163,9 @@ def run_sweep(
     n_cfg, n_steps = len(configurations), arrays.steps
     pack_cost = PACKING_COST_STEP_SOLVES * n_cfg
     total_cost = max(pack_cost + n_cfg * n_steps, 1)
-    pack_monitor = None if monitor is None else (lambda fraction: monitor(fraction * pack_cost / total_cost))
+    pack_monitor: Monitor | None = (
+        None if monitor is None else (lambda fraction: monitor(fraction * pack_cost / total_cost))
+    )
     rows = pack_configurations(
         damper_data, settings, effects, configurations, arrays, first_index=first, monitor=pack_monitor
     )
@@ -184,15 +187,15 @@ def run_sweep(
 
 
 def pack_configurations(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
-    configurations: list[Mapping[str, object]],
+    configurations: Sequence[Mapping[str, object]],
     motion: MotionArrays,
     *,
     first_index: int = 0,
     monitor: Monitor | None = None,
-) -> np.ndarray:
+) -> FloatArray:
     """Validated, packed rows (N, ROW_SIZE) of every configuration (overrides by dotted path);
     an invalid one raises DamperInputError naming ``configuration i: <field>``.
 
@@ -200,7 +203,7 @@ def pack_configurations(
     PACK_MONITOR_CONFIGURATIONS configurations and at the end; what it raises propagates."""
     rows = np.empty((len(configurations), ROW_SIZE))
     dampers: dict[str, DamperParameters] = {}
-    bases: dict[tuple[str, str], np.ndarray] = {}
+    bases: dict[tuple[str, str], FloatArray] = {}
     for index, overrides in enumerate(configurations):
         rows[index] = _pack_configuration(
             first_index + index, damper_data, settings, effects, motion, overrides, dampers, bases
@@ -214,14 +217,14 @@ def pack_configurations(
 
 def _pack_configuration(
     index: int,
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
     motion: MotionArrays,
     overrides: Mapping[str, object],
     dampers: dict[str, DamperParameters],
-    bases: dict[tuple[str, str], np.ndarray],
-) -> np.ndarray:
+    bases: dict[tuple[str, str], FloatArray],
+) -> FloatArray:
     """Validate and pack one configuration; ``dampers`` caches validated dampers by their
     damper-path overrides, since a settings-only sweep shares one damper across all rows, and
     ``bases`` their settings-independent rows by damper and effects."""

@@ -10,6 +10,8 @@ from typing import TextIO
 
 import numpy as np
 
+from .arrays import AnyArray
+
 
 def csv_cell(value: object) -> object:
     """A value as a CSV cell: None and non-finite numbers empty, booleans 0/1, lists joined."""
@@ -26,9 +28,9 @@ def csv_cell(value: object) -> object:
 
 def json_ready(value: object) -> object:
     """Plain JSON values: numpy scalars and arrays as Python ones, non-finite numbers as null."""
-    kind = type(value)
-    if kind is float:  # by far the most common leaf (a sweep has ~20 a configuration): checked first
+    if type(value) is float:  # by far the most common leaf (a sweep has ~20 a configuration): checked first
         return value if math.isfinite(value) else None
+    kind = type(value)
     if kind is str or kind is int or kind is bool or value is None:
         return value
     if isinstance(value, dict):
@@ -44,7 +46,7 @@ def json_ready(value: object) -> object:
     return value
 
 
-def write_arrays_csv(arrays: Mapping[str, np.ndarray], summary: Mapping[str, object], stream: TextIO) -> None:
+def write_arrays_csv(arrays: Mapping[str, AnyArray], summary: Mapping[str, object], stream: TextIO) -> None:
     """The summary as '# key=value' comment lines, then a header of array names and one row a step."""
     for key, value in summary.items():
         stream.write(f"# {key}={csv_cell(value)}\n")

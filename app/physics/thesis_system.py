@@ -21,6 +21,7 @@ import numpy as np
 from scipy.optimize import fsolve
 
 from . import kernel
+from .arrays import AnyArray, FloatArray
 from .packing import (
     A_FLOW,
     A_V,
@@ -43,6 +44,9 @@ from .packing import (
 Q_V, Q_B, Q_LP, Y, P_X, P_V, P_T = range(7)
 N_UNKNOWNS = 7
 
+Node = tuple[float, dict[int, float]]
+"""A pressure [Pa gauge] and its derivative by the unknowns, as unknown index -> coefficient."""
+
 
 @dataclass(frozen=True)
 class StepInputs:
@@ -51,7 +55,7 @@ class StepInputs:
     this direction [m^3/s], the time step [s], whether inertia couples the steps, and the regime
     (kernel.CLOSED, OPEN or ON_STOP) whose loop is solved."""
 
-    row: np.ndarray
+    row: FloatArray
     direction: float
     speed_m_s: float
     p_known_pa: float
@@ -66,7 +70,8 @@ class StepInputs:
 
     @property
     def twin(self) -> bool:
-        return self.row[TWIN] > 0.5
+        twin: bool = self.row[TWIN] > 0.5
+        return twin
 
     @property
     def unknown_is_upstream(self) -> bool:
@@ -74,22 +79,33 @@ class StepInputs:
         return self.twin or self.direction < 0
 
 
-def step_inputs(row, v_m_s, x_m, a_m_s2, q_prev_signed_m3_s, dt_s, inertia_on, regime) -> StepInputs:
+def step_inputs(
+    row: FloatArray,
+    v_m_s: float,
+    x_m: float,
+    a_m_s2: float,
+    q_prev_signed_m3_s: float,
+    dt_s: float,
+    inertia_on: bool,
+    regime: int,
+) -> StepInputs:
+    """The inputs of one step at rod velocity v [m/s], position x [m] and acceleration a [m/s^2],
+    given the previous passage flow signed as the kernel keeps it (+ = compression) [m^3/s]."""
     direction = 1.0 if v_m_s > 0 else -1.0 if v_m_s < 0 else (1.0 if q_prev_signed_m3_s >= 0 else -1.0)
     p_known = kernel.gas_pressure(row, x_m) + row[GAS_INERTIA] * a_m_s2  # eqs 4.34 / 4.35
     return StepInputs(row, direction, abs(v_m_s), p_known, direction * q_prev_signed_m3_s, dt_s, inertia_on, regime)
 
 
 def _sqrt_signed(z: float) -> tuple[float, float]:
-    root = np.sqrt(abs(z))
+    root: float = np.sqrt(abs(z))
     return (root if z >= 0 else -root), (0.5 / root if root > 0 else np.inf)
 
 
-def _nodes(u: np.ndarray, s: StepInputs):
+def _nodes(u: FloatArray, s: StepInputs) -> tuple[Node, Node, Node, Node]:
     """(P_up, P_down, P_in, P_out) and d/du of each as index -> coefficient maps."""
-    up = (u[P_X], {P_X: 1.0}) if s.unknown_is_upstream else (s.p_known_pa, {})
-    down = (s.p_known_pa, {}) if s.unknown_is_upstream else (u[P_X], {P_X: 1.0})
-    t = (u[P_T], {P_T: 1.0})
+    up: Node = (u[P_X], {P_X: 1.0}) if s.unknown_is_upstream else (s.p_known_pa, {})
+    down: Node = (s.p_known_pa, {}) if s.unknown_is_upstream else (u[P_X], {P_X: 1.0})
+    t: Node = (u[P_T], {P_T: 1.0})
     if s.twin and s.direction < 0:
         return up, down, t, down  # passage upstream of the valving
     if s.twin:
@@ -97,7 +113,7 @@ def _nodes(u: np.ndarray, s: StepInputs):
     return up, down, up, down
 
 
-def residuals_and_jacobian(u: np.ndarray, s: StepInputs) -> tuple[np.ndarray, np.ndarray]:
+def residuals_and_jacobian(u: FloatArray, s: StepInputs) -> tuple[FloatArray, FloatArray]:
     """F(u) [mixed units: m^3/s, N, Pa] and its analytic Jacobian dF/du."""
     p, b = s.row, s.base
     f = np.zeros(N_UNKNOWNS)
@@ -169,15 +185,15 @@ def residuals_and_jacobian(u: np.ndarray, s: StepInputs) -> tuple[np.ndarray, np
     return f, jac
 
 
-def residuals(u: np.ndarray, s: StepInputs) -> np.ndarray:
+def residuals(u: FloatArray, s: StepInputs) -> FloatArray:
     return residuals_and_jacobian(u, s)[0]
 
 
-def jacobian(u: np.ndarray, s: StepInputs) -> np.ndarray:
+def jacobian(u: FloatArray, s: StepInputs) -> FloatArray:
     return residuals_and_jacobian(u, s)[1]
 
 
-def unknowns_from_outputs(arrays: dict[str, np.ndarray], k: int, s: StepInputs) -> np.ndarray:
+def unknowns_from_outputs(arrays: dict[str, AnyArray], k: int, s: StepInputs) -> FloatArray:
     """The thesis unknowns of step k read back from a solve's public output arrays."""
     d = s.direction
     p_c, p_r = arrays["p_compression_pa"][k], arrays["p_rebound_pa"][k]
@@ -195,7 +211,7 @@ def unknowns_from_outputs(arrays: dict[str, np.ndarray], k: int, s: StepInputs) 
     )
 
 
-def solve_step_fsolve(s_closed: StepInputs, u0: np.ndarray) -> tuple[np.ndarray, int]:
+def solve_step_fsolve(s_closed: StepInputs, u0: FloatArray) -> tuple[FloatArray, int]:
     """The thesis's two-loop procedure with plain ``scipy.optimize.fsolve`` (no Jacobian given):
     solve the closed-valve loop; if the valve force then exceeds the preload, solve the open loop;
     if the lift passes the stop, solve the on-stop loop. Returns (u, regime).
@@ -205,12 +221,16 @@ def solve_step_fsolve(s_closed: StepInputs, u0: np.ndarray) -> tuple[np.ndarray,
     b = s_closed.base
     p = s_closed.row
     q_scale = p[b + A_FLOW] * s_closed.speed_m_s + abs(s_closed.q_prev_m3_s) + 1e-12
-    u_scale = np.array([q_scale, q_scale, q_scale, p[b + Y_MAX], 1e5, 1e5, 1e5])
-    f_scale = np.array([q_scale, q_scale, q_scale, q_scale, 1.0, q_scale, 1e5])
+    u_scale: FloatArray = np.array([q_scale, q_scale, q_scale, p[b + Y_MAX], 1e5, 1e5, 1e5])
+    f_scale: FloatArray = np.array([q_scale, q_scale, q_scale, q_scale, 1.0, q_scale, 1e5])
 
-    def solve(step: StepInputs, guess: np.ndarray) -> np.ndarray:
-        z = fsolve(lambda z: residuals(z * u_scale, step) / f_scale, guess / u_scale, xtol=1e-13)
-        return z * u_scale
+    def solve(step: StepInputs, guess: FloatArray) -> FloatArray:
+        def scaled_residuals(z: FloatArray) -> FloatArray:
+            return residuals(z * u_scale, step) / f_scale
+
+        z = fsolve(scaled_residuals, guess / u_scale, xtol=1e-13)
+        u: FloatArray = z * u_scale
+        return u
 
     u = solve(s_closed, u0)
     (_, _), (_, _), (_, _), (p_out, _) = _nodes(u, s_closed)
@@ -225,7 +245,7 @@ def solve_step_fsolve(s_closed: StepInputs, u0: np.ndarray) -> tuple[np.ndarray,
     return solve(s_stop, u), kernel.ON_STOP
 
 
-def _open_guess(closed: np.ndarray, s: StepInputs) -> np.ndarray:
+def _open_guess(closed: FloatArray, s: StepInputs) -> FloatArray:
     """A start for the open loop from the closed-loop solution: most of the flow through the
     valve, pressures pulled most of the way back toward the known chamber pressure."""
     guess = closed.copy()
