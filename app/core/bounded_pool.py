@@ -95,7 +95,7 @@ class BoundedPool:
 
     def stop(self) -> None:
         if self._pool is not None:
-            self._pool.stop()
+            self._pool.stop()  # type: ignore[no-untyped-call]  # pebble's py.typed leaves stop() unannotated
             self._pool.join(timeout=10)
             self._pool = None
 

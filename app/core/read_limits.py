@@ -9,6 +9,7 @@ A refusal is a :class:`ReadLimitExceeded` naming the setting, so the service can
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -28,7 +29,7 @@ class ReadLimits:
     """Declared decompressed size of an XLSX workbook, each member and all together [bytes]."""
 
     @classmethod
-    def of(cls, settings) -> ReadLimits:
+    def of(cls, settings: object) -> ReadLimits:
         """The limits a service's settings set (any object with the fields' names as attributes):
         the API's readers and the workers, which read a stored file again, apply the same."""
         return cls(**{name: getattr(settings, name) for name in SETTING_NAMES})
@@ -59,12 +60,14 @@ class ReadLimitExceeded(ValueError):
         self.message, self.limit, self.kind, self.line = message, limit, kind, line
         super().__init__(f"line {line}: {message}" if line else message)
 
-    def __reduce__(self):  # keyword-only fields survive the trip from the reader process
+    def __reduce__(  # keyword-only fields survive the trip from the reader process
+        self,
+    ) -> tuple[Callable[..., ReadLimitExceeded], tuple[str, str, Literal["size", "count"], int | None]]:
         return _rebuild, (self.message, self.limit, self.kind, self.line)
 
 
-def _rebuild(message: str, limit: str, kind: str, line: int | None) -> ReadLimitExceeded:
-    return ReadLimitExceeded(message, limit=limit, kind=kind, line=line)  # type: ignore[arg-type]
+def _rebuild(message: str, limit: str, kind: Literal["size", "count"], line: int | None) -> ReadLimitExceeded:
+    return ReadLimitExceeded(message, limit=limit, kind=kind, line=line)
 
 
 def too_many_columns(count: int, maximum: int, line: int | None) -> ReadLimitExceeded:

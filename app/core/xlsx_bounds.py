@@ -18,6 +18,7 @@ from __future__ import annotations
 import io
 import zipfile
 from collections.abc import Iterator
+from typing import Any, Protocol
 
 from .read_limits import ReadLimitExceeded, ReadLimits, too_many_columns, too_many_rows
 
@@ -50,7 +51,17 @@ def check_archive(content: bytes, limits: ReadLimits) -> None:
         )
 
 
-def bounded_rows(sheet, limits: ReadLimits, max_rows: int, rows_setting: str) -> Iterator[tuple]:
+class ReadOnlySheet(Protocol):
+    """What :func:`bounded_rows` uses of an openpyxl read-only worksheet."""
+
+    def reset_dimensions(self) -> None: ...
+
+    def iter_rows(self, *, values_only: bool) -> Iterator[tuple[Any, ...]]: ...
+
+
+def bounded_rows(
+    sheet: ReadOnlySheet, limits: ReadLimits, max_rows: int, rows_setting: str
+) -> Iterator[tuple[Any, ...]]:
     """Rows of values of a read-only worksheet (row i of the iteration is sheet row i + 1), each
     without its trailing empty cells. Empty rows past ``max_rows`` are skipped without limit
     (spreadsheet programs write formatted empty rows); a filled one is refused."""

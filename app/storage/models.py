@@ -19,6 +19,7 @@ from sqlalchemy import (
     TypeDecorator,
     UniqueConstraint,
 )
+from sqlalchemy.engine import Dialect
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
 
 
@@ -30,18 +31,18 @@ def utc_now() -> datetime:
     return datetime.now(UTC)
 
 
-class UtcDateTime(TypeDecorator):
+class UtcDateTime(TypeDecorator[datetime]):
     """Timezone-aware UTC datetimes on every backend (SQLite keeps no zone)."""
 
     impl = DateTime(timezone=True)
     cache_ok = True
 
-    def process_bind_param(self, value, dialect):
+    def process_bind_param(self, value: datetime | None, dialect: Dialect) -> datetime | None:
         if value is not None and value.tzinfo is None:
             raise ValueError("naive datetime")
         return value.astimezone(UTC) if value is not None else None
 
-    def process_result_value(self, value, dialect):
+    def process_result_value(self, value: datetime | None, dialect: Dialect) -> datetime | None:
         if value is not None and value.tzinfo is None:
             return value.replace(tzinfo=UTC)
         return value
@@ -83,7 +84,7 @@ class DamperVersion(Base):
     __tablename__ = "damper_versions"
     damper_id: Mapped[str] = mapped_column(ForeignKey("dampers.id"), primary_key=True)
     version: Mapped[int] = mapped_column(Integer, primary_key=True)
-    parameters: Mapped[dict] = mapped_column(JSON)
+    parameters: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
 
 
@@ -96,14 +97,14 @@ class Job(Base):
     team_id: Mapped[str] = mapped_column(ForeignKey("teams.id"), index=True)
     kind: Mapped[str] = mapped_column(String(20))
     status: Mapped[str] = mapped_column(String(20), index=True)
-    request: Mapped[dict] = mapped_column(JSON)
+    request: Mapped[dict[str, Any]] = mapped_column(JSON)
     damper_id: Mapped[str | None] = mapped_column(String(32), default=None, index=True)
     damper_version: Mapped[int | None] = mapped_column(Integer, default=None)
     preset: Mapped[str | None] = mapped_column(String(100), default=None)
     model_version: Mapped[str] = mapped_column(String(40))
     task_count: Mapped[int] = mapped_column(Integer, default=1)
     tasks_done: Mapped[int] = mapped_column(Integer, default=0)
-    error: Mapped[dict | None] = mapped_column(JSON, default=None)
+    error: Mapped[dict[str, Any] | None] = mapped_column(JSON, default=None)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
     started_at: Mapped[datetime | None] = mapped_column(default=None)
     finished_at: Mapped[datetime | None] = mapped_column(default=None)
@@ -127,7 +128,7 @@ class Task(Base):
     that carries it (None: not taken yet)."""
     started_at: Mapped[datetime | None] = mapped_column(default=None)
     finished_at: Mapped[datetime | None] = mapped_column(default=None)
-    error: Mapped[dict | None] = mapped_column(JSON, default=None)
+    error: Mapped[dict[str, Any] | None] = mapped_column(JSON, default=None)
     queue_job: Mapped[str | None] = mapped_column(String(80), default=None)
     """Id of the RQ job that carries the task (app.jobs.queue: a bundle carries several)."""
 
@@ -137,7 +138,7 @@ class SimulationOutput(Base):
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
     steps: Mapped[int] = mapped_column(Integer)
     arrays_npz: Mapped[bytes] = mapped_column(LargeBinary)
-    summary: Mapped[dict] = mapped_column(JSON)
+    summary: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
 
 
@@ -145,8 +146,8 @@ class SweepRun(Base):
     __tablename__ = "sweep_runs"
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
     index: Mapped[int] = mapped_column(Integer, primary_key=True)
-    overrides: Mapped[dict] = mapped_column(JSON)
-    summary: Mapped[dict] = mapped_column(JSON)
+    overrides: Mapped[dict[str, Any]] = mapped_column(JSON)
+    summary: Mapped[dict[str, Any]] = mapped_column(JSON)
 
 
 class DynoFile(Base):
@@ -160,8 +161,8 @@ class DynoFile(Base):
     content_sha256: Mapped[str] = mapped_column(String(64))
     size_bytes: Mapped[int] = mapped_column(Integer)
     content: Mapped[bytes] = mapped_column(LargeBinary)
-    hints: Mapped[dict] = mapped_column(JSON)
-    summary: Mapped[dict] = mapped_column(JSON)
+    hints: Mapped[dict[str, Any]] = mapped_column(JSON)
+    summary: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
 
 
@@ -170,14 +171,14 @@ class CorrelationOutput(Base):
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
     dyno_file_id: Mapped[str] = mapped_column(String(32), index=True)
     content_sha256: Mapped[str] = mapped_column(String(64))
-    result: Mapped[dict] = mapped_column(JSON)
+    result: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
 
 
 class CalibrationOutput(Base):
     __tablename__ = "calibration_outputs"
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
-    result: Mapped[dict] = mapped_column(JSON)
+    result: Mapped[dict[str, Any]] = mapped_column(JSON)
     fitted_damper_id: Mapped[str | None] = mapped_column(String(32), default=None)
     fitted_damper_version: Mapped[int | None] = mapped_column(Integer, default=None)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
@@ -191,7 +192,7 @@ class DesignCandidate(Base):
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
     index: Mapped[int] = mapped_column(Integer, primary_key=True)
     rms_error_n: Mapped[float] = mapped_column(Float, index=True)
-    payload: Mapped[dict] = mapped_column(JSON)
+    payload: Mapped[dict[str, Any]] = mapped_column(JSON)
 
 
 class SheetOutput(Base):
@@ -201,4 +202,4 @@ class SheetOutput(Base):
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
     xlsx: Mapped[bytes] = mapped_column(LargeBinary)
     csv: Mapped[str] = mapped_column(Text)
-    rows: Mapped[list] = mapped_column(JSON)
+    rows: Mapped[list[dict[str, Any]]] = mapped_column(JSON)

@@ -13,9 +13,24 @@ import secrets
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
+from typing import Any, TypeVar, cast
 
 import numpy as np
-from sqlalchemy import bindparam, case, delete, func, insert, select, update
+import numpy.typing as npt
+from sqlalchemy import (
+    ColumnElement,
+    CursorResult,
+    Result,
+    Row,
+    Table,
+    bindparam,
+    case,
+    delete,
+    func,
+    insert,
+    select,
+    update,
+)
 from sqlalchemy.orm import Session
 
 from app.core.job_names import lone_job_id
@@ -43,6 +58,14 @@ QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELED = "queued", "running", "succeeded",
 TERMINAL = (SUCCEEDED, FAILED, CANCELED)
 KEY_PREFIX = "dmp_"
 
+_Summary = TypeVar("_Summary", bound=Mapping[str, Any])
+
+
+def _rowcount(result: Result[Any]) -> int:
+    """Rows an UPDATE or DELETE matched: ``Session.execute`` is typed to return a Result, but for
+    these statements it is the CursorResult that counts them."""
+    return cast(CursorResult[Any], result).rowcount
+
 
 # ------------------------------------------------------------------ teams and keys
 
@@ -67,9 +90,9 @@ def create_api_key(session: Session, team_name: str) -> str:
 def revoke_api_key(session: Session, key_or_prefix: str) -> int:
     """Revoke the live key given whole or by its 12-character prefix; how many were revoked."""
     match = ApiKey.key_hash == hash_key(key_or_prefix) if len(key_or_prefix) > 12 else ApiKey.prefix == key_or_prefix
-    return session.execute(
-        update(ApiKey).where(match, ApiKey.revoked_at.is_(None)).values(revoked_at=utc_now())
-    ).rowcount
+    return _rowcount(
+        session.execute(update(ApiKey).where(match, ApiKey.revoked_at.is_(None)).values(revoked_at=utc_now()))
+    )
 
 
 def list_api_keys(session: Session) -> list[tuple[str, str, datetime, datetime | None]]:
@@ -94,7 +117,7 @@ def team_for_key(session: Session, key: str) -> Team | None:
 # ------------------------------------------------------------------ dampers
 
 
-def create_damper(session: Session, team_id: str, name: str, parameters: dict) -> Damper:
+def create_damper(session: Session, team_id: str, name: str, parameters: dict[str, Any]) -> Damper:
     damper = Damper(team_id=team_id, name=name, latest_version=1)
     session.add(damper)
     session.flush()
@@ -124,7 +147,7 @@ def get_damper_version(session: Session, damper_id: str, version: int) -> Damper
     return session.get(DamperVersion, (damper_id, version))
 
 
-def add_damper_version(session: Session, damper: Damper, parameters: dict, name: str | None) -> DamperVersion:
+def add_damper_version(session: Session, damper: Damper, parameters: dict[str, Any], name: str | None) -> DamperVersion:
     damper.latest_version += 1
     damper.updated_at = utc_now()
     if name is not None:
@@ -154,7 +177,7 @@ class NewJob:
 
     team_id: str
     kind: str
-    request: dict
+    request: dict[str, Any]
     model_version: str
     chunks: list[tuple[int, int]]
     damper_id: str | None = None
@@ -175,7 +198,7 @@ class NewJob:
     def task_ids(self) -> list[str]:
         return [task_id(self.id, i) for i in range(len(self.chunks))]
 
-    def job_row(self) -> dict:
+    def job_row(self) -> dict[str, Any]:
         return {
             "id": self.id,
             "team_id": self.team_id,
@@ -191,7 +214,7 @@ class NewJob:
             "created_at": self.created_at,
         }
 
-    def task_rows(self, queue_jobs: Mapping[str, str]) -> list[dict]:
+    def task_rows(self, queue_jobs: Mapping[str, str]) -> list[dict[str, Any]]:
         rows = []
         for i, (a, b) in enumerate(self.chunks):
             tid = task_id(self.id, i)
@@ -215,8 +238,11 @@ def insert_jobs(session: Session, jobs: Sequence[NewJob], queue_jobs: Mapping[st
     """Every job and task row in two executemany INSERTs (Core: the ORM's bulk path costs more);
     ``queue_jobs`` maps task ids to the RQ jobs that will carry them."""
     connection = session.connection()
-    connection.execute(Job.__table__.insert(), [job.job_row() for job in jobs])
-    connection.execute(Task.__table__.insert(), [row for job in jobs for row in job.task_rows(queue_jobs or {})])
+    # Declarative types __table__ as any FromClause; these models are mapped to plain Tables.
+    connection.execute(cast(Table, Job.__table__).insert(), [job.job_row() for job in jobs])
+    connection.execute(
+        cast(Table, Task.__table__).insert(), [row for job in jobs for row in job.task_rows(queue_jobs or {})]
+    )
 
 
 def delete_jobs(session: Session, job_ids: Sequence[str]) -> None:
@@ -244,7 +270,10 @@ def job_progress(session: Session, job: Job) -> float:
 
 
 def most_attempts(session: Session, job_id: str) -> int:
-    return int(session.scalar(select(func.coalesce(func.max(Task.attempts), 0)).where(Task.job_id == job_id)))
+    # An aggregate answers exactly one row.
+    return int(
+        session.execute(select(func.coalesce(func.max(Task.attempts), 0)).where(Task.job_id == job_id)).scalar_one()
+    )
 
 
 # The worker's transactions (claim, beat, finish) hold SQLite's single write lock, which the API's
@@ -342,7 +371,7 @@ def claim_task(session: Session, tid: str) -> ClaimedTask | None:
     return ClaimedTask(tid, row.job_id, row.start, row.stop)
 
 
-def job_inputs(session: Session, job_id: str):
+def job_inputs(session: Session, job_id: str) -> Row[str, dict[str, Any], str]:
     """(kind, request, team_id) of a job: what a worker needs to run its tasks."""
     return session.connection().execute(_JOB_INPUTS, {"job_id": job_id}).one()
 
@@ -373,7 +402,7 @@ def finish_task(session: Session, task: Task | ClaimedTask) -> bool:
     return True
 
 
-def fail_task(session: Session, task: Task, error: dict) -> None:
+def fail_task(session: Session, task: Task, error: dict[str, Any]) -> None:
     """The task failed for good: its job fails with the task's error, other tasks are canceled."""
     lock_job(session, task.job_id)
     now = utc_now()
@@ -391,13 +420,15 @@ def cancel_job(session: Session, job: Job) -> bool:
     return _end_job(session, job.id, CANCELED, None)
 
 
-def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> bool:
+def _end_job(session: Session, job_id: str, status: str, error: dict[str, Any] | None) -> bool:
     now = utc_now()
-    ended = session.execute(
-        update(Job)
-        .where(Job.id == job_id, Job.status.in_((QUEUED, RUNNING)))
-        .values(status=status, finished_at=now, error=error)
-    ).rowcount
+    ended = _rowcount(
+        session.execute(
+            update(Job)
+            .where(Job.id == job_id, Job.status.in_((QUEUED, RUNNING)))
+            .values(status=status, finished_at=now, error=error)
+        )
+    )
     session.execute(
         update(Task)
         .where(Task.job_id == job_id, Task.status.in_((QUEUED, RUNNING)))
@@ -406,7 +437,7 @@ def _end_job(session: Session, job_id: str, status: str, error: dict | None) -> 
     return bool(ended)
 
 
-def _silent_since(cutoff: datetime):
+def _silent_since(cutoff: datetime) -> tuple[ColumnElement[bool], ColumnElement[bool]]:
     """A running task, or a queued one a worker took in a bundle, with no beat since ``cutoff``."""
     return Task.status.in_((RUNNING, QUEUED)), Task.heartbeat_at < cutoff
 
@@ -443,11 +474,15 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
         was = task.status
         if was == QUEUED or task.attempts < max_attempts:
             next_attempt = task.attempts + 1
-            moved = session.execute(
-                update(Task)
-                .where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
-                .values(status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=lone_job_id(task.id, next_attempt))
-            ).rowcount
+            moved = _rowcount(
+                session.execute(
+                    update(Task)
+                    .where(Task.id == task.id, Task.status == was, Task.heartbeat_at < cutoff)
+                    .values(
+                        status=QUEUED, progress=0.0, heartbeat_at=None, queue_job=lone_job_id(task.id, next_attempt)
+                    )
+                )
+            )
             if moved:
                 requeue.append((task.id, next_attempt))
         else:
@@ -458,11 +493,13 @@ def reap_lost_tasks(session: Session, silence: timedelta, max_attempts: int) -> 
                 f"task {task.index} of the job was running on a worker that stopped answering "
                 f"(killed or out of memory) {task.attempts} time(s); no partial result was kept",
             )
-            if session.execute(
-                update(Task)
-                .where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
-                .values(status=FAILED, finished_at=utc_now(), error=error)
-            ).rowcount:
+            if _rowcount(
+                session.execute(
+                    update(Task)
+                    .where(Task.id == task.id, Task.status == RUNNING, Task.heartbeat_at < cutoff)
+                    .values(status=FAILED, finished_at=utc_now(), error=error)
+                )
+            ):
                 _end_job(session, task.job_id, FAILED, error)
     return requeue
 
@@ -476,24 +513,28 @@ def carried_by(session: Session, assignments: Sequence[tuple[str, str]]) -> None
 # ------------------------------------------------------------------ results
 
 
-def pack_arrays(arrays: dict[str, np.ndarray]) -> bytes:
+def pack_arrays(arrays: Mapping[str, npt.NDArray[Any]]) -> bytes:
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, **arrays)
+    # allow_pickle is numpy's default, spelled out so that mypy can tell the keyword from the array
+    # names; the arrays are numeric, and unpack_arrays refuses pickles anyway.
+    np.savez_compressed(buffer, allow_pickle=True, **arrays)
     return buffer.getvalue()
 
 
-def unpack_arrays(blob: bytes) -> dict[str, np.ndarray]:
+def unpack_arrays(blob: bytes) -> dict[str, npt.NDArray[Any]]:
     with np.load(io.BytesIO(blob), allow_pickle=False) as data:
         return {name: data[name] for name in data.files}
 
 
-def packed_output(arrays: dict[str, np.ndarray], summary: dict) -> tuple[bytes, int, dict]:
+def packed_output(arrays: Mapping[str, npt.NDArray[Any]], summary: _Summary) -> tuple[bytes, int, _Summary]:
     """(compressed arrays, steps, summary): compressed before the write transaction, which the
     compression (milliseconds) would otherwise hold open."""
     return pack_arrays(arrays), int(next(iter(arrays.values())).shape[0]), summary
 
 
-def save_simulation_output(session: Session, job_id: str, arrays_npz: bytes, steps: int, summary: dict) -> None:
+def save_simulation_output(
+    session: Session, job_id: str, arrays_npz: bytes, steps: int, summary: Mapping[str, Any]
+) -> None:
     session.connection().execute(
         insert(SimulationOutput),
         {"job_id": job_id, "steps": steps, "arrays_npz": arrays_npz, "summary": summary, "created_at": utc_now()},
@@ -504,7 +545,13 @@ def get_simulation_output(session: Session, job_id: str) -> SimulationOutput | N
     return session.get(SimulationOutput, job_id)
 
 
-def save_sweep_runs(session: Session, job_id: str, start: int, overrides: Iterable[dict], summaries: Iterable[dict]):
+def save_sweep_runs(
+    session: Session,
+    job_id: str,
+    start: int,
+    overrides: Iterable[Mapping[str, Any]],
+    summaries: Iterable[Mapping[str, Any]],
+) -> None:
     """One executemany INSERT for a chunk's rows (the ORM unit of work costs ~40 us a row)."""
     rows = [
         {"job_id": job_id, "index": start + i, "overrides": o, "summary": s}
@@ -540,7 +587,7 @@ def find_dyno_file_by_hash(session: Session, team_id: str, content_sha256: str) 
 
 
 def create_dyno_file(
-    session: Session, team_id: str, filename: str, content: bytes, hints: dict, summary: dict
+    session: Session, team_id: str, filename: str, content: bytes, hints: dict[str, Any], summary: dict[str, Any]
 ) -> DynoFile:
     row = DynoFile(
         team_id=team_id,
@@ -577,7 +624,7 @@ def delete_dyno_file(session: Session, row: DynoFile) -> None:
 
 
 def save_correlation_output(
-    session: Session, job_id: str, dyno_file_id: str, content_sha256: str, result: dict
+    session: Session, job_id: str, dyno_file_id: str, content_sha256: str, result: dict[str, Any]
 ) -> None:
     session.add(
         CorrelationOutput(job_id=job_id, dyno_file_id=dyno_file_id, content_sha256=content_sha256, result=result)
@@ -604,7 +651,7 @@ def list_correlations(
 
 
 def save_calibration_output(
-    session: Session, job_id: str, result: dict, damper_id: str | None, version: int | None
+    session: Session, job_id: str, result: dict[str, Any], damper_id: str | None, version: int | None
 ) -> None:
     session.add(
         CalibrationOutput(job_id=job_id, result=result, fitted_damper_id=damper_id, fitted_damper_version=version)
@@ -615,7 +662,7 @@ def get_calibration_output(session: Session, job_id: str) -> CalibrationOutput |
     return session.get(CalibrationOutput, job_id)
 
 
-def save_design_candidates(session: Session, job_id: str, candidates: list[dict]) -> None:
+def save_design_candidates(session: Session, job_id: str, candidates: Sequence[Mapping[str, Any]]) -> None:
     if candidates:
         session.execute(
             insert(DesignCandidate),
@@ -637,7 +684,7 @@ def best_design_candidates(session: Session, job_id: str, top: int) -> list[Desi
     )
 
 
-def save_sheet_output(session: Session, job_id: str, xlsx: bytes, csv_text: str, rows: list) -> None:
+def save_sheet_output(session: Session, job_id: str, xlsx: bytes, csv_text: str, rows: list[dict[str, Any]]) -> None:
     session.add(SheetOutput(job_id=job_id, xlsx=xlsx, csv=csv_text, rows=rows))
 
 
