@@ -54,9 +54,46 @@ def peak_velocity_diagram(
 
     Parameters
     ----------
+    damper : DamperParameters
+        The damper, every field in SI units.
+    settings : AdjusterSettings
+        The four adjusters [clicks out, turns in].
+    series : PeakVelocitySeries
+        The sine tests: amplitude [m] and frequency [Hz] of each, cycles and steps a cycle [-].
+    effects : Effects, optional
+        Passage effects (twin tube); default both on.
+    options : SolverOptions, optional
+        Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51).
     monitor : callable, optional
         Called with the fraction of the steps solved [-] in [0, 1] as the batched solve goes (see
         :func:`.solver.solve_rows`); whatever it raises propagates. The same bits with or without it.
+
+    Returns
+    -------
+    PeakVelocityDiagram
+        Per test its amplitude [m], frequency [Hz] and peak velocity 2 pi f A [m/s], and the force
+        without the static gas force at peak compression and peak rebound velocity [N] (rebound
+        negative).
+
+    Raises
+    ------
+    DamperInputError
+        A test whose amplitude passes half the stroke, or a setting beyond its adjuster's range.
+    ConvergenceError
+        A step of one test that did not converge (``configuration`` is the test's index).
+
+    Examples
+    --------
+    Three 13 mm tests at 1, 3.2 and 6 Hz of the thesis damper at its mid settings:
+
+    >>> from app.physics import AdjusterSettings, PeakVelocitySeries, load_preset
+    >>> series = PeakVelocitySeries(amplitudes_m=[0.013] * 3, frequencies_hz=[1.0, 3.2, 6.0])
+    >>> diagram = peak_velocity_diagram(load_preset("cane-creek-double-barrel"), AdjusterSettings(), series)
+    >>> for v, c, r in zip(diagram.peak_velocity_m_s, diagram.compression_force_n, diagram.rebound_force_n, strict=True):
+    ...     print(f"{v:.3f} m/s: {c:.1f} N, {r:.1f} N")
+    0.082 m/s: 289.9 N, -219.8 N
+    0.261 m/s: 370.2 N, -283.2 N
+    0.490 m/s: 510.7 N, -391.4 N
     """
     tests = series.tests()
     samples = [test.sample() for test in tests]

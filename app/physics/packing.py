@@ -65,7 +65,46 @@ def static_force_n(damper: DamperParameters, x_m: float = 0.0) -> float:
 
 
 def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> FloatArray:
-    """The coefficient row for one configuration (checks the settings against the adjusters)."""
+    """The coefficient row for one configuration (checks the settings against the adjusters).
+
+    Parameters
+    ----------
+    damper : DamperParameters
+        The damper, every field in SI units (lengths [m], areas [m^2], pressures [Pa], spring
+        rates [N/m], masses [kg], forces [N]).
+    settings : AdjusterSettings
+        The four adjusters [clicks out, turns in], each within its adjuster's range.
+    effects : Effects
+        Which passage effects are on; one switched off (or the passage of a monotube) packs as
+        zero coefficients.
+
+    Returns
+    -------
+    ndarray of float64, shape (ROW_SIZE,)
+        SI coefficients at the indices this module names, each with its unit beside it: areas
+        [m^2], leakage [m^3/s per Pa], mass [kg], friction [N], density [kg/m^3], gas state [Pa,
+        m^3, m], passage resistance [Pa s/m^3] and inertance [Pa s^2/m^3] ...; then the valve
+        circuits, compression at CIRCUIT_BASE and rebound at CIRCUIT_BASE + CIRCUIT_SIZE: orifice
+        and bleed conductances [m^3/s per sqrt(Pa)], valve area [m^2], spring rate [N/m], preload
+        [N], stop [m] ...
+
+    Raises
+    ------
+    DamperInputError
+        A setting beyond its adjuster's range (``settings.ls_compression_clicks`` ...).
+
+    Examples
+    --------
+    The static gas force at midstroke [N] and the compression valve's preload at 2 turns [N]
+    (18 N at 0 turns plus 20 N/mm over 0.75 mm a turn, thesis 6.1.3):
+
+    >>> from app.physics import AdjusterSettings, Effects, load_preset
+    >>> row = pack(load_preset("cane-creek-double-barrel"), AdjusterSettings(), Effects())
+    >>> row.shape == (ROW_SIZE,)
+    True
+    >>> print(f"{row[STATIC_FORCE_REF]:.2f} N, {row[CIRCUIT_BASE + F_PRELOAD]:.1f} N")
+    23.12 N, 48.0 N
+    """
     row = pack_base(damper, effects)
     pack_settings(row, damper, settings)
     return row

@@ -90,29 +90,63 @@ def solve_rows(
     monitor: Monitor | None = None,
     parallel: bool = True,
 ) -> BatchSolution:
-    """Solve packed configurations ``rows`` (N, ROW_SIZE) over ``motion``.
+    """Solve packed configurations ``rows`` (N, ROW_SIZE) over ``motion``, as one batch.
 
     Parameters
     ----------
-    rows : ndarray
-        Packed configurations, shape (N, ROW_SIZE) or (ROW_SIZE,).
+    rows : ndarray of float64
+        Packed configurations, shape (N, ROW_SIZE) or (ROW_SIZE,): SI coefficients as
+        :func:`.packing.pack` makes them (areas [m^2], conductances [m^3/s per sqrt(Pa)], preloads
+        [N], lifts [m] ...).
     motion : MotionArrays
-        Arrays either 1-D (shared by every configuration) or (N, T), one row each.
-    store_steps : bool
+        Time [s], displacement [m], velocity [m/s] and acceleration [m/s^2], either 1-D (shared by
+        every configuration) or (N, T), one row each.
+    store_steps : bool, default True
         Keep the per-step outputs (else only the summaries).
     options : SolverOptions, optional
-        Tolerances and iteration limit.
+        Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51); default
+        ``SolverOptions()``.
     monitor : callable, optional
         Called with the fraction done [-] in [0, 1] after every window of about
         MONITOR_STEP_SOLVES step-solves, and with 1.0 at the end; whatever it raises stops the solve
         and propagates. The results are the same bits with or without it.
-    parallel : bool
+    parallel : bool, default True
         Spread the work over numba's threads (``numba.set_num_threads``); False solves on the
         calling thread alone, safe from many threads at once. The same bits either way.
 
-    Raises :class:`ConvergenceError` naming the configuration, step, time, residual and tolerance
-    of the first step that did not converge. The results do not depend on the number of solver
-    threads or on the other rows of the batch.
+    Returns
+    -------
+    BatchSolution
+        ``steps`` (N, T, kernel.N_OUT) per-step outputs in the units of their columns (force [N],
+        pressures [Pa gauge], flows [m^3/s], lift [m] ...; see ``kernel.O_*``), None unless
+        ``store_steps``; ``summary`` (N, kernel.N_SUM), per configuration the peak forces without
+        the static gas force [N], the work over the motion [J] and the solver's counts (see
+        ``kernel.S_*``); ``solve_time_s``, the wall time of the compiled solve [s].
+
+    Raises
+    ------
+    ConvergenceError
+        Naming the configuration, step, time [s], residual and tolerance [m^3/s] of the first step
+        that did not converge.
+
+    Notes
+    -----
+    The results do not depend on the number of solver threads or on the other rows of the batch.
+
+    Examples
+    --------
+    The compression bleed at 0, 12 and 24 clicks out, in one batch over a slow 13 mm sine
+    (0.041 m/s peak, below the valves' knee), and each row's peak compression force [N]:
+
+    >>> import numpy as np
+    >>> from app.physics import AdjusterSettings, Effects, SineMotion, kernel, load_preset
+    >>> from app.physics.packing import pack
+    >>> damper = load_preset("cane-creek-double-barrel")
+    >>> rows = np.stack([pack(damper, AdjusterSettings(ls_compression_clicks=c), Effects()) for c in (0, 12, 24)])
+    >>> slow = SineMotion(amplitude_m=0.013, frequency_hz=0.5).sample()
+    >>> solution = solve_rows(rows, slow, store_steps=False)
+    >>> print(", ".join(f"{force:.1f}" for force in solution.summary[:, kernel.S_PEAK_COMP]))
+    276.5, 264.4, 173.9
     """
     options = options or SolverOptions()
     rows = np.ascontiguousarray(np.atleast_2d(rows), dtype=float)
@@ -203,17 +237,60 @@ def simulate(
     monitor: Monitor | None = None,
     parallel: bool = True,
 ) -> SimulationResult:
-    """Solve one damper at one setting over a motion; returns a :class:`~.results.SimulationResult`.
+    """Solve one damper at one setting over a motion.
 
     Parameters
     ----------
+    damper : DamperParameters
+        The damper, every field in SI units (lengths [m], areas [m^2], pressures [Pa], spring
+        rates [N/m], masses [kg], forces [N]).
+    settings : AdjusterSettings, optional
+        The four adjusters [clicks out, turns in]; default 12 clicks and 2 turns each way.
+    motion : SineMotion, DisplacementHistory or MotionArrays, optional
+        The rod's motion: time [s], displacement [m] (+ = rod inserted), velocity [m/s]
+        (+ = compression), acceleration [m/s^2]; default the 3.2 Hz, 13 mm sine of thesis section
+        6.2 (0.26 m/s peak) in 1000 steps.
+    effects : Effects, optional
+        Viscous drop and fluid inertia of the external passage (twin tube); default both on.
+    options : SolverOptions, optional
+        Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51).
     monitor : callable, optional
         Called with the fraction done [-] in [0, 1] after every window of about MONITOR_STEP_SOLVES
         time steps of the solve (~20 ms; whole time blocks without inertia), and with 1.0 at its
-        end; whatever it raises (a cancel, say)
-        stops the solve and propagates unchanged. The result is the same bits with or without it.
-    parallel : bool
+        end; whatever it raises (a cancel, say) stops the solve and propagates unchanged. The
+        result is the same bits with or without it.
+    parallel : bool, default True
         False solves on the calling thread alone (see :func:`solve_rows`); the same bits.
+
+    Returns
+    -------
+    SimulationResult
+        Per-step arrays, units in their names (``force_n`` [N], ``p_compression_pa`` [Pa gauge],
+        ``q_valve_m3_s`` [m^3/s], ``lift_m`` [m] ...), and the summary (peak forces without the
+        static gas force [N], knee velocities [m/s], energy per cycle [J], damping slopes
+        [N s/m] ...).
+
+    Raises
+    ------
+    DamperInputError
+        A setting beyond its adjuster's range, or a displacement beyond half the stroke
+        (``motion.amplitude_m``).
+    ConvergenceError
+        A time step whose solve did not converge, naming the step, its time [s], the residual and
+        the tolerance [m^3/s].
+
+    Examples
+    --------
+    The thesis damper at its mid settings over the test of section 6.2 (3.2 Hz, 13 mm):
+
+    >>> from app.physics import SineMotion, load_preset
+    >>> sine = SineMotion(amplitude_m=0.013, frequency_hz=3.2)
+    >>> result = simulate(load_preset("cane-creek-double-barrel"), motion=sine)
+    >>> summary = result.summary
+    >>> print(f"{summary['peak_compression_force_n']:.1f} N, {summary['peak_rebound_force_n']:.1f} N")
+    370.2 N, -283.2 N
+    >>> print(f"{summary['energy_per_cycle_j']:.2f} J a cycle, {result.force_n.size} steps")
+    15.69 J a cycle, 1000 steps
     """
     from .results import SimulationResult
 

@@ -132,24 +132,62 @@ def run_sweep(
 ) -> SweepResult:
     """Solve every configuration of ``spec`` over ``motion`` in one batched compiled solve.
 
-    ``damper_data`` is the JSON form of the base damper; ``settings`` and ``effects`` are the base
-    for ``settings.*`` and ``effects.*`` paths. Every configuration is validated and packed before
-    any is solved; the rows are then solved in chunks of about SWEEP_CHUNK_STEP_SOLVES
-    step-solves. A configuration's summary is the same bits whatever the chunking, the thread count
-    or the configurations beside it, and equals :func:`.solver.simulate` of it alone.
+    Every configuration is validated and packed before any is solved; the rows are then solved in
+    chunks of about SWEEP_CHUNK_STEP_SOLVES step-solves. A configuration's summary is the same bits
+    whatever the chunking, the thread count or the configurations beside it, and equals
+    :func:`.solver.simulate` of it alone.
 
     Parameters
     ----------
+    damper_data : dict
+        The JSON form of the base damper (``DamperParameters.model_dump(mode="json")``, SI fields).
+    settings : AdjusterSettings
+        The base for ``settings.*`` paths [clicks out, turns in].
+    effects : Effects
+        The base for ``effects.*`` paths.
+    motion : SineMotion
+        The sine every configuration runs: amplitude [m], frequency [Hz].
+    spec : SweepSpec
+        The values of each dotted path to vary, and the mode (grid or one at a time).
+    options : SolverOptions, optional
+        Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51).
+    max_configurations : int, default 100_000
+        Most configurations [-] the spec may give; more are refused before any is built.
+    indices : slice, optional
+        Only these configurations of the sweep's order (a worker's chunk); their summaries are
+        those of the whole sweep.
     monitor : callable, optional
         Called with the fraction done [-] in [0, 1] (packing weighed as PACKING_COST_STEP_SOLVES
         step-solves a configuration) every PACK_MONITOR_CONFIGURATIONS configurations packed and
         after every chunk solved, ending with 1.0; whatever it raises stops the sweep and
         propagates unchanged.
 
-    Raises :class:`DamperInputError`: unknown paths or too many configurations name the path /
-    ``sweep.vary``; a configuration that fails validation names it as ``configuration i: <field>``.
-    Raises :class:`.errors.ConvergenceError` from the solve, naming the configuration's index among
-    this call's configurations.
+    Returns
+    -------
+    SweepResult
+        The varied paths, each configuration's overrides and its summary (peak forces without the
+        static gas force [N], knee velocities [m/s], energy per cycle [J] ...), and the wall time
+        of the batched solve [s].
+
+    Raises
+    ------
+    DamperInputError
+        Unknown paths or too many configurations name the path / ``sweep.vary``; a configuration
+        that fails validation names it as ``configuration i: <field>``.
+    ConvergenceError
+        From the solve, naming the configuration's index among this call's configurations.
+
+    Examples
+    --------
+    The compression high-speed adjuster at 0, 2 and 4 turns over the test of thesis section 6.2
+    (3.2 Hz, 13 mm), and the peak compression force of each [N]:
+
+    >>> from app.physics import AdjusterSettings, Effects, SineMotion, preset_data
+    >>> spec = parse_sweep_spec({"vary": {"settings.hs_compression_turns": [0.0, 2.0, 4.0]}})
+    >>> sine = SineMotion(amplitude_m=0.013, frequency_hz=3.2)
+    >>> result = run_sweep(preset_data("cane-creek-double-barrel"), AdjusterSettings(), Effects(), sine, spec)
+    >>> print(", ".join(f"{s['peak_compression_force_n']:.1f}" for s in result.summaries))
+    236.7, 370.2, 507.7
     """
     count = configuration_count(spec)
     if count > max_configurations:
