@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kernel
+from .arrays import AnyArray, FloatArray
 from .motion import MotionArrays, PeakVelocitySeries
 from .packing import pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
@@ -18,12 +19,12 @@ from .results import SimulationResult
 from .solver import Monitor, check_travel, solve_rows
 
 
-def continuous_velocity_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
+def continuous_velocity_diagram(result: SimulationResult) -> dict[str, AnyArray]:
     """CVP: force without the static gas force against velocity, every step [m/s, N]."""
     return {"velocity_m_s": result.v_m_s, "force_n": result.force_net_n}
 
 
-def work_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
+def work_diagram(result: SimulationResult) -> dict[str, AnyArray]:
     """Work diagram: force without the static gas force against displacement [m, N]."""
     return {"displacement_m": result.x_m, "force_n": result.force_net_n}
 
@@ -32,11 +33,11 @@ def work_diagram(result: SimulationResult) -> dict[str, np.ndarray]:
 class PeakVelocityDiagram:
     """Force at the peak velocity of each sine test; rebound forces are negative (thesis sign)."""
 
-    amplitude_m: np.ndarray
-    frequency_hz: np.ndarray
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
+    amplitude_m: FloatArray
+    frequency_hz: FloatArray
+    peak_velocity_m_s: FloatArray
+    compression_force_n: FloatArray
+    rebound_force_n: FloatArray
 
     def arrays(self) -> dict[str, np.ndarray]:
         """One value per test, in the order of the series [m, Hz, m/s, N, N]."""
@@ -71,9 +72,46 @@ def peak_velocity_diagram(
 
     Parameters
     ----------
+    damper : DamperParameters
+        The damper, every field in SI units.
+    settings : AdjusterSettings
+        The four adjusters [clicks out, turns in].
+    series : PeakVelocitySeries
+        The sine tests: amplitude [m] and frequency [Hz] of each, cycles and steps a cycle [-].
+    effects : Effects, optional
+        Passage effects (twin tube); default both on.
+    options : SolverOptions, optional
+        Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51).
     monitor : callable, optional
         Called with the fraction of the steps solved [-] in [0, 1] as the batched solve goes (see
         :func:`.solver.solve_rows`); whatever it raises propagates. The same bits with or without it.
+
+    Returns
+    -------
+    PeakVelocityDiagram
+        Per test its amplitude [m], frequency [Hz] and peak velocity 2 pi f A [m/s], and the force
+        without the static gas force at peak compression and peak rebound velocity [N] (rebound
+        negative).
+
+    Raises
+    ------
+    DamperInputError
+        A test whose amplitude passes half the stroke, or a setting beyond its adjuster's range.
+    ConvergenceError
+        A step of one test that did not converge (``configuration`` is the test's index).
+
+    Examples
+    --------
+    Three 13 mm tests at 1, 3.2 and 6 Hz of the thesis damper at its mid settings:
+
+    >>> from app.physics import AdjusterSettings, PeakVelocitySeries, load_preset
+    >>> series = PeakVelocitySeries(amplitudes_m=[0.013] * 3, frequencies_hz=[1.0, 3.2, 6.0])
+    >>> diagram = peak_velocity_diagram(load_preset("cane-creek-double-barrel"), AdjusterSettings(), series)
+    >>> for v, c, r in zip(diagram.peak_velocity_m_s, diagram.compression_force_n, diagram.rebound_force_n, strict=True):
+    ...     print(f"{v:.3f} m/s: {c:.1f} N, {r:.1f} N")
+    0.082 m/s: 289.9 N, -219.8 N
+    0.261 m/s: 370.2 N, -283.2 N
+    0.490 m/s: 510.7 N, -391.4 N
     """
     tests = series.tests()
     samples = [test.sample() for test in tests]
@@ -92,7 +130,7 @@ def peak_velocity_diagram(
     solution = solve_rows(rows, stacked, store_steps=True, options=options, monitor=monitor)
     last_cycle = (series.cycles - 1) * series.steps_per_cycle
     peak_c, peak_r = last_cycle, last_cycle + series.steps_per_cycle // 2
-    forces = solution.steps[:, :, kernel.O_FORCE_NET]
+    forces = solution.stored_steps()[:, :, kernel.O_FORCE_NET]
     return PeakVelocityDiagram(
         amplitude_m=np.array(series.amplitudes_m),
         frequency_hz=np.array(series.frequencies_hz),

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from .arrays import FloatArray
 from .parameters import (
     ATMOSPHERIC_PRESSURE_PA,
     AdjusterSettings,
@@ -45,7 +46,7 @@ ROW_SIZE = CIRCUIT_BASE + 2 * CIRCUIT_SIZE
 SERIES, PARALLEL = 0.0, 1.0
 
 
-def gas_pressure_pa_gauge(damper: DamperParameters, x_m: np.ndarray | float) -> np.ndarray | float:
+def gas_pressure_pa_gauge(damper: DamperParameters, x_m: FloatArray | float) -> FloatArray | float:
     """Gas pressure at rod position x, gauge [Pa] (eq 4.31, polytropic).
 
     Deviation: eq 4.31 scales the gauge charge; an ideal gas obeys P V^n = const in absolute
@@ -63,14 +64,53 @@ def static_force_n(damper: DamperParameters, x_m: float = 0.0) -> float:
     return float(gas_pressure_pa_gauge(damper, x_m)) * damper.rod_area_m2
 
 
-def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> np.ndarray:
-    """The coefficient row for one configuration (checks the settings against the adjusters)."""
+def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects) -> FloatArray:
+    """The coefficient row for one configuration (checks the settings against the adjusters).
+
+    Parameters
+    ----------
+    damper : DamperParameters
+        The damper, every field in SI units (lengths [m], areas [m^2], pressures [Pa], spring
+        rates [N/m], masses [kg], forces [N]).
+    settings : AdjusterSettings
+        The four adjusters [clicks out, turns in], each within its adjuster's range.
+    effects : Effects
+        Which passage effects are on; one switched off (or the passage of a monotube) packs as
+        zero coefficients.
+
+    Returns
+    -------
+    ndarray of float64, shape (ROW_SIZE,)
+        SI coefficients at the indices this module names, each with its unit beside it: areas
+        [m^2], leakage [m^3/s per Pa], mass [kg], friction [N], density [kg/m^3], gas state [Pa,
+        m^3, m], passage resistance [Pa s/m^3] and inertance [Pa s^2/m^3] ...; then the valve
+        circuits, compression at CIRCUIT_BASE and rebound at CIRCUIT_BASE + CIRCUIT_SIZE: orifice
+        and bleed conductances [m^3/s per sqrt(Pa)], valve area [m^2], spring rate [N/m], preload
+        [N], stop [m] ...
+
+    Raises
+    ------
+    DamperInputError
+        A setting beyond its adjuster's range (``settings.ls_compression_clicks`` ...).
+
+    Examples
+    --------
+    The static gas force at midstroke [N] and the compression valve's preload at 2 turns [N]
+    (18 N at 0 turns plus 20 N/mm over 0.75 mm a turn, thesis 6.1.3):
+
+    >>> from app.physics import AdjusterSettings, Effects, load_preset
+    >>> row = pack(load_preset("cane-creek-double-barrel"), AdjusterSettings(), Effects())
+    >>> row.shape == (ROW_SIZE,)
+    True
+    >>> print(f"{row[STATIC_FORCE_REF]:.2f} N, {row[CIRCUIT_BASE + F_PRELOAD]:.1f} N")
+    23.12 N, 48.0 N
+    """
     row = pack_base(damper, effects)
     pack_settings(row, damper, settings)
     return row
 
 
-def pack_base(damper: DamperParameters, effects: Effects) -> np.ndarray:
+def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     """The part of the row that does not depend on the adjuster settings; `pack_settings` fills
     the rest. A sweep over settings packs this once and copies it (two thirds of `pack`'s time)."""
     row = np.zeros(ROW_SIZE)
@@ -96,7 +136,7 @@ def pack_base(damper: DamperParameters, effects: Effects) -> np.ndarray:
     return row
 
 
-def pack_settings(row: np.ndarray, damper: DamperParameters, settings: AdjusterSettings) -> None:
+def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterSettings) -> None:
     """Fill the valve circuits of a `pack_base` row for these settings (checked against the adjusters)."""
     check_settings(damper, settings)
     rho = damper.fluid.density_kg_m3
@@ -112,7 +152,7 @@ def pack_settings(row: np.ndarray, damper: DamperParameters, settings: AdjusterS
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
 
 
-def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
+def _pack_passage(row: FloatArray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
     passage = damper.passage
     if not active or passage.model == "none":
         return
@@ -133,7 +173,7 @@ def _pack_passage(row: np.ndarray, damper: DamperParameters, effects: Effects, *
 
 
 def _pack_circuit(
-    row: np.ndarray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
+    row: FloatArray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
 ) -> None:
     root = math.sqrt(2.0 / rho)
     bleed_area = circuit.low_speed_adjuster.area_m2(clicks)
