@@ -9,12 +9,13 @@ whole cycles."""
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import MotionArrays, SolverOptions, kernel
 from app.physics.solver import solve_rows
 
 
-def point_motion(velocities_m_s: np.ndarray) -> MotionArrays:
+def point_motion(velocities_m_s: npt.NDArray[np.float64]) -> MotionArrays:
     """Independent steps at the given signed speeds, at midstroke with no acceleration."""
     n = velocities_m_s.size
     return MotionArrays(
@@ -27,14 +28,18 @@ def point_motion(velocities_m_s: np.ndarray) -> MotionArrays:
     )
 
 
-def peak_forces_n(rows: np.ndarray, velocities_m_s: np.ndarray, options: SolverOptions | None = None) -> np.ndarray:
+def peak_forces_n(
+    rows: npt.NDArray[np.float64], velocities_m_s: npt.NDArray[np.float64], options: SolverOptions | None = None
+) -> npt.NDArray[np.float64]:
     """Force without the static force [N] of every configuration row (N, ROW_SIZE) at every signed
     speed; shape (N, speeds). The rows must be packed without fluid inertia (quasi-static)."""
     solution = solve_rows(rows, point_motion(velocities_m_s), store_steps=True, options=options)
     return solution.steps[:, :, kernel.O_FORCE_NET]
 
 
-def weighted_rms_n(forces_n: np.ndarray, target_n: np.ndarray, weights: np.ndarray) -> np.ndarray:
+def weighted_rms_n(
+    forces_n: npt.NDArray[np.float64], target_n: npt.NDArray[np.float64], weights: npt.NDArray[np.float64]
+) -> npt.NDArray[np.float64]:
     """Weighted RMS error of each configuration against the target points [N]."""
     error = forces_n - target_n[None, :]
     return np.sqrt(np.sum(weights[None, :] * error**2, axis=1) / np.sum(weights))

@@ -9,6 +9,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from scipy.optimize import least_squares
 
 from app.physics import AdjusterSettings, Effects, SolverOptions, parse_damper
@@ -158,7 +159,7 @@ def optimise_valving(
     most_evaluations = VALVING_MAX_EVALUATIONS * (len(paths) + 1)
     evaluations = 0
 
-    def forces(values: np.ndarray) -> np.ndarray:
+    def forces(values: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         nonlocal evaluations
         data = set_paths(damper_data, dict(zip(paths, map(float, values), strict=True)))
         rows = pack_configurations(data, settings, quasi_static, [{}], motion)

@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Annotated
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 
@@ -35,12 +36,12 @@ class Target(BaseModel):
             raise ValueError("rebound target forces must be negative (thesis sign convention)")
         return self
 
-    def velocities_m_s(self) -> np.ndarray:
+    def velocities_m_s(self) -> npt.NDArray[np.float64]:
         """Signed speeds of every point, compression first [m/s]."""
         return np.array([p.velocity_m_s for p in self.compression] + [-p.velocity_m_s for p in self.rebound])
 
-    def forces_n(self) -> np.ndarray:
+    def forces_n(self) -> npt.NDArray[np.float64]:
         return np.array([p.force_n for p in self.compression] + [p.force_n for p in self.rebound])
 
-    def weights(self) -> np.ndarray:
+    def weights(self) -> npt.NDArray[np.float64]:
         return np.array([p.weight for p in self.compression] + [p.weight for p in self.rebound])

@@ -16,8 +16,10 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 from scipy.optimize import least_squares
 
 from app.physics import AdjusterSettings, Effects, MotionArrays, SolverOptions, kernel
@@ -32,7 +34,7 @@ from .correlate import Metrics, error_metrics
 @dataclass(frozen=True)
 class CalibrationCase:
     motion: MotionArrays
-    measured_net_force_n: np.ndarray
+    measured_net_force_n: npt.NDArray[np.float64]
     settings: AdjusterSettings
     label: str = ""
 
@@ -47,14 +49,14 @@ class FittedParameter:
     standard_error: float | None
     at_bound: bool
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
 
 
 @dataclass(frozen=True)
 class CalibrationResult:
     parameters: list[FittedParameter]
-    fitted_damper: dict
+    fitted_damper: dict[str, Any]
     before: list[Metrics | None]
     after: list[Metrics | None]
     evaluations: int
@@ -63,7 +65,7 @@ class CalibrationResult:
     success: bool
     static_force_corrections_n: list[float]
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return {
             "parameters": [p.to_dict() for p in self.parameters],
             "before": [m.to_dict() if m else None for m in self.before],
@@ -83,15 +85,20 @@ def _decimate(case: CalibrationCase, max_samples: int) -> CalibrationCase:
     return CalibrationCase(motion, case.measured_net_force_n[::step], case.settings, case.label)
 
 
-def model_force_n(damper_data: dict, case: CalibrationCase, effects: Effects, options: SolverOptions | None):
+def model_force_n(
+    damper_data: dict[str, Any], case: CalibrationCase, effects: Effects, options: SolverOptions | None
+) -> npt.NDArray[np.float64]:
     damper = apply_damper_overrides(damper_data, {})
     check_travel(damper, case.motion)
     row = pack(damper, case.settings, effects)
-    return solve_rows(row, case.motion, options=options).steps[0, :, kernel.O_FORCE_NET]
+    steps = solve_rows(row, case.motion, options=options).steps
+    assert steps is not None  # solve_rows stores the steps unless told not to
+    force: npt.NDArray[np.float64] = steps[0, :, kernel.O_FORCE_NET]
+    return force
 
 
 def calibrate(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     cases: list[CalibrationCase],
     bounds: dict[str, tuple[float, float]],
     effects: Effects | None = None,
@@ -119,14 +126,14 @@ def calibrate(
     fit_cases = [_decimate(c, max_samples_per_case) for c in cases]
     weights = [1.0 / math.sqrt(c.motion.steps) for c in fit_cases]
 
-    def with_values(values: np.ndarray) -> dict:
+    def with_values(values: npt.NDArray[np.float64]) -> dict[str, Any]:
         return _with(damper_data, dict(zip(paths, map(float, values), strict=True)))
 
-    def case_residuals(data: dict, case: CalibrationCase) -> np.ndarray:
+    def case_residuals(data: dict[str, Any], case: CalibrationCase) -> npt.NDArray[np.float64]:
         error = model_force_n(data, case, effects, options) - case.measured_net_force_n
         return error - error.mean() if fit_offsets else error
 
-    def residual(values: np.ndarray) -> np.ndarray:
+    def residual(values: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         nonlocal evaluations
         data = with_values(values)
         stacked = np.concatenate([w * case_residuals(data, c) for c, w in zip(fit_cases, weights, strict=True)])
@@ -135,7 +142,16 @@ def calibrate(
             monitor(min(evaluations / most_evaluations, 1.0))
         return stacked
 
-    fit = least_squares(residual, start, bounds=(lower, upper), x_scale="jac", diff_step=1e-4, max_nfev=max_evaluations)
+    fit = least_squares(
+        residual,
+        start,
+        bounds=(lower, upper),
+        x_scale="jac",
+        # scipy documents diff_step as array_like, which a scalar is (one relative step for every
+        # parameter); scipy-stubs admits only sequences and arrays
+        diff_step=1e-4,  # type: ignore[arg-type]
+        max_nfev=max_evaluations,
+    )
     errors = standard_errors(fit)
     fitted_data = with_values(fit.x)
     width = upper - lower
@@ -168,7 +184,9 @@ def calibrate(
     )
 
 
-def _metrics(data, case, effects, options, fit_offsets: bool) -> tuple[Metrics | None, float]:
+def _metrics(
+    data: dict[str, Any], case: CalibrationCase, effects: Effects, options: SolverOptions | None, fit_offsets: bool
+) -> tuple[Metrics | None, float]:
     """(metrics, static-force correction [N]) of a case: with fitted offsets the measured force is
     first shifted by the mean difference to the model, else compared as given."""
     model = model_force_n(data, case, effects, options)
@@ -176,7 +194,7 @@ def _metrics(data, case, effects, options, fit_offsets: bool) -> tuple[Metrics |
     return error_metrics(case.measured_net_force_n - shift, model), shift
 
 
-def _with(data: dict, values: dict[str, float]) -> dict:
+def _with(data: dict[str, Any], values: dict[str, float]) -> dict[str, Any]:
     from app.physics.paths import set_paths
 
     return set_paths(data, values)

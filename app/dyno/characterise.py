@@ -78,6 +78,7 @@ from dataclasses import dataclass, fields, is_dataclass
 from typing import Any, Literal
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
 
 from . import cycles as cyc
@@ -145,6 +146,10 @@ class CharacteriseOptions(BaseModel):
         return self
 
 
+WindowFrom = Literal["savgol_window_samples", "savgol_window_s", "fraction_of_period"]
+"""Which option set the Savitzky-Golay window."""
+
+
 @dataclass(frozen=True)
 class VelocityEstimate:
     """Where a segment's velocity came from and the Savitzky-Golay window used (for velocity when
@@ -154,7 +159,7 @@ class VelocityEstimate:
     savgol_window_samples: int
     savgol_window_s: float
     savgol_polyorder: int
-    window_from: Literal["savgol_window_samples", "savgol_window_s", "fraction_of_period"]
+    window_from: WindowFrom
 
 
 @dataclass(frozen=True)
@@ -163,17 +168,17 @@ class CycleTable:
     its compression peak is the one around that start, its rebound peak the one inside it.
     Rebound velocities (and usually forces) are negative."""
 
-    start_index: np.ndarray  # first sample of the cycle, index into the log as given [-]
-    start_s: np.ndarray  # time of the upward midstroke crossing [s]
-    frequency_hz: np.ndarray
-    stroke_m: np.ndarray  # peak-to-peak displacement
-    peak_compression_velocity_m_s: np.ndarray
-    peak_rebound_velocity_m_s: np.ndarray
-    force_at_peak_compression_velocity_n: np.ndarray
-    force_at_peak_rebound_velocity_n: np.ndarray
-    energy_j: np.ndarray  # closed-loop integral of F dx
-    hysteresis_area_compression_n_m_s: np.ndarray
-    hysteresis_area_rebound_n_m_s: np.ndarray
+    start_index: npt.NDArray[np.int64]  # first sample of the cycle, index into the log as given [-]
+    start_s: npt.NDArray[np.float64]  # time of the upward midstroke crossing [s]
+    frequency_hz: npt.NDArray[np.float64]
+    stroke_m: npt.NDArray[np.float64]  # peak-to-peak displacement
+    peak_compression_velocity_m_s: npt.NDArray[np.float64]
+    peak_rebound_velocity_m_s: npt.NDArray[np.float64]
+    force_at_peak_compression_velocity_n: npt.NDArray[np.float64]
+    force_at_peak_rebound_velocity_n: npt.NDArray[np.float64]
+    energy_j: npt.NDArray[np.float64]  # closed-loop integral of F dx
+    hysteresis_area_compression_n_m_s: npt.NDArray[np.float64]
+    hysteresis_area_rebound_n_m_s: npt.NDArray[np.float64]
 
     @property
     def count(self) -> int:
@@ -211,12 +216,12 @@ class SteadySeries:
     """Every sample of a segment's steady cycles: the CVP is (v_m_s, force_n), the work diagram
     (x_m, force_n). Force as measured (static force included)."""
 
-    t_s: np.ndarray
-    x_m: np.ndarray
-    v_m_s: np.ndarray
-    a_m_s2: np.ndarray
-    force_n: np.ndarray
-    temperature_k: np.ndarray | None
+    t_s: npt.NDArray[np.float64]
+    x_m: npt.NDArray[np.float64]
+    v_m_s: npt.NDArray[np.float64]
+    a_m_s2: npt.NDArray[np.float64]
+    force_n: npt.NDArray[np.float64]
+    temperature_k: npt.NDArray[np.float64] | None
 
 
 @dataclass(frozen=True)
@@ -250,11 +255,11 @@ class Segment:
     cycles: CycleTable
     series: SteadySeries
 
-    def continuous_velocity_diagram(self) -> dict[str, np.ndarray]:
+    def continuous_velocity_diagram(self) -> dict[str, npt.NDArray[np.float64]]:
         """CVP of the steady cycles: velocity [m/s] and force as measured [N]."""
         return {"velocity_m_s": self.series.v_m_s, "force_n": self.series.force_n}
 
-    def work_diagram(self) -> dict[str, np.ndarray]:
+    def work_diagram(self) -> dict[str, npt.NDArray[np.float64]]:
         """Work diagram of the steady cycles: displacement [m] and force as measured [N]."""
         return {"displacement_m": self.series.x_m, "force_n": self.series.force_n}
 
@@ -279,15 +284,15 @@ class MeasuredPeakVelocityDiagram:
     velocity and the force at it, per direction [m/s, N]; ``*_net_n`` with the log's static force
     removed, as the thesis plots them (section 5.3)."""
 
-    segment_index: np.ndarray
-    frequency_hz: np.ndarray
-    stroke_m: np.ndarray
-    compression_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_velocity_m_s: np.ndarray
-    rebound_force_n: np.ndarray
-    compression_force_net_n: np.ndarray
-    rebound_force_net_n: np.ndarray
+    segment_index: npt.NDArray[np.int64]
+    frequency_hz: npt.NDArray[np.float64]
+    stroke_m: npt.NDArray[np.float64]
+    compression_velocity_m_s: npt.NDArray[np.float64]
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_velocity_m_s: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
+    compression_force_net_n: npt.NDArray[np.float64]
+    rebound_force_net_n: npt.NDArray[np.float64]
     static_force_n: float
 
 
@@ -360,13 +365,13 @@ def _jsonable(value: Any) -> Any:
 class _Channels:
     """The log's channels on the working grid, and how to map grid indices back to the log."""
 
-    t_s: np.ndarray
-    x_m: np.ndarray
-    force_n: np.ndarray
-    v_m_s: np.ndarray | None
-    temperature_k: np.ndarray | None
+    t_s: npt.NDArray[np.float64]
+    x_m: npt.NDArray[np.float64]
+    force_n: npt.NDArray[np.float64]
+    v_m_s: npt.NDArray[np.float64] | None
+    temperature_k: npt.NDArray[np.float64] | None
     base: TimeBase
-    original_t_s: np.ndarray
+    original_t_s: npt.NDArray[np.float64]
 
     def original_index(self, index: int, end: bool = False) -> int:
         """Index into the log as given of grid sample ``index`` (``end``: an exclusive end index)."""
@@ -380,7 +385,7 @@ class _Channels:
         return int(np.searchsorted(self.original_t_s, self.t_s[index], side="left"))
 
 
-def _array(name: str, value: np.ndarray | None, size: int | None) -> np.ndarray:
+def _array(name: str, value: npt.NDArray[np.float64] | None, size: int | None) -> npt.NDArray[np.float64]:
     if value is None:
         raise CharacterisationError(f"the log has no {name}")
     array = np.asarray(value, dtype=float)
@@ -428,7 +433,7 @@ def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
     )
 
 
-def _window(options: CharacteriseOptions, period_s: float, dt_s: float) -> tuple[int, str]:
+def _window(options: CharacteriseOptions, period_s: float, dt_s: float) -> tuple[int, WindowFrom]:
     p = options.savgol_polyorder
     if options.savgol_window_samples is not None:
         return signals.odd_window(options.savgol_window_samples, p), "savgol_window_samples"
@@ -439,7 +444,7 @@ def _window(options: CharacteriseOptions, period_s: float, dt_s: float) -> tuple
     ), "fraction_of_period"
 
 
-def _drift(t_s: np.ndarray, temperature_k: np.ndarray | None) -> TemperatureDrift | None:
+def _drift(t_s: npt.NDArray[np.float64], temperature_k: npt.NDArray[np.float64] | None) -> TemperatureDrift | None:
     if temperature_k is None or temperature_k.size < 2:
         return None
     d = signals.channel_drift(t_s, temperature_k)
@@ -459,7 +464,7 @@ def _static_friction(
 def _segment(
     index: int,
     ch: _Channels,
-    crossings: np.ndarray,
+    crossings: npt.NDArray[np.float64],
     options: CharacteriseOptions,
     static_method: StaticForceMethod,
     static_force_n: float | None,
@@ -563,7 +568,7 @@ def _segment(
         hysteresis_area_rebound_n_m_s=float(np.mean(area_r)),
         static_friction=_static_friction(fit, static_method, static_force_n),
         temperature=_drift(series.t_s, series.temperature_k),
-        velocity=VelocityEstimate(source, window, window * dt, p, window_from),  # type: ignore[arg-type]
+        velocity=VelocityEstimate(source, window, window * dt, p, window_from),
         cycles=table,
         series=series,
     )
@@ -669,7 +674,7 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
 
 
 def _pvp(segments: tuple[Segment, ...], static_force_n: float) -> MeasuredPeakVelocityDiagram:
-    def column(name: str) -> np.ndarray:
+    def column(name: str) -> npt.NDArray[np.float64]:
         return np.array([getattr(sg, name) for sg in segments], dtype=float)
 
     fc, fr = column("force_at_peak_compression_velocity_n"), column("force_at_peak_rebound_velocity_n")

@@ -26,6 +26,7 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from . import units as U
 from .model import DynoFormatError, ParseHints
@@ -112,7 +113,7 @@ def classify(name: str, unit: str | None) -> tuple[str | None, bool]:
 
 
 def from_header(
-    names: list[str], units_row: list[str] | None, header_line: int, units_line: int | None
+    names: list[str], units_row: list[str] | None, header_line: int | None, units_line: int | None
 ) -> list[Column]:
     """Columns described by a names row (and a units row under it, if any)."""
     columns = []
@@ -145,6 +146,7 @@ def from_header(
 
 def headerless(ncols: int, first_line: int) -> list[Column]:
     """Columns of a table without a names row, inferred from their number."""
+    order: tuple[str, ...]
     if ncols == 3:
         order = ("time", "position", "force")
     elif ncols == 2:
@@ -206,7 +208,7 @@ def require(selection: Selection, quantity: str, header_line: int | None, wanted
     raise DynoFormatError(f"no {quantity} column: expected a name like {wanted}", line=header_line)
 
 
-def unit_of(col: Column, values: np.ndarray, hints: ParseHints) -> dict[str, str]:
+def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> dict[str, str]:
     """The unit of a column and where it came from: the file (header, units row), else the hint,
     else the documented guess (``units.guess_unit``). Raises on a unit the quantity cannot have."""
     quantity = unit_quantity(col.quantity or "")

@@ -9,8 +9,10 @@ summed here. Both forces have their static (gas) force removed first, as the the
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import AdjusterSettings, DamperParameters, Effects, MotionArrays, SolverOptions, simulate
 from app.physics.solver import Monitor
@@ -33,11 +35,11 @@ class Metrics:
     r2: float | None
     bias_n: float
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         return dict(self.__dict__)
 
 
-def error_metrics(measured_n: np.ndarray, model_n: np.ndarray) -> Metrics | None:
+def error_metrics(measured_n: npt.NDArray[np.float64], model_n: npt.NDArray[np.float64]) -> Metrics | None:
     """SSW (eq 5.7, squared), s_w^2 (eq 5.8), RMSE, MAE, maximum |error|, R^2 and mean error
     (measured - model) of two force series; None for fewer than two samples."""
     n = int(measured_n.size)
@@ -58,9 +60,11 @@ def error_metrics(measured_n: np.ndarray, model_n: np.ndarray) -> Metrics | None
     )
 
 
-def band_masks(v_m_s: np.ndarray, knee_compression_m_s: float, knee_rebound_m_s: float) -> dict[str, np.ndarray]:
+def band_masks(
+    v_m_s: npt.NDArray[np.float64], knee_compression_m_s: float, knee_rebound_m_s: float
+) -> dict[str, npt.NDArray[np.bool_]]:
     """Sample masks per direction and velocity band (below the knee, the knee band, above it)."""
-    masks = {}
+    masks: dict[str, npt.NDArray[np.bool_]] = {}
     for direction, sign, knee in (("compression", 1.0, knee_compression_m_s), ("rebound", -1.0, knee_rebound_m_s)):
         speed = sign * v_m_s
         lo, hi = KNEE_BAND[0] * knee, KNEE_BAND[1] * knee
@@ -78,21 +82,21 @@ class Correlation:
 
     overall: Metrics | None
     by_band: dict[str, Metrics | None]
-    t_s: np.ndarray
-    x_m: np.ndarray
-    v_m_s: np.ndarray
-    measured_force_n: np.ndarray
-    model_force_n: np.ndarray
+    t_s: npt.NDArray[np.float64]
+    x_m: npt.NDArray[np.float64]
+    v_m_s: npt.NDArray[np.float64]
+    measured_force_n: npt.NDArray[np.float64]
+    model_force_n: npt.NDArray[np.float64]
     knee_velocity_compression_m_s: float
     knee_velocity_rebound_m_s: float
-    model_summary: dict
+    model_summary: dict[str, Any]
 
     @property
-    def error_n(self) -> np.ndarray:
+    def error_n(self) -> npt.NDArray[np.float64]:
         """Measured minus model force at each sample [N] (the thesis's "variance")."""
         return self.measured_force_n - self.model_force_n
 
-    def to_dict(self, max_points: int = 4000) -> dict:
+    def to_dict(self, max_points: int = 4000) -> dict[str, Any]:
         step = max(1, self.t_s.size // max_points)
         return {
             "overall": self.overall.to_dict() if self.overall else None,
@@ -115,7 +119,7 @@ def correlate(
     damper: DamperParameters,
     settings: AdjusterSettings,
     motion: MotionArrays,
-    measured_net_force_n: np.ndarray,
+    measured_net_force_n: npt.NDArray[np.float64],
     effects: Effects | None = None,
     options: SolverOptions | None = None,
     *,

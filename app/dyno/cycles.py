@@ -14,9 +14,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import numpy.typing as npt
 
 
-def upward_crossings(x: np.ndarray, centre: float, hysteresis: float) -> np.ndarray:
+def upward_crossings(x: npt.NDArray[np.float64], centre: float, hysteresis: float) -> npt.NDArray[np.float64]:
     """Fractional indices where ``x`` rises through ``centre`` [same unit as x].
 
     A Schmitt trigger: a crossing counts only once x has been below ``centre - hysteresis`` and
@@ -39,7 +40,9 @@ def upward_crossings(x: np.ndarray, centre: float, hysteresis: float) -> np.ndar
     return out
 
 
-def cycle_strokes(x: np.ndarray, boundaries: np.ndarray, half_band: int) -> np.ndarray:
+def cycle_strokes(
+    x: npt.NDArray[np.float64], boundaries: npt.NDArray[np.float64], half_band: int
+) -> npt.NDArray[np.float64]:
     """Peak-to-peak of ``x`` between consecutive fractional ``boundaries``, each end refined by
     :func:`quadratic_peaks` (so coarse sampling, 20 samples a cycle, does not make strokes of
     identical cycles differ by the 1 % a sample can miss the peak by)."""
@@ -51,7 +54,7 @@ def cycle_strokes(x: np.ndarray, boundaries: np.ndarray, half_band: int) -> np.n
 
 
 def steady_runs(
-    period_s: np.ndarray, stroke_m: np.ndarray, tolerance: float, reference_cycles: int = 32
+    period_s: npt.NDArray[np.float64], stroke_m: npt.NDArray[np.float64], tolerance: float, reference_cycles: int = 32
 ) -> list[tuple[int, int]]:
     """Split the cycle sequence into runs of steady cycles, half-open ranges of cycle indices.
 
@@ -64,7 +67,7 @@ def steady_runs(
     """
 
     def off(k: int, p: float, s: float) -> bool:
-        return abs(period_s[k] / p - 1.0) > tolerance or abs(stroke_m[k] / s - 1.0) > tolerance
+        return bool(abs(period_s[k] / p - 1.0) > tolerance or abs(stroke_m[k] / s - 1.0) > tolerance)
 
     runs: list[tuple[int, int]] = []
     n, start = period_s.size, 0
@@ -94,8 +97,14 @@ def steady_runs(
     return runs
 
 
-def window_extrema(y: np.ndarray, starts: np.ndarray, stops: np.ndarray, maximum: bool) -> np.ndarray:
-    """Index of the maximum (or minimum) of ``y`` in each window [start, stop) (integer arrays)."""
+def window_extrema(
+    y: npt.NDArray[np.float64],
+    starts: npt.NDArray[np.int64] | npt.NDArray[np.float64],
+    stops: npt.NDArray[np.int64] | npt.NDArray[np.float64],
+    maximum: bool,
+) -> npt.NDArray[np.int64]:
+    """Index of the maximum (or minimum) of ``y`` in each window [start, stop) (whole numbers, as
+    integers or floats; the indices returned are integers)."""
     out = np.empty(starts.size, dtype=np.int64)
     pick = np.argmax if maximum else np.argmin
     for n, (a, b) in enumerate(zip(starts, stops, strict=True)):
@@ -104,7 +113,9 @@ def window_extrema(y: np.ndarray, starts: np.ndarray, stops: np.ndarray, maximum
     return out
 
 
-def _stencil(centres: np.ndarray, half_band: int, size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _stencil(
+    centres: npt.NDArray[np.int64], half_band: int, size: int
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], npt.NDArray[np.float64]]:
     """Sample offsets -h..h, the index matrix (cycles x 2h+1, clipped into the array) and the
     pseudo-inverse of the quadratic Vandermonde matrix of the offsets."""
     u = np.arange(-half_band, half_band + 1, dtype=float)
@@ -113,7 +124,9 @@ def _stencil(centres: np.ndarray, half_band: int, size: int) -> tuple[np.ndarray
     return u, index, np.linalg.pinv(vandermonde)
 
 
-def quadratic_peaks(y: np.ndarray, centres: np.ndarray, half_band: int) -> tuple[np.ndarray, np.ndarray]:
+def quadratic_peaks(
+    y: npt.NDArray[np.float64], centres: npt.NDArray[np.int64], half_band: int
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Sub-sample extremum near each integer index of ``centres``: a least-squares parabola through
     the 2 * half_band + 1 samples around it, evaluated at its vertex.
 
@@ -133,16 +146,19 @@ def quadratic_peaks(y: np.ndarray, centres: np.ndarray, half_band: int) -> tuple
     return value, vertex
 
 
-def quadratic_values(y: np.ndarray, centres: np.ndarray, half_band: int, offsets: np.ndarray) -> np.ndarray:
+def quadratic_values(
+    y: npt.NDArray[np.float64], centres: npt.NDArray[np.int64], half_band: int, offsets: npt.NDArray[np.float64]
+) -> npt.NDArray[np.float64]:
     """Value of ``y`` at ``centres + offsets`` (fractional samples) from the same local parabola
     as :func:`quadratic_peaks` (used for the force at the time of peak velocity)."""
     half_band = max(int(half_band), 1)
     _, index, pinv = _stencil(centres, half_band, y.size)
     c0, c1, c2 = (y[index] @ pinv.T).T
-    return c0 + c1 * offsets + c2 * offsets * offsets
+    value: npt.NDArray[np.float64] = c0 + c1 * offsets + c2 * offsets * offsets
+    return value
 
 
-def at_fraction(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+def at_fraction(values: npt.NDArray[np.float64], index: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """Linear interpolation of ``values`` (per sample) at fractional sample ``index``."""
     i = np.clip(np.floor(index).astype(np.int64), 0, values.size - 2)
     w = index - i

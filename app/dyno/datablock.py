@@ -17,13 +17,15 @@ from __future__ import annotations
 import gc
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
+import numpy.typing as npt
 
 from . import cells as C
+from .delimited import TextSource
 from .layout import Source
-from .model import DynoFormatError
+from .model import Detected, DynoFormatError, SkippedRow
 
 CHUNK = 100_000
 
@@ -32,14 +34,15 @@ class CellParser(Protocol):
     """Converts the cells of one column: ``convert`` all at once (raises ValueError if any cell is
     bad), ``problem`` one cell (None when it is fine, else what was expected and what was found)."""
 
-    def convert(self, cells: Sequence[str]) -> np.ndarray: ...
+    # numbers give float64, date-times datetime64 (timebase's parsers)
+    def convert(self, cells: Sequence[str]) -> npt.NDArray[Any]: ...
     def problem(self, cell: str) -> str | None: ...
 
 
 class FloatParser:
     """Plain numbers (decimal commas were already turned into points)."""
 
-    def convert(self, cells: Sequence[str]) -> np.ndarray:
+    def convert(self, cells: Sequence[str]) -> npt.NDArray[np.float64]:
         return np.array(cells, dtype=np.float64)
 
     def problem(self, cell: str) -> str | None:
@@ -59,9 +62,9 @@ class Block:
     """Converted columns (file column index -> values), the 1-based file line of every kept row,
     the skipped event/comment rows and the number of blank lines."""
 
-    values: dict[int, np.ndarray]
-    lines: np.ndarray
-    skipped: list[dict[str, object]] = field(default_factory=list)
+    values: dict[int, npt.NDArray[Any]]
+    lines: npt.NDArray[np.int64]
+    skipped: list[SkippedRow] = field(default_factory=list)
     blank_lines: int = 0
 
     @property
@@ -73,8 +76,8 @@ def _describe(message: str, names: dict[int, str], j: int) -> str:
     return f"{message} (column {names[j]!r})" if j in names else message
 
 
-def _fast(source: Source, start: int, ncols: int, parsers: dict[int, CellParser]) -> Block | None:
-    lines = source.data_lines(start, len(source))  # type: ignore[attr-defined]  # text sources only
+def _fast(source: TextSource, start: int, ncols: int, parsers: dict[int, CellParser]) -> Block | None:
+    lines = source.data_lines(start, len(source))
     if not lines:
         return None
     lengths = np.fromiter(map(len, lines), dtype=np.int64, count=len(lines))
@@ -93,7 +96,7 @@ def _fast(source: Source, start: int, ncols: int, parsers: dict[int, CellParser]
             comments=None,
             dtype=np.float64,
             ndmin=2,
-            **({} if whitespace else {"quotechar": '"'}),
+            quotechar=None if whitespace else '"',
         )
     except (ValueError, TypeError, IndexError):
         return None
@@ -114,7 +117,7 @@ def _chunk(
     parsers: dict[int, CellParser],
     names: dict[int, str],
     block: Block,
-) -> tuple[dict[int, np.ndarray], np.ndarray]:
+) -> tuple[dict[int, npt.NDArray[Any]], npt.NDArray[np.int64]]:
     m = len(rows)
     dc = source.decimal_comma
     lengths = np.fromiter(map(len, rows), dtype=np.int64, count=m)
@@ -150,7 +153,7 @@ def _chunk(
     finally:
         if enabled:
             gc.enable()
-    converted: dict[int, np.ndarray | None] = {}
+    converted: dict[int, npt.NDArray[Any] | None] = {}
     events = np.zeros(len(good), dtype=bool)
     for j, parser in parsers.items():
         column = columns[j]
@@ -179,12 +182,12 @@ def _chunk(
             break
         converted[j] = values
     if errors:
-        line, column, message = min(errors)
-        raise DynoFormatError(message, line=line, column=column)
+        bad_line, bad_column, message = min(errors)
+        raise DynoFormatError(message, line=bad_line, column=bad_column)
     keep = ~events
     if events.any():
         index = index[keep]
-    result: dict[int, np.ndarray] = {}
+    result: dict[int, npt.NDArray[Any]] = {}
     for j, parser in parsers.items():
         values = converted[j]
         if values is None:
@@ -203,13 +206,13 @@ def _chunk(
 
 def extract(source: Source, start: int, ncols: int, parsers: dict[int, CellParser], names: dict[int, str]) -> Block:
     """Rows ``start..end`` of a source as arrays of the columns in ``parsers``."""
-    if getattr(source, "kind", None) == "delimited" and all(isinstance(p, FloatParser) for p in parsers.values()):
+    if isinstance(source, TextSource) and all(isinstance(p, FloatParser) for p in parsers.values()):
         fast = _fast(source, start, ncols, parsers)
         if fast is not None:
             return fast
     block = Block(values={}, lines=np.zeros(0, dtype=np.int64))
-    parts: dict[int, list[np.ndarray]] = {j: [] for j in parsers}
-    line_parts: list[np.ndarray] = []
+    parts: dict[int, list[npt.NDArray[Any]]] = {j: [] for j in parsers}
+    line_parts: list[npt.NDArray[np.int64]] = []
     n = len(source)
     for a in range(start, n, CHUNK):
         rows = source.block_rows(a, min(n, a + CHUNK))
@@ -223,7 +226,7 @@ def extract(source: Source, start: int, ncols: int, parsers: dict[int, CellParse
     return block
 
 
-def report(block: Block, detected: dict) -> None:
+def report(block: Block, detected: Detected) -> None:
     """What the data block tells ``detected``: samples, data_lines, skipped_rows, blank_lines."""
     detected["samples"] = block.rows
     detected["data_lines"] = [int(block.lines[0]), int(block.lines[-1])] if block.rows else []

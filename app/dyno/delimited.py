@@ -22,7 +22,7 @@ import re
 from collections import Counter
 from dataclasses import dataclass
 
-from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_columns, too_many_rows
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimitExceeded, ReadLimits, too_many_columns, too_many_rows
 
 from . import cells as C
 from .model import DynoFormatError
@@ -48,8 +48,9 @@ def least_lines(data: str | bytes) -> int:
     """A lower bound of the lines :func:`split_lines` gives (each line ends in a line feed, a
     carriage return or both), counted without splitting and, for bytes, before decoding:
     single-character counts run at memory speed, where counting the pair would cost a search."""
-    nl, cr = ("\n", "\r") if isinstance(data, str) else (b"\n", b"\r")
-    return max(data.count(nl), data.count(cr))
+    if isinstance(data, str):
+        return max(data.count("\n"), data.count("\r"))
+    return max(data.count(b"\n"), data.count(b"\r"))
 
 
 def _cells_within(line: str, sep: str, maximum: int) -> bool:
@@ -100,7 +101,7 @@ def _first_too_wide(lines: list[str], sep: str, maximum: int) -> int | None:
     )
 
 
-def _widest(lines: list[str], sample: list[str], maximum: int):
+def _widest(lines: list[str], sample: list[str], maximum: int) -> ReadLimitExceeded | None:
     """The column-bound error of a sampled line that one of the separators would split into more
     cells than the bound, else None: raised when no separator reads the file, whose rows are then
     likely all too wide (runs of whitespace are left out: prose in a preamble has many)."""

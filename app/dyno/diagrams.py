@@ -17,11 +17,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from .cycles import at_fraction
 
 
-def cumulative_work(x_m: np.ndarray, force_n: np.ndarray) -> np.ndarray:
+def cumulative_work(x_m: npt.NDArray[np.float64], force_n: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """C[i] = integral of F dx from sample 0 to sample i, trapezoid rule [J]."""
     out = np.empty(x_m.size)
     out[0] = 0.0
@@ -29,7 +30,9 @@ def cumulative_work(x_m: np.ndarray, force_n: np.ndarray) -> np.ndarray:
     return out
 
 
-def cumulative_direction_integrals(v_m_s: np.ndarray, force_n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def cumulative_direction_integrals(
+    v_m_s: npt.NDArray[np.float64], force_n: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     """Cumulative integral of F dv [N m/s] split by stroke direction: (compression v > 0,
     rebound v <= 0). A sample interval through v = 0 is cut at the interpolated zero, each part
     going to its own direction, so each direction's path starts and ends exactly at v = 0 and a
@@ -60,7 +63,7 @@ def cumulative_direction_integrals(v_m_s: np.ndarray, force_n: np.ndarray) -> tu
     return c_comp, c_reb
 
 
-def between(cumulative: np.ndarray, boundaries: np.ndarray) -> np.ndarray:
+def between(cumulative: npt.NDArray[np.float64], boundaries: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """Integral between consecutive fractional sample ``boundaries`` of a cumulative array."""
     values = at_fraction(cumulative, boundaries)
     return np.diff(values)
@@ -89,9 +92,9 @@ class LowSpeedFit:
 
 
 def low_speed_fit(
-    v_m_s: np.ndarray,
-    force_n: np.ndarray,
-    x_rel_m: np.ndarray,
+    v_m_s: npt.NDArray[np.float64],
+    force_n: npt.NDArray[np.float64],
+    x_rel_m: npt.NDArray[np.float64],
     band_compression_m_s: tuple[float, float],
     band_rebound_m_s: tuple[float, float],
     fit_stiffness: bool,

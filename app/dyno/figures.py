@@ -21,9 +21,11 @@ from __future__ import annotations
 import io
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
+import numpy.typing as npt
+from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
@@ -53,13 +55,16 @@ class PeakVelocityPoints:
     """One direction of a peak-velocity diagram: bin-centre speed [m/s] and the largest |force| of
     the bin [N], signed by the direction (compression positive, rebound negative)."""
 
-    speed_m_s: np.ndarray
-    measured_force_n: np.ndarray
-    model_force_n: np.ndarray
+    speed_m_s: npt.NDArray[np.float64]
+    measured_force_n: npt.NDArray[np.float64]
+    model_force_n: npt.NDArray[np.float64]
 
 
 def peak_velocity_points(
-    v_m_s: np.ndarray, measured_force_n: np.ndarray, model_force_n: np.ndarray, bins: int = PVP_BINS
+    v_m_s: npt.NDArray[np.float64],
+    measured_force_n: npt.NDArray[np.float64],
+    model_force_n: npt.NDArray[np.float64],
+    bins: int = PVP_BINS,
 ) -> dict[str, PeakVelocityPoints]:
     """A peak-velocity diagram from a continuous record.
 
@@ -90,7 +95,7 @@ def peak_velocity_points(
     return out
 
 
-def _series(correlation: dict) -> dict[str, np.ndarray]:
+def _series(correlation: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
     try:
         series = correlation["series"]
         return {
@@ -101,14 +106,14 @@ def _series(correlation: dict) -> dict[str, np.ndarray]:
         raise ValueError(f"correlation has no complete 'series' (missing {exc})") from None
 
 
-def _knee(correlation: dict, key: str) -> float | None:
+def _knee(correlation: dict[str, Any], key: str) -> float | None:
     value = correlation.get(key)
     if isinstance(value, (int, float)) and math.isfinite(value) and value > 0:
         return float(value)
     return None
 
 
-def _axes_style(ax, xlabel: str, ylabel: str, title: str) -> None:
+def _axes_style(ax: Axes, xlabel: str, ylabel: str, title: str) -> None:
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
@@ -117,7 +122,7 @@ def _axes_style(ax, xlabel: str, ylabel: str, title: str) -> None:
     ax.axvline(0.0, color="#999999", linewidth=0.6, zorder=0)
 
 
-def _draw_cvp(ax, s: dict, correlation: dict) -> None:
+def _draw_cvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
     ax.plot(s["v_m_s"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
     ax.plot(s["v_m_s"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
     knee_c = _knee(correlation, "knee_velocity_compression_m_s")
@@ -131,7 +136,7 @@ def _draw_cvp(ax, s: dict, correlation: dict) -> None:
     _axes_style(ax, "Velocity [m/s] (compression +)", "Force [N] (compression +)", TITLES["cvp"])
 
 
-def _draw_pvp(ax, s: dict, correlation: dict) -> None:
+def _draw_pvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
     points = peak_velocity_points(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
     for direction, marker in (("compression", "o"), ("rebound", "s")):
         p = points[direction]
@@ -160,7 +165,7 @@ def _draw_pvp(ax, s: dict, correlation: dict) -> None:
     )
 
 
-def _draw_variance(ax, s: dict, correlation: dict) -> None:
+def _draw_variance(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
     ax.plot(
         s["v_m_s"], s["error_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.7, label="error, measured - model"
     )
@@ -171,7 +176,7 @@ def _draw_variance(ax, s: dict, correlation: dict) -> None:
     _axes_style(ax, "Velocity [m/s] (compression +)", "Error, measured - model [N]", TITLES["variance"])
 
 
-def _draw_work(ax, s: dict, correlation: dict) -> None:
+def _draw_work(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
     ax.plot(s["x_m"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
     ax.plot(s["x_m"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
     _axes_style(ax, "Displacement [m]", "Force [N] (compression +)", TITLES["work"])
@@ -180,7 +185,7 @@ def _draw_work(ax, s: dict, correlation: dict) -> None:
 _DRAW = {"cvp": _draw_cvp, "pvp": _draw_pvp, "variance": _draw_variance, "work": _draw_work}
 
 
-def render_figure(correlation: dict, name: str, fmt: Literal["png", "svg"]) -> bytes:
+def render_figure(correlation: dict[str, Any], name: str, fmt: Literal["png", "svg"]) -> bytes:
     """One figure of ``correlation`` (the dict of ``Correlation.to_dict()``) as PNG or SVG bytes.
 
     ``name`` is one of ``FIGURES``, ``fmt`` one of ``FORMATS``; anything else raises ``ValueError``
@@ -199,8 +204,8 @@ def render_figure(correlation: dict, name: str, fmt: Literal["png", "svg"]) -> b
     buffer = io.BytesIO()
     # No creation date in the metadata, so the same correlation gives the same bytes.
     metadata = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}
-    if fmt == "png":
-        canvas.print_png(buffer, metadata=metadata)
+    if isinstance(canvas, FigureCanvasAgg):  # fmt == "png"
+        canvas.print_png(buffer, metadata=metadata)  # type: ignore[no-untyped-call]  # matplotlib's backends carry no annotations
     else:
-        canvas.print_svg(buffer, metadata=metadata)
+        canvas.print_svg(buffer, metadata=metadata)  # type: ignore[no-untyped-call]  # as print_png
     return buffer.getvalue()

@@ -25,7 +25,7 @@ from typing import Protocol
 from . import cells as C
 from . import units as U
 from .columns import classify, split_name
-from .model import DynoFormatError
+from .model import DynoFormatError, SkippedRow
 
 LOOKAHEAD = 3
 
@@ -33,9 +33,13 @@ LOOKAHEAD = 3
 class Source(Protocol):
     """Rows of cell texts: ``delimited.TextSource`` or ``xlsx.SheetSource``."""
 
-    kind: str
-    sep: str | None
-    decimal_comma: bool
+    # read-only members: each source fixes its kind and separator as class constants
+    @property
+    def kind(self) -> str: ...
+    @property
+    def sep(self) -> str | None: ...
+    @property
+    def decimal_comma(self) -> bool: ...
 
     def __len__(self) -> int: ...
     def raw(self, i: int) -> str: ...
@@ -55,7 +59,7 @@ class Layout:
     names: list[str] | None = None
     units: list[str] | None = None
     metadata: dict[str, str] = field(default_factory=dict)
-    skipped: list[dict[str, object]] = field(default_factory=list)
+    skipped: list[SkippedRow] = field(default_factory=list)
     trailing_separator: bool = False
 
 
@@ -179,7 +183,7 @@ def locate(source: Source) -> Layout:
     trailing_separator = source.kind == "delimited" and source.sep != " " and 2 * trailing > sum(counts.values())
     layout = Layout(data_start=start, ncols=ncols, trailing_separator=trailing_separator)
     head = list(range(start - 1, -1, -1))
-    between: list[dict[str, object]] = []
+    between: list[SkippedRow] = []
     k = 0
     while k < len(head) and _is_aside(source, head[k], ncols):
         if not _is_blank(source, head[k]):

@@ -4,9 +4,10 @@ and correct every guess (separator, units, sign convention, offsets, columns use
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, Required, TypedDict
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field
 
 
@@ -22,6 +23,62 @@ class DynoFormatError(ValueError):
 
 
 SignConvention = Literal["auto", "compression_positive", "compression_negative"]
+
+
+class SkippedRow(TypedDict):
+    """An event or comment row the parser stepped over: its 1-based line and its first 120 characters."""
+
+    line: int
+    text: str
+
+
+class SignRecord(TypedDict, total=False):
+    """How the force sign was settled: the convention, whether a hint or the data said so, the
+    evidence, and what was done to the force (absent when it was kept as in the file)."""
+
+    value: Required[str]
+    source: Required[Literal["hint", "detected", "undetermined"]]
+    evidence: str
+    applied: str
+
+
+class VelocitySignRecord(TypedDict):
+    """Whether a velocity column was negated to match dx/dt, and why."""
+
+    flipped: bool
+    evidence: str
+
+
+class Detected(TypedDict, total=False):
+    """What the parser detected, shown to the user so every guess can be checked and corrected.
+    Keys are set as the parse goes; which ones a log has depends on its format and kind."""
+
+    format: Literal["xlsx", "delimited"]
+    sheet: str
+    encoding: str
+    separator: str
+    decimal: str
+    header_line: int | None
+    units_line: int | None
+    trailing_separator: bool
+    skipped_rows: list[SkippedRow]
+    columns_source: str
+    kind: str
+    ignored_columns: dict[str, str]
+    warnings: list[str]
+    columns: dict[str, str]
+    samples: int
+    data_lines: list[int]
+    blank_lines: int
+    time_format: str
+    time_start: float | str
+    sample_rate_hz: float
+    position_offset_m: float
+    units: dict[str, dict[str, str]]
+    sign_convention: SignRecord
+    velocity_sign: VelocitySignRecord
+    velocity_note: str
+    rebound_force: str
 
 
 class ParseHints(BaseModel):
@@ -51,16 +108,16 @@ class DynoLog:
     """
 
     kind: Literal["time_series", "peak_velocity"]
-    t_s: np.ndarray | None = None
-    x_m: np.ndarray | None = None
-    v_m_s: np.ndarray | None = None
-    force_n: np.ndarray | None = None
-    temperature_k: np.ndarray | None = None
-    pv_velocity_m_s: np.ndarray | None = None
-    pv_compression_force_n: np.ndarray | None = None
-    pv_rebound_force_n: np.ndarray | None = None
+    t_s: npt.NDArray[np.float64] | None = None
+    x_m: npt.NDArray[np.float64] | None = None
+    v_m_s: npt.NDArray[np.float64] | None = None
+    force_n: npt.NDArray[np.float64] | None = None
+    temperature_k: npt.NDArray[np.float64] | None = None
+    pv_velocity_m_s: npt.NDArray[np.float64] | None = None
+    pv_compression_force_n: npt.NDArray[np.float64] | None = None
+    pv_rebound_force_n: npt.NDArray[np.float64] | None = None
     metadata: dict[str, str] = field(default_factory=dict)
-    detected: dict[str, object] = field(default_factory=dict)
+    detected: Detected = field(default_factory=Detected)
 
     @property
     def samples(self) -> int:

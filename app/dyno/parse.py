@@ -50,8 +50,8 @@ from . import peak_velocity, timeseries
 from .columns import from_header, headerless, select
 from .delimited import TextSource, least_lines
 from .encoding import decode
-from .layout import locate
-from .model import DynoFormatError, DynoLog, ParseHints
+from .layout import Source, locate
+from .model import Detected, DynoFormatError, DynoLog, ParseHints
 from .xlsx import SheetSource, looks_like_xlsx
 
 
@@ -86,22 +86,27 @@ def parse_dyno_file(
     hints = hints or ParseHints()
     if not content or content.isspace():  # isspace stops at the first other byte; strip would copy the file
         raise DynoFormatError("empty file: expected a table of dyno samples")
-    detected: dict[str, object] = {}
+    detected: Detected = {}
+    source: Source
     if looks_like_xlsx(content, filename):
-        source = SheetSource.from_bytes(content, limits)
-        detected.update(format="xlsx", sheet=source.sheet)
-        warnings = list(source.warnings)
+        sheet = SheetSource.from_bytes(content, limits)
+        detected.update({"format": "xlsx", "sheet": sheet.sheet})
+        warnings = list(sheet.warnings)
+        source = sheet
     else:
-        source, encoding = _text_source(content, limits)
-        detected.update(format="delimited", encoding=encoding, separator=source.separator_name)
+        text, encoding = _text_source(content, limits)
+        detected.update({"format": "delimited", "encoding": encoding, "separator": text.separator_name})
         warnings = []
+        source = text
     detected["decimal"] = "," if source.decimal_comma else "."
     layout = locate(source)
     detected.update(
-        header_line=layout.header_line,
-        units_line=layout.units_line,
-        trailing_separator=layout.trailing_separator,
-        skipped_rows=list(layout.skipped),
+        {
+            "header_line": layout.header_line,
+            "units_line": layout.units_line,
+            "trailing_separator": layout.trailing_separator,
+            "skipped_rows": list(layout.skipped),
+        }
     )
     if layout.names is not None:
         columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
@@ -109,7 +114,8 @@ def parse_dyno_file(
     else:
         columns = headerless(layout.ncols, layout.data_start + 1)
         detected["columns_source"] = f"inferred: {layout.ncols} columns without a names row read as " + ", ".join(
-            c.quantity for c in columns
+            c.quantity or ""
+            for c in columns  # headerless columns all have a quantity
         )
     selection = select(columns)
     detected["kind"] = selection.kind

@@ -15,27 +15,27 @@ from . import units as U
 from .columns import Selection, require, unit_of
 from .datablock import FloatParser, extract, report
 from .layout import Layout, Source
-from .model import DynoFormatError, DynoLog, ParseHints
+from .model import Detected, DynoFormatError, DynoLog, ParseHints
 from .sign import peak_velocity_forces
 
 
 def build(
-    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict, names: dict[int, str]
+    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: Detected, names: dict[int, str]
 ) -> DynoLog:
     velocity = require(selection, "velocity", layout.header_line, "Velocity, Vel, Speed or v")
     compression = selection.used["compression_force"]
     rebound = selection.used["rebound_force"]
-    used = (velocity, compression, rebound)
-    detected["columns"] = {c.name: c.quantity for c in used}
+    used = {"velocity": velocity, "compression_force": compression, "rebound_force": rebound}
+    detected["columns"] = {c.name: quantity for quantity, c in used.items()}
     for quantity, col in selection.used.items():
-        if col not in used:
+        if col not in used.values():
             detected["ignored_columns"][col.name] = f"{quantity} column: not used in a peak-velocity table"
-    block = extract(source, layout.data_start, layout.ncols, {c.index: FloatParser() for c in used}, names)
+    block = extract(source, layout.data_start, layout.ncols, {c.index: FloatParser() for c in used.values()}, names)
     report(block, detected)
     if block.rows < 1:
         raise DynoFormatError("no data rows in the peak-velocity table", line=layout.header_line)
 
-    units = {c.quantity: unit_of(c, block.values[c.index], hints) for c in used}
+    units = {quantity: unit_of(c, block.values[c.index], hints) for quantity, c in used.items()}
     detected["units"] = units
     v = U.to_si(block.values[velocity.index], "velocity", units["velocity"]["unit"])
     if np.any(v < 0):

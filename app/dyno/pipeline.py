@@ -4,8 +4,10 @@ measured motion with its force less the measured static force (thesis section 5.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
 from app.physics import MotionArrays
@@ -20,13 +22,13 @@ class MeasuredRun:
     """The steady cycles of a log (or of one segment), ready to be simulated on the same samples."""
 
     motion: MotionArrays
-    measured_net_force_n: np.ndarray
+    measured_net_force_n: npt.NDArray[np.float64]
     static_force_n: float
     segments: list[int]
 
 
 def read(
-    content: bytes, filename: str, hints: dict | None = None, limits: ReadLimits = DEFAULT_LIMITS
+    content: bytes, filename: str, hints: dict[str, Any] | None = None, limits: ReadLimits = DEFAULT_LIMITS
 ) -> tuple[DynoLog, Characterisation | None]:
     """Parse and, for a time series, characterise a file (peak-velocity tables have no motion)."""
     log = parse_dyno_file(content, filename, ParseHints(**(hints or {})), limits)

@@ -20,6 +20,7 @@ import json
 import math
 from datetime import datetime
 from html import escape
+from typing import Any
 
 from app.dyno.correlate import BANDS, KNEE_BAND
 from app.dyno.figures import FIGURES, TITLES, render_figure
@@ -88,7 +89,7 @@ window.addEventListener("load", function () {
 </script>"""
 
 
-def format_value(value, decimals: int | None) -> str:
+def format_value(value: object, decimals: int | None) -> str:
     """A metric as printed in the table: ``decimals`` after the point with thousands separators,
     an integer when ``decimals`` is None, scientific notation outside [1e-3, 1e9), an em dash for
     a missing or non-finite value."""
@@ -104,7 +105,7 @@ def format_value(value, decimals: int | None) -> str:
     return f"{value:,.{decimals}f}"
 
 
-def _text(value) -> str:
+def _text(value: object) -> str:
     if isinstance(value, datetime):
         return value.isoformat()
     if isinstance(value, (dict, list, tuple)):
@@ -112,7 +113,7 @@ def _text(value) -> str:
     return str(value)
 
 
-def _provenance(context: dict) -> str:
+def _provenance(context: dict[str, Any]) -> str:
     rows = [(label, context[key]) for key, label in PROVENANCE if context.get(key) is not None]
     known = {key for key, _ in PROVENANCE} | _NOT_CONTEXT
     rows += [(str(key), value) for key, value in context.items() if key not in known and value is not None]
@@ -122,7 +123,7 @@ def _provenance(context: dict) -> str:
     return f'<dl class="provenance">\n{items}\n</dl>'
 
 
-def _band_label(band: str, knee_m_s) -> str:
+def _band_label(band: str, knee_m_s: object) -> str:
     lo, hi = KNEE_BAND
     if isinstance(knee_m_s, (int, float)) and math.isfinite(knee_m_s):
         edges = f"{lo * knee_m_s:.3f}", f"{hi * knee_m_s:.3f}"
@@ -134,7 +135,7 @@ def _band_label(band: str, knee_m_s) -> str:
     return {"below_knee": "below the knee", "knee": "knee", "above_knee": "above the knee"}.get(band, escape(band))
 
 
-def _metric_rows(correlation: dict) -> list[tuple[str, str, dict | None]]:
+def _metric_rows(correlation: dict[str, Any]) -> list[tuple[str, str, dict[str, Any] | None]]:
     """(row class, row label markup, metrics) in table order: overall, then each direction and its
     bands, then any further band keys the correlation carries."""
     by_band = correlation.get("by_band") or {}
@@ -154,7 +155,7 @@ def _metric_rows(correlation: dict) -> list[tuple[str, str, dict | None]]:
     return rows
 
 
-def _metrics_table(correlation: dict) -> str:
+def _metrics_table(correlation: dict[str, Any]) -> str:
     header = "".join(
         f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>' for _, title, unit, _ in METRICS
     )
@@ -175,7 +176,7 @@ def _metrics_table(correlation: dict) -> str:
     )
 
 
-def _figure(correlation: dict, name: str, figure_url: str | None) -> str:
+def _figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> str:
     png = base64.b64encode(render_figure(correlation, name, "png")).decode("ascii")
     title = TITLES[name]
     links = ""
@@ -189,7 +190,7 @@ def _figure(correlation: dict, name: str, figure_url: str | None) -> str:
     )
 
 
-def render_report(correlation: dict, context: dict, include_check_script: bool = False) -> str:
+def render_report(correlation: dict[str, Any], context: dict[str, Any], include_check_script: bool = False) -> str:
     """The HTML report of one correlation (the dict of ``Correlation.to_dict()``).
 
     ``context`` carries the provenance (keys in :data:`PROVENANCE`), an optional ``title`` and an

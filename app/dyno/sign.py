@@ -19,13 +19,14 @@ gives magnitudes) are then made negative.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
-from .model import SignConvention
+from .model import SignConvention, SignRecord, VelocitySignRecord
 
 MIN_WORK_FRACTION = 0.05
 
 
-def work_j(x_m: np.ndarray, force_n: np.ndarray) -> tuple[float, float]:
+def work_j(x_m: npt.NDArray[np.float64], force_n: npt.NDArray[np.float64]) -> tuple[float, float]:
     """(integral of F dx, integral of |F dx|) over the log [J], trapezoid rule."""
     if x_m.size < 2:
         return 0.0, 0.0
@@ -33,7 +34,9 @@ def work_j(x_m: np.ndarray, force_n: np.ndarray) -> tuple[float, float]:
     return float(dw.sum()), float(np.abs(dw).sum())
 
 
-def time_series_force(force_n: np.ndarray, x_m: np.ndarray, convention: SignConvention) -> tuple[np.ndarray, dict]:
+def time_series_force(
+    force_n: npt.NDArray[np.float64], x_m: npt.NDArray[np.float64], convention: SignConvention
+) -> tuple[npt.NDArray[np.float64], SignRecord]:
     """Force with compression positive, and the record for ``detected["sign_convention"]``."""
     if convention == "compression_positive":
         return force_n, {"value": convention, "source": "hint"}
@@ -57,7 +60,9 @@ def time_series_force(force_n: np.ndarray, x_m: np.ndarray, convention: SignConv
     return force_n, {"value": "compression_positive", "source": "detected", "evidence": evidence}
 
 
-def velocity_against_position(v_m_s: np.ndarray, t_s: np.ndarray, x_m: np.ndarray) -> tuple[np.ndarray, dict]:
+def velocity_against_position(
+    v_m_s: npt.NDArray[np.float64], t_s: npt.NDArray[np.float64], x_m: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], VelocitySignRecord]:
     """Velocity with the sign of dx/dt, and the record for ``detected["velocity_sign"]``."""
     if v_m_s.size < 3:
         return v_m_s, {"flipped": False, "evidence": "too few samples to compare with dx/dt"}
@@ -71,12 +76,12 @@ def velocity_against_position(v_m_s: np.ndarray, t_s: np.ndarray, x_m: np.ndarra
 
 
 def peak_velocity_forces(
-    compression_n: np.ndarray, rebound_n: np.ndarray, convention: SignConvention
-) -> tuple[np.ndarray, np.ndarray, dict, str]:
+    compression_n: npt.NDArray[np.float64], rebound_n: npt.NDArray[np.float64], convention: SignConvention
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], SignRecord, str]:
     """(compression > 0, rebound < 0, sign record, note on the rebound column)."""
     if convention == "compression_negative":
         compression_n, rebound_n = -compression_n, -rebound_n
-        record = {"value": convention, "source": "hint", "applied": "forces negated"}
+        record: SignRecord = {"value": convention, "source": "hint", "applied": "forces negated"}
     elif convention == "compression_positive":
         record = {"value": convention, "source": "hint"}
     elif compression_n.size and float(np.median(compression_n)) < 0:

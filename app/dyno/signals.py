@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 from scipy.ndimage import maximum_filter1d, minimum_filter1d
 from scipy.signal import oaconvolve, savgol_coeffs, savgol_filter
 
@@ -39,7 +40,9 @@ class TimeBase:
     samples_used: int
 
 
-def time_base(t_s: np.ndarray, uniform_tolerance: float = 1e-6, jitter_tolerance: float = 0.01) -> TimeBase:
+def time_base(
+    t_s: npt.NDArray[np.float64], uniform_tolerance: float = 1e-6, jitter_tolerance: float = 0.01
+) -> TimeBase:
     """Classify the time stamps ``t_s`` [s] (strictly increasing) into a :class:`TimeBase`."""
     dt = np.diff(t_s)
     dt_median = float(np.median(dt))
@@ -55,9 +58,9 @@ def time_base(t_s: np.ndarray, uniform_tolerance: float = 1e-6, jitter_tolerance
     return TimeBase(method, dt_median, 1.0 / dt_median, deviation, int(t_s.size), samples_used)
 
 
-def resample(t_s: np.ndarray, base: TimeBase, channel: np.ndarray) -> np.ndarray:
+def resample(t_s: npt.NDArray[np.float64], base: TimeBase, channel: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """Linear interpolation of ``channel`` (sampled at ``t_s``) onto the uniform grid of ``base``."""
-    grid = t_s[0] + base.dt_s * np.arange(base.samples_used, dtype=float)
+    grid: npt.NDArray[np.float64] = t_s[0] + base.dt_s * np.arange(base.samples_used, dtype=float)
     return np.interp(grid, t_s, channel)
 
 
@@ -74,7 +77,7 @@ def odd_window(window: int, polyorder: int) -> int:
     return window if window % 2 == 1 else window + 1
 
 
-def savgol(y: np.ndarray, window: int, polyorder: int, deriv: int, dt_s: float) -> np.ndarray:
+def savgol(y: npt.NDArray[np.float64], window: int, polyorder: int, deriv: int, dt_s: float) -> npt.NDArray[np.float64]:
     """Savitzky-Golay smoothing (deriv=0) or derivative (deriv >= 1) of ``y`` on a uniform step
     ``dt_s`` [s], identical to ``scipy.signal.savgol_filter(..., mode="interp")``.
 
@@ -98,7 +101,7 @@ def savgol(y: np.ndarray, window: int, polyorder: int, deriv: int, dt_s: float) 
     return out
 
 
-def noise_std(y: np.ndarray) -> float:
+def noise_std(y: npt.NDArray[np.float64]) -> float:
     """Robust white-noise standard deviation of ``y`` from its second differences.
 
     For white noise of variance s^2 the second difference has variance 6 s^2; the median absolute
@@ -111,7 +114,7 @@ def noise_std(y: np.ndarray) -> float:
     return float(1.4826 * np.median(np.abs(d2 - np.median(d2))) / math.sqrt(6.0))
 
 
-def rest_mask(x_m: np.ndarray, window_samples: int, tolerance_m: float) -> np.ndarray:
+def rest_mask(x_m: npt.NDArray[np.float64], window_samples: int, tolerance_m: float) -> npt.NDArray[np.bool_]:
     """Samples whose centred window of ``window_samples`` moves by less than ``tolerance_m``
     (max - min of x) [m]: the rod is at rest there."""
     window = max(int(window_samples), 1)
@@ -132,7 +135,7 @@ class ChannelDrift:
     duration_s: float
 
 
-def channel_drift(t_s: np.ndarray, y: np.ndarray) -> ChannelDrift:
+def channel_drift(t_s: npt.NDArray[np.float64], y: npt.NDArray[np.float64]) -> ChannelDrift:
     """Start, end, mean and linear slope [unit / s] of ``y`` sampled at ``t_s`` [s]."""
     edge = max(1, y.size // 100)
     start, end = float(np.median(y[:edge])), float(np.median(y[-edge:]))

@@ -19,16 +19,17 @@ import warnings
 from collections.abc import Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 from . import cells as C
-from .datablock import FloatParser
+from .datablock import CellParser, FloatParser
 from .model import DynoFormatError
 
 _DOTTED = re.compile(r"(\d{1,2})\.(\d{1,2})\.(\d{4})[ T](\d{1,2}):(\d{2})(?::(\d{2})([.,]\d+)?)?")
 _DAY_S = 86_400.0
 
 
-def _datetimes(cells: Sequence[str]) -> np.ndarray:
+def _datetimes(cells: Sequence[str]) -> npt.NDArray[np.datetime64]:
     """numpy's datetime64 parse; its warnings (time zones, trailing junk) count as failures."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -48,7 +49,7 @@ class IsoDateTimeParser:
 
     example = "2024-05-01 10:15:02.123456"
 
-    def convert(self, cells: Sequence[str]) -> np.ndarray:
+    def convert(self, cells: Sequence[str]) -> npt.NDArray[np.datetime64]:
         try:
             return _datetimes(cells)
         except ValueError:
@@ -84,7 +85,7 @@ class DottedDateTimeParser(IsoDateTimeParser):
             f"{(fraction or '').replace(',', '.')}"
         )
 
-    def convert(self, cells: Sequence[str]) -> np.ndarray:
+    def convert(self, cells: Sequence[str]) -> npt.NDArray[np.datetime64]:
         return _datetimes([self._to_iso(c) for c in cells])
 
     def problem(self, cell: str) -> str | None:
@@ -107,7 +108,7 @@ class TimeOfDayParser(IsoDateTimeParser):
         cell = cell.strip().replace(",", ".")
         return f"1970-01-01T{'0' if cell[1:2] == ':' else ''}{cell}"
 
-    def convert(self, cells: Sequence[str]) -> np.ndarray:
+    def convert(self, cells: Sequence[str]) -> npt.NDArray[np.datetime64]:
         return _datetimes([self._to_iso(c) for c in cells])
 
     def problem(self, cell: str) -> str | None:
@@ -120,7 +121,7 @@ class TimeOfDayParser(IsoDateTimeParser):
         return f"expected a time of day like {self.example}, got {cell.strip()!r}"
 
 
-def parser_for(first_cell: str, line: int, column: int):
+def parser_for(first_cell: str, line: int, column: int) -> tuple[CellParser, str]:
     """(cell parser, time format) for a time column whose first data cell is ``first_cell``."""
     if C.is_number(first_cell):
         return FloatParser(), "number"
@@ -140,17 +141,20 @@ def parser_for(first_cell: str, line: int, column: int):
     )
 
 
-def datetimes_to_seconds(values: np.ndarray, time_of_day: bool) -> np.ndarray:
+def datetimes_to_seconds(values: npt.NDArray[np.datetime64], time_of_day: bool) -> npt.NDArray[np.float64]:
     """datetime64 values -> seconds from the first one (times of day unwrapped over midnight)."""
     micro = (values - values[0]).astype("timedelta64[us]").astype(np.int64)
     if time_of_day and micro.size > 1:
         day_us = int(_DAY_S * 1_000_000)
         wraps = np.concatenate(([0], np.cumsum(np.diff(micro) < -day_us // 2)))
         micro = micro + wraps * day_us
-    return micro * 1e-6
+    seconds: npt.NDArray[np.float64] = micro * 1e-6
+    return seconds
 
 
-def check_increasing(t: np.ndarray, lines: np.ndarray, column: int | None, note: str = "") -> None:
+def check_increasing(
+    t: npt.NDArray[np.float64], lines: npt.NDArray[np.int64], column: int | None, note: str = ""
+) -> None:
     """Raise naming the first line where the time does not increase."""
     if t.size < 2:
         return

@@ -15,7 +15,7 @@ from . import units as U
 from .columns import Selection, require, unit_of
 from .datablock import CellParser, FloatParser, extract, report
 from .layout import Layout, Source
-from .model import DynoFormatError, DynoLog, ParseHints
+from .model import Detected, DynoFormatError, DynoLog, ParseHints
 from .sign import time_series_force, velocity_against_position
 
 POSITION_NAMES = "Position, Pos, Disp, Displacement, Travel or Stroke"
@@ -28,28 +28,31 @@ def _first_cell(source: Source, layout: Layout, index: int) -> str:
 
 
 def build(
-    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: dict, names: dict[int, str]
+    source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: Detected, names: dict[int, str]
 ) -> DynoLog:
     header_line = layout.header_line
     position = require(selection, "position", header_line, POSITION_NAMES)
     force = require(selection, "force", header_line, FORCE_NAMES)
     time = selection.used.get("time")
     date = selection.used.get("date")
-    if time is None and date is not None:
-        time = date
-    elif date is not None:
-        detected["ignored_columns"][date.name] = f"date column: the time column {time.name!r} is used"
+    if date is not None:
+        if time is None:
+            time = date
+        else:
+            detected["ignored_columns"][date.name] = f"date column: the time column {time.name!r} is used"
     velocity = selection.used.get("velocity")
     temperature = selection.used.get("temperature")
-    used = [c for c in (time, position, velocity, force, temperature) if c is not None]
-    detected["columns"] = {c.name: ("time" if c is time else c.quantity) for c in used}
+    # a date column read as the time shows as time
+    chosen = {"time": time, "position": position, "velocity": velocity, "force": force, "temperature": temperature}
+    used = [c for c in chosen.values() if c is not None]
+    detected["columns"] = {c.name: quantity for quantity, c in chosen.items() if c is not None}
     for quantity in ("compression_force", "rebound_force"):
         if quantity in selection.used:
             col = selection.used[quantity]
             detected["ignored_columns"][col.name] = f"{quantity} column without its partner: not a peak-velocity table"
 
     parsers: dict[int, CellParser] = {c.index: FloatParser() for c in used}
-    time_format = None
+    time_format: str | None = None
     if time is not None:
         parser, time_format = timebase.parser_for(
             _first_cell(source, layout, time.index), layout.data_start + 1, time.number
@@ -72,6 +75,7 @@ def build(
     units: dict[str, dict[str, str]] = {}
     note = " (column 1 was taken as time: the table has no names row)" if header_line is None else ""
     if time is not None:
+        assert time_format is not None  # set with the time column's parser above
         raw_t = block.values[time.index]
         if time_format == "number":
             units["time"] = unit_of(time, raw_t, hints)

@@ -31,6 +31,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+import numpy.typing as npt
 
 LBF_N = 4.4482216152605  # 1 lbf [N] (exact by definition: 0.45359237 kg x 9.80665 m/s^2)
 KGF_N = 9.80665  # 1 kgf [N] (exact by definition)
@@ -143,7 +144,7 @@ def expected(quantity: str) -> str:
     return ", ".join(FACTORS[quantity])
 
 
-def to_si(values: np.ndarray, quantity: str, unit: str) -> np.ndarray:
+def to_si(values: npt.NDArray[np.float64], quantity: str, unit: str) -> npt.NDArray[np.float64]:
     """Values in ``unit`` converted to SI (s, m, N, m/s, K)."""
     if quantity == "temperature":
         if unit == "degC":
@@ -155,7 +156,7 @@ def to_si(values: np.ndarray, quantity: str, unit: str) -> np.ndarray:
     return values * factor if factor != 1.0 else values.astype(float, copy=True)
 
 
-def guess_unit(quantity: str, values: np.ndarray) -> str:
+def guess_unit(quantity: str, values: npt.NDArray[np.float64]) -> str:
     """The documented default unit for a column without one (see the module docstring)."""
     if values.size == 0:
         return next(iter(FACTORS[quantity]))

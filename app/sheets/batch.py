@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import (
     ConvergenceError,
@@ -40,16 +41,16 @@ class PeakVelocityBatch:
     ``motions`` the M sampled tests; ``solve_time_s`` the wall time of the solves [s].
     """
 
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
-    summaries: np.ndarray
+    peak_velocity_m_s: npt.NDArray[np.float64]
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
+    summaries: npt.NDArray[np.float64]
     motions: list[MotionArrays]
     solve_time_s: float
 
 
 def peak_velocity_batch(
-    rows: np.ndarray,
+    rows: npt.NDArray[np.float64],
     series: PeakVelocitySeries,
     options: SolverOptions | None = None,
     *,

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import ConvergenceError, SolverOptions
 from app.physics.packing import pack
@@ -42,8 +43,8 @@ class SetupResult:
 
     row: int
     setup: str
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
     knee_velocity_compression_m_s: float
     knee_velocity_rebound_m_s: float
     energy_per_cycle_j: float

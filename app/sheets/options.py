@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import PeakVelocitySeries
 from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S
@@ -92,7 +93,7 @@ class SheetOptions:
     steps_per_cycle: int = 400
 
     @property
-    def velocities_m_s(self) -> np.ndarray:
+    def velocities_m_s(self) -> npt.NDArray[np.float64]:
         """The report velocities in SI [m/s]."""
         return np.asarray(self.velocities) * VELOCITY_UNITS[self.velocity_unit]
 

@@ -19,6 +19,7 @@ from functools import cached_property
 from typing import Annotated, Literal, Protocol
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from ._strict import Strict
@@ -27,9 +28,9 @@ from ._strict import Strict
 class PeakVelocityPoints(Protocol):
     """What :meth:`CharacteristicDamper.from_peak_velocity_diagram` reads (``app.physics.diagrams.PeakVelocityDiagram``)."""
 
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
+    peak_velocity_m_s: npt.NDArray[np.float64]
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
 
 
 class LinearDamper(Strict):
@@ -38,7 +39,7 @@ class LinearDamper(Strict):
     kind: Literal["linear"] = "linear"
     coefficient_n_s_m: NonNegativeFloat = Field(description="Damping coefficient at the damper, c [N s/m].")
 
-    def force_n(self, velocity_m_s: np.ndarray | float) -> np.ndarray:
+    def force_n(self, velocity_m_s: npt.NDArray[np.float64] | float) -> npt.NDArray[np.float64]:
         """Damper force [N] at damper velocity [m/s] (compression positive)."""
         return self.coefficient_n_s_m * np.asarray(velocity_m_s, dtype=float)
 
@@ -153,7 +154,7 @@ class CharacteristicDamper(Strict):
         groups = np.concatenate([[0], np.flatnonzero(np.diff(v) > 1e-9 * np.maximum(v[1:], 1e-300)) + 1])
         counts = np.diff(np.append(groups, v.size))
 
-        def mean(a: np.ndarray) -> np.ndarray:
+        def mean(a: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
             return np.add.reduceat(a, groups) / counts
 
         return cls.from_points(
@@ -165,13 +166,13 @@ class CharacteristicDamper(Strict):
         )
 
     # -- evaluation ---------------------------------------------------------------------------------
-    def _tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _tables(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         v = np.concatenate([[0.0], self.velocities_m_s])
         fc = np.concatenate([[0.0], self.compression_forces_n])
         fr = np.concatenate([[0.0], np.negative(self.rebound_forces_n)])
         return v, fc, fr
 
-    def force_n(self, velocity_m_s: np.ndarray | float) -> np.ndarray:
+    def force_n(self, velocity_m_s: npt.NDArray[np.float64] | float) -> npt.NDArray[np.float64]:
         """Damper force [N] at damper velocity [m/s] (compression positive), vectorised."""
         vel = np.asarray(velocity_m_s, dtype=float)
         v, fc, fr = self._tables()
@@ -214,7 +215,7 @@ class CharacteristicDamper(Strict):
         return self.knee_velocity_compression_m_s, self.knee_velocity_rebound_m_s
 
 
-def _extrapolation_slope(v: np.ndarray, f: np.ndarray) -> float:
+def _extrapolation_slope(v: npt.NDArray[np.float64], f: npt.NDArray[np.float64]) -> float:
     """Slope of the last table segment, floored at 0 so that the force never turns back through zero [N s/m]."""
     return float(max((f[-1] - f[-2]) / (v[-1] - v[-2]), 0.0))
 

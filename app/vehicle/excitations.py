@@ -18,12 +18,13 @@ from dataclasses import dataclass
 from typing import Annotated, Literal
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import Field, PositiveInt, model_validator
 
 from ._strict import Strict
 from .iso8608 import RoadClass, sinusoid_profile
 
-Signal = Callable[[np.ndarray | float], np.ndarray]
+Signal = Callable[[npt.NDArray[np.float64] | float], npt.NDArray[np.float64]]
 
 MAX_FORCE_N = 1e5
 """Largest step force on either mass [N]: 10 t, about the static load of a loaded truck's corner
@@ -38,7 +39,7 @@ MIN_RISE_TIME_S = 1e-4
 """Shortest ramp of a road step [s]; 0 is the ideal step. Shorter ramps force millions of steps."""
 MAX_SPEED_M_S = 150.0
 """Highest vehicle speed over a bump or a random road [m/s] (540 km/h)."""
-RoadSignal = Callable[[np.ndarray | float], tuple[np.ndarray, np.ndarray]]
+RoadSignal = Callable[[npt.NDArray[np.float64] | float], tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]
 
 
 def _zero(t):
@@ -50,7 +51,7 @@ def _flat_road(t):
     return z, z
 
 
-def _after(t, at_s: float) -> np.ndarray:
+def _after(t, at_s: float) -> npt.NDArray[np.float64]:
     """1 from ``at_s`` on, 0 before (right-continuous Heaviside)."""
     return np.where(np.asarray(t, dtype=float) >= at_s, 1.0, 0.0)
 

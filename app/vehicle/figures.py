@@ -7,6 +7,7 @@ import io
 from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
@@ -19,7 +20,7 @@ PLOTS = {
 }
 
 
-def render_vehicle_figure(series: dict[str, np.ndarray], name: str, fmt: Literal["png", "svg"]) -> bytes:
+def render_vehicle_figure(series: dict[str, npt.NDArray[np.float64]], name: str, fmt: Literal["png", "svg"]) -> bytes:
     if name not in PLOTS:
         raise ValueError(f"unknown figure {name!r}; allowed: {', '.join(PLOTS)}")
     if fmt not in ("png", "svg"):

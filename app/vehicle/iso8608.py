@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 
 RoadClass = Literal["A", "B", "C", "D", "E", "F", "G", "H"]
 
@@ -32,7 +33,9 @@ CLASS_PSD_AT_N0_M3: dict[str, float] = {c: 16e-6 * 4.0**i for i, c in enumerate(
 """Geometric mean of G_d(n0) of each ISO 8608 class [m^3] (A 16e-6 ... H 262,144e-6)."""
 
 
-def road_psd_m3(road_class: str, spatial_frequency_cycles_m: np.ndarray | float, waviness: float = 2.0) -> np.ndarray:
+def road_psd_m3(
+    road_class: str, spatial_frequency_cycles_m: npt.NDArray[np.float64] | float, waviness: float = 2.0
+) -> npt.NDArray[np.float64]:
     """One-sided displacement PSD G_d(n) of an ISO 8608 class [m^3] at spatial frequency n [cycles/m]."""
     n = np.asarray(spatial_frequency_cycles_m, dtype=float)
     return CLASS_PSD_AT_N0_M3[road_class] * (n / REFERENCE_SPATIAL_FREQUENCY_CYCLES_M) ** (-waviness)
@@ -52,12 +55,12 @@ class SinusoidProfile:
         phi_i [rad].
     """
 
-    spatial_frequency_cycles_m: np.ndarray
-    amplitude_m: np.ndarray
-    phase_rad: np.ndarray
+    spatial_frequency_cycles_m: npt.NDArray[np.float64]
+    amplitude_m: npt.NDArray[np.float64]
+    phase_rad: npt.NDArray[np.float64]
 
-    _wavenumber_rad_m: np.ndarray = field(init=False, repr=False, compare=False)
-    _slope_amplitude: np.ndarray = field(init=False, repr=False, compare=False)
+    _wavenumber_rad_m: npt.NDArray[np.float64] = field(init=False, repr=False, compare=False)
+    _slope_amplitude: npt.NDArray[np.float64] = field(init=False, repr=False, compare=False)
     _offset_m: float = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -71,11 +74,13 @@ class SinusoidProfile:
         """Variance of the profile, sum a_i^2 / 2 [m^2]."""
         return float(np.sum(self.amplitude_m**2) / 2.0)
 
-    def height_m(self, distance_m: np.ndarray | float, chunk: int = 4096) -> np.ndarray:
+    def height_m(self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096) -> npt.NDArray[np.float64]:
         """Road height z(x) [m] at distance x [m] (vectorised, in chunks to bound memory)."""
         return self.height_and_slope(distance_m, chunk)[0]
 
-    def height_and_slope(self, distance_m: np.ndarray | float, chunk: int = 4096) -> tuple[np.ndarray, np.ndarray]:
+    def height_and_slope(
+        self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         """Road height z(x) [m] and slope dz/dx [-] at distance x [m] (a float gives floats)."""
         k, phase = self._wavenumber_rad_m, self.phase_rad
         if isinstance(distance_m, float | int):  # the integrator's path: one point, no chunking

@@ -14,6 +14,7 @@ Step figures follow the second-order system terms of thesis section 2.1 (figure 
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 from .dampers import CharacteristicDamper, LinearDamper
 from .excitations import StepTarget
@@ -23,7 +24,7 @@ from .results import QuarterCarSeries, ResponseMetrics
 
 
 def step_response_figures(
-    t_s: np.ndarray, z_m: np.ndarray, final_m: float, at_s: float = 0.0, band: float = 0.05
+    t_s: npt.NDArray[np.float64], z_m: npt.NDArray[np.float64], final_m: float, at_s: float = 0.0, band: float = 0.05
 ) -> tuple[float | None, float | None]:
     """(overshoot [%], settling time from ``at_s`` [s]) of the response z(t) [m] to a step at ``at_s`` [s].
 
@@ -71,7 +72,7 @@ def response_metrics(
     if not np.any(window):
         window = np.ones_like(series.t_s, dtype=bool)
 
-    def rms(a: np.ndarray) -> float:
+    def rms(a: npt.NDArray[np.float64]) -> float:
         return float(np.sqrt(np.mean(np.square(a[window]))))
 
     tyre = series.tyre_load_variation_n[window]

@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import Field, NonNegativeFloat, ValidationError, model_validator
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
@@ -136,16 +137,16 @@ class QuarterCar(Strict):
         """Static load of the tyre on the road, (m_s + m_us) g [N]."""
         return (self.sprung_mass_kg + self.unsprung_mass_kg) * STANDARD_GRAVITY_M_S2
 
-    def mass_matrix_kg(self) -> np.ndarray:
+    def mass_matrix_kg(self) -> npt.NDArray[np.float64]:
         """M of M q'' + C q' + K q = f, q = (z_s, z_us) [kg]."""
         return np.diag([self.sprung_mass_kg, self.unsprung_mass_kg])
 
-    def stiffness_matrix_n_m(self) -> np.ndarray:
+    def stiffness_matrix_n_m(self) -> npt.NDArray[np.float64]:
         """K of M q'' + C q' + K q = f, q = (z_s, z_us) [N/m]."""
         kw, kt = self.wheel_rate_n_m, self.tyre_stiffness_n_m
         return np.array([[kw, -kw], [-kw, kw + kt]])
 
-    def damping_matrix_n_s_m(self, damper_coefficient_n_s_m: float) -> np.ndarray:
+    def damping_matrix_n_s_m(self, damper_coefficient_n_s_m: float) -> npt.NDArray[np.float64]:
         """C of M q'' + C q' + K q = f for a linear damper of ``damper_coefficient_n_s_m`` at the damper [N s/m]."""
         cw, ct = damper_coefficient_n_s_m * self.motion_ratio**2, self.tyre_damping_n_s_m
         return np.array([[cw, -cw], [-cw, cw + ct]])
@@ -177,8 +178,8 @@ class LinearStateSpace:
     z_road' [m/s]).
     """
 
-    a: np.ndarray
-    b: np.ndarray
+    a: npt.NDArray[np.float64]
+    b: npt.NDArray[np.float64]
 
 
 def linear_state_space(car: QuarterCar, damper_coefficient_n_s_m: float) -> LinearStateSpace:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 import numpy as np
+import numpy.typing as npt
 
 
 @dataclass(frozen=True, eq=False)
@@ -17,28 +18,28 @@ class QuarterCarSeries:
     > 0 = more load on the tyre than static.
     """
 
-    t_s: np.ndarray
-    z_sprung_m: np.ndarray
-    z_unsprung_m: np.ndarray
-    v_sprung_m_s: np.ndarray
-    v_unsprung_m_s: np.ndarray
-    a_sprung_m_s2: np.ndarray
-    a_unsprung_m_s2: np.ndarray
-    z_road_m: np.ndarray
-    v_road_m_s: np.ndarray
-    damper_travel_m: np.ndarray
+    t_s: npt.NDArray[np.float64]
+    z_sprung_m: npt.NDArray[np.float64]
+    z_unsprung_m: npt.NDArray[np.float64]
+    v_sprung_m_s: npt.NDArray[np.float64]
+    v_unsprung_m_s: npt.NDArray[np.float64]
+    a_sprung_m_s2: npt.NDArray[np.float64]
+    a_unsprung_m_s2: npt.NDArray[np.float64]
+    z_road_m: npt.NDArray[np.float64]
+    v_road_m_s: npt.NDArray[np.float64]
+    damper_travel_m: npt.NDArray[np.float64]
     """MR (z_us - z_s) [m], > 0 = compressed from static equilibrium."""
-    damper_velocity_m_s: np.ndarray
-    damper_force_n: np.ndarray
-    suspension_force_n: np.ndarray
+    damper_velocity_m_s: npt.NDArray[np.float64]
+    damper_force_n: npt.NDArray[np.float64]
+    suspension_force_n: npt.NDArray[np.float64]
     """Spring and damper force on the sprung mass at the wheel, MR F_damper + k MR^2 (z_us - z_s), up [N]."""
-    tyre_load_variation_n: np.ndarray
-    sprung_force_n: np.ndarray
+    tyre_load_variation_n: npt.NDArray[np.float64]
+    sprung_force_n: npt.NDArray[np.float64]
     """External force on the sprung mass, up [N]."""
-    unsprung_force_n: np.ndarray
+    unsprung_force_n: npt.NDArray[np.float64]
     """External force on the unsprung mass, up [N]."""
 
-    def columns(self) -> dict[str, np.ndarray]:
+    def columns(self) -> dict[str, npt.NDArray[np.float64]]:
         """Every series by name, in declaration order (for CSV or JSON)."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
 

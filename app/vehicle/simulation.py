@@ -44,6 +44,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
+import numpy.typing as npt
 import scipy.integrate
 from pydantic import Field
 
@@ -213,12 +214,12 @@ class _Run:
         jac,
         a: float,
         b: float,
-        y: np.ndarray,
+        y: npt.NDArray[np.float64],
         max_step: float,
-        grid: np.ndarray,
-        inside: np.ndarray,
-        states: np.ndarray,
-    ) -> np.ndarray:
+        grid: npt.NDArray[np.float64],
+        inside: npt.NDArray[np.float64],
+        states: npt.NDArray[np.float64],
+    ) -> npt.NDArray[np.float64]:
         """Integrate [a, b] from ``y``, write the state at ``grid[inside]`` into ``states``; the end state."""
         opts = self.options
         self.segment_index, self.segment_steps = k, 0
@@ -476,7 +477,9 @@ def _equations(car: QuarterCar, damper, signals: ExcitationSignals, a: float, b:
     return rhs, jac
 
 
-def _series(car: QuarterCar, damper, signals: ExcitationSignals, t: np.ndarray, states: np.ndarray) -> QuarterCarSeries:
+def _series(
+    car: QuarterCar, damper, signals: ExcitationSignals, t: npt.NDArray[np.float64], states: npt.NDArray[np.float64]
+) -> QuarterCarSeries:
     zs, zus, vs, vus = states
     mr = car.motion_ratio
     zr, vr = (np.asarray(x, dtype=float) * np.ones_like(t) for x in signals.road(t))
