@@ -33,8 +33,10 @@ def peak_forces_n(
 ) -> npt.NDArray[np.float64]:
     """Force without the static force [N] of every configuration row (N, ROW_SIZE) at every signed
     speed; shape (N, speeds). The rows must be packed without fluid inertia (quasi-static)."""
-    solution = solve_rows(rows, point_motion(velocities_m_s), store_steps=True, options=options)
-    return solution.steps[:, :, kernel.O_FORCE_NET]
+    steps = solve_rows(rows, point_motion(velocities_m_s), store_steps=True, options=options).steps
+    assert steps is not None  # asked for with store_steps=True
+    forces: npt.NDArray[np.float64] = steps[:, :, kernel.O_FORCE_NET]
+    return forces
 
 
 def weighted_rms_n(
@@ -42,4 +44,5 @@ def weighted_rms_n(
 ) -> npt.NDArray[np.float64]:
     """Weighted RMS error of each configuration against the target points [N]."""
     error = forces_n - target_n[None, :]
-    return np.sqrt(np.sum(weights[None, :] * error**2, axis=1) / np.sum(weights))
+    rms: npt.NDArray[np.float64] = np.sqrt(np.sum(weights[None, :] * error**2, axis=1) / np.sum(weights))
+    return rms

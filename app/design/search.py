@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -24,10 +25,10 @@ SETTING_NAMES = ("ls_compression_clicks", "hs_compression_turns", "ls_rebound_cl
 CURVE_SPEEDS_M_S = np.linspace(0.01, 0.5, 25)
 
 
-def settings_grid(damper_data: dict, turn_step: float = 1.0) -> dict[str, list]:
+def settings_grid(damper_data: dict[str, Any], turn_step: float = 1.0) -> dict[str, list[float]]:
     """Every click of each low-speed adjuster and every ``turn_step`` of each high-speed one."""
     damper = parse_damper(damper_data)
-    grid: dict[str, list] = {}
+    grid: dict[str, list[float]] = {}
     for direction in ("compression", "rebound"):
         circuit = getattr(damper.valves, direction)
         grid[f"ls_{direction}_clicks"] = list(range(circuit.low_speed_adjuster.max_clicks + 1))
@@ -36,11 +37,11 @@ def settings_grid(damper_data: dict, turn_step: float = 1.0) -> dict[str, list]:
     return {name: grid[name] for name in SETTING_NAMES}
 
 
-def grid_size(grid: dict[str, list]) -> int:
+def grid_size(grid: Mapping[str, Sequence[float]]) -> int:
     return math.prod(len(v) for v in grid.values())
 
 
-def grid_slice(grid: dict[str, list], start: int, stop: int) -> list[dict[str, object]]:
+def grid_slice(grid: Mapping[str, Sequence[float]], start: int, stop: int) -> list[dict[str, object]]:
     """Settings overrides (``settings.*`` paths) of combinations [start, stop) of the grid."""
     names = list(grid)
     combos = itertools.islice(itertools.product(*grid.values()), start, stop)
@@ -50,7 +51,7 @@ def grid_slice(grid: dict[str, list], start: int, stop: int) -> list[dict[str, o
 @dataclass(frozen=True)
 class Scored:
     index: int
-    overrides: dict
+    overrides: Mapping[str, object]
     rms_error_n: float
     forces_n: list[float]
 
@@ -61,11 +62,11 @@ DESIGN_CHUNK_CONFIGURATIONS = 2000
 
 
 def score_configurations(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
     target: Target,
-    configurations: list[dict],
+    configurations: Sequence[Mapping[str, object]],
     first_index: int = 0,
     options: SolverOptions | None = None,
     *,
@@ -103,7 +104,9 @@ def best(scored: list[Scored], top: int) -> list[Scored]:
     return sorted(scored, key=lambda s: (s.rms_error_n, s.index))[:top]
 
 
-def curve(damper_data: dict, settings: AdjusterSettings, effects: Effects, overrides: dict) -> dict[str, list]:
+def curve(
+    damper_data: dict[str, Any], settings: AdjusterSettings, effects: Effects, overrides: Mapping[str, object]
+) -> dict[str, list[float]]:
     """Peak-velocity curve of one candidate per direction [m/s, N] for plotting."""
     speeds = np.concatenate([CURVE_SPEEDS_M_S, -CURVE_SPEEDS_M_S])
     quasi_static = effects.model_copy(update={"inertia": False})
@@ -132,7 +135,7 @@ VALVING_MAX_EVALUATIONS = 300
 
 
 def optimise_valving(
-    damper_data: dict,
+    damper_data: dict[str, Any],
     settings: AdjusterSettings,
     effects: Effects,
     target: Target,
@@ -163,18 +166,23 @@ def optimise_valving(
         nonlocal evaluations
         data = set_paths(damper_data, dict(zip(paths, map(float, values), strict=True)))
         rows = pack_configurations(data, settings, quasi_static, [{}], motion)
-        result = peak_forces_n(rows, speeds, options)[0]
+        result: npt.NDArray[np.float64] = peak_forces_n(rows, speeds, options)[0]
         evaluations += 1
         if monitor is not None:
             monitor(min(evaluations / most_evaluations, 1.0))
         return result
 
+    def residual(values: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+        return weights * (forces(values) - wanted)
+
     fit = least_squares(
-        lambda v: weights * (forces(v) - wanted),
+        residual,
         start,
         bounds=(lower, upper),
         x_scale="jac",
-        diff_step=1e-4,
+        # scipy documents diff_step as array_like, which a scalar is (one relative step for every
+        # parameter); scipy-stubs admits only sequences and arrays
+        diff_step=1e-4,  # type: ignore[arg-type]
         max_nfev=VALVING_MAX_EVALUATIONS,
     )
     errors = standard_errors(fit)

@@ -102,6 +102,7 @@ def peak_velocity_batch(
                 tolerance_m3_s=exc.tolerance_m3_s,
                 iterations=exc.iterations,
             ) from exc
+        assert solution.steps is not None  # asked for with store_steps=True
         forces = solution.steps[:, :, kernel.O_FORCE_NET]
         compression[index], rebound[index] = forces[:, peak_c], forces[:, peak_r]
         summaries[index] = solution.summary

@@ -18,7 +18,8 @@ _FALSE = ("false", "no", "0", "off")
 
 def column_letter(index: int) -> str:
     """The letter of a 1-based column index (1 -> A, 27 -> AA)."""
-    return get_column_letter(index)
+    letter: str = get_column_letter(index)  # openpyxl carries no types
+    return letter
 
 
 def is_blank(value: object) -> bool:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from app.physics import (
     AdjusterSettings,
@@ -30,7 +31,7 @@ from app.physics.paths import EFFECTS_PREFIX, apply_overrides
 from app.physics.solver import check_travel
 
 from .cells import shown
-from .errors import Cell
+from .errors import Cell, SheetError
 from .layout import DAMPER, SETTING_COLUMNS
 from .model import Resolver, SetupRow, SetupSheet
 
@@ -53,9 +54,9 @@ class DamperLookup:
     def __init__(self, resolve: Resolver | None) -> None:
         self._resolve = resolve
         self._presets = {name.lower(): name for name in preset_names()}
-        self._found: dict[str, dict | str] = {}  # text -> data, or the message of why not
+        self._found: dict[str, dict[str, Any] | str] = {}  # text -> data, or the message of why not
 
-    def data(self, name: str, cell: Cell) -> dict:
+    def data(self, name: str, cell: Cell) -> dict[str, Any]:
         """The damper ``name`` names, or :class:`.errors.SheetError` at ``cell``."""
         if name not in self._found:
             self._found[name] = self._look_up(name)
@@ -64,7 +65,7 @@ class DamperLookup:
             raise cell.error(found)
         return found
 
-    def _look_up(self, name: str) -> dict | str:
+    def _look_up(self, name: str) -> dict[str, Any] | str:
         if not name:
             return "empty cell: give a preset name or a saved damper id"
         preset = self._presets.get(name.lower())
@@ -90,7 +91,7 @@ class DamperLookup:
         return f"unknown damper {name!r}: neither a preset ({presets}) nor a saved damper id{hint}"
 
 
-def override_leaves(damper_data: Mapping) -> dict[str, object]:
+def override_leaves(damper_data: Mapping[str, Any]) -> dict[str, object]:
     """Every path an override column may name, with its current value: the damper's parameter
     leaves (not ``name`` or ``provenance``), then ``effects.*``."""
     leaves: dict[str, object] = {}
@@ -134,7 +135,7 @@ def configure_row(sheet: SetupSheet, row: SetupRow, lookup: DamperLookup) -> Con
     return Configuration(damper, settings, effects)
 
 
-def _located(exc: DamperInputError, sheet: SetupSheet, row: SetupRow):
+def _located(exc: DamperInputError, sheet: SetupSheet, row: SetupRow) -> SheetError:
     """The :class:`SheetError` at the cell whose value ``exc`` is about."""
     field = exc.field
     setting = field.removeprefix("settings.")

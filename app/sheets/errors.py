@@ -7,6 +7,7 @@ SheetError (ValueError)     a sheet that cannot be read or a row that cannot be 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TypedDict, Unpack
 
 
 class SheetError(ValueError):
@@ -57,12 +58,21 @@ class SheetError(ValueError):
         return {"row": self.row, "column": self.column, "header": self.header, "sheet": self.sheet}
 
 
+class Where(TypedDict, total=False):
+    """The keyword arguments of :class:`SheetError` that say where the error is."""
+
+    row: int | None
+    column: str | None
+    header: str | None
+    sheet: str | None
+
+
 class SheetSolveError(SheetError):
     """The solve of one setup row did not converge; ``velocity_m_s`` is the test's peak velocity [m/s]."""
 
-    def __init__(self, message: str, *, velocity_m_s: float, **where: object) -> None:
+    def __init__(self, message: str, *, velocity_m_s: float, **where: Unpack[Where]) -> None:
         self.velocity_m_s = velocity_m_s
-        super().__init__(message, **where)  # type: ignore[arg-type]
+        super().__init__(message, **where)
 
 
 @dataclass(frozen=True)

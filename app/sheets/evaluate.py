@@ -126,7 +126,7 @@ def evaluate(
         knee_c = float(summary["knee_velocity_compression_m_s"])
         knee_r = float(summary["knee_velocity_rebound_m_s"])
         energy = float(summary["energy_per_cycle_j"])
-        values = [
+        values: list[float | str] = [
             *(float(f) * to_force for f in compression),
             *(float(f) * to_force for f in rebound),
             knee_c * to_velocity,

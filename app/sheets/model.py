@@ -9,12 +9,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 from .errors import Cell
 from .options import SheetOptions
 
-Resolver = Callable[[str], "dict | None"]
+Resolver = Callable[[str], "dict[str, Any] | None"]
 """``resolve(name_or_id)``: the JSON form of a saved damper (``DamperParameters.model_dump(mode="json")``),
 or None when there is none of that name or id."""
 

@@ -169,12 +169,14 @@ def _check_test_speeds(options: SheetOptions, given: dict[str, OptionEntry]) -> 
     fastest_m_s = float(options.velocities_m_s.max())
     if fastest_m_s > MAX_MOTION_VELOCITY_M_S:
         where = given.get("velocities")
+        assert where is not None  # the default velocities are within the bound: these were given
         raise where.value_cell.error(
             f"a velocity of {fastest_m_s:.3g} m/s is beyond the {MAX_MOTION_VELOCITY_M_S:g} m/s a solve takes"
         )
     acceleration_m_s2 = fastest_m_s**2 / options.amplitude_m  # peak acceleration of a sine, v^2 / A
     if acceleration_m_s2 > MAX_MOTION_ACCELERATION_M_S2:
         entry = given.get("amplitude_mm") or given.get("velocities")
+        assert entry is not None  # the defaults are within the bound: one of the two was given
         raise entry.value_cell.error(
             f"the {fastest_m_s:.3g} m/s test at {options.amplitude_mm:.3g} mm peaks at {acceleration_m_s2:.3g} m/s^2, "
             f"beyond the {MAX_MOTION_ACCELERATION_M_S2:g} m/s^2 a solve takes: raise amplitude_mm"
@@ -186,7 +188,7 @@ def _blank(entry: OptionEntry | None) -> bool:
 
 
 def _unit(entry: OptionEntry | None, units: dict[str, float], default: str) -> str:
-    if _blank(entry):
+    if entry is None or _blank(entry):
         return default
     unit = canonical_unit(text(entry.value), units)
     if unit is None:
@@ -195,7 +197,7 @@ def _unit(entry: OptionEntry | None, units: dict[str, float], default: str) -> s
 
 
 def _velocities(entry: OptionEntry | None, unit: str, decimal_comma: bool) -> tuple[float, ...]:
-    if _blank(entry):
+    if entry is None or _blank(entry):
         return DEFAULT_VELOCITIES[unit]
     raw = entry.value
     if isinstance(raw, (int, float)) and not isinstance(raw, bool):
@@ -221,7 +223,7 @@ def _velocities(entry: OptionEntry | None, unit: str, decimal_comma: bool) -> tu
 
 
 def _amplitude(entry: OptionEntry | None, decimal_comma: bool) -> float:
-    if _blank(entry):
+    if entry is None or _blank(entry):
         return SheetOptions.amplitude_mm
     value = number(entry.value, decimal_comma=decimal_comma)
     if value is None or value <= 0:
@@ -230,7 +232,7 @@ def _amplitude(entry: OptionEntry | None, decimal_comma: bool) -> float:
 
 
 def _steps(entry: OptionEntry | None, decimal_comma: bool) -> int:
-    if _blank(entry):
+    if entry is None or _blank(entry):
         return SheetOptions.steps_per_cycle
     value = whole_number(entry.value, decimal_comma=decimal_comma)
     low, high = STEPS_RANGE

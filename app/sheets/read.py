@@ -26,7 +26,7 @@ from .layout import (
     SETUP,
     is_result_header,
 )
-from .model import Column, Resolver, SetupRow, SetupSheet
+from .model import Column, ColumnKind, Resolver, SetupRow, SetupSheet
 from .options import (
     OptionEntry,
     option_entries_from_grid,
@@ -87,9 +87,9 @@ def read_setup_sheet(
             data = lookup.data(name, Cell(number_row, damper_column.letter, damper_column.header))
             leaves_of[name] = override_leaves(data)
     known = {path for leaves in leaves_of.values() for path in leaves}
-    columns = tuple(_classified(column, known, header_row) for column in columns)
+    classified = tuple(_classified(column, known, header_row) for column in columns)
 
-    draft = SetupSheet(filename, source.kind, grid.name, header_row, columns, (), options, content)
+    draft = SetupSheet(filename, source.kind, grid.name, header_row, classified, (), options, content)
     rows = []
     seen: dict[str, int] = {}
     for number_row, cells in body:
@@ -100,7 +100,7 @@ def read_setup_sheet(
         configure_row(draft, row, lookup)
         rows.append(row)
     return SetupSheet(
-        filename, source.kind, grid.name, header_row, columns, tuple(rows), options, content, inline_options
+        filename, source.kind, grid.name, header_row, classified, tuple(rows), options, content, inline_options
     )
 
 
@@ -148,7 +148,7 @@ def _columns(header: list[object], header_row: int, body: list[tuple[int, list[o
     return columns
 
 
-def _fixed_kind(key: str):
+def _fixed_kind(key: str) -> ColumnKind | None:
     if key == SETUP:
         return "setup"
     if key == DAMPER:

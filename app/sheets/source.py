@@ -21,6 +21,8 @@ import zipfile
 from dataclasses import dataclass
 from typing import Literal
 
+from openpyxl.worksheet.worksheet import Worksheet
+
 from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_columns, too_many_rows
 from app.core.xlsx_bounds import bounded_rows, check_archive
 
@@ -84,7 +86,7 @@ def _xlsx(content: bytes, limits: ReadLimits) -> Source:
         book.close()  # read-only mode keeps the archive open until then
 
 
-def _sheet_grid(sheet, limits: ReadLimits) -> Grid:
+def _sheet_grid(sheet: Worksheet, limits: ReadLimits) -> Grid:
     rows: list[list[object]] = []
     for values in bounded_rows(sheet, limits, limits.max_sheet_rows, "MAX_SHEET_ROWS"):
         rows.append([value.strip() if isinstance(value, str) else value for value in values])
@@ -126,8 +128,8 @@ def _csv(content: bytes, limits: ReadLimits) -> Source:
         rows = [list(cells) for cells in reader]
     except csv.Error as exc:
         raise SheetError(f"not a readable CSV: {exc}", row=reader.line_num) from None
-    rows = [[cell.strip() for cell in row] for row in rows]
-    return Source("csv", Grid(_trimmed(rows), None, delimiter != ","), None)
+    stripped: list[list[object]] = [[cell.strip() for cell in row] for row in rows]
+    return Source("csv", Grid(_trimmed(stripped), None, delimiter != ","), None)
 
 
 def _decode(content: bytes) -> str:

@@ -13,6 +13,7 @@ import csv
 import io
 
 import openpyxl
+from openpyxl.worksheet.worksheet import Worksheet
 
 from app.physics.tables import csv_cell
 
@@ -71,12 +72,12 @@ def write_result_xlsx(sheet: SetupSheet, result: SheetResult) -> bytes:
     first = _last_header_column(setups, header_row) + 1
     velocity_format = _FORMATS[result.options.velocity_unit]
     for offset, header in enumerate(result.headers):
-        column = first + offset
-        setups.cell(row=header_row, column=column, value=header)
-        setups.column_dimensions[setups.cell(row=header_row, column=column).column_letter].width = 20
+        column_number = first + offset
+        setups.cell(row=header_row, column=column_number, value=header)
+        setups.column_dimensions[setups.cell(row=header_row, column=column_number).column_letter].width = 20
         for setup in result.setups:
             value = setup.cells[header]
-            cell = setups.cell(row=rows[setup.row], column=column, value=value if value != "" else None)
+            cell = setups.cell(row=rows[setup.row], column=column_number, value=value if value != "" else None)
             cell.number_format = _format(header, velocity_format)
     style_header(setups, header_row, first, first + len(result.headers) - 1, RESULT_FILL)
     if OPTIONS_SHEET not in book.sheetnames and not (sheet.kind == "xlsx" and sheet.inline_options):
@@ -99,7 +100,7 @@ def _format(header: str, velocity_format: str) -> str:
     return "General"
 
 
-def _last_header_column(setups, header_row: int) -> int:
+def _last_header_column(setups: Worksheet, header_row: int) -> int:
     last = 0
     for index, cell in enumerate(next(setups.iter_rows(min_row=header_row, max_row=header_row)), start=1):
         if cell.value is not None and str(cell.value).strip():

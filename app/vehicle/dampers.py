@@ -28,9 +28,13 @@ from ._strict import Strict
 class PeakVelocityPoints(Protocol):
     """What :meth:`CharacteristicDamper.from_peak_velocity_diagram` reads (``app.physics.diagrams.PeakVelocityDiagram``)."""
 
-    peak_velocity_m_s: npt.NDArray[np.float64]
-    compression_force_n: npt.NDArray[np.float64]
-    rebound_force_n: npt.NDArray[np.float64]
+    # read-only: a frozen dataclass's fields satisfy them
+    @property
+    def peak_velocity_m_s(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def compression_force_n(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def rebound_force_n(self) -> npt.NDArray[np.float64]: ...
 
 
 class LinearDamper(Strict):
@@ -88,7 +92,9 @@ class CharacteristicDamper(Strict):
     )
 
     @cached_property
-    def _scalar_tables(self) -> tuple:
+    def _scalar_tables(
+        self,
+    ) -> tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...], tuple[float, float]]:
         """(v, fc, fr, slopes beyond the table) as Python floats, built on first use (not a field)."""
         v, fc, fr = self._tables()
         return (
@@ -110,9 +116,9 @@ class CharacteristicDamper(Strict):
     @classmethod
     def from_points(
         cls,
-        velocities_m_s,
-        compression_forces_n,
-        rebound_forces_n,
+        velocities_m_s: npt.ArrayLike,
+        compression_forces_n: npt.ArrayLike,
+        rebound_forces_n: npt.ArrayLike,
         *,
         knee_velocity_compression_m_s: float | None = None,
         knee_velocity_rebound_m_s: float | None = None,
@@ -155,7 +161,8 @@ class CharacteristicDamper(Strict):
         counts = np.diff(np.append(groups, v.size))
 
         def mean(a: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
-            return np.add.reduceat(a, groups) / counts
+            averaged: npt.NDArray[np.float64] = np.add.reduceat(a, groups) / counts
+            return averaged
 
         return cls.from_points(
             mean(v),
@@ -181,7 +188,8 @@ class CharacteristicDamper(Strict):
         for f in (fc, fr):
             beyond = f[-1] + _extrapolation_slope(v, f) * (speed - v[-1])
             out.append(np.where(speed > v[-1], beyond, np.interp(speed, v, f)))
-        return np.where(vel >= 0.0, out[0], -out[1])
+        force: npt.NDArray[np.float64] = np.where(vel >= 0.0, out[0], -out[1])
+        return force
 
     def force_and_slope(self, velocity_m_s: float) -> tuple[float, float]:
         """Scalar force [N] and slope dF/dv [N s/m] at one damper velocity [m/s] (the integrator's fast path).

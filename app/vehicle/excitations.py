@@ -22,9 +22,11 @@ import numpy.typing as npt
 from pydantic import Field, PositiveInt, model_validator
 
 from ._strict import Strict
-from .iso8608 import RoadClass, sinusoid_profile
+from .iso8608 import RoadClass, SinusoidProfile, sinusoid_profile
 
-Signal = Callable[[npt.NDArray[np.float64] | float], npt.NDArray[np.float64]]
+TimeS = npt.NDArray[np.float64] | float
+"""Time [s]: the integrator asks at one instant (a float), the output at the whole grid (an array)."""
+Signal = Callable[[TimeS], npt.NDArray[np.float64]]
 
 MAX_FORCE_N = 1e5
 """Largest step force on either mass [N]: 10 t, about the static load of a loaded truck's corner
@@ -39,19 +41,21 @@ MIN_RISE_TIME_S = 1e-4
 """Shortest ramp of a road step [s]; 0 is the ideal step. Shorter ramps force millions of steps."""
 MAX_SPEED_M_S = 150.0
 """Highest vehicle speed over a bump or a random road [m/s] (540 km/h)."""
-RoadSignal = Callable[[npt.NDArray[np.float64] | float], tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]
+RoadHeight = npt.NDArray[np.float64] | float
+"""Road height [m] or its rate [m/s]: a float where the ISO 8608 road is asked at one instant."""
+RoadSignal = Callable[[TimeS], tuple[RoadHeight, RoadHeight]]
 
 
-def _zero(t):
+def _zero(t: TimeS) -> npt.NDArray[np.float64]:
     return np.zeros_like(np.asarray(t, dtype=float))
 
 
-def _flat_road(t):
+def _flat_road(t: TimeS) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     z = np.zeros_like(np.asarray(t, dtype=float))
     return z, z
 
 
-def _after(t, at_s: float) -> npt.NDArray[np.float64]:
+def _after(t: TimeS, at_s: float) -> npt.NDArray[np.float64]:
     """1 from ``at_s`` on, 0 before (right-continuous Heaviside)."""
     return np.where(np.asarray(t, dtype=float) >= at_s, 1.0, 0.0)
 
@@ -164,7 +168,7 @@ class RoadStep(Strict):
                 road=lambda t: (h * _after(t, at), _zero(t)), breakpoints_s=(at,), road_jumps_m=((at, h),), step=target
             )
 
-        def road(t):
+        def road(t: TimeS) -> tuple[RoadHeight, RoadHeight]:
             tau = np.clip((np.asarray(t, dtype=float) - at) / rise, 0.0, 1.0)
             inside = (tau > 0.0) & (tau < 1.0)
             return 0.5 * h * (1.0 - np.cos(np.pi * tau)), np.where(
@@ -200,7 +204,7 @@ class RoadBump(Strict):
     def signals(self) -> ExcitationSignals:
         h, at, dur, half = self.height_m, self.at_s, self.duration_s, self.shape == "half_sine"
 
-        def road(t):
+        def road(t: TimeS) -> tuple[RoadHeight, RoadHeight]:
             t = np.asarray(t, dtype=float)
             tau = np.clip((t - at) / dur, 0.0, 1.0)
             # On the bump from its start (right-continuous slope) to just before its end: flat road outside.
@@ -229,7 +233,7 @@ class SineRoad(Strict):
     def signals(self) -> ExcitationSignals:
         a, w = self.amplitude_m, 2.0 * math.pi * self.frequency_hz
 
-        def road(t):
+        def road(t: TimeS) -> tuple[RoadHeight, RoadHeight]:
             t = np.asarray(t, dtype=float)
             return a * np.sin(w * t), a * w * np.cos(w * t)
 
@@ -273,7 +277,7 @@ class Iso8608Road(Strict):
             )
         return self
 
-    def profile(self):
+    def profile(self) -> SinusoidProfile:
         """The road as a :class:`~app.vehicle.iso8608.SinusoidProfile` in distance."""
         return sinusoid_profile(
             self.road_class,
@@ -287,7 +291,7 @@ class Iso8608Road(Strict):
     def signals(self) -> ExcitationSignals:
         profile, speed = self.profile(), self.speed_m_s
 
-        def road(t):
+        def road(t: TimeS) -> tuple[RoadHeight, RoadHeight]:
             x = speed * t if isinstance(t, float) else speed * np.asarray(t, dtype=float)
             z, slope = profile.height_and_slope(x)
             return z, speed * slope

@@ -19,7 +19,7 @@ profile repeats after 1 / dn metres.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -74,13 +74,29 @@ class SinusoidProfile:
         """Variance of the profile, sum a_i^2 / 2 [m^2]."""
         return float(np.sum(self.amplitude_m**2) / 2.0)
 
-    def height_m(self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096) -> npt.NDArray[np.float64]:
+    @overload
+    def height_m(self, distance_m: float, chunk: int = 4096) -> float: ...
+    @overload
+    def height_m(self, distance_m: npt.NDArray[np.float64], chunk: int = 4096) -> npt.NDArray[np.float64]: ...
+    def height_m(
+        self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096
+    ) -> npt.NDArray[np.float64] | float:
         """Road height z(x) [m] at distance x [m] (vectorised, in chunks to bound memory)."""
         return self.height_and_slope(distance_m, chunk)[0]
 
+    @overload
+    def height_and_slope(self, distance_m: float, chunk: int = 4096) -> tuple[float, float]: ...
+    @overload
+    def height_and_slope(
+        self, distance_m: npt.NDArray[np.float64], chunk: int = 4096
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    @overload
     def height_and_slope(
         self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096
-    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]] | tuple[float, float]: ...
+    def height_and_slope(
+        self, distance_m: npt.NDArray[np.float64] | float, chunk: int = 4096
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]] | tuple[float, float]:
         """Road height z(x) [m] and slope dz/dx [-] at distance x [m] (a float gives floats)."""
         k, phase = self._wavenumber_rad_m, self.phase_rad
         if isinstance(distance_m, float | int):  # the integrator's path: one point, no chunking
@@ -108,7 +124,7 @@ def sinusoid_profile(
 ) -> SinusoidProfile:
     """The sum-of-sinusoids profile of an ISO 8608 class over [n_min, n_max] with ``components`` equal bins."""
     dn = (max_spatial_frequency_cycles_m - min_spatial_frequency_cycles_m) / components
-    n = min_spatial_frequency_cycles_m + (np.arange(components) + 0.5) * dn
+    n = min_spatial_frequency_cycles_m + (np.arange(components, dtype=np.float64) + 0.5) * dn
     amplitude = np.sqrt(2.0 * road_psd_m3(road_class, n, waviness) * dn)
     phase = np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, components)
     return SinusoidProfile(spatial_frequency_cycles_m=n, amplitude_m=amplitude, phase_rad=phase)

@@ -41,7 +41,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NoReturn
 
 import numpy as np
 import numpy.typing as npt
@@ -57,7 +57,7 @@ from .excitations import ExcitationSignals, Iso8608Road, RoadBump, RoadStep, Sin
 from .metrics import response_metrics
 from .modes import natural_frequencies
 from .quarter_car import QuarterCar, linear_state_space
-from .results import IntegrationStats, QuarterCarResult, QuarterCarSeries
+from .results import IntegrationStats, QuarterCarResult, QuarterCarSeries, ResponseMetrics
 
 MAX_OUTPUT_SAMPLES = 2_000_000
 """Largest output grid one run may ask for [-]."""
@@ -96,6 +96,8 @@ class SimulationOptions(Strict):
 
 
 Excitations = StepForce | UnsprungStepForce | RoadStep | RoadBump | SineRoad | Iso8608Road
+StateFunction = Callable[[float, npt.NDArray[np.float64]], npt.NDArray[np.float64]]
+"""f(t [s], y) of the state y = (z_s, z_us, v_s, v_us): its rate, or its Jacobian."""
 
 
 def simulate_quarter_car(
@@ -154,7 +156,7 @@ def simulate_quarter_car(
     return QuarterCarResult(series=series, metrics=metrics, integration=stats)
 
 
-def _check_outputs_finite(series: QuarterCarSeries, metrics, run: _Run, duration_s: float) -> None:
+def _check_outputs_finite(series: QuarterCarSeries, metrics: ResponseMetrics, run: _Run, duration_s: float) -> None:
     """A finite state can still give forces, accelerations or RMS values that overflow (a response
     of 1e298 m/s^2 squares to infinity): the run fails naming the first such output instead of
     storing infinities (JSON nulls) as a result."""
@@ -201,7 +203,7 @@ class _Run:
     monitor is called when due.
     """
 
-    def __init__(self, monitor: Callable[[float], None] | None, duration_s: float, options: SimulationOptions):
+    def __init__(self, monitor: Callable[[float], None] | None, duration_s: float, options: SimulationOptions) -> None:
         self.monitor, self.duration_s, self.options = monitor, duration_s, options
         self.steps = self.nfev = self.njev = 0
         self.segment_index = self.segment_steps = 0
@@ -210,14 +212,14 @@ class _Run:
     def segment(
         self,
         k: int,
-        rhs,
-        jac,
+        rhs: StateFunction,
+        jac: StateFunction,
         a: float,
         b: float,
         y: npt.NDArray[np.float64],
         max_step: float,
         grid: npt.NDArray[np.float64],
-        inside: npt.NDArray[np.float64],
+        inside: npt.NDArray[np.int64],
         states: npt.NDArray[np.float64],
     ) -> npt.NDArray[np.float64]:
         """Integrate [a, b] from ``y``, write the state at ``grid[inside]`` into ``states``; the end state."""
@@ -273,10 +275,11 @@ class _Run:
             )
 
     def _report(self, t: float) -> None:
-        self.monitor(min(max(t / self.duration_s, 0.0), 1.0))
+        if self.monitor is not None:  # every caller checked already; this tells the type checker
+            self.monitor(min(max(t / self.duration_s, 0.0), 1.0))
         self.reported_at = time.monotonic()
 
-    def _fail(self, t: float, reason: str):
+    def _fail(self, t: float, reason: str) -> NoReturn:
         opts = self.options
         raise VehicleIntegrationError(
             time_s=float(t),
@@ -384,7 +387,7 @@ def check_run_size(
     return RunEstimate(steps=steps, seconds=steps * cost, fastest_hz=fastest_hz, field=field)
 
 
-def _field_value(field: str, car: QuarterCar, excitation: Excitations, options: SimulationOptions):
+def _field_value(field: str, car: QuarterCar, excitation: Excitations | None, options: SimulationOptions) -> object:
     """The value of the input ``field`` names, for an error's ``value``."""
     if field == "car":
         return natural_frequencies(car).wheel_hop_hz
@@ -422,7 +425,8 @@ def _run_size(
             dt = signals.time_scale_s / 20.0
             field = _TIME_SCALE_FIELDS.get(excitation.kind, "excitation") if excitation is not None else "excitation"
     samples = duration_s / dt
-    n = max(math.ceil(samples - 1e-9), 1) if samples < MAX_OUTPUT_SAMPLES else math.inf
+    # past the bound (or infinite), n stands at the bound: the check below raises either way
+    n = max(math.ceil(samples - 1e-9), 1) if samples < MAX_OUTPUT_SAMPLES else MAX_OUTPUT_SAMPLES
     if n + 1 > MAX_OUTPUT_SAMPLES:
         default = "" if field == "options.output_step_s" else " (the default output step; set options.output_step_s)"
         raise DamperInputError(
@@ -446,14 +450,16 @@ def _run_size(
     return n + 1, max_step
 
 
-def _equations(car: QuarterCar, damper, signals: ExcitationSignals, a: float, b: float):
+def _equations(
+    car: QuarterCar, damper: LinearDamper | CharacteristicDamper, signals: ExcitationSignals, a: float, b: float
+) -> tuple[StateFunction, StateFunction]:
     """RHS and Jacobian of the state equations on the segment [a, b] (input at its left limit at b)."""
     ms, mus, mr = car.sprung_mass_kg, car.unsprung_mass_kg, car.motion_ratio
     kw, kt, ct = car.wheel_rate_n_m, car.tyre_stiffness_n_m, car.tyre_damping_n_s_m
     b_left = float(np.nextafter(b, a))
     road, fs, fus, law = signals.road, signals.sprung_force_n, signals.unsprung_force_n, damper.force_and_slope
 
-    def rhs(t, y):
+    def rhs(t: float, y: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         t = min(max(t, a), b_left)
         zs, zus, vs, vus = y
         zr, vr = road(t)
@@ -462,7 +468,7 @@ def _equations(car: QuarterCar, damper, signals: ExcitationSignals, a: float, b:
         f_tyre = kt * (float(zr) - zus) + ct * (float(vr) - vus)
         return np.array([vs, vus, (f_susp + float(fs(t))) / ms, (-f_susp + f_tyre + float(fus(t))) / mus])
 
-    def jac(t, y):
+    def jac(t: float, y: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         _, slope = law(mr * (y[3] - y[2]))
         c = mr * mr * slope
         return np.array(
@@ -478,7 +484,11 @@ def _equations(car: QuarterCar, damper, signals: ExcitationSignals, a: float, b:
 
 
 def _series(
-    car: QuarterCar, damper, signals: ExcitationSignals, t: npt.NDArray[np.float64], states: npt.NDArray[np.float64]
+    car: QuarterCar,
+    damper: LinearDamper | CharacteristicDamper,
+    signals: ExcitationSignals,
+    t: npt.NDArray[np.float64],
+    states: npt.NDArray[np.float64],
 ) -> QuarterCarSeries:
     zs, zus, vs, vus = states
     mr = car.motion_ratio
