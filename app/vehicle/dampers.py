@@ -15,6 +15,7 @@ slowest test, is steep, and that slope is the "low-speed coefficient" of the dam
 from __future__ import annotations
 
 import bisect
+import itertools
 from functools import cached_property
 from typing import Annotated, Literal, Protocol
 
@@ -109,7 +110,7 @@ class CharacteristicDamper(Strict):
         n = len(self.velocities_m_s)
         if len(self.compression_forces_n) != n or len(self.rebound_forces_n) != n:
             raise ValueError("velocities_m_s, compression_forces_n and rebound_forces_n must have the same length")
-        if any(b <= a for a, b in zip(self.velocities_m_s, self.velocities_m_s[1:], strict=True)):
+        if any(b <= a for a, b in itertools.pairwise(self.velocities_m_s)):
             raise ValueError("velocities_m_s must be strictly increasing")
         return self
 
