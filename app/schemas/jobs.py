@@ -46,7 +46,7 @@ class InlineDamperRef(Strict):
 
 
 _DAMPER_CHOICES = ("preset", "id", "parameters")
-_DAMPER_CLASSES = {PresetRef: "preset", SavedDamperRef: "id", InlineDamperRef: "parameters"}
+_DAMPER_CLASSES: dict[type[BaseModel], str] = {PresetRef: "preset", SavedDamperRef: "id", InlineDamperRef: "parameters"}
 
 
 def _damper_choice(value: Any) -> str | None:

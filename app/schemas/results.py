@@ -202,11 +202,14 @@ class Readiness(BaseModel):
     workers: int = Field(description="Live workers [-].")
 
 
+Responses = dict[int | str, dict[str, Any]]
+"""A route's ``responses=`` (FastAPI's type): status -> its OpenAPI response object."""
+
 BINARY = {"type": "string", "format": "binary"}
 CSV = {"schema": {"type": "string", "description": "Comma-separated, a header row first; units in the headers."}}
 
 
-def csv_too() -> dict:
+def csv_too() -> Responses:
     """The 200 response of a result that is JSON (its response_model) by default and CSV on request."""
     return {
         200: {
@@ -216,7 +219,7 @@ def csv_too() -> dict:
     }
 
 
-def figure() -> dict:
+def figure() -> Responses:
     return {
         200: {
             "description": "The figure",
@@ -225,11 +228,11 @@ def figure() -> dict:
     }
 
 
-def binary(media_type: str, description: str) -> dict:
+def binary(media_type: str, description: str) -> Responses:
     return {200: {"description": description, "content": {media_type: {"schema": BINARY}}}}
 
 
-def created_response(what: str) -> dict:
+def created_response(what: str) -> Responses:
     """The 201 of a create: the new resource, and where it lives."""
     return {
         201: {
@@ -241,7 +244,7 @@ def created_response(what: str) -> dict:
     }
 
 
-def queued_response() -> dict:
+def queued_response() -> Responses:
     """The 202 of a submit: the job as queued, and where to follow it."""
     return {
         202: {

@@ -9,7 +9,7 @@ from app.core.config import Settings
 from app.core.version import MODEL_VERSION
 from app.design.search import grid_size, settings_grid
 from app.design.target import Target
-from app.physics import DamperInputError
+from app.physics import DamperInputError, DamperParameters
 from app.physics.fitting import bounded_start
 from app.physics.packing import pack
 from app.schemas.design import DesignCreate
@@ -86,7 +86,7 @@ def _check_target(target: Target) -> None:
                 )
 
 
-def _grid_count(damper, turn_step: float) -> int:
+def _grid_count(damper: DamperParameters, turn_step: float) -> int:
     """Combinations of :func:`app.design.search.settings_grid` without building it [-]."""
     count = 1
     for direction in ("compression", "rebound"):

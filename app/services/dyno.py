@@ -3,6 +3,8 @@ naming its line and column and nothing is stored), and the correlation and calib
 
 from __future__ import annotations
 
+from typing import Any
+
 from app.core.bounded_pool import BoundedPool
 from app.core.config import Settings
 from app.core.read_limits import ReadLimits
@@ -15,13 +17,14 @@ from app.services.problems import Conflict, LimitExceeded, NotFound, PayloadTooL
 from app.services.submissions import check_fit_bounds, configuration, resolve_damper
 from app.services.uploads import StagedUpload, dyno_summary, run_reader
 from app.storage import repo
-from app.storage.db import session_scope
+from app.storage.db import Session, session_scope
+from app.storage.models import DynoFile
 from app.storage.repo import NewJob
 
 
 def upload_dyno_file(
-    settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload, hints: dict
-):
+    settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload, hints: dict[str, Any]
+) -> DynoFile:
     """Parse and characterise a staged upload in a reader process (bounded in rows, columns,
     time and memory: ``app.services.uploads``), then store its bytes and summary; a duplicate answers
     409 before it is parsed."""
@@ -44,7 +47,7 @@ def upload_dyno_file(
         return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
 
 
-def _dyno_file(session, team_id: str, file_id: str):
+def _dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile:
     row = repo.get_dyno_file(session, team_id, file_id)
     if row is None:
         raise NotFound(f"no dyno file {file_id}")
@@ -55,7 +58,7 @@ def _dyno_file(session, team_id: str, file_id: str):
     return row
 
 
-def _check_samples(settings: Settings, rows, field: str) -> None:
+def _check_samples(settings: Settings, rows: list[DynoFile], field: str) -> None:
     """The worker parses every file of a job again: refuse a job whose files hold more samples in all
     than MAX_JOB_DYNO_SAMPLES (a calibration may name one large file twenty times)."""
     total = sum(int(row.summary.get("samples") or 0) for row in rows)
@@ -107,7 +110,7 @@ def prepare_calibration(settings: Settings, team_id: str, body: CalibrationCreat
         data, provenance = resolve_damper(session, team_id, body.damper)
         bounds = {p: (b.lower, b.upper) for p, b in body.parameters.items()}
         bounded_start(data, bounds, "parameters")
-        cases = []
+        cases: list[dict[str, Any]] = []
         rows = [_dyno_file(session, team_id, case.dyno_file_id) for case in body.cases]
         _check_samples(settings, rows, "cases")
         for row, case in zip(rows, body.cases, strict=True):

@@ -23,9 +23,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from typing import NamedTuple
+from typing import Any, Generic, NamedTuple, TypeVar
 
-from app.core.problem import TYPE_BASE, problem  # noqa: F401  (importers take them from here too)
+# re-exported: importers take them from here too
+from app.core.problem import TYPE_BASE as TYPE_BASE
+from app.core.problem import problem as problem
 from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
@@ -76,38 +78,41 @@ def jsonable(value: object) -> object:
     return value if isinstance(value, (str, int, float, bool, type(None))) else repr(value)
 
 
-Describe = Callable[[BaseException], tuple[str, dict]]
-"""An error -> (detail, the extra members of its body)."""
+E = TypeVar("E", bound=BaseException)
 
 
-class ProblemType(NamedTuple):
+class ProblemType(NamedTuple, Generic[E]):
+    """One row of the table: status, the slug of the type URI, the title, and ``describe``: the
+    error -> (detail, the extra members of its body). A row is looked up by the class of the
+    error it describes, so ``describe`` is only ever handed an instance of that class."""
+
     status: int
     slug: str
     title: str
-    describe: Describe
+    describe: Callable[[E], tuple[str, dict[str, object]]]
 
 
-def _service(exc) -> tuple[str, dict]:
+def _service(exc: ServiceError) -> tuple[str, dict[str, object]]:
     return exc.detail, dict(exc.extra)
 
 
-def _damper_input(exc: DamperInputError) -> tuple[str, dict]:
+def _damper_input(exc: DamperInputError) -> tuple[str, dict[str, object]]:
     return str(exc), {"field": exc.field, "constraint": exc.constraint, "value": jsonable(exc.value)}
 
 
-def _dyno_format(exc: DynoFormatError) -> tuple[str, dict]:
+def _dyno_format(exc: DynoFormatError) -> tuple[str, dict[str, object]]:
     return str(exc), {"line": exc.line, "column": jsonable(exc.column)}
 
 
-def _sheet(exc: SheetError) -> tuple[str, dict]:
+def _sheet(exc: SheetError) -> tuple[str, dict[str, object]]:
     return str(exc), exc.to_dict()
 
 
-def _plain(exc: BaseException) -> tuple[str, dict]:
+def _plain(exc: BaseException) -> tuple[str, dict[str, object]]:
     return str(exc), {}
 
 
-def _converge(exc: ConvergenceError) -> tuple[str, dict]:
+def _converge(exc: ConvergenceError) -> tuple[str, dict[str, object]]:
     return str(exc), {
         "configuration": exc.configuration,
         "step": exc.step,
@@ -118,7 +123,7 @@ def _converge(exc: ConvergenceError) -> tuple[str, dict]:
     }
 
 
-def _vehicle(exc: VehicleIntegrationError) -> tuple[str, dict]:
+def _vehicle(exc: VehicleIntegrationError) -> tuple[str, dict[str, object]]:
     return str(exc), {
         "time_s": jsonable(exc.time_s),
         "segment": exc.segment,
@@ -129,21 +134,22 @@ def _vehicle(exc: VehicleIntegrationError) -> tuple[str, dict]:
     }
 
 
-def _read_limit(exc: ReadLimitExceeded) -> tuple[str, dict]:
+def _read_limit(exc: ReadLimitExceeded) -> tuple[str, dict[str, object]]:
     return str(exc), {"limit": exc.limit, **({"line": exc.line} if exc.line is not None else {})}
 
 
-def _overflow(exc: OverflowError) -> tuple[str, dict]:  # arithmetic on a user's number
+def _overflow(exc: OverflowError) -> tuple[str, dict[str, object]]:  # arithmetic on a user's number
     return f"a computation on the request's numbers overflowed: {exc}", {}
 
 
-def _data(exc: DataError) -> tuple[str, dict]:
+def _data(exc: DataError) -> tuple[str, dict[str, object]]:
     reason = str(exc.orig).strip().splitlines()[0] if exc.orig is not None else "invalid value"
     return f"the database refused a value: {reason}", {}
 
 
 # exception class -> its problem type; the most specific class of an error's MRO wins
-PROBLEMS: dict[type[BaseException], ProblemType] = {
+# ProblemType[Any]: each row's describe takes its own key's class, which a dict's type cannot say
+PROBLEMS: dict[type[BaseException], ProblemType[Any]] = {
     NotFound: ProblemType(404, "not-found", "Not found", _service),
     Unauthorized: ProblemType(401, "unauthorized", "Missing or invalid API key", _service),
     Conflict: ProblemType(409, "conflict", "Not possible in the current state", _service),
@@ -169,7 +175,9 @@ PROBLEMS: dict[type[BaseException], ProblemType] = {
 }
 
 
-def problem_type(exc: BaseException, table: Mapping[type[BaseException], ProblemType] = PROBLEMS) -> ProblemType:
+def problem_type(
+    exc: BaseException, table: Mapping[type[BaseException], ProblemType[Any]] = PROBLEMS
+) -> ProblemType[Any]:
     """The table's entry for an error; LookupError for one it does not map."""
     for cls in type(exc).__mro__:
         if cls in table:
@@ -178,13 +186,13 @@ def problem_type(exc: BaseException, table: Mapping[type[BaseException], Problem
 
 
 def problem_body(
-    exc: BaseException, instance: str | None = None, table: Mapping[type[BaseException], ProblemType] = PROBLEMS
-) -> dict:
+    exc: BaseException, instance: str | None = None, table: Mapping[type[BaseException], ProblemType[Any]] = PROBLEMS
+) -> dict[str, Any]:
     """The problem body of a mapped error; LookupError for one the table does not map."""
     kind = problem_type(exc, table)
     detail, extras = kind.describe(exc)
     return problem(kind.status, kind.slug, kind.title, detail, instance, **extras)
 
 
-def internal_problem(instance: str | None, detail: str = "the server failed to handle this request") -> dict:
+def internal_problem(instance: str | None, detail: str = "the server failed to handle this request") -> dict[str, Any]:
     return problem(500, "internal-error", "Internal error", detail, instance)

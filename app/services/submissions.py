@@ -4,15 +4,16 @@ inputs and the limits, and build the job's rows. `app.jobs.writer` stores and qu
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
+from typing import Any, Literal, TypedDict, overload
 
 import numpy as np
 
 from app.core.config import Settings
 from app.core.version import MODEL_VERSION
-from app.physics import DamperInputError, load_preset, preset_data
-from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, SineMotion
+from app.physics import AdjusterSettings, DamperInputError, DamperParameters, Effects, load_preset, preset_data
+from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, Motion, SineMotion
 from app.physics.packing import pack
 from app.physics.parameters import check_settings
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
@@ -26,14 +27,35 @@ from app.storage.db import Session, session_scope
 from app.storage.repo import NewJob
 
 
-def resolve_damper(session: Session, team_id: str, ref: DamperRef, *, need_data: bool = True) -> tuple[dict, dict]:
+class Provenance(TypedDict, total=False):
+    """Where a job's damper came from (the job's columns of the same names): a saved damper's id
+    and version, or a preset's name; an inline damper has neither."""
+
+    damper_id: str
+    damper_version: int
+    preset: str
+
+
+@overload
+def resolve_damper(
+    session: Session | None, team_id: str, ref: DamperRef, *, need_data: Literal[True] = True
+) -> tuple[dict[str, Any], Provenance]: ...
+@overload
+def resolve_damper(
+    session: Session | None, team_id: str, ref: DamperRef, *, need_data: bool
+) -> tuple[dict[str, Any] | None, Provenance]: ...
+def resolve_damper(
+    session: Session | None, team_id: str, ref: DamperRef, *, need_data: bool = True
+) -> tuple[dict[str, Any] | None, Provenance]:
     """(parameters as JSON data, provenance fields for the job: damper id + version or preset).
     A preset's data is left out (None) when ``need_data`` is false: `configuration` then uses the
-    cached, validated preset, and parsing its JSON was 6 % of a submit."""
+    cached, validated preset, and parsing its JSON was 6 % of a submit. ``session`` may be None
+    for a preset or an inline damper (:func:`read_scope`)."""
     if ref.preset is not None:
         return (preset_data(ref.preset) if need_data else None), {"preset": ref.preset}
     if ref.parameters is not None:
         return ref.parameters.model_dump(mode="json"), {}
+    assert session is not None and ref.id is not None  # a saved damper: read_scope opened a session
     damper = repo.get_damper(session, team_id, ref.id)
     if damper is None:
         raise NotFound(f"no damper {ref.id}")
@@ -53,7 +75,7 @@ def _check_steps(settings: Settings, steps: int) -> None:
         )
 
 
-def check_motion_speed(motion) -> None:
+def check_motion_speed(motion: Motion) -> None:
     """Refuse a motion faster than any damper moves, naming the field that makes it so."""
     if isinstance(motion, SineMotion):
         w = 2.0 * math.pi * motion.frequency_hz
@@ -77,7 +99,13 @@ def check_motion_speed(motion) -> None:
         )
 
 
-def check_fit_bounds(data: dict, adjusters, effects, bounds: dict[str, tuple[float, float]], prefix: str) -> None:
+def check_fit_bounds(
+    data: dict[str, Any],
+    adjusters: AdjusterSettings,
+    effects: Effects,
+    bounds: dict[str, tuple[float, float]],
+    prefix: str,
+) -> None:
     """Each end of a fit's bounds (calibration, valving design) must itself give a damper that
     validates and packs: the fit explores the whole box, and an end beyond a parameter's range
     (a discharge coefficient of 2) failed the job on the worker instead of answering at once.
@@ -157,21 +185,29 @@ def prepare_sweep(settings: Settings, team_id: str, body: SweepCreate) -> NewJob
     )
 
 
-def configuration(ref: DamperRef, data: dict, settings, effects, overrides: dict):
+def configuration(
+    ref: DamperRef,
+    data: dict[str, Any] | None,
+    settings: AdjusterSettings,
+    effects: Effects,
+    overrides: Mapping[str, object],
+) -> tuple[DamperParameters, AdjusterSettings, Effects]:
     """(damper, settings, effects) with overrides applied; a preset or inline damper without
-    damper overrides is already validated, so it is not validated again."""
+    damper overrides is already validated, so it is not validated again. ``data`` may be None
+    only for a preset without damper overrides (``resolve_damper(..., need_data=False)``)."""
     damper_overrides, settings_overrides, effects_overrides = split_overrides(overrides)
     if not damper_overrides and ref.preset is not None:
         damper = load_preset(ref.preset)
     elif not damper_overrides and ref.parameters is not None:
         damper = ref.parameters
     else:
+        assert data is not None  # resolve_damper gives the data whenever damper overrides need it
         damper = apply_damper_overrides(data, damper_overrides)
     settings, effects = apply_setting_overrides(settings, effects, settings_overrides, effects_overrides)
     return damper, settings, effects
 
 
-def check_packs(damper, adjusters, effects, preset: str | None) -> None:
+def check_packs(damper: DamperParameters, adjusters: AdjusterSettings, effects: Effects, preset: str | None) -> None:
     """Raise now what the worker's packing would raise (settings beyond an adjuster, a number that
     overflows). An unchanged preset packs for any settings within its adjusters' ranges (tested),
     so for it only the ranges are checked: packing was an eighth of a submit's time under load."""
@@ -181,12 +217,18 @@ def check_packs(damper, adjusters, effects, preset: str | None) -> None:
         pack(damper, adjusters, effects)
 
 
-def _unchanged_preset(damper, preset: str | None) -> bool:
+def _unchanged_preset(damper: DamperParameters, preset: str | None) -> bool:
     """Whether the damper is the cached, validated preset itself (no damper override applied)."""
     return bool(preset) and damper is load_preset(preset)
 
 
-def _inputs(damper, adjusters, effects, body, **extra) -> dict:
+def _inputs(
+    damper: DamperParameters,
+    adjusters: AdjusterSettings,
+    effects: Effects,
+    body: SimulationCreate | SweepCreate,
+    **extra: object,
+) -> dict[str, Any]:
     """The fully resolved inputs a job stores: enough to solve it again exactly."""
     preset = body.damper.preset
     return {
@@ -199,7 +241,9 @@ def _inputs(damper, adjusters, effects, body, **extra) -> dict:
     }
 
 
-def _check_first_configuration(data, adjusters, effects, spec: SweepSpec) -> None:
+def _check_first_configuration(
+    data: dict[str, Any], adjusters: AdjusterSettings, effects: Effects, spec: SweepSpec
+) -> None:
     """Unknown paths and bad values of the first configuration answer at once (422), not later
     as a failed job; the worker validates every configuration again."""
     first = expand(SweepSpec(vary={p: v[:1] for p, v in spec.vary.items()}, mode="grid"))[0]

@@ -22,12 +22,14 @@ import contextlib
 import hashlib
 import os
 import tempfile
-from collections.abc import AsyncIterator
+from collections.abc import AsyncIterator, Callable
 from dataclasses import dataclass
+from typing import IO, Any, BinaryIO, Protocol, TypeVar
 
 import anyio.to_thread
 
 from app.core.bounded_pool import BoundedPool, BudgetExceeded, PoolBroken, PoolBusy
+from app.core.config import Settings
 from app.core.read_limits import ReadLimitExceeded, ReadLimits
 from app.services.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
 
@@ -53,7 +55,17 @@ class StagedUpload:
             return f.read()
 
 
-def _copy(source, target, max_bytes: int) -> tuple[int, str]:
+class SpooledUpload(Protocol):
+    """What :func:`staged` reads of Starlette's ``UploadFile`` (this layer imports no web framework)."""
+
+    @property
+    def file(self) -> BinaryIO: ...
+
+
+T = TypeVar("T")
+
+
+def _copy(source: IO[bytes], target: IO[bytes], max_bytes: int) -> tuple[int, str]:
     """Copy at most ``max_bytes + 1`` bytes (one more tells that the file is too large)."""
     digest, size = hashlib.sha256(), 0
     source.seek(0)
@@ -69,7 +81,7 @@ def _copy(source, target, max_bytes: int) -> tuple[int, str]:
 
 
 @contextlib.asynccontextmanager
-async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
+async def staged(upload: SpooledUpload, max_bytes: int) -> AsyncIterator[StagedUpload]:
     """The Starlette ``UploadFile`` as a :class:`StagedUpload`, removed on the way out."""
     fd, path = tempfile.mkstemp(prefix="damper-upload-")
     try:
@@ -81,7 +93,7 @@ async def staged(upload, max_bytes: int) -> AsyncIterator[StagedUpload]:
             os.unlink(path)
 
 
-def make_pool(settings) -> BoundedPool:
+def make_pool(settings: Settings) -> BoundedPool:
     return BoundedPool(
         settings.parse_workers,
         settings.parse_queue_max,
@@ -91,7 +103,7 @@ def make_pool(settings) -> BoundedPool:
     )
 
 
-def run_reader(pool: BoundedPool, function, *args):
+def run_reader(pool: BoundedPool, function: Callable[..., T], *args: object) -> T:
     """``function(*args)`` in a reader process, its bounds as the service's errors (module docstring)."""
     try:
         return pool.run(function, *args)
@@ -111,7 +123,7 @@ def run_reader(pool: BoundedPool, function, *args):
 # --- reader tasks: these run in a reader process -------------------------------------------------
 
 
-def dyno_summary(path: str, filename: str, hints: dict, limits: ReadLimits) -> dict:
+def dyno_summary(path: str, filename: str, hints: dict[str, Any], limits: ReadLimits) -> dict[str, Any]:
     """Parse and characterise a dyno file; what ``upload_dyno_file`` stores beside its bytes."""
     from app.dyno.pipeline import read
     from app.physics.tables import json_ready
@@ -130,7 +142,7 @@ def dyno_summary(path: str, filename: str, hints: dict, limits: ReadLimits) -> d
 
 def setup_sheet_dampers(
     path: str, filename: str, database_url: str, team_id: str, limits: ReadLimits
-) -> tuple[dict[str, dict], int]:
+) -> tuple[dict[str, dict[str, Any]], int]:
     """Read and validate a setup sheet against the team's dampers as they are now (read through
     this process's own session); (every damper the sheet names, as pinned for the job; setups)."""
     from app.services.sheets import team_resolver
@@ -139,7 +151,7 @@ def setup_sheet_dampers(
 
     with open(path, "rb") as f:
         content = f.read()
-    used: dict[str, dict] = {}
+    used: dict[str, dict[str, Any]] = {}
     with session_scope(database_url, write=False) as session:
         sheet = read_setup_sheet(content, filename, team_resolver(session, team_id, used), limits=limits)
     return used, len(sheet.rows)

@@ -8,7 +8,7 @@ from app.physics import DamperInputError
 from app.physics.packing import pack
 from app.schemas.vehicle import LinearDamperIn, ModelDamperIn, PointsDamperIn, VehicleSimulationCreate
 from app.services.problems import LimitExceeded
-from app.services.submissions import configuration, resolve_damper
+from app.services.submissions import Provenance, configuration, resolve_damper
 from app.storage.db import session_scope
 from app.storage.repo import NewJob
 from app.vehicle import CharacteristicDamper, LinearDamper, check_run_size
@@ -18,7 +18,7 @@ def prepare_vehicle_simulation(settings: Settings, team_id: str, body: VehicleSi
     check_run_time(settings, body)
     with session_scope(settings.database_url, write=False) as session:
         request = body.model_dump(mode="json")
-        provenance: dict = {}
+        provenance: Provenance = {}
         if isinstance(body.damper, ModelDamperIn):
             data, provenance = resolve_damper(session, team_id, body.damper.damper)
             damper, adjusters, effects = configuration(
@@ -41,7 +41,7 @@ def check_run_time(settings: Settings, body: VehicleSimulationCreate) -> None:
     (and anything ``check_run_size`` refuses), naming the input that sets the pace. A model damper's
     table is built on the worker, so its steepest slope is not known here: the estimate takes the
     undamped car's for it (only the explicit methods' stability term uses it)."""
-    damper = None
+    damper: LinearDamper | CharacteristicDamper | None = None
     if isinstance(body.damper, LinearDamperIn):
         damper = LinearDamper(coefficient_n_s_m=body.damper.coefficient_n_s_m)
     elif isinstance(body.damper, PointsDamperIn):
