@@ -46,7 +46,7 @@ class JobEvents:
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self._waiting: dict[str, set[asyncio.Event]] = defaultdict(set)
-        self._task: asyncio.Task | None = None
+        self._task: asyncio.Task[None] | None = None
 
     def start(self) -> None:
         self._task = asyncio.get_running_loop().create_task(self._listen(), name="job-events")

@@ -18,7 +18,7 @@ from __future__ import annotations
 import base64
 import dataclasses
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
@@ -27,11 +27,13 @@ from app import sheets, vehicle
 from app.core.config import Settings
 from app.core.read_limits import ReadLimits
 from app.design import search as design_search
+from app.design.target import Target
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
+from app.dyno.characterise import Characterisation
 from app.dyno.correlate import correlate
 from app.dyno.model import DynoFormatError
-from app.physics import PeakVelocitySeries, simulate
+from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, simulate
 from app.physics.diagrams import peak_velocity_diagram
 from app.physics.packing import pack
 from app.physics.paths import apply_overrides
@@ -45,7 +47,7 @@ from app.services.sheets import prepare_setup_sheet
 from app.services.submissions import prepare_simulation, prepare_sweep
 from app.services.vehicle import prepare_vehicle_simulation
 from app.storage import repo
-from app.storage.db import session_scope
+from app.storage.db import Session, session_scope
 from app.storage.models import Job
 
 from .inputs import (
@@ -60,6 +62,16 @@ from .inputs import (
 
 Monitor = Callable[[float], None]
 """Called with the fraction of a task done [-], 0 to 1, between chunks of its work."""
+
+PackedOutput = tuple[bytes, int, dict[str, Any]]
+"""(compressed arrays, steps, summary) of a simulation or a quarter-car run (`repo.packed_output`)."""
+
+
+def _json_object(value: Mapping[str, object]) -> dict[str, Any]:
+    """:func:`json_ready` of a mapping, which is a dict (json_ready's type says only object)."""
+    ready = json_ready(value)
+    assert isinstance(ready, dict)
+    return ready
 
 
 @dataclasses.dataclass(frozen=True)
@@ -82,14 +94,15 @@ class TaskRun:
 class JobKind:
     name: str
     inputs: type[BaseModel]
+    # Any: each kind's functions take its own inputs model and outcome, which one field cannot say
     compute: Callable[[TaskRun, Any], Any]
-    save: Callable[[Any, TaskRun, Any, Any], None]
+    save: Callable[[Session, TaskRun, Any, Any], None]
     result_link: str
     """Path of the job's result, ``{id}`` standing for the job id."""
     prepare: Callable[..., Any]
     """The submission side: a validated request -> the job to store and queue (`repo.NewJob`)."""
 
-    def load(self, request: dict) -> BaseModel:
+    def load(self, request: dict[str, Any]) -> BaseModel:
         """The stored inputs as this kind's model; StoredInputsInvalid naming the first bad field."""
         try:
             return self.inputs.model_validate(request)
@@ -118,21 +131,21 @@ def _part(monitor: Monitor | None, low: float, high: float) -> Monitor | None:
 # --- simulation ---------------------------------------------------------------------------------
 
 
-def _simulation(task: TaskRun, inputs: SimulationInputs):
+def _simulation(task: TaskRun, inputs: SimulationInputs) -> PackedOutput:
     result = simulate(
         inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver, monitor=task.monitor
     )
     return repo.packed_output(result.arrays, result.summary)
 
 
-def _save_simulation(session, task: TaskRun, inputs, outcome) -> None:
+def _save_simulation(session: Session, task: TaskRun, inputs: object, outcome: PackedOutput) -> None:
     repo.save_simulation_output(session, task.job_id, *outcome)
 
 
 # --- sweep --------------------------------------------------------------------------------------
 
 
-def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict], list[dict]]:
+def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
     _, settings, effects = apply_overrides(inputs.damper, inputs.settings, inputs.effects, {})
     result = run_sweep(
         inputs.damper,
@@ -144,17 +157,22 @@ def _sweep_chunk(task: TaskRun, inputs: SweepInputs) -> tuple[list[dict], list[d
         indices=slice(task.start, task.stop),
         monitor=task.monitor,
     )
-    return result.configurations, [json_ready(summary) for summary in result.summaries]
+    return result.configurations, [_json_object(summary) for summary in result.summaries]
 
 
-def _save_sweep(session, task: TaskRun, inputs, outcome) -> None:
+def _save_sweep(
+    session: Session,
+    task: TaskRun,
+    inputs: SweepInputs,
+    outcome: tuple[list[dict[str, Any]], list[dict[str, Any]]],
+) -> None:
     repo.save_sweep_runs(session, task.job_id, task.start, *outcome)
 
 
 # --- correlation and calibration ----------------------------------------------------------------
 
 
-def _characterised(task: TaskRun, file_id: str):
+def _characterised(task: TaskRun, file_id: str) -> tuple[str, Characterisation]:
     """(filename, characterisation) of a stored dyno file, read again with the bounds the upload
     was read with (the settings', not the readers' defaults, so a file the API took is taken)."""
     with session_scope(task.settings.database_url, write=False) as session:
@@ -163,10 +181,11 @@ def _characterised(task: TaskRun, file_id: str):
             raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
         content, filename, hints = row.content, row.filename, row.hints
     _, characterisation = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
+    assert characterisation is not None  # the submission took time series only (services.dyno)
     return filename, characterisation
 
 
-def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
+def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
     _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
@@ -182,15 +201,15 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict:
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
-    return json_ready(result)
+    return _json_object(result)
 
 
-def _save_correlation(session, task: TaskRun, inputs: CorrelationInputs, outcome) -> None:
+def _save_correlation(session: Session, task: TaskRun, inputs: CorrelationInputs, outcome: dict[str, Any]) -> None:
     repo.save_correlation_output(session, task.job_id, inputs.dyno_file_id, inputs.content_sha256, outcome)
 
 
-def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
-    cases = []
+def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict[str, Any]:
+    cases: list[CalibrationCase] = []
     for i, case in enumerate(inputs.cases):
         filename, characterisation = _characterised(task, case.dyno_file_id)
         run = pipeline.measured_run(characterisation)
@@ -204,19 +223,22 @@ def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict:
         inputs.solver,
         monitor=_part(task.monitor, 0.1, 1.0),
     )
-    return {"result": json_ready(result.to_dict()), "fitted_damper": result.fitted_damper}
+    return {"result": _json_object(result.to_dict()), "fitted_damper": result.fitted_damper}
 
 
-def _save_calibration(session, task: TaskRun, inputs: CalibrationInputs, outcome) -> None:
+def _save_calibration(session: Session, task: TaskRun, inputs: CalibrationInputs, outcome: dict[str, Any]) -> None:
     damper_id, version = _save_fitted_damper(session, task, inputs, outcome)
     repo.save_calibration_output(session, task.job_id, outcome["result"], damper_id, version)
 
 
-def _save_fitted_damper(session, task: TaskRun, inputs: CalibrationInputs, outcome: dict):
+def _save_fitted_damper(
+    session: Session, task: TaskRun, inputs: CalibrationInputs, outcome: dict[str, Any]
+) -> tuple[str | None, int | None]:
     """A saved damper gets the fitted parameters as a new version; otherwise a new damper."""
     if not inputs.save_as_new_version:
         return None, None
     job = session.get(Job, task.job_id)
+    assert job is not None  # the task's job, whose row this transaction is saving into
     parameters = outcome["fitted_damper"]
     if job.damper_id is not None:
         damper = repo.get_damper(session, task.team_id, job.damper_id)
@@ -230,7 +252,7 @@ def _save_fitted_damper(session, task: TaskRun, inputs: CalibrationInputs, outco
 # --- design -------------------------------------------------------------------------------------
 
 
-def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
+def _design(task: TaskRun, inputs: DesignInputs) -> list[dict[str, Any]]:
     """A chunk of the adjuster grid (its best ``top`` combinations), or the valving fit."""
     data, settings, effects, target = inputs.damper, inputs.settings, inputs.effects, inputs.target
     if task.start < 0:
@@ -253,6 +275,7 @@ def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
                 evaluations=fit.evaluations,
             )
         ]
+    assert inputs.grid is not None  # prepare_design makes grid chunks only for a grid
     configurations = design_search.grid_slice(inputs.grid, task.start, task.stop)
     scored = design_search.score_configurations(
         data,
@@ -274,9 +297,20 @@ def _design(task: TaskRun, inputs: DesignInputs) -> list[dict]:
     return candidates
 
 
-def _candidate(data, settings, effects, target, index, kind, overrides, rms, forces, **extra) -> dict:
+def _candidate(
+    data: dict[str, Any],
+    settings: AdjusterSettings,
+    effects: Effects,
+    target: Target,
+    index: int,
+    kind: str,
+    overrides: Mapping[str, object],
+    rms: float,
+    forces: list[float],
+    **extra: object,
+) -> dict[str, Any]:
     wanted = target.forces_n()
-    return json_ready(
+    return _json_object(
         {
             "index": index,
             "kind": kind,
@@ -297,39 +331,42 @@ def _candidate(data, settings, effects, target, index, kind, overrides, rms, for
     )
 
 
-def _save_design(session, task: TaskRun, inputs, outcome) -> None:
+def _save_design(session: Session, task: TaskRun, inputs: DesignInputs, outcome: list[dict[str, Any]]) -> None:
     repo.save_design_candidates(session, task.job_id, outcome)
 
 
 # --- setup sheet --------------------------------------------------------------------------------
 
 
-def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, list]:
+def _setup_sheet(task: TaskRun, inputs: SetupSheetInputs) -> tuple[bytes, str, list[dict[str, Any]]]:
     """Fill the sheet in, on the dampers pinned at submission."""
     pinned = inputs.dampers
 
-    def resolve(name: str) -> dict | None:
+    def resolve(name: str) -> dict[str, Any] | None:
         return pinned[name].parameters if name in pinned else None
 
     content = base64.b64decode(inputs.content_b64)
     sheet = sheets.read_setup_sheet(content, inputs.filename, resolve, limits=ReadLimits.of(task.settings))
     task.report(0.1)
     result = sheets.evaluate(sheet, resolve, monitor=_part(task.monitor, 0.1, 0.9))
-    rows = [json_ready({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]
+    rows = [_json_object({"row": s.row, "setup": s.setup, **s.cells}) for s in result.setups]
     return sheets.write_result_xlsx(sheet, result), sheets.write_result_csv(sheet, result), rows
 
 
-def _save_setup_sheet(session, task: TaskRun, inputs, outcome) -> None:
+def _save_setup_sheet(
+    session: Session, task: TaskRun, inputs: SetupSheetInputs, outcome: tuple[bytes, str, list[dict[str, Any]]]
+) -> None:
     repo.save_sheet_output(session, task.job_id, *outcome)
 
 
 # --- vehicle ------------------------------------------------------------------------------------
 
 
-def _vehicle(task: TaskRun, inputs: VehicleInputs):
+def _vehicle(task: TaskRun, inputs: VehicleInputs) -> PackedOutput:
     """A quarter-car run; a model damper becomes the look-up table of its peak-velocity diagram."""
     spec = inputs.damper
     integration = task.monitor
+    damper: vehicle.LinearDamper | vehicle.CharacteristicDamper
     if spec.kind == "linear":
         damper = vehicle.LinearDamper(coefficient_n_s_m=spec.coefficient_n_s_m)
     elif spec.kind == "points":
@@ -357,7 +394,7 @@ def _vehicle(task: TaskRun, inputs: VehicleInputs):
     result = vehicle.simulate_quarter_car(
         inputs.car, damper, inputs.excitation, inputs.duration_s, inputs.options, monitor=integration
     )
-    summary = json_ready(
+    summary = _json_object(
         {
             "metrics": dataclasses.asdict(result.metrics),
             "integration": dataclasses.asdict(result.integration),

@@ -16,6 +16,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from functools import lru_cache
+from typing import Protocol
 
 from redis import Redis
 from redis.backoff import ExponentialWithJitterBackoff
@@ -67,7 +68,16 @@ BUNDLE_SPREAD = 4
 BUNDLE_TIMEOUT_MARGIN_S = 60
 
 
-def plan_bundles(jobs: Sequence, bundle_max: int) -> list[list[str]]:
+class Bundleable(Protocol):
+    """What :func:`plan_bundles` reads of a job (``repo.NewJob`` in the service, stand-ins in tests)."""
+
+    @property
+    def kind(self) -> str: ...
+    @property
+    def task_ids(self) -> Sequence[str]: ...
+
+
+def plan_bundles(jobs: Sequence[Bundleable], bundle_max: int) -> list[list[str]]:
     """The task ids of the jobs (anything with `kind` and `task_ids`), grouped as they will be
     queued: simulations in bundles of up to bundle_max, in order; every other task alone."""
     short = [tid for job in jobs if job.kind in BUNDLED_KINDS for tid in job.task_ids]
@@ -161,7 +171,8 @@ def live_workers(settings: Settings) -> int:
         return 0
     with connection.pipeline(transaction=False) as pipe:
         for name in names:
-            pipe.exists(presence_key(settings, name.decode()))
+            # bytes: these clients do not decode replies (the type allows str as well)
+            pipe.exists(presence_key(settings, name.decode() if isinstance(name, bytes) else name))
         alive = pipe.execute()
     gone = [name for name, here in zip(names, alive, strict=True) if not here]
     if gone:

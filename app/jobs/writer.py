@@ -29,7 +29,8 @@ from app.storage.db import session_scope
 
 log = logging.getLogger(__name__)
 
-_STOP = object()
+Submit = tuple[repo.NewJob, asyncio.AbstractEventLoop, "asyncio.Future[None]"]
+"""A job waiting to be written, the event loop of the request that waits, and what it awaits."""
 
 
 def write_jobs(settings: Settings, jobs: Sequence[repo.NewJob]) -> None:
@@ -54,21 +55,21 @@ class JobWriter:
     def __init__(self, settings: Settings, max_batch: int | None = None) -> None:
         self.settings = settings
         self.max_batch = max_batch or settings.submit_batch_max
-        self._inbox: thread_queue.SimpleQueue = thread_queue.SimpleQueue()
+        self._inbox: thread_queue.SimpleQueue[Submit | None] = thread_queue.SimpleQueue()  # None: stop
         self._thread: threading.Thread | None = None
         self._start_lock = threading.Lock()
 
     async def accept(self, job: repo.NewJob) -> repo.NewJob:
         self._ensure_running()
         loop = asyncio.get_running_loop()
-        done = loop.create_future()
+        done: asyncio.Future[None] = loop.create_future()
         self._inbox.put((job, loop, done))
         await done
         return job
 
     def stop(self, timeout_s: float = 10.0) -> None:
         if self._thread is not None:
-            self._inbox.put(_STOP)
+            self._inbox.put(None)
             self._thread.join(timeout_s)
             self._thread = None
 
@@ -82,7 +83,7 @@ class JobWriter:
     def _run(self) -> None:
         while True:
             first = self._inbox.get()
-            if first is _STOP:
+            if first is None:
                 return
             batch = [first]
             while len(batch) < self.max_batch:
@@ -90,13 +91,13 @@ class JobWriter:
                     item = self._inbox.get_nowait()
                 except thread_queue.Empty:
                     break
-                if item is _STOP:
-                    self._inbox.put(_STOP)  # answer this batch first, then stop
+                if item is None:
+                    self._inbox.put(None)  # answer this batch first, then stop
                     break
                 batch.append(item)
             self._write(batch)
 
-    def _write(self, batch: list) -> None:
+    def _write(self, batch: list[Submit]) -> None:
         error: BaseException | None = None
         try:
             write_jobs(self.settings, [job for job, _, _ in batch])
@@ -109,7 +110,7 @@ class JobWriter:
                 loop.call_soon_threadsafe(_settle, done, error)
 
 
-def _settle(done: asyncio.Future, error: BaseException | None) -> None:
+def _settle(done: asyncio.Future[None], error: BaseException | None) -> None:
     if done.done():  # the client went away and the request was canceled
         return
     if error is None:
