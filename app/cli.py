@@ -7,6 +7,7 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 SERVICE_COMMANDS = {
     "db": "database schema: `db upgrade` applies the migrations to DATABASE_URL",
@@ -30,7 +31,8 @@ def main(argv: list[str] | None = None) -> int:
 
     args = _service_parser().parse_args(argv)
     try:
-        return args.run(args)
+        code: int = args.run(args)  # the subcommand's function, set by _service_parser
+        return code
     except UNUSABLE_DATABASE as exc:
         return _database_error(exc)
 
@@ -79,7 +81,7 @@ def _service_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _db_upgrade(args) -> int:
+def _db_upgrade(args: argparse.Namespace) -> int:
     from app.core.config import get_settings
     from app.storage.migrate import upgrade
 
@@ -88,7 +90,7 @@ def _db_upgrade(args) -> int:
     return 0
 
 
-def _keys_create(args) -> int:
+def _keys_create(args: argparse.Namespace) -> int:
     from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
@@ -100,7 +102,7 @@ def _keys_create(args) -> int:
     return 0
 
 
-def _keys_revoke(args) -> int:
+def _keys_revoke(args: argparse.Namespace) -> int:
     from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
@@ -114,7 +116,7 @@ def _keys_revoke(args) -> int:
     return 0
 
 
-def _keys_list(args) -> int:
+def _keys_list(args: argparse.Namespace) -> int:
     from app.core.config import get_settings
     from app.storage import repo
     from app.storage.db import session_scope
@@ -128,13 +130,13 @@ def _keys_list(args) -> int:
     return 0
 
 
-def openapi_document() -> dict:
+def openapi_document() -> dict[str, Any]:
     from app.main import create_app
 
     return create_app(run_reaper=False).openapi()
 
 
-def _openapi_write(args) -> int:
+def _openapi_write(args: argparse.Namespace) -> int:
     path = Path(args.output)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(openapi_document(), indent=2, sort_keys=True) + "\n")

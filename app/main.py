@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gc
 import logging
+from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
@@ -42,7 +43,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
     settings = settings or get_settings()
 
     @asynccontextmanager
-    async def lifespan(app: FastAPI):
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         reaper = Reaper(settings) if run_reaper else None
         if reaper:
             reaper.start()

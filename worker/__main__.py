@@ -20,6 +20,8 @@ import signal
 import socket
 import threading
 import time
+from types import FrameType
+from typing import Any
 
 import numba
 from redis import Redis
@@ -53,35 +55,37 @@ class DamperWorker(SimpleWorker):
 
     max_connection_wait_time = RECONNECT_MAX_S
 
-    def __init__(self, *args, stopping: threading.Event, **kwargs) -> None:
+    def __init__(self, *args: Any, stopping: threading.Event, **kwargs: Any) -> None:
         self.stopping = stopping
         self.registration_lock = threading.Lock()
         self.dead = False
         super().__init__(*args, **kwargs)
 
-    def request_stop(self, signum, frame):
+    # rq's Worker carries no annotations: its methods are untyped calls for mypy
+    def request_stop(self, signum: int, frame: FrameType | None) -> None:
         self.stopping.set()
-        super().request_stop(signum, frame)
+        super().request_stop(signum, frame)  # type: ignore[no-untyped-call]
 
-    def _install_signal_handlers(self):
-        super()._install_signal_handlers()
+    def _install_signal_handlers(self) -> None:
+        super()._install_signal_handlers()  # type: ignore[no-untyped-call]
         if self.stopping.is_set():  # a signal that came while this module's handlers were in place
             self._stop_requested = True
 
-    def subscribe(self):
+    def subscribe(self) -> None:
         """RQ's, with its pub/sub thread (RQ's commands to a worker) polling every
         PUBSUB_POLL_S instead of 60 s: stopping the worker joins that thread, so an idle
         worker took up to a minute to exit on SIGTERM (and every test stack 15 s to stop)."""
         self.pubsub = self.connection.pubsub()
         self.pubsub.subscribe(**{self.pubsub_channel_name: self.handle_payload})
-        self.pubsub_thread = self.pubsub.run_in_thread(
+        # rq sets the attribute to None in __init__ without a type, so mypy takes None for its type
+        self.pubsub_thread = self.pubsub.run_in_thread(  # type: ignore[assignment]
             sleep_time=PUBSUB_POLL_S, daemon=True, exception_handler=self._pubsub_exception_handler
         )
 
-    def register_death(self):
+    def register_death(self) -> None:
         with self.registration_lock:
             self.dead = True
-            super().register_death()
+            super().register_death()  # type: ignore[no-untyped-call]  # rq's Worker is unannotated
 
 
 def warm_up() -> None:
@@ -257,7 +261,8 @@ def main() -> None:
     # the API (the one-machine set-up), the API's threads go first: measured on 2 cores with 2 busy
     # workers, a lone submit's p50 fell from 12 to 7 ms and p99 at 200 req/s from 78 to 44 ms.
     os.nice(settings.worker_nice)
-    numba.set_num_threads(min(settings.worker_solver_threads, numba.config.NUMBA_NUM_THREADS))
+    # numba.config sets its settings from the environment at import: mypy sees none of them
+    numba.set_num_threads(min(settings.worker_solver_threads, numba.config.NUMBA_NUM_THREADS))  # type: ignore[attr-defined]
     warm_up()
     reaper = Reaper(settings)
     reaper.start()

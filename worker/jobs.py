@@ -10,6 +10,7 @@ import logging
 import threading
 import time
 from collections.abc import Sequence
+from typing import Any
 
 from rq.timeouts import JobTimeoutException, UnixSignalDeathPenalty
 
@@ -87,7 +88,8 @@ def run_tasks(task_ids: list[str]) -> list[str]:
     first_error: Exception | None = None
     for i, tid in enumerate(task_ids):
         try:
-            with UnixSignalDeathPenalty(settings.job_timeout_s, JobTimeoutException, job_id=tid):
+            # rq's death penalty carries no annotations
+            with UnixSignalDeathPenalty(settings.job_timeout_s, JobTimeoutException, job_id=tid):  # type: ignore[no-untyped-call]
                 outcomes.append(run_task(tid, task_ids[i + 1 :]))
         except Exception as exc:  # run_task recorded the task failed (or the reaper will find it)
             log.exception("task %s of a bundle raised", tid)
@@ -147,7 +149,7 @@ def job_path(job_id: str) -> str:
     return f"/v1/jobs/{job_id}"
 
 
-def failure_problem(exc: BaseException, job_id: str, first_configuration: int = 0) -> dict:
+def failure_problem(exc: BaseException, job_id: str, first_configuration: int = 0) -> dict[str, Any]:
     """The problem body a task's error leaves on its job: the API's own (`app.services.problems`), with the
     job as its instance; LookupError for an error the table does not map."""
     body = problem_body(exc, job_path(job_id))
@@ -156,9 +158,10 @@ def failure_problem(exc: BaseException, job_id: str, first_configuration: int = 
     return body
 
 
-def _fail(settings: Settings, task_id: str, error: dict) -> str:
+def _fail(settings: Settings, task_id: str, error: dict[str, Any]) -> str:
     with session_scope(settings.database_url) as session:
         task = session.get(Task, task_id)
+        assert task is not None  # the task this worker is running: its row outlives the run
         repo.fail_task(session, task, error)
     publish_job_event(settings, repo.job_of_task(task_id))
     return "failed"
@@ -179,11 +182,11 @@ class _Heartbeat:
         """Of the task done [-], 0 to 1, as its monitor last heard (a float: written atomically)."""
         self.thread = threading.Thread(target=self._run, name=f"heartbeat-{task_id}", daemon=True)
 
-    def __enter__(self):
+    def __enter__(self) -> _Heartbeat:
         self.thread.start()
         return self
 
-    def __exit__(self, *exc_info):
+    def __exit__(self, *exc_info: object) -> None:
         self.stopping.set()
         self.thread.join()
 

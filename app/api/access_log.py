@@ -18,24 +18,30 @@ import threading
 import time
 from datetime import UTC, datetime
 
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
 LOGGER = "damper.access"
 FLUSH_S = 0.25
+
+Entry = tuple[float, "tuple[str, int] | None", str, str, bytes, str, int, float]
+"""One request: (time [s since the epoch], client (host, port), method, path, query string,
+HTTP version, status, duration [s])."""
 
 
 class AccessLog:
     """ASGI middleware that records each HTTP request once its response body is complete."""
 
-    def __init__(self, app, sink: AccessLogWriter) -> None:
+    def __init__(self, app: ASGIApp, sink: AccessLogWriter) -> None:
         self.app = app
         self.sink = sink
 
-    async def __call__(self, scope, receive, send):
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         start = time.perf_counter()
         status = 0
 
-        async def recorded(message):
+        async def recorded(message: Message) -> None:
             nonlocal status
             kind = message["type"]
             if kind == "http.response.start":
@@ -63,7 +69,7 @@ class AccessLogWriter:
     stopped (an app's lifespan may run more than once: tests start and stop it)."""
 
     def __init__(self, flush_s: float = FLUSH_S) -> None:
-        self.entries: collections.deque = collections.deque()  # appends from the loop, pops here: thread-safe
+        self.entries: collections.deque[Entry] = collections.deque()  # appends from the loop, pops here: thread-safe
         self.flush_s = flush_s
         self.log = logging.getLogger(LOGGER)
         self._stopping = threading.Event()
@@ -93,7 +99,16 @@ class AccessLogWriter:
             self.log.info("\n".join(lines))
 
 
-def _line(at_s, client, method, path, query, http_version, status, duration_s) -> str:
+def _line(
+    at_s: float,
+    client: tuple[str, int] | None,
+    method: str,
+    path: str,
+    query: bytes,
+    http_version: str,
+    status: int,
+    duration_s: float,
+) -> str:
     when = datetime.fromtimestamp(at_s, UTC).strftime("%Y-%m-%dT%H:%M:%S.%f")[:-3] + "Z"
     who = f"{client[0]}:{client[1]}" if client else "-"
     target = f"{path}?{query.decode('latin-1')}" if query else path

@@ -3,18 +3,22 @@ sent a Content-Length, before the application reads them."""
 
 from __future__ import annotations
 
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
 from app.api.errors import PROBLEM_JSON
 from app.services.problems import problem
 
 
 class BodySizeLimit:
-    def __init__(self, app, max_body_bytes: int, upload_paths: tuple[str, ...] = (), max_upload_bytes: int = 0) -> None:
+    def __init__(
+        self, app: ASGIApp, max_body_bytes: int, upload_paths: tuple[str, ...] = (), max_upload_bytes: int = 0
+    ) -> None:
         self.app = app
         self.max_body_bytes = max_body_bytes
         self.upload_paths = upload_paths
         self.max_upload_bytes = max_upload_bytes
 
-    async def __call__(self, scope, receive, send):
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         limit, name = self.max_body_bytes, "MAX_BODY_BYTES"
@@ -27,7 +31,7 @@ class BodySizeLimit:
         seen = 0
         refused = started = False
 
-        async def counted():
+        async def counted() -> Message:
             # Past the limit the application is told the client left (http.disconnect) instead of
             # being handed an exception: FastAPI's body reader turns any exception into a 400
             # "error parsing the body", the multipart parser too; its answer is then dropped for ours.
@@ -42,7 +46,7 @@ class BodySizeLimit:
                     return {"type": "http.disconnect"}
             return message
 
-        async def unless_refused(message):
+        async def unless_refused(message: Message) -> None:
             nonlocal started
             if not refused:
                 started = started or message["type"] == "http.response.start"
@@ -56,7 +60,7 @@ class BodySizeLimit:
         if refused and not started:
             await self._refuse(scope, send, limit, name)
 
-    async def _refuse(self, scope, send, limit: int, name: str):
+    async def _refuse(self, scope: Scope, send: Send, limit: int, name: str) -> None:
         import json
 
         body = json.dumps(

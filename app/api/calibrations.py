@@ -1,7 +1,8 @@
 from __future__ import annotations
 
-from fastapi import APIRouter, status
+from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import JSONResponse
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
@@ -26,7 +27,9 @@ router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])
     response_model=JobOut,
     summary="Queue a fit of damper parameters to several dyno files at once (least squares)",
 )
-async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+async def create_calibration(
+    body: CalibrationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep
+) -> Response:
     return await accepted(writer, await run_in_threadpool(KINDS["calibration"].prepare, settings, team, body))
 
 
@@ -37,9 +40,10 @@ async def create_calibration(body: CalibrationCreate, team: TeamDep, settings: S
     responses=problem_responses(401, 404, 409, 422),
     summary="Fitted values with standard errors, metrics before and after, and the saved damper version",
 )
-def get_calibration(job_id: str, team: TeamDep, settings: SettingsDep):
+def get_calibration(job_id: str, team: TeamDep, settings: SettingsDep) -> JSONResponse:
     with finished_job(settings, team, job_id, "calibration") as (session, job):
         out = repo.get_calibration_output(session, job.id)
+        assert out is not None  # saved with the job's success
         body = {
             "id": job.id,
             "model_version": job.model_version,

@@ -1,13 +1,14 @@
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
-from fastapi.responses import HTMLResponse
+from fastapi.responses import HTMLResponse, JSONResponse
 
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
+from app.core.config import Settings
 from app.dyno.figures import FIGURES, render_figure
 from app.dyno.report import render_report
 from app.services.problems import NotFound
@@ -34,7 +35,9 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
     response_model=JobOut,
     summary="Queue a correlation of a dyno file with the model on the same motion (thesis 5.3)",
 )
-async def create_correlation(body: CorrelationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+async def create_correlation(
+    body: CorrelationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep
+) -> Response:
     return await accepted(writer, await run_in_threadpool(KINDS["correlation"].prepare, settings, team, body))
 
 
@@ -70,9 +73,10 @@ def list_correlations(
     return CorrelationList(items=items, limit=limit, offset=offset)
 
 
-def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
+def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any], dict[str, Any]]:
     with finished_job(settings, team, job_id, "correlation") as (session, job):
         out = repo.get_correlation_output(session, job.id)
+        assert out is not None  # saved with the job's success
         request = job.request
         provenance = {
             "correlation_id": job.id,
@@ -98,7 +102,7 @@ def _result(settings, team: str, job_id: str) -> tuple[dict, dict]:
     responses=problem_responses(401, 404, 409, 422),
     summary="Metrics, series and provenance of a correlation",
 )
-def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep):
+def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep) -> JSONResponse:
     result, provenance = _result(settings, team, job_id)
     return json_response({"id": job_id, "provenance": provenance, **result})
 

@@ -7,6 +7,7 @@ from fastapi import APIRouter, Query, Response, status
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import problem_responses
 from app.services.problems import NotFound
+from app.storage.models import Damper, DamperVersion
 
 from ..schemas.dampers import DamperCreate, DamperList, DamperOut, DamperSummary, DamperUpdate
 from ..schemas.results import created_response
@@ -16,15 +17,18 @@ from ..storage.db import session_scope
 router = APIRouter(prefix="/v1/dampers", tags=["dampers"])
 
 
-def _out(damper, version) -> DamperOut:
-    return DamperOut(
-        id=damper.id,
-        name=damper.name,
-        version=version.version,
-        latest_version=damper.latest_version,
-        created_at=damper.created_at,
-        updated_at=damper.updated_at,
-        parameters=version.parameters,
+def _out(damper: Damper, version: DamperVersion) -> DamperOut:
+    # validated from the stored JSON: ``parameters`` is a dict here, the model's field a DamperParameters
+    return DamperOut.model_validate(
+        {
+            "id": damper.id,
+            "name": damper.name,
+            "version": version.version,
+            "latest_version": damper.latest_version,
+            "created_at": damper.created_at,
+            "updated_at": damper.updated_at,
+            "parameters": version.parameters,
+        }
     )
 
 
@@ -39,7 +43,9 @@ def create_damper(body: DamperCreate, team: TeamDep, settings: SettingsDep, resp
     with session_scope(settings.database_url) as session:
         damper = repo.create_damper(session, team, body.name, body.parameters.model_dump(mode="json"))
         session.flush()
-        out = _out(damper, repo.get_damper_version(session, damper.id, 1))
+        first = repo.get_damper_version(session, damper.id, 1)
+        assert first is not None  # create_damper stores version 1 with the damper
+        out = _out(damper, first)
     response.headers["Location"] = f"/v1/dampers/{out.id}"
     return out
 
@@ -93,6 +99,7 @@ def update_damper(damper_id: str, body: DamperUpdate, team: TeamDep, settings: S
         if damper is None:
             raise NotFound(f"no damper {damper_id}")
         current = repo.get_damper_version(session, damper.id, damper.latest_version)
+        assert current is not None  # a damper's latest version is stored with it
         parameters = body.parameters.model_dump(mode="json") if body.parameters else current.parameters
         version = repo.add_damper_version(session, damper, parameters, body.name)
         session.flush()

@@ -27,11 +27,13 @@ Lookup = Callable[[], Awaitable["str | None"]]
 
 
 async def get_app_settings(request: Request) -> Settings:
-    return request.app.state.settings
+    settings: Settings = request.app.state.settings  # set by create_app
+    return settings
 
 
 async def get_job_writer(request: Request) -> JobWriter:
-    return request.app.state.job_writer
+    writer: JobWriter = request.app.state.job_writer  # set by create_app
+    return writer
 
 
 SettingsDep = Annotated[Settings, Depends(get_app_settings)]
@@ -52,7 +54,7 @@ class KeyCache:
 
     def __init__(self) -> None:
         self._teams: dict[str, tuple[str, float]] = {}
-        self._pending: dict[str, asyncio.Future] = {}
+        self._pending: dict[str, asyncio.Future[str | None]] = {}
 
     def get(self, key_hash: str, ttl_s: float) -> str | None:
         hit = self._teams.get(key_hash)
@@ -80,7 +82,7 @@ class KeyCache:
         pending = self._pending.get(key_hash) or self._start(key_hash, lookup)
         return await asyncio.shield(pending)  # one waiter's cancellation does not cancel the others'
 
-    def _start(self, key_hash: str, lookup: Lookup) -> asyncio.Future:
+    def _start(self, key_hash: str, lookup: Lookup) -> asyncio.Future[str | None]:
         pending = self._pending[key_hash] = asyncio.ensure_future(self._looked_up(key_hash, lookup))
         return pending
 

@@ -4,6 +4,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, Path, Response, status
 from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import JSONResponse
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
@@ -33,7 +34,7 @@ router = APIRouter(prefix="/v1/designs", tags=["designs"])
     response_model=JobOut,
     summary="Queue a search for settings and/or valving that give a target peak-velocity curve",
 )
-async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep) -> Response:
     return await accepted(writer, await run_in_threadpool(KINDS["design"].prepare, settings, team, body))
 
 
@@ -44,7 +45,7 @@ async def create_design(body: DesignCreate, team: TeamDep, settings: SettingsDep
     responses=problem_responses(401, 404, 409, 422),
     summary="Ranked candidates with the error at each target point and their curves",
 )
-def get_design(job_id: str, team: TeamDep, settings: SettingsDep):
+def get_design(job_id: str, team: TeamDep, settings: SettingsDep) -> JSONResponse:
     with finished_job(settings, team, job_id, "design") as (session, job):
         top = job.request["top"]
         candidates = [c.payload for c in repo.best_design_candidates(session, job.id, top)]

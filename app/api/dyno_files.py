@@ -1,15 +1,17 @@
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
+from fastapi.responses import JSONResponse
 
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import busy_response, problem_responses
 from app.services.dyno import upload_dyno_file
 from app.services.problems import NotFound
 from app.services.uploads import ReadersBusy, staged
+from app.storage.models import DynoFile
 
 from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
 from ..schemas.results import binary, created_response
@@ -20,7 +22,7 @@ from .downloads import content_disposition
 router = APIRouter(prefix="/v1/dyno-files", tags=["dyno files"])
 
 
-def _out(row) -> DynoFileOut:
+def _out(row: DynoFile) -> DynoFileOut:
     s = row.summary
     return DynoFileOut(
         id=row.id,
@@ -41,6 +43,7 @@ def _out(row) -> DynoFileOut:
     status_code=status.HTTP_201_CREATED,
     operation_id="uploadDynoFile",
     responses={**created_response("dyno file"), **problem_responses(400, 401, 409, 413, 422, 503)},
+    response_model=DynoFileOut,  # the return type names the busy answer too
     summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)",
 )
 async def upload(
@@ -60,8 +63,8 @@ async def upload(
     sample_rate_hz: Annotated[
         float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")
     ] = None,
-) -> DynoFileOut:
-    hints = {
+) -> DynoFileOut | JSONResponse:
+    hints: dict[str, Any] = {
         k: v
         for k, v in {
             "time_unit": time_unit,

@@ -14,14 +14,17 @@ limit, which validation let through) answers 422 too.
 from __future__ import annotations
 
 import logging
+from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
+from starlette.types import Scope
 
 from app.api import openapi_doc as openapi
+from app.schemas.results import Responses
 from app.services import problems
 from app.services.problems import (
     ProblemType,
@@ -35,32 +38,35 @@ log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
 
 
-def _validation(exc: RequestValidationError) -> tuple[str, dict]:
+def _validation(exc: RequestValidationError) -> tuple[str, dict[str, object]]:
     errors = [{"loc": list(e.get("loc", ())), "msg": e.get("msg", ""), "type": e.get("type", "")} for e in exc.errors()]
     first = errors[0] if errors else {"loc": [], "msg": "invalid"}
     return f"{'.'.join(str(p) for p in first['loc'])}: {first['msg']}", {"errors": errors}
 
 
 # The one table (`app.services.problems.PROBLEMS`, shared with the workers) plus FastAPI's own validation error.
-PROBLEMS: dict[type[BaseException], ProblemType] = {
+PROBLEMS: dict[type[BaseException], ProblemType[Any]] = {
     **problems.PROBLEMS,
     RequestValidationError: ProblemType(422, "validation-error", "Invalid request", _validation),
 }
 
 
-def problem_response(body: dict, headers: dict[str, str] | None = None) -> JSONResponse:
+def problem_response(body: dict[str, Any], headers: dict[str, str] | None = None) -> JSONResponse:
     return JSONResponse(body, status_code=body["status"], media_type=PROBLEM_JSON, headers=headers)
 
 
 PROBLEM_SCHEMA = {"$ref": "#/components/schemas/Problem"}
 
 
-def _problem_response_doc(description: str, headers: dict | None = None) -> dict:
-    doc = {"description": f"{description} (problem details)", "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}}}
+def _problem_response_doc(description: str, headers: dict[str, Any] | None = None) -> dict[str, Any]:
+    doc: dict[str, Any] = {
+        "description": f"{description} (problem details)",
+        "content": {PROBLEM_JSON: {"schema": PROBLEM_SCHEMA}},
+    }
     return {**doc, "headers": headers} if headers else doc
 
 
-ERROR_RESPONSES = {
+ERROR_RESPONSES: Responses = {
     400: _problem_response_doc("A body that cannot be read as sent: a broken multipart form or body stream"),
     401: _problem_response_doc(
         "Missing or invalid API key",
@@ -94,11 +100,11 @@ ERROR_RESPONSES = {
 }
 """Every error status an operation can answer; routes pick theirs with :func:`problem_responses`."""
 
-PROBLEM_RESPONSES = {500: ERROR_RESPONSES[500]}
+PROBLEM_RESPONSES: Responses = {500: ERROR_RESPONSES[500]}
 """What every operation can answer (the app-wide ``responses=``)."""
 
 
-def problem_responses(*statuses: int) -> dict[int | str, dict]:
+def problem_responses(*statuses: int) -> Responses:
     """The ``responses=`` of an operation that can answer these error statuses, each as problem+json.
     Declaring 422 also keeps FastAPI from adding its own application/json HTTPValidationError."""
     return {status: ERROR_RESPONSES[status] for status in statuses}
@@ -107,7 +113,7 @@ def problem_responses(*statuses: int) -> dict[int | str, dict]:
 HTTP_METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
 
 
-def allowed_methods(app: FastAPI, scope: dict) -> str:
+def allowed_methods(app: FastAPI, scope: Scope) -> str:
     """The methods some route serves this path with, asked of the router itself: Starlette's own
     Allow names only the first route's, and a path here is often served by several routes (GET
     and POST of /v1/dampers)."""
@@ -123,7 +129,7 @@ async def _for(request: Request, exc: Exception) -> JSONResponse:
     return problem_response(body, headers)
 
 
-def problem_of(exc: Exception, path: str) -> tuple[dict, dict[str, str] | None]:
+def problem_of(exc: Exception, path: str) -> tuple[dict[str, Any], dict[str, str] | None]:
     """(problem body, extra headers) of an exception the table maps; LookupError for one it does not."""
     body = problems.problem_body(exc, path, PROBLEMS)
     headers = {"WWW-Authenticate": "Bearer"} if isinstance(exc, Unauthorized) else None
@@ -133,7 +139,8 @@ def problem_of(exc: Exception, path: str) -> tuple[dict, dict[str, str] | None]:
 def install(app: FastAPI) -> None:
     openapi.install(app)  # the Problem schema the error responses refer to, and the discriminators
     for exc_type in PROBLEMS:
-        app.add_exception_handler(exc_type, _for)
+        if issubclass(exc_type, Exception):  # every class of the table is; Starlette handles no other
+            app.add_exception_handler(exc_type, _for)
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:

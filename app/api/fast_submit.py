@@ -20,6 +20,9 @@ from __future__ import annotations
 
 import logging
 
+from starlette.datastructures import State
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
 from app.api.errors import problem_of, problem_response
 from app.api.submit import submit_simulation
 from app.services.problems import internal_problem
@@ -29,15 +32,17 @@ PATH = "/v1/simulations"
 
 
 class SubmitFastPath:
-    def __init__(self, app, state) -> None:
+    def __init__(self, app: ASGIApp, state: State) -> None:
         self.app = app
         self.state = state  # the FastAPI app's state: settings, key cache, job writer, fast_submits
 
-    async def __call__(self, scope, receive, send):
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope["method"] != "POST" or scope["path"] != PATH:
             return await self.app(scope, receive, send)
-        limit = self.state.settings.max_body_bytes
-        authorization = content_type = length = None
+        limit: int = self.state.settings.max_body_bytes
+        authorization: bytes | None = None
+        content_type: bytes | None = None
+        length: bytes | None = None
         for name, value in scope["headers"]:
             if name == b"authorization":
                 authorization = value
@@ -67,10 +72,12 @@ def _text(header: bytes | None) -> str | None:
     return None if header is None else header.decode("latin-1")  # as Starlette decodes headers
 
 
-async def _read_body(receive, limit: int) -> tuple[list[dict], bytes | None]:
+async def _read_body(receive: Receive, limit: int) -> tuple[list[Message], bytes | None]:
     """(messages received, the whole body), the body None when the client went away or sent more
     than the limit: the ordinary path answers those."""
-    messages, parts, size = [], [], 0
+    messages: list[Message] = []
+    parts: list[bytes] = []
+    size = 0
     while True:
         message = await receive()
         messages.append(message)
@@ -85,10 +92,10 @@ async def _read_body(receive, limit: int) -> tuple[list[dict], bytes | None]:
             return messages, b"".join(parts)
 
 
-def _replay(messages: list[dict], receive):
+def _replay(messages: list[Message], receive: Receive) -> Receive:
     pending = list(messages)
 
-    async def replayed():
+    async def replayed() -> Message:
         return pending.pop(0) if pending else await receive()
 
     return replayed

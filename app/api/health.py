@@ -27,7 +27,7 @@ def health() -> dict[str, str]:
     response_model=Readiness,
     responses=problem_responses(401, 503),
 )
-def ready(settings: SettingsDep, _team: TeamDep):
+def ready(settings: SettingsDep, _team: TeamDep) -> JSONResponse:
     checks: dict[str, object] = {}
     try:
         ping(settings.database_url)

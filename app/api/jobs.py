@@ -9,6 +9,7 @@ from fastapi.concurrency import run_in_threadpool
 
 from app.api.deps import SettingsDep, TeamDep
 from app.api.errors import problem_responses
+from app.core.config import Settings
 from app.jobs.events import publish_job_event
 from app.jobs.writer import JobWriter
 from app.services.problems import Conflict, NotFound
@@ -17,7 +18,7 @@ from ..jobs.kinds import KINDS
 from ..schemas.jobs import DamperUsed, JobOut
 from ..storage import repo
 from ..storage.db import session_scope
-from ..storage.models import utc_now
+from ..storage.models import Job, utc_now
 from ..storage.repo import NewJob
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
@@ -25,24 +26,27 @@ POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
 """Long-poll re-reads: soon at first (most solves end within tens of ms), then less often."""
 
 
-def job_out(job, progress: float, attempts: int) -> JobOut:
+def job_out(job: Job | NewJob, progress: float, attempts: int) -> JobOut:
     elapsed_s, eta_s = timing(job.status, job.started_at, job.finished_at, progress)
-    return JobOut(
-        id=job.id,
-        kind=job.kind,
-        status=job.status,
-        progress=progress,
-        created_at=job.created_at,
-        started_at=job.started_at,
-        finished_at=job.finished_at,
-        elapsed_s=elapsed_s,
-        eta_s=eta_s,
-        error=job.error,
-        damper=DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
-        model_version=job.model_version,
-        tasks=job.task_count,
-        attempts=attempts,
-        links={"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
+    # validated from the stored row: kind and status are the model's literals, str in the table
+    return JobOut.model_validate(
+        {
+            "id": job.id,
+            "kind": job.kind,
+            "status": job.status,
+            "progress": progress,
+            "created_at": job.created_at,
+            "started_at": job.started_at,
+            "finished_at": job.finished_at,
+            "elapsed_s": elapsed_s,
+            "eta_s": eta_s,
+            "error": job.error,
+            "damper": DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
+            "model_version": job.model_version,
+            "tasks": job.task_count,
+            "attempts": attempts,
+            "links": {"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
+        }
     )
 
 
@@ -67,7 +71,7 @@ def _aware(moment: datetime) -> datetime:
     return moment if moment.tzinfo is not None else moment.replace(tzinfo=UTC)
 
 
-def job_view(settings, team_id: str, job_id: str) -> JobOut:
+def job_view(settings: Settings, team_id: str, job_id: str) -> JobOut:
     with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)
         if job is None:

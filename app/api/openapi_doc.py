@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterator
+from typing import Any
 
 from fastapi import FastAPI
 
@@ -24,15 +25,17 @@ REF = "#/components/schemas/"
 def install(app: FastAPI) -> None:
     generate = app.openapi
 
-    def openapi() -> dict:
+    def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
             complete(generate())
+        assert app.openapi_schema is not None  # FastAPI's openapi() keeps what it built there
         return app.openapi_schema
 
-    app.openapi = openapi
+    # FastAPI's documented way to extend the document; its type (a method) cannot say so
+    app.openapi = openapi  # type: ignore[method-assign]
 
 
-def complete(document: dict) -> dict:
+def complete(document: dict[str, Any]) -> dict[str, Any]:
     schemas = document.setdefault("components", {}).setdefault("schemas", {})
     problem = Problem.model_json_schema(ref_template=REF + "{model}")
     schemas.update(problem.pop("$defs", {}))
@@ -49,7 +52,7 @@ def complete(document: dict) -> dict:
     return document
 
 
-def _discriminated(node: object) -> Iterator[dict]:
+def _discriminated(node: object) -> Iterator[dict[str, Any]]:
     if isinstance(node, dict):
         if "discriminator" in node and "oneOf" in node:
             yield node
@@ -60,7 +63,7 @@ def _discriminated(node: object) -> Iterator[dict]:
             yield from _discriminated(value)
 
 
-def _form_schemas(document: dict) -> Iterator[str]:
+def _form_schemas(document: dict[str, Any]) -> Iterator[str]:
     for item in document.get("paths", {}).values():
         for operation in item.values():
             content = (operation.get("requestBody") or {}).get("content", {}) if isinstance(operation, dict) else {}
@@ -69,7 +72,7 @@ def _form_schemas(document: dict) -> Iterator[str]:
                 yield ref.removeprefix(REF)
 
 
-def _drop_null(field: dict) -> None:
+def _drop_null(field: dict[str, Any]) -> None:
     alternatives = [a for a in field.get("anyOf", []) if a != {"type": "null"}]
     if "anyOf" in field and len(alternatives) < len(field["anyOf"]):
         del field["anyOf"]

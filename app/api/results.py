@@ -3,14 +3,16 @@ from __future__ import annotations
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from app.core.config import Settings
 from app.services.problems import Conflict, NotFound
 
 from ..storage import repo
-from ..storage.db import session_scope
+from ..storage.db import Session, session_scope
+from ..storage.models import Job
 
 
 @contextmanager
-def finished_job(settings, team_id: str, job_id: str, kind: str) -> Iterator:
+def finished_job(settings: Settings, team_id: str, job_id: str, kind: str) -> Iterator[tuple[Session, Job]]:
     """(session, job) of a succeeded job of this team and kind; 404 or 409 otherwise."""
     with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)

@@ -12,7 +12,7 @@ from app.sheets import template_xlsx
 
 from ..jobs.kinds import KINDS
 from ..schemas.jobs import JobOut
-from ..schemas.results import BINARY, CSV, SetupSheetResultOut, binary, queued_response
+from ..schemas.results import BINARY, CSV, Responses, SetupSheetResultOut, binary, queued_response
 from ..storage import repo
 from .downloads import content_disposition
 from .formats import FormatQuery, json_response
@@ -21,7 +21,7 @@ from .results import finished_job
 
 router = APIRouter(prefix="/v1/setup-sheets", tags=["setup sheets"])
 XLSX = "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet"
-SHEET_RESPONSES = {
+SHEET_RESPONSES: Responses = {
     200: {
         "description": "XLSX by default; CSV or JSON by `Accept` or `?format=`",
         "content": {XLSX: {"schema": BINARY}, "text/csv": CSV},
@@ -58,7 +58,7 @@ async def create_setup_sheet(
     writer: WriterDep,
     request: Request,
     file: Annotated[UploadFile, File(description="The filled setup sheet, CSV or XLSX.")],
-):
+) -> Response:
     # The event loop only hands the file on: a reader process reads and validates it (app.services.uploads).
     async with staged(file, settings.max_body_bytes) as upload:
         try:
@@ -82,9 +82,12 @@ async def create_setup_sheet(
     responses={**SHEET_RESPONSES, **problem_responses(401, 404, 409, 422)},
     summary="The filled sheet: XLSX (default), CSV (Accept: text/csv or ?format=csv) or JSON",
 )
-def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
+def get_result(
+    job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None
+) -> Response:
     with finished_job(settings, team, job_id, "setup_sheet") as (session, job):
         out = repo.get_sheet_output(session, job.id)
+        assert out is not None  # saved with the job's success
         xlsx, csv_text, rows, dampers = out.xlsx, out.csv, out.rows, job.request["dampers"]
     accept = request.headers.get("accept", "")
     if format == "csv" or (format is None and "text/csv" in accept):

@@ -1,12 +1,15 @@
 from __future__ import annotations
 
-from fastapi import APIRouter, Request, status
+from typing import Any
+
+from fastapi import APIRouter, Request, Response, status
 from fastapi.concurrency import run_in_threadpool
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
 from app.api.submit import SubmitRoute, reads_its_own_body
 from app.services.submissions import needs_database
+from app.storage.models import Job
 
 from ..jobs.kinds import KINDS
 from ..schemas.jobs import JobOut, SimulationCreate
@@ -28,7 +31,9 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=S
     response_model=JobOut,
 )
 @reads_its_own_body
-async def create_simulation(body: SimulationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+async def create_simulation(
+    body: SimulationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep
+) -> Response:
     # Called by app.api.submit.submit_simulation (for the fast path and this route alike) with the key
     # and the body it read; a comment, not a docstring, which would become the OpenAPI description.
     if needs_database(body.damper):
@@ -47,9 +52,10 @@ async def create_simulation(body: SimulationCreate, team: TeamDep, settings: Set
 )
 def get_simulation_result(
     job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None
-):
+) -> Response:
     with finished_job(settings, team, job_id, "simulation") as (session, job):
         output = repo.get_simulation_output(session, job.id)
+        assert output is not None  # saved with the job's success
         arrays = repo.unpack_arrays(output.arrays_npz)
         summary = output.summary
         provenance = _provenance(job)
@@ -58,7 +64,7 @@ def get_simulation_result(
     return json_response({"job_id": job_id, "provenance": provenance, "summary": summary, "arrays": arrays})
 
 
-def _provenance(job) -> dict:
+def _provenance(job: Job) -> dict[str, Any]:
     return {
         "model_version": job.model_version,
         "damper": {"id": job.damper_id, "version": job.damper_version, "preset": job.preset},

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Callable, Coroutine
+from typing import Any, TypeVar
 
 import orjson
 from fastapi import Request
@@ -17,22 +19,25 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from fastapi.security.utils import get_authorization_scheme_param
 from pydantic import ValidationError
+from starlette.datastructures import State
 from starlette.responses import Response
 
-from app.api.deps import key_lookup
+from app.api.deps import KeyCache, key_lookup
+from app.core.config import Settings
 from app.schemas.jobs import SimulationCreate
 from app.services.problems import Unauthorized
 from app.storage.repo import hash_key
 
 
-async def team_of(state, authorization: str | None) -> str:
+async def team_of(state: State, authorization: str | None) -> str:
     """The team of a ``Bearer KEY`` header (a key this process checked within API_KEY_CACHE_S is
     not looked up again); Unauthorized for a missing, malformed or unknown key."""
     scheme, key = get_authorization_scheme_param(authorization)
     if not authorization or scheme.lower() != "bearer" or not key:
         raise Unauthorized("send the team's API key as 'Authorization: Bearer KEY'")
-    settings = state.settings
-    team_id = await state.key_cache.team_of(hash_key(key), settings.api_key_cache_s, key_lookup(settings, key))
+    settings: Settings = state.settings
+    cache: KeyCache = state.key_cache
+    team_id = await cache.team_of(hash_key(key), settings.api_key_cache_s, key_lookup(settings, key))
     if team_id is None:
         raise Unauthorized("unknown or revoked API key")
     return team_id
@@ -116,7 +121,7 @@ def _is_json(content_type: str | None) -> bool:
     return main == "application" and (sub == "json" or sub.endswith("+json"))
 
 
-async def submit_simulation(state, authorization: str | None, content_type: str | None, body: bytes) -> Response:
+async def submit_simulation(state: State, authorization: str | None, content_type: str | None, body: bytes) -> Response:
     """Bytes and key -> the job prepared, stored and queued, and its 202 (the route's own endpoint,
     `app.api.simulations.create_simulation`, with what was read here); or the exception of the
     problem that refuses it."""
@@ -127,9 +132,13 @@ async def submit_simulation(state, authorization: str | None, content_type: str 
     return await create_simulation(request, team_id, state.settings, state.job_writer)
 
 
-def reads_its_own_body(endpoint):
+Endpoint = TypeVar("Endpoint", bound=Callable[..., Any])
+_READS_ITS_OWN_BODY: set[Callable[..., Any]] = set()
+
+
+def reads_its_own_body(endpoint: Endpoint) -> Endpoint:
     """Mark an endpoint whose request :class:`SubmitRoute` reads with :func:`submit_simulation`."""
-    endpoint.reads_its_own_body = True
+    _READS_ITS_OWN_BODY.add(endpoint)
     return endpoint
 
 
@@ -138,8 +147,8 @@ class SubmitRoute(APIRoute):
     path does; the endpoint's FastAPI parameters then only document the contract (OpenAPI) and
     are filled in by it. Other endpoints of the router are routed as usual."""
 
-    def get_route_handler(self):
-        if not getattr(self.endpoint, "reads_its_own_body", False):
+    def get_route_handler(self) -> Callable[[Request], Coroutine[Any, Any, Response]]:
+        if self.endpoint not in _READS_ITS_OWN_BODY:
             return super().get_route_handler()
 
         async def handler(request: Request) -> Response:

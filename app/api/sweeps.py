@@ -2,7 +2,7 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Path, Request, status
+from fastapi import APIRouter, Path, Request, Response, status
 from fastapi.concurrency import run_in_threadpool
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
@@ -32,7 +32,7 @@ router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])
     response_model=JobOut,
     summary="Queue a sweep (grid or one-at-a-time over dotted paths), fanned out over the workers",
 )
-async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep):
+async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep) -> Response:
     return await accepted(writer, await run_in_threadpool(KINDS["sweep"].prepare, settings, team, body))
 
 
@@ -43,7 +43,9 @@ async def create_sweep(body: SweepCreate, team: TeamDep, settings: SettingsDep, 
     responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
     summary="One summary row per configuration (JSON or CSV)",
 )
-def get_sweep_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
+def get_sweep_result(
+    job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None
+) -> Response:
     with finished_job(settings, team, job_id, "sweep") as (session, job):
         paths = list(job.request["vary"])
         rows = [
@@ -69,7 +71,7 @@ def get_sweep_run_result(
     settings: SettingsDep,
     request: Request,
     format: FormatQuery = None,
-):
+) -> Response:
     # A plain function: FastAPI runs it in its thread pool; the solve runs on that thread alone
     # (parallel=False: safe beside other requests' solves, no lock) and releases the GIL, so a
     # long re-solve holds neither the event loop nor the other requests.

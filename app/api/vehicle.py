@@ -1,12 +1,15 @@
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
+import numpy as np
+import numpy.typing as npt
 from fastapi import APIRouter, Request, Response, status
 from fastapi.concurrency import run_in_threadpool
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
+from app.core.config import Settings
 from app.services.problems import NotFound
 from app.vehicle.figures import PLOTS, render_vehicle_figure
 
@@ -33,13 +36,14 @@ MEDIA = {"png": "image/png", "svg": "image/svg+xml"}
 )
 async def create_vehicle_simulation(
     body: VehicleSimulationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep
-):
+) -> Response:
     return await accepted(writer, await run_in_threadpool(KINDS["vehicle"].prepare, settings, team, body))
 
 
-def _output(settings, team: str, job_id: str):
+def _output(settings: Settings, team: str, job_id: str) -> tuple[dict[str, npt.NDArray[np.float64]], dict[str, Any]]:
     with finished_job(settings, team, job_id, "vehicle") as (session, job):
         out = repo.get_simulation_output(session, job.id)
+        assert out is not None  # saved with the job's success
         return repo.unpack_arrays(out.arrays_npz), out.summary
 
 
@@ -50,7 +54,9 @@ def _output(settings, team: str, job_id: str):
     responses={**csv_too(), **problem_responses(401, 404, 409, 422)},
     summary="Time series and metrics of a quarter-car run (JSON or CSV)",
 )
-def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None):
+def get_result(
+    job_id: str, team: TeamDep, settings: SettingsDep, request: Request, format: FormatQuery = None
+) -> Response:
     series, summary = _output(settings, team, job_id)
     if wants_csv(request, format):
         return arrays_csv(series, summary["metrics"])
@@ -64,7 +70,7 @@ def get_result(job_id: str, team: TeamDep, settings: SettingsDep, request: Reque
     response_class=Response,
     summary="Sprung displacement, acceleration, damper force or tyre load against time, PNG or SVG",
 )
-def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep):
+def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep) -> Response:
     if name not in PLOTS:
         raise NotFound(f"no figure {name!r}; there are {', '.join(PLOTS)}")
     series, _ = _output(settings, team, job_id)
