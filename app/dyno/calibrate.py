@@ -113,11 +113,65 @@ def calibrate(
 
     Parameters
     ----------
+    damper_data : dict
+        The starting damper's parameters as JSON (``DamperParameters.model_dump(mode="json")``),
+        SI units.
+    cases : list of CalibrationCase
+        The logs: each one's measured motion [s, m, m/s, m/s^2], its force less the static force
+        [N] at every sample, and the adjuster settings it was run at.
+    bounds : dict of str to (float, float)
+        Dotted path of each parameter to fit -> (lower, upper) [the parameter's SI unit]; the fit
+        starts from the damper's own value clipped into them.
+    effects : Effects, optional
+        Which physical effects the model includes; all of them by default.
+    options : SolverOptions, optional
+        Tolerances and iteration limits of each solve.
+    max_samples_per_case : int, optional
+        Each case is decimated to at most this many samples for the fit [-] (its metrics use all).
+    max_evaluations : int, optional
+        Most evaluations of the residual, not counting the Jacobian's (scipy's ``max_nfev``) [-].
+    fit_offsets : bool, optional
+        Whether each case's static force is fitted too (the mean residual, removed in closed form).
     monitor : callable, optional
         Called with the fraction done [-] in [0, 1] after every evaluation of the model over all
         cases: evaluations / the most the fit may make, max_evaluations x (parameters + 1) with the
         finite-difference Jacobian's, then 1.0 once the before/after metrics are done. A fit that
         converges early jumps to 1.0. Whatever it raises stops the fit and propagates unchanged.
+
+    Returns
+    -------
+    CalibrationResult
+        Each parameter's start, fitted value, bounds and standard error [its SI unit], the fitted
+        damper's JSON, the metrics of every case before and after [N], the evaluations made, the
+        final cost [N^2], scipy's message, and each case's static-force correction [N].
+
+    Raises
+    ------
+    DamperInputError
+        A path in ``bounds`` the damper does not have or bounds not in order (named
+        ``parameters.<path>``), a case's motion beyond the damper's travel, or a value within the
+        bounds the damper cannot take.
+    ConvergenceError
+        A solve step that did not converge, with its step, residual and tolerance.
+
+    Examples
+    --------
+    Recover a compression friction of 45 N from a log the model made with it (the preset has 38 N):
+
+    >>> from app.physics import AdjusterSettings, Effects, MotionArrays, SineMotion, parse_damper, preset_data, simulate
+    >>> from app.physics.paths import set_paths
+    >>> start = preset_data("cane-creek-double-barrel")
+    >>> truth = set_paths(start, {"friction_compression_n": 45.0})
+    >>> sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=4, steps_per_cycle=150).sample()
+    >>> motion = MotionArrays(sine.t_s, sine.x_m, sine.v_m_s, sine.a_m_s2, False, 1.0)
+    >>> logged_n = simulate(parse_damper(truth), AdjusterSettings(), motion, Effects(inertia=False)).force_net_n
+    >>> case = CalibrationCase(motion, logged_n, AdjusterSettings(), "1.6 Hz")
+    >>> fit = calibrate(start, [case], {"friction_compression_n": (0.0, 100.0)}, Effects(inertia=False))
+    >>> p = fit.parameters[0]
+    >>> p.initial, round(p.fitted, 3), fit.success
+    (38.0, 45.0, True)
+    >>> round(fit.before[0].rmse_n, 2), round(fit.after[0].rmse_n, 6)
+    (3.5, 0.0)
     """
     effects = effects or Effects()
     paths, lower, upper, initial, start = bounded_start(damper_data, bounds, "parameters")

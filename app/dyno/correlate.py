@@ -41,7 +41,30 @@ class Metrics:
 
 def error_metrics(measured_n: npt.NDArray[np.float64], model_n: npt.NDArray[np.float64]) -> Metrics | None:
     """SSW (eq 5.7, squared), s_w^2 (eq 5.8), RMSE, MAE, maximum |error|, R^2 and mean error
-    (measured - model) of two force series; None for fewer than two samples."""
+    (measured - model) of two force series; None for fewer than two samples.
+
+    Parameters
+    ----------
+    measured_n : ndarray
+        Measured force at each sample [N].
+    model_n : ndarray
+        Model force at the same samples [N].
+
+    Returns
+    -------
+    Metrics or None
+        The figures of merit [N, N^2 for the sums of squares; R^2 and n without unit]; R^2 is None
+        for a measurement without spread; None for fewer than two samples.
+
+    Examples
+    --------
+    Errors 1, -1, 2, 0 [N]: SSW = 6 N^2, s_w^2 = 6 / 3, RMSE = sqrt(6 / 4), bias 0.5 N.
+
+    >>> import numpy as np
+    >>> m = error_metrics(np.array([1.0, 2.0, 3.0, 4.0]), np.array([0.0, 3.0, 1.0, 4.0]))
+    >>> m.ssw_n2, m.s_w2_n2, round(m.rmse_n, 4), m.bias_n, round(m.r2, 3)
+    (6.0, 2.0, 1.2247, 0.5, -0.2)
+    """
     n = int(measured_n.size)
     if n < 2:
         return None
@@ -63,7 +86,28 @@ def error_metrics(measured_n: npt.NDArray[np.float64], model_n: npt.NDArray[np.f
 def band_masks(
     v_m_s: npt.NDArray[np.float64], knee_compression_m_s: float, knee_rebound_m_s: float
 ) -> dict[str, npt.NDArray[np.bool_]]:
-    """Sample masks per direction and velocity band (below the knee, the knee band, above it)."""
+    """Sample masks per direction and velocity band (below the knee, the knee band, above it).
+
+    Parameters
+    ----------
+    v_m_s : ndarray
+        Damper velocity at each sample [m/s], positive in compression.
+    knee_compression_m_s, knee_rebound_m_s : float
+        The model's knee velocity in each direction [m/s], both positive.
+
+    Returns
+    -------
+    dict of str to ndarray of bool
+        ``compression`` and ``rebound`` (samples moving that way), and ``{direction}.{band}`` for
+        each of :data:`BANDS`; the knee band spans :data:`KNEE_BAND` of the knee velocity.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> masks = band_masks(np.array([-0.3, -0.045, -0.01, 0.0, 0.02, 0.04, 0.2]), 0.04, 0.05)
+    >>> np.flatnonzero(masks["compression.knee"]).tolist(), np.flatnonzero(masks["rebound"]).tolist()
+    ([5], [0, 1, 2])
+    """
     masks: dict[str, npt.NDArray[np.bool_]] = {}
     for direction, sign, knee in (("compression", 1.0, knee_compression_m_s), ("rebound", -1.0, knee_rebound_m_s)):
         speed = sign * v_m_s
@@ -127,8 +171,55 @@ def correlate(
 ) -> Correlation:
     """Simulate the measured motion (same samples, thesis 5.3) and compare force without the
     static force: the model's force_net against ``measured_net_force_n`` (the measured force less
-    its measured static force). ``monitor`` is handed to the solve (:func:`app.physics.simulate`):
-    called with the fraction of the measured samples solved [-]; whatever it raises propagates."""
+    its measured static force).
+
+    Parameters
+    ----------
+    damper : DamperParameters
+        The damper to simulate.
+    settings : AdjusterSettings
+        The adjuster settings the log was run at.
+    motion : MotionArrays
+        The measured motion: t_s [s], x_m [m], v_m_s [m/s], a_m_s2 [m/s^2].
+    measured_net_force_n : ndarray
+        The measured force less its static force at each sample of ``motion`` [N].
+    effects : Effects, optional
+        Which physical effects the model includes; all of them by default.
+    options : SolverOptions, optional
+        Tolerances and iteration limits of the solve.
+    monitor : callable, optional
+        Handed to the solve (:func:`app.physics.simulate`): called with the fraction of the
+        measured samples solved [-]; whatever it raises propagates.
+
+    Returns
+    -------
+    Correlation
+        Metrics overall, per direction and per velocity band [N], the knee velocities of the
+        model [m/s], both force series [N] and the model's summary.
+
+    Raises
+    ------
+    DamperInputError
+        Inputs the model cannot take (a motion beyond the damper's travel, a setting beyond an
+        adjuster), naming the field.
+    ConvergenceError
+        A solve step that did not converge, with its step, residual and tolerance.
+
+    Examples
+    --------
+    The model against itself with 10 N added to the "measurement": every error is 10 N.
+
+    >>> from app.physics import AdjusterSettings, MotionArrays, SineMotion, load_preset, simulate
+    >>> damper = load_preset("cane-creek-double-barrel")
+    >>> sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, steps_per_cycle=500).sample()
+    >>> motion = MotionArrays(sine.t_s, sine.x_m, sine.v_m_s, sine.a_m_s2, False, 1.0)
+    >>> measured_n = simulate(damper, AdjusterSettings(), motion).force_net_n + 10.0
+    >>> c = correlate(damper, AdjusterSettings(), motion, measured_n)
+    >>> c.overall.n, round(c.overall.rmse_n, 6), round(c.overall.bias_n, 6)
+    (500, 10.0, 10.0)
+    >>> round(c.knee_velocity_compression_m_s, 4)
+    0.0421
+    """
     result = simulate(damper, settings, motion, effects or Effects(), options, monitor=monitor)
     model = result.force_net_n
     knee_c = float(result.summary["knee_velocity_compression_m_s"])

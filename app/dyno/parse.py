@@ -70,18 +70,47 @@ def parse_dyno_file(
 ) -> DynoLog:
     """Parse an uploaded dyno file (delimited text or XLSX) into SI arrays.
 
+    Parameters
+    ----------
     content : bytes
         The file as uploaded.
     filename : str
         Its name; only the extension is used (``.xlsx``/``.xlsm`` read as a workbook).
     hints : ParseHints, optional
-        Units, sign convention and sampling rate the user states instead of letting the parser
-        guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
+        Units, sign convention and sampling rate [Hz] the user states instead of letting the
+        parser guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
     limits : ReadLimits, optional
         Rows, columns and (XLSX) decompressed bytes the file may have.
 
-    Raises :class:`DynoFormatError` with the 1-based ``line`` and ``column`` of the first problem,
-    :class:`~app.core.read_limits.ReadLimitExceeded` naming the bound a file passes.
+    Returns
+    -------
+    DynoLog
+        A time series (t_s [s], x_m [m] centred on midstroke, force_n [N], v_m_s [m/s] and
+        temperature_k [K] when the file has them) or a peak-velocity table (pv_velocity_m_s
+        [m/s], pv_compression_force_n and pv_rebound_force_n [N], rebound negative), with the
+        thesis signs, and ``detected``: every guess the parser made, for the user to check.
+
+    Raises
+    ------
+    DynoFormatError
+        A file that cannot be read, with the 1-based ``line`` and ``column`` of the first problem.
+    ReadLimitExceeded
+        A file past one of ``limits`` (:mod:`app.core.read_limits`), naming the bound it passes.
+
+    Examples
+    --------
+    A peak-velocity table with semicolons and decimal commas, from the sample files:
+
+    >>> from pathlib import Path
+    >>> import app
+    >>> sample = Path(app.__file__).parents[1] / "tests" / "data" / "dyno" / "peak_velocity_si.csv"
+    >>> log = parse_dyno_file(sample.read_bytes(), sample.name)
+    >>> log.kind, log.detected["separator"], log.detected["decimal"]
+    ('peak_velocity', 'semicolon', ',')
+    >>> log.pv_velocity_m_s.tolist()
+    [0.025, 0.05, 0.1, 0.13, 0.2, 0.3]
+    >>> log.pv_rebound_force_n.tolist()
+    [-80.0, -140.2, -215.0, -250.0, -301.7, -355.0]
     """
     hints = hints or ParseHints()
     if not content or content.isspace():  # isspace stops at the first other byte; strip would copy the file

@@ -30,7 +30,60 @@ class MeasuredRun:
 def read(
     content: bytes, filename: str, hints: dict[str, Any] | None = None, limits: ReadLimits = DEFAULT_LIMITS
 ) -> tuple[DynoLog, Characterisation | None]:
-    """Parse and, for a time series, characterise a file (peak-velocity tables have no motion)."""
+    """Parse and, for a time series, characterise a file (peak-velocity tables have no motion).
+
+    Parameters
+    ----------
+    content : bytes
+        The file as uploaded: delimited text or XLSX.
+    filename : str
+        Its name; only the extension is used (``.xlsx``/``.xlsm`` read as a workbook).
+    hints : dict, optional
+        Fields of :class:`~app.dyno.model.ParseHints` the user states instead of letting the
+        parser guess: units of time, position [m, mm, cm, in], force and velocity, the sign
+        convention, the sampling rate [Hz] of a file without a time column.
+    limits : ReadLimits, optional
+        Rows, columns and (XLSX) decompressed bytes the file may have.
+
+    Returns
+    -------
+    log : DynoLog
+        The file in SI units [s, m, m/s, N, K] with the thesis signs (x > 0 rod inserted, v and F
+        > 0 in compression), and in ``detected`` what the parser found and assumed.
+    characterisation : Characterisation or None
+        Segments, steady cycles, diagrams, energy, static force and friction of a time series;
+        None for a peak-velocity table.
+
+    Raises
+    ------
+    DynoFormatError
+        A file that cannot be read, with the 1-based ``line`` and ``column`` of the first problem.
+    CharacterisationError
+        A time series without a complete steady cycle.
+    ReadLimitExceeded
+        A file beyond one of ``limits``, naming the setting.
+    pydantic.ValidationError
+        ``hints`` that are not ParseHints.
+
+    Examples
+    --------
+    Three seconds of a 2 Hz sine of 25 mm stroke on a linear 2000 N s/m damper over a 300 N gas
+    force, logged at 1 kHz:
+
+    >>> import numpy as np
+    >>> t_s = np.arange(0.0, 3.0, 0.001)
+    >>> x_mm = 12.5 * np.sin(2 * np.pi * 2.0 * t_s)
+    >>> force_n = 300.0 + 2000.0 * np.gradient(x_mm / 1000.0, t_s)
+    >>> rows = "\\n".join(f"{t:.3f},{x:.5f},{f:.3f}" for t, x, f in zip(t_s, x_mm, force_n, strict=True))
+    >>> log, characterisation = read(("Time [s],Position [mm],Force [N]\\n" + rows).encode(), "sine.csv")
+    >>> log.kind, log.samples
+    ('time_series', 3000)
+    >>> segment = characterisation.segments[0]
+    >>> segment.cycle_count, round(segment.frequency_hz, 3), round(segment.peak_compression_velocity_m_s, 4)
+    (4, 2.0, 0.1571)
+    >>> round(characterisation.static_friction.static_force_n, 1)
+    300.0
+    """
     log = parse_dyno_file(content, filename, ParseHints(**(hints or {})), limits)
     if log.kind != "time_series":
         return log, None
@@ -39,7 +92,42 @@ def read(
 
 def measured_run(characterisation: Characterisation, segment: int | None = None) -> MeasuredRun:
     """Concatenate the steady series of every segment (or of one); the gaps between segments
-    only lengthen one time step of the solve."""
+    only lengthen one time step of the solve.
+
+    Parameters
+    ----------
+    characterisation : Characterisation
+        What :func:`read` made of a time series.
+    segment : int, optional
+        Index of the one segment to take [-]; all of them when None.
+
+    Returns
+    -------
+    MeasuredRun
+        The motion [s, m, m/s, m/s^2] in time order, the measured force less the measured static
+        force [N], that static force [N] and the indices of the segments taken.
+
+    Raises
+    ------
+    DynoFormatError
+        A log without a steady cycle, or a ``segment`` it does not have (``column="segment"``).
+
+    Examples
+    --------
+    The log of :func:`read`'s example: 2 Hz at 1 kHz, over a 300 N gas force.
+
+    >>> import numpy as np
+    >>> t_s = np.arange(0.0, 3.0, 0.001)
+    >>> x_mm = 12.5 * np.sin(2 * np.pi * 2.0 * t_s)
+    >>> force_n = 300.0 + 2000.0 * np.gradient(x_mm / 1000.0, t_s)
+    >>> rows = "\\n".join(f"{t:.3f},{x:.5f},{f:.3f}" for t, x, f in zip(t_s, x_mm, force_n, strict=True))
+    >>> _, characterisation = read(("Time [s],Position [mm],Force [N]\\n" + rows).encode(), "sine.csv")
+    >>> run = measured_run(characterisation)
+    >>> run.segments, run.motion.steps, round(run.static_force_n, 1)
+    ([0], 2001, 300.0)
+    >>> round(float(run.measured_net_force_n.max()), 1)
+    314.2
+    """
     segments = characterisation.segments
     if not segments:
         raise DynoFormatError("the log holds no steady cycle to correlate")

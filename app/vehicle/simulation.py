@@ -110,12 +110,60 @@ def simulate_quarter_car(
 ) -> QuarterCarResult:
     """Integrate eqs 2.1-2.2 over [0, duration_s] [s] from rest; series, metrics and integrator statistics.
 
-    ``monitor``, when given, is called with the fraction of the run done [-] (0 to 1) between
-    integrator steps: at the end of every segment and at least every ``MONITOR_INTERVAL_S`` of wall
-    time. Whatever it raises propagates (the worker reports progress and stops a canceled run this
-    way); it cannot change the result. A state that turns non-finite, an integrator exception (an
-    LU factorisation of a non-finite Jacobian) or a run heading past ``MAX_INTEGRATOR_STEPS`` raise
-    :class:`VehicleIntegrationError` naming the time and the segment.
+    Parameters
+    ----------
+    car : QuarterCar
+        Masses [kg], spring and tyre rates [N/m], tyre damping [N s/m] and motion ratio [-] of
+        the corner.
+    damper : LinearDamper or CharacteristicDamper
+        F = c v [N s/m], or a force-velocity table [m/s, N] (the damper model's peak-velocity
+        diagram, thesis section 6.5).
+    excitation : StepForce, UnsprungStepForce, RoadStep, RoadBump, SineRoad or Iso8608Road
+        The input: a force on either mass [N, positive up] or a road profile [m, positive up].
+    duration_s : float
+        Length of the run [s], > 0.
+    options : SimulationOptions, optional
+        Integration method, tolerances, output step [s], largest step [s] and where the metrics
+        start [s].
+    monitor : callable, optional
+        Called with the fraction of the run done [-] (0 to 1) between integrator steps: at the
+        end of every segment and at least every ``MONITOR_INTERVAL_S`` of wall time. Whatever it
+        raises propagates (the worker reports progress and stops a canceled run this way); it
+        cannot change the result.
+
+    Returns
+    -------
+    QuarterCarResult
+        ``series``: the states [m, m/s], accelerations [m/s^2], road [m] and forces [N] on a
+        uniform grid; ``metrics``: natural frequencies [Hz], damping ratios [-], for a step its
+        final value [m], overshoot [%] and settling time [s], RMS and peak values; ``integration``:
+        the integrator's method, tolerances, steps and evaluations.
+
+    Raises
+    ------
+    DamperInputError
+        A ``duration_s`` that is not a finite number > 0, or a run whose output samples or
+        integrator steps would pass their bounds, naming the input that sets them.
+    VehicleIntegrationError
+        A state that turns non-finite, an integrator exception (an LU factorisation of a
+        non-finite Jacobian) or a run heading past ``MAX_INTEGRATOR_STEPS``, naming the time and
+        the segment.
+
+    Examples
+    --------
+    The thesis car (section 2.1) with the 1530 N s/m damper (damping ratio 0.7) under a 200 N load
+    transfer onto the corner: the body settles 11.67 mm lower (200 N through the spring and the
+    tyre in series), overshooting by 9 %.
+
+    >>> from app.vehicle import LinearDamper, StepForce, thesis_quarter_car
+    >>> result = simulate_quarter_car(
+    ...     thesis_quarter_car(), LinearDamper(coefficient_n_s_m=1530.0), StepForce(force_n=-200.0), 2.0
+    ... )
+    >>> m = result.metrics
+    >>> round(m.final_z_sprung_m * 1000, 2), round(m.overshoot_percent, 1), round(m.settling_time_s, 2)
+    (-11.67, 9.0, 0.27)
+    >>> round(m.damping_ratio, 2), round(m.body_frequency_hz, 2)
+    (0.7, 2.68)
     """
     options = options or SimulationOptions()
     if not (math.isfinite(duration_s) and duration_s > 0.0):
