@@ -19,7 +19,7 @@ def point_motion(velocities_m_s: npt.NDArray[np.float64]) -> MotionArrays:
     """Independent steps at the given signed speeds, at midstroke with no acceleration."""
     n = velocities_m_s.size
     return MotionArrays(
-        t_s=np.arange(n) * 1e-3,
+        t_s=np.arange(n, dtype=np.float64) * 1e-3,
         x_m=np.zeros(n),
         v_m_s=np.asarray(velocities_m_s, dtype=float),
         a_m_s2=np.zeros(n),

@@ -8,6 +8,7 @@ summed here. Both forces have their static (gas) force removed first, as the the
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -133,7 +134,7 @@ class Correlation:
     model_force_n: npt.NDArray[np.float64]
     knee_velocity_compression_m_s: float
     knee_velocity_rebound_m_s: float
-    model_summary: dict[str, Any]
+    model_summary: Mapping[str, Any]
 
     @property
     def error_n(self) -> npt.NDArray[np.float64]:

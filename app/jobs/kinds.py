@@ -63,7 +63,7 @@ from .inputs import (
 Monitor = Callable[[float], None]
 """Called with the fraction of a task done [-], 0 to 1, between chunks of its work."""
 
-PackedOutput = tuple[bytes, int, dict[str, Any]]
+PackedOutput = tuple[bytes, int, Mapping[str, Any]]
 """(compressed arrays, steps, summary) of a simulation or a quarter-car run (`repo.packed_output`)."""
 
 
