@@ -50,8 +50,8 @@ from . import peak_velocity, timeseries
 from .columns import from_header, headerless, select
 from .delimited import TextSource, least_lines
 from .encoding import decode
-from .layout import locate
-from .model import DynoFormatError, DynoLog, ParseHints
+from .layout import Source, locate
+from .model import Detected, DynoFormatError, DynoLog, ParseHints
 from .xlsx import SheetSource, looks_like_xlsx
 
 
@@ -70,38 +70,72 @@ def parse_dyno_file(
 ) -> DynoLog:
     """Parse an uploaded dyno file (delimited text or XLSX) into SI arrays.
 
+    Parameters
+    ----------
     content : bytes
         The file as uploaded.
     filename : str
         Its name; only the extension is used (``.xlsx``/``.xlsm`` read as a workbook).
     hints : ParseHints, optional
-        Units, sign convention and sampling rate the user states instead of letting the parser
-        guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
+        Units, sign convention and sampling rate [Hz] the user states instead of letting the
+        parser guess (a unit in the file itself wins over a hinted one; see ``columns.unit_of``).
     limits : ReadLimits, optional
         Rows, columns and (XLSX) decompressed bytes the file may have.
 
-    Raises :class:`DynoFormatError` with the 1-based ``line`` and ``column`` of the first problem,
-    :class:`~app.core.read_limits.ReadLimitExceeded` naming the bound a file passes.
+    Returns
+    -------
+    DynoLog
+        A time series (t_s [s], x_m [m] centred on midstroke, force_n [N], v_m_s [m/s] and
+        temperature_k [K] when the file has them) or a peak-velocity table (pv_velocity_m_s
+        [m/s], pv_compression_force_n and pv_rebound_force_n [N], rebound negative), with the
+        thesis signs, and ``detected``: every guess the parser made, for the user to check.
+
+    Raises
+    ------
+    DynoFormatError
+        A file that cannot be read, with the 1-based ``line`` and ``column`` of the first problem.
+    ReadLimitExceeded
+        A file past one of ``limits`` (:mod:`app.core.read_limits`), naming the bound it passes.
+
+    Examples
+    --------
+    A peak-velocity table with semicolons and decimal commas, from the sample files:
+
+    >>> from pathlib import Path
+    >>> import app
+    >>> sample = Path(app.__file__).parents[1] / "tests" / "data" / "dyno" / "peak_velocity_si.csv"
+    >>> log = parse_dyno_file(sample.read_bytes(), sample.name)
+    >>> log.kind, log.detected["separator"], log.detected["decimal"]
+    ('peak_velocity', 'semicolon', ',')
+    >>> log.pv_velocity_m_s.tolist()
+    [0.025, 0.05, 0.1, 0.13, 0.2, 0.3]
+    >>> log.pv_rebound_force_n.tolist()
+    [-80.0, -140.2, -215.0, -250.0, -301.7, -355.0]
     """
     hints = hints or ParseHints()
     if not content or content.isspace():  # isspace stops at the first other byte; strip would copy the file
         raise DynoFormatError("empty file: expected a table of dyno samples")
-    detected: dict[str, object] = {}
+    detected: Detected = {}
+    source: Source
     if looks_like_xlsx(content, filename):
-        source = SheetSource.from_bytes(content, limits)
-        detected.update(format="xlsx", sheet=source.sheet)
-        warnings = list(source.warnings)
+        sheet = SheetSource.from_bytes(content, limits)
+        detected.update({"format": "xlsx", "sheet": sheet.sheet})
+        warnings = list(sheet.warnings)
+        source = sheet
     else:
-        source, encoding = _text_source(content, limits)
-        detected.update(format="delimited", encoding=encoding, separator=source.separator_name)
+        text, encoding = _text_source(content, limits)
+        detected.update({"format": "delimited", "encoding": encoding, "separator": text.separator_name})
         warnings = []
+        source = text
     detected["decimal"] = "," if source.decimal_comma else "."
     layout = locate(source)
     detected.update(
-        header_line=layout.header_line,
-        units_line=layout.units_line,
-        trailing_separator=layout.trailing_separator,
-        skipped_rows=list(layout.skipped),
+        {
+            "header_line": layout.header_line,
+            "units_line": layout.units_line,
+            "trailing_separator": layout.trailing_separator,
+            "skipped_rows": list(layout.skipped),
+        }
     )
     if layout.names is not None:
         columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
@@ -109,7 +143,8 @@ def parse_dyno_file(
     else:
         columns = headerless(layout.ncols, layout.data_start + 1)
         detected["columns_source"] = f"inferred: {layout.ncols} columns without a names row read as " + ", ".join(
-            c.quantity for c in columns
+            c.quantity or ""
+            for c in columns  # headerless columns all have a quantity
         )
     selection = select(columns)
     detected["kind"] = selection.kind

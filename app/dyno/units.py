@@ -31,6 +31,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+import numpy.typing as npt
 
 from app.core.units import INCH_M, KGF_N, LBF_N
 
@@ -141,7 +142,7 @@ def expected(quantity: str) -> str:
     return ", ".join(FACTORS[quantity])
 
 
-def to_si(values: np.ndarray, quantity: str, unit: str) -> np.ndarray:
+def to_si(values: npt.NDArray[np.float64], quantity: str, unit: str) -> npt.NDArray[np.float64]:
     """Values in ``unit`` converted to SI (s, m, N, m/s, K)."""
     if quantity == "temperature":
         if unit == "degC":
@@ -153,7 +154,7 @@ def to_si(values: np.ndarray, quantity: str, unit: str) -> np.ndarray:
     return values * factor if factor != 1.0 else values.astype(float, copy=True)
 
 
-def guess_unit(quantity: str, values: np.ndarray) -> str:
+def guess_unit(quantity: str, values: npt.NDArray[np.float64]) -> str:
     """The documented default unit for a column without one (see the module docstring)."""
     if values.size == 0:
         return next(iter(FACTORS[quantity]))

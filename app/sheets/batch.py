@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import numpy.typing as npt
 
 from app.physics import (
     ConvergenceError,
@@ -40,16 +41,16 @@ class PeakVelocityBatch:
     ``motions`` the M sampled tests; ``solve_time_s`` the wall time of the solves [s].
     """
 
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
-    summaries: np.ndarray
+    peak_velocity_m_s: npt.NDArray[np.float64]
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
+    summaries: npt.NDArray[np.float64]
     motions: list[MotionArrays]
     solve_time_s: float
 
 
 def peak_velocity_batch(
-    rows: np.ndarray,
+    rows: npt.NDArray[np.float64],
     series: PeakVelocitySeries,
     options: SolverOptions | None = None,
     *,
@@ -101,6 +102,7 @@ def peak_velocity_batch(
                 tolerance_m3_s=exc.tolerance_m3_s,
                 iterations=exc.iterations,
             ) from exc
+        assert solution.steps is not None  # asked for with store_steps=True
         forces = solution.steps[:, :, kernel.O_FORCE_NET]
         compression[index], rebound[index] = forces[:, peak_c], forces[:, peak_r]
         summaries[index] = solution.summary

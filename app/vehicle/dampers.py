@@ -20,6 +20,7 @@ from functools import cached_property
 from typing import Annotated, Literal, Protocol
 
 import numpy as np
+import numpy.typing as npt
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from ._strict import Strict
@@ -28,9 +29,13 @@ from ._strict import Strict
 class PeakVelocityPoints(Protocol):
     """What :meth:`CharacteristicDamper.from_peak_velocity_diagram` reads (``app.physics.diagrams.PeakVelocityDiagram``)."""
 
-    peak_velocity_m_s: np.ndarray
-    compression_force_n: np.ndarray
-    rebound_force_n: np.ndarray
+    # read-only: a frozen dataclass's fields satisfy them
+    @property
+    def peak_velocity_m_s(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def compression_force_n(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def rebound_force_n(self) -> npt.NDArray[np.float64]: ...
 
 
 class LinearDamper(Strict):
@@ -39,7 +44,7 @@ class LinearDamper(Strict):
     kind: Literal["linear"] = "linear"
     coefficient_n_s_m: NonNegativeFloat = Field(description="Damping coefficient at the damper, c [N s/m].")
 
-    def force_n(self, velocity_m_s: np.ndarray | float) -> np.ndarray:
+    def force_n(self, velocity_m_s: npt.NDArray[np.float64] | float) -> npt.NDArray[np.float64]:
         """Damper force [N] at damper velocity [m/s] (compression positive)."""
         return self.coefficient_n_s_m * np.asarray(velocity_m_s, dtype=float)
 
@@ -88,7 +93,9 @@ class CharacteristicDamper(Strict):
     )
 
     @cached_property
-    def _scalar_tables(self) -> tuple:
+    def _scalar_tables(
+        self,
+    ) -> tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...], tuple[float, float]]:
         """(v, fc, fr, slopes beyond the table) as Python floats, built on first use (not a field)."""
         v, fc, fr = self._tables()
         return (
@@ -110,9 +117,9 @@ class CharacteristicDamper(Strict):
     @classmethod
     def from_points(
         cls,
-        velocities_m_s,
-        compression_forces_n,
-        rebound_forces_n,
+        velocities_m_s: npt.ArrayLike,
+        compression_forces_n: npt.ArrayLike,
+        rebound_forces_n: npt.ArrayLike,
         *,
         knee_velocity_compression_m_s: float | None = None,
         knee_velocity_rebound_m_s: float | None = None,
@@ -154,8 +161,9 @@ class CharacteristicDamper(Strict):
         groups = np.concatenate([[0], np.flatnonzero(np.diff(v) > 1e-9 * np.maximum(v[1:], 1e-300)) + 1])
         counts = np.diff(np.append(groups, v.size))
 
-        def mean(a: np.ndarray) -> np.ndarray:
-            return np.add.reduceat(a, groups) / counts
+        def mean(a: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+            averaged: npt.NDArray[np.float64] = np.add.reduceat(a, groups) / counts
+            return averaged
 
         return cls.from_points(
             mean(v),
@@ -166,13 +174,13 @@ class CharacteristicDamper(Strict):
         )
 
     # -- evaluation ---------------------------------------------------------------------------------
-    def _tables(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _tables(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         v = np.concatenate([[0.0], self.velocities_m_s])
         fc = np.concatenate([[0.0], self.compression_forces_n])
         fr = np.concatenate([[0.0], np.negative(self.rebound_forces_n)])
         return v, fc, fr
 
-    def force_n(self, velocity_m_s: np.ndarray | float) -> np.ndarray:
+    def force_n(self, velocity_m_s: npt.NDArray[np.float64] | float) -> npt.NDArray[np.float64]:
         """Damper force [N] at damper velocity [m/s] (compression positive), vectorised."""
         vel = np.asarray(velocity_m_s, dtype=float)
         v, fc, fr = self._tables()
@@ -181,7 +189,8 @@ class CharacteristicDamper(Strict):
         for f in (fc, fr):
             beyond = f[-1] + _extrapolation_slope(v, f) * (speed - v[-1])
             out.append(np.where(speed > v[-1], beyond, np.interp(speed, v, f)))
-        return np.where(vel >= 0.0, out[0], -out[1])
+        force: npt.NDArray[np.float64] = np.where(vel >= 0.0, out[0], -out[1])
+        return force
 
     def force_and_slope(self, velocity_m_s: float) -> tuple[float, float]:
         """Scalar force [N] and slope dF/dv [N s/m] at one damper velocity [m/s] (the integrator's fast path).
@@ -215,7 +224,7 @@ class CharacteristicDamper(Strict):
         return self.knee_velocity_compression_m_s, self.knee_velocity_rebound_m_s
 
 
-def _extrapolation_slope(v: np.ndarray, f: np.ndarray) -> float:
+def _extrapolation_slope(v: npt.NDArray[np.float64], f: npt.NDArray[np.float64]) -> float:
     """Slope of the last table segment, floored at 0 so that the force never turns back through zero [N s/m]."""
     return float(max((f[-1] - f[-2]) / (v[-1] - v[-2]), 0.0))
 
