@@ -9,35 +9,37 @@ from __future__ import annotations
 
 import io
 import json
-from typing import Annotated, Literal
+from typing import Annotated
 
 from fastapi import APIRouter, Query, Response
 
 from app.api.deps import SettingsDep, TeamDep
 from app.api.errors import problem_responses
+from app.core.config import Settings
 from app.exports import Characteristic, ExportError, characteristic_from_diagrams
-from app.exports.adams import FORCE_UNITS_N, LENGTH_UNITS_M, PositiveVelocity, write_dpr
+from app.exports.adams import ForceUnit, LengthUnit, PositiveVelocity, write_dpr
 from app.exports.tables import write_characteristic_csv
+from app.jobs.inputs import SimulationInputs
+from app.jobs.kinds import KINDS
 from app.physics.diagrams import PeakVelocityDiagram
+from app.physics.motion import PeakVelocitySeries
 from app.services.problems import Conflict, NotFound
+from app.storage import repo
+from app.storage.db import session_scope
 
-from ..jobs.kinds import KINDS
-from ..storage import repo
-from ..storage.db import session_scope
 from .downloads import content_disposition
 
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"])
 
-LengthUnit = Annotated[
-    Literal[tuple(LENGTH_UNITS_M)],
-    Query(description="LENGTH of the file's [UNITS]: velocities are written in LENGTH per second."),
+LengthQuery = Annotated[
+    LengthUnit, Query(description="LENGTH of the file's [UNITS]: velocities are written in LENGTH per second.")
 ]
-ForceUnit = Annotated[Literal[tuple(FORCE_UNITS_N)], Query(description="FORCE of the file's [UNITS].")]
+ForceQuery = Annotated[ForceUnit, Query(description="FORCE of the file's [UNITS].")]
 _TEXT = {"schema": {"type": "string"}}
 _ERRORS = problem_responses(401, 404, 409, 422)
 
 
-def stored_characteristic(settings, team_id: str, job_id: str) -> Characteristic:
+def stored_characteristic(settings: Settings, team_id: str, job_id: str) -> Characteristic:
     """The characteristic in a succeeded peak-velocity simulation's stored result."""
     with session_scope(settings.database_url, write=False) as session:
         job = repo.get_job(session, team_id, job_id)
@@ -57,11 +59,15 @@ def stored_characteristic(settings, team_id: str, job_id: str) -> Characteristic
                 f"simulation {job_id} is {job.status}; its characteristic exists once it has succeeded",
                 job_status=job.status,
             )
-        arrays = repo.unpack_arrays(repo.get_simulation_output(session, job.id).arrays_npz)
+        output = repo.get_simulation_output(session, job.id)
+        assert output is not None, "a succeeded simulation has its output"  # saved in the task's commit
+        arrays = repo.unpack_arrays(output.arrays_npz)
         request, model_version, finished_at = job.request, job.model_version, repo.when(job.finished_at)
         saved = f"saved damper {job.damper_id} version {job.damper_version}"
         source = f"preset {job.preset}" if job.preset else saved if job.damper_id else "inline parameters"
     inputs = KINDS["simulation"].load(request)
+    assert isinstance(inputs, SimulationInputs)  # the kind's own model
+    assert isinstance(inputs.motion, PeakVelocitySeries)  # its kind was checked above
     diagram = PeakVelocityDiagram(**{name: arrays[name] for name in PeakVelocityDiagram.__dataclass_fields__})
     notes = [("job", job_id), ("finished_at", finished_at or "")]
     if inputs.overrides:
@@ -100,8 +106,8 @@ def get_characteristic_dpr(
     job_id: str,
     team: TeamDep,
     settings: SettingsDep,
-    length_unit: LengthUnit = "mm",
-    force_unit: ForceUnit = "newton",
+    length_unit: LengthQuery = "mm",
+    force_unit: ForceQuery = "newton",
     positive_velocity: Annotated[
         PositiveVelocity,
         Query(
@@ -110,7 +116,7 @@ def get_characteristic_dpr(
             "(the thesis's sign)."
         ),
     ] = "extension",
-):
+) -> Response:
     buffer = io.StringIO()
     write_dpr(
         stored_characteristic(settings, team, job_id),
@@ -137,7 +143,7 @@ def get_characteristic_dpr(
     },
     summary="The peak-velocity characteristic of a finished simulation as a CSV table",
 )
-def get_characteristic_csv(job_id: str, team: TeamDep, settings: SettingsDep):
+def get_characteristic_csv(job_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     buffer = io.StringIO()
     write_characteristic_csv(stored_characteristic(settings, team, job_id), buffer)
     return _download(buffer.getvalue(), "text/csv", f"{job_id}.csv")

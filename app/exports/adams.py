@@ -41,9 +41,11 @@ from app.physics import AdjusterSettings
 from .characteristic import METHOD, METHOD_TEXT, ORIGIN_TEXT, SIGN_TEXT, Characteristic
 from .errors import ExportError
 
-LENGTH_UNITS_M: dict[str, float] = {"mm": 1e-3, "cm": 1e-2, "meter": 1.0, "inch": INCH_M}
+LengthUnit = Literal["mm", "cm", "meter", "inch"]
+ForceUnit = Literal["newton", "knewton", "kg_force", "pound_force"]
+LENGTH_UNITS_M: dict[LengthUnit, float] = {"mm": 1e-3, "cm": 1e-2, "meter": 1.0, "inch": INCH_M}
 """TeimOrbit LENGTH unit -> metres per unit [m]."""
-FORCE_UNITS_N: dict[str, float] = {"newton": 1.0, "knewton": 1e3, "kg_force": KGF_N, "pound_force": LBF_N}
+FORCE_UNITS_N: dict[ForceUnit, float] = {"newton": 1.0, "knewton": 1e3, "kg_force": KGF_N, "pound_force": LBF_N}
 """TeimOrbit FORCE unit -> newtons per unit [N]."""
 TIME_UNIT = "second"
 """Every time and frequency is in seconds (1/second): the model's own unit."""
@@ -106,8 +108,8 @@ def write_dpr(
     characteristic: Characteristic,
     stream: TextIO,
     *,
-    length_unit: str = "mm",
-    force_unit: str = "newton",
+    length_unit: LengthUnit = "mm",
+    force_unit: ForceUnit = "newton",
     positive_velocity: PositiveVelocity = "extension",
 ) -> None:
     """Write ``characteristic`` as a damper property file in the given LENGTH and FORCE units, with

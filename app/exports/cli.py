@@ -150,7 +150,7 @@ def parse_velocities(args: argparse.Namespace) -> list[float]:
     limit = ExportLimits().max_velocities
     if count > limit:  # refused before an array of that size is made
         raise ExportError("--velocity-count", count, f"must be at most {limit} (ExportLimits.max_velocities)")
-    return (args.max_velocity_m_s * np.arange(1, count + 1) / count).tolist()
+    return [float(v) for v in args.max_velocity_m_s * np.arange(1, count + 1) / count]
 
 
 def parse_setting(text: str, base: AdjusterSettings) -> AdjusterSettings:

@@ -136,7 +136,7 @@ def _simulation(task: TaskRun, inputs: SimulationInputs) -> PackedOutput:
         pvp = peak_velocity_diagram(
             inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver, monitor=task.monitor
         )
-        return repo.packed_output(pvp.arrays(), json_ready(pvp.summary()))
+        return repo.packed_output(pvp.arrays(), _json_object(pvp.summary()))
     result = simulate(
         inputs.damper, inputs.settings, inputs.motion, inputs.effects, inputs.solver, monitor=task.monitor
     )

@@ -13,7 +13,13 @@ import numpy as np
 from app.core.config import Settings
 from app.core.version import MODEL_VERSION
 from app.physics import AdjusterSettings, DamperInputError, DamperParameters, Effects, load_preset, preset_data
-from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S, Motion, PeakVelocitySeries, SineMotion
+from app.physics.motion import (
+    MAX_MOTION_ACCELERATION_M_S2,
+    MAX_MOTION_VELOCITY_M_S,
+    Motion,
+    PeakVelocitySeries,
+    SineMotion,
+)
 from app.physics.packing import pack
 from app.physics.parameters import check_settings
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
@@ -82,8 +88,9 @@ def check_motion_speed(motion: Motion) -> None:
         speed, acceleration, field = w * motion.amplitude_m, w * w * motion.amplitude_m, "motion.frequency_hz"
     elif isinstance(motion, PeakVelocitySeries):  # the fastest of its tests
         with np.errstate(over="ignore", invalid="ignore"):
-            w, a = 2.0 * math.pi * np.asarray(motion.frequencies_hz), np.asarray(motion.amplitudes_m)
-            speed, acceleration = float(np.max(w * a)), float(np.max(w * w * a))
+            w_rad_s = 2.0 * math.pi * np.asarray(motion.frequencies_hz, dtype=float)
+            a_m = np.asarray(motion.amplitudes_m, dtype=float)
+            speed, acceleration = float(np.max(w_rad_s * a_m)), float(np.max(w_rad_s * w_rad_s * a_m))
         field = "motion.frequencies_hz"
     else:
         t, x = np.asarray(motion.t_s, dtype=float), np.asarray(motion.x_m, dtype=float)
