@@ -13,7 +13,7 @@ from ..schemas.jobs import JobOut
 from ..schemas.results import CalibrationResultOut, queued_response
 from ..storage import repo
 from .formats import json_response
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/calibrations", tags=["calibrations"])

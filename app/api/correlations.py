@@ -20,7 +20,7 @@ from ..schemas.results import CorrelationResultOut, figure, queued_response
 from ..storage import repo
 from ..storage.db import session_scope
 from .formats import json_response
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/correlations", tags=["correlations"])

@@ -20,7 +20,7 @@ from ..schemas.results import DesignResultOut, created_response, queued_response
 from ..storage import repo
 from .dampers import _out as damper_out
 from .formats import json_response
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/designs", tags=["designs"])

@@ -16,7 +16,7 @@ from ..schemas.results import BINARY, CSV, Responses, SetupSheetResultOut, binar
 from ..storage import repo
 from .downloads import content_disposition
 from .formats import FormatQuery, json_response
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/setup-sheets", tags=["setup sheets"])

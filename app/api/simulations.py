@@ -3,20 +3,16 @@ from __future__ import annotations
 from typing import Any
 
 from fastapi import APIRouter, Request, Response, status
-from fastapi.concurrency import run_in_threadpool
 
 from app.api.deps import SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
-from app.api.submit import SubmitRoute, reads_its_own_body
-from app.services.submissions import needs_database
+from app.api.submit import SubmitRoute, queue_simulation, reads_its_own_body
 from app.storage.models import Job
 
-from ..jobs.kinds import KINDS
 from ..schemas.jobs import JobOut, SimulationCreate
 from ..schemas.results import SimulationResultOut, csv_too, queued_response
 from ..storage import repo
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
-from .jobs import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=SubmitRoute)
@@ -34,13 +30,10 @@ router = APIRouter(prefix="/v1/simulations", tags=["simulations"], route_class=S
 async def create_simulation(
     body: SimulationCreate, team: TeamDep, settings: SettingsDep, writer: WriterDep
 ) -> Response:
-    # Called by app.api.submit.submit_simulation (for the fast path and this route alike) with the key
-    # and the body it read; a comment, not a docstring, which would become the OpenAPI description.
-    if needs_database(body.damper):
-        job = await run_in_threadpool(KINDS["simulation"].prepare, settings, team, body)
-    else:  # a preset or inline damper: a fraction of a millisecond, cheaper than a thread hop
-        job = KINDS["simulation"].prepare(settings, team, body)
-    return await accepted(writer, job)
+    # SubmitRoute answers this route through app.api.submit.submit_simulation, as the fast path does;
+    # the parameters document the contract. A comment, not a docstring (that would become the
+    # OpenAPI description).
+    return await queue_simulation(body, team, settings, writer)
 
 
 @router.get(

@@ -15,6 +15,7 @@ from typing import Any, TypeVar
 
 import orjson
 from fastapi import Request
+from fastapi.concurrency import run_in_threadpool
 from fastapi.exceptions import RequestValidationError
 from fastapi.routing import APIRoute
 from fastapi.security.utils import get_authorization_scheme_param
@@ -23,9 +24,13 @@ from starlette.datastructures import State
 from starlette.responses import Response
 
 from app.api.deps import KeyCache, key_lookup
+from app.api.job_views import accepted
 from app.core.config import Settings
+from app.jobs.kinds import KINDS
+from app.jobs.writer import JobWriter
 from app.schemas.jobs import SimulationCreate
 from app.services.problems import Unauthorized
+from app.services.submissions import needs_database
 from app.storage.repo import hash_key
 
 
@@ -122,14 +127,20 @@ def _is_json(content_type: str | None) -> bool:
 
 
 async def submit_simulation(state: State, authorization: str | None, content_type: str | None, body: bytes) -> Response:
-    """Bytes and key -> the job prepared, stored and queued, and its 202 (the route's own endpoint,
-    `app.api.simulations.create_simulation`, with what was read here); or the exception of the
+    """Bytes and key -> the job prepared, stored and queued, and its 202; or the exception of the
     problem that refuses it."""
-    from app.api.simulations import create_simulation  # the route module imports this one
-
     team_id = await team_of(state, authorization)
     request = parse_simulation(content_type, body)
-    return await create_simulation(request, team_id, state.settings, state.job_writer)
+    return await queue_simulation(request, team_id, state.settings, state.job_writer)
+
+
+async def queue_simulation(body: SimulationCreate, team_id: str, settings: Settings, writer: JobWriter) -> Response:
+    """Prepare, store and queue one simulation: what the route and the fast path both run."""
+    if needs_database(body.damper):
+        job = await run_in_threadpool(KINDS["simulation"].prepare, settings, team_id, body)
+    else:  # a preset or inline damper: a fraction of a millisecond, cheaper than a thread hop
+        job = KINDS["simulation"].prepare(settings, team_id, body)
+    return await accepted(writer, job)
 
 
 Endpoint = TypeVar("Endpoint", bound=Callable[..., Any])

@@ -18,7 +18,7 @@ from ..schemas.jobs import JobOut, SweepCreate
 from ..schemas.results import SweepResultOut, SweepRunResultOut, csv_too, queued_response
 from ..storage import repo
 from .formats import FormatQuery, arrays_csv, json_response, rows_csv, wants_csv
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/sweeps", tags=["sweeps"])

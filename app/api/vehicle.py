@@ -19,7 +19,7 @@ from ..schemas.results import VehicleResultOut, csv_too, figure, queued_response
 from ..schemas.vehicle import VehicleSimulationCreate
 from ..storage import repo
 from .formats import FormatQuery, arrays_csv, json_response, wants_csv
-from .jobs import accepted
+from .job_views import accepted
 from .results import finished_job
 
 router = APIRouter(prefix="/v1/vehicle-simulations", tags=["vehicle"])
