@@ -8,7 +8,7 @@ from typing import Literal, Required, TypedDict
 
 import numpy as np
 import numpy.typing as npt
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 
 class DynoFormatError(ValueError):
@@ -23,6 +23,7 @@ class DynoFormatError(ValueError):
 
 
 SignConvention = Literal["auto", "compression_positive", "compression_negative"]
+Direction = Literal["auto", "compression", "extension"]
 
 
 class SkippedRow(TypedDict):
@@ -40,6 +41,35 @@ class SignRecord(TypedDict, total=False):
     source: Required[Literal["hint", "detected", "undetermined"]]
     evidence: str
     applied: str
+
+
+class SignalRecord(TypedDict):
+    """One physical signal of the direction detection (``direction.py``): its value in the file's
+    own signs with its unit, its strength against its threshold, and what it says."""
+
+    value: float | None
+    unit: str
+    strength: float | None
+    threshold: float
+    says: str
+
+
+class AxisRecord(TypedDict, total=False):
+    """The decision for one axis: which way the file's values increase (``compression`` or
+    ``extension``), where that came from, why, and what was done (absent when kept as in the file)."""
+
+    value: Required[Literal["compression", "extension"]]
+    source: Required[Literal["hint", "detected", "undetermined"]]
+    evidence: Required[str]
+    applied: str
+
+
+class DirectionRecord(TypedDict):
+    """``detected["direction"]``: the signals and the decision per axis."""
+
+    signals: dict[str, SignalRecord]
+    position_increases: AxisRecord
+    force_positive: AxisRecord
 
 
 class VelocitySignRecord(TypedDict):
@@ -76,6 +106,7 @@ class Detected(TypedDict, total=False):
     position_offset_m: float
     units: dict[str, dict[str, str]]
     sign_convention: SignRecord
+    direction: DirectionRecord
     velocity_sign: VelocitySignRecord
     velocity_note: str
     rebound_force: str
@@ -93,7 +124,39 @@ class ParseHints(BaseModel):
     sign_convention: SignConvention = Field(
         "auto", description="Whether compression force is positive in the file; auto detects it where the data allow."
     )
+    position_increases: Direction = Field(
+        "auto",
+        description="Which way the file's position grows: 'compression' (rod going in) or 'extension'; "
+        "auto decides from the gas force where the data allow.",
+    )
+    force_positive: Direction = Field(
+        "auto",
+        description="In which direction the file's force is positive; auto decides from the static gas force "
+        "where the data allow. sign_convention is the older name of this option.",
+    )
     sample_rate_hz: float | None = Field(None, gt=0, description="Sampling rate [Hz] for files without a time column.")
+
+    @model_validator(mode="after")
+    def _one_force_sign(self) -> ParseHints:
+        alias = _FORCE_OF_CONVENTION[self.sign_convention]
+        if "auto" not in (alias, self.force_positive) and alias != self.force_positive:
+            raise ValueError(
+                f"sign_convention={self.sign_convention!r} and force_positive={self.force_positive!r} contradict "
+                f"each other: set only force_positive"
+            )
+        return self
+
+    @property
+    def force_direction(self) -> Direction:
+        """``force_positive``, or what ``sign_convention`` says when that is left at auto."""
+        return self.force_positive if self.force_positive != "auto" else _FORCE_OF_CONVENTION[self.sign_convention]
+
+
+_FORCE_OF_CONVENTION: dict[SignConvention, Direction] = {
+    "auto": "auto",
+    "compression_positive": "compression",
+    "compression_negative": "extension",
+}
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from . import units as U
 from .columns import Selection, require, unit_of
 from .datablock import FloatParser, extract, report
 from .layout import Layout, Source
-from .model import Detected, DynoFormatError, DynoLog, ParseHints
+from .model import Detected, DynoFormatError, DynoLog, ParseHints, SignConvention
 from .sign import peak_velocity_forces
 
 
@@ -53,9 +53,13 @@ def build(
             )
     comp = U.to_si(block.values[compression.index], "force", units["compression_force"]["unit"])
     reb = U.to_si(block.values[rebound.index], "force", units["rebound_force"]["unit"])
-    comp, reb, detected["sign_convention"], detected["rebound_force"] = peak_velocity_forces(
-        comp, reb, hints.sign_convention
+    force = hints.force_direction
+    convention: SignConvention = (
+        "auto" if force == "auto" else "compression_positive" if force == "compression" else "compression_negative"
     )
+    comp, reb, detected["sign_convention"], detected["rebound_force"] = peak_velocity_forces(comp, reb, convention)
+    if hints.position_increases != "auto":
+        detected["warnings"].append("ParseHints.position_increases ignored: a peak-velocity table has no position")
     if comp.size and float(np.median(comp)) < 0:
         detected["warnings"].append("compression forces are negative after the sign convention was applied")
     return DynoLog(

@@ -1,12 +1,8 @@
 """Sign conventions: make force positive in compression (thesis section 2.3).
 
-Time series, ``sign_convention="auto"``: a damper dissipates energy, so over a dyno log the work
-W = integral of F dx (trapezoid rule) is positive in the thesis convention (x > 0 rod inserted,
-F > 0 compression). W < 0 means the file writes compression force negative, and the force is
-flipped. When |W| is below ``MIN_WORK_FRACTION`` of the absolute work (integral of |F dx|), the
-log cannot tell (a pure spring, no motion): the force is kept as it is and the convention recorded
-as undetermined. The rule assumes the file's position increases as the damper compresses; a file
-whose position and force are both inverted is indistinguishable from a normal one by this test.
+Time series: which way position and force run is decided in ``direction`` (from the static gas
+force, the gas spring and the work); ``sign_record`` writes the force part of that decision as the
+``detected["sign_convention"]`` record that readers of earlier versions know.
 
 A velocity column is compared with dx/dt: when they are anti-correlated (r < -0.5) the velocity is
 flipped, so that v > 0 is compression like x.
@@ -21,43 +17,21 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from .model import SignConvention, SignRecord, VelocitySignRecord
-
-MIN_WORK_FRACTION = 0.05
+from .model import AxisRecord, SignConvention, SignRecord, VelocitySignRecord
 
 
-def work_j(x_m: npt.NDArray[np.float64], force_n: npt.NDArray[np.float64]) -> tuple[float, float]:
-    """(integral of F dx, integral of |F dx|) over the log [J], trapezoid rule."""
-    if x_m.size < 2:
-        return 0.0, 0.0
-    dw = 0.5 * (force_n[1:] + force_n[:-1]) * np.diff(x_m)
-    return float(dw.sum()), float(np.abs(dw).sum())
-
-
-def time_series_force(
-    force_n: npt.NDArray[np.float64], x_m: npt.NDArray[np.float64], convention: SignConvention
-) -> tuple[npt.NDArray[np.float64], SignRecord]:
-    """Force with compression positive, and the record for ``detected["sign_convention"]``."""
-    if convention == "compression_positive":
-        return force_n, {"value": convention, "source": "hint"}
-    if convention == "compression_negative":
-        return -force_n, {"value": convention, "source": "hint", "applied": "force negated"}
-    work, total = work_j(x_m, force_n)
-    evidence = f"work over the log was {work:.4g} J ({(work / total if total else 0.0):+.0%} of the absolute work)"
-    if total == 0.0 or abs(work) < MIN_WORK_FRACTION * total:
-        return force_n, {
-            "value": "compression_positive",
-            "source": "undetermined",
-            "evidence": f"{evidence}; needs more than {MIN_WORK_FRACTION:.0%} to decide: kept as in the file",
-        }
-    if work < 0:
-        return -force_n, {
-            "value": "compression_negative",
-            "source": "detected",
-            "evidence": evidence,
-            "applied": "force negated",
-        }
-    return force_n, {"value": "compression_positive", "source": "detected", "evidence": evidence}
+def sign_record(force: AxisRecord) -> SignRecord:
+    """``detected["sign_convention"]`` (the older record, kept for its readers) from the force axis
+    of ``direction.decide``."""
+    record: SignRecord = {
+        "value": "compression_positive" if force["value"] == "compression" else "compression_negative",
+        "source": force["source"],
+    }
+    if force["source"] != "hint":
+        record["evidence"] = force["evidence"]
+    if "applied" in force:
+        record["applied"] = force["applied"]
+    return record
 
 
 def velocity_against_position(

@@ -2,21 +2,22 @@
 
 Position is centred on the midpoint of its range, x - (max + min) / 2, because dyno software
 often logs the absolute actuator or rod position (e.g. 120..146 mm); the offset removed is
-recorded. Force gets the sign convention of ``sign.time_series_force``; a velocity column is
-checked against dx/dt (``sign.velocity_against_position``); temperature goes to kelvin.
+recorded. Which way position and force run is decided by ``direction`` (hints, else the static gas
+force, gas spring and work); a velocity column takes the position's sign and is then checked against
+dx/dt (``sign.velocity_against_position``); temperature goes to kelvin.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from . import timebase
+from . import direction, timebase
 from . import units as U
 from .columns import Selection, require, unit_of
 from .datablock import CellParser, FloatParser, extract, report
 from .layout import Layout, Source
 from .model import Detected, DynoFormatError, DynoLog, ParseHints
-from .sign import time_series_force, velocity_against_position
+from .sign import sign_record, velocity_against_position
 
 POSITION_NAMES = "Position, Pos, Disp, Displacement, Travel or Stroke"
 FORCE_NAMES = "Force or Load"
@@ -113,15 +114,19 @@ def build(
 
     raw_f = block.values[force.index]
     units["force"] = unit_of(force, raw_f, hints)
-    force_n, detected["sign_convention"] = time_series_force(
-        U.to_si(raw_f, "force", units["force"]["unit"]), x_m, hints.sign_convention
-    )
+    force_n = U.to_si(raw_f, "force", units["force"]["unit"])
+    decision = direction.decide(direction.measure(t_s, x_m, force_n), hints.position_increases, hints.force_direction)
+    x_m, force_n = decision.position_sign * x_m, decision.force_sign * force_n
+    detected["direction"] = decision.record
+    detected["sign_convention"] = sign_record(decision.record["force_positive"])
+    detected["warnings"].extend(decision.warnings)
     v_m_s = None
     if velocity is not None:
         raw_v = block.values[velocity.index]
         units["velocity"] = unit_of(velocity, raw_v, hints)
+        # the file's velocity follows its position: the position's sign, then the dx/dt check
         v_m_s, detected["velocity_sign"] = velocity_against_position(
-            U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m
+            decision.position_sign * U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m
         )
     temperature_k = None
     if temperature is not None:

@@ -530,7 +530,8 @@ def test_auto_sign_flips_a_compression_negative_file():
     assert_standard(log)
     sign = log.detected["sign_convention"]
     assert (sign["value"], sign["source"]) == ("compression_negative", "detected")
-    assert sign["evidence"].startswith("work over the log was -")
+    assert sign["evidence"].startswith("the static gas force, which pushes the rod out, reads -")
+    assert log.detected["direction"]["position_increases"]["source"] == "detected"
 
 
 def test_auto_sign_leaves_a_normal_file():
