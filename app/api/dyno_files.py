@@ -4,10 +4,13 @@ from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from pydantic import ValidationError
 
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import busy_response, problem_responses
+from app.dyno.model import ParseHints
 from app.services.dyno import upload_dyno_file
 from app.services.problems import NotFound
 from app.services.uploads import ReadersBusy, staged
@@ -60,6 +63,14 @@ async def upload(
         Literal["auto", "compression_positive", "compression_negative"],
         Form(description="Whether compression force is positive in the file."),
     ] = "auto",
+    position_increases: Annotated[
+        Literal["auto", "compression", "extension"],
+        Form(description="Which way the file's position grows; auto decides from the gas force."),
+    ] = "auto",
+    force_positive: Annotated[
+        Literal["auto", "compression", "extension"],
+        Form(description="In which direction the file's force is positive; auto decides from the static gas force."),
+    ] = "auto",
     sample_rate_hz: Annotated[
         float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")
     ] = None,
@@ -72,10 +83,21 @@ async def upload(
             "force_unit": force_unit,
             "velocity_unit": velocity_unit,
             "sign_convention": sign_convention,
+            "position_increases": position_increases,
+            "force_positive": force_positive,
             "sample_rate_hz": sample_rate_hz,
         }.items()
         if v is not None
     }
+    try:  # before the upload is staged: hints that contradict each other are the request's fault
+        ParseHints(**hints)
+    except ValidationError as exc:
+        raise RequestValidationError(
+            [
+                {"type": "value_error", "loc": ("body", "force_positive"), "msg": e["msg"], "input": force_positive}
+                for e in exc.errors()
+            ]
+        ) from None
     # The event loop only hands the file on: a reader process parses it (app.services.uploads).
     async with staged(file, settings.max_upload_bytes) as upload:
         try:

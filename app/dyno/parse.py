@@ -33,8 +33,13 @@ Everything guessed is recorded in ``DynoLog.detected`` so that the user can chec
   ``date-time (day.month.year)``, ``time of day`` or ``sample rate``; ``time_start``: the first
   time value as in the file; ``sample_rate_hz`` when the time base came from the hint;
 - ``position_offset_m`` (time series): the offset removed to centre the position [m];
+- ``direction`` (time series): {"signals": {"static_force", "gas_spring", "work"} each with "value",
+  "unit", "strength", "threshold", "says"; "position_increases" and "force_positive" each with
+  "value" (``compression`` / ``extension``: the file's direction), "source", "evidence", "applied"}
+  (see ``direction``);
 - ``sign_convention``: {"value", "source" (``hint``, ``detected``, ``undetermined``), "evidence",
-  "applied"}; ``velocity_sign`` (when a velocity column exists): {"flipped", "evidence"};
+  "applied"} (the force part of ``direction`` for a time series); ``velocity_sign`` (when a
+  velocity column exists): {"flipped", "evidence"};
 - ``rebound_force`` (peak velocity): ``given negative`` or ``given as magnitudes: made negative``;
   ``velocity_note`` when peak velocities were given negative;
 - ``warnings``: list of notes (hints that were not needed, workbook warnings ...).

@@ -47,7 +47,9 @@ from .dyno_file_out_kind import DynoFileOutKind
 from .dyno_file_out_metadata import DynoFileOutMetadata
 from .dyno_file_summary import DynoFileSummary
 from .dyno_file_upload import DynoFileUpload
+from .dyno_file_upload_force_positive import DynoFileUploadForcePositive
 from .dyno_file_upload_force_unit import DynoFileUploadForceUnit
+from .dyno_file_upload_position_increases import DynoFileUploadPositionIncreases
 from .dyno_file_upload_position_unit import DynoFileUploadPositionUnit
 from .dyno_file_upload_sign_convention import DynoFileUploadSignConvention
 from .dyno_file_upload_time_unit import DynoFileUploadTimeUnit
@@ -184,7 +186,9 @@ __all__ = (
     "DynoFileOutMetadata",
     "DynoFileSummary",
     "DynoFileUpload",
+    "DynoFileUploadForcePositive",
     "DynoFileUploadForceUnit",
+    "DynoFileUploadPositionIncreases",
     "DynoFileUploadPositionUnit",
     "DynoFileUploadSignConvention",
     "DynoFileUploadTimeUnit",

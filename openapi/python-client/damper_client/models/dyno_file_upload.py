@@ -8,7 +8,9 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from .. import types
+from ..models.dyno_file_upload_force_positive import DynoFileUploadForcePositive
 from ..models.dyno_file_upload_force_unit import DynoFileUploadForceUnit
+from ..models.dyno_file_upload_position_increases import DynoFileUploadPositionIncreases
 from ..models.dyno_file_upload_position_unit import DynoFileUploadPositionUnit
 from ..models.dyno_file_upload_sign_convention import DynoFileUploadSignConvention
 from ..models.dyno_file_upload_time_unit import DynoFileUploadTimeUnit
@@ -23,7 +25,11 @@ class DynoFileUpload:
     """
     Attributes:
         file (File): The dyno export: delimited text or XLSX.
+        force_positive (DynoFileUploadForcePositive | Unset): In which direction the file's force is positive; auto
+            decides from the static gas force. Default: DynoFileUploadForcePositive.AUTO.
         force_unit (DynoFileUploadForceUnit | Unset): Unit of force.
+        position_increases (DynoFileUploadPositionIncreases | Unset): Which way the file's position grows; auto decides
+            from the gas force. Default: DynoFileUploadPositionIncreases.AUTO.
         position_unit (DynoFileUploadPositionUnit | Unset): Unit of position.
         sample_rate_hz (float | Unset): Sampling rate [Hz] without a time column.
         sign_convention (DynoFileUploadSignConvention | Unset): Whether compression force is positive in the file.
@@ -33,7 +39,9 @@ class DynoFileUpload:
     """
 
     file: File
+    force_positive: DynoFileUploadForcePositive | Unset = DynoFileUploadForcePositive.AUTO
     force_unit: DynoFileUploadForceUnit | Unset = UNSET
+    position_increases: DynoFileUploadPositionIncreases | Unset = DynoFileUploadPositionIncreases.AUTO
     position_unit: DynoFileUploadPositionUnit | Unset = UNSET
     sample_rate_hz: float | Unset = UNSET
     sign_convention: DynoFileUploadSignConvention | Unset = DynoFileUploadSignConvention.AUTO
@@ -44,9 +52,17 @@ class DynoFileUpload:
     def to_dict(self) -> dict[str, Any]:
         file = self.file.to_tuple()
 
+        force_positive: str | Unset = UNSET
+        if not isinstance(self.force_positive, Unset):
+            force_positive = self.force_positive.value
+
         force_unit: str | Unset = UNSET
         if not isinstance(self.force_unit, Unset):
             force_unit = self.force_unit.value
+
+        position_increases: str | Unset = UNSET
+        if not isinstance(self.position_increases, Unset):
+            position_increases = self.position_increases.value
 
         position_unit: str | Unset = UNSET
         if not isinstance(self.position_unit, Unset):
@@ -73,8 +89,12 @@ class DynoFileUpload:
                 "file": file,
             }
         )
+        if force_positive is not UNSET:
+            field_dict["force_positive"] = force_positive
         if force_unit is not UNSET:
             field_dict["force_unit"] = force_unit
+        if position_increases is not UNSET:
+            field_dict["position_increases"] = position_increases
         if position_unit is not UNSET:
             field_dict["position_unit"] = position_unit
         if sample_rate_hz is not UNSET:
@@ -93,8 +113,14 @@ class DynoFileUpload:
 
         files.append(("file", self.file.to_tuple()))
 
+        if not isinstance(self.force_positive, Unset):
+            files.append(("force_positive", (None, str(self.force_positive.value).encode(), "text/plain")))
+
         if not isinstance(self.force_unit, Unset):
             files.append(("force_unit", (None, str(self.force_unit.value).encode(), "text/plain")))
+
+        if not isinstance(self.position_increases, Unset):
+            files.append(("position_increases", (None, str(self.position_increases.value).encode(), "text/plain")))
 
         if not isinstance(self.position_unit, Unset):
             files.append(("position_unit", (None, str(self.position_unit.value).encode(), "text/plain")))
@@ -121,12 +147,26 @@ class DynoFileUpload:
         d = dict(src_dict)
         file = File(payload=BytesIO(d.pop("file")))
 
+        _force_positive = d.pop("force_positive", UNSET)
+        force_positive: DynoFileUploadForcePositive | Unset
+        if isinstance(_force_positive, Unset):
+            force_positive = UNSET
+        else:
+            force_positive = DynoFileUploadForcePositive(_force_positive)
+
         _force_unit = d.pop("force_unit", UNSET)
         force_unit: DynoFileUploadForceUnit | Unset
         if isinstance(_force_unit, Unset):
             force_unit = UNSET
         else:
             force_unit = DynoFileUploadForceUnit(_force_unit)
+
+        _position_increases = d.pop("position_increases", UNSET)
+        position_increases: DynoFileUploadPositionIncreases | Unset
+        if isinstance(_position_increases, Unset):
+            position_increases = UNSET
+        else:
+            position_increases = DynoFileUploadPositionIncreases(_position_increases)
 
         _position_unit = d.pop("position_unit", UNSET)
         position_unit: DynoFileUploadPositionUnit | Unset
@@ -160,7 +200,9 @@ class DynoFileUpload:
 
         dyno_file_upload = cls(
             file=file,
+            force_positive=force_positive,
             force_unit=force_unit,
+            position_increases=position_increases,
             position_unit=position_unit,
             sample_rate_hz=sample_rate_hz,
             sign_convention=sign_convention,
