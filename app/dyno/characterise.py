@@ -80,12 +80,13 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
+from scipy.signal import savgol_coeffs
 
 from app.physics.tables import json_ready
 
 from . import cycles as cyc
 from . import diagrams as dia
-from . import signals
+from . import sanity, signals
 from .diagrams import LowSpeedFit
 from .model import DynoLog
 from .signals import TimeBase
@@ -135,6 +136,21 @@ class CharacteriseOptions(BaseModel):
     max_diagram_points: int | None = Field(
         4000, ge=2, description="Most diagram points per segment in to_dict (None keeps all) [-]."
     )
+    periodicity_threshold: float = Field(
+        0.9, gt=0, lt=1, description="Least self-similarity one period apart of a segment's motion [-]."
+    )
+    static_rest_tolerance_n: float = Field(
+        15.0, ge=0, description="Static force fit vs rest reading: warn beyond this or the fraction [N]."
+    )
+    static_rest_tolerance_fraction: float = Field(
+        0.3, ge=0, description="Static force fit vs rest reading: warn beyond this fraction of the reading [-]."
+    )
+    velocity_column_tolerance: float = Field(
+        0.1, gt=0, lt=1, description="Velocity column vs dx/dt: warn beyond this relative difference [-]."
+    )
+    sample_rate_tolerance: float = Field(
+        0.01, gt=0, lt=1, description="Stated sampling rate vs the time stamps: warn beyond this [-]."
+    )
 
     @model_validator(mode="after")
     def _consistent(self) -> CharacteriseOptions:
@@ -148,8 +164,11 @@ class CharacteriseOptions(BaseModel):
         return self
 
 
-WindowFrom = Literal["savgol_window_samples", "savgol_window_s", "fraction_of_period"]
-"""Which option set the Savitzky-Golay window."""
+WindowFrom = Literal["savgol_window_samples", "savgol_window_s", "fraction_of_period", "position_resolution"]
+"""Which option set the Savitzky-Golay window (``position_resolution``: widened from the fraction of
+the period so that the quantisation and noise of the position pass little into the velocity)."""
+
+LogKind = Literal["periodic", "random"]
 
 
 @dataclass(frozen=True)
@@ -162,6 +181,7 @@ class VelocityEstimate:
     savgol_window_s: float
     savgol_polyorder: int
     window_from: WindowFrom
+    column_to_dx_dt: float | None = None  # velocity column / dx/dt, least squares (log velocity only) [-]
 
 
 @dataclass(frozen=True)
@@ -299,6 +319,42 @@ class MeasuredPeakVelocityDiagram:
 
 
 @dataclass(frozen=True)
+class CycleDetection:
+    """How the cycles were cut, with the tolerances used (module docstring, "Cycles").
+
+    ``position_step_m`` is the position's resolution (0 when continuous); ``hysteresis_m`` the
+    midstroke trigger's; ``period_tolerance`` the largest relative period deviation any cycle was
+    allowed (the option, widened per cycle by the crossing-time uncertainty of a coarse reading),
+    ``stroke_tolerance`` the same for the stroke; ``self_similarity`` of each segment [-];
+    ``autocorrelation_peak`` [-] and its lag ``autocorrelation_period_s`` [s] of the whole log,
+    computed only when no segment was found (None otherwise)."""
+
+    crossings: int
+    position_step_m: float
+    noise_m: float
+    hysteresis_m: float
+    period_tolerance: float
+    stroke_tolerance: float
+    self_similarity: tuple[float, ...]
+    autocorrelation_peak: float | None
+    autocorrelation_period_s: float | None
+
+
+@dataclass(frozen=True)
+class ForceVelocityScatter:
+    """The motion and force of a log without steady cycles (``kind: "random"``): every sample, the
+    force-velocity scatter (v_m_s, force_n) is what such a log holds. The velocity is the log's or
+    a Savitzky-Golay derivative (window in ``velocity``)."""
+
+    t_s: npt.NDArray[np.float64]
+    x_m: npt.NDArray[np.float64]
+    v_m_s: npt.NDArray[np.float64]
+    force_n: npt.NDArray[np.float64]
+    velocity: VelocityEstimate
+    zero_crossing_frequency_hz: float  # upward midstroke crossings per second [Hz]
+
+
+@dataclass(frozen=True)
 class Characterisation:
     """Everything :func:`characterise` measured in one log (see the module docstring)."""
 
@@ -314,16 +370,34 @@ class Characterisation:
     temperature: TemperatureDrift | None
     warnings: tuple[str, ...]
     options: CharacteriseOptions
+    kind: LogKind = "periodic"
+    detection: CycleDetection | None = None
+    scatter: ForceVelocityScatter | None = None
 
     def to_dict(self, max_diagram_points: int | Literal["default"] | None = "default") -> dict[str, Any]:
         """Plain JSON types. Each segment's ``continuous_velocity_diagram`` and ``work_diagram``
         keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
         options' value by default, None keeps all); the per-sample series itself is left out."""
         limit = self.options.max_diagram_points if max_diagram_points == "default" else max_diagram_points
-        out = {f.name: json_ready(getattr(self, f.name)) for f in fields(self) if f.name not in ("segments", "options")}
+        skip = ("segments", "options", "scatter")
+        out = {f.name: json_ready(getattr(self, f.name)) for f in fields(self) if f.name not in skip}
         out["options"] = self.options.model_dump(mode="json")
         out["segments"] = [_segment_dict(segment, limit) for segment in self.segments]
+        out["scatter"] = None if self.scatter is None else _scatter_dict(self.scatter, limit)
         return out
+
+
+def _scatter_dict(scatter: ForceVelocityScatter, max_points: int | None) -> dict[str, Any]:
+    stride = dia.decimation_stride(scatter.t_s.size, max_points)
+    pick = slice(None, None, stride)
+    return {
+        "samples": int(scatter.t_s.size),
+        "diagram_stride": stride,
+        "velocity": json_ready(scatter.velocity),
+        "zero_crossing_frequency_hz": scatter.zero_crossing_frequency_hz,
+        "velocity_m_s": json_ready(scatter.v_m_s[pick]),
+        "force_n": json_ready(scatter.force_n[pick]),
+    }
 
 
 def _segment_dict(segment: Segment, max_points: int | None) -> dict[str, Any]:
@@ -426,6 +500,30 @@ def _window(options: CharacteriseOptions, period_s: float, dt_s: float) -> tuple
     ), "fraction_of_period"
 
 
+def _velocity_window(
+    options: CharacteriseOptions, period_s: float, dt_s: float, noise_m: float, stroke_m: float
+) -> tuple[int, WindowFrom]:
+    """The window of :func:`_window`, widened when a coarse or noisy position would pass more than
+    0.5 % of the peak velocity (pi f stroke for a sine) into the velocity as noise (a quarter of the
+    low-speed band's default lower edge, so the static-force fit sees the damper, not the
+    quantisation), up to 1/5 of a period (where an order-3 fit is still within 4e-4 of a sine's
+    peak velocity). An explicit window is kept as set."""
+    window, window_from = _window(options, period_s, dt_s)
+    if window_from != "fraction_of_period" or not noise_m > 0:
+        return window, window_from
+    p = options.savgol_polyorder
+    target = 0.005 * math.pi * stroke_m / period_s
+    widest = signals.odd_window(math.floor(0.2 * period_s / dt_s), p)
+    candidate = window
+    while candidate < widest:
+        gain = float(np.linalg.norm(savgol_coeffs(candidate, p, deriv=1, delta=dt_s)))
+        if noise_m * gain <= target:
+            break
+        candidate = signals.odd_window(max(candidate + 2, round(1.25 * candidate)), p)
+    candidate = min(candidate, widest)
+    return (candidate, "position_resolution") if candidate > window else (window, window_from)
+
+
 def _drift(t_s: npt.NDArray[np.float64], temperature_k: npt.NDArray[np.float64] | None) -> TemperatureDrift | None:
     if temperature_k is None or temperature_k.size < 2:
         return None
@@ -450,23 +548,28 @@ def _segment(
     options: CharacteriseOptions,
     static_method: StaticForceMethod,
     static_force_n: float | None,
+    noise_m: float,
 ) -> Segment:
     """Characterise the steady cycles between fractional grid indices crossings[0] .. crossings[-1]."""
     dt = ch.base.dt_s
     n = ch.t_s.size
     period_samples = np.diff(crossings)
     period_median = float(np.median(period_samples))
-    window, window_from = _window(options, period_median * dt, dt)
+    x_span = ch.x_m[max(0, math.floor(crossings[0])) : math.ceil(crossings[-1]) + 1]
+    window, window_from = _velocity_window(options, period_median * dt, dt, noise_m, float(np.ptp(x_span)))
     half_band = cyc.half_band_samples(period_median, options.peak_band_fraction)
     pad = max(window, math.ceil(0.25 * float(period_samples.max())) + half_band + 2)
     lo = max(0, math.floor(crossings[0]) - pad)
     hi = min(n, math.ceil(crossings[-1]) + pad + 1)
     x, force = ch.x_m[lo:hi], ch.force_n[lo:hi]
     p = options.savgol_polyorder
+    column_ratio: float | None = None
     if ch.v_m_s is not None:
         v = ch.v_m_s[lo:hi]
         a = signals.savgol(v, window, p, 1, dt)
         source: Literal["log", "savitzky_golay"] = "log"
+        inner = slice(math.ceil(crossings[0]) - lo, math.floor(crossings[-1]) - lo + 1)
+        column_ratio = sanity.velocity_ratio(v[inner], signals.savgol(x, window, p, 1, dt)[inner])
     else:
         v = signals.savgol(x, window, p, 1, dt)
         a = signals.savgol(x, window, p, 2, dt)
@@ -550,7 +653,7 @@ def _segment(
         hysteresis_area_rebound_n_m_s=float(np.mean(area_r)),
         static_friction=_static_friction(fit, static_method, static_force_n),
         temperature=_drift(series.t_s, series.temperature_k),
-        velocity=VelocityEstimate(source, window, window * dt, p, window_from),
+        velocity=VelocityEstimate(source, window, window * dt, p, window_from, column_ratio),
         cycles=table,
         series=series,
     )
@@ -558,8 +661,9 @@ def _segment(
 
 def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Characterisation:
     """Characterise a time-series dyno log: segments, steady cycles, diagrams, energy, hysteresis,
-    static force and friction, temperature drift (module docstring). Raises
-    :class:`CharacterisationError` for a log without one complete cycle or with bad time stamps."""
+    static force and friction, temperature drift, physics sanity checks (module docstring). A log
+    without steady cycles comes back as ``kind="random"`` with its force-velocity scatter. Raises
+    :class:`CharacterisationError` for a log without motion or with bad time stamps."""
     options = options or CharacteriseOptions()
     ch = _channels(log, options)
     warnings: list[str] = []
@@ -573,13 +677,17 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
             f"time steps jitter by up to {100 * ch.base.max_step_deviation:.3g} %; "
             f"derivatives use the median step {ch.base.dt_s:.6g} s"
         )
+    warnings += sanity.sample_rate(
+        sanity.stated_sample_rates(log.metadata, log.detected), ch.base.sample_rate_hz, options.sample_rate_tolerance
+    )
 
     # Midstroke crossings of the whole log (the midrange of the 0.5 / 99.5 percentiles).
     x = ch.x_m
     low, high = np.percentile(x, [0.5, 99.5])
     centre, half_range = 0.5 * (low + high), 0.5 * (high - low)
-    sigma = signals.noise_std(x)
-    hysteresis = max(options.crossing_hysteresis_fraction * half_range, 4.0 * sigma)
+    step = cyc.quantisation_step(x)
+    sigma = max(signals.noise_std(x), step / math.sqrt(12.0))
+    hysteresis = max(options.crossing_hysteresis_fraction * half_range, 4.0 * sigma, 2.0 * step)
     if not half_range > 0 or hysteresis >= 0.8 * half_range:
         raise CharacterisationError(
             f"no cyclic motion: displacement half range {half_range:.3g} m against noise {sigma:.3g} m"
@@ -591,16 +699,45 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
     period = np.diff(t_cross)
     half_band = cyc.half_band_samples(float(np.median(np.diff(crossings))), options.peak_band_fraction)
     strokes = cyc.cycle_strokes(x, crossings, half_band)
+    tol_period, tol_stroke = _cycle_tolerances(x, crossings, period, strokes, ch.base.dt_s, sigma, step, options)
 
-    runs = cyc.steady_runs(period, strokes, options.steady_tolerance)
-    accepted = [r for r in runs if r[1] - r[0] >= options.min_cycles_per_segment]
+    runs = cyc.steady_runs(period, strokes, tol_period, stroke_tolerance=tol_stroke)
+    # A run is steady when it neither drifts (a sweep) nor fails to repeat itself (random motion).
+    similarity = {
+        r: _similarity(x, crossings, r)
+        for r in runs
+        if r[1] - r[0] >= options.min_cycles_per_segment
+        and cyc.relative_drift(period[r[0] : r[1]]) <= float(np.max(tol_period[r[0] : r[1]]))
+        and cyc.relative_drift(strokes[r[0] : r[1]]) <= float(np.max(tol_stroke[r[0] : r[1]]))
+    }
+    accepted = [r for r, value in similarity.items() if value >= options.periodicity_threshold]
+    peak: tuple[float, int] | None = None
     if not accepted:
-        longest = max(runs, key=lambda r: r[1] - r[0])
-        accepted = [longest]
-        warnings.append(
-            f"no {options.min_cycles_per_segment} consecutive steady cycles; "
-            f"using the longest steady run ({longest[1] - longest[0]} cycles)"
-        )
+        # Fewer steady cycles than a segment needs: a short periodic log keeps its longest run, but
+        # only when the whole motion repeats itself; anything else is no cycle at all.
+        mean_period = float(np.median(np.diff(crossings)))
+        peak = cyc.autocorrelation_peak(x, max(2, round(0.25 * mean_period)), round(4.0 * mean_period))
+        longest = max(runs, key=lambda r: r[1] - r[0]) if runs else None
+        if longest is not None and peak[0] >= options.periodicity_threshold:
+            accepted = [longest]
+            similarity[longest] = _similarity(x, crossings, longest)
+            warnings.append(
+                f"no {options.min_cycles_per_segment} consecutive steady cycles; "
+                f"using the longest steady run ({longest[1] - longest[0]} cycles)"
+            )
+    detection = CycleDetection(
+        crossings=int(crossings.size),
+        position_step_m=step,
+        noise_m=sigma,
+        hysteresis_m=float(hysteresis),
+        period_tolerance=float(np.max(tol_period)),
+        stroke_tolerance=float(np.max(tol_stroke)),
+        self_similarity=tuple(float(similarity[r]) for r in accepted),
+        autocorrelation_peak=None if peak is None else peak[0],
+        autocorrelation_period_s=None if peak is None else peak[1] * ch.base.dt_s,
+    )
+    if not accepted:
+        return _random(log, ch, options, crossings, detection, warnings)
 
     # Static force from a rest near midstroke, or as given.
     static_method = options.static_force_method
@@ -619,7 +756,7 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
             static_method = "symmetric_friction"
 
     segments = tuple(
-        _segment(k, ch, crossings[a : b + 1], options, static_method, static_force_n)
+        _segment(k, ch, crossings[a : b + 1], options, static_method, static_force_n, sigma)
         for k, (a, b) in enumerate(accepted)
     )
     for segment in segments:
@@ -636,6 +773,7 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
     static_for_net = static_friction.static_force_n if static_friction is not None else 0.0
     if static_friction is None:
         warnings.append("no static force estimated; net PVP forces equal the measured ones")
+    warnings += _sanity(ch, options, segments, static_friction, centre, half_range, sigma)
 
     return Characterisation(
         samples=int(log.samples),
@@ -652,7 +790,137 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
         ),
         warnings=tuple(warnings),
         options=options,
+        kind="periodic",
+        detection=detection,
     )
+
+
+def _cycle_tolerances(
+    x: npt.NDArray[np.float64],
+    crossings: npt.NDArray[np.float64],
+    period_s: npt.NDArray[np.float64],
+    stroke_m: npt.NDArray[np.float64],
+    dt_s: float,
+    sigma_m: float,
+    step_m: float,
+    options: CharacteriseOptions,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Per-cycle relative tolerances of period and stroke: ``steady_tolerance``, or what the
+    position reading itself blurs, whichever is larger, the blur capped at 5 %.
+
+    A crossing is placed to within (resolution / slope) [s], the resolution being one position step
+    (or sqrt(12) noise sigmas); a cycle's period carries two crossings. A stroke end is placed to
+    within one step. Margins of 1.5 cover the fit's own error; the 5 % cap keeps a slow random
+    crossing from admitting anything (the self-similarity test stands behind it)."""
+    resolution = max(step_m, math.sqrt(12.0) * sigma_m)
+    j = np.clip(np.floor(crossings).astype(np.int64), 0, x.size - 2)
+    slope = np.maximum(np.abs(x[j + 1] - x[j]), resolution) / dt_s
+    blur_s = resolution / slope
+    period_blur = 1.5 * (blur_s[:-1] + blur_s[1:]) / period_s
+    stroke_blur = 1.5 * resolution / np.maximum(stroke_m, resolution)
+    cap = 0.05
+    tol = options.steady_tolerance
+    return np.maximum(tol, np.minimum(period_blur, cap)), np.maximum(tol, np.minimum(stroke_blur, cap))
+
+
+def _similarity(x: npt.NDArray[np.float64], crossings: npt.NDArray[np.float64], run: tuple[int, int]) -> float:
+    a, b = run
+    bounds = crossings[a : b + 1]
+    return cyc.self_similarity(x, float(bounds[0]), float(bounds[-1]), float(np.median(np.diff(bounds))))
+
+
+def _random(
+    log: DynoLog,
+    ch: _Channels,
+    options: CharacteriseOptions,
+    crossings: npt.NDArray[np.float64],
+    detection: CycleDetection,
+    warnings: list[str],
+) -> Characterisation:
+    """A log without steady cycles: its force-velocity scatter, no segment, no static force."""
+    dt = ch.base.dt_s
+    duration = float(ch.t_s[-1] - ch.t_s[0])
+    crossing_hz = (crossings.size - 1) / float(ch.t_s[round(crossings[-1])] - ch.t_s[round(crossings[0])])
+    low, high = np.percentile(ch.x_m, [0.5, 99.5])
+    window, window_from = _velocity_window(options, 1.0 / crossing_hz, dt, detection.noise_m, float(high - low))
+    p = options.savgol_polyorder
+    source: Literal["log", "savitzky_golay"] = "log" if ch.v_m_s is not None else "savitzky_golay"
+    v = ch.v_m_s if ch.v_m_s is not None else signals.savgol(ch.x_m, window, p, 1, dt)
+    scatter = ForceVelocityScatter(
+        ch.t_s.copy(),
+        ch.x_m.copy(),
+        np.array(v),
+        ch.force_n.copy(),
+        VelocityEstimate(source, window, window * dt, p, window_from),
+        float(crossing_hz),
+    )
+    peak = detection.autocorrelation_peak
+    warnings.append(
+        f"no steady cycles: the motion does not repeat itself (autocorrelation peak "
+        f"{0.0 if peak is None else peak:.2f}, a periodic run is above {options.periodicity_threshold:g}; "
+        f"{crossings.size} midstroke crossings over {duration:.4g} s at varying period or stroke); "
+        "characterised as random excitation: the force-velocity scatter, no cycles, no static force"
+    )
+    return Characterisation(
+        samples=int(log.samples),
+        duration_s=float(ch.original_t_s[-1] - ch.original_t_s[0]),
+        time_base=ch.base,
+        velocity_source=source,
+        segments=(),
+        trimmed=(),
+        peak_velocity_diagram=_pvp((), 0.0),
+        static_friction=None,
+        static_friction_segment=None,
+        temperature=_drift(
+            ch.original_t_s, None if log.temperature_k is None else np.asarray(log.temperature_k, float)
+        ),
+        warnings=tuple(warnings),
+        options=options,
+        kind="random",
+        detection=detection,
+        scatter=scatter,
+    )
+
+
+def _sanity(
+    ch: _Channels,
+    options: CharacteriseOptions,
+    segments: tuple[Segment, ...],
+    static_friction: StaticFriction | None,
+    centre_m: float,
+    half_range_m: float,
+    sigma_m: float,
+) -> list[str]:
+    """The physics sanity checks of :mod:`app.dyno.sanity` on a periodic characterisation."""
+    out: list[str] = []
+    for sg in segments:
+        if sg.static_friction is not None:
+            out += sanity.friction(
+                sg.index, sg.static_friction.friction_compression_n, sg.static_friction.friction_rebound_n
+            )
+        out += sanity.energy(sg.index, sg.energy_per_cycle_j)
+        out += sanity.velocity_column(sg.index, sg.velocity.column_to_dx_dt, options.velocity_column_tolerance)
+    if static_friction is not None and static_friction.method != "rest":
+        window = max(1, round(options.rest_min_duration_s / ch.base.dt_s))
+        first = min(sg.start_index for sg in segments)
+        last = max(sg.end_index for sg in segments)
+        if ch.base.method == "resampled":  # segment indices are of the log as given
+            first = int(np.searchsorted(ch.t_s, ch.original_t_s[min(first, ch.original_t_s.size - 1)]))
+            last = int(np.searchsorted(ch.t_s, ch.original_t_s[min(last, ch.original_t_s.size - 1)]))
+        rest = sanity.rest_reading(ch.x_m, ch.force_n, window, max(10.0 * sigma_m, 0.01 * half_range_m), first, last)
+        if rest is not None:
+            force_at_rest, x_rest, where = rest
+            # The gas force at the rest position differs from midstroke's by the gas stiffness.
+            stiffness = static_friction.gas_stiffness_n_m or 0.0
+            at_midstroke = force_at_rest - stiffness * (x_rest - centre_m)
+            out += sanity.static_against_rest(
+                static_friction.static_force_n,
+                at_midstroke,
+                where,
+                options.static_rest_tolerance_n,
+                options.static_rest_tolerance_fraction,
+            )
+    return out
 
 
 def _pvp(segments: tuple[Segment, ...], static_force_n: float) -> MeasuredPeakVelocityDiagram:

@@ -53,21 +53,50 @@ def cycle_strokes(
     return high - low
 
 
+def quantisation_step(x: npt.NDArray[np.float64]) -> float:
+    """The resolution of a quantised channel [same unit as x]: the smallest non-zero step between
+    consecutive samples (an encoder's count, a logger's last digit), 0 for a continuous signal.
+
+    A channel counts as quantised when that step is at least 1e-6 of its range and at least 10 %
+    of the steps are whole multiples of it; noise or float rounding makes the smallest step far
+    smaller than any real resolution, so a continuous channel fails the first test.
+    """
+    steps = np.abs(np.diff(x))
+    span = float(np.ptp(x)) if x.size else 0.0
+    moving = steps[steps > 1e-9 * span] if span > 0 else steps[:0]
+    if moving.size == 0:
+        return 0.0
+    step = float(moving.min())
+    if step < 1e-6 * span:
+        return 0.0
+    multiples = moving / step
+    whole = np.abs(multiples - np.round(multiples)) < 0.01
+    return step if float(np.mean(whole)) >= 0.1 else 0.0
+
+
 def steady_runs(
-    period_s: npt.NDArray[np.float64], stroke_m: npt.NDArray[np.float64], tolerance: float, reference_cycles: int = 32
+    period_s: npt.NDArray[np.float64],
+    stroke_m: npt.NDArray[np.float64],
+    tolerance: float | npt.NDArray[np.float64],
+    reference_cycles: int = 32,
+    stroke_tolerance: float | npt.NDArray[np.float64] | None = None,
 ) -> list[tuple[int, int]]:
     """Split the cycle sequence into runs of steady cycles, half-open ranges of cycle indices.
 
-    A run grows while the next cycle's period and stroke are both within ``tolerance`` (relative)
-    of the run's medians (over its first ``reference_cycles`` cycles, so a long run costs O(n) and
-    cannot creep away with a slow drift); a cycle that is not starts a new run. Each run is then trimmed at both
-    ends until every end cycle is within tolerance of the run's final medians, so the cycles of a
-    start-up or stop ramp that joined the run fall off again. Every cycle belongs to at most one run;
-    cycles trimmed off belong to none.
+    A run grows while the next cycle's period and stroke are both within their tolerance
+    (relative; ``tolerance`` for the period, ``stroke_tolerance`` for the stroke, the same when
+    None; either a number or one per cycle, so a cycle whose crossings are blurred by a coarse
+    position reading may deviate more) of the run's medians (over its first ``reference_cycles``
+    cycles, so a long run costs O(n) and cannot creep away with a slow drift); a cycle that is not
+    starts a new run. Each run is then trimmed at both ends until every end cycle is within
+    tolerance of the run's final medians, so the cycles of a start-up or stop ramp that joined the
+    run fall off again. Every cycle belongs to at most one run; cycles trimmed off belong to none.
     """
+    tol_p = np.broadcast_to(np.asarray(tolerance, dtype=float), period_s.shape)
+    tol_s = tol_p if stroke_tolerance is None else np.broadcast_to(np.asarray(stroke_tolerance, float), period_s.shape)
 
     def off(k: int, p: float, s: float) -> bool:
-        return bool(abs(period_s[k] / p - 1.0) > tolerance or abs(stroke_m[k] / s - 1.0) > tolerance)
+        return bool(abs(period_s[k] / p - 1.0) > tol_p[k] or abs(stroke_m[k] / s - 1.0) > tol_s[k])
 
     runs: list[tuple[int, int]] = []
     n, start = period_s.size, 0
@@ -95,6 +124,61 @@ def steady_runs(
             runs.append((lo, hi))
         start = end
     return runs
+
+
+def relative_drift(values: npt.NDArray[np.float64]) -> float:
+    """Change over the sequence by its least-squares line, relative to its median [-]: slope *
+    (n - 1) / median. A sweep (chirp) whose period shortens a little every cycle drifts by the
+    sum of those steps although each cycle matches its neighbours; a steady run whose values only
+    scatter drifts by about the scatter * sqrt(12 / n)."""
+    n = values.size
+    if n < 2:
+        return 0.0
+    k = np.arange(n, dtype=float) - 0.5 * (n - 1)
+    slope = float(np.dot(k, values - values.mean()) / np.dot(k, k))
+    return abs(slope) * (n - 1) / float(np.median(values))
+
+
+def self_similarity(x: npt.NDArray[np.float64], first: float, last: float, period_samples: float) -> float:
+    """Correlation [-] of ``x`` over fractional indices [first, last - period) with itself one
+    ``period_samples`` later (linear interpolation at the fractional lag).
+
+    1 for a motion that repeats itself every period (whatever its shape, crank or sine), near 0 for
+    a random one; a coarse position reading lowers it by about (q / amplitude)^2 / 6, a drifting
+    period or amplitude by the drift over one period.
+    """
+    i = np.arange(math.ceil(first), math.floor(last - period_samples) + 1, dtype=float)
+    if i.size < 4:
+        return 0.0
+    a = x[i.astype(np.int64)]
+    b = at_fraction(x, i + period_samples)
+    a, b = a - a.mean(), b - b.mean()
+    denominator = math.sqrt(float(np.dot(a, a)) * float(np.dot(b, b)))
+    return float(np.dot(a, b) / denominator) if denominator > 0 else 0.0
+
+
+def autocorrelation_peak(x: npt.NDArray[np.float64], min_lag: int, max_lag: int) -> tuple[float, int]:
+    """Highest normalised autocorrelation [-] of ``x`` (mean removed, unbiased: each lag divided
+    by its overlap) at lags ``min_lag`` .. ``max_lag`` [samples] past its first zero, and that lag.
+
+    A periodic motion peaks near 1 at its period; white noise and a random road stay low (their
+    autocorrelation decays within a correlation time and does not come back). One FFT, O(n log n).
+    """
+    y = x - x.mean()
+    n = y.size
+    size = 1 << (2 * n - 1).bit_length()
+    spectrum = np.fft.rfft(y, size)
+    acf = np.fft.irfft(spectrum * np.conj(spectrum), size)[:n]
+    if not acf[0] > 0:
+        return 0.0, 0
+    acf = acf / (n - np.arange(n)) / (acf[0] / n)
+    max_lag = min(max_lag, n - 1)
+    below = np.flatnonzero(acf[: max_lag + 1] <= 0)
+    start = max(min_lag, int(below[0]) if below.size else max_lag)
+    if start >= max_lag:
+        return 0.0, 0
+    lag = start + int(np.argmax(acf[start : max_lag + 1]))
+    return float(acf[lag]), lag
 
 
 def window_extrema(
