@@ -10,16 +10,31 @@ thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
    grid of the median step. ``time_base.method`` says which; all sample indices in the result are
    indices of the log as given (mapped back from the grid when resampled).
 2. Cycles. A cycle runs from one upward crossing of midstroke to the next (Schmitt trigger,
-   hysteresis ``crossing_hysteresis_fraction`` of the half range, at least 4 noise sigmas), so a
-   crank or slider-crank motion, which is periodic but no sine, is cut the same way.
+   hysteresis ``crossing_hysteresis_fraction`` of the half range, at least 4 noise sigmas and two
+   position steps), so a crank or slider-crank motion, which is periodic but no sine, is cut the
+   same way. The position's resolution (its quantisation step, ``cycles.quantisation_step``) and
+   noise are measured first: they set the hysteresis, the tolerances below and the velocity window.
 3. Segments and transients. Consecutive cycles whose period and stroke stay within
    ``steady_tolerance`` of their run's median form a segment of constant frequency and amplitude
-   (a file with 0.8, 1.6 and 3.2 Hz tests gives three); start-up and stop ramps, pauses and
-   changes of speed fall outside every segment and are reported in ``trimmed``.
+   (a file with 0.8, 1.6 and 3.2 Hz tests gives three); on a coarse reading the tolerance of each
+   cycle widens by what the reading blurs (a crossing is placed to within one position step over
+   the slope there, a stroke end to within one step; times 1.5, at most 5 %), so a 100 Hz log with
+   0.1 mm steps keeps its steady cycles. A run of at least ``min_cycles_per_segment`` is a segment
+   when it does not drift (its least-squares change of period and stroke over the run within the
+   same tolerance: a sweep's cycles each match their neighbours, but not the run) and repeats itself
+   (``cycles.self_similarity`` one period apart at least ``periodicity_threshold``). Start-up and
+   stop ramps, pauses and changes of speed fall outside every segment and are reported in
+   ``trimmed``. ``detection`` records the step, noise, hysteresis and tolerances used.
+   Without a segment the whole log's autocorrelation decides: a periodic motion too short for a
+   segment (above ``periodicity_threshold``) keeps its longest steady run, with a warning; anything
+   else (white noise, a random road, a sweep) is ``kind="random"``: no cycles, no segments, its
+   force-velocity scatter in ``scatter`` and a note in ``warnings``, never "1 cycle".
 4. Velocity. The log's velocity when it has one, else a Savitzky-Golay derivative
    (``scipy.signal.savgol_filter`` with deriv=1, delta=dt; order ``savgol_polyorder``, default 3)
    over each segment with a window of about 1/20 of the segment's period (odd, at least
-   polyorder + 2; or as set in seconds or samples); acceleration the same way with deriv=2 (deriv=1
+   polyorder + 2; or as set in seconds or samples), widened up to 1/5 of a period where the
+   position's resolution or noise would pass more than 0.5 % of the peak velocity into it
+   (``window_from="position_resolution"``); acceleration the same way with deriv=2 (deriv=1
    of the logged velocity when there is one). ``Segment.velocity`` records the window. On a sine,
    order 3 over 1/20 of a period is within 1.3e-6 of the peak velocity and 0.18 % of the peak
    acceleration (1/50: 3e-8 and 0.03 %), but passes 4x less displacement noise into the velocity
@@ -66,6 +81,13 @@ plane, positive when the force lags the velocity (the accelerating branch below 
 one in magnitude), zero for a force that is a function of velocity alone, whatever the function;
 their sum is -closed-loop integral of F dv. For F = c v(t - tau) on a sine of peak velocity V:
 A_compression = A_rebound = pi c V^2 sin(w tau) / 2.
+
+Sanity checks (issue 12, item 7; :mod:`app.dyno.sanity`): friction < 0, energy per cycle <= 0, the
+static force against the force read at rest in the log's first or last quiet part (more than
+``static_rest_tolerance_n`` or ``static_rest_tolerance_fraction`` of the reading apart), a velocity
+column against dx/dt (``velocity_column_tolerance``, naming the unit mix-up the ratio matches) and a
+sampling rate the file states against its time stamps (``sample_rate_tolerance``); each failure is a
+warning with its numbers, nothing is changed.
 
 Results are frozen dataclasses with the unit in every field name; ``to_dict()`` gives plain JSON
 types (lists, floats, None for NaN), with diagram arrays decimated to ``max_diagram_points``.

@@ -8,7 +8,8 @@ Context keys printed in the provenance block (in this order, each only when give
 except ``title`` and ``figure_url`` is printed after them under its own name):
 ``correlation_id``, ``dyno_file_id``, ``dyno_file_name``, ``dyno_file_sha256``, ``team_id``,
 ``damper_name``, ``damper_id``, ``damper_version``, ``settings``, ``model_version``,
-``created_at``. ``figure_url`` is a ``str.format`` pattern with ``{name}`` and ``{fmt}``
+``created_at``. ``log_warnings`` of the correlation (the characterisation's warnings about the
+measured log) are listed under the summary. ``figure_url`` is a ``str.format`` pattern with ``{name}`` and ``{fmt}``
 (for the service: ``/v1/correlations/{id}/figures/{name}.{fmt}``); when given, each figure links to
 its PNG and SVG version.
 """
@@ -190,6 +191,14 @@ def _figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> s
     )
 
 
+def _log_warnings(warnings: list[object]) -> str:
+    """The characterisation's warnings about the measured log (sanity checks, time base, cycles)."""
+    if not warnings:
+        return ""
+    items = "\n".join(f"<li>{escape(str(w))}</li>" for w in warnings)
+    return f'<h2>Warnings about the log</h2>\n<ul class="warnings">\n{items}\n</ul>'
+
+
 def render_report(correlation: dict[str, Any], context: dict[str, Any], include_check_script: bool = False) -> str:
     """The HTML report of one correlation (the dict of ``Correlation.to_dict()``).
 
@@ -211,6 +220,7 @@ def render_report(correlation: dict[str, Any], context: dict[str, Any], include_
         f"{escape(format_value(overall.get('bias_n'), 2))} N (measured - model).</p>"
     )
     figures = "\n".join(_figure(correlation, name, figure_url) for name in FIGURES)
+    log_warnings = _log_warnings(correlation.get("log_warnings") or [])
     script = _CHECK_SCRIPT if include_check_script else ""
     return f"""<!DOCTYPE html>
 <html lang="en">
@@ -224,6 +234,7 @@ def render_report(correlation: dict[str, Any], context: dict[str, Any], include_
 <body>
 <h1>{escape(str(title))}</h1>
 {summary}
+{log_warnings}
 <h2>Provenance</h2>
 {_provenance(context)}
 <h2>Metrics</h2>

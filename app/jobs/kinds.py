@@ -206,6 +206,7 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
+    result["log_warnings"] = list(characterisation.warnings)
     return _json_object(result)
 
 

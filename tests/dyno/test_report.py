@@ -264,3 +264,13 @@ def test_every_figure_loads_in_headless_chromium(correlation, context, tmp_path)
         assert image.size == (1200, 2400)
         colours = image.convert("RGB").getcolors(maxcolors=1 << 20)
     assert colours is not None and len(colours) > 50  # text, table and figures, not a blank page
+
+
+def test_report_lists_the_logs_warnings_escaped(correlation, context):
+    """The characterisation's sanity warnings reach the report (issue 12, item 7); none, no section."""
+    assert "Warnings about the log" not in render_report(correlation, context)
+    warned = {**correlation, "log_warnings": ["segment 0: energy per cycle is -3 J <= 0", "<b>x</b>"]}
+    html = render_report(warned, context)
+    assert "Warnings about the log" in html
+    assert "<li>segment 0: energy per cycle is -3 J &lt;= 0</li>" in html
+    assert "<li>&lt;b&gt;x&lt;/b&gt;</li>" in html
