@@ -124,6 +124,27 @@ def test_correlation_report_and_figures(stack):
     assert by_damper == []
 
 
+def test_a_sanity_warning_is_in_the_answer_and_in_the_report(stack):
+    """Issue 12, item 7: a log resampled to 500 Hz whose preamble still names its own 1 kHz rate;
+    the upload's answer and the correlation's report both say so."""
+    content = slider_crank_log(preset_data(PRESET), AdjusterSettings(), 1.6, seed=4)
+    content = b"Sample rate,1000 Hz\n" + content
+    with stack.client("dyno-s") as client:
+        created = upload(client, "ccdb_resampled.csv", content)
+        assert created.status_code == 201, created.text
+        warnings = created.json()["characterisation"]["warnings"]
+        job = client.post(
+            "/v1/correlations",
+            json={"dyno_file_id": created.json()["id"], "damper": {"preset": PRESET}, "effects": {"inertia": False}},
+        )
+        done = wait(client, job.json()["id"], 60)
+        assert done["status"] == "succeeded", done
+        report = client.get(f"/v1/correlations/{done['id']}/report").text
+    stated = [w for w in warnings if "states 1000 Hz" in w]
+    assert len(stated) == 1 and "500 Hz" in stated[0]
+    assert "Warnings about the log" in report and "states 1000 Hz" in report
+
+
 def test_calibration_round_trip_recovers_parameters_and_saves_a_version(stack):
     truth = {
         "valves.compression.bleed_discharge_coefficient": 0.60,
