@@ -82,7 +82,9 @@ one in magnitude), zero for a force that is a function of velocity alone, whatev
 their sum is -closed-loop integral of F dv. For F = c v(t - tau) on a sine of peak velocity V:
 A_compression = A_rebound = pi c V^2 sin(w tau) / 2.
 
-Sanity checks (issue 12, item 7; :mod:`app.dyno.sanity`): friction < 0, energy per cycle <= 0, the
+Sanity checks (issue 12, item 7; :mod:`app.dyno.sanity`): friction < 0 (beyond
+``friction_tolerance_n``: the low-speed extrapolation of a clean model log at 4 Hz scatters by a
+few newtons around a small friction), energy per cycle <= 0, the
 static force against the force read at rest in the log's first or last quiet part (more than
 ``static_rest_tolerance_n`` or ``static_rest_tolerance_fraction`` of the reading apart), a velocity
 column against dx/dt (``velocity_column_tolerance``, naming the unit mix-up the ratio matches) and a
@@ -160,6 +162,9 @@ class CharacteriseOptions(BaseModel):
     )
     periodicity_threshold: float = Field(
         0.9, gt=0, lt=1, description="Least self-similarity one period apart of a segment's motion [-]."
+    )
+    friction_tolerance_n: float = Field(
+        5.0, ge=0, description="Warn when a friction is below minus this [N] (the fit's scatter around 0)."
     )
     static_rest_tolerance_n: float = Field(
         15.0, ge=0, description="Static force fit vs rest reading: warn beyond this or the fraction [N]."
@@ -918,7 +923,10 @@ def _sanity(
     for sg in segments:
         if sg.static_friction is not None:
             out += sanity.friction(
-                sg.index, sg.static_friction.friction_compression_n, sg.static_friction.friction_rebound_n
+                sg.index,
+                sg.static_friction.friction_compression_n,
+                sg.static_friction.friction_rebound_n,
+                options.friction_tolerance_n,
             )
         out += sanity.energy(sg.index, sg.energy_per_cycle_j)
         out += sanity.velocity_column(sg.index, sg.velocity.column_to_dx_dt, options.velocity_column_tolerance)
@@ -941,6 +949,7 @@ def _sanity(
                 where,
                 options.static_rest_tolerance_n,
                 options.static_rest_tolerance_fraction,
+                static_friction.low_speed_fit.samples_compression + static_friction.low_speed_fit.samples_rebound,
             )
     return out
 

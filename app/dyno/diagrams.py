@@ -69,6 +69,11 @@ def between(cumulative: npt.NDArray[np.float64], boundaries: npt.NDArray[np.floa
     return np.diff(values)
 
 
+MIN_LOW_SPEED_SAMPLES = 10
+"""Fewest samples per direction of a low-speed fit [-]. The fit has five unknowns; a coarse log (25
+samples a cycle, about one a cycle in the band) with fewer gave static forces 3x the gas force."""
+
+
 @dataclass(frozen=True)
 class LowSpeedFit:
     """F = a_c + b_c v (+ k x) for compression samples and F = a_r + b_r v (+ k x) for rebound
@@ -100,12 +105,13 @@ def low_speed_fit(
     fit_stiffness: bool,
 ) -> LowSpeedFit | None:
     """Fit the low-speed region of a CVP (see :class:`LowSpeedFit`); ``x_rel_m`` is x minus the
-    segment's midstroke [m]; bands are (low, high) of |v| [m/s]. None with fewer than 3 samples in
+    segment's midstroke [m]; bands are (low, high) of |v| [m/s]. None with fewer than
+    :data:`MIN_LOW_SPEED_SAMPLES` samples in
     a direction."""
     comp = (v_m_s > band_compression_m_s[0]) & (v_m_s < band_compression_m_s[1])
     reb = (v_m_s < -band_rebound_m_s[0]) & (v_m_s > -band_rebound_m_s[1])
     n_c, n_r = int(comp.sum()), int(reb.sum())
-    if n_c < 3 or n_r < 3:
+    if n_c < MIN_LOW_SPEED_SAMPLES or n_r < MIN_LOW_SPEED_SAMPLES:
         return None
     use = comp | reb
     v, f, x, is_c = v_m_s[use], force_n[use], x_rel_m[use], comp[use]

@@ -1,7 +1,7 @@
 """Physics sanity checks on a characterisation (issue 12, item 7): each failed check is a warning
 that states the numbers, the tolerance and what the failure usually means.
 
-- friction < 0 in either direction: the damper cannot push the rod along; usually the static force
+- friction < 0 in either direction (beyond a tolerance): the damper cannot push the rod along; usually the static force
   is wrong (a rest reading off midstroke, the symmetric-friction assumption) or force and position
   disagree in sign;
 - energy per cycle <= 0: a passive damper dissipates; a negative loop integral means force or
@@ -34,14 +34,17 @@ _RATE_KEY = re.compile(r"(sampl\w*|scan|acquisition|logging|daq)[\s_-]*(rate|fre
 _RATE_VALUE = re.compile(r"^\s*([0-9]+(?:[.,][0-9]*)?(?:[eE][+-]?[0-9]+)?)\s*(k?hz|/s|sps|s-1)?\s*$", re.I)
 
 
-def friction(segment: int | None, friction_compression_n: float, friction_rebound_n: float) -> list[str]:
-    """A warning for each direction whose friction is negative."""
+def friction(
+    segment: int | None, friction_compression_n: float, friction_rebound_n: float, tolerance_n: float = 0.0
+) -> list[str]:
+    """A warning for each direction whose friction is below ``-tolerance_n`` [N]."""
     where = "log" if segment is None else f"segment {segment}"
     out = []
     for direction, value in (("compression", friction_compression_n), ("rebound", friction_rebound_n)):
-        if value < 0:
+        if value < -tolerance_n:
             out.append(
-                f"{where}: friction in {direction} is {value:.3g} N < 0, which no damper has: the static force "
+                f"{where}: friction in {direction} is {value:.3g} N < 0 (beyond the {tolerance_n:g} N the fit "
+                "scatters by), which no damper has: the static force "
                 "is probably off (set static_force_method 'rest' or 'given'), or force and position "
                 "disagree in sign"
             )
@@ -86,9 +89,10 @@ def static_against_rest(
     where: str,
     tolerance_n: float,
     tolerance_fraction: float,
+    fit_samples: int,
 ) -> list[str]:
     """A warning when the fitted static force and the rest reading differ by more than the
-    tolerance (both at midstroke)."""
+    tolerance (both at midstroke); ``fit_samples`` is how many samples the low-speed fit used."""
     allowed = max(tolerance_n, tolerance_fraction * abs(rest_force_n))
     difference = static_force_n - rest_force_n
     if abs(difference) <= allowed:
@@ -97,8 +101,9 @@ def static_against_rest(
     return [
         f"static force from the low-speed fit is {static_force_n:.4g} N, the force read at rest at the log's "
         f"{where} is {rest_force_n:.4g} N{ratio}: they differ by {difference:+.3g} N, more than the "
-        f"{allowed:.3g} N allowed; the friction is probably unequal between directions (the fit assumes equal) or "
-        "the load cell drifted: consider static_force_method 'rest'"
+        f"{allowed:.3g} N allowed; the friction is unequal between directions (the fit assumes equal), the "
+        f"load cell drifted, or the {fit_samples} low-speed samples of the fit are too few (a slower test or a "
+        "higher sampling rate gives more): consider static_force_method 'rest'"
     ]
 
 

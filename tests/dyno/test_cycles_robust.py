@@ -211,11 +211,11 @@ def test_stated_sampling_rate_against_the_time_base(metadata, detected):
 
 
 def test_sanity_unit_rules():
-    assert sanity.friction(None, 3.0, 2.0) == []
-    assert len(sanity.friction(0, -1.0, -2.0)) == 2
+    assert sanity.friction(None, 3.0, -2.0, 5.0) == []
+    assert len(sanity.friction(0, -6.0, -7.0, 5.0)) == 2
     assert sanity.energy(0, 1e-3) == [] and sanity.energy(0, 0.0)
-    assert sanity.static_against_rest(30.0, 23.0, "start", 15.0, 0.3) == []
-    assert sanity.static_against_rest(46.2, 23.1, "start", 15.0, 0.3)
+    assert sanity.static_against_rest(30.0, 23.0, "start", 15.0, 0.3, 100) == []
+    assert "2 times it" in sanity.static_against_rest(46.2, 23.1, "start", 15.0, 0.3, 100)[0]
     assert sanity.velocity_column(0, 1.05, 0.1) == []
     assert "in/s column read as m/s" in sanity.velocity_column(0, 1 / 0.0254, 0.1)[0]
     assert sanity.stated_sample_rates({"Operator": "A. Smith", "fs": "2,5 kHz"}, {}) == [("metadata 'fs'", 2500.0)]
