@@ -147,7 +147,9 @@ def self_similarity(x: npt.NDArray[np.float64], first: float, last: float, perio
     a random one; a coarse position reading lowers it by about (q / amplitude)^2 / 6, a drifting
     period or amplitude by the drift over one period.
     """
-    i = np.arange(math.ceil(first), math.floor(last - period_samples) + 1, dtype=float)
+    # At most ~20,000 sample pairs: the correlation of a long log needs no more, and it stays cheap.
+    stride = max(1, math.floor((last - period_samples - first) / 20_000))
+    i = np.arange(math.ceil(first), math.floor(last - period_samples) + 1, stride, dtype=float)
     if i.size < 4:
         return 0.0
     a = x[i.astype(np.int64)]

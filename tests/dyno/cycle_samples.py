@@ -14,7 +14,7 @@ Nothing here looks at what the characterisation reads; the expected counts are t
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import cache
 
 import numpy as np
@@ -183,7 +183,3 @@ def random_log(kind: str, sample_rate_hz: float, position_step_m: float) -> Dyno
 def chirp_log(sample_rate_hz: float, position_step_m: float) -> DynoLog:
     t, x, v, a = chirp_motion(sample_rate_hz)
     return record(t, x, model_force(t, x, v, a), position_step_m)
-
-
-def with_arrays(log: DynoLog, **arrays: FloatArray | None) -> DynoLog:
-    return replace(log, **arrays)  # type: ignore[arg-type]
