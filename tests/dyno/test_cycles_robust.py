@@ -220,3 +220,20 @@ def test_sanity_unit_rules():
     assert "in/s column read as m/s" in sanity.velocity_column(0, 1 / 0.0254, 0.1)[0]
     assert sanity.stated_sample_rates({"Operator": "A. Smith", "fs": "2,5 kHz"}, {}) == [("metadata 'fs'", 2500.0)]
     assert sanity.sample_rate([("x", 1000.5)], 1000.0, 0.01) == []
+
+
+def test_checks_on_a_log_with_gaps_that_is_resampled():
+    """Samples dropped by the logger (every 7th): the channels are resampled, the cycles are still
+    found and the rest check still reads the rest parts, now on the working grid. (At 200 Hz the
+    low-speed fit has two distinct phases a direction and a resampled grid moves them: its static
+    force is then off by 50 N and the check says so, rightly; 500 Hz gives it 54 samples.)"""
+    t, x, _, _, force = _clean(500.0)
+    keep = np.arange(t.size) % 7 != 3
+    moving = np.abs(x) > 0
+    tared = cs.record(t[keep], x[keep], np.where(moving, force, force + 30.0)[keep], 1e-5)
+    result = characterise(tared)
+    assert result.time_base.method == "resampled"
+    assert [sg.cycle_count for sg in result.segments] == [9]
+    assert sum("force read at rest" in w for w in result.warnings) == 1
+    clean = characterise(cs.record(t[keep], x[keep], force[keep], 1e-5))
+    assert [w.split(";")[0] for w in clean.warnings] == ["time steps vary by up to 100 % of the median 0.002 s"]
