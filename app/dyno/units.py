@@ -1,20 +1,29 @@
-"""Units of dyno file columns and their conversion to SI (the only place in app/dyno that knows a factor).
+"""Units of dyno file columns and their conversion to SI, on the service's one unit registry.
 
-Recognised units per quantity (spellings are matched case-insensitively; brackets and a degree sign
-are stripped first):
+Factors come from :mod:`app.core.units` (pint, with an alias table for what rigs write: ``lbs``,
+``kp``, ``ips``, ``C`` ...); this module only says which spellings a column may carry and gives
+them a canonical name for the report. A column is converted with one multiply and one add over
+its whole array, never cell by cell.
+
+Canonical units per quantity (other spellings of the same unit are reported by these names;
+the other spellings rigs write, and quotients of units pint knows, are accepted and reported as
+written, e.g. ``g``, ``cm/s``):
 
 =============  =====================================================  ========================
 quantity       canonical units (and accepted spellings)               SI
 =============  =====================================================  ========================
 time           s (sec, secs, second(s)), ms (msec, millisecond(s))    s
 position       m, mm, cm, in (inch, inches)                           m
-force          N (newton), kN, lbf (lb, lbs), kgf (kg, kp)            N
-velocity       m/s (mps), mm/s, in/s (ips)                            m/s
+force          N (newton), kN, lbf (lb, lbs), kgf (kg, kp); g         N
+velocity       m/s (mps), mm/s, in/s (ips); cm/s                      m/s
 temperature    degC (C, °C, deg C, celsius), degF (F, °F), K          K
+pressure       Pa, kPa, bar, psi                                      Pa
+sample_rate    Hz, kHz                                                Hz
 =============  =====================================================  ========================
 
-Raw channels (V, mV, volt(s), raw, counts, cnt, adc, bits) are recognised too, so that the parser
-can refuse them rather than read volts as millimetres.
+A mass unit on a force column (``g``, ``kg``, ``lb``) is the load cell's weight under standard
+gravity. Raw channels (V, mV, volt(s), raw, counts, cnt, adc, bits) are recognised too, so that
+the parser refuses them unless ``ParseHints.scale`` says how to convert them.
 
 When a column carries no unit and the user gave none (``ParseHints``), :func:`guess_unit` picks one
 from the values and the caller records it with source ``"guessed"``:
@@ -23,7 +32,8 @@ from the values and the caller records it with source ``"guessed"``:
 - position: ``mm`` if max |x| > 1, else ``m``;
 - force: ``N``;
 - velocity: ``mm/s`` if max |v| > 10, else ``m/s``;
-- temperature: ``degC``, unless every value is above 200 (then ``K``).
+- temperature: ``degC``, unless every value is above 200 (then ``K``);
+- pressure: ``Pa``; sample rate: ``Hz``.
 """
 
 from __future__ import annotations
@@ -33,98 +43,50 @@ import re
 import numpy as np
 import numpy.typing as npt
 
-from app.core.units import INCH_M, KGF_N, LBF_N
+from app.core import units as core
 
-QUANTITIES = ("time", "position", "force", "velocity", "temperature")
+QUANTITIES = ("time", "position", "force", "velocity", "temperature", "pressure", "sample_rate")
 
-# canonical unit -> factor to SI, per quantity (temperature is affine, handled in to_si)
-FACTORS: dict[str, dict[str, float]] = {
-    "time": {"s": 1.0, "ms": 1e-3},
-    "position": {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "in": INCH_M},
-    "force": {"N": 1.0, "kN": 1e3, "lbf": LBF_N, "kgf": KGF_N},
-    "velocity": {"m/s": 1.0, "mm/s": 1e-3, "in/s": INCH_M},
-    "temperature": {"degC": 1.0, "degF": 5.0 / 9.0, "K": 1.0},
+CANONICAL: dict[str, tuple[str, ...]] = {
+    "time": ("s", "ms"),
+    "position": ("m", "mm", "cm", "in"),
+    "force": ("N", "kN", "lbf", "kgf"),
+    "velocity": ("m/s", "mm/s", "in/s"),
+    "temperature": ("degC", "degF", "K"),
+    "pressure": ("Pa", "kPa", "bar", "psi"),
+    "sample_rate": ("Hz", "kHz"),
 }
+"""The names units are reported by (the first of each is the guess when nothing else is known)."""
 
-_SPELLINGS: dict[str, dict[str, str]] = {
-    "time": {
-        "s": "s",
-        "sec": "s",
-        "secs": "s",
-        "second": "s",
-        "seconds": "s",
-        "ms": "ms",
-        "msec": "ms",
-        "millisecond": "ms",
-        "milliseconds": "ms",
-    },
-    "position": {
-        "m": "m",
-        "meter": "m",
-        "metre": "m",
-        "mm": "mm",
-        "cm": "cm",
-        "in": "in",
-        "inch": "in",
-        "inches": "in",
-    },
-    "force": {
-        "n": "N",
-        "newton": "N",
-        "kn": "kN",
-        "lbf": "lbf",
-        "lb": "lbf",
-        "lbs": "lbf",
-        "kgf": "kgf",
-        "kg": "kgf",
-        "kp": "kgf",
-    },
-    "velocity": {
-        "m/s": "m/s",
-        "mps": "m/s",
-        "m/sec": "m/s",
-        "mm/s": "mm/s",
-        "mm/sec": "mm/s",
-        "in/s": "in/s",
-        "in/sec": "in/s",
-        "ips": "in/s",
-    },
-    "temperature": {
-        "c": "degC",
-        "degc": "degC",
-        "deg c": "degC",
-        "celsius": "degC",
-        "f": "degF",
-        "degf": "degF",
-        "deg f": "degF",
-        "fahrenheit": "degF",
-        "k": "K",
-        "kelvin": "K",
-    },
-}
-RAW_UNITS = frozenset({"v", "mv", "volt", "volts", "raw", "counts", "cnt", "adc", "bits"})
-
-_BRACKETS = re.compile(r"^[\[(]\s*(.*?)\s*[\])]$")
+# Spellings taken as a unit on their own (a units row, a trailing '_unit'): short words that pint
+# would also read as units (t = tonne, h = hour, a = year) are names in a dyno table.
+_PLAIN = frozenset(
+    {"s", "ms", "m", "mm", "cm", "in", "n", "kn", "g", "kg", "lb", "lbf", "kgf", "pa", "kpa", "bar", "mbar", "psi"}
+    | {"m/s", "mm/s", "cm/s", "in/s", "hz", "khz", "second", "seconds", "millisecond", "milliseconds"}
+    | set(core.ALIASES)
+)
 
 
 def normalise(text: str) -> str:
     """Lower-case unit text without brackets, degree signs or surrounding space ('[°C]' -> 'c')."""
-    text = text.strip()
-    match = _BRACKETS.match(text)
-    if match:
-        text = match.group(1)
-    return text.replace("°", "").replace("º", "").strip().lower()
+    return core.normalise(text).lower()
 
 
 def is_raw(text: str) -> bool:
     """Whether unit text names a raw channel (volts, counts) rather than a physical unit."""
-    return normalise(text) in RAW_UNITS
+    return core.is_raw(text)
+
+
+def _plain(text: str) -> bool:
+    key = normalise(text)
+    return key in _PLAIN or bool(re.search(r"[/*^]", key))
 
 
 def quantities_of(text: str) -> list[str]:
     """The quantities a unit spelling can belong to ('f' is only a temperature; 'in' only a length)."""
-    key = normalise(text)
-    return [q for q, spellings in _SPELLINGS.items() if key in spellings]
+    if not _plain(text):
+        return []
+    return list(core.quantities_of(text))
 
 
 def is_unit(text: str) -> bool:
@@ -133,31 +95,39 @@ def is_unit(text: str) -> bool:
 
 
 def canonical(quantity: str, text: str) -> str | None:
-    """The canonical unit of ``quantity`` that ``text`` spells, or None if it is not one of them."""
-    return _SPELLINGS[quantity].get(normalise(text))
+    """The name of the unit ``text`` spells for ``quantity`` (a canonical one when it is the same
+    unit, else the spelling as written), or None if it is no unit of that quantity. Only the
+    spellings rigs write are taken (pint knows furlongs too: on a damper dyno that is a typo)."""
+    if not _plain(text):
+        return None
+    try:
+        wanted = core.to_si(text, quantity)
+    except core.UnitError:
+        return None
+    for name in CANONICAL[quantity]:
+        if core.to_si(name, quantity) == wanted:
+            return name
+    return core.normalise(text)
 
 
 def expected(quantity: str) -> str:
-    """The canonical units of a quantity, for error messages ('m, mm, cm, in')."""
-    return ", ".join(FACTORS[quantity])
+    """Units of a quantity, for error messages ('m, mm, cm, in')."""
+    return core.examples(quantity)
 
 
 def to_si(values: npt.NDArray[np.float64], quantity: str, unit: str) -> npt.NDArray[np.float64]:
-    """Values in ``unit`` converted to SI (s, m, N, m/s, K)."""
-    if quantity == "temperature":
-        if unit == "degC":
-            return values + 273.15
-        if unit == "degF":
-            return (values - 32.0) * (5.0 / 9.0) + 273.15
-        return values.astype(float, copy=True)
-    factor = FACTORS[quantity][unit]
-    return values * factor if factor != 1.0 else values.astype(float, copy=True)
+    """Values in ``unit`` converted to SI (s, m, N, m/s, K, Pa, Hz): one factor for the whole array."""
+    factor, offset = core.to_si(unit, quantity)
+    out = values * factor if factor != 1.0 else values.astype(np.float64, copy=True)
+    if offset:
+        out += offset
+    return out
 
 
 def guess_unit(quantity: str, values: npt.NDArray[np.float64]) -> str:
     """The documented default unit for a column without one (see the module docstring)."""
     if values.size == 0:
-        return next(iter(FACTORS[quantity]))
+        return CANONICAL[quantity][0]
     peak = float(np.max(np.abs(values)))
     if quantity == "time":
         step = float(np.median(np.diff(values))) if values.size > 1 else 0.0
@@ -168,4 +138,4 @@ def guess_unit(quantity: str, values: npt.NDArray[np.float64]) -> str:
         return "mm/s" if peak > 10.0 else "m/s"
     if quantity == "temperature":
         return "K" if float(np.min(values)) > 200.0 else "degC"
-    return "N"
+    return CANONICAL[quantity][0]

@@ -258,7 +258,7 @@ COLUMN_NAMES = [
     ("Force (V)", "force", "V", True),
     ("LoadCell_raw", "force", "raw", True),
     ("Ch3 [mm]", "position", "mm", False),
-    ("Pressure [bar]", None, "bar", False),
+    ("Pressure [bar]", "pressure", "bar", False),
 ]
 
 
