@@ -125,7 +125,7 @@ def is_raw(text: str) -> bool:
 
 
 @functools.cache
-def registry() -> pint.UnitRegistry:
+def registry() -> pint.UnitRegistry[float]:
     """The one pint registry of the service (built on first use)."""
     import pint
 

@@ -5,8 +5,11 @@ A column name is split into a name and a unit: ``Time [s]``, ``Position (mm)``, 
 recognised unit spelling, so ``T_oil`` stays a name). The name is then matched case-insensitively,
 in this order (first match wins):
 
-1. raw channel: unit V, mV, raw, counts ... or a name with ``raw``, ``volt``, ``adc`` -> never used;
-2. temperature: ``temp``, ``temperature``, ``T_<something>`` (``T_oil``);
+1. raw channel: unit V, mV, raw, counts ... or a name with ``raw``, ``volt``, ``adc`` -> used only
+   when ``ParseHints.columns`` maps it and ``ParseHints.scale`` converts it;
+2. sample rate: ``sample rate``, ``sampling rate``, ``rate``, ``fs``, ``frequency`` (only its first
+   value is read: loggers write it once); pressure: ``press``, ``pressure``, ``p_gas``;
+   temperature: ``temp``, ``temperature``, ``T_<something>`` (``T_oil``);
 3. velocity: ``vel``, ``speed``, ``v``;
 4. peak-velocity compression force: ``comp``, ``compression``, ``bump``;
    rebound force: ``reb``, ``rebound``, ``ext``, ``extension``, ``tension``, ``droop``
@@ -17,7 +20,17 @@ in this order (first match wins):
 
 A name that matches nothing but carries a unit of exactly one quantity (``Ch3 [mm]``) is taken as
 that quantity. Headerless tables: 3 columns are time, position, force; 2 columns are position,
-force (the time base then comes from ``ParseHints.sample_rate_hz``).
+force (the time base then comes from ``ParseHints.sample_rate_hz``); any other count needs a mapping.
+
+An explicit mapping (``ParseHints.columns``: role -> column name or number, 1 = first) wins over
+all of the above: mapped columns take their role, and a column the rules gave a mapped role is
+left out (listed in ``ignored_columns``). A name is matched against the whole header cell and
+against the name without its unit, case-insensitively.
+
+Conversion (:func:`convert`): ``si = (value * scale + offset)`` in the column's unit, then to SI;
+scale and offset come from ``ParseHints.scale``/``offset`` (default 1 and 0), the unit from
+``ParseHints.units`` (which replaces the file's), else the file, else the old per-quantity hints,
+else the documented guess. Factor and offset are folded into one multiply-add per column.
 """
 
 from __future__ import annotations
@@ -35,6 +48,8 @@ _BRACKETED = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<unit>[^\[\]()]*)[\
 _SUFFIX = re.compile(r"^(?P<name>.*?)[_\s]+(?P<unit>[A-Za-z°/]+)$")
 
 _PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = (
+    ("sample_rate", re.compile(r"sampl\w* ?rate|\brate\b|^fs\b|^sr\b|frequency")),
+    ("pressure", re.compile(r"\bpress|\bp (gas|oil|res|comp|reb)\b")),
     ("temperature", re.compile(r"\btemp|^t [a-z]")),
     ("velocity", re.compile(r"\bvel|speed|^v\b")),
     ("compression_force", re.compile(r"\b(comp|compr|compression|bump)\b")),
@@ -66,6 +81,8 @@ class Column:
     unit_text: str | None = None
     unit_source: str | None = None
     unit_line: int | None = None
+    mapped: bool = False
+    displaced: str | None = None  # the role the name rules gave it, taken by a mapped column
 
     @property
     def number(self) -> int:
@@ -144,8 +161,77 @@ def from_header(
     return columns
 
 
-def headerless(ncols: int, first_line: int) -> list[Column]:
-    """Columns of a table without a names row, inferred from their number."""
+def _option(role: str) -> str:
+    return f"ParseHints.columns[{role!r}]"
+
+
+def map_columns(columns: list[Column], hints: ParseHints, header_line: int | None) -> list[Column]:
+    """The columns with ``ParseHints.columns`` applied (see the module docstring)."""
+    mapping = hints.columns or {}
+    if not mapping:
+        return columns
+    chosen: dict[int, str] = {}  # column index -> role
+    for role, wanted in mapping.items():
+        if isinstance(wanted, int):
+            if wanted > len(columns):
+                raise DynoFormatError(
+                    f"{_option(role)} is column {wanted} but the table has {len(columns)} columns: give a number "
+                    f"from 1 to {len(columns)}",
+                    line=header_line,
+                    column=wanted,
+                )
+            index = wanted - 1
+        else:
+            if header_line is None:
+                raise DynoFormatError(
+                    f"{_option(role)} names the column {wanted!r} but the table has no names row: give the "
+                    f"column's number (1 = first) instead",
+                )
+            key = wanted.strip().lower()
+            matches = [c.index for c in columns if key in (c.name.lower(), split_name(c.name)[0].lower())]
+            if not matches:
+                names = ", ".join(repr(c.name) for c in columns)
+                raise DynoFormatError(
+                    f"{_option(role)} names the column {wanted!r}, which is not in the names row ({names}): "
+                    f"give one of those names or a column number (1 = first)",
+                    line=header_line,
+                )
+            index = matches[0]
+        if index in chosen:
+            raise DynoFormatError(
+                f"{_option(role)} and {_option(chosen[index])} both name column {index + 1}: map each column once",
+                line=header_line,
+                column=index + 1,
+            )
+        chosen[index] = role
+    scaled = set(hints.scale or {})
+    mapped: list[Column] = []
+    for col in columns:
+        if (taken := chosen.get(col.index)) is not None:
+            mapped.append(
+                Column(
+                    index=col.index,
+                    name=col.name,
+                    quantity=taken,
+                    raw=col.raw and taken not in scaled,
+                    unit_text=None if col.raw and taken in scaled else col.unit_text,
+                    unit_source=col.unit_source,
+                    unit_line=col.unit_line,
+                    mapped=True,
+                )
+            )
+        elif col.quantity in mapping:
+            mapped.append(Column(index=col.index, name=col.name, quantity=None, displaced=col.quantity))
+        else:
+            mapped.append(col)
+    return mapped
+
+
+def headerless(ncols: int, first_line: int, hints: ParseHints | None = None) -> list[Column]:
+    """Columns of a table without a names row, inferred from their number (or all named by the
+    mapping ``ParseHints.columns``, which then leaves the other columns out)."""
+    if hints is not None and hints.columns:
+        return [Column(index=j, name=f"column {j + 1}", quantity=None) for j in range(ncols)]
     order: tuple[str, ...]
     if ncols == 3:
         order = ("time", "position", "force")
@@ -155,7 +241,8 @@ def headerless(ncols: int, first_line: int) -> list[Column]:
         raise DynoFormatError(
             f"a table without a names row needs 2 columns (position, force, with ParseHints.sample_rate_hz) "
             f"or 3 (time, position, force); this one has {ncols}: add a names row such as "
-            f"'Time [s];Position [mm];Force [N]'",
+            f"'Time [s];Position [mm];Force [N]', or map the columns with ParseHints.columns "
+            f'(e.g. {{"time": 1, "position": 2, "force": 3}})',
             line=first_line,
         )
     return [Column(index=j, name=f"column {j + 1}", quantity=q) for j, q in enumerate(order)]
@@ -180,8 +267,10 @@ def select(columns: list[Column]) -> Selection:
     ignored: dict[str, str] = {}
     raw: dict[str, Column] = {}
     for col in columns:
-        if col.quantity is None:
-            ignored[col.name] = "name not recognised"
+        if col.displaced is not None:
+            ignored[col.name] = f"looks like {col.displaced}, but ParseHints.columns maps another column to it"
+        elif col.quantity is None:
+            ignored[col.name] = "name not recognised" if not col.name.startswith("column ") else "not mapped"
         elif col.raw:
             raw.setdefault(col.quantity, col)
             ignored[col.name] = f"raw channel ({col.quantity} in volts or counts): never used"
@@ -200,12 +289,16 @@ def require(selection: Selection, quantity: str, header_line: int | None, wanted
     if quantity in selection.raw:
         col = selection.raw[quantity]
         raise DynoFormatError(
-            f"{quantity} is only given as the raw channel {col.name!r}: the parser never reads volts or "
-            f"counts; export the converted {quantity} channel as well",
+            f"{quantity} is only given as the raw channel {col.name!r}: the parser reads volts or counts only "
+            f"with a calibration; export the converted {quantity} channel, or map it with "
+            f"ParseHints.columns[{quantity!r}] and give ParseHints.scale[{quantity!r}] (and units, offset)",
             line=header_line,
             column=col.number,
         )
-    raise DynoFormatError(f"no {quantity} column: expected a name like {wanted}", line=header_line)
+    raise DynoFormatError(
+        f"no {quantity} column: expected a name like {wanted}, or map one with ParseHints.columns[{quantity!r}]",
+        line=header_line,
+    )
 
 
 def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> dict[str, str]:
@@ -214,6 +307,14 @@ def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> 
     quantity = unit_quantity(col.quantity or "")
     hint_field = HINT_FIELDS.get(quantity)
     hinted = getattr(hints, hint_field) if hint_field else None
+    given = (hints.units or {}).get(quantity)  # type: ignore[call-overload]  # quantity is a Role here
+    if given is not None:
+        unit = U.canonical(quantity, given)
+        assert unit is not None  # ParseHints checked it
+        entry = {"unit": unit, "source": "hint (units)"}
+        if col.unit_text and U.canonical(quantity, col.unit_text) != unit:
+            entry["file_said"] = col.unit_text
+        return entry
     if col.unit_text:
         unit = U.canonical(quantity, col.unit_text)
         if unit is None:
@@ -230,3 +331,28 @@ def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> 
     if hinted:
         return {"unit": hinted, "source": "hint"}
     return {"unit": U.guess_unit(quantity, values), "source": "guessed"}
+
+
+def convert(
+    col: Column, values: npt.NDArray[np.float64], hints: ParseHints, entry: dict[str, str]
+) -> npt.NDArray[np.float64]:
+    """A column's values in SI: ``(value * scale + offset)`` in the unit of ``entry``, then to SI,
+    folded into one multiply-add over the array (never per cell)."""
+    quantity = unit_quantity(col.quantity or "")
+    scale = (hints.scale or {}).get(quantity, 1.0)  # type: ignore[call-overload]
+    offset = (hints.offset or {}).get(quantity, 0.0)  # type: ignore[call-overload]
+    factor, shift = U.si_factor(quantity, entry["unit"])
+    total, added = scale * factor, offset * factor + shift
+    out = values * total if total != 1.0 else values.astype(np.float64, copy=True)
+    if added:
+        out += added
+    return out
+
+
+def calibration(hints: ParseHints) -> dict[str, dict[str, float]]:
+    """The scale and offset per role the user gave, for ``detected["calibration"]``."""
+    roles = set(hints.scale or {}) | set(hints.offset or {})
+    return {
+        role: {"scale": (hints.scale or {}).get(role, 1.0), "offset": (hints.offset or {}).get(role, 0.0)}
+        for role in sorted(roles)
+    }

@@ -4,11 +4,13 @@ and correct every guess (separator, units, sign convention, offsets, columns use
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal, Required, TypedDict
+from typing import Annotated, Literal, Required, TypedDict
 
 import numpy as np
 import numpy.typing as npt
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from .units import canonical, expected
 
 
 class DynoFormatError(ValueError):
@@ -23,6 +25,9 @@ class DynoFormatError(ValueError):
 
 
 SignConvention = Literal["auto", "compression_positive", "compression_negative"]
+ColumnNumber = Annotated[int, Field(ge=1, le=100_000)]
+Role = Literal["time", "position", "velocity", "force", "temperature", "pressure", "sample_rate"]
+"""What a mapped column holds (``ParseHints.columns``, ``units``, ``scale``, ``offset``)."""
 
 
 class SkippedRow(TypedDict):
@@ -53,7 +58,7 @@ class Detected(TypedDict, total=False):
     """What the parser detected, shown to the user so every guess can be checked and corrected.
     Keys are set as the parse goes; which ones a log has depends on its format and kind."""
 
-    format: Literal["xlsx", "delimited"]
+    format: Literal["xlsx", "xls", "delimited"]
     sheet: str
     encoding: str
     separator: str
@@ -79,6 +84,9 @@ class Detected(TypedDict, total=False):
     velocity_sign: VelocitySignRecord
     velocity_note: str
     rebound_force: str
+    mapping: dict[str, str]
+    calibration: dict[str, dict[str, float]]
+    sheets: list[str]
 
 
 class ParseHints(BaseModel):
@@ -95,6 +103,46 @@ class ParseHints(BaseModel):
     )
     sample_rate_hz: float | None = Field(None, gt=0, description="Sampling rate [Hz] for files without a time column.")
 
+    # Explicit column mapping, per-column units and linear calibration (issue 12, item 2): for files
+    # the guesser cannot read. Checked in app.dyno.mapping (roles, units through the unit registry).
+    columns: dict[Role, Annotated[str, Field(min_length=1, max_length=200)] | ColumnNumber] | None = Field(
+        None,
+        description="Which file column is which role: a column name as in the names row, or a column "
+        "number (1 = first). Mapped columns replace the guessed ones; a table without a names row needs it.",
+    )
+    units: dict[Role, Annotated[str, Field(min_length=1, max_length=40)]] | None = Field(
+        None,
+        description="Unit per role (e.g. lbs, kgf, kp, g, in, ips, cm/s, mm/s, bar, Hz); replaces the unit "
+        "the file states. With a scale, the unit of the scaled values.",
+    )
+    scale: dict[Role, Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        None, description="Factor per role applied to the file's numbers (raw counts or volts to the unit)."
+    )
+    offset: dict[Role, Annotated[float, Field(allow_inf_nan=False)]] | None = Field(
+        None, description="Added per role after the scale, in the role's unit (value * scale + offset)."
+    )
+    sheet: Annotated[str, Field(min_length=1, max_length=200)] | ColumnNumber | None = Field(
+        None, description="Workbook sheet to read: its name, or its number (1 = first). Default: the first with data."
+    )
+
+    @field_validator("units")
+    @classmethod
+    def _known_units(cls, value: dict[str, str] | None) -> dict[str, str] | None:
+        for role, unit in (value or {}).items():
+            if canonical(role, unit) is None:
+                raise ValueError(
+                    f"units[{role!r}]: {unit!r} is not a {role} unit: expected one such as {expected(role)}"
+                )
+        return value
+
+    @field_validator("scale")
+    @classmethod
+    def _nonzero_scale(cls, value: dict[str, float] | None) -> dict[str, float] | None:
+        for role, factor in (value or {}).items():
+            if factor == 0.0:
+                raise ValueError(f"scale[{role!r}]: a factor of 0 would erase the column")
+        return value
+
 
 @dataclass(frozen=True)
 class DynoLog:
@@ -102,7 +150,8 @@ class DynoLog:
     F > 0 in compression). ``kind`` says which arrays are set:
 
     - ``time_series``: t_s [s], x_m [m] (centred on midstroke), force_n [N]; v_m_s [m/s] when the
-      file has a velocity column; temperature_k [K] when it has a temperature channel.
+      file has a velocity column; temperature_k [K] when it has a temperature channel;
+      pressure_pa [Pa] when it has a pressure channel.
     - ``peak_velocity``: pv_velocity_m_s [m/s] with pv_compression_force_n and pv_rebound_force_n [N]
       (rebound negative).
     """
@@ -113,6 +162,7 @@ class DynoLog:
     v_m_s: npt.NDArray[np.float64] | None = None
     force_n: npt.NDArray[np.float64] | None = None
     temperature_k: npt.NDArray[np.float64] | None = None
+    pressure_pa: npt.NDArray[np.float64] | None = None
     pv_velocity_m_s: npt.NDArray[np.float64] | None = None
     pv_compression_force_n: npt.NDArray[np.float64] | None = None
     pv_rebound_force_n: npt.NDArray[np.float64] | None = None

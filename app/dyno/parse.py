@@ -47,7 +47,7 @@ import codecs
 from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_rows
 
 from . import peak_velocity, timeseries
-from .columns import from_header, headerless, select
+from .columns import from_header, headerless, map_columns, select
 from .delimited import TextSource, least_lines
 from .encoding import decode
 from .layout import Source, locate
@@ -140,12 +140,20 @@ def parse_dyno_file(
     if layout.names is not None:
         columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
         detected["columns_source"] = "header"
+    elif hints.columns:
+        columns = headerless(layout.ncols, layout.data_start + 1, hints)
+        detected["columns_source"] = "mapping"
     else:
         columns = headerless(layout.ncols, layout.data_start + 1)
         detected["columns_source"] = f"inferred: {layout.ncols} columns without a names row read as " + ", ".join(
             c.quantity or ""
             for c in columns  # headerless columns all have a quantity
         )
+    if hints.columns:
+        columns = map_columns(columns, hints, layout.header_line)
+        detected["mapping"] = {c.quantity or "": c.name for c in columns if c.mapped}
+        if layout.names is not None:
+            detected["columns_source"] = "header and mapping"
     selection = select(columns)
     detected["kind"] = selection.kind
     detected["ignored_columns"] = dict(selection.ignored)

@@ -11,8 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import timebase
-from . import units as U
-from .columns import Selection, require, unit_of
+from .columns import Column, Selection, calibration, convert, require, unit_of
 from .datablock import CellParser, FloatParser, extract, report
 from .layout import Layout, Source
 from .model import Detected, DynoFormatError, DynoLog, ParseHints
@@ -25,6 +24,31 @@ FORCE_NAMES = "Force or Load"
 def _first_cell(source: Source, layout: Layout, index: int) -> str:
     cells = source.block_rows(layout.data_start, layout.data_start + 1)[0]
     return cells[index] if index < len(cells) else ""
+
+
+def _rate_from_column(
+    source: Source, layout: Layout, rate: Column, hints: ParseHints, units: dict[str, dict[str, str]]
+) -> float:
+    """The sampling rate [Hz] a sample-rate column states in its first data row."""
+    cell = _first_cell(source, layout, rate.index).strip()
+    problem = FloatParser().problem(cell)
+    if problem is not None:
+        raise DynoFormatError(
+            f"the sample-rate column {rate.name!r} must hold the rate in its first data row: {problem}; "
+            f"or give ParseHints.sample_rate_hz",
+            line=layout.data_start + 1,
+            column=rate.number,
+        )
+    raw = np.array([float(cell)])
+    units["sample_rate"] = unit_of(rate, raw, hints)
+    hz = float(convert(rate, raw, hints, units["sample_rate"])[0])
+    if not hz > 0:
+        raise DynoFormatError(
+            f"the sample-rate column {rate.name!r} says {cell}: expected a rate above 0 Hz",
+            line=layout.data_start + 1,
+            column=rate.number,
+        )
+    return hz
 
 
 def build(
@@ -42,9 +66,20 @@ def build(
             detected["ignored_columns"][date.name] = f"date column: the time column {time.name!r} is used"
     velocity = selection.used.get("velocity")
     temperature = selection.used.get("temperature")
+    pressure = selection.used.get("pressure")
+    rate = selection.used.get("sample_rate")
     # a date column read as the time shows as time
-    chosen = {"time": time, "position": position, "velocity": velocity, "force": force, "temperature": temperature}
-    used = [c for c in chosen.values() if c is not None]
+    chosen = {
+        "time": time,
+        "position": position,
+        "velocity": velocity,
+        "force": force,
+        "temperature": temperature,
+        "pressure": pressure,
+        "sample_rate": rate,
+    }
+    # the sample-rate column is read from its first data row only (loggers fill it once)
+    used = [c for q, c in chosen.items() if c is not None and q != "sample_rate"]
     detected["columns"] = {c.name: quantity for quantity, c in chosen.items() if c is not None}
     for quantity in ("compression_force", "rebound_force"):
         if quantity in selection.used:
@@ -73,13 +108,23 @@ def build(
         )
 
     units: dict[str, dict[str, str]] = {}
+    if hints.scale or hints.offset:
+        detected["calibration"] = calibration(hints)
+    rate_hz = hints.sample_rate_hz
+    if rate is not None:
+        rate_hz = _rate_from_column(source, layout, rate, hints, units)
+        if time is None:
+            detected["warnings"].extend(
+                ["ParseHints.sample_rate_hz ignored: the file has a sample-rate column"] if hints.sample_rate_hz else []
+            )
     note = " (column 1 was taken as time: the table has no names row)" if header_line is None else ""
     if time is not None:
         assert time_format is not None  # set with the time column's parser above
         raw_t = block.values[time.index]
         if time_format == "number":
             units["time"] = unit_of(time, raw_t, hints)
-            t_s = U.to_si(raw_t - raw_t[0], "time", units["time"]["unit"])
+            t_s = convert(time, raw_t, hints, units["time"])
+            t_s -= t_s[0]
             detected["time_format"] = "milliseconds" if units["time"]["unit"] == "ms" else "seconds"
             detected["time_start"] = float(raw_t[0])
         else:
@@ -89,24 +134,29 @@ def build(
             detected["time_start"] = str(raw_t[0])
             if hints.time_unit is not None:
                 detected["warnings"].append(f"ParseHints.time_unit ignored: the time column holds {time_format}s")
-        if hints.sample_rate_hz is not None:
-            detected["warnings"].append("ParseHints.sample_rate_hz ignored: the file has a time column")
+        if hints.sample_rate_hz is not None or rate is not None:
+            what = "the sample-rate column" if rate is not None else "ParseHints.sample_rate_hz"
+            detected["warnings"].append(f"{what} ignored: the file has a time column")
         timebase.check_increasing(t_s, block.lines, time.number, note)
     else:
-        if hints.sample_rate_hz is None:
+        if rate_hz is None:
             what = (
                 "a table without a names row and with 2 columns is read as position, force"
                 if header_line is None
                 else "the file has no time column"
             )
-            raise DynoFormatError(f"{what}: give its sampling rate as ParseHints.sample_rate_hz [Hz]", line=header_line)
-        t_s = np.arange(block.rows, dtype=np.float64) / hints.sample_rate_hz
-        detected["time_format"] = "sample rate"
-        detected["sample_rate_hz"] = float(hints.sample_rate_hz)
+            raise DynoFormatError(
+                f"{what}: give its sampling rate as ParseHints.sample_rate_hz [Hz], or map a time column with "
+                f"ParseHints.columns['time']",
+                line=header_line,
+            )
+        t_s = np.arange(block.rows, dtype=np.float64) / rate_hz
+        detected["time_format"] = "sample rate" if rate is None else "sample-rate column"
+        detected["sample_rate_hz"] = float(rate_hz)
 
     raw_x = block.values[position.index]
     units["position"] = unit_of(position, raw_x, hints)
-    x_m = U.to_si(raw_x, "position", units["position"]["unit"])
+    x_m = convert(position, raw_x, hints, units["position"])
     offset = 0.5 * (float(x_m.max()) + float(x_m.min()))
     x_m = x_m - offset
     detected["position_offset_m"] = offset
@@ -114,20 +164,25 @@ def build(
     raw_f = block.values[force.index]
     units["force"] = unit_of(force, raw_f, hints)
     force_n, detected["sign_convention"] = time_series_force(
-        U.to_si(raw_f, "force", units["force"]["unit"]), x_m, hints.sign_convention
+        convert(force, raw_f, hints, units["force"]), x_m, hints.sign_convention
     )
     v_m_s = None
     if velocity is not None:
         raw_v = block.values[velocity.index]
         units["velocity"] = unit_of(velocity, raw_v, hints)
         v_m_s, detected["velocity_sign"] = velocity_against_position(
-            U.to_si(raw_v, "velocity", units["velocity"]["unit"]), t_s, x_m
+            convert(velocity, raw_v, hints, units["velocity"]), t_s, x_m
         )
     temperature_k = None
     if temperature is not None:
         raw_temp = block.values[temperature.index]
         units["temperature"] = unit_of(temperature, raw_temp, hints)
-        temperature_k = U.to_si(raw_temp, "temperature", units["temperature"]["unit"])
+        temperature_k = convert(temperature, raw_temp, hints, units["temperature"])
+    pressure_pa = None
+    if pressure is not None:
+        raw_p = block.values[pressure.index]
+        units["pressure"] = unit_of(pressure, raw_p, hints)
+        pressure_pa = convert(pressure, raw_p, hints, units["pressure"])
     detected["units"] = units
     return DynoLog(
         kind="time_series",
@@ -136,6 +191,7 @@ def build(
         v_m_s=v_m_s,
         force_n=force_n,
         temperature_k=temperature_k,
+        pressure_pa=pressure_pa,
         metadata=layout.metadata,
         detected=detected,
     )

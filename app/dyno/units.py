@@ -115,6 +115,11 @@ def expected(quantity: str) -> str:
     return core.examples(quantity)
 
 
+def si_factor(quantity: str, unit: str) -> tuple[float, float]:
+    """``(factor, offset)`` of ``si = value * factor + offset`` for a unit of a quantity."""
+    return core.to_si(unit, quantity)
+
+
 def to_si(values: npt.NDArray[np.float64], quantity: str, unit: str) -> npt.NDArray[np.float64]:
     """Values in ``unit`` converted to SI (s, m, N, m/s, K, Pa, Hz): one factor for the whole array."""
     factor, offset = core.to_si(unit, quantity)
