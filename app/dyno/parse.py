@@ -4,7 +4,7 @@
 
 The pipeline, one module per step:
 
-1. ``xlsx`` (workbooks, told by the zip signature or the .xlsx name) or ``encoding`` + ``delimited``
+1. ``xlsx`` (workbooks, told by the zip signature or the .xlsx name; ``xls`` for legacy .xls) or ``encoding`` + ``delimited``
    (text: encoding, separator, decimal mark) give rows of cell texts;
 2. ``layout`` finds the preamble (-> metadata), the names row, a units row and the first data row;
 3. ``columns`` says which column is which quantity and in which unit (file, hint, else guess);
@@ -16,10 +16,12 @@ The pipeline, one module per step:
 Everything guessed is recorded in ``DynoLog.detected`` so that the user can check and correct it
 (with ``ParseHints``). Keys (always present unless noted):
 
-- ``kind``: ``time_series`` or ``peak_velocity``; ``format``: ``delimited`` or ``xlsx``;
+- ``kind``: ``time_series`` or ``peak_velocity``; ``format``: ``delimited``, ``xlsx`` or ``xls``;
+- ``mapping`` (with ``ParseHints.columns``): {role -> file column}; ``calibration`` (with
+  ``ParseHints.scale``/``offset``): {role -> {"scale", "offset"}};
 - ``encoding`` (text): ``utf-8``, ``utf-8-sig`` (with BOM), ``latin-1`` or ``utf-16``;
 - ``separator`` (text): ``comma``, ``semicolon``, ``tab``, ``pipe`` or ``whitespace``;
-  ``sheet`` (xlsx): the sheet read; ``decimal``: ``.`` or ``,``;
+  ``sheet`` (workbooks): the sheet read, ``sheets``: all of them; ``decimal``: ``.`` or ``,``;
 - ``header_line`` / ``units_line``: 1-based line of the names row / units row (None if absent);
 - ``data_lines``: [first, last] line of the data; ``samples``: rows read; ``blank_lines``;
 - ``trailing_separator``: every row ended with a separator (the empty last column is ignored);
@@ -118,8 +120,9 @@ def parse_dyno_file(
     detected: Detected = {}
     source: Source
     if looks_like_xlsx(content, filename):
-        sheet = SheetSource.from_bytes(content, limits)
-        detected.update({"format": "xlsx", "sheet": sheet.sheet})
+        sheet = SheetSource.from_bytes(content, limits, hints.sheet)
+        detected.update({"format": "xls" if sheet.format == "xls" else "xlsx", "sheet": sheet.sheet})
+        detected["sheets"] = list(sheet.sheets)
         warnings = list(sheet.warnings)
         source = sheet
     else:
@@ -127,6 +130,8 @@ def parse_dyno_file(
         detected.update({"format": "delimited", "encoding": encoding, "separator": text.separator_name})
         warnings = []
         source = text
+        if hints.sheet is not None:
+            warnings.append("ParseHints.sheet ignored: the file is delimited text, not a workbook")
     detected["decimal"] = "," if source.decimal_comma else "."
     layout = locate(source)
     detected.update(

@@ -1,5 +1,6 @@
-"""XLSX workbooks (openpyxl): the first sheet that holds data, as rows of cell texts, so that the
-same layout logic as for delimited text applies. Row r of the sheet is "line" r in error messages.
+"""XLSX workbooks (openpyxl): the sheet ``ParseHints.sheet`` names (by name, or number with 1 the
+first), else the first sheet that holds data, as rows of cell texts, so that the same layout logic
+as for delimited text applies. Row r of the sheet is "line" r in error messages.
 
 Cells become text the way a CSV export would write them: numbers by ``repr`` (exact round trip),
 date-times as ISO 8601 with microseconds, times of day as ``HH:MM:SS.ffffff``, durations as seconds,
@@ -30,8 +31,28 @@ XLS_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"
 
 
 def looks_like_xlsx(content: bytes, filename: str) -> bool:
+    """A workbook: XLSX (zip signature or name) or legacy .xls (OLE2 signature or name)."""
     name = filename.lower()
-    return content.startswith(XLSX_MAGIC) or name.endswith((".xlsx", ".xlsm"))
+    return content.startswith((XLSX_MAGIC, XLS_MAGIC)) or name.endswith((".xlsx", ".xlsm", ".xls"))
+
+
+def pick_sheet(titles: list[str], wanted: str | int) -> int:
+    """The 0-based index of the sheet ``ParseHints.sheet`` names: a title (case-insensitive), or a
+    number with 1 the first."""
+    if isinstance(wanted, int):
+        if 1 <= wanted <= len(titles):
+            return wanted - 1
+        raise DynoFormatError(
+            f"ParseHints.sheet is sheet {wanted} but the workbook has {len(titles)} "
+            f"({', '.join(map(repr, titles))}): give a number from 1 to {len(titles)} or a name"
+        )
+    folded = [t.strip().lower() for t in titles]
+    if wanted.strip().lower() in folded:
+        return folded.index(wanted.strip().lower())
+    raise DynoFormatError(
+        f"ParseHints.sheet names the sheet {wanted!r}, which the workbook does not have: its sheets are "
+        f"{', '.join(map(repr, titles))}"
+    )
 
 
 def _text(value: object) -> str:
@@ -66,15 +87,21 @@ class SheetSource:
     sheet: str
     decimal_comma: bool
     warnings: list[str] = field(default_factory=list)
+    sheets: list[str] = field(default_factory=list)
+    format: str = "xlsx"
 
     kind = "xlsx"
     sep = None
     merge_date_time = False
 
     @classmethod
-    def from_bytes(cls, content: bytes, limits: ReadLimits = DEFAULT_LIMITS) -> SheetSource:
+    def from_bytes(
+        cls, content: bytes, limits: ReadLimits = DEFAULT_LIMITS, sheet: str | int | None = None
+    ) -> SheetSource:
         if content.startswith(XLS_MAGIC):
-            raise DynoFormatError("this is an Excel 97-2003 .xls workbook: save it as .xlsx or CSV")
+            from .xls import read_xls  # xls builds this class: imported here, not at the top
+
+            return read_xls(content, limits, sheet)
         try:
             import openpyxl
         except ImportError as exc:  # pragma: no cover - openpyxl is a dependency
@@ -88,8 +115,10 @@ class SheetSource:
                 raise DynoFormatError(f"not a readable XLSX workbook ({type(exc).__name__}: {exc})") from None
             try:
                 chosen: tuple[str, list[list[str]], list[str]] | None = None
-                for sheet in book.worksheets:
-                    raw_rows = list(bounded_rows(sheet, limits, limits.max_dyno_rows, "MAX_DYNO_ROWS"))
+                titles = [ws.title for ws in book.worksheets]
+                candidates = book.worksheets if sheet is None else [book.worksheets[pick_sheet(titles, sheet)]]
+                for worksheet in candidates:
+                    raw_rows = list(bounded_rows(worksheet, limits, limits.max_dyno_rows, "MAX_DYNO_ROWS"))
                     rows = [[_text(v) for v in row] for row in raw_rows]
                     # Streamed rows end at their last filled cell; padded to the widest, a missing
                     # value reads as the empty cell it is, as when openpyxl padded to the dimension.
@@ -97,16 +126,26 @@ class SheetSource:
                     rows = [row + [""] * (width - len(row)) if len(row) < width else row for row in rows]
                     if _has_values(rows):
                         texts = [v.strip() for row in raw_rows for v in row if isinstance(v, str)]
-                        chosen = (sheet.title, rows, [t for t in texts if C.is_number(t, decimal_comma=True)])
+                        chosen = (worksheet.title, rows, [t for t in texts if C.is_number(t, decimal_comma=True)])
                         break
             finally:
                 book.close()
         if chosen is None:
-            raise DynoFormatError("no sheet of the workbook holds data rows (at least two numbers in a row)")
+            where = "no sheet of the workbook holds" if sheet is None else f"the sheet {sheet!r} holds no"
+            raise DynoFormatError(
+                f"{where} data rows (at least two numbers in a row); its sheets: {', '.join(map(repr, titles))}: "
+                f"choose one with ParseHints.sheet"
+            )
         title, rows, text_numbers = chosen
         # numbers stored as floats are written with a point by repr; only text cells tell the mark
         decimal_comma = any("," in t for t in text_numbers) and not any("." in t for t in text_numbers)
-        return cls(rows=rows, sheet=title, decimal_comma=decimal_comma, warnings=[str(w.message) for w in caught])
+        return cls(
+            rows=rows,
+            sheet=title,
+            decimal_comma=decimal_comma,
+            warnings=[str(w.message) for w in caught],
+            sheets=titles,
+        )
 
     def __len__(self) -> int:
         return len(self.rows)
