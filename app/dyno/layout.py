@@ -5,7 +5,9 @@ The same for delimited text and XLSX sheets (both are rows of cell texts, see ``
 
 - the column count is the most common cell count of data rows (rows of numbers or date/times,
   trailing empty cells not counted) in a sample from the start, the middle and the end;
-- the data start at the first such row that another data row follows within three rows;
+- the data start at the first such row that another data row follows within three rows, or one
+  row earlier when that row has more values and the rows below keep empty cells for them (a
+  channel logged once, such as a sample-rate column filled only on the first row);
 - walking up from there (over blank lines, comment lines, ``---`` rules and single text cells such
   as ``EVENT: start``, which are listed as skipped rows), the first row is a units row when most of its cells are units (``s;mm;N``) and a names
   row sits above it; otherwise it is the names row when it holds only text (with at least one
@@ -179,6 +181,14 @@ def locate(source: Source) -> Layout:
             break
     if start is None:
         raise DynoFormatError(f"no data rows: expected at least two rows of {ncols} numbers")
+    # A channel written once, in the first data row only (a logger's sample rate), makes that row
+    # wider than the rest; the rows after it keep the empty cell (trailing separators).
+    if start > 0:
+        first = C.strip_trailing(source.cells(start - 1))
+        wide = len(first)
+        # (its extra cells need not be numbers: a bad rate is then refused naming its cell)
+        if wide > ncols and C.is_data_row(first[:ncols], dc) and len(source.cells(start)) >= wide:
+            start, ncols = start - 1, wide
 
     trailing_separator = source.kind == "delimited" and source.sep != " " and 2 * trailing > sum(counts.values())
     layout = Layout(data_start=start, ncols=ncols, trailing_separator=trailing_separator)

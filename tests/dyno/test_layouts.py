@@ -1,0 +1,199 @@
+"""Layouts rigs write (issue 12, items 2 and 3): each sample of ``layout_samples`` parses with its
+hints, the detection is what the sample pins, and the SI arrays come back within the file's
+rounding (model -> export in that layout -> parse). Then the refusals: each names the line and
+column and the option that would make the file readable."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from pydantic import ValidationError
+
+from app.dyno.model import DynoFormatError, ParseHints
+from app.dyno.parse import parse_dyno_file
+
+from . import layout_samples as L
+
+SIGNAL = L.model_signal()
+SAMPLES = {s.name: s for s in L.samples(SIGNAL)}
+
+
+def parse(name: str, **hints: object):
+    sample = SAMPLES[name]
+    content = (L.HERE / name).read_bytes()
+    return parse_dyno_file(content, name, ParseHints(**{**sample.hints, **hints}))
+
+
+def test_every_layout_class_has_a_committed_sample():
+    committed = {p.name for p in L.HERE.iterdir()}
+    assert set(SAMPLES) <= committed, "run python -m tests.dyno.layout_samples"
+    assert "legacy.xls" in SAMPLES  # xlwt (tests extra) writes it
+
+
+@pytest.mark.parametrize("name", [n for n in SAMPLES if not n.endswith((".xls", ".xlsx"))])
+def test_committed_text_samples_are_what_the_generator_writes(name):
+    assert (L.HERE / name).read_bytes() == SAMPLES[name].content
+
+
+@pytest.mark.parametrize("name", list(SAMPLES))
+def test_layout_detection_is_pinned(name):
+    sample = SAMPLES[name]
+    log = parse(name)
+    assert log.kind == "time_series"
+    for key, value in sample.detected.items():
+        if key == "skipped_lines":
+            assert [r["line"] for r in log.detected["skipped_rows"]] == value
+        elif key == "units":
+            for quantity, entry in value.items():
+                assert log.detected["units"][quantity] == entry, quantity
+        elif key == "columns":
+            assert log.detected["columns"] == value
+        else:
+            assert log.detected[key] == value, key  # type: ignore[literal-required]
+    for key, value in sample.metadata.items():
+        assert log.metadata[key] == value
+
+
+@pytest.mark.parametrize("name", list(SAMPLES))
+def test_round_trip_gives_the_model_arrays_within_the_file_rounding(name):
+    sample = SAMPLES[name]
+    log = parse(name)
+    res = sample.resolution
+    slack = 1e-9  # float noise of the unit factors, far below any file's last digit
+    assert log.samples == SIGNAL.t_s.size
+    np.testing.assert_allclose(log.t_s, SIGNAL.t_s - SIGNAL.t_s[0], rtol=0, atol=res["time"] / 2 + slack)
+    x_m = sample.expected_x_m if sample.expected_x_m is not None else SIGNAL.x_m
+    absolute = log.x_m + log.detected["position_offset_m"]  # the parser centres the position
+    shift = float(np.median(absolute - x_m))  # a rig's zero (60 mm, 32768 counts) is no error
+    assert abs(shift - round(shift * 1e3) * 1e-3) <= res["position"]  # whole millimetres of rig zero
+    np.testing.assert_allclose(absolute - shift, x_m, rtol=0, atol=res["position"] / 2 + slack)
+    force = sample.expected_force_n if sample.expected_force_n is not None else SIGNAL.force_n
+    np.testing.assert_allclose(log.force_n, force, rtol=0, atol=res["force"] / 2 + slack)
+    assert log.detected["sign_convention"]["value"] == "compression_positive"
+    if "velocity" in res:
+        np.testing.assert_allclose(log.v_m_s, SIGNAL.v_m_s, rtol=0, atol=res["velocity"] / 2 + slack)
+    if "temperature" in res:
+        np.testing.assert_allclose(log.temperature_k, SIGNAL.temperature_k, rtol=0, atol=res["temperature"] / 2 + slack)
+
+
+def test_force_negative_in_compression_variant_is_turned_by_the_hint():
+    sample = SAMPLES["raw_counts.csv"]
+    hints = {**sample.hints, "scale": {**sample.hints["scale"], "force": -L.LOAD_N_PER_COUNT}}
+    hints["offset"] = {**sample.hints["offset"], "force": 2048 * L.LOAD_N_PER_COUNT}
+    log = parse_dyno_file((L.HERE / "raw_counts.csv").read_bytes(), "raw_counts.csv", ParseHints(**hints))
+    # the calibration reads force negative in compression; the parser turns it to the thesis sign
+    assert log.detected["sign_convention"]["value"] == "compression_negative"
+    np.testing.assert_allclose(log.force_n, SIGNAL.force_n, atol=L.LOAD_N_PER_COUNT / 2 + 1e-9)
+
+
+def test_the_default_sheet_is_the_first_with_data():
+    content = (L.HERE / "two_sheets_by_name.xlsx").read_bytes()
+    log = parse_dyno_file(content, "two.xlsx")
+    assert log.detected["sheet"] == "Run 1"
+    np.testing.assert_allclose(log.force_n, SIGNAL.force_n, atol=0.05 + 1e-9)
+
+
+# ---------------------------------------------------------------------------------- refusals
+
+
+def refusal(content: bytes, name: str = "log.csv", **hints: object) -> DynoFormatError:
+    with pytest.raises(DynoFormatError) as info:
+        parse_dyno_file(content, name, ParseHints(**hints))
+    return info.value
+
+
+def sample_bytes(name: str) -> bytes:
+    return (L.HERE / name).read_bytes()
+
+
+def test_headerless_four_columns_without_a_mapping_names_the_line_and_the_option():
+    err = refusal(sample_bytes("headerless_mapped.txt"))
+    assert err.line == 1 and "ParseHints.columns" in err.message
+
+
+def test_a_mapped_name_not_in_the_names_row_lists_the_names():
+    err = refusal(sample_bytes("single_letters.csv"), columns={"time": "A", "force": "Load", "position": "C"})
+    assert err.line == 1 and "ParseHints.columns['force']" in err.message and "'B'" in err.message
+
+
+def test_a_mapped_number_past_the_last_column_names_it():
+    err = refusal(sample_bytes("single_letters.csv"), columns={"time": 1, "force": 9, "position": 3})
+    assert (err.line, err.column) == (1, 9) and "from 1 to 4" in err.message
+
+
+def test_a_column_mapped_twice_is_refused():
+    err = refusal(sample_bytes("single_letters.csv"), columns={"time": 1, "force": 2, "position": 2})
+    assert err.column == 2 and "map each column once" in err.message
+
+
+def test_a_name_mapping_in_a_headerless_file_asks_for_numbers():
+    err = refusal(sample_bytes("headerless_mapped.txt"), columns={"force": "Force", "time": 2, "position": 4})
+    assert "column's number" in err.message and "ParseHints.columns['force']" in err.message
+
+
+def test_raw_counts_without_a_scale_name_the_column_and_the_scale_option():
+    err = refusal(sample_bytes("raw_counts.csv"))
+    assert (err.line, err.column) == (1, 2) and "ParseHints.scale['position']" in err.message
+
+
+def test_a_bad_sample_rate_cell_names_line_and_column():
+    content = sample_bytes("sample_rate_column.csv").replace(b",256\n", b",fast\n", 1)
+    err = refusal(content)
+    assert (err.line, err.column) == (2, 3) and "ParseHints.sample_rate_hz" in err.message
+
+
+def test_an_unknown_sheet_names_the_sheets_and_the_option():
+    err = refusal(sample_bytes("two_sheets_by_name.xlsx"), "two.xlsx", sheet="Run 3")
+    assert "'Run 1', 'Run 2'" in err.message and "ParseHints.sheet" in err.message
+    err = refusal(sample_bytes("two_sheets_by_name.xlsx"), "two.xlsx", sheet=3)
+    assert "from 1 to 2" in err.message
+
+
+def test_a_bad_cell_in_an_xls_names_its_row_and_column():
+    import xlrd  # noqa: F401 - the reader the parser uses
+
+    xlwt = pytest.importorskip("xlwt")
+    import io
+
+    book = xlwt.Workbook()
+    ws = book.add_sheet("S")
+    for j, name in enumerate(["Time (s)", "Position (mm)", "Force (N)"]):
+        ws.write(0, j, name)
+    for k in range(20):
+        ws.write(k + 1, 0, k * 0.01)
+        ws.write(k + 1, 1, float(k))
+        ws.write(k + 1, 2, "n/a" if k == 7 else float(k * k))
+    buffer = io.BytesIO()
+    book.save(buffer)
+    err = refusal(buffer.getvalue(), "old.xls")
+    assert (err.line, err.column) == (9, 3)
+
+
+@pytest.mark.parametrize(
+    ("hints", "where"),
+    [
+        ({"units": {"force": "mm"}}, "units"),
+        ({"units": {"force": "furlong"}}, "units"),
+        ({"columns": {"forse": 2}}, "columns"),
+        ({"columns": {"force": 0}}, "columns"),
+        ({"scale": {"force": 0.0}}, "scale"),
+        ({"offset": {"position": float("nan")}}, "offset"),
+        ({"sheet": 0}, "sheet"),
+    ],
+)
+def test_bad_hints_are_refused_naming_the_field_and_key(hints, where):
+    with pytest.raises(ValidationError) as info:
+        ParseHints(**hints)
+    error = info.value.errors()[0]
+    assert error["loc"][0] == where
+    key = next(iter(hints[where])) if isinstance(hints[where], dict) else None
+    if key is not None:
+        assert key in str(error["loc"]) or key in error["msg"]
+
+
+def test_units_mapping_replaces_the_file_unit_and_says_so():
+    log = parse("force_kgf.csv", units={"force": "kp"})
+    assert log.detected["units"]["force"] == {"unit": "kgf", "source": "hint (units)"}
+    log = parse("force_kgf.csv", units={"force": "N"})
+    assert log.detected["units"]["force"] == {"unit": "N", "source": "hint (units)", "file_said": "kgf"}
+    np.testing.assert_allclose(log.force_n, SIGNAL.force_n / L.G0, atol=6e-4)
