@@ -334,18 +334,32 @@ def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> 
 
 
 def convert(
-    col: Column, values: npt.NDArray[np.float64], hints: ParseHints, entry: dict[str, str]
+    col: Column,
+    values: npt.NDArray[np.float64],
+    hints: ParseHints,
+    entry: dict[str, str],
+    lines: npt.NDArray[np.int64] | None = None,
 ) -> npt.NDArray[np.float64]:
     """A column's values in SI: ``(value * scale + offset)`` in the unit of ``entry``, then to SI,
-    folded into one multiply-add over the array (never per cell)."""
+    folded into one multiply-add over the array (never per cell). ``lines`` (the file line of each
+    value) lets a value that overflows be named by its line."""
     quantity = unit_quantity(col.quantity or "")
     scale = (hints.scale or {}).get(quantity, 1.0)  # type: ignore[call-overload]
     offset = (hints.offset or {}).get(quantity, 0.0)  # type: ignore[call-overload]
     factor, shift = U.si_factor(quantity, entry["unit"])
     total, added = scale * factor, offset * factor + shift
-    out = values * total if total != 1.0 else values.astype(np.float64, copy=True)
-    if added:
-        out += added
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow is found below, by its row
+        out = values * total if total != 1.0 else values.astype(np.float64, copy=True)
+        if added:
+            out += added
+    bad = np.flatnonzero(~np.isfinite(out))
+    if bad.size:
+        k = int(bad[0])
+        raise DynoFormatError(
+            f"{values[k]:g} {entry['unit']} in column {col.name!r} is beyond the range of a float in SI units",
+            line=int(lines[k]) if lines is not None and k < len(lines) else None,
+            column=col.number,
+        )
     return out
 
 

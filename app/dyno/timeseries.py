@@ -41,7 +41,7 @@ def _rate_from_column(
         )
     raw = np.array([float(cell)])
     units["sample_rate"] = unit_of(rate, raw, hints)
-    hz = float(convert(rate, raw, hints, units["sample_rate"])[0])
+    hz = float(convert(rate, raw, hints, units["sample_rate"], np.array([layout.data_start + 1]))[0])
     if not hz > 0:
         raise DynoFormatError(
             f"the sample-rate column {rate.name!r} says {cell}: expected a rate above 0 Hz",
@@ -123,7 +123,7 @@ def build(
         raw_t = block.values[time.index]
         if time_format == "number":
             units["time"] = unit_of(time, raw_t, hints)
-            t_s = convert(time, raw_t, hints, units["time"])
+            t_s = convert(time, raw_t, hints, units["time"], block.lines)
             t_s -= t_s[0]
             detected["time_format"] = "milliseconds" if units["time"]["unit"] == "ms" else "seconds"
             detected["time_start"] = float(raw_t[0])
@@ -156,33 +156,33 @@ def build(
 
     raw_x = block.values[position.index]
     units["position"] = unit_of(position, raw_x, hints)
-    x_m = convert(position, raw_x, hints, units["position"])
-    offset = 0.5 * (float(x_m.max()) + float(x_m.min()))
+    x_m = convert(position, raw_x, hints, units["position"], block.lines)
+    offset = 0.5 * float(x_m.max()) + 0.5 * float(x_m.min())  # halves first: no overflow near 1e308
     x_m = x_m - offset
     detected["position_offset_m"] = offset
 
     raw_f = block.values[force.index]
     units["force"] = unit_of(force, raw_f, hints)
     force_n, detected["sign_convention"] = time_series_force(
-        convert(force, raw_f, hints, units["force"]), x_m, hints.sign_convention
+        convert(force, raw_f, hints, units["force"], block.lines), x_m, hints.sign_convention
     )
     v_m_s = None
     if velocity is not None:
         raw_v = block.values[velocity.index]
         units["velocity"] = unit_of(velocity, raw_v, hints)
         v_m_s, detected["velocity_sign"] = velocity_against_position(
-            convert(velocity, raw_v, hints, units["velocity"]), t_s, x_m
+            convert(velocity, raw_v, hints, units["velocity"], block.lines), t_s, x_m
         )
     temperature_k = None
     if temperature is not None:
         raw_temp = block.values[temperature.index]
         units["temperature"] = unit_of(temperature, raw_temp, hints)
-        temperature_k = convert(temperature, raw_temp, hints, units["temperature"])
+        temperature_k = convert(temperature, raw_temp, hints, units["temperature"], block.lines)
     pressure_pa = None
     if pressure is not None:
         raw_p = block.values[pressure.index]
         units["pressure"] = unit_of(pressure, raw_p, hints)
-        pressure_pa = convert(pressure, raw_p, hints, units["pressure"])
+        pressure_pa = convert(pressure, raw_p, hints, units["pressure"], block.lines)
     detected["units"] = units
     return DynoLog(
         kind="time_series",

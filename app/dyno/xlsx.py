@@ -17,10 +17,9 @@ from __future__ import annotations
 import datetime as dt
 import io
 import warnings
-import zipfile
 from dataclasses import dataclass, field
 
-from app.core.read_limits import DEFAULT_LIMITS, ReadLimits
+from app.core.read_limits import DEFAULT_LIMITS, ReadLimitExceeded, ReadLimits
 from app.core.xlsx_bounds import bounded_rows, check_archive
 
 from . import cells as C
@@ -111,7 +110,9 @@ class SheetSource:
             warnings.simplefilter("always")
             try:
                 book = openpyxl.load_workbook(io.BytesIO(content), read_only=True, data_only=True)
-            except (zipfile.BadZipFile, KeyError, OSError, ValueError) as exc:
+            except (ReadLimitExceeded, DynoFormatError):
+                raise
+            except Exception as exc:  # a damaged archive fails deep in zlib, XML or openpyxl, in any type
                 raise DynoFormatError(f"not a readable XLSX workbook ({type(exc).__name__}: {exc})") from None
             try:
                 chosen: tuple[str, list[list[str]], list[str]] | None = None
@@ -128,6 +129,10 @@ class SheetSource:
                         texts = [v.strip() for row in raw_rows for v in row if isinstance(v, str)]
                         chosen = (worksheet.title, rows, [t for t in texts if C.is_number(t, decimal_comma=True)])
                         break
+            except (ReadLimitExceeded, DynoFormatError):
+                raise
+            except Exception as exc:  # read-only sheets are parsed as they stream: damage shows here too
+                raise DynoFormatError(f"not a readable XLSX workbook ({type(exc).__name__}: {exc})") from None
             finally:
                 book.close()
         if chosen is None:
