@@ -1,13 +1,17 @@
 from __future__ import annotations
 
+import json
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
 from fastapi.concurrency import run_in_threadpool
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from pydantic import ValidationError
 
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import busy_response, problem_responses
+from app.dyno.model import ParseHints
 from app.services.dyno import upload_dyno_file
 from app.services.problems import NotFound
 from app.services.uploads import ReadersBusy, staged
@@ -20,6 +24,39 @@ from ..storage.db import session_scope
 from .downloads import content_disposition
 
 router = APIRouter(prefix="/v1/dyno-files", tags=["dyno files"])
+
+MAPPING_FORM_CHARS = 4000
+"""Characters of one JSON mapping form field: seven roles with long column names fit many times."""
+
+
+def _invalid(loc: tuple[str | int, ...], msg: str, value: object) -> RequestValidationError:
+    return RequestValidationError([{"type": "value_error", "loc": ("body", *loc), "msg": msg, "input": value}])
+
+
+def _mapping_hints(fields: dict[str, str | None], sheet: str | None) -> dict[str, Any]:
+    """The JSON mapping form fields as ParseHints fields, checked here so a bad one is a 422 that
+    names the field and the key before the file is staged."""
+    hints: dict[str, Any] = {}
+    for name, text in fields.items():
+        if text is None or not text.strip():
+            continue
+        try:
+            value = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise _invalid((name,), f"not JSON ({exc.msg} at character {exc.pos}): expected an object", text) from None
+        if not isinstance(value, dict):
+            raise _invalid((name,), "expected a JSON object {role: value}", text)
+        hints[name] = value
+    if sheet is not None and sheet.strip():
+        hints["sheet"] = int(sheet) if sheet.strip().isdigit() else sheet.strip()
+    if hints:
+        try:
+            ParseHints(**hints)
+        except ValidationError as exc:
+            error = exc.errors()[0]
+            loc = tuple(p for p in error["loc"] if p != "[key]")
+            raise _invalid(loc, error["msg"], error.get("input")) from None
+    return hints
 
 
 def _out(row: DynoFile) -> DynoFileOut:
@@ -63,6 +100,39 @@ async def upload(
     sample_rate_hz: Annotated[
         float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")
     ] = None,
+    columns: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: column name or number (1 = first)}, e.g. {"force": "Load (kg)", "position": 2}; '
+            "roles: time, position, velocity, force, temperature, pressure, sample_rate.",
+        ),
+    ] = None,
+    units: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: unit}, e.g. {"force": "kg"}; replaces the unit the file states.',
+        ),
+    ] = None,
+    scale: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: factor} applied to the file\'s numbers, e.g. {"force": 9.80665}.',
+        ),
+    ] = None,
+    offset: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description="JSON {role: value} added after the scale, in the role's unit.",
+        ),
+    ] = None,
+    sheet: Annotated[
+        str | None,
+        Form(max_length=200, description="Workbook sheet: its name, or its number (1 = first)."),
+    ] = None,
 ) -> DynoFileOut | JSONResponse:
     hints: dict[str, Any] = {
         k: v
@@ -76,6 +146,7 @@ async def upload(
         }.items()
         if v is not None
     }
+    hints.update(_mapping_hints({"columns": columns, "units": units, "scale": scale, "offset": offset}, sheet))
     # The event loop only hands the file on: a reader process parses it (app.services.uploads).
     async with staged(file, settings.max_upload_bytes) as upload:
         try:
