@@ -23,36 +23,55 @@ class DynoFileUpload:
     """
     Attributes:
         file (File): The dyno export: delimited text or XLSX.
+        columns (str | Unset): JSON {role: column name or number (1 = first)}, e.g. {"force": "Load (kg)", "position":
+            2}; roles: time, position, velocity, force, temperature, pressure, sample_rate.
         force_unit (DynoFileUploadForceUnit | Unset): Unit of force.
+        offset (str | Unset): JSON {role: value} added after the scale, in the role's unit.
         position_unit (DynoFileUploadPositionUnit | Unset): Unit of position.
         sample_rate_hz (float | Unset): Sampling rate [Hz] without a time column.
+        scale (str | Unset): JSON {role: factor} applied to the file's numbers, e.g. {"force": 9.80665}.
+        sheet (str | Unset): Workbook sheet: its name, or its number (1 = first).
         sign_convention (DynoFileUploadSignConvention | Unset): Whether compression force is positive in the file.
             Default: DynoFileUploadSignConvention.AUTO.
         time_unit (DynoFileUploadTimeUnit | Unset): Unit of time when the file has none.
+        units (str | Unset): JSON {role: unit}, e.g. {"force": "kg"}; replaces the unit the file states.
         velocity_unit (DynoFileUploadVelocityUnit | Unset): Unit of velocity.
     """
 
     file: File
+    columns: str | Unset = UNSET
     force_unit: DynoFileUploadForceUnit | Unset = UNSET
+    offset: str | Unset = UNSET
     position_unit: DynoFileUploadPositionUnit | Unset = UNSET
     sample_rate_hz: float | Unset = UNSET
+    scale: str | Unset = UNSET
+    sheet: str | Unset = UNSET
     sign_convention: DynoFileUploadSignConvention | Unset = DynoFileUploadSignConvention.AUTO
     time_unit: DynoFileUploadTimeUnit | Unset = UNSET
+    units: str | Unset = UNSET
     velocity_unit: DynoFileUploadVelocityUnit | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         file = self.file.to_tuple()
 
+        columns = self.columns
+
         force_unit: str | Unset = UNSET
         if not isinstance(self.force_unit, Unset):
             force_unit = self.force_unit.value
+
+        offset = self.offset
 
         position_unit: str | Unset = UNSET
         if not isinstance(self.position_unit, Unset):
             position_unit = self.position_unit.value
 
         sample_rate_hz = self.sample_rate_hz
+
+        scale = self.scale
+
+        sheet = self.sheet
 
         sign_convention: str | Unset = UNSET
         if not isinstance(self.sign_convention, Unset):
@@ -61,6 +80,8 @@ class DynoFileUpload:
         time_unit: str | Unset = UNSET
         if not isinstance(self.time_unit, Unset):
             time_unit = self.time_unit.value
+
+        units = self.units
 
         velocity_unit: str | Unset = UNSET
         if not isinstance(self.velocity_unit, Unset):
@@ -73,16 +94,26 @@ class DynoFileUpload:
                 "file": file,
             }
         )
+        if columns is not UNSET:
+            field_dict["columns"] = columns
         if force_unit is not UNSET:
             field_dict["force_unit"] = force_unit
+        if offset is not UNSET:
+            field_dict["offset"] = offset
         if position_unit is not UNSET:
             field_dict["position_unit"] = position_unit
         if sample_rate_hz is not UNSET:
             field_dict["sample_rate_hz"] = sample_rate_hz
+        if scale is not UNSET:
+            field_dict["scale"] = scale
+        if sheet is not UNSET:
+            field_dict["sheet"] = sheet
         if sign_convention is not UNSET:
             field_dict["sign_convention"] = sign_convention
         if time_unit is not UNSET:
             field_dict["time_unit"] = time_unit
+        if units is not UNSET:
+            field_dict["units"] = units
         if velocity_unit is not UNSET:
             field_dict["velocity_unit"] = velocity_unit
 
@@ -93,8 +124,14 @@ class DynoFileUpload:
 
         files.append(("file", self.file.to_tuple()))
 
+        if not isinstance(self.columns, Unset):
+            files.append(("columns", (None, str(self.columns).encode(), "text/plain")))
+
         if not isinstance(self.force_unit, Unset):
             files.append(("force_unit", (None, str(self.force_unit.value).encode(), "text/plain")))
+
+        if not isinstance(self.offset, Unset):
+            files.append(("offset", (None, str(self.offset).encode(), "text/plain")))
 
         if not isinstance(self.position_unit, Unset):
             files.append(("position_unit", (None, str(self.position_unit.value).encode(), "text/plain")))
@@ -102,11 +139,20 @@ class DynoFileUpload:
         if not isinstance(self.sample_rate_hz, Unset):
             files.append(("sample_rate_hz", (None, str(self.sample_rate_hz).encode(), "text/plain")))
 
+        if not isinstance(self.scale, Unset):
+            files.append(("scale", (None, str(self.scale).encode(), "text/plain")))
+
+        if not isinstance(self.sheet, Unset):
+            files.append(("sheet", (None, str(self.sheet).encode(), "text/plain")))
+
         if not isinstance(self.sign_convention, Unset):
             files.append(("sign_convention", (None, str(self.sign_convention.value).encode(), "text/plain")))
 
         if not isinstance(self.time_unit, Unset):
             files.append(("time_unit", (None, str(self.time_unit.value).encode(), "text/plain")))
+
+        if not isinstance(self.units, Unset):
+            files.append(("units", (None, str(self.units).encode(), "text/plain")))
 
         if not isinstance(self.velocity_unit, Unset):
             files.append(("velocity_unit", (None, str(self.velocity_unit.value).encode(), "text/plain")))
@@ -121,12 +167,16 @@ class DynoFileUpload:
         d = dict(src_dict)
         file = File(payload=BytesIO(d.pop("file")))
 
+        columns = d.pop("columns", UNSET)
+
         _force_unit = d.pop("force_unit", UNSET)
         force_unit: DynoFileUploadForceUnit | Unset
         if isinstance(_force_unit, Unset):
             force_unit = UNSET
         else:
             force_unit = DynoFileUploadForceUnit(_force_unit)
+
+        offset = d.pop("offset", UNSET)
 
         _position_unit = d.pop("position_unit", UNSET)
         position_unit: DynoFileUploadPositionUnit | Unset
@@ -136,6 +186,10 @@ class DynoFileUpload:
             position_unit = DynoFileUploadPositionUnit(_position_unit)
 
         sample_rate_hz = d.pop("sample_rate_hz", UNSET)
+
+        scale = d.pop("scale", UNSET)
+
+        sheet = d.pop("sheet", UNSET)
 
         _sign_convention = d.pop("sign_convention", UNSET)
         sign_convention: DynoFileUploadSignConvention | Unset
@@ -151,6 +205,8 @@ class DynoFileUpload:
         else:
             time_unit = DynoFileUploadTimeUnit(_time_unit)
 
+        units = d.pop("units", UNSET)
+
         _velocity_unit = d.pop("velocity_unit", UNSET)
         velocity_unit: DynoFileUploadVelocityUnit | Unset
         if isinstance(_velocity_unit, Unset):
@@ -160,11 +216,16 @@ class DynoFileUpload:
 
         dyno_file_upload = cls(
             file=file,
+            columns=columns,
             force_unit=force_unit,
+            offset=offset,
             position_unit=position_unit,
             sample_rate_hz=sample_rate_hz,
+            scale=scale,
+            sheet=sheet,
             sign_convention=sign_convention,
             time_unit=time_unit,
+            units=units,
             velocity_unit=velocity_unit,
         )
 
