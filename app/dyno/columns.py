@@ -320,7 +320,7 @@ def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> 
         if unit is None:
             raise DynoFormatError(
                 f"unknown {quantity} unit {col.unit_text!r} for column {col.name!r}: expected one of "
-                f"{U.expected(quantity)}",
+                f"{U.expected(quantity)}, or give the unit as ParseHints.units[{quantity!r}]",
                 line=col.unit_line,
                 column=col.number,
             )

@@ -197,3 +197,75 @@ def test_units_mapping_replaces_the_file_unit_and_says_so():
     log = parse("force_kgf.csv", units={"force": "N"})
     assert log.detected["units"]["force"] == {"unit": "N", "source": "hint (units)", "file_said": "kgf"}
     np.testing.assert_allclose(log.force_n, SIGNAL.force_n / L.G0, atol=6e-4)
+
+
+# ------------------------------------------------------------------------- units registry
+
+
+@pytest.mark.parametrize(
+    ("spelling", "quantity", "factor", "offset"),
+    [
+        ("lbs", "force", L.LBF_N, 0.0),
+        ("lbf", "force", L.LBF_N, 0.0),
+        ("[lb]", "force", L.LBF_N, 0.0),  # a pound on a load cell is its weight
+        ("kgf", "force", L.G0, 0.0),
+        ("kp", "force", L.G0, 0.0),
+        ("kg", "force", L.G0, 0.0),
+        ("g", "force", L.G0 / 1000, 0.0),
+        ("kN", "force", 1000.0, 0.0),
+        ("in", "position", L.INCH_M, 0.0),
+        ("(mm)", "position", 1e-3, 0.0),
+        ("ips", "velocity", L.INCH_M, 0.0),
+        ("in/s", "velocity", L.INCH_M, 0.0),
+        ("cm/s", "velocity", 1e-2, 0.0),
+        ("mm/s", "velocity", 1e-3, 0.0),
+        ("ms", "time", 1e-3, 0.0),
+        ("°C", "temperature", 1.0, 273.15),
+        ("F", "temperature", 5 / 9, 273.15 - 32 * 5 / 9),
+        ("bar", "pressure", 1e5, 0.0),
+        ("psi", "pressure", L.LBF_N / L.INCH_M**2, 0.0),
+        ("kHz", "sample_rate", 1000.0, 0.0),
+    ],
+)
+def test_rig_spellings_convert_by_the_exact_definitions(spelling, quantity, factor, offset):
+    from app.core.units import to_si
+
+    got_factor, got_offset = to_si(spelling, quantity)
+    assert got_factor == pytest.approx(factor, rel=1e-15)
+    assert got_offset == pytest.approx(offset, rel=1e-15, abs=1e-12)
+
+
+def test_raw_and_wrong_units_are_no_units_of_the_quantity():
+    from app.core.units import UnitError, is_raw, to_si
+    from app.dyno.units import canonical
+
+    assert is_raw("[V]") and is_raw("counts")
+    assert canonical("force", "V") is None and canonical("position", "N") is None
+    assert canonical("position", "furlong") is None  # pint knows it; no rig writes it
+    with pytest.raises(UnitError, match="not a force unit"):
+        to_si("mm", "force")
+
+
+def test_setup_sheet_units_are_the_exact_definitions():
+    from app.sheets.units import FORCE_UNITS, VELOCITY_UNITS
+
+    assert pytest.approx({"N": 1.0, "lbf": L.LBF_N, "kgf": L.G0}, rel=1e-15) == FORCE_UNITS
+    assert pytest.approx({"m/s": 1.0, "mm/s": 1e-3, "in/s": L.INCH_M}, rel=1e-15) == VELOCITY_UNITS
+
+
+def test_a_preamble_of_a_thousand_lines_is_metadata():
+    body = L.lines(L.fmt(SIGNAL.t_s, 6), L.fmt(SIGNAL.x_m * 1e3, 3), L.fmt(SIGNAL.force_n, 1), sep=",")
+    preamble = [f"Channel {i} gain: {i * 0.5}" for i in range(1000)]
+    log = parse_dyno_file(L.text([*preamble, "t,x,F", *body]), "long.csv")
+    assert log.detected["header_line"] == 1001 and len(log.metadata) == 1000
+    assert log.metadata["Channel 999 gain"] == "499.5"
+    assert log.detected["columns"] == {"t": "time", "x": "position", "F": "force"}
+    np.testing.assert_allclose(log.force_n, SIGNAL.force_n, atol=0.05 + 1e-9)
+
+
+def test_an_unknown_unit_in_the_file_names_the_units_option():
+    content = sample_bytes("force_kgf.csv").replace(b"Force (kgf)", b"Force [stone]", 1)
+    err = refusal(content)
+    assert (err.line, err.column) == (1, 3) and "ParseHints.units['force']" in err.message
+    log = parse_dyno_file(content, "log.csv", ParseHints(units={"force": "kgf"}))
+    assert log.detected["units"]["force"] == {"unit": "kgf", "source": "hint (units)", "file_said": "stone"}
