@@ -269,3 +269,15 @@ def test_an_unknown_unit_in_the_file_names_the_units_option():
     assert (err.line, err.column) == (1, 3) and "ParseHints.units['force']" in err.message
     log = parse_dyno_file(content, "log.csv", ParseHints(units={"force": "kgf"}))
     assert log.detected["units"]["force"] == {"unit": "kgf", "source": "hint (units)", "file_said": "stone"}
+
+
+def test_a_mapped_sample_rate_column_in_a_headerless_file_gives_the_time_base():
+    content = sample_bytes("sample_rate_column.csv").split(b"\n", 1)[1]  # the names row dropped
+    log = parse_dyno_file(
+        content,
+        "rate.csv",
+        ParseHints(columns={"position": 1, "force": 2, "sample_rate": 3}, units={"position": "mm", "sample_rate": "Hz"}),
+    )
+    assert log.detected["columns_source"] == "mapping" and log.detected["time_format"] == "sample-rate column"
+    np.testing.assert_allclose(log.t_s, SIGNAL.t_s - SIGNAL.t_s[0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(log.force_n, SIGNAL.force_n, rtol=0, atol=0.05 + 1e-9)
