@@ -276,7 +276,9 @@ def test_a_mapped_sample_rate_column_in_a_headerless_file_gives_the_time_base():
     log = parse_dyno_file(
         content,
         "rate.csv",
-        ParseHints(columns={"position": 1, "force": 2, "sample_rate": 3}, units={"position": "mm", "sample_rate": "Hz"}),
+        ParseHints(
+            columns={"position": 1, "force": 2, "sample_rate": 3}, units={"position": "mm", "sample_rate": "Hz"}
+        ),
     )
     assert log.detected["columns_source"] == "mapping" and log.detected["time_format"] == "sample-rate column"
     np.testing.assert_allclose(log.t_s, SIGNAL.t_s - SIGNAL.t_s[0], rtol=0, atol=1e-12)
