@@ -165,4 +165,20 @@ def parse_dyno_file(
     detected["warnings"] = warnings
     names = {c.index: c.name for c in columns}
     builder = peak_velocity.build if selection.kind == "peak_velocity" else timeseries.build
-    return builder(source, layout, selection, hints, detected, names)
+    log = builder(source, layout, selection, hints, detected, names)
+    _unused_hints(hints, log.detected)
+    return log
+
+
+def _unused_hints(hints: ParseHints, detected: Detected) -> None:
+    """A unit, scale or offset given for a role the log has no column of is noted, not silently dropped."""
+    read = set(detected.get("units", {}))
+    peak = detected.get("kind") == "peak_velocity"
+    if peak:
+        read |= {"force"}
+    for name, given in (("units", hints.units), ("scale", hints.scale), ("offset", hints.offset)):
+        for role in given or {}:
+            if peak and name != "units":
+                detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: a peak-velocity table takes none")
+            elif role not in read:
+                detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: the log has no {role} column")

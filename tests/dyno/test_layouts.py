@@ -283,3 +283,15 @@ def test_a_mapped_sample_rate_column_in_a_headerless_file_gives_the_time_base():
     assert log.detected["columns_source"] == "mapping" and log.detected["time_format"] == "sample-rate column"
     np.testing.assert_allclose(log.t_s, SIGNAL.t_s - SIGNAL.t_s[0], rtol=0, atol=1e-12)
     np.testing.assert_allclose(log.force_n, SIGNAL.force_n, rtol=0, atol=0.05 + 1e-9)
+
+
+def test_a_calibration_for_a_role_without_a_column_is_a_warning():
+    log = parse("daq_preamble.csv", scale={"pressure": 2.0}, units={"temperature": "degF"})
+    assert "ParseHints.scale['pressure'] ignored: the log has no pressure column" in log.detected["warnings"]
+    assert "ParseHints.units['temperature'] ignored: the log has no temperature column" in log.detected["warnings"]
+
+
+def test_a_peak_velocity_table_says_it_takes_no_calibration():
+    content = (L.HERE.parent / "peak_velocity_si.csv").read_bytes()
+    log = parse_dyno_file(content, "pv.csv", ParseHints(scale={"force": 2.0}))
+    assert log.detected["warnings"] == ["ParseHints.scale['force'] ignored: a peak-velocity table takes none"]
