@@ -7,8 +7,8 @@ in this order (first match wins):
 
 1. raw channel: unit V, mV, raw, counts ... or a name with ``raw``, ``volt``, ``adc`` -> used only
    when ``ParseHints.columns`` maps it and ``ParseHints.scale`` converts it;
-2. sample rate: ``sample rate``, ``sampling rate``, ``rate``, ``fs``, ``frequency`` (only its first
-   value is read: loggers write it once); pressure: ``press``, ``pressure``, ``p_gas``;
+2. sample rate: ``sample rate``, ``sampling rate``, ``rate``, ``fs``, ``sr`` (only its first value
+   is read, and only without a time column: loggers write it once); pressure: ``press``, ``pressure``, ``p_gas``;
    temperature: ``temp``, ``temperature``, ``T_<something>`` (``T_oil``);
 3. velocity: ``vel``, ``speed``, ``v``;
 4. peak-velocity compression force: ``comp``, ``compression``, ``bump``;
@@ -48,7 +48,8 @@ _BRACKETED = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<unit>[^\[\]()]*)[\
 _SUFFIX = re.compile(r"^(?P<name>.*?)[_\s]+(?P<unit>[A-Za-z°/]+)$")
 
 _PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = (
-    ("sample_rate", re.compile(r"sampl\w* ?rate|\brate\b|^fs\b|^sr\b|frequency")),
+    # not 'frequency': on a dyno that is the test's frequency, which a log may carry per row
+    ("sample_rate", re.compile(r"sampl\w* ?rate|^rate$|^fs$|^sr$")),
     ("pressure", re.compile(r"\bpress|\bp (gas|oil|res|comp|reb)\b")),
     ("temperature", re.compile(r"\btemp|^t [a-z]")),
     ("velocity", re.compile(r"\bvel|speed|^v\b")),

@@ -111,12 +111,13 @@ def build(
     if hints.scale or hints.offset:
         detected["calibration"] = calibration(hints)
     rate_hz = hints.sample_rate_hz
-    if rate is not None:
+    if rate is not None and time is None:
         rate_hz = _rate_from_column(source, layout, rate, hints, units)
-        if time is None:
-            detected["warnings"].extend(
-                ["ParseHints.sample_rate_hz ignored: the file has a sample-rate column"] if hints.sample_rate_hz else []
-            )
+        if hints.sample_rate_hz is not None:
+            detected["warnings"].append("ParseHints.sample_rate_hz ignored: the file has a sample-rate column")
+    elif rate is not None:
+        detected["columns"].pop(rate.name, None)
+        detected["ignored_columns"][rate.name] = "sample-rate column: the time column is used"
     note = " (column 1 was taken as time: the table has no names row)" if header_line is None else ""
     if time is not None:
         assert time_format is not None  # set with the time column's parser above
@@ -134,9 +135,8 @@ def build(
             detected["time_start"] = str(raw_t[0])
             if hints.time_unit is not None:
                 detected["warnings"].append(f"ParseHints.time_unit ignored: the time column holds {time_format}s")
-        if hints.sample_rate_hz is not None or rate is not None:
-            what = "the sample-rate column" if rate is not None else "ParseHints.sample_rate_hz"
-            detected["warnings"].append(f"{what} ignored: the file has a time column")
+        if hints.sample_rate_hz is not None:
+            detected["warnings"].append("ParseHints.sample_rate_hz ignored: the file has a time column")
         timebase.check_increasing(t_s, block.lines, time.number, note)
     else:
         if rate_hz is None:

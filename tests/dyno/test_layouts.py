@@ -295,3 +295,17 @@ def test_a_peak_velocity_table_says_it_takes_no_calibration():
     content = (L.HERE.parent / "peak_velocity_si.csv").read_bytes()
     log = parse_dyno_file(content, "pv.csv", ParseHints(scale={"force": 2.0}))
     assert log.detected["warnings"] == ["ParseHints.scale['force'] ignored: a peak-velocity table takes none"]
+
+
+def test_a_sample_rate_column_beside_a_time_column_is_left_out():
+    body = L.lines(
+        L.fmt(SIGNAL.t_s, 6),
+        L.fmt(SIGNAL.x_m * 1e3, 3),
+        L.fmt(SIGNAL.force_n, 1),
+        ["999"] + [""] * (SIGNAL.t_s.size - 1),
+        sep=",",
+    )
+    log = parse_dyno_file(L.text(["Time [s],Position [mm],Force [N],Sample rate", *body]), "t.csv")
+    assert log.detected["ignored_columns"]["Sample rate"] == "sample-rate column: the time column is used"
+    assert "Sample rate" not in log.detected["columns"] and log.detected["time_format"] == "seconds"
+    np.testing.assert_allclose(log.t_s, SIGNAL.t_s, rtol=0, atol=5e-7 + 1e-12)  # not 999 Hz
