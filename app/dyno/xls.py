@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import datetime as dt
 
+import xlrd
+
 from app.core.read_limits import ReadLimits, too_many_columns, too_many_rows
 
 from . import cells as C
@@ -20,8 +22,6 @@ from .xlsx import SheetSource, pick_sheet
 
 
 def _cell_text(value: object, ctype: int, datemode: int) -> str:
-    import xlrd
-
     if ctype in (xlrd.XL_CELL_EMPTY, xlrd.XL_CELL_BLANK, xlrd.XL_CELL_ERROR):
         return ""
     if ctype == xlrd.XL_CELL_BOOLEAN:
@@ -42,10 +42,6 @@ def _cell_text(value: object, ctype: int, datemode: int) -> str:
 
 def read_xls(content: bytes, limits: ReadLimits, sheet: str | int | None) -> SheetSource:
     """The chosen (else the first with data) sheet of a ``.xls`` workbook as rows of cell texts."""
-    try:
-        import xlrd
-    except ImportError as exc:  # pragma: no cover - xlrd is a dependency
-        raise DynoFormatError("legacy .xls support needs the xlrd package") from exc
     try:
         book = xlrd.open_workbook(file_contents=content, on_demand=True, logfile=_Silent())
     except Exception as exc:  # xlrd raises bare errors of many kinds on a damaged file

@@ -30,9 +30,10 @@ XLS_MAGIC = b"\xd0\xcf\x11\xe0\xa1\xb1\x1a\xe1"
 
 
 def looks_like_xlsx(content: bytes, filename: str) -> bool:
-    """A workbook: XLSX (zip signature or name) or legacy .xls (OLE2 signature or name)."""
+    """A workbook: XLSX (zip signature or name) or legacy .xls (its OLE2 signature only: DAQ
+    software often saves tab-separated text under a .xls name, which the text reader takes)."""
     name = filename.lower()
-    return content.startswith((XLSX_MAGIC, XLS_MAGIC)) or name.endswith((".xlsx", ".xlsm", ".xls"))
+    return content.startswith((XLSX_MAGIC, XLS_MAGIC)) or name.endswith((".xlsx", ".xlsm"))
 
 
 def pick_sheet(titles: list[str], wanted: str | int) -> int:

@@ -309,3 +309,8 @@ def test_a_sample_rate_column_beside_a_time_column_is_left_out():
     assert log.detected["ignored_columns"]["Sample rate"] == "sample-rate column: the time column is used"
     assert "Sample rate" not in log.detected["columns"] and log.detected["time_format"] == "seconds"
     np.testing.assert_allclose(log.t_s, SIGNAL.t_s, rtol=0, atol=5e-7 + 1e-12)  # not 999 Hz
+
+
+def test_tab_separated_text_under_a_xls_name_is_read_as_text():
+    log = parse_dyno_file(sample_bytes("imperial.tsv"), "export.xls")
+    assert log.detected["format"] == "delimited" and log.detected["separator"] == "tab"
