@@ -88,7 +88,7 @@ async def upload(
     settings: SettingsDep,
     request: Request,
     response: Response,
-    file: Annotated[UploadFile, File(description="The dyno export: delimited text or XLSX.")],
+    file: Annotated[UploadFile, File(description="The dyno export: delimited text, XLSX or legacy .xls.")],
     time_unit: Annotated[Literal["s", "ms"] | None, Form(description="Unit of time when the file has none.")] = None,
     position_unit: Annotated[Literal["m", "mm", "cm", "in"] | None, Form(description="Unit of position.")] = None,
     force_unit: Annotated[Literal["N", "kN", "lbf", "kgf"] | None, Form(description="Unit of force.")] = None,

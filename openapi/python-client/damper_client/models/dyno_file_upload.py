@@ -22,7 +22,7 @@ T = TypeVar("T", bound="DynoFileUpload")
 class DynoFileUpload:
     """
     Attributes:
-        file (File): The dyno export: delimited text or XLSX.
+        file (File): The dyno export: delimited text, XLSX or legacy .xls.
         columns (str | Unset): JSON {role: column name or number (1 = first)}, e.g. {"force": "Load (kg)", "position":
             2}; roles: time, position, velocity, force, temperature, pressure, sample_rate.
         force_unit (DynoFileUploadForceUnit | Unset): Unit of force.
