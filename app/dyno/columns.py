@@ -334,6 +334,13 @@ def unit_of(col: Column, values: npt.NDArray[np.float64], hints: ParseHints) -> 
     return {"unit": U.guess_unit(quantity, values), "source": "guessed"}
 
 
+MAX_SI_DEFAULT = 1e9
+"""Largest magnitude a converted value may have [SI]: a gigametre, a giganewton, a million m/s are
+garbage (or a wrong unit or scale), and values near the float range would overflow later sums."""
+MAX_SI = {"time": 1e12}
+"""Time columns may count seconds since an epoch (1.7e9 s for 2024)."""
+
+
 def convert(
     col: Column,
     values: npt.NDArray[np.float64],
@@ -353,11 +360,14 @@ def convert(
         out = values * total if total != 1.0 else values.astype(np.float64, copy=True)
         if added:
             out += added
-    bad = np.flatnonzero(~np.isfinite(out))
+    bound = MAX_SI.get(quantity, MAX_SI_DEFAULT)
+    bad = np.flatnonzero(~(np.abs(out) <= bound))  # NaN fails the comparison too
     if bad.size:
         k = int(bad[0])
         raise DynoFormatError(
-            f"{values[k]:g} {entry['unit']} in column {col.name!r} is beyond the range of a float in SI units",
+            f"{values[k]:g} {entry['unit']} in column {col.name!r} is beyond any dyno's range "
+            f"(|value| <= {bound:g} {U.SI_UNITS[quantity]} after conversion): check the column's unit and "
+            f"ParseHints.scale",
             line=int(lines[k]) if lines is not None and k < len(lines) else None,
             column=col.number,
         )

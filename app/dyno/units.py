@@ -45,6 +45,8 @@ import numpy.typing as npt
 
 from app.core import units as core
 
+SI_UNITS = core.SI_UNITS
+"""The SI unit of each quantity (s, m, m/s, N, K, Pa, Hz)."""
 QUANTITIES = ("time", "position", "force", "velocity", "temperature", "pressure", "sample_rate")
 
 CANONICAL: dict[str, tuple[str, ...]] = {

@@ -314,3 +314,11 @@ def test_a_sample_rate_column_beside_a_time_column_is_left_out():
 def test_tab_separated_text_under_a_xls_name_is_read_as_text():
     log = parse_dyno_file(sample_bytes("imperial.tsv"), "export.xls")
     assert log.detected["format"] == "delimited" and log.detected["separator"] == "tab"
+
+
+def test_a_value_beyond_any_dyno_range_names_its_line_column_and_the_scale():
+    content = sample_bytes("force_kgf.csv").split(b"\n")
+    cells = content[40].split(b",")
+    content[40] = b",".join([*cells[:2], b"1e300"])
+    err = refusal(b"\n".join(content))
+    assert (err.line, err.column) == (41, 3) and "ParseHints.scale" in err.message and "N after" in err.message
