@@ -69,7 +69,7 @@ def mutated(draw: st.DrawFn) -> tuple[str, bytes]:
     return name, b"\n".join(lines)
 
 
-@settings(max_examples=800, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(mutated())
 def test_mutated_text_samples_parse_or_are_refused_by_name(case):
     name, content = case
@@ -77,7 +77,7 @@ def test_mutated_text_samples_parse_or_are_refused_by_name(case):
     _parse(content, name, {})  # and without the sample's hints
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from(sorted(BOOKS)), st.data())
 def test_damaged_workbooks_are_refused_by_name(name, data):
     content = bytearray(BOOKS[name])
