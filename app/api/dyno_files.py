@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import json
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, File, Form, Request, Response, UploadFile, status
@@ -23,6 +24,39 @@ from ..storage.db import session_scope
 from .downloads import content_disposition
 
 router = APIRouter(prefix="/v1/dyno-files", tags=["dyno files"])
+
+MAPPING_FORM_CHARS = 4000
+"""Characters of one JSON mapping form field: seven roles with long column names fit many times."""
+
+
+def _invalid(loc: tuple[str | int, ...], msg: str, value: object) -> RequestValidationError:
+    return RequestValidationError([{"type": "value_error", "loc": ("body", *loc), "msg": msg, "input": value}])
+
+
+def _mapping_hints(fields: dict[str, str | None], sheet: str | None) -> dict[str, Any]:
+    """The JSON mapping form fields as ParseHints fields, checked here so a bad one is a 422 that
+    names the field and the key before the file is staged."""
+    hints: dict[str, Any] = {}
+    for name, text in fields.items():
+        if text is None or not text.strip():
+            continue
+        try:
+            value = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise _invalid((name,), f"not JSON ({exc.msg} at character {exc.pos}): expected an object", text) from None
+        if not isinstance(value, dict):
+            raise _invalid((name,), "expected a JSON object {role: value}", text)
+        hints[name] = value
+    if sheet is not None and sheet.strip():
+        hints["sheet"] = int(sheet) if sheet.strip().isdigit() else sheet.strip()
+    if hints:
+        try:
+            ParseHints(**hints)
+        except ValidationError as exc:
+            error = exc.errors()[0]
+            loc = tuple(p for p in error["loc"] if p != "[key]")
+            raise _invalid(loc, error["msg"], error.get("input")) from None
+    return hints
 
 
 def _out(row: DynoFile) -> DynoFileOut:
@@ -54,7 +88,7 @@ async def upload(
     settings: SettingsDep,
     request: Request,
     response: Response,
-    file: Annotated[UploadFile, File(description="The dyno export: delimited text or XLSX.")],
+    file: Annotated[UploadFile, File(description="The dyno export: delimited text, XLSX or legacy .xls.")],
     time_unit: Annotated[Literal["s", "ms"] | None, Form(description="Unit of time when the file has none.")] = None,
     position_unit: Annotated[Literal["m", "mm", "cm", "in"] | None, Form(description="Unit of position.")] = None,
     force_unit: Annotated[Literal["N", "kN", "lbf", "kgf"] | None, Form(description="Unit of force.")] = None,
@@ -73,6 +107,39 @@ async def upload(
     ] = "auto",
     sample_rate_hz: Annotated[
         float | None, Form(gt=0, le=1e7, description="Sampling rate [Hz] without a time column.")
+    ] = None,
+    columns: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: column name or number (1 = first)}, e.g. {"force": "Load (kg)", "position": 2}; '
+            "roles: time, position, velocity, force, temperature, pressure, sample_rate.",
+        ),
+    ] = None,
+    units: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: unit}, e.g. {"force": "kg"}; replaces the unit the file states.',
+        ),
+    ] = None,
+    scale: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description='JSON {role: factor} applied to the file\'s numbers, e.g. {"force": 9.80665}.',
+        ),
+    ] = None,
+    offset: Annotated[
+        str | None,
+        Form(
+            max_length=MAPPING_FORM_CHARS,
+            description="JSON {role: value} added after the scale, in the role's unit.",
+        ),
+    ] = None,
+    sheet: Annotated[
+        str | None,
+        Form(max_length=200, description="Workbook sheet: its name, or its number (1 = first)."),
     ] = None,
 ) -> DynoFileOut | JSONResponse:
     hints: dict[str, Any] = {
@@ -98,6 +165,7 @@ async def upload(
                 for e in exc.errors()
             ]
         ) from None
+    hints.update(_mapping_hints({"columns": columns, "units": units, "scale": scale, "offset": offset}, sheet))
     # The event loop only hands the file on: a reader process parses it (app.services.uploads).
     async with staged(file, settings.max_upload_bytes) as upload:
         try:

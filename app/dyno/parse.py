@@ -4,7 +4,7 @@
 
 The pipeline, one module per step:
 
-1. ``xlsx`` (workbooks, told by the zip signature or the .xlsx name) or ``encoding`` + ``delimited``
+1. ``xlsx`` (workbooks, told by the zip signature or the .xlsx name; ``xls`` for legacy .xls) or ``encoding`` + ``delimited``
    (text: encoding, separator, decimal mark) give rows of cell texts;
 2. ``layout`` finds the preamble (-> metadata), the names row, a units row and the first data row;
 3. ``columns`` says which column is which quantity and in which unit (file, hint, else guess);
@@ -16,10 +16,12 @@ The pipeline, one module per step:
 Everything guessed is recorded in ``DynoLog.detected`` so that the user can check and correct it
 (with ``ParseHints``). Keys (always present unless noted):
 
-- ``kind``: ``time_series`` or ``peak_velocity``; ``format``: ``delimited`` or ``xlsx``;
+- ``kind``: ``time_series`` or ``peak_velocity``; ``format``: ``delimited``, ``xlsx`` or ``xls``;
+- ``mapping`` (with ``ParseHints.columns``): {role -> file column}; ``calibration`` (with
+  ``ParseHints.scale``/``offset``): {role -> {"scale", "offset"}};
 - ``encoding`` (text): ``utf-8``, ``utf-8-sig`` (with BOM), ``latin-1`` or ``utf-16``;
 - ``separator`` (text): ``comma``, ``semicolon``, ``tab``, ``pipe`` or ``whitespace``;
-  ``sheet`` (xlsx): the sheet read; ``decimal``: ``.`` or ``,``;
+  ``sheet`` (workbooks): the sheet read, ``sheets``: all of them; ``decimal``: ``.`` or ``,``;
 - ``header_line`` / ``units_line``: 1-based line of the names row / units row (None if absent);
 - ``data_lines``: [first, last] line of the data; ``samples``: rows read; ``blank_lines``;
 - ``trailing_separator``: every row ended with a separator (the empty last column is ignored);
@@ -52,7 +54,7 @@ import codecs
 from app.core.read_limits import DEFAULT_LIMITS, ReadLimits, too_many_rows
 
 from . import peak_velocity, timeseries
-from .columns import from_header, headerless, select
+from .columns import from_header, headerless, map_columns, select
 from .delimited import TextSource, least_lines
 from .encoding import decode
 from .layout import Source, locate
@@ -123,8 +125,9 @@ def parse_dyno_file(
     detected: Detected = {}
     source: Source
     if looks_like_xlsx(content, filename):
-        sheet = SheetSource.from_bytes(content, limits)
-        detected.update({"format": "xlsx", "sheet": sheet.sheet})
+        sheet = SheetSource.from_bytes(content, limits, hints.sheet)
+        detected.update({"format": "xls" if sheet.format == "xls" else "xlsx", "sheet": sheet.sheet})
+        detected["sheets"] = list(sheet.sheets)
         warnings = list(sheet.warnings)
         source = sheet
     else:
@@ -132,6 +135,8 @@ def parse_dyno_file(
         detected.update({"format": "delimited", "encoding": encoding, "separator": text.separator_name})
         warnings = []
         source = text
+        if hints.sheet is not None:
+            warnings.append("ParseHints.sheet ignored: the file is delimited text, not a workbook")
     detected["decimal"] = "," if source.decimal_comma else "."
     layout = locate(source)
     detected.update(
@@ -145,16 +150,40 @@ def parse_dyno_file(
     if layout.names is not None:
         columns = from_header(layout.names, layout.units, layout.header_line, layout.units_line)
         detected["columns_source"] = "header"
+    elif hints.columns:
+        columns = headerless(layout.ncols, layout.data_start + 1, hints)
+        detected["columns_source"] = "mapping"
     else:
         columns = headerless(layout.ncols, layout.data_start + 1)
         detected["columns_source"] = f"inferred: {layout.ncols} columns without a names row read as " + ", ".join(
             c.quantity or ""
             for c in columns  # headerless columns all have a quantity
         )
+    if hints.columns:
+        columns = map_columns(columns, hints, layout.header_line)
+        detected["mapping"] = {c.quantity or "": c.name for c in columns if c.mapped}
+        if layout.names is not None:
+            detected["columns_source"] = "header and mapping"
     selection = select(columns)
     detected["kind"] = selection.kind
     detected["ignored_columns"] = dict(selection.ignored)
     detected["warnings"] = warnings
     names = {c.index: c.name for c in columns}
     builder = peak_velocity.build if selection.kind == "peak_velocity" else timeseries.build
-    return builder(source, layout, selection, hints, detected, names)
+    log = builder(source, layout, selection, hints, detected, names)
+    _unused_hints(hints, log.detected)
+    return log
+
+
+def _unused_hints(hints: ParseHints, detected: Detected) -> None:
+    """A unit, scale or offset given for a role the log has no column of is noted, not silently dropped."""
+    read = set(detected.get("units", {}))
+    peak = detected.get("kind") == "peak_velocity"
+    if peak:
+        read |= {"force"}
+    for name, given in (("units", hints.units), ("scale", hints.scale), ("offset", hints.offset)):
+        for role in given or {}:
+            if peak and name != "units":
+                detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: a peak-velocity table takes none")
+            elif role not in read:
+                detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: the log has no {role} column")
