@@ -80,8 +80,14 @@ def test_force_negative_in_compression_variant_is_turned_by_the_hint():
     sample = SAMPLES["raw_counts.csv"]
     hints = {**sample.hints, "scale": {**sample.hints["scale"], "force": -L.LOAD_N_PER_COUNT}}
     hints["offset"] = {**sample.hints["offset"], "force": 2048 * L.LOAD_N_PER_COUNT}
-    log = parse_dyno_file((L.HERE / "raw_counts.csv").read_bytes(), "raw_counts.csv", ParseHints(**hints))
-    # the calibration reads force negative in compression; the parser turns it to the thesis sign
+    content = (L.HERE / "raw_counts.csv").read_bytes()
+    # This sample's damper has almost no gas force (2.5 N, 0.5 % of the range): the work says force
+    # and position disagree, but not which of them is turned, so auto keeps the file and says so.
+    auto = parse_dyno_file(content, "raw_counts.csv", ParseHints(**hints))
+    assert auto.detected["direction"]["force_positive"]["source"] == "undetermined"
+    assert any("set force_positive" in w for w in auto.detected["warnings"])
+    # the calibration reads force negative in compression; with the hint the parser turns it
+    log = parse_dyno_file(content, "raw_counts.csv", ParseHints(**hints, force_positive="extension"))
     assert log.detected["sign_convention"]["value"] == "compression_negative"
     np.testing.assert_allclose(log.force_n, SIGNAL.force_n, atol=L.LOAD_N_PER_COUNT / 2 + 1e-9)
 
