@@ -25,6 +25,10 @@ PIPELINE = """
 import resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
 from app.dyno.pipeline import read
+from app.services.uploads import READER_MODULES
+import importlib
+for name in READER_MODULES:  # what a reader process of the service has loaded before its first file
+    importlib.import_module(name)
 content = open({path!r}, 'rb').read()
 tracemalloc.start()
 start = time.perf_counter()
