@@ -34,8 +34,8 @@ def _invalid(loc: tuple[str | int, ...], msg: str, value: object) -> RequestVali
 
 
 def _mapping_hints(fields: dict[str, str | None], sheet: str | None) -> dict[str, Any]:
-    """The JSON mapping form fields as ParseHints fields, checked here so a bad one is a 422 that
-    names the field and the key before the file is staged."""
+    """The JSON mapping form fields as ParseHints fields (checked with the other hints by
+    :func:`_checked`)."""
     hints: dict[str, Any] = {}
     for name, text in fields.items():
         if text is None or not text.strip():
@@ -49,13 +49,19 @@ def _mapping_hints(fields: dict[str, str | None], sheet: str | None) -> dict[str
         hints[name] = value
     if sheet is not None and sheet.strip():
         hints["sheet"] = int(sheet) if sheet.strip().isdigit() else sheet.strip()
-    if hints:
-        try:
-            ParseHints(**hints)
-        except ValidationError as exc:
-            error = exc.errors()[0]
-            loc = tuple(p for p in error["loc"] if p != "[key]")
-            raise _invalid(loc, error["msg"], error.get("input")) from None
+    return hints
+
+
+def _checked(hints: dict[str, Any]) -> dict[str, Any]:
+    """The hints, once validated as ParseHints before the upload is staged: a bad one is a 422
+    naming its field and key. The one check of the whole model (not of a field) is the force
+    hints contradicting each other, named by the field that replaces the older one."""
+    try:
+        ParseHints(**hints)
+    except ValidationError as exc:
+        error = exc.errors()[0]
+        loc = tuple(p for p in error["loc"] if p != "[key]") or ("force_positive",)
+        raise _invalid(loc, error["msg"], error.get("input")) from None
     return hints
 
 
@@ -156,16 +162,8 @@ async def upload(
         }.items()
         if v is not None
     }
-    try:  # before the upload is staged: hints that contradict each other are the request's fault
-        ParseHints(**hints)
-    except ValidationError as exc:
-        raise RequestValidationError(
-            [
-                {"type": "value_error", "loc": ("body", "force_positive"), "msg": e["msg"], "input": force_positive}
-                for e in exc.errors()
-            ]
-        ) from None
     hints.update(_mapping_hints({"columns": columns, "units": units, "scale": scale, "offset": offset}, sheet))
+    hints = _checked(hints)
     # The event loop only hands the file on: a reader process parses it (app.services.uploads).
     async with staged(file, settings.max_upload_bytes) as upload:
         try:

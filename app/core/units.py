@@ -224,11 +224,3 @@ EXAMPLES: Final[dict[str, str]] = {
 def examples(quantity: str) -> str:
     """Units of a quantity, for error messages."""
     return EXAMPLES[quantity]
-
-
-INCH_M: Final = 0.0254
-"""1 in [m] (exact by definition; the same as the registry's)."""
-LBF_N: Final = 4.4482216152605
-"""1 lbf [N] (exact by definition: 0.45359237 kg x 9.80665 m/s^2)."""
-KGF_N: Final = 9.80665
-"""1 kgf [N] (exact by definition: standard gravity on 1 kg)."""

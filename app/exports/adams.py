@@ -35,7 +35,7 @@ import math
 import textwrap
 from typing import Literal, TextIO
 
-from app.core.units import INCH_M, KGF_N, LBF_N
+from app.core.units import factor
 from app.physics import AdjusterSettings
 
 from .characteristic import METHOD, METHOD_TEXT, ORIGIN_TEXT, SIGN_TEXT, Characteristic
@@ -43,10 +43,10 @@ from .errors import ExportError
 
 LengthUnit = Literal["mm", "cm", "meter", "inch"]
 ForceUnit = Literal["newton", "knewton", "kg_force", "pound_force"]
-LENGTH_UNITS_M: dict[LengthUnit, float] = {"mm": 1e-3, "cm": 1e-2, "meter": 1.0, "inch": INCH_M}
-"""TeimOrbit LENGTH unit -> metres per unit [m]."""
-FORCE_UNITS_N: dict[ForceUnit, float] = {"newton": 1.0, "knewton": 1e3, "kg_force": KGF_N, "pound_force": LBF_N}
-"""TeimOrbit FORCE unit -> newtons per unit [N]."""
+LENGTH_UNITS: dict[LengthUnit, str] = {"mm": "mm", "cm": "cm", "meter": "m", "inch": "in"}
+"""TeimOrbit LENGTH unit -> its spelling in the service's unit registry (app.core.units)."""
+FORCE_UNITS: dict[ForceUnit, str] = {"newton": "N", "knewton": "kN", "kg_force": "kgf", "pound_force": "lbf"}
+"""TeimOrbit FORCE unit -> its spelling in the service's unit registry (app.core.units)."""
 TIME_UNIT = "second"
 """Every time and frequency is in seconds (1/second): the model's own unit."""
 ANGLE_UNIT = "degrees"
@@ -117,11 +117,13 @@ def write_dpr(
     if positive_velocity not in POSITIVE_VELOCITY_TEXT:
         raise ExportError("positive_velocity", positive_velocity, "must be 'extension' or 'compression'")
     flip = positive_velocity == "extension"
-    if length_unit not in LENGTH_UNITS_M:
-        raise ExportError("length_unit", length_unit, f"must be one of {', '.join(LENGTH_UNITS_M)}")
-    if force_unit not in FORCE_UNITS_N:
-        raise ExportError("force_unit", force_unit, f"must be one of {', '.join(FORCE_UNITS_N)}")
-    per_length, per_force = 1.0 / LENGTH_UNITS_M[length_unit], 1.0 / FORCE_UNITS_N[force_unit]
+    if length_unit not in LENGTH_UNITS:
+        raise ExportError("length_unit", length_unit, f"must be one of {', '.join(LENGTH_UNITS)}")
+    if force_unit not in FORCE_UNITS:
+        raise ExportError("force_unit", force_unit, f"must be one of {', '.join(FORCE_UNITS)}")
+    # numbers in the file per SI unit [1/m], [1/N]: the registry's exact definitions
+    per_length = 1.0 / factor(LENGTH_UNITS[length_unit], "position")
+    per_force = 1.0 / factor(FORCE_UNITS[force_unit], "force")
     c = characteristic
     lines = [
         banner("MDI_HEADER"),

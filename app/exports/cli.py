@@ -24,14 +24,14 @@ from app.physics.cli import (
     EXIT_INVALID_INPUT,
     EXIT_NOT_CONVERGED,
     EXIT_OUTPUT_CLOSED,
-    _add_configuration_options,
+    add_configuration_options,
     build_configuration,
     output_stream,
     report_error,
 )
 from app.physics.paths import apply_overrides, parse_value
 
-from .adams import FORCE_UNITS_N, LENGTH_UNITS_M, write_dpr
+from .adams import FORCE_UNITS, LENGTH_UNITS, write_dpr
 from .characteristic import DEFAULT_AMPLITUDE_M, DEFAULT_STEPS_PER_CYCLE, ExportLimits, solve_characteristic
 from .errors import ExportError
 from .tables import write_characteristic_csv
@@ -67,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
     formats = parser.add_subparsers(dest="format", required=True, metavar="FORMAT")
     for name, (text, note) in _FORMATS.items():
         sub = formats.add_parser(name, help=text, description=f"Write {text}.", epilog=note or None)
-        _add_configuration_options(sub)
+        add_configuration_options(sub)
         sub.add_argument(
             "--setting",
             action="append",
@@ -114,12 +114,12 @@ def build_parser() -> argparse.ArgumentParser:
         if name == "adams":
             sub.add_argument(
                 "--length-unit",
-                choices=tuple(LENGTH_UNITS_M),
+                choices=tuple(LENGTH_UNITS),
                 default="mm",
                 help="LENGTH of [UNITS]; velocity is LENGTH/second (default mm)",
             )
             sub.add_argument(
-                "--force-unit", choices=tuple(FORCE_UNITS_N), default="newton", help="FORCE of [UNITS] (default newton)"
+                "--force-unit", choices=tuple(FORCE_UNITS), default="newton", help="FORCE of [UNITS] (default newton)"
             )
             sub.add_argument(
                 "--positive-velocity",

@@ -67,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Solve one configuration over a sine motion and print every per-step array and the summary.",
         epilog=_SOLVE_CSV_HELP,
     )
-    _add_configuration_options(solve)
+    add_configuration_options(solve)
     _add_motion_options(solve)
     solve.add_argument(
         "--format",
@@ -82,7 +82,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="solve many configurations in one batch and print one summary row each",
         description="Vary parameters by dotted path and print one summary row per configuration.",
     )
-    _add_configuration_options(sweep)
+    add_configuration_options(sweep)
     sweep.add_argument(
         "--vary",
         action="append",
@@ -107,7 +107,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _add_configuration_options(parser: argparse.ArgumentParser) -> None:
+def add_configuration_options(parser: argparse.ArgumentParser) -> None:
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--preset", metavar="NAME", help="a preset name (see 'damper presets')")
     source.add_argument("--damper", metavar="FILE.json", help="parameters as printed by 'damper show'")
