@@ -13,6 +13,7 @@ MODULES = (
     "app.dyno.parse",
     "app.dyno.calibrate",
     "app.dyno.correlate",
+    "app.dyno.pvp_points",
     "app.vehicle.simulation",
 )
 
