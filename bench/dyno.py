@@ -3,7 +3,7 @@
 (1) parse and characterise a 1,000,000-sample log together, from the CSV bytes a rig would export
     (the multi-speed slider-crank log of bench/dyno_characterise.py, written as CSV with a
     temperature channel): wall time (target < 2 s) and peak memory (target < 500 MB), measured in
-    a fresh process so the figure is the pipeline's own (max RSS, and the tracemalloc peak)
+    a fresh process so the figure is the pipeline's own (max RSS without tracemalloc; its peak in a separate run)
 (2) calibrate 4 parameters on 3 logs of 10 cycles each (synthesised from the model with noise,
     offset and slider-crank motion, as the round-trip test does), target < 30 s
 """
@@ -25,16 +25,17 @@ PIPELINE = """
 import resource, sys, time, tracemalloc
 sys.path.insert(0, {root!r})
 from app.dyno.pipeline import read
-from app.services.uploads import READER_MODULES
+from app.services.reader_tasks import READER_MODULES
 import importlib
 for name in READER_MODULES:  # what a reader process of the service has loaded before its first file
     importlib.import_module(name)
 content = open({path!r}, 'rb').read()
-tracemalloc.start()
+if {trace!r}:
+    tracemalloc.start()
 start = time.perf_counter()
 log, characterisation = read(content, 'bench.csv')
 elapsed = time.perf_counter() - start
-peak = tracemalloc.get_traced_memory()[1]
+peak = tracemalloc.get_traced_memory()[1] if {trace!r} else 0
 print(log.samples, len(characterisation.segments), elapsed, peak, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
 """
 
@@ -57,19 +58,24 @@ def write_log(path: Path) -> None:
 def bench_pipeline(tmp: Path) -> None:
     path = tmp / "log_1e6.csv"
     write_log(path)
-    code = PIPELINE.format(root=str(ROOT), path=str(path))
-    runs = []
-    for _ in range(3):
+
+    def run(trace: bool) -> list[float]:
+        code = PIPELINE.format(root=str(ROOT), path=str(path), trace=trace)
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-        runs.append([float(v) for v in out])
+        return [float(v) for v in out]
+
+    # time and RSS without tracemalloc, whose own bookkeeping costs time and memory; its peak apart
+    runs = [run(trace=False) for _ in range(3)]
+    traced = run(trace=True)
     samples, segments = int(runs[0][0]), int(runs[0][1])
     best = min(r[2] for r in runs)
-    peak_mib = max(r[3] for r in runs) / 2**20
+    peak_mib = traced[3] / 2**20
     rss_mib = max(r[4] for r in runs) / 1024
     print(
         f"(1) parse + characterise {samples:,} samples ({path.stat().st_size / 1e6:.0f} MB CSV, {segments} segments):"
-        f" best of 3 {best:.2f} s (target < 2 s); tracemalloc peak {peak_mib:.0f} MiB, max RSS {rss_mib:.0f} MiB "
-        f"with the interpreter and the file's bytes (target < 500 MB)"
+        f" best of 3 {best:.2f} s (target < 2 s); max RSS {rss_mib:.0f} MiB = {rss_mib * 2**20 / 1e6:.0f} MB with the "
+        f"interpreter, the reader modules and the file's bytes (target < 500 MB); tracemalloc peak {peak_mib:.0f} MiB "
+        f"(a separate run)"
     )
 
 

@@ -68,13 +68,19 @@ class Watch:
         self._thread.join()
 
 
-def post(stack, path: str, name: str, content: bytes, timeout_s: float):
+def post(stack, path: str, name: str, content, timeout_s: float):
+    """POST one file; ``content`` is its bytes, or a zero-argument callable giving (chunks, headers)
+    of a multipart body streamed as it is made (the 200 MB upload)."""
     start = time.perf_counter()
     try:
         with httpx.Client(
             base_url=stack.base_url, headers={"Authorization": f"Bearer {stack.key('alpha')}"}, timeout=timeout_s
         ) as client:
-            r = client.post(path, files={"file": (name, content)})
+            if callable(content):
+                chunks, headers = content()
+                r = client.post(path, content=chunks, headers=headers)
+            else:
+                r = client.post(path, files={"file": (name, content)})
         limit = r.json().get("limit") if r.headers.get("content-type", "").endswith("json") else None
         outcome = (str(r.status_code), limit or (r.json().get("title") if r.status_code >= 400 else ""))
     except httpx.HTTPError as exc:  # the API died under the request: that is the figure
@@ -92,7 +98,21 @@ def attacks():
         "three ~94 MB dyno CSVs at once",
         [(f"long{i}.csv", A.long_dyno_csv(94_000_000, tag=str(i))) for i in range(3)],
     )
+    yield "a 200 MB upload, chunked (no Content-Length)", [("huge.csv", huge_upload(declared=False))]
+    yield "a 200 MB upload with its Content-Length", [("huge.csv", huge_upload(declared=True))]
     yield "a good log: 1,000,000 samples (33 MB)", [("good.csv", good_log())]
+
+
+def huge_upload(declared: bool, total_bytes: int = 200_000_000):
+    """The body of a 200 MB dyno CSV, made as it is sent (neither this script nor the API holds it)."""
+
+    def make():
+        headers = A.multipart_headers()
+        if declared:
+            headers["Content-Length"] = str(sum(len(c) for c in A.streamed_multipart(total_bytes)))
+        return A.streamed_multipart(total_bytes), headers
+
+    return make
 
 
 def good_log() -> bytes:

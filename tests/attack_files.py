@@ -175,3 +175,28 @@ def long_dyno_csv(target_bytes: int, tag: str = "") -> bytes:
     block = out.getvalue().encode()
     head = f"# rig export {tag}\nTime [s],Position [mm],Force [N]\n".encode()
     return head + block * max(1, (target_bytes - len(head)) // len(block))
+
+
+MULTIPART_BOUNDARY = "damper-attack-boundary"
+
+
+def streamed_multipart(total_bytes: int, filename: str = "huge.csv", chunk_bytes: int = 1 << 20):
+    """A multipart body of about ``total_bytes`` (200 MB for the oversize upload) as an iterator of
+    chunks, so neither the sender nor a test holds it: the body of one ``file`` field, a dyno CSV
+    whose rows repeat. Sent without a Content-Length (chunked) the server can only count it."""
+    head = (
+        f'--{MULTIPART_BOUNDARY}\r\nContent-Disposition: form-data; name="file"; filename="{filename}"\r\n'
+        "Content-Type: text/csv\r\n\r\nTime [s],Position [mm],Force [N]\r\n"
+    ).encode()
+    row = b"0.0010,120.0000,40.000\r\n"
+    chunk = row * (chunk_bytes // len(row))
+    yield head
+    sent = len(head)
+    while sent < total_bytes:
+        yield chunk
+        sent += len(chunk)
+    yield f"\r\n--{MULTIPART_BOUNDARY}--\r\n".encode()
+
+
+def multipart_headers() -> dict[str, str]:
+    return {"Content-Type": f"multipart/form-data; boundary={MULTIPART_BOUNDARY}"}

@@ -27,7 +27,7 @@ from app.physics import AdjusterSettings, DamperParameters, Effects, PeakVelocit
 from app.physics.diagrams import PeakVelocityDiagram, peak_velocity_diagram
 from app.physics.motion import MAX_MOTION_ACCELERATION_M_S2, MAX_MOTION_VELOCITY_M_S
 from app.physics.parameters import check_settings
-from app.physics.solver import check_reach
+from app.physics.travel import check_reach
 
 from .errors import ExportError, ExportLimitExceeded
 

@@ -16,10 +16,12 @@ import numpy as np
 
 from . import kernel
 from .arrays import FloatArray, IntArray
-from .errors import ConvergenceError, DamperInputError
+from .errors import ConvergenceError
 from .motion import DisplacementHistory, MotionArrays, SineMotion
 from .packing import PASS_INERTANCE, pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
+from .travel import check_reach as check_reach
+from .travel import check_travel as check_travel
 
 if TYPE_CHECKING:
     from .results import SimulationResult
@@ -302,16 +304,3 @@ def simulate(
     row = pack(damper, settings, effects)
     solution = solve_rows(row, arrays, store_steps=True, options=options, monitor=monitor, parallel=parallel)
     return SimulationResult.from_solution(damper, settings, effects, row, arrays, solution)
-
-
-def check_travel(damper: DamperParameters, motion: MotionArrays) -> None:
-    """The displacement must stay within half the stroke (raises :class:`DamperInputError`)."""
-    check_reach(damper, float(np.max(np.abs(motion.x_m))))
-
-
-def check_reach(damper: DamperParameters, reach_m: float) -> None:
-    """`check_travel` for a motion known by its largest displacement from mid-stroke, reach_m [m]."""
-    if reach_m > damper.stroke_m / 2 + 1e-12:
-        raise DamperInputError(
-            "motion.amplitude_m", reach_m, f"displacement must stay within half the stroke ({damper.stroke_m / 2:g} m)"
-        )

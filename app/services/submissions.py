@@ -24,8 +24,8 @@ from app.physics.packing import pack
 from app.physics.parameters import check_settings
 from app.physics.paths import apply_damper_overrides, apply_overrides, apply_setting_overrides, split_overrides
 from app.physics.presets import preset_dump
-from app.physics.solver import check_reach
 from app.physics.sweep import SweepSpec, configuration_count, expand, parse_sweep_spec
+from app.physics.travel import check_reach
 from app.schemas.jobs import DamperRef, SimulationCreate, SweepCreate
 from app.services.problems import LimitExceeded, NotFound
 from app.storage import repo

@@ -5,10 +5,8 @@ already spooled to disk by Starlette; :func:`staged` copies it to a named tempor
 thread, hashing it on the way, so a reader process can open it by name. The parent reads the bytes
 back only to store a file its reader accepted.
 
-Reader tasks (run in a reader process; each returns a small picklable result):
-
-    dyno_summary(path, filename, hints, limits) -> the stored summary of a dyno file
-    setup_sheet_dampers(path, filename, database_url, team_id, limits) -> (dampers used, setups)
+Reader tasks run in a reader process and live in :mod:`app.services.reader_tasks` (re-exported
+here), which imports only what reading needs.
 
 :func:`run_reader` runs one and turns the pool's and the readers' bounds into the service's
 errors, each naming its setting: a size (decompressed bytes, memory) answers 413, a count (rows,
@@ -24,18 +22,19 @@ import os
 import tempfile
 from collections.abc import AsyncIterator, Callable
 from dataclasses import dataclass
-from typing import IO, Any, BinaryIO, Protocol, TypeVar
+from typing import IO, BinaryIO, Protocol, TypeVar
 
 import anyio.to_thread
 
 from app.core.bounded_pool import BoundedPool, BudgetExceeded, PoolBroken, PoolBusy
 from app.core.config import Settings
-from app.core.read_limits import ReadLimitExceeded, ReadLimits
+from app.core.read_limits import ReadLimitExceeded
 from app.services.problems import LimitExceeded, PayloadTooLarge, ServiceUnavailable
+from app.services.reader_tasks import READER_MODULES
+from app.services.reader_tasks import dyno_summary as dyno_summary
+from app.services.reader_tasks import setup_sheet_dampers as setup_sheet_dampers
 
 COPY_CHUNK_BYTES = 1 << 20
-READER_MODULES = ("app.services.uploads", "app.dyno.pipeline", "app.sheets", "app.services.sheets", "openpyxl")
-"""What the reader processes' fork server imports once, so that no task pays for the imports."""
 
 
 class ReadersBusy(ServiceUnavailable):
@@ -118,40 +117,3 @@ def run_reader(pool: BoundedPool, function: Callable[..., T], *args: object) -> 
         raise ReadersBusy(str(exc), limit="PARSE_QUEUE_MAX", retry_after_s=exc.retry_after_s) from None
     except PoolBroken as exc:
         raise ServiceUnavailable(str(exc)) from None
-
-
-# --- reader tasks: these run in a reader process -------------------------------------------------
-
-
-def dyno_summary(path: str, filename: str, hints: dict[str, Any], limits: ReadLimits) -> dict[str, Any]:
-    """Parse and characterise a dyno file; what ``upload_dyno_file`` stores beside its bytes."""
-    from app.dyno.pipeline import read
-    from app.physics.tables import json_ready
-
-    with open(path, "rb") as f:
-        content = f.read()
-    log, characterisation = read(content, filename, hints, limits)
-    return {
-        "kind": log.kind,
-        "samples": log.samples,
-        "detected": json_ready(log.detected),
-        "metadata": log.metadata,
-        "characterisation": characterisation.to_dict() if characterisation else None,
-    }
-
-
-def setup_sheet_dampers(
-    path: str, filename: str, database_url: str, team_id: str, limits: ReadLimits
-) -> tuple[dict[str, dict[str, Any]], int]:
-    """Read and validate a setup sheet against the team's dampers as they are now (read through
-    this process's own session); (every damper the sheet names, as pinned for the job; setups)."""
-    from app.services.sheets import team_resolver
-    from app.sheets import read_setup_sheet
-    from app.storage.db import session_scope
-
-    with open(path, "rb") as f:
-        content = f.read()
-    used: dict[str, dict[str, Any]] = {}
-    with session_scope(database_url, write=False) as session:
-        sheet = read_setup_sheet(content, filename, team_resolver(session, team_id, used), limits=limits)
-    return used, len(sheet.rows)

@@ -24,13 +24,35 @@ sheets), ``instructions`` (their text), ``template``, ``charts``, ``write``. Phy
 conversions are in ``evaluate`` (through ``units``).
 """
 
-from .errors import SheetError, SheetSolveError
-from .evaluate import SetupResult, SheetResult, evaluate, result_headers
-from .model import Column, Resolver, SetupRow, SetupSheet
-from .options import SheetOptions
-from .read import read_setup_sheet
-from .template import template_xlsx
-from .write import write_result_csv, write_result_xlsx
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from app.core.lazy import lazy_attributes
+
+if TYPE_CHECKING:
+    from .errors import SheetError, SheetSolveError
+    from .evaluate import SetupResult, SheetResult, evaluate, result_headers
+    from .model import Column, Resolver, SetupRow, SetupSheet
+    from .options import SheetOptions
+    from .read import read_setup_sheet
+    from .template import template_xlsx
+    from .write import write_result_csv, write_result_xlsx
+
+# Loaded on first use: reading a sheet in a reader process needs neither the solver nor the writer.
+__getattr__, __dir__ = lazy_attributes(
+    __name__,
+    globals(),
+    {
+        ".errors": ("SheetError", "SheetSolveError"),
+        ".evaluate": ("SetupResult", "SheetResult", "evaluate", "result_headers"),
+        ".model": ("Column", "Resolver", "SetupRow", "SetupSheet"),
+        ".options": ("SheetOptions",),
+        ".read": ("read_setup_sheet",),
+        ".template": ("template_xlsx",),
+        ".write": ("write_result_csv", "write_result_xlsx"),
+    },
+)
 
 __all__ = [
     "Column",

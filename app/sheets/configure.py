@@ -28,7 +28,7 @@ from app.physics import (
 )
 from app.physics.parameters import check_settings
 from app.physics.paths import EFFECTS_PREFIX, apply_overrides
-from app.physics.solver import check_travel
+from app.physics.travel import check_travel
 
 from .cells import shown
 from .errors import Cell, SheetError

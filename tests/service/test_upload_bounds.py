@@ -149,6 +149,22 @@ def test_three_large_logs_at_once(stack, client):
     assert (sheet.status_code, sheet.json()["limit"]) == (413, "MAX_BODY_BYTES")
 
 
+@pytest.mark.parametrize("declared", [True, False], ids=["content-length", "chunked"])
+def test_a_200_mb_upload_is_refused_without_being_held(stack, client, declared):
+    """A 200 MB body past MAX_UPLOAD_BYTES (100 MB) answers 413 naming it, with the API's memory
+    flat: with a Content-Length before a byte is read, chunked by counting the stream."""
+    total = 200_000_000
+    headers = A.multipart_headers()
+    if declared:
+        headers["Content-Length"] = str(sum(len(c) for c in A.streamed_multipart(total)))
+    with RssPeak(stack.api.pid) as memory:
+        r = client.post(DYNO, content=A.streamed_multipart(total), headers=headers)
+    assert r.status_code == 413, r.text
+    assert r.json()["limit"] == "MAX_UPLOAD_BYTES"
+    assert memory.peak - memory.before < FLAT_RSS_BYTES, (memory.before, memory.peak)
+    assert stack.api.poll() is None
+
+
 def test_a_good_file_after_the_attacks(client):
     """The readers that refused the attacks (or were replaced) still read a good log."""
     rows = A.dyno_rows(150)
