@@ -58,10 +58,18 @@ def model_signal() -> Signal:
 
     motion = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=3, steps_per_cycle=160).sample()
     arrays = MotionArrays(motion.t_s, motion.x_m, motion.v_m_s, motion.a_m_s2, False, 1.0)
-    force = simulate(load_preset("cane-creek-double-barrel"), AdjusterSettings(), arrays).force_net_n
+    # the load cell reads the static gas force too (nobody tares it away on a gas-charged damper)
+    force = simulate(load_preset("cane-creek-double-barrel"), AdjusterSettings(), arrays).force_n
     # oil warming by 4 K over the run, as a logger's thermocouple sees it
     temperature = 298.15 + 4.0 * motion.t_s / motion.t_s[-1]
     return Signal(motion.t_s, motion.x_m, motion.v_m_s, np.asarray(force), temperature)
+
+
+def turned(s: Signal, position_falls: bool, force_negative: bool) -> Signal:
+    """The same test as a rig with the other sign conventions logs it: position read the other way
+    (it falls as the rod goes in, so its velocity does too) and/or force negative in compression."""
+    way = -1.0 if position_falls else 1.0
+    return Signal(s.t_s, way * s.x_m, way * s.v_m_s, (-1.0 if force_negative else 1.0) * s.force_n, s.temperature_k)
 
 
 def fmt(values: np.ndarray, decimals: int) -> list[str]:

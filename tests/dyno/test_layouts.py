@@ -76,17 +76,64 @@ def test_round_trip_gives_the_model_arrays_within_the_file_rounding(name):
         np.testing.assert_allclose(log.temperature_k, SIGNAL.temperature_k, rtol=0, atol=res["temperature"] / 2 + slack)
 
 
-def test_force_negative_in_compression_variant_is_turned_by_the_hint():
+VARIANTS = {
+    "position_falls": (True, False),
+    "force_negative": (False, True),
+    "both_turned": (True, True),
+}
+
+
+def _variant_samples() -> list[tuple[str, str]]:
+    return [(name, variant) for name in SAMPLES for variant in VARIANTS]
+
+
+@pytest.mark.parametrize(("name", "variant"), _variant_samples())
+def test_every_layout_written_with_the_other_signs_comes_back_in_the_thesis_signs(name, variant):
+    """Each layout class as a rig with position falling in compression, force negative in
+    compression, or both would write it, read with the sample's own hints and the directions on
+    auto: the gas force decides both axes, and the arrays are the model's (position up to the rig's
+    zero) within the file's rounding."""
+    position_falls, force_negative = VARIANTS[variant]
+    base = SAMPLES[name]
+    made = next(
+        sample
+        for make in L.MAKERS
+        if (sample := make(L.turned(SIGNAL, position_falls, force_negative))) is not None and sample.name == name
+    )
+    log = parse_dyno_file(made.content, name, ParseHints(**made.hints))
+    direction = log.detected["direction"]
+    expected_ways = {
+        "position_increases": "extension" if position_falls else "compression",
+        "force_positive": "extension" if force_negative else "compression",
+    }
+    for axis, way in expected_ways.items():
+        assert (direction[axis]["value"], direction[axis]["source"]) == (way, "detected"), (axis, direction)
+    res = base.resolution
+    slack = 1e-9
+    x_m = base.expected_x_m if base.expected_x_m is not None else SIGNAL.x_m
+    # centred on both sides: the means of the two roundings differ by up to half a step more
+    np.testing.assert_allclose(log.x_m - log.x_m.mean(), x_m - x_m.mean(), rtol=0, atol=res["position"] + slack)
+    force = base.expected_force_n if base.expected_force_n is not None else SIGNAL.force_n
+    np.testing.assert_allclose(log.force_n, force, rtol=0, atol=res["force"] / 2 + slack)
+    if "velocity" in res:
+        np.testing.assert_allclose(log.v_m_s, SIGNAL.v_m_s, rtol=0, atol=res["velocity"] / 2 + slack)
+
+
+def test_a_calibration_that_reads_force_negative_is_turned_by_auto_and_by_the_hint():
     sample = SAMPLES["raw_counts.csv"]
     hints = {**sample.hints, "scale": {**sample.hints["scale"], "force": -L.LOAD_N_PER_COUNT}}
     hints["offset"] = {**sample.hints["offset"], "force": 2048 * L.LOAD_N_PER_COUNT}
     content = (L.HERE / "raw_counts.csv").read_bytes()
-    # This sample's damper has almost no gas force (2.5 N, 0.5 % of the range): the work says force
-    # and position disagree, but not which of them is turned, so auto keeps the file and says so.
+    # the calibration reads force negative in compression: the gas force (about 23 N, pushing the
+    # rod out) then reads negative, and auto turns the force
     auto = parse_dyno_file(content, "raw_counts.csv", ParseHints(**hints))
-    assert auto.detected["direction"]["force_positive"]["source"] == "undetermined"
-    assert any("set force_positive" in w for w in auto.detected["warnings"])
-    # the calibration reads force negative in compression; with the hint the parser turns it
+    assert auto.detected["direction"]["force_positive"] | {"evidence": ""} == {
+        "value": "extension",
+        "source": "detected",
+        "evidence": "",
+        "applied": "force negated",
+    }
+    np.testing.assert_allclose(auto.force_n, SIGNAL.force_n, atol=L.LOAD_N_PER_COUNT / 2 + 1e-9)
     log = parse_dyno_file(content, "raw_counts.csv", ParseHints(**hints, force_positive="extension"))
     assert log.detected["sign_convention"]["value"] == "compression_negative"
     np.testing.assert_allclose(log.force_n, SIGNAL.force_n, atol=L.LOAD_N_PER_COUNT / 2 + 1e-9)
