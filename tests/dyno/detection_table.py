@@ -63,7 +63,7 @@ def directions() -> Iterator[Case]:
     for frequency_hz in (1.6, 3.2):
         for position in ("compression", "extension"):
             for force in ("compression", "extension"):
-                sample = D.sample(frequency_hz, position, force)  # type: ignore[arg-type]
+                sample = D.sample(frequency_hz, position, force)
                 name = f"{frequency_hz:g} Hz, position grows in {position}, force + in {force}"
                 yield Case("direction", name, sample.text.encode())
     yield Case("direction", "1.6 Hz, no gas charge", D.sample(1.6, gas_pressure_pa_gauge=0.0).text.encode())
@@ -123,7 +123,8 @@ def _row(case: Case) -> list[str]:
         return [case.cls, case.name, hints, refused, "-", exc.message[:90], "-", "-", "-", "-"]
     d = log.detected
     read_as = " ".join(str(p) for p in (d.get("format", "memory"), d.get("separator", ""), _header(d)) if p)
-    test, static, warnings = log.kind, "-", list(d.get("warnings", []))
+    test: str = log.kind
+    static, warnings = "-", list(d.get("warnings", []))
     if log.kind == "time_series":
         try:
             c = characterise(log, CharacteriseOptions())
