@@ -25,7 +25,9 @@ _FFT_TAPS = 64
 class TimeBase:
     """How the log's time stamps were turned into the uniform step the derivatives need.
 
-    - ``uniform``: every step equals the median step within ``uniform_tolerance`` (relative).
+    - ``uniform``: every step equals the median step within ``uniform_tolerance`` (relative), or
+      the stamps are a uniform grid written to a fixed number of decimals (a 256 Hz log stamped to
+      the microsecond has steps of 3906 and 3907 us: that is the printing, not the rig).
     - ``median_dt``: the steps jitter by at most ``jitter_tolerance``; the median step is used as the
       derivative's ``delta`` and the samples are kept as they are.
     - ``resampled``: the steps vary more (gaps, irregular logging); every channel is linearly
@@ -47,7 +49,7 @@ def time_base(
     dt = np.diff(t_s)
     dt_median = float(np.median(dt))
     deviation = float(np.max(np.abs(dt - dt_median)) / dt_median) if dt.size else 0.0
-    if deviation <= uniform_tolerance:
+    if deviation <= uniform_tolerance or _rounded_grid(t_s):
         method: TimeBaseMethod = "uniform"
         samples_used = t_s.size
     elif deviation <= jitter_tolerance:
@@ -56,6 +58,30 @@ def time_base(
         method = "resampled"
         samples_used = math.floor((t_s[-1] - t_s[0]) / dt_median + 1e-9) + 1
     return TimeBase(method, dt_median, 1.0 / dt_median, deviation, int(t_s.size), samples_used)
+
+
+def _rounded_grid(t_s: npt.NDArray[np.float64], max_decimals: int = 9) -> bool:
+    """Whether ``t_s`` is a uniform grid rounded to the fewest decimals that write every stamp
+    exactly: that digit at most 10 % of the step, every step within one digit of the median step, and
+    every stamp within one digit of the least-squares line through the stamps (rounding leaves half
+    a digit; a jitter smaller than the printed digit cannot be told from it anyway)."""
+    if t_s.size < 3:
+        return False
+    span = float(np.max(np.abs(t_s)))
+    for decimals in range(max_decimals + 1):
+        unit = 10.0**-decimals
+        noise = 1e-9 * unit + 4 * np.finfo(float).eps * span
+        if np.all(np.abs(t_s / unit - np.round(t_s / unit)) * unit <= noise):
+            break
+    else:
+        return False
+    steps = np.diff(t_s)
+    step = float(np.median(steps))
+    if unit > 0.1 * step or float(np.max(np.abs(steps - step))) > unit + noise:
+        return False  # a step that differs by more than the printed digit is a gap or jitter
+    k = np.arange(t_s.size, dtype=float)
+    slope, intercept = np.polyfit(k, t_s, 1)
+    return bool(np.max(np.abs(t_s - (intercept + slope * k))) <= unit + noise)
 
 
 def resample(t_s: npt.NDArray[np.float64], base: TimeBase, channel: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:

@@ -453,3 +453,17 @@ def test_absolute_position_and_a_speed_change_without_pause():
         assert segment.stroke_m == pytest.approx(2 * A_M, rel=1e-3)
     assert result.static_friction_segment == 0
     assert result.static_friction.static_force_n == pytest.approx(STATIC_N, abs=0.3)
+
+
+def test_stamps_printed_to_the_microsecond_are_a_uniform_grid_without_a_warning():
+    """A 256 Hz log stamped to six decimals has steps of 3906 and 3907 us: the printing, not the
+    rig. It is uniform and warns of nothing; a stamp off by 3 us (three printed digits) still is
+    jitter."""
+    from app.dyno.signals import time_base
+
+    stamps = np.round(np.arange(2000) / 256.0, 6)
+    assert time_base(stamps).method == "uniform"
+    late = stamps.copy()
+    late[700] += 3e-6
+    assert time_base(late).method == "median_dt"
+    assert time_base(np.round(np.arange(2000) / 300.0, 4)).method == "uniform"
