@@ -73,12 +73,18 @@ def list_correlations(
     return CorrelationList(items=items, limit=limit, offset=offset)
 
 
-def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any], dict[str, Any]]:
+def _result(
+    settings: Settings, team: str, job_id: str, *, for_report: bool = False
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(result, provenance) of a finished correlation. ``for_report`` names a saved damper by its
+    name in the team's library (its parameters' own name may differ; a deleted damper keeps the
+    parameters' name) and adds the dyno file's ``sign_convention`` and ``direction`` records, when
+    the file is still there."""
     with finished_job(settings, team, job_id, "correlation") as (session, job):
         out = repo.get_correlation_output(session, job.id)
         assert out is not None  # saved with the job's success
         request = job.request
-        provenance = {
+        provenance: dict[str, Any] = {
             "correlation_id": job.id,
             "dyno_file_id": request["dyno_file_id"],
             "dyno_file_name": request["filename"],
@@ -92,6 +98,14 @@ def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any],
             "created_at": repo.when(job.created_at),
             "finished_at": repo.when(job.finished_at),
         }
+        if for_report:
+            saved = repo.get_damper(session, team, job.damper_id) if job.damper_id else None
+            if saved is not None:
+                provenance["damper_name"] = saved.name
+            row = repo.get_dyno_file(session, team, request["dyno_file_id"])
+            found = (row.summary.get("detected") or {}) if row is not None else {}
+            provenance["sign_convention"] = found.get("sign_convention")
+            provenance["direction"] = found.get("direction")
         return out.result, provenance
 
 
@@ -112,10 +126,10 @@ def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep) -> JSONRe
     operation_id="getCorrelationReport",
     responses=problem_responses(401, 404, 409, 422),
     response_class=HTMLResponse,
-    summary="The correlation report: figures and the metrics table, as one HTML page",
+    summary="The correlation report: provenance, sign convention, settings, error tables and figures, as one HTML page",
 )
 def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLResponse:
-    result, provenance = _result(settings, team, job_id)
+    result, provenance = _result(settings, team, job_id, for_report=True)
     context = {
         **provenance,
         "title": f"Correlation {job_id}",

@@ -4,6 +4,11 @@ The thesis's figures of merit are the within-sample sum of squares and mean squa
 Deviation: eq 5.7 as printed sums the differences F_exp - F_model without squaring them, which would
 let errors of both signs cancel; the text calls it "the sum of the square", so the squares are
 summed here. Both forces have their static (gas) force removed first, as the thesis does.
+
+Per velocity band the error is read in bands taken from the measured log (:mod:`app.dyno.bands`),
+so two dampers correlated on one log are cut alike; the former bands around the model's knee
+velocity are kept under ``by_knee_band``. The log's peak-velocity points, one per run and
+direction, come from :mod:`app.dyno.run_pvp`.
 """
 
 from __future__ import annotations
@@ -15,10 +20,13 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from app.dyno.bands import BandMetrics, log_bands
+from app.dyno.run_pvp import run_peak_velocity_points
 from app.physics import AdjusterSettings, DamperParameters, Effects, MotionArrays, SolverOptions, simulate
 from app.physics.solver import Monitor
 
 BANDS = ("below_knee", "knee", "above_knee")
+"""The bands of ``by_knee_band``, around the model's knee velocity."""
 KNEE_BAND = (0.8, 1.2)
 """The knee band spans these fractions of the model's knee velocity [-]."""
 
@@ -122,11 +130,16 @@ def band_masks(
 
 @dataclass(frozen=True)
 class Correlation:
-    """One dyno log against the model: metrics overall, per direction and per band, and the series
-    behind the variance-versus-velocity plot (thesis figures 6.4, 6.12)."""
+    """One dyno log against the model: metrics overall; per direction and per velocity band of the
+    log (``by_band``, edges in ``band_edges_m_s``) and per band around the model's knee
+    (``by_knee_band``); the peak-velocity points of each run; and the series behind the figures
+    (thesis figures 6.4, 6.12)."""
 
     overall: Metrics | None
-    by_band: dict[str, Metrics | None]
+    by_band: dict[str, BandMetrics | None]
+    band_edges_m_s: dict[str, list[float]]
+    by_knee_band: dict[str, Metrics | None]
+    peak_velocity_points: dict[str, list[dict[str, Any]]]
     t_s: npt.NDArray[np.float64]
     x_m: npt.NDArray[np.float64]
     v_m_s: npt.NDArray[np.float64]
@@ -146,6 +159,9 @@ class Correlation:
         return {
             "overall": self.overall.to_dict() if self.overall else None,
             "by_band": {k: (m.to_dict() if m else None) for k, m in self.by_band.items()},
+            "band_edges_m_s": self.band_edges_m_s,
+            "by_knee_band": {k: (m.to_dict() if m else None) for k, m in self.by_knee_band.items()},
+            "peak_velocity_points": self.peak_velocity_points,
             "knee_velocity_compression_m_s": self.knee_velocity_compression_m_s,
             "knee_velocity_rebound_m_s": self.knee_velocity_rebound_m_s,
             "series": {
@@ -169,6 +185,7 @@ def correlate(
     options: SolverOptions | None = None,
     *,
     monitor: Monitor | None = None,
+    segment_of_sample: npt.NDArray[np.int64] | None = None,
 ) -> Correlation:
     """Simulate the measured motion (same samples, thesis 5.3) and compare force without the
     static force: the model's force_net against ``measured_net_force_n`` (the measured force less
@@ -191,12 +208,16 @@ def correlate(
     monitor : callable, optional
         Handed to the solve (:func:`app.physics.simulate`): called with the fraction of the
         measured samples solved [-]; whatever it raises propagates.
+    segment_of_sample : ndarray of int, optional
+        The run (segment index) of each sample, for one peak-velocity point per run; the whole
+        motion is one run when None.
 
     Returns
     -------
     Correlation
-        Metrics overall, per direction and per velocity band [N], the knee velocities of the
-        model [m/s], both force series [N] and the model's summary.
+        Metrics overall [N], per direction and per velocity band of the log [N, %] and per band
+        around the model's knee [N]; the peak-velocity points per run and direction [m/s, N, %];
+        the knee velocities of the model [m/s], both force series [N] and the model's summary.
 
     Raises
     ------
@@ -221,14 +242,22 @@ def correlate(
     >>> round(c.knee_velocity_compression_m_s, 4)
     0.0421
     """
+    if segment_of_sample is not None and np.shape(segment_of_sample) != np.shape(motion.v_m_s):
+        raise ValueError(
+            f"segment_of_sample has {np.size(segment_of_sample)} entries; the motion has {motion.v_m_s.size} samples"
+        )
     result = simulate(damper, settings, motion, effects or Effects(), options, monitor=monitor)
     model = result.force_net_n
     knee_c = float(result.summary["knee_velocity_compression_m_s"])
     knee_r = float(result.summary["knee_velocity_rebound_m_s"])
     masks = band_masks(motion.v_m_s, knee_c, knee_r)
+    bands = log_bands(motion.v_m_s, measured_net_force_n, model)
     return Correlation(
         overall=error_metrics(measured_net_force_n, model),
-        by_band={name: error_metrics(measured_net_force_n[m], model[m]) for name, m in masks.items()},
+        by_band=bands.by_band,
+        band_edges_m_s=bands.edges_m_s,
+        by_knee_band={name: error_metrics(measured_net_force_n[m], model[m]) for name, m in masks.items()},
+        peak_velocity_points=run_peak_velocity_points(motion.v_m_s, measured_net_force_n, model, segment_of_sample),
         t_s=motion.t_s,
         x_m=motion.x_m,
         v_m_s=motion.v_m_s,

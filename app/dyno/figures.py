@@ -8,9 +8,18 @@ Figures (``FIGURES``):
 
 - ``cvp``: continuous-velocity diagram, force [N] against velocity [m/s] (thesis section 2.3),
   measured and model, with the model's knee velocities marked;
-- ``pvp``: peak-velocity diagram built from the continuous record (:func:`peak_velocity_points`);
+- ``pvp``: peak-velocity diagram, one point per run of the log and direction: the force at the
+  run's peak velocity, measured and model (``peak_velocity_points`` of the correlation,
+  :mod:`app.dyno.run_pvp`);
+- ``force_envelope``: the largest |force| per speed bin of the continuous record
+  (:func:`force_envelope`); an envelope of the record, not a PVP, which it only matches for one
+  sine run;
 - ``variance``: error, measured - model [N], against velocity [m/s] (thesis figures 6.4, 6.12);
 - ``work``: force [N] against displacement [m] (work diagram), measured and model.
+
+Against velocity and displacement the model is drawn as one line per cycle in time order and the
+measurement as markers when the record is sparse (:mod:`app.dyno.figure_lines`).
+:func:`plotted_lines` gives the data each figure plots, for tests.
 
 Only matplotlib's object API is used (``Figure`` with an explicit Agg or SVG canvas), never pyplot,
 so nothing global is touched and figures can be drawn from several threads of a web server at once.
@@ -30,18 +39,22 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.backends.backend_svg import FigureCanvasSVG
 from matplotlib.figure import Figure
 
-FIGURES = ("cvp", "pvp", "variance", "work")
+from app.dyno.figure_lines import broken, cycle_lines
+from app.dyno.run_pvp import run_peak_velocity_points
+
+FIGURES = ("cvp", "pvp", "force_envelope", "variance", "work")
 FORMATS = ("png", "svg")
 TITLES = {
     "cvp": "Force against velocity (CVP)",
-    "pvp": "Peak-velocity diagram (PVP)",
+    "pvp": "Peak-velocity diagram (PVP), one point per run",
+    "force_envelope": "Largest |force| per speed bin of the record (an envelope, not a PVP)",
     "variance": "Error against velocity (variance)",
     "work": "Force against displacement (work diagram)",
 }
 """Short titles of the figures, also used as alt text by the report."""
 
-PVP_BINS = 12
-"""Speed bins per direction of the peak-velocity diagram [-]."""
+ENVELOPE_BINS = 12
+"""Speed bins per direction of the force envelope [-]."""
 
 FIGSIZE_IN = (8.0, 5.0)
 DPI = 110
@@ -51,22 +64,35 @@ KNEE_COLOUR = "#555555"
 
 
 @dataclass(frozen=True)
-class PeakVelocityPoints:
-    """One direction of a peak-velocity diagram: bin-centre speed [m/s] and the largest |force| of
-    the bin [N], signed by the direction (compression positive, rebound negative)."""
+class ForceEnvelope:
+    """One direction of a force envelope: bin-centre speed [m/s] and the largest |force| of the
+    bin [N], signed by the direction (compression positive, rebound negative)."""
 
     speed_m_s: npt.NDArray[np.float64]
     measured_force_n: npt.NDArray[np.float64]
     model_force_n: npt.NDArray[np.float64]
 
 
-def peak_velocity_points(
+@dataclass(frozen=True)
+class PlottedLine:
+    """One line of a figure as drawn: its legend label, x and y data (NaN breaks the line), and
+    matplotlib's line style (``"None"`` for markers only) and marker (``"None"`` for none)."""
+
+    label: str
+    x: npt.NDArray[np.float64]
+    y: npt.NDArray[np.float64]
+    linestyle: str
+    marker: str
+
+
+def force_envelope(
     v_m_s: npt.NDArray[np.float64],
     measured_force_n: npt.NDArray[np.float64],
     model_force_n: npt.NDArray[np.float64],
-    bins: int = PVP_BINS,
-) -> dict[str, PeakVelocityPoints]:
-    """A peak-velocity diagram from a continuous record.
+    bins: int = ENVELOPE_BINS,
+) -> dict[str, ForceEnvelope]:
+    """The largest |force| per speed bin of a continuous record (not a PVP: a PVP is one point per
+    test at its peak velocity; see :mod:`app.dyno.run_pvp`).
 
     The samples of each direction (compression: v > 0, rebound: v < 0) are binned by speed |v| into
     ``bins`` equal bins from 0 up to the largest speed of either direction; in each non-empty bin
@@ -91,7 +117,7 @@ def peak_velocity_points(
                 keep.append(b)
                 peak_measured.append(sign * float(np.max(np.abs(measured[mask][in_bin]))))
                 peak_model.append(sign * float(np.max(np.abs(model[mask][in_bin]))))
-        out[direction] = PeakVelocityPoints(centres[keep], np.array(peak_measured), np.array(peak_model))
+        out[direction] = ForceEnvelope(centres[keep], np.array(peak_measured), np.array(peak_model))
     return out
 
 
@@ -100,7 +126,7 @@ def _series(correlation: dict[str, Any]) -> dict[str, npt.NDArray[np.float64]]:
         series = correlation["series"]
         return {
             key: np.asarray(series[key], dtype=float)
-            for key in ("x_m", "v_m_s", "measured_force_n", "model_force_n", "error_n")
+            for key in ("t_s", "x_m", "v_m_s", "measured_force_n", "model_force_n", "error_n")
         }
     except (KeyError, TypeError) as exc:
         raise ValueError(f"correlation has no complete 'series' (missing {exc})") from None
@@ -122,9 +148,21 @@ def _axes_style(ax: Axes, xlabel: str, ylabel: str, title: str) -> None:
     ax.axvline(0.0, color="#999999", linewidth=0.6, zorder=0)
 
 
+def _measured_and_model(ax: Axes, s: dict[str, npt.NDArray[np.float64]], against: str) -> None:
+    """Measured and model force against ``against`` (a series key), one line per cycle in time
+    order; the measurement as markers when the record is sparse."""
+    lines = cycle_lines(s["t_s"], s["x_m"])
+    x = broken(s[against], lines.pieces)
+    measured = broken(s["measured_force_n"], lines.pieces)
+    if lines.sparse:
+        ax.plot(x, measured, "o", markersize=3.0, color=MEASURED_COLOUR, alpha=0.8, label="measured")
+    else:
+        ax.plot(x, measured, "-", linewidth=0.6, color=MEASURED_COLOUR, alpha=0.6, label="measured")
+    ax.plot(x, broken(s["model_force_n"], lines.pieces), "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
+
+
 def _draw_cvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
-    ax.plot(s["v_m_s"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
-    ax.plot(s["v_m_s"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
+    _measured_and_model(ax, s, "v_m_s")
     knee_c = _knee(correlation, "knee_velocity_compression_m_s")
     knee_r = _knee(correlation, "knee_velocity_rebound_m_s")
     if knee_c is not None:
@@ -136,8 +174,47 @@ def _draw_cvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict
     _axes_style(ax, "Velocity [m/s] (compression +)", "Force [N] (compression +)", TITLES["cvp"])
 
 
+def _run_points(correlation: dict[str, Any], s: dict[str, npt.NDArray[np.float64]]) -> dict[str, list[dict[str, Any]]]:
+    """The correlation's peak-velocity points; a result saved before they were kept gets them from
+    its series, as one run (the series does not say where its runs start)."""
+    points = correlation.get("peak_velocity_points")
+    if isinstance(points, dict):
+        return points
+    return run_peak_velocity_points(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
+
+
 def _draw_pvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
-    points = peak_velocity_points(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
+    points = _run_points(correlation, s)
+    for direction, marker in (("compression", "o"), ("rebound", "s")):
+        ordered = sorted(points.get(direction) or [], key=lambda p: float(p["velocity_m_s"]))
+        speed = np.array([p["velocity_m_s"] for p in ordered], dtype=float)
+        ax.plot(
+            speed,
+            np.array([p["measured_force_n"] for p in ordered], dtype=float),
+            marker,
+            linestyle="none",
+            color=MEASURED_COLOUR,
+            markersize=6,
+            label=f"measured, {direction}",
+        )
+        ax.plot(
+            speed,
+            np.array([p["model_force_n"] for p in ordered], dtype=float),
+            "-",
+            marker=marker,
+            color=MODEL_COLOUR,
+            markersize=4,
+            markerfacecolor="none",
+            linewidth=1.2,
+            label=f"model, {direction}",
+        )
+    _axes_style(
+        ax, "Peak speed |v| of the run [m/s]", "Force at peak speed [N] (compression +, rebound -)", TITLES["pvp"]
+    )
+
+
+def _draw_force_envelope(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
+    points = force_envelope(s["v_m_s"], s["measured_force_n"], s["model_force_n"])
     for direction, marker in (("compression", "o"), ("rebound", "s")):
         p = points[direction]
         ax.plot(
@@ -161,7 +238,10 @@ def _draw_pvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict
             label=f"model, {direction}",
         )
     _axes_style(
-        ax, f"Speed |v| [m/s] (bin centre, {PVP_BINS} bins)", "Peak force [N] (compression +, rebound -)", TITLES["pvp"]
+        ax,
+        f"Speed |v| [m/s] (bin centre, {ENVELOPE_BINS} bins)",
+        "Largest force in the bin [N] (compression +, rebound -)",
+        TITLES["force_envelope"],
     )
 
 
@@ -177,12 +257,48 @@ def _draw_variance(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation:
 
 
 def _draw_work(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict[str, Any]) -> None:
-    ax.plot(s["x_m"], s["measured_force_n"], ".", markersize=2.5, color=MEASURED_COLOUR, alpha=0.6, label="measured")
-    ax.plot(s["x_m"], s["model_force_n"], "-", linewidth=1.2, color=MODEL_COLOUR, label="model")
+    _measured_and_model(ax, s, "x_m")
     _axes_style(ax, "Displacement [m]", "Force [N] (compression +)", TITLES["work"])
 
 
-_DRAW = {"cvp": _draw_cvp, "pvp": _draw_pvp, "variance": _draw_variance, "work": _draw_work}
+_DRAW = {
+    "cvp": _draw_cvp,
+    "pvp": _draw_pvp,
+    "force_envelope": _draw_force_envelope,
+    "variance": _draw_variance,
+    "work": _draw_work,
+}
+
+
+def _drawn(correlation: dict[str, Any], name: str) -> Figure:
+    if name not in _DRAW:
+        raise ValueError(f"unknown figure {name!r}; allowed: {', '.join(FIGURES)}")
+    series = _series(correlation)
+    figure = Figure(figsize=FIGSIZE_IN, dpi=DPI, layout="constrained")
+    ax = figure.add_subplot()
+    _DRAW[name](ax, series, correlation)
+    ax.legend(loc="best", fontsize="small", framealpha=0.9)
+    return figure
+
+
+def plotted_lines(correlation: dict[str, Any], name: str) -> list[PlottedLine]:
+    """The lines figure ``name`` draws (the data, not the pixels), legend labels first; reference
+    lines without a label (the axes through zero) are left out."""
+    out = []
+    for line in _drawn(correlation, name).axes[0].get_lines():
+        label = str(line.get_label())
+        if label.startswith("_"):
+            continue
+        out.append(
+            PlottedLine(
+                label,
+                np.asarray(line.get_xdata(), dtype=float),
+                np.asarray(line.get_ydata(), dtype=float),
+                str(line.get_linestyle()),
+                str(line.get_marker()),
+            )
+        )
+    return out
 
 
 def render_figure(correlation: dict[str, Any], name: str, fmt: Literal["png", "svg"]) -> bytes:
@@ -195,12 +311,8 @@ def render_figure(correlation: dict[str, Any], name: str, fmt: Literal["png", "s
         raise ValueError(f"unknown figure {name!r}; allowed: {', '.join(FIGURES)}")
     if fmt not in FORMATS:
         raise ValueError(f"unknown figure format {fmt!r}; allowed: {', '.join(FORMATS)}")
-    series = _series(correlation)
-    figure = Figure(figsize=FIGSIZE_IN, dpi=DPI, layout="constrained")
+    figure = _drawn(correlation, name)
     canvas = FigureCanvasAgg(figure) if fmt == "png" else FigureCanvasSVG(figure)
-    ax = figure.add_subplot()
-    _DRAW[name](ax, series, correlation)
-    ax.legend(loc="best", fontsize="small", framealpha=0.9)
     buffer = io.BytesIO()
     # No creation date in the metadata, so the same correlation gives the same bytes.
     metadata = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}

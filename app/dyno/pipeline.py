@@ -25,6 +25,8 @@ class MeasuredRun:
     measured_net_force_n: npt.NDArray[np.float64]
     static_force_n: float
     segments: list[int]
+    segment_of_sample: npt.NDArray[np.int64] | None = None
+    """The segment index of each sample of ``motion`` (for one peak-velocity point per run)."""
 
 
 def read(
@@ -105,7 +107,8 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
     -------
     MeasuredRun
         The motion [s, m, m/s, m/s^2] in time order, the measured force less the measured static
-        force [N], that static force [N] and the indices of the segments taken.
+        force [N], that static force [N], the indices of the segments taken and the segment of
+        each sample.
 
     Raises
     ------
@@ -147,4 +150,5 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
         cycles=float(sum(s.cycle_count for s in chosen)),
     )
     force = np.concatenate([s.force_n for s in series])[order] - static
-    return MeasuredRun(motion, force, float(static), [s.index for s in chosen])
+    segment_of_sample = np.concatenate([np.full(s.t_s.size, c.index, dtype=np.int64) for s, c in zip(series, chosen, strict=True)])
+    return MeasuredRun(motion, force, float(static), [s.index for s in chosen], segment_of_sample[order])

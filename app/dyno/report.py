@@ -1,30 +1,41 @@
-"""One self-contained HTML page for a correlation: provenance, the metrics table and the figures.
+"""One self-contained HTML page for a correlation: provenance, the measurement's sign convention and
+static force, the adjuster settings, the error tables and the figures.
 
-The page needs nothing from outside: the style sheet is inline and the four figures
+The page needs nothing from outside: the style sheet is inline and the figures
 (:data:`app.dyno.figures.FIGURES`) are embedded as PNG data URIs, so it can be saved, mailed or
 opened offline. Every value taken from the correlation or the context is escaped.
 
 Context keys printed in the provenance block (in this order, each only when given; any other key
-except ``title`` and ``figure_url`` is printed after them under its own name):
+except those below is printed after them under its own name):
 ``correlation_id``, ``dyno_file_id``, ``dyno_file_name``, ``dyno_file_sha256``, ``team_id``,
-``damper_name``, ``damper_id``, ``damper_version``, ``settings``, ``model_version``,
-``created_at``. ``log_warnings`` of the correlation (the characterisation's warnings about the
-measured log) are listed under the summary. ``figure_url`` is a ``str.format`` pattern with ``{name}`` and ``{fmt}``
-(for the service: ``/v1/correlations/{id}/figures/{name}.{fmt}``); when given, each figure links to
-its PNG and SVG version.
+``damper_name``, ``damper_id``, ``damper_version``, ``model_version``, ``created_at``.
+``settings`` (the adjuster settings) is a table of its own; ``sign_convention`` and ``direction``
+(the dyno file's ``detected`` records) are shown with the correlation's ``measured_static_force_n``
+under "Measurement". ``log_warnings`` of the correlation (the characterisation's warnings about the
+measured log) are listed under the summary. ``figure_url`` is a ``str.format`` pattern with
+``{name}`` and ``{fmt}`` (for the service: ``/v1/correlations/{id}/figures/{name}.{fmt}``); when
+given, each figure links to its PNG and SVG version. ``title`` replaces the page's title.
 """
 
 from __future__ import annotations
 
 import base64
-import json
-import math
-from datetime import datetime
 from html import escape
 from typing import Any
 
-from app.dyno.correlate import BANDS, KNEE_BAND
 from app.dyno.figures import FIGURES, TITLES, render_figure
+from app.dyno.report_tables import (
+    OVERALL_METRICS,
+    band_table,
+    format_value,
+    measurement_block,
+    overall_table,
+    pvp_table,
+    settings_table,
+    text,
+)
+
+__all__ = ["METRICS", "PROVENANCE", "format_value", "render_report"]
 
 PROVENANCE = (
     ("correlation_id", "Correlation"),
@@ -35,43 +46,36 @@ PROVENANCE = (
     ("damper_name", "Damper"),
     ("damper_id", "Damper id"),
     ("damper_version", "Damper version"),
-    ("settings", "Adjuster settings"),
     ("model_version", "Model version"),
     ("created_at", "Created"),
 )
 """Context keys of the provenance block and their labels, in the order printed."""
 
-METRICS = (
-    # key, header, unit, decimals
-    ("n", "n", "-", None),
-    ("ssw_n2", "SSW", "N²", 0),
-    ("s_w2_n2", "s<sub>w</sub>²", "N²", 1),
-    ("rmse_n", "RMSE", "N", 2),
-    ("mae_n", "MAE", "N", 2),
-    ("max_error_n", "max |error|", "N", 2),
-    ("r2", "R²", "-", 4),
-    ("bias_n", "bias", "N", 2),
-)
-"""Columns of the metrics table. Header cells are trusted markup; everything else is escaped."""
+METRICS = OVERALL_METRICS
+"""Columns of the table of all samples. Header cells are trusted markup; everything else is escaped."""
 
-_NOT_CONTEXT = {"title", "figure_url"}
+_NOT_PROVENANCE = {"title", "figure_url", "settings", "sign_convention", "direction"}
 
 _CSS = """
 body { font-family: system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #222;
-       max-width: 1000px; margin: 2em auto; padding: 0 1em; line-height: 1.4; }
+       max-width: 1100px; margin: 2em auto; padding: 0 1em; line-height: 1.4; }
 h1 { font-size: 1.6em; margin-bottom: 0.2em; }
 h2 { font-size: 1.2em; margin-top: 1.8em; border-bottom: 1px solid #ccc; padding-bottom: 0.2em; }
+h3 { font-size: 1.05em; margin-top: 1.2em; }
 dl.provenance { display: grid; grid-template-columns: max-content 1fr; gap: 0.2em 1.2em; }
 dl.provenance dt { font-weight: 600; }
 dl.provenance dd { margin: 0; font-family: ui-monospace, Menlo, Consolas, monospace; font-size: 0.9em;
                    word-break: break-all; }
-table.metrics { border-collapse: collapse; font-size: 0.9em; width: 100%; }
-table.metrics th, table.metrics td { border: 1px solid #ccc; padding: 0.25em 0.5em; }
-table.metrics td { text-align: right; font-variant-numeric: tabular-nums; }
-table.metrics th { background: #f3f3f3; }
-table.metrics th[scope=row] { text-align: left; font-weight: normal; }
+table.metrics, table.settings { border-collapse: collapse; font-size: 0.9em; }
+table.metrics { width: 100%; }
+table.metrics th, table.metrics td, table.settings th, table.settings td { border: 1px solid #ccc;
+                                                                          padding: 0.25em 0.5em; }
+table.metrics td, table.settings td { text-align: right; font-variant-numeric: tabular-nums; }
+table.metrics th, table.settings th { background: #f3f3f3; }
+table.metrics th[scope=row], table.settings th[scope=row] { text-align: left; font-weight: normal; }
 table.metrics tr.direction th[scope=row], table.metrics tr.overall th[scope=row] { font-weight: 600; }
-table.metrics tr.overall td, table.metrics tr.overall th[scope=row] { background: #eef4fb; }
+table.metrics tr.overall td, table.metrics tr.overall th[scope=row],
+table.metrics tr.direction td, table.metrics tr.direction th[scope=row] { background: #eef4fb; }
 .unit { font-weight: normal; color: #666; font-size: 0.85em; }
 .note { color: #555; font-size: 0.85em; }
 figure { margin: 1.5em 0; }
@@ -90,91 +94,14 @@ window.addEventListener("load", function () {
 </script>"""
 
 
-def format_value(value: object, decimals: int | None) -> str:
-    """A metric as printed in the table: ``decimals`` after the point with thousands separators,
-    an integer when ``decimals`` is None, scientific notation outside [1e-3, 1e9), an em dash for
-    a missing or non-finite value."""
-    if value is None or isinstance(value, bool) or not isinstance(value, (int, float)):
-        return "—"
-    if not math.isfinite(value):
-        return "—"
-    if decimals is None:
-        return f"{int(value):,}"
-    magnitude = abs(value)
-    if magnitude and (magnitude < 1e-3 or magnitude >= 1e9):
-        return f"{value:.3e}"
-    return f"{value:,.{decimals}f}"
-
-
-def _text(value: object) -> str:
-    if isinstance(value, datetime):
-        return value.isoformat()
-    if isinstance(value, (dict, list, tuple)):
-        return json.dumps(value, sort_keys=True, default=str)
-    return str(value)
-
-
 def _provenance(context: dict[str, Any]) -> str:
     rows = [(label, context[key]) for key, label in PROVENANCE if context.get(key) is not None]
-    known = {key for key, _ in PROVENANCE} | _NOT_CONTEXT
+    known = {key for key, _ in PROVENANCE} | _NOT_PROVENANCE
     rows += [(str(key), value) for key, value in context.items() if key not in known and value is not None]
     if not rows:
         return '<p class="note">No provenance given.</p>'
-    items = "\n".join(f"  <dt>{escape(label)}</dt><dd>{escape(_text(value))}</dd>" for label, value in rows)
+    items = "\n".join(f"  <dt>{escape(label)}</dt><dd>{escape(text(value))}</dd>" for label, value in rows)
     return f'<dl class="provenance">\n{items}\n</dl>'
-
-
-def _band_label(band: str, knee_m_s: object) -> str:
-    lo, hi = KNEE_BAND
-    if isinstance(knee_m_s, (int, float)) and math.isfinite(knee_m_s):
-        edges = f"{lo * knee_m_s:.3f}", f"{hi * knee_m_s:.3f}"
-        return {
-            "below_knee": f"below the knee (|v| &lt; {edges[0]} m/s)",
-            "knee": f"knee ({edges[0]} to {edges[1]} m/s)",
-            "above_knee": f"above the knee (|v| &gt; {edges[1]} m/s)",
-        }.get(band, escape(band))
-    return {"below_knee": "below the knee", "knee": "knee", "above_knee": "above the knee"}.get(band, escape(band))
-
-
-def _metric_rows(correlation: dict[str, Any]) -> list[tuple[str, str, dict[str, Any] | None]]:
-    """(row class, row label markup, metrics) in table order: overall, then each direction and its
-    bands, then any further band keys the correlation carries."""
-    by_band = correlation.get("by_band") or {}
-    rows = [("overall", "all samples", correlation.get("overall"))]
-    seen = set()
-    for direction in ("compression", "rebound"):
-        knee = correlation.get(f"knee_velocity_{direction}_m_s")
-        if direction in by_band:
-            rows.append(("direction", f"{direction}, all", by_band[direction]))
-            seen.add(direction)
-        for band in BANDS:
-            key = f"{direction}.{band}"
-            if key in by_band:
-                rows.append(("band", f"{direction}, {_band_label(band, knee)}", by_band[key]))
-                seen.add(key)
-    rows += [("band", escape(str(key)), value) for key, value in by_band.items() if key not in seen]
-    return rows
-
-
-def _metrics_table(correlation: dict[str, Any]) -> str:
-    header = "".join(
-        f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>' for _, title, unit, _ in METRICS
-    )
-    body = []
-    for css, label, metrics in _metric_rows(correlation):
-        if isinstance(metrics, dict):
-            cells = "".join(
-                f'<td data-metric="{key}">{escape(format_value(metrics.get(key), decimals))}</td>'
-                for key, _, _, decimals in METRICS
-            )
-        else:
-            cells = f'<td colspan="{len(METRICS)}" class="note">fewer than two samples</td>'
-        body.append(f'<tr class="{css}"><th scope="row">{label}</th>{cells}</tr>')
-    rows = "\n".join(body)
-    return (
-        f'<table class="metrics">\n<thead><tr><th scope="col">samples</th>{header}</tr></thead>\n'
-        f"<tbody>\n{rows}\n</tbody>\n</table>"
-    )
 
 
 def _figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> str:
@@ -237,12 +164,25 @@ def render_report(correlation: dict[str, Any], context: dict[str, Any], include_
 {log_warnings}
 <h2>Provenance</h2>
 {_provenance(context)}
+<h2>Adjuster settings</h2>
+{settings_table(context.get("settings"))}
+<h2>Measurement</h2>
+{measurement_block(correlation, context)}
 <h2>Metrics</h2>
 <p class="note">Error = measured - model force, both without their static (gas) force (thesis section 5.3).
 SSW is the sum of squared errors (eq 5.7, squared), s<sub>w</sub>² = SSW / (n - 1) (eq 5.8); bias is the mean
-error. Velocity is positive in compression. The knee band spans {KNEE_BAND[0]:g} to {KNEE_BAND[1]:g} times the
-model's knee velocity of each direction.</p>
-{_metrics_table(correlation)}
+error: positive where the model's force lies below the measured one (in rebound, where forces are negative, a
+negative bias means the model is too soft).</p>
+{overall_table(correlation)}
+<h3>By velocity band of the log</h3>
+<p class="note">Bands of the measured speed |v| in m/s (standard edges doubling from 0.025 m/s, up to the log's
+largest speed in each direction), the same for every damper correlated on this log. Percentages are of the
+band's mean measured |force| and of the direction's peak measured |force|.</p>
+{band_table(correlation)}
+<h3>Peak-velocity points</h3>
+<p class="note">One point per run (segment) of the log and direction: the force at the run's peak speed, mean over
+its strokes, measured and model at the same instants; error in % of the measured force.</p>
+{pvp_table(correlation)}
 <h2>Figures</h2>
 {figures}
 </body>

@@ -202,6 +202,7 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
         inputs.effects,
         inputs.solver,
         monitor=_part(task.monitor, 0.1, 1.0),
+        segment_of_sample=run.segment_of_sample,
     )
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n

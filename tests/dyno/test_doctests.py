@@ -14,6 +14,9 @@ MODULES = (
     "app.dyno.calibrate",
     "app.dyno.correlate",
     "app.dyno.pvp_points",
+    "app.dyno.bands",
+    "app.dyno.run_pvp",
+    "app.dyno.figure_lines",
     "app.vehicle.simulation",
 )
 

@@ -1,7 +1,9 @@
 """The correlation report: figures as PNG and SVG, the HTML page, and the page loaded in headless Chromium.
 
 The correlation is built without the service: the Cane Creek preset simulated over a 1.6 Hz, 13 mm sine
-of 2 cycles, with a "measured" force = model + 8 N noise + 5 N offset.
+of 2 cycles, with a "measured" force = model + 8 N noise + 5 N offset. The sparse-data tests use a
+coarse log as a slow rig logger records it: 100 Hz of a 3 Hz sine (33 samples a cycle), two runs with
+a pause between them.
 
 The browser test needs Debian's ``chromium`` (``apt-get install -y chromium``); without it the test
 fails, unless DAMPER_SKIP_BROWSER_TESTS=1.
@@ -24,7 +26,7 @@ import pytest
 from PIL import Image
 
 from app.dyno.correlate import correlate
-from app.dyno.figures import FIGURES, peak_velocity_points, render_figure
+from app.dyno.figures import FIGURES, force_envelope, plotted_lines, render_figure
 from app.dyno.report import render_report
 from app.physics import (
     AdjusterSettings,
@@ -77,6 +79,22 @@ def context() -> dict:
         "damper_id": "d42",
         "damper_version": 3,
         "settings": {"ls_compression_clicks": 10, "hs_rebound_turns": 2},
+        "sign_convention": {
+            "value": "compression_negative",
+            "source": "detected",
+            "evidence": "static force -212 N",
+            "applied": "force negated",
+        },
+        "direction": {
+            "signals": {},
+            "position_increases": {"value": "compression", "source": "hint", "evidence": "stated by the user"},
+            "force_positive": {
+                "value": "extension",
+                "source": "detected",
+                "evidence": "static force -212 N",
+                "applied": "force negated",
+            },
+        },
         "model_version": "0.1.0",
         "created_at": "2026-01-01T12:00:00+00:00",
         "figure_url": "/v1/correlations/c0ffee01/figures/{name}.{fmt}",
@@ -116,7 +134,8 @@ def test_every_figure_renders_as_png(correlation, name):
 
 SVG_TEXTS = {
     "cvp": ("Velocity [m/s]", "Force [N]", "measured", "model", "knee, compression", "knee, rebound"),
-    "pvp": ("Speed |v| [m/s]", "Peak force [N]", "measured, compression", "model, rebound"),
+    "pvp": ("Peak speed |v| of the run [m/s]", "Force at peak speed [N]", "measured, compression", "model, rebound"),
+    "force_envelope": ("Speed |v| [m/s]", "Largest force in the bin [N]", "an envelope, not a PVP", "model, rebound"),
     "variance": ("Velocity [m/s]", "Error, measured - model [N]", "error, measured - model", "bias"),
     "work": ("Displacement [m]", "Force [N]", "measured", "model"),
 }
@@ -136,7 +155,7 @@ def test_every_figure_renders_as_svg_with_labelled_axes_and_a_legend(correlation
 
 
 def test_unknown_figure_or_format_names_the_allowed_ones(correlation):
-    with pytest.raises(ValueError, match="cvp, pvp, variance, work"):
+    with pytest.raises(ValueError, match="cvp, pvp, force_envelope, variance, work"):
         render_figure(correlation, "bode", "png")
     with pytest.raises(ValueError, match="png, svg"):
         render_figure(correlation, "cvp", "jpeg")
@@ -150,11 +169,11 @@ def test_figures_drawn_from_several_threads_match_the_sequential_ones(correlatio
     assert parallel == sequential * 2
 
 
-def test_peak_velocity_points_keep_the_largest_force_per_bin_with_the_thesis_sign():
+def test_force_envelope_keeps_the_largest_force_per_bin_with_the_thesis_sign():
     """Two bins of 0.5 m/s: compression has 10 N then 30 N (largest of 20, 30), rebound -5 N then -40 N."""
     v = np.array([0.2, 0.7, 0.9, -0.1, -0.8, -1.0])
     measured = np.array([10.0, 20.0, 30.0, -5.0, -40.0, -35.0])
-    points = peak_velocity_points(v, measured, measured / 2, bins=2)
+    points = force_envelope(v, measured, measured / 2, bins=2)
     np.testing.assert_allclose(points["compression"].speed_m_s, [0.25, 0.75])
     np.testing.assert_allclose(points["compression"].measured_force_n, [10.0, 30.0])
     np.testing.assert_allclose(points["rebound"].measured_force_n, [-5.0, -40.0])
@@ -169,17 +188,21 @@ def test_report_has_the_metrics_table_with_the_rmse_of_the_data(correlation, con
     model = simulate(damper, AdjusterSettings(), motion).force_net_n
     rmse = float(np.sqrt(np.mean((force - model) ** 2)))  # computed here, not read from the correlation
     html = render_report(correlation, context)
-    assert '<table class="metrics">' in html
+    assert '<table class="metrics overall">' in html
     assert f'<td data-metric="rmse_n">{rmse:,.2f}</td>' in html
     for header in ("SSW", "RMSE", "MAE", "max |error|", "R²", "bias", "[N²]", "[N]"):
         assert header in html
-    for row in ("all samples", "compression, all", "rebound, all", "compression, knee", "rebound, above the knee"):
+    for row in ("all samples", "compression, all", "rebound, all", "compression, up to 0.025 m/s", "rebound, 0.05 to 0.1 m/s"):
         assert row in html
-    n_rows = len(re.findall(r'<td data-metric="n">', html))
-    assert n_rows == 1 + len(correlation["by_band"])
+    bands = html[html.index('<table class="metrics bands">') :]
+    bands = bands[: bands.index("</table>")]
+    n_rows = len(re.findall(r'<td data-metric="n">', bands))
+    assert n_rows == len(correlation["by_band"])
+    assert "R²" not in bands and "r2" not in bands  # no R^2 of a band
+    assert "% of mean |force|" in bands and "% of peak |force|" in bands
 
 
-def test_report_embeds_the_four_figures_as_png_data_uris_with_alt_text_and_links(correlation, context):
+def test_report_embeds_every_figure_as_png_data_uris_with_alt_text_and_links(correlation, context):
     page = _parse(render_report(correlation, context))
     assert len(page.images) == len(FIGURES)
     for image in page.images:
@@ -209,14 +232,44 @@ def test_report_escapes_a_hostile_file_name(correlation, context):
         "d42",
         "0.1.0",
         "2026-01-01T12:00:00+00:00",
-        "&quot;ls_compression_clicks&quot;: 10",
     ):
         assert value in html
 
 
+def test_report_shows_the_settings_as_a_table_and_the_sign_convention_and_static_force(correlation, context):
+    """Issue 12, item 9: an engineer reads which way the file was turned and what static force was
+    taken off, and the settings as a table, not JSON."""
+    html = render_report({**correlation, "measured_static_force_n": 212.25}, context)
+    assert '<th scope="row">ls_compression_clicks</th><td>10</td>' in html
+    assert '<th scope="row">hs_rebound_turns</th><td>2</td>' in html
+    assert "&quot;ls_compression_clicks&quot;" not in html  # not a JSON dump
+    assert "compression_negative in the file (detected): static force -212 N; force negated" in html
+    assert "rises in compression in the file (hint): stated by the user" in html
+    assert "rises in extension in the file (detected): static force -212 N; force negated" in html
+    assert "212.2 N (measured" in html or "212.3 N (measured" in html
+    assert "<dd>Cane Creek Double Barrel</dd>" in html and "<dd>3</dd>" in html
+
+
+def test_report_without_sign_records_says_they_are_not_recorded(correlation):
+    html = render_report({k: v for k, v in correlation.items() if k != "measured_static_force_n"}, {})
+    assert "sign convention and static force are not recorded" in html
+    assert "No adjuster settings given" in html
+
+
 def test_report_of_a_band_without_samples_says_so(correlation):
-    thin = dict(correlation, by_band=dict(correlation["by_band"], **{"compression.knee": None}))
-    assert "fewer than two samples" in render_report(thin, {})
+    thin = dict(correlation, by_band=dict(correlation["by_band"], **{"compression.0.025-0.05_m_s": None}))
+    html = render_report(thin, {})
+    assert "compression, 0.025 to 0.05 m/s</th><td colspan" in html and "fewer than two samples" in html
+
+
+def test_report_of_a_result_saved_before_the_log_bands_lists_its_knee_bands_by_name(correlation):
+    """A correlation stored by an earlier version has ``by_band`` keyed by the model's knee and no
+    ``band_edges_m_s`` or ``peak_velocity_points``: its report still renders every table and figure."""
+    old = {k: v for k, v in correlation.items() if k not in ("band_edges_m_s", "peak_velocity_points", "by_knee_band")}
+    old["by_band"] = correlation["by_knee_band"]
+    html = render_report(old, {})
+    assert "compression.knee" in html and "No peak-velocity points in this result" in html
+    assert len(_parse(html).images) == len(FIGURES)
 
 
 # ------------------------------------------------------------------ headless Chromium
