@@ -7,8 +7,11 @@ its strokes of the measured velocity, the measured force and the model's force a
 instants. The model was simulated on the measured motion, so no sine is assumed: on a coarse log the
 point is the sampled peak, for model and measurement alike.
 
-Strokes whose peak speed is below half the run's largest speed in that direction are left out:
-they are the flickers of a noisy velocity around rest, not strokes.
+Strokes cut by the run's start or end are left out when the run has whole ones: the characterisation
+starts steady cycles at a rise through midstroke, which is the compression peak, so the first and
+last compression strokes of a run are halves whose sampled peak is its end sample, up to a sample
+off the peak. Strokes whose peak speed is below half the run's largest speed in that direction are
+left out too: they are the flickers of a noisy velocity around rest, not strokes.
 """
 
 from __future__ import annotations
@@ -79,7 +82,9 @@ def run_peak_velocity_points(
         for segment in dict.fromkeys(segments.tolist()):  # runs in the order they appear
             where = np.flatnonzero(segments == segment)
             speed = sign * v[where]
-            peaks = [start + int(np.argmax(speed[start:stop])) for start, stop in _strokes(speed > 0)]
+            strokes = _strokes(speed > 0)
+            whole = [(a, b) for a, b in strokes if a > 0 and b < speed.size]
+            peaks = [a + int(np.argmax(speed[a:b])) for a, b in (whole or strokes)]
             if not peaks:
                 continue
             top = max(float(speed[i]) for i in peaks)

@@ -26,8 +26,10 @@ def test_correlating_the_model_with_itself_gives_zero_error():
     measured = simulate(damper, AdjusterSettings(), arrays).force_net_n
     c = correlate(damper, AdjusterSettings(), arrays, measured)
     assert c.overall.rmse_n < 1e-9 and c.overall.r2 == pytest.approx(1.0)
-    assert set(c.by_band) >= {"compression.knee", "rebound.above_knee", "compression"}
+    assert set(c.by_knee_band) >= {"compression.knee", "rebound.above_knee", "compression"}
+    assert set(c.by_band) >= {"compression", "compression.0-0.025_m_s", "rebound.0.1-0.2_m_s"}
     assert c.by_band["compression"].n + c.by_band["rebound"].n >= arrays.steps - 2
+    assert all(m.rmse_n < 1e-9 for m in c.by_band.values() if m)
     shifted = correlate(damper, AdjusterSettings(), arrays, measured + 10.0)
     assert shifted.overall.bias_n == pytest.approx(10.0) and shifted.overall.rmse_n == pytest.approx(10.0)
 

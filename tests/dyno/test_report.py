@@ -327,3 +327,107 @@ def test_report_lists_the_logs_warnings_escaped(correlation, context):
     assert "Warnings about the log" in html
     assert "<li>segment 0: energy per cycle is -3 J &lt;= 0</li>" in html
     assert "<li>&lt;b&gt;x&lt;/b&gt;</li>" in html
+
+
+# ------------------------------------------------------------------ sparse logs, runs, the true PVP
+
+COARSE_RATE_HZ = 100.0
+COARSE_FREQUENCY_HZ = 3.0
+COARSE_AMPLITUDE_M = 0.02
+
+
+def _coarse_run(start_s: float, cycles: int, amplitude_m: float) -> tuple[np.ndarray, ...]:
+    """A 3 Hz sine logged at 100 Hz from ``start_s``: 33.3 samples a cycle, the phase of the
+    samples drifting from cycle to cycle as a rig's free-running logger gives it."""
+    t = start_s + np.arange(int(cycles * COARSE_RATE_HZ / COARSE_FREQUENCY_HZ)) / COARSE_RATE_HZ
+    w = 2 * np.pi * COARSE_FREQUENCY_HZ
+    phase = w * (t - start_s)
+    return t, amplitude_m * np.sin(phase), amplitude_m * w * np.cos(phase), -amplitude_m * w * w * np.sin(phase)
+
+
+@pytest.fixture(scope="module")
+def coarse():
+    """Two runs of 4 cycles (20 mm, then 10 mm) with a 1 s pause, model + 6 N as the "measurement";
+    (correlation dict, time of each sample [s], segment of each sample)."""
+    damper = load_preset("cane-creek-double-barrel")
+    first = _coarse_run(0.0, 4, COARSE_AMPLITUDE_M)
+    second = _coarse_run(first[0][-1] + 1.0, 4, COARSE_AMPLITUDE_M / 2)
+    t, x, v, a = (np.concatenate(pair) for pair in zip(first, second, strict=True))
+    segment = np.repeat([0, 1], [first[0].size, second[0].size])
+    motion = MotionArrays(t, x, v, a, False, 8.0)
+    model = simulate(damper, AdjusterSettings(), motion).force_net_n
+    result = correlate(damper, AdjusterSettings(), motion, model + 6.0, segment_of_sample=segment).to_dict()
+    return result, t, segment
+
+
+def _pieces(values: np.ndarray) -> list[np.ndarray]:
+    """The stretches of a plotted line between its NaN breaks."""
+    parts = np.split(values, np.flatnonzero(np.isnan(values)))
+    return [p[~np.isnan(p)] for p in parts if np.any(~np.isnan(p))]
+
+
+def test_a_sparse_log_draws_the_measurement_as_markers_and_the_model_as_one_line_per_cycle(coarse):
+    """Guards against the model line of a coarse log drawn across runs or zigzagging between the
+    loop's branches: each stretch of the model line is consecutive samples of one cycle in time
+    order, never two cycles, never across the pause."""
+    correlation, t, _ = coarse
+    samples_per_cycle = COARSE_RATE_HZ / COARSE_FREQUENCY_HZ
+    model_time = np.asarray(correlation["series"]["model_force_n"])
+    for name, against in (("cvp", "v_m_s"), ("work", "x_m")):
+        lines = {line.label: line for line in plotted_lines(correlation, name)}
+        measured, model = lines["measured"], lines["model"]
+        assert measured.linestyle == "None" and measured.marker == "o"
+        assert model.linestyle == "-"
+        x_series = np.asarray(correlation["series"][against])
+        starts = []
+        for piece_x, piece_y in zip(_pieces(model.x), _pieces(model.y), strict=True):
+            start = int(np.flatnonzero((x_series == piece_x[0]) & (model_time == piece_y[0]))[0])
+            stop = start + piece_x.size
+            # consecutive samples in time order: the stretch is the series from `start` on
+            np.testing.assert_array_equal(piece_x, x_series[start:stop])
+            np.testing.assert_array_equal(piece_y, model_time[start:stop])
+            assert piece_x.size <= samples_per_cycle + 2, "a stretch of more than one cycle"
+            assert np.all(np.diff(t[start:stop]) < 2.0 / COARSE_RATE_HZ), "a stretch across the pause"
+            starts.append(start)
+        assert len(starts) == 8 or len(starts) == 9  # 4 cycles a run (a run may end in a part cycle)
+        assert sorted(starts) == starts
+
+
+def test_a_dense_log_draws_the_measurement_as_a_line(correlation):
+    lines = {line.label: line for line in plotted_lines(correlation, "cvp")}
+    assert lines["measured"].linestyle == "-" and lines["model"].linestyle == "-"
+
+
+def test_peak_velocity_points_are_one_per_run_and_direction_at_the_peak_instants(coarse):
+    """The measured force at each run's peak velocity against the model's at the same instants:
+    the measurement is the model + 6 N, so every point's error is 6 N; the runs' peak speeds are
+    those of the logged samples (at most the sine's 2 pi f A, within half a sample's phase of it).
+    Each run of 4 cycles starts at the compression peak, so it has 3 whole compression strokes (the
+    halves at its ends are left out) and 4 rebound strokes."""
+    correlation, _, _ = coarse
+    points = correlation["peak_velocity_points"]
+    w = 2 * np.pi * COARSE_FREQUENCY_HZ
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        runs = points[direction]
+        assert [p["segment"] for p in runs] == [0, 1]
+        for p, amplitude in zip(runs, (COARSE_AMPLITUDE_M, COARSE_AMPLITUDE_M / 2), strict=True):
+            peak = w * amplitude
+            assert peak * np.cos(np.pi * COARSE_FREQUENCY_HZ / COARSE_RATE_HZ) <= p["velocity_m_s"] <= peak
+            assert p["strokes"] == (3 if direction == "compression" else 4)
+            assert p["error_n"] == pytest.approx(6.0)
+            assert p["error_pct"] == pytest.approx(100 * 6.0 / abs(p["measured_force_n"]))
+            assert sign * p["model_force_n"] > 0
+    lines = {line.label: line for line in plotted_lines(correlation, "pvp")}
+    measured, model = lines["measured, compression"], lines["model, compression"]
+    assert measured.linestyle == "None" and measured.x.size == 2
+    assert model.linestyle == "-" and np.all(np.diff(model.x) > 0)  # joined in order of speed
+    assert np.all(lines["model, rebound"].y < 0)
+
+
+def test_the_report_lists_the_peak_velocity_points(coarse):
+    correlation, _, _ = coarse
+    html = render_report(correlation, {})
+    table = html[html.index('<table class="metrics pvp">') :]
+    table = table[: table.index("</table>")]
+    assert len(re.findall(r'<td data-metric="segment">', table)) == 4
+    assert table.count('<td data-metric="error_n">6.0</td>') == 4
