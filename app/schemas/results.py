@@ -83,6 +83,37 @@ class ErrorMetrics(BaseModel):
     bias_n: float = Field(description="Mean error, measured - model [N].")
 
 
+class BandErrorMetrics(BaseModel):
+    """Measured against model force in one velocity band of the log (error = measured - model)."""
+
+    n: int = Field(description="Samples in the band [-].")
+    lower_m_s: float = Field(description="Lower edge of the band's speed |v| [m/s].")
+    upper_m_s: float = Field(description="Upper edge of the band's speed |v| [m/s].")
+    mean_abs_measured_n: float = Field(description="Mean measured |force| in the band [N].")
+    rmse_n: float = Field(description="Root-mean-square error [N].")
+    bias_n: float = Field(description="Mean error, measured - model [N].")
+    max_error_n: float = Field(description="Largest absolute error [N].")
+    rmse_pct: float | None = Field(description="RMSE in % of the band's mean measured |force| [%].")
+    bias_pct: float | None = Field(description="Bias in % of the band's mean measured |force| [%].")
+    max_error_pct: float | None = Field(description="Largest |error| in % of the band's mean measured |force| [%].")
+    rmse_pct_of_peak: float | None = Field(description="RMSE in % of the direction's peak measured |force| [%].")
+    max_error_pct_of_peak: float | None = Field(
+        description="Largest |error| in % of the direction's peak measured |force| [%]."
+    )
+
+
+class RunPeakVelocityPoint(BaseModel):
+    """The force at one run's peak velocity in one direction, measured and model (a PVP point)."""
+
+    segment: int = Field(description="The run (segment index of the log) [-].")
+    strokes: int = Field(description="Strokes of the run averaged [-].")
+    velocity_m_s: float = Field(description="Peak speed of the run, positive [m/s].")
+    measured_force_n: float = Field(description="Measured force at the peak instants, without static force [N].")
+    model_force_n: float = Field(description="Model force at the same instants [N].")
+    error_n: float = Field(description="Measured - model [N].")
+    error_pct: float | None = Field(description="Error in % of the measured |force| [%].")
+
+
 class CorrelationProvenance(BaseModel):
     correlation_id: str
     dyno_file_id: str
@@ -104,8 +135,25 @@ class CorrelationResultOut(BaseModel):
     id: str
     provenance: CorrelationProvenance
     overall: ErrorMetrics | None
-    by_band: dict[str, ErrorMetrics | None] = Field(
-        description="Per direction (compression, rebound) and band (`.below_knee`, `.knee`, `.above_knee`)."
+    by_band: dict[str, BandErrorMetrics | None] = Field(
+        description="Per direction (`compression`, `rebound`) and velocity band of the log "
+        "(`{direction}.{lower}-{upper}_m_s`, edges in `band_edges_m_s`); null below two samples. "
+        "Results saved before the log bands hold the knee bands here, as `by_knee_band`."
+    )
+    band_edges_m_s: dict[str, list[float]] | None = Field(
+        None,
+        description="Per direction the band edges of |v| [m/s]: 0, 0.025, 0.05, 0.1, ... doubling, up to the "
+        "first edge above the log's peak speed; the same for every damper on one log.",
+    )
+    by_knee_band: dict[str, ErrorMetrics | None] | None = Field(
+        None,
+        description="Per direction and band around the model's knee (`.below_knee`, `.knee`, `.above_knee`).",
+    )
+    peak_velocity_points: dict[str, list[RunPeakVelocityPoint]] | None = Field(
+        None, description="Per direction (`compression`, `rebound`) one PVP point per run of the log."
+    )
+    measured_static_force_n: float | None = Field(
+        None, description="The measured static (gas) force taken off the measured force [N]."
     )
     knee_velocity_compression_m_s: float | None = Field(description="Valve crack speed, compression [m/s].")
     knee_velocity_rebound_m_s: float | None = Field(description="Valve crack speed, rebound [m/s].")

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from app.dyno.figures import FIGURES
 from app.physics import AdjusterSettings, Effects, MotionArrays, parse_damper, preset_data, simulate
 from app.physics.paths import set_paths
 
@@ -116,9 +117,14 @@ def test_correlation_report_and_figures(stack):
     # noise 2 N, plus the static-force estimate that splits the 38 / 30 N friction evenly (4 N)
     assert overall["rmse_n"] < 8.0 and overall["r2"] > 0.99
     assert result["provenance"]["model_version"] and result["provenance"]["dyno_file_id"] == file_id
-    assert {"compression.below_knee", "compression.knee", "rebound.above_knee"} <= set(result["by_band"])
+    assert {"compression.below_knee", "compression.knee", "rebound.above_knee"} <= set(result["by_knee_band"])
+    edges = result["band_edges_m_s"]["compression"]
+    assert edges[:3] == [0.0, 0.025, 0.05] and {f"compression.{edges[1]:g}-{edges[2]:g}_m_s"} <= set(result["by_band"])
+    assert [p["segment"] for p in result["peak_velocity_points"]["rebound"]] == result["segments"]
     assert report.status_code == 200 and report.headers["content-type"].startswith("text/html")
-    assert len(re.findall(r"<img src=\"data:image/png;base64,", report.text)) == 4
+    assert len(re.findall(r"<img src=\"data:image/png;base64,", report.text)) == len(FIGURES)
+    # the dyno file's detected force sign and the static force reach the report
+    assert "Force sign convention" in report.text and "Static force taken off" in report.text
     assert png.content.startswith(b"\x89PNG") and b"<svg" in svg.content
     assert [c["id"] for c in listed] == [done["id"]] and listed[0]["rmse_n"] == pytest.approx(overall["rmse_n"])
     assert by_damper == []
