@@ -17,6 +17,7 @@ about the band's width than about the model.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from typing import Any
 
@@ -194,7 +195,7 @@ def log_bands(
         by_band[direction] = band_metrics(
             measured_n[moving], model_n[moving], 0.0, edges[-1] if edges else 0.0, peak_force
         )
-        for lower, upper in zip(edges[:-1], edges[1:], strict=True):
+        for lower, upper in itertools.pairwise(edges):
             mask = moving & (speed >= lower) & (speed < upper)
             by_band[band_key(direction, lower, upper)] = band_metrics(
                 measured_n[mask], model_n[mask], lower, upper, peak_force

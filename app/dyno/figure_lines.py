@@ -16,6 +16,7 @@ pause, so the loop is closed and no line holds two cycles. A record with fewer t
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,7 +51,7 @@ def _runs(t_s: npt.NDArray[np.float64]) -> list[tuple[int, int]]:
     step = float(np.median(dt))
     breaks = np.flatnonzero(dt > GAP_FACTOR * step) + 1 if step > 0 else np.array([], dtype=int)
     bounds = [0, *breaks.tolist(), int(t_s.size)]
-    return list(zip(bounds[:-1], bounds[1:], strict=True))
+    return list(itertools.pairwise(bounds))
 
 
 def _cycle_starts(x_m: npt.NDArray[np.float64]) -> list[int]:
@@ -106,7 +107,7 @@ def cycle_lines(t_s: npt.NDArray[np.float64], x_m: npt.NDArray[np.float64]) -> C
     pieces: list[tuple[int, int]] = []
     for start, stop in _runs(t):
         bounds = sorted({start, *(start + i for i in _cycle_starts(x[start:stop])), stop})
-        for i, (a, b) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
+        for i, (a, b) in enumerate(itertools.pairwise(bounds)):
             pieces.append((a, b if i == len(bounds) - 2 else b + 1))
     # Steady cycles start at a rise through midstroke, so each piece is about one cycle; a partial
     # piece at a run's end only makes the record look sparser, which errs towards markers.

@@ -150,5 +150,7 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
         cycles=float(sum(s.cycle_count for s in chosen)),
     )
     force = np.concatenate([s.force_n for s in series])[order] - static
-    segment_of_sample = np.concatenate([np.full(s.t_s.size, c.index, dtype=np.int64) for s, c in zip(series, chosen, strict=True)])
+    segment_of_sample = np.concatenate(
+        [np.full(s.t_s.size, c.index, dtype=np.int64) for s, c in zip(series, chosen, strict=True)]
+    )
     return MeasuredRun(motion, force, float(static), [s.index for s in chosen], segment_of_sample[order])

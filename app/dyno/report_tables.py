@@ -8,6 +8,7 @@ written here; every value from the correlation or the context is escaped.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from datetime import datetime
@@ -129,7 +130,7 @@ def band_rows(correlation: dict[str, Any]) -> list[tuple[str, str, dict[str, Any
             rows.append(("direction", f"{direction}, all", by_band[direction]))
             seen.add(direction)
         cuts = [float(e) for e in edges.get(direction) or []]
-        for lower, upper in zip(cuts[:-1], cuts[1:], strict=True):
+        for lower, upper in itertools.pairwise(cuts):
             key = band_key(direction, lower, upper)
             if key in by_band:
                 rows.append(("band", f"{direction}, {_band_label(lower, upper)}", by_band[key]))
@@ -148,7 +149,7 @@ def pvp_table(correlation: dict[str, Any]) -> str:
     points = correlation.get("peak_velocity_points")
     if not isinstance(points, dict) or not any(points.get(d) for d, _ in DIRECTIONS):
         return '<p class="note">No peak-velocity points in this result.</p>'
-    rows = [
+    rows: list[tuple[str, str, dict[str, Any] | None]] = [
         ("point", escape(direction), point)
         for direction, _ in DIRECTIONS
         for point in points.get(direction) or []
@@ -186,7 +187,9 @@ def measurement_block(correlation: dict[str, Any], context: dict[str, Any]) -> s
     sign = context.get("sign_convention")
     if isinstance(sign, dict) and sign.get("value"):
         said = "; ".join(str(sign[k]) for k in ("evidence", "applied") if sign.get(k))
-        line = f"{sign['value']} in the file ({sign.get('source', 'source not recorded')})" + (f": {said}" if said else "")
+        line = f"{sign['value']} in the file ({sign.get('source', 'source not recorded')})" + (
+            f": {said}" if said else ""
+        )
         items.append(("Force sign convention", escape(line)))
     direction = context.get("direction")
     if isinstance(direction, dict):

@@ -35,9 +35,7 @@ def test_two_dampers_on_one_log_get_the_same_bands_and_sample_counts():
     the same edges and the same n in every band."""
     motion = _sine_log(1.6, 0.013, 300)
     first = load_preset(PRESET)
-    stiffer = parse_damper(
-        set_paths(preset_data(PRESET), {"valves.compression.spring_stiffness_n_m": 40000.0})
-    )
+    stiffer = parse_damper(set_paths(preset_data(PRESET), {"valves.compression.spring_stiffness_n_m": 40000.0}))
     measured = simulate(first, AdjusterSettings(), motion).force_net_n + 3.0
     a = correlate(first, AdjusterSettings(), motion, measured)
     b = correlate(stiffer, AdjusterSettings(), motion, measured)

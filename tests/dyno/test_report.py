@@ -192,7 +192,13 @@ def test_report_has_the_metrics_table_with_the_rmse_of_the_data(correlation, con
     assert f'<td data-metric="rmse_n">{rmse:,.2f}</td>' in html
     for header in ("SSW", "RMSE", "MAE", "max |error|", "R²", "bias", "[N²]", "[N]"):
         assert header in html
-    for row in ("all samples", "compression, all", "rebound, all", "compression, up to 0.025 m/s", "rebound, 0.05 to 0.1 m/s"):
+    for row in (
+        "all samples",
+        "compression, all",
+        "rebound, all",
+        "compression, up to 0.025 m/s",
+        "rebound, 0.05 to 0.1 m/s",
+    ):
         assert row in html
     bands = html[html.index('<table class="metrics bands">') :]
     bands = bands[: bands.index("</table>")]
