@@ -2,6 +2,7 @@
 
 from .adjuster_search import AdjusterSearch
 from .adjuster_settings import AdjusterSettings
+from .band_error_metrics import BandErrorMetrics
 from .bounds import Bounds
 from .by_length import ByLength
 from .by_volume import ByVolume
@@ -16,8 +17,11 @@ from .correlation_list import CorrelationList
 from .correlation_provenance import CorrelationProvenance
 from .correlation_provenance_settings import CorrelationProvenanceSettings
 from .correlation_result_out import CorrelationResultOut
+from .correlation_result_out_band_edges_ms_type_0 import CorrelationResultOutBandEdgesMSType0
 from .correlation_result_out_by_band import CorrelationResultOutByBand
+from .correlation_result_out_by_knee_band_type_0 import CorrelationResultOutByKneeBandType0
 from .correlation_result_out_model_summary import CorrelationResultOutModelSummary
+from .correlation_result_out_peak_velocity_points_type_0 import CorrelationResultOutPeakVelocityPointsType0
 from .correlation_result_out_series import CorrelationResultOutSeries
 from .correlation_summary import CorrelationSummary
 from .damper_create import DamperCreate
@@ -85,6 +89,7 @@ from .readiness import Readiness
 from .road_bump import RoadBump
 from .road_bump_shape import RoadBumpShape
 from .road_step import RoadStep
+from .run_peak_velocity_point import RunPeakVelocityPoint
 from .saved_damper_ref import SavedDamperRef
 from .saved_version import SavedVersion
 from .setup_sheet_result_format import SetupSheetResultFormat
@@ -141,6 +146,7 @@ from .vehicle_simulation_result_format import VehicleSimulationResultFormat
 __all__ = (
     "AdjusterSearch",
     "AdjusterSettings",
+    "BandErrorMetrics",
     "Bounds",
     "ByLength",
     "ByVolume",
@@ -155,8 +161,11 @@ __all__ = (
     "CorrelationProvenance",
     "CorrelationProvenanceSettings",
     "CorrelationResultOut",
+    "CorrelationResultOutBandEdgesMSType0",
     "CorrelationResultOutByBand",
+    "CorrelationResultOutByKneeBandType0",
     "CorrelationResultOutModelSummary",
+    "CorrelationResultOutPeakVelocityPointsType0",
     "CorrelationResultOutSeries",
     "CorrelationSummary",
     "DamperCreate",
@@ -224,6 +233,7 @@ __all__ = (
     "RoadBump",
     "RoadBumpShape",
     "RoadStep",
+    "RunPeakVelocityPoint",
     "SavedDamperRef",
     "SavedVersion",
     "SetupSheetResultFormat",

@@ -6,10 +6,15 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..types import UNSET, Unset
+
 if TYPE_CHECKING:
     from ..models.correlation_provenance import CorrelationProvenance
+    from ..models.correlation_result_out_band_edges_ms_type_0 import CorrelationResultOutBandEdgesMSType0
     from ..models.correlation_result_out_by_band import CorrelationResultOutByBand
+    from ..models.correlation_result_out_by_knee_band_type_0 import CorrelationResultOutByKneeBandType0
     from ..models.correlation_result_out_model_summary import CorrelationResultOutModelSummary
+    from ..models.correlation_result_out_peak_velocity_points_type_0 import CorrelationResultOutPeakVelocityPointsType0
     from ..models.correlation_result_out_series import CorrelationResultOutSeries
     from ..models.error_metrics import ErrorMetrics
 
@@ -22,8 +27,9 @@ class CorrelationResultOut:
     """Metrics overall, per direction and per velocity band, and the series behind the figures.
 
     Attributes:
-        by_band (CorrelationResultOutByBand): Per direction (compression, rebound) and band (`.below_knee`, `.knee`,
-            `.above_knee`).
+        by_band (CorrelationResultOutByBand): Per direction (`compression`, `rebound`) and velocity band of the log
+            (`{direction}.{lower}-{upper}_m_s`, edges in `band_edges_m_s`); null below two samples. Results saved before the
+            log bands hold the knee bands here, as `by_knee_band`.
         id (str):
         knee_velocity_compression_m_s (float | None): Valve crack speed, compression [m/s].
         knee_velocity_rebound_m_s (float | None): Valve crack speed, rebound [m/s].
@@ -34,6 +40,15 @@ class CorrelationResultOut:
         provenance (CorrelationProvenance):
         series (CorrelationResultOutSeries): t_s, x_m, v_m_s, measured_force_n, model_force_n, error_n, decimated alike
             (in the SI unit each key's suffix names: _n [N], _m_s [m/s], _pa [Pa], _j [J] ...; [-] where none).
+        band_edges_m_s (CorrelationResultOutBandEdgesMSType0 | None | Unset): Per direction the band edges of |v| [m/s]:
+            0, 0.025, 0.05, 0.1, ... doubling, up to the first edge above the log's peak speed; the same for every damper on
+            one log.
+        by_knee_band (CorrelationResultOutByKneeBandType0 | None | Unset): Per direction and band around the model's
+            knee (`.below_knee`, `.knee`, `.above_knee`).
+        measured_static_force_n (float | None | Unset): The measured static (gas) force taken off the measured force
+            [N].
+        peak_velocity_points (CorrelationResultOutPeakVelocityPointsType0 | None | Unset): Per direction (`compression`,
+            `rebound`) one PVP point per run of the log.
     """
 
     by_band: CorrelationResultOutByBand
@@ -44,9 +59,18 @@ class CorrelationResultOut:
     overall: ErrorMetrics | None
     provenance: CorrelationProvenance
     series: CorrelationResultOutSeries
+    band_edges_m_s: CorrelationResultOutBandEdgesMSType0 | None | Unset = UNSET
+    by_knee_band: CorrelationResultOutByKneeBandType0 | None | Unset = UNSET
+    measured_static_force_n: float | None | Unset = UNSET
+    peak_velocity_points: CorrelationResultOutPeakVelocityPointsType0 | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.correlation_result_out_band_edges_ms_type_0 import CorrelationResultOutBandEdgesMSType0  # noqa: PLC0415
+        from ..models.correlation_result_out_by_knee_band_type_0 import CorrelationResultOutByKneeBandType0  # noqa: PLC0415
+        from ..models.correlation_result_out_peak_velocity_points_type_0 import (
+            CorrelationResultOutPeakVelocityPointsType0,  # noqa: PLC0415
+        )
         from ..models.error_metrics import ErrorMetrics  # noqa: PLC0415
 
         by_band = self.by_band.to_dict()
@@ -71,6 +95,36 @@ class CorrelationResultOut:
 
         series = self.series.to_dict()
 
+        band_edges_m_s: dict[str, Any] | None | Unset
+        if isinstance(self.band_edges_m_s, Unset):
+            band_edges_m_s = UNSET
+        elif isinstance(self.band_edges_m_s, CorrelationResultOutBandEdgesMSType0):
+            band_edges_m_s = self.band_edges_m_s.to_dict()
+        else:
+            band_edges_m_s = self.band_edges_m_s
+
+        by_knee_band: dict[str, Any] | None | Unset
+        if isinstance(self.by_knee_band, Unset):
+            by_knee_band = UNSET
+        elif isinstance(self.by_knee_band, CorrelationResultOutByKneeBandType0):
+            by_knee_band = self.by_knee_band.to_dict()
+        else:
+            by_knee_band = self.by_knee_band
+
+        measured_static_force_n: float | None | Unset
+        if isinstance(self.measured_static_force_n, Unset):
+            measured_static_force_n = UNSET
+        else:
+            measured_static_force_n = self.measured_static_force_n
+
+        peak_velocity_points: dict[str, Any] | None | Unset
+        if isinstance(self.peak_velocity_points, Unset):
+            peak_velocity_points = UNSET
+        elif isinstance(self.peak_velocity_points, CorrelationResultOutPeakVelocityPointsType0):
+            peak_velocity_points = self.peak_velocity_points.to_dict()
+        else:
+            peak_velocity_points = self.peak_velocity_points
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -85,14 +139,27 @@ class CorrelationResultOut:
                 "series": series,
             }
         )
+        if band_edges_m_s is not UNSET:
+            field_dict["band_edges_m_s"] = band_edges_m_s
+        if by_knee_band is not UNSET:
+            field_dict["by_knee_band"] = by_knee_band
+        if measured_static_force_n is not UNSET:
+            field_dict["measured_static_force_n"] = measured_static_force_n
+        if peak_velocity_points is not UNSET:
+            field_dict["peak_velocity_points"] = peak_velocity_points
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.correlation_provenance import CorrelationProvenance  # noqa: PLC0415
+        from ..models.correlation_result_out_band_edges_ms_type_0 import CorrelationResultOutBandEdgesMSType0  # noqa: PLC0415
         from ..models.correlation_result_out_by_band import CorrelationResultOutByBand  # noqa: PLC0415
+        from ..models.correlation_result_out_by_knee_band_type_0 import CorrelationResultOutByKneeBandType0  # noqa: PLC0415
         from ..models.correlation_result_out_model_summary import CorrelationResultOutModelSummary  # noqa: PLC0415
+        from ..models.correlation_result_out_peak_velocity_points_type_0 import (
+            CorrelationResultOutPeakVelocityPointsType0,  # noqa: PLC0415
+        )
         from ..models.correlation_result_out_series import CorrelationResultOutSeries  # noqa: PLC0415
         from ..models.error_metrics import ErrorMetrics  # noqa: PLC0415
 
@@ -136,6 +203,66 @@ class CorrelationResultOut:
 
         series = CorrelationResultOutSeries.from_dict(d.pop("series"))
 
+        def _parse_band_edges_m_s(data: object) -> CorrelationResultOutBandEdgesMSType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                band_edges_m_s_type_0 = CorrelationResultOutBandEdgesMSType0.from_dict(data)
+
+                return band_edges_m_s_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CorrelationResultOutBandEdgesMSType0 | None | Unset, data)
+
+        band_edges_m_s = _parse_band_edges_m_s(d.pop("band_edges_m_s", UNSET))
+
+        def _parse_by_knee_band(data: object) -> CorrelationResultOutByKneeBandType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                by_knee_band_type_0 = CorrelationResultOutByKneeBandType0.from_dict(data)
+
+                return by_knee_band_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CorrelationResultOutByKneeBandType0 | None | Unset, data)
+
+        by_knee_band = _parse_by_knee_band(d.pop("by_knee_band", UNSET))
+
+        def _parse_measured_static_force_n(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        measured_static_force_n = _parse_measured_static_force_n(d.pop("measured_static_force_n", UNSET))
+
+        def _parse_peak_velocity_points(data: object) -> CorrelationResultOutPeakVelocityPointsType0 | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                peak_velocity_points_type_0 = CorrelationResultOutPeakVelocityPointsType0.from_dict(data)
+
+                return peak_velocity_points_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CorrelationResultOutPeakVelocityPointsType0 | None | Unset, data)
+
+        peak_velocity_points = _parse_peak_velocity_points(d.pop("peak_velocity_points", UNSET))
+
         correlation_result_out = cls(
             by_band=by_band,
             id=id,
@@ -145,6 +272,10 @@ class CorrelationResultOut:
             overall=overall,
             provenance=provenance,
             series=series,
+            band_edges_m_s=band_edges_m_s,
+            by_knee_band=by_knee_band,
+            measured_static_force_n=measured_static_force_n,
+            peak_velocity_points=peak_velocity_points,
         )
 
         correlation_result_out.additional_properties = d

@@ -7,7 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
-    from ..models.error_metrics import ErrorMetrics
+    from ..models.band_error_metrics import BandErrorMetrics
 
 
 T = TypeVar("T", bound="CorrelationResultOutByBand")
@@ -15,16 +15,20 @@ T = TypeVar("T", bound="CorrelationResultOutByBand")
 
 @_attrs_define
 class CorrelationResultOutByBand:
-    """Per direction (compression, rebound) and band (`.below_knee`, `.knee`, `.above_knee`)."""
+    """Per direction (`compression`, `rebound`) and velocity band of the log (`{direction}.{lower}-{upper}_m_s`, edges in
+    `band_edges_m_s`); null below two samples. Results saved before the log bands hold the knee bands here, as
+    `by_knee_band`.
 
-    additional_properties: dict[str, ErrorMetrics | None] = _attrs_field(init=False, factory=dict)
+    """
+
+    additional_properties: dict[str, BandErrorMetrics | None] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.error_metrics import ErrorMetrics  # noqa: PLC0415
+        from ..models.band_error_metrics import BandErrorMetrics  # noqa: PLC0415
 
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
-            if isinstance(prop, ErrorMetrics):
+            if isinstance(prop, BandErrorMetrics):
                 field_dict[prop_name] = prop.to_dict()
             else:
                 field_dict[prop_name] = prop
@@ -33,7 +37,7 @@ class CorrelationResultOutByBand:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.error_metrics import ErrorMetrics  # noqa: PLC0415
+        from ..models.band_error_metrics import BandErrorMetrics  # noqa: PLC0415
 
         d = dict(src_dict)
         correlation_result_out_by_band = cls()
@@ -41,18 +45,18 @@ class CorrelationResultOutByBand:
         additional_properties = {}
         for prop_name, prop_dict in d.items():
 
-            def _parse_additional_property(data: object) -> ErrorMetrics | None:
+            def _parse_additional_property(data: object) -> BandErrorMetrics | None:
                 if data is None:
                     return data
                 try:
                     if not isinstance(data, dict):
                         raise TypeError()
-                    additional_property_type_0 = ErrorMetrics.from_dict(data)
+                    additional_property_type_0 = BandErrorMetrics.from_dict(data)
 
                     return additional_property_type_0
                 except (TypeError, ValueError, AttributeError, KeyError):
                     pass
-                return cast(ErrorMetrics | None, data)
+                return cast(BandErrorMetrics | None, data)
 
             additional_property = _parse_additional_property(prop_dict)
 
@@ -65,10 +69,10 @@ class CorrelationResultOutByBand:
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> ErrorMetrics | None:
+    def __getitem__(self, key: str) -> BandErrorMetrics | None:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: ErrorMetrics | None) -> None:
+    def __setitem__(self, key: str, value: BandErrorMetrics | None) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

@@ -74,7 +74,8 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | str]:
-    """The correlation report: figures and the metrics table, as one HTML page
+    """The correlation report: provenance, sign convention, settings, error tables and figures, as one HTML
+    page
 
     Args:
         job_id (str):
@@ -103,7 +104,8 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Problem | str | None:
-    """The correlation report: figures and the metrics table, as one HTML page
+    """The correlation report: provenance, sign convention, settings, error tables and figures, as one HTML
+    page
 
     Args:
         job_id (str):
@@ -127,7 +129,8 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Problem | str]:
-    """The correlation report: figures and the metrics table, as one HTML page
+    """The correlation report: provenance, sign convention, settings, error tables and figures, as one HTML
+    page
 
     Args:
         job_id (str):
@@ -154,7 +157,8 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Problem | str | None:
-    """The correlation report: figures and the metrics table, as one HTML page
+    """The correlation report: provenance, sign convention, settings, error tables and figures, as one HTML
+    page
 
     Args:
         job_id (str):
