@@ -130,6 +130,44 @@ def test_correlation_report_and_figures(stack):
     assert by_damper == []
 
 
+def test_the_report_names_the_saved_damper_its_settings_and_the_files_force_sign(stack):
+    """Issue 12, item 9: a rig that logs tension positive (every force negated, the gas force
+    too), correlated with a saved damper at a setting. The report names the damper as the library
+    does (not its parameters' own name), its version, the setting in a table, the force axis the
+    upload detected and turned, and the static force taken off."""
+    content = slider_crank_log(preset_data(PRESET), AdjusterSettings(ls_compression_clicks=8), 1.6, seed=5)
+    header, rows = content.split(b"Time [s],Position [mm],Force [N]\n")
+    lines = [line.split(b",") for line in rows.splitlines()]
+    negated = b"\n".join(b",".join([t, x, f"{-float(f):.6f}".encode()]) for t, x, f in lines)
+    content = header + b"Time [s],Position [mm],Force [N]\n" + negated + b"\n"
+    with stack.client("dyno-n") as client:
+        created = upload(client, "tension_positive.csv", content)
+        assert created.status_code == 201, created.text
+        assert created.json()["detected"]["direction"]["force_positive"]["value"] == "extension"
+        damper = client.post("/v1/dampers", json={"name": "Rear shock, team spec", "parameters": preset_data(PRESET)})
+        assert damper.status_code == 201, damper.text
+        job = client.post(
+            "/v1/correlations",
+            json={
+                "dyno_file_id": created.json()["id"],
+                "damper": {"id": damper.json()["id"]},
+                "settings": {"ls_compression_clicks": 8},
+                "effects": {"inertia": False},
+            },
+        )
+        assert job.status_code == 202, job.text
+        done = wait(client, job.json()["id"], 60)
+        assert done["status"] == "succeeded", done
+        result = client.get(f"/v1/correlations/{done['id']}").json()
+        report = client.get(f"/v1/correlations/{done['id']}/report").text
+    assert result["measured_static_force_n"] > 0  # turned to the thesis's sign: the gas force pushes out
+    assert "<dt>Damper</dt><dd>Rear shock, team spec</dd>" in report
+    assert "<dt>Damper version</dt><dd>1</dd>" in report
+    assert '<th scope="row">ls_compression_clicks</th><td>8</td>' in report
+    assert "rises in extension in the file (detected)" in report
+    assert f"{result['measured_static_force_n']:,.1f} N (measured" in report
+
+
 def test_a_sanity_warning_is_in_the_answer_and_in_the_report(stack):
     """Issue 12, item 7: a log resampled to 500 Hz whose preamble still names its own 1 kHz rate;
     the upload's answer and the correlation's report both say so."""
