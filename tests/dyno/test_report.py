@@ -437,3 +437,18 @@ def test_the_report_lists_the_peak_velocity_points(coarse):
     table = table[: table.index("</table>")]
     assert len(re.findall(r'<td data-metric="segment">', table)) == 4
     assert table.count('<td data-metric="error_n">6.0</td>') == 4
+
+
+def test_a_quantised_position_flickering_at_midstroke_starts_no_extra_cycle():
+    """A 13 mm sine logged at 1 kHz with the position read to 0.5 mm and 0.3 mm of noise: near
+    midstroke the reading flips between steps several times a crossing. Each rise through midstroke
+    must still start one line only, so 5 cycles give 5 lines (or 6 with a part cycle at the end)."""
+    from app.dyno.figure_lines import cycle_lines
+
+    t = np.arange(0.0, 5.0 / 1.6, 0.001)
+    rng = np.random.default_rng(3)
+    x_mm = np.round((13.0 * np.sin(2 * np.pi * 1.6 * t + 0.3) + rng.normal(0.0, 0.3, t.size)) / 0.5) * 0.5
+    lines = cycle_lines(t, x_mm / 1000.0)
+    assert len(lines.pieces) in (5, 6)
+    assert not lines.sparse  # 625 samples a cycle
+    assert all(b - a <= 1000 / 1.6 + 2 for a, b in lines.pieces)
