@@ -72,7 +72,7 @@ table.metrics th, table.metrics td, table.settings th, table.settings td { borde
                                                                           padding: 0.25em 0.5em; }
 table.metrics td, table.settings td { text-align: right; font-variant-numeric: tabular-nums; }
 table.metrics th, table.settings th { background: #f3f3f3; }
-table.metrics th[scope=row], table.settings th[scope=row] { text-align: left; font-weight: normal; }
+table.metrics th[scope=row], table.settings th[scope=row] { text-align: left; font-weight: normal; white-space: nowrap; }
 table.metrics tr.direction th[scope=row], table.metrics tr.overall th[scope=row] { font-weight: 600; }
 table.metrics tr.overall td, table.metrics tr.overall th[scope=row],
 table.metrics tr.direction td, table.metrics tr.direction th[scope=row] { background: #eef4fb; }

@@ -452,3 +452,43 @@ def test_a_quantised_position_flickering_at_midstroke_starts_no_extra_cycle():
     assert len(lines.pieces) in (5, 6)
     assert not lines.sparse  # 625 samples a cycle
     assert all(b - a <= 1000 / 1.6 + 2 for a, b in lines.pieces)
+
+
+def _two_run_log() -> bytes:
+    """A rig's export of two runs, 1 Hz then 2.5 Hz at 12.5 mm, each followed by 0.5 s at rest:
+    1 kHz, position in mm, force in N of a linear 2000 N s/m damper over a 300 N gas force, 2 N of
+    load-cell noise."""
+    rate_hz, parts_t, parts_x, t0 = 1000.0, [], [], 0.0
+    for frequency_hz, cycles in ((1.0, 4), (2.5, 6)):
+        t = t0 + np.arange(int(cycles / frequency_hz * rate_hz)) / rate_hz
+        rest = t[-1] + (1 + np.arange(500)) / rate_hz
+        parts_t += [t, rest]
+        parts_x += [12.5 * np.sin(2 * np.pi * frequency_hz * (t - t0)), np.zeros(rest.size)]
+        t0 = rest[-1] + 1 / rate_hz
+    t, x_mm = np.concatenate(parts_t), np.concatenate(parts_x)
+    force_n = 300.0 + 2000.0 * np.gradient(x_mm / 1000.0, t) + np.random.default_rng(0).normal(0.0, 2.0, t.size)
+    rows = "\n".join(f"{a:.3f},{b:.4f},{c:.2f}" for a, b, c in zip(t, x_mm, force_n, strict=True))
+    return ("Time [s],Position [mm],Force [N]\n" + rows).encode()
+
+
+def test_a_log_of_two_runs_read_and_correlated_gives_one_point_per_run():
+    """From the file to the PVP: the reader finds the two runs, the correlation keeps which run
+    each sample is of, and each point is the linear damper's force at the run's peak speed
+    2 pi f A: 0.0785 m/s -> 157 N and 0.196 m/s -> 393 N (less the measured static force)."""
+    from app.dyno import pipeline
+
+    _, characterisation = pipeline.read(_two_run_log(), "two_runs.csv")
+    run = pipeline.measured_run(characterisation)
+    assert run.segments == [0, 1]
+    damper = load_preset("cane-creek-double-barrel")
+    result = correlate(
+        damper, AdjusterSettings(), run.motion, run.measured_net_force_n, segment_of_sample=run.segment_of_sample
+    )
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        points = result.peak_velocity_points[direction]
+        assert [p["segment"] for p in points] == [0, 1]
+        for p, frequency_hz in zip(points, (1.0, 2.5), strict=True):
+            peak_m_s = 2 * np.pi * frequency_hz * 0.0125
+            assert p["velocity_m_s"] == pytest.approx(peak_m_s, rel=0.01)
+            assert p["measured_force_n"] == pytest.approx(sign * 2000.0 * peak_m_s, abs=3.0)
+            assert p["error_n"] == pytest.approx(p["measured_force_n"] - p["model_force_n"])
