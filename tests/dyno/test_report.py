@@ -492,3 +492,33 @@ def test_a_log_of_two_runs_read_and_correlated_gives_one_point_per_run():
             assert p["velocity_m_s"] == pytest.approx(peak_m_s, rel=0.01)
             assert p["measured_force_n"] == pytest.approx(sign * 2000.0 * peak_m_s, abs=3.0)
             assert p["error_n"] == pytest.approx(p["measured_force_n"] - p["model_force_n"])
+
+
+def test_the_stored_result_matches_the_published_schema(coarse):
+    """The result as the worker stores it (JSON) validates against the OpenAPI model of
+    ``GET /v1/correlations/{id}``, band metrics and PVP points included."""
+    import json
+
+    from app.schemas.results import CorrelationResultOut
+
+    correlation, _, _ = coarse
+    provenance = {
+        "correlation_id": "c1",
+        "dyno_file_id": "f1",
+        "dyno_file_name": "coarse.csv",
+        "dyno_file_sha256": "ab" * 32,
+        "team_id": "t1",
+        "damper_name": None,
+        "damper_id": "cane-creek-double-barrel",
+        "damper_version": None,
+        "settings": {},
+        "model_version": "m",
+        "created_at": None,
+        "finished_at": None,
+    }
+    out = CorrelationResultOut.model_validate(
+        {"id": "c1", "provenance": provenance, **json.loads(json.dumps(correlation))}
+    )
+    assert out.band_edges_m_s == correlation["band_edges_m_s"]
+    assert [p.segment for p in out.peak_velocity_points["rebound"]] == [0, 1]
+    assert out.by_band["compression.0.1-0.2_m_s"].rmse_pct_of_peak is not None
