@@ -1,7 +1,9 @@
 """The correlation report: figures as PNG and SVG, the HTML page, and the page loaded in headless Chromium.
 
 The correlation is built without the service: the Cane Creek preset simulated over a 1.6 Hz, 13 mm sine
-of 2 cycles, with a "measured" force = model + 8 N noise + 5 N offset.
+of 2 cycles, with a "measured" force = model + 8 N noise + 5 N offset. The sparse-data tests use a
+coarse log as a slow rig logger records it: 100 Hz of a 3 Hz sine (33 samples a cycle), two runs with
+a pause between them.
 
 The browser test needs Debian's ``chromium`` (``apt-get install -y chromium``); without it the test
 fails, unless DAMPER_SKIP_BROWSER_TESTS=1.
@@ -24,7 +26,7 @@ import pytest
 from PIL import Image
 
 from app.dyno.correlate import correlate
-from app.dyno.figures import FIGURES, peak_velocity_points, render_figure
+from app.dyno.figures import FIGURES, force_envelope, plotted_lines, render_figure
 from app.dyno.report import render_report
 from app.physics import (
     AdjusterSettings,
@@ -77,6 +79,22 @@ def context() -> dict:
         "damper_id": "d42",
         "damper_version": 3,
         "settings": {"ls_compression_clicks": 10, "hs_rebound_turns": 2},
+        "sign_convention": {
+            "value": "compression_negative",
+            "source": "detected",
+            "evidence": "static force -212 N",
+            "applied": "force negated",
+        },
+        "direction": {
+            "signals": {},
+            "position_increases": {"value": "compression", "source": "hint", "evidence": "stated by the user"},
+            "force_positive": {
+                "value": "extension",
+                "source": "detected",
+                "evidence": "static force -212 N",
+                "applied": "force negated",
+            },
+        },
         "model_version": "0.1.0",
         "created_at": "2026-01-01T12:00:00+00:00",
         "figure_url": "/v1/correlations/c0ffee01/figures/{name}.{fmt}",
@@ -116,7 +134,8 @@ def test_every_figure_renders_as_png(correlation, name):
 
 SVG_TEXTS = {
     "cvp": ("Velocity [m/s]", "Force [N]", "measured", "model", "knee, compression", "knee, rebound"),
-    "pvp": ("Speed |v| [m/s]", "Peak force [N]", "measured, compression", "model, rebound"),
+    "pvp": ("Peak speed |v| of the run [m/s]", "Force at peak speed [N]", "measured, compression", "model, rebound"),
+    "force_envelope": ("Speed |v| [m/s]", "Largest force in the bin [N]", "an envelope, not a PVP", "model, rebound"),
     "variance": ("Velocity [m/s]", "Error, measured - model [N]", "error, measured - model", "bias"),
     "work": ("Displacement [m]", "Force [N]", "measured", "model"),
 }
@@ -136,7 +155,7 @@ def test_every_figure_renders_as_svg_with_labelled_axes_and_a_legend(correlation
 
 
 def test_unknown_figure_or_format_names_the_allowed_ones(correlation):
-    with pytest.raises(ValueError, match="cvp, pvp, variance, work"):
+    with pytest.raises(ValueError, match="cvp, pvp, force_envelope, variance, work"):
         render_figure(correlation, "bode", "png")
     with pytest.raises(ValueError, match="png, svg"):
         render_figure(correlation, "cvp", "jpeg")
@@ -150,11 +169,11 @@ def test_figures_drawn_from_several_threads_match_the_sequential_ones(correlatio
     assert parallel == sequential * 2
 
 
-def test_peak_velocity_points_keep_the_largest_force_per_bin_with_the_thesis_sign():
+def test_force_envelope_keeps_the_largest_force_per_bin_with_the_thesis_sign():
     """Two bins of 0.5 m/s: compression has 10 N then 30 N (largest of 20, 30), rebound -5 N then -40 N."""
     v = np.array([0.2, 0.7, 0.9, -0.1, -0.8, -1.0])
     measured = np.array([10.0, 20.0, 30.0, -5.0, -40.0, -35.0])
-    points = peak_velocity_points(v, measured, measured / 2, bins=2)
+    points = force_envelope(v, measured, measured / 2, bins=2)
     np.testing.assert_allclose(points["compression"].speed_m_s, [0.25, 0.75])
     np.testing.assert_allclose(points["compression"].measured_force_n, [10.0, 30.0])
     np.testing.assert_allclose(points["rebound"].measured_force_n, [-5.0, -40.0])
@@ -169,17 +188,27 @@ def test_report_has_the_metrics_table_with_the_rmse_of_the_data(correlation, con
     model = simulate(damper, AdjusterSettings(), motion).force_net_n
     rmse = float(np.sqrt(np.mean((force - model) ** 2)))  # computed here, not read from the correlation
     html = render_report(correlation, context)
-    assert '<table class="metrics">' in html
+    assert '<table class="metrics overall">' in html
     assert f'<td data-metric="rmse_n">{rmse:,.2f}</td>' in html
     for header in ("SSW", "RMSE", "MAE", "max |error|", "R²", "bias", "[N²]", "[N]"):
         assert header in html
-    for row in ("all samples", "compression, all", "rebound, all", "compression, knee", "rebound, above the knee"):
+    for row in (
+        "all samples",
+        "compression, all",
+        "rebound, all",
+        "compression, up to 0.025 m/s",
+        "rebound, 0.05 to 0.1 m/s",
+    ):
         assert row in html
-    n_rows = len(re.findall(r'<td data-metric="n">', html))
-    assert n_rows == 1 + len(correlation["by_band"])
+    bands = html[html.index('<table class="metrics bands">') :]
+    bands = bands[: bands.index("</table>")]
+    n_rows = len(re.findall(r'<td data-metric="n">', bands))
+    assert n_rows == len(correlation["by_band"])
+    assert "R²" not in bands and "r2" not in bands  # no R^2 of a band
+    assert "% of mean |force|" in bands and "% of peak |force|" in bands
 
 
-def test_report_embeds_the_four_figures_as_png_data_uris_with_alt_text_and_links(correlation, context):
+def test_report_embeds_every_figure_as_png_data_uris_with_alt_text_and_links(correlation, context):
     page = _parse(render_report(correlation, context))
     assert len(page.images) == len(FIGURES)
     for image in page.images:
@@ -209,14 +238,44 @@ def test_report_escapes_a_hostile_file_name(correlation, context):
         "d42",
         "0.1.0",
         "2026-01-01T12:00:00+00:00",
-        "&quot;ls_compression_clicks&quot;: 10",
     ):
         assert value in html
 
 
+def test_report_shows_the_settings_as_a_table_and_the_sign_convention_and_static_force(correlation, context):
+    """Issue 12, item 9: an engineer reads which way the file was turned and what static force was
+    taken off, and the settings as a table, not JSON."""
+    html = render_report({**correlation, "measured_static_force_n": 212.25}, context)
+    assert '<th scope="row">ls_compression_clicks</th><td>10</td>' in html
+    assert '<th scope="row">hs_rebound_turns</th><td>2</td>' in html
+    assert "&quot;ls_compression_clicks&quot;" not in html  # not a JSON dump
+    assert "compression_negative in the file (detected): static force -212 N; force negated" in html
+    assert "rises in compression in the file (hint): stated by the user" in html
+    assert "rises in extension in the file (detected): static force -212 N; force negated" in html
+    assert "212.2 N (measured" in html or "212.3 N (measured" in html
+    assert "<dd>Cane Creek Double Barrel</dd>" in html and "<dd>3</dd>" in html
+
+
+def test_report_without_sign_records_says_they_are_not_recorded(correlation):
+    html = render_report({k: v for k, v in correlation.items() if k != "measured_static_force_n"}, {})
+    assert "sign convention and static force are not recorded" in html
+    assert "No adjuster settings given" in html
+
+
 def test_report_of_a_band_without_samples_says_so(correlation):
-    thin = dict(correlation, by_band=dict(correlation["by_band"], **{"compression.knee": None}))
-    assert "fewer than two samples" in render_report(thin, {})
+    thin = dict(correlation, by_band=dict(correlation["by_band"], **{"compression.0.025-0.05_m_s": None}))
+    html = render_report(thin, {})
+    assert "compression, 0.025 to 0.05 m/s</th><td colspan" in html and "fewer than two samples" in html
+
+
+def test_report_of_a_result_saved_before_the_log_bands_lists_its_knee_bands_by_name(correlation):
+    """A correlation stored by an earlier version has ``by_band`` keyed by the model's knee and no
+    ``band_edges_m_s`` or ``peak_velocity_points``: its report still renders every table and figure."""
+    old = {k: v for k, v in correlation.items() if k not in ("band_edges_m_s", "peak_velocity_points", "by_knee_band")}
+    old["by_band"] = correlation["by_knee_band"]
+    html = render_report(old, {})
+    assert "compression.knee" in html and "No peak-velocity points in this result" in html
+    assert len(_parse(html).images) == len(FIGURES)
 
 
 # ------------------------------------------------------------------ headless Chromium
@@ -274,3 +333,192 @@ def test_report_lists_the_logs_warnings_escaped(correlation, context):
     assert "Warnings about the log" in html
     assert "<li>segment 0: energy per cycle is -3 J &lt;= 0</li>" in html
     assert "<li>&lt;b&gt;x&lt;/b&gt;</li>" in html
+
+
+# ------------------------------------------------------------------ sparse logs, runs, the true PVP
+
+COARSE_RATE_HZ = 100.0
+COARSE_FREQUENCY_HZ = 3.0
+COARSE_AMPLITUDE_M = 0.02
+
+
+def _coarse_run(start_s: float, cycles: int, amplitude_m: float) -> tuple[np.ndarray, ...]:
+    """A 3 Hz sine logged at 100 Hz from ``start_s``: 33.3 samples a cycle, the phase of the
+    samples drifting from cycle to cycle as a rig's free-running logger gives it."""
+    t = start_s + np.arange(int(cycles * COARSE_RATE_HZ / COARSE_FREQUENCY_HZ)) / COARSE_RATE_HZ
+    w = 2 * np.pi * COARSE_FREQUENCY_HZ
+    phase = w * (t - start_s)
+    return t, amplitude_m * np.sin(phase), amplitude_m * w * np.cos(phase), -amplitude_m * w * w * np.sin(phase)
+
+
+@pytest.fixture(scope="module")
+def coarse():
+    """Two runs of 4 cycles (20 mm, then 10 mm) with a 1 s pause, model + 6 N as the "measurement";
+    (correlation dict, time of each sample [s], segment of each sample)."""
+    damper = load_preset("cane-creek-double-barrel")
+    first = _coarse_run(0.0, 4, COARSE_AMPLITUDE_M)
+    second = _coarse_run(first[0][-1] + 1.0, 4, COARSE_AMPLITUDE_M / 2)
+    t, x, v, a = (np.concatenate(pair) for pair in zip(first, second, strict=True))
+    segment = np.repeat([0, 1], [first[0].size, second[0].size])
+    motion = MotionArrays(t, x, v, a, False, 8.0)
+    model = simulate(damper, AdjusterSettings(), motion).force_net_n
+    result = correlate(damper, AdjusterSettings(), motion, model + 6.0, segment_of_sample=segment).to_dict()
+    return result, t, segment
+
+
+def _pieces(values: np.ndarray) -> list[np.ndarray]:
+    """The stretches of a plotted line between its NaN breaks."""
+    parts = np.split(values, np.flatnonzero(np.isnan(values)))
+    return [p[~np.isnan(p)] for p in parts if np.any(~np.isnan(p))]
+
+
+def test_a_sparse_log_draws_the_measurement_as_markers_and_the_model_as_one_line_per_cycle(coarse):
+    """Guards against the model line of a coarse log drawn across runs or zigzagging between the
+    loop's branches: each stretch of the model line is consecutive samples of one cycle in time
+    order, never two cycles, never across the pause."""
+    correlation, t, _ = coarse
+    samples_per_cycle = COARSE_RATE_HZ / COARSE_FREQUENCY_HZ
+    model_time = np.asarray(correlation["series"]["model_force_n"])
+    for name, against in (("cvp", "v_m_s"), ("work", "x_m")):
+        lines = {line.label: line for line in plotted_lines(correlation, name)}
+        measured, model = lines["measured"], lines["model"]
+        assert measured.linestyle == "None" and measured.marker == "o"
+        assert model.linestyle == "-"
+        x_series = np.asarray(correlation["series"][against])
+        starts = []
+        for piece_x, piece_y in zip(_pieces(model.x), _pieces(model.y), strict=True):
+            start = int(np.flatnonzero((x_series == piece_x[0]) & (model_time == piece_y[0]))[0])
+            stop = start + piece_x.size
+            # consecutive samples in time order: the stretch is the series from `start` on
+            np.testing.assert_array_equal(piece_x, x_series[start:stop])
+            np.testing.assert_array_equal(piece_y, model_time[start:stop])
+            assert piece_x.size <= samples_per_cycle + 2, "a stretch of more than one cycle"
+            assert np.all(np.diff(t[start:stop]) < 2.0 / COARSE_RATE_HZ), "a stretch across the pause"
+            starts.append(start)
+        assert len(starts) == 8 or len(starts) == 9  # 4 cycles a run (a run may end in a part cycle)
+        assert sorted(starts) == starts
+
+
+def test_a_dense_log_draws_the_measurement_as_a_line(correlation):
+    lines = {line.label: line for line in plotted_lines(correlation, "cvp")}
+    assert lines["measured"].linestyle == "-" and lines["model"].linestyle == "-"
+
+
+def test_peak_velocity_points_are_one_per_run_and_direction_at_the_peak_instants(coarse):
+    """The measured force at each run's peak velocity against the model's at the same instants:
+    the measurement is the model + 6 N, so every point's error is 6 N; the runs' peak speeds are
+    those of the logged samples (at most the sine's 2 pi f A, within half a sample's phase of it).
+    Each run of 4 cycles starts at the compression peak, so it has 3 whole compression strokes (the
+    halves at its ends are left out) and 4 rebound strokes."""
+    correlation, _, _ = coarse
+    points = correlation["peak_velocity_points"]
+    w = 2 * np.pi * COARSE_FREQUENCY_HZ
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        runs = points[direction]
+        assert [p["segment"] for p in runs] == [0, 1]
+        for p, amplitude in zip(runs, (COARSE_AMPLITUDE_M, COARSE_AMPLITUDE_M / 2), strict=True):
+            peak = w * amplitude
+            assert peak * np.cos(np.pi * COARSE_FREQUENCY_HZ / COARSE_RATE_HZ) <= p["velocity_m_s"] <= peak
+            assert p["strokes"] == (3 if direction == "compression" else 4)
+            assert p["error_n"] == pytest.approx(6.0)
+            assert p["error_pct"] == pytest.approx(100 * 6.0 / abs(p["measured_force_n"]))
+            assert sign * p["model_force_n"] > 0
+    lines = {line.label: line for line in plotted_lines(correlation, "pvp")}
+    measured, model = lines["measured, compression"], lines["model, compression"]
+    assert measured.linestyle == "None" and measured.x.size == 2
+    assert model.linestyle == "-" and np.all(np.diff(model.x) > 0)  # joined in order of speed
+    assert np.all(lines["model, rebound"].y < 0)
+
+
+def test_the_report_lists_the_peak_velocity_points(coarse):
+    correlation, _, _ = coarse
+    html = render_report(correlation, {})
+    table = html[html.index('<table class="metrics pvp">') :]
+    table = table[: table.index("</table>")]
+    assert len(re.findall(r'<td data-metric="segment">', table)) == 4
+    assert table.count('<td data-metric="error_n">6.0</td>') == 4
+
+
+def test_a_quantised_position_flickering_at_midstroke_starts_no_extra_cycle():
+    """A 13 mm sine logged at 1 kHz with the position read to 0.5 mm and 0.3 mm of noise: near
+    midstroke the reading flips between steps several times a crossing. Each rise through midstroke
+    must still start one line only, so 5 cycles give 5 lines (or 6 with a part cycle at the end)."""
+    from app.dyno.figure_lines import cycle_lines
+
+    t = np.arange(0.0, 5.0 / 1.6, 0.001)
+    rng = np.random.default_rng(3)
+    x_mm = np.round((13.0 * np.sin(2 * np.pi * 1.6 * t + 0.3) + rng.normal(0.0, 0.3, t.size)) / 0.5) * 0.5
+    lines = cycle_lines(t, x_mm / 1000.0)
+    assert len(lines.pieces) in (5, 6)
+    assert not lines.sparse  # 625 samples a cycle
+    assert all(b - a <= 1000 / 1.6 + 2 for a, b in lines.pieces)
+
+
+def _two_run_log() -> bytes:
+    """A rig's export of two runs, 1 Hz then 2.5 Hz at 12.5 mm, each followed by 0.5 s at rest:
+    1 kHz, position in mm, force in N of a linear 2000 N s/m damper over a 300 N gas force, 2 N of
+    load-cell noise."""
+    rate_hz, parts_t, parts_x, t0 = 1000.0, [], [], 0.0
+    for frequency_hz, cycles in ((1.0, 4), (2.5, 6)):
+        t = t0 + np.arange(int(cycles / frequency_hz * rate_hz)) / rate_hz
+        rest = t[-1] + (1 + np.arange(500)) / rate_hz
+        parts_t += [t, rest]
+        parts_x += [12.5 * np.sin(2 * np.pi * frequency_hz * (t - t0)), np.zeros(rest.size)]
+        t0 = rest[-1] + 1 / rate_hz
+    t, x_mm = np.concatenate(parts_t), np.concatenate(parts_x)
+    force_n = 300.0 + 2000.0 * np.gradient(x_mm / 1000.0, t) + np.random.default_rng(0).normal(0.0, 2.0, t.size)
+    rows = "\n".join(f"{a:.3f},{b:.4f},{c:.2f}" for a, b, c in zip(t, x_mm, force_n, strict=True))
+    return ("Time [s],Position [mm],Force [N]\n" + rows).encode()
+
+
+def test_a_log_of_two_runs_read_and_correlated_gives_one_point_per_run():
+    """From the file to the PVP: the reader finds the two runs, the correlation keeps which run
+    each sample is of, and each point is the linear damper's force at the run's peak speed
+    2 pi f A: 0.0785 m/s -> 157 N and 0.196 m/s -> 393 N (less the measured static force)."""
+    from app.dyno import pipeline
+
+    _, characterisation = pipeline.read(_two_run_log(), "two_runs.csv")
+    run = pipeline.measured_run(characterisation)
+    assert run.segments == [0, 1]
+    damper = load_preset("cane-creek-double-barrel")
+    result = correlate(
+        damper, AdjusterSettings(), run.motion, run.measured_net_force_n, segment_of_sample=run.segment_of_sample
+    )
+    for direction, sign in (("compression", 1.0), ("rebound", -1.0)):
+        points = result.peak_velocity_points[direction]
+        assert [p["segment"] for p in points] == [0, 1]
+        for p, frequency_hz in zip(points, (1.0, 2.5), strict=True):
+            peak_m_s = 2 * np.pi * frequency_hz * 0.0125
+            assert p["velocity_m_s"] == pytest.approx(peak_m_s, rel=0.01)
+            assert p["measured_force_n"] == pytest.approx(sign * 2000.0 * peak_m_s, abs=3.0)
+            assert p["error_n"] == pytest.approx(p["measured_force_n"] - p["model_force_n"])
+
+
+def test_the_stored_result_matches_the_published_schema(coarse):
+    """The result as the worker stores it (JSON) validates against the OpenAPI model of
+    ``GET /v1/correlations/{id}``, band metrics and PVP points included."""
+    import json
+
+    from app.schemas.results import CorrelationResultOut
+
+    correlation, _, _ = coarse
+    provenance = {
+        "correlation_id": "c1",
+        "dyno_file_id": "f1",
+        "dyno_file_name": "coarse.csv",
+        "dyno_file_sha256": "ab" * 32,
+        "team_id": "t1",
+        "damper_name": None,
+        "damper_id": "cane-creek-double-barrel",
+        "damper_version": None,
+        "settings": {},
+        "model_version": "m",
+        "created_at": None,
+        "finished_at": None,
+    }
+    out = CorrelationResultOut.model_validate(
+        {"id": "c1", "provenance": provenance, **json.loads(json.dumps(correlation))}
+    )
+    assert out.band_edges_m_s == correlation["band_edges_m_s"]
+    assert [p.segment for p in out.peak_velocity_points["rebound"]] == [0, 1]
+    assert out.by_band["compression.0.1-0.2_m_s"].rmse_pct_of_peak is not None

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from app.dyno.figures import FIGURES
 from app.physics import AdjusterSettings, Effects, MotionArrays, parse_damper, preset_data, simulate
 from app.physics.paths import set_paths
 
@@ -116,12 +117,55 @@ def test_correlation_report_and_figures(stack):
     # noise 2 N, plus the static-force estimate that splits the 38 / 30 N friction evenly (4 N)
     assert overall["rmse_n"] < 8.0 and overall["r2"] > 0.99
     assert result["provenance"]["model_version"] and result["provenance"]["dyno_file_id"] == file_id
-    assert {"compression.below_knee", "compression.knee", "rebound.above_knee"} <= set(result["by_band"])
+    assert {"compression.below_knee", "compression.knee", "rebound.above_knee"} <= set(result["by_knee_band"])
+    edges = result["band_edges_m_s"]["compression"]
+    assert edges[:3] == [0.0, 0.025, 0.05] and {f"compression.{edges[1]:g}-{edges[2]:g}_m_s"} <= set(result["by_band"])
+    assert [p["segment"] for p in result["peak_velocity_points"]["rebound"]] == result["segments"]
     assert report.status_code == 200 and report.headers["content-type"].startswith("text/html")
-    assert len(re.findall(r"<img src=\"data:image/png;base64,", report.text)) == 4
+    assert len(re.findall(r"<img src=\"data:image/png;base64,", report.text)) == len(FIGURES)
+    # the dyno file's detected force sign and the static force reach the report
+    assert "Force sign convention" in report.text and "Static force taken off" in report.text
     assert png.content.startswith(b"\x89PNG") and b"<svg" in svg.content
     assert [c["id"] for c in listed] == [done["id"]] and listed[0]["rmse_n"] == pytest.approx(overall["rmse_n"])
     assert by_damper == []
+
+
+def test_the_report_names_the_saved_damper_its_settings_and_the_files_force_sign(stack):
+    """Issue 12, item 9: a rig that logs tension positive (every force negated, the gas force
+    too), correlated with a saved damper at a setting. The report names the damper as the library
+    does (not its parameters' own name), its version, the setting in a table, the force axis the
+    upload detected and turned, and the static force taken off."""
+    content = slider_crank_log(preset_data(PRESET), AdjusterSettings(ls_compression_clicks=8), 1.6, seed=5)
+    header, rows = content.split(b"Time [s],Position [mm],Force [N]\n")
+    lines = [line.split(b",") for line in rows.splitlines()]
+    negated = b"\n".join(b",".join([t, x, f"{-float(f):.6f}".encode()]) for t, x, f in lines)
+    content = header + b"Time [s],Position [mm],Force [N]\n" + negated + b"\n"
+    with stack.client("dyno-n") as client:
+        created = upload(client, "tension_positive.csv", content)
+        assert created.status_code == 201, created.text
+        assert created.json()["detected"]["direction"]["force_positive"]["value"] == "extension"
+        damper = client.post("/v1/dampers", json={"name": "Rear shock, team spec", "parameters": preset_data(PRESET)})
+        assert damper.status_code == 201, damper.text
+        job = client.post(
+            "/v1/correlations",
+            json={
+                "dyno_file_id": created.json()["id"],
+                "damper": {"id": damper.json()["id"]},
+                "settings": {"ls_compression_clicks": 8},
+                "effects": {"inertia": False},
+            },
+        )
+        assert job.status_code == 202, job.text
+        done = wait(client, job.json()["id"], 60)
+        assert done["status"] == "succeeded", done
+        result = client.get(f"/v1/correlations/{done['id']}").json()
+        report = client.get(f"/v1/correlations/{done['id']}/report").text
+    assert result["measured_static_force_n"] > 0  # turned to the thesis's sign: the gas force pushes out
+    assert "<dt>Damper</dt><dd>Rear shock, team spec</dd>" in report
+    assert "<dt>Damper version</dt><dd>1</dd>" in report
+    assert '<th scope="row">ls_compression_clicks</th><td>8</td>' in report
+    assert "rises in extension in the file (detected)" in report
+    assert f"{result['measured_static_force_n']:,.1f} N (measured" in report
 
 
 def test_a_sanity_warning_is_in_the_answer_and_in_the_report(stack):
