@@ -12,12 +12,19 @@ from pydantic import ValidationError
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import busy_response, problem_responses
 from app.dyno.model import ParseHints
-from app.services.dyno import upload_dyno_file
+from app.services.dyno import reinterpret_dyno_file, upload_dyno_file
 from app.services.problems import NotFound
 from app.services.uploads import ReadersBusy, staged
 from app.storage.models import DynoFile
 
-from ..schemas.dyno import DynoFileList, DynoFileOut, DynoFileSummary
+from ..schemas.dyno import (
+    DynoFileList,
+    DynoFileOut,
+    DynoFileSummary,
+    DynoInterpretationCreate,
+    DynoInterpretationList,
+    DynoInterpretationSummary,
+)
 from ..schemas.results import binary, created_response
 from ..storage import repo
 from ..storage.db import session_scope
@@ -78,6 +85,8 @@ def _out(row: DynoFile) -> DynoFileOut:
         detected=s["detected"],
         metadata=s["metadata"],
         characterisation=s.get("characterisation"),
+        interpretation_of=row.interpretation_of,
+        hints=ParseHints(**row.hints),
     )
 
 
@@ -87,7 +96,8 @@ def _out(row: DynoFile) -> DynoFileOut:
     operation_id="uploadDynoFile",
     responses={**created_response("dyno file"), **problem_responses(400, 401, 409, 413, 422, 503)},
     response_model=DynoFileOut,  # the return type names the busy answer too
-    summary="Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)",
+    summary="Upload a dyno log (original bytes kept once; the same bytes with the same options answer 409 "
+    "with the stored interpretation, with other options they make a new one)",
 )
 async def upload(
     team: TeamDep,
@@ -218,7 +228,7 @@ def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
         if row is None:
             raise NotFound(f"no dyno file {file_id}")
         return Response(
-            row.content,
+            repo.dyno_content_bytes(session, row.content_id),
             media_type="application/octet-stream",
             headers={"Content-Disposition": content_disposition(row.filename)},
         )
@@ -229,7 +239,7 @@ def get_content(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     status_code=status.HTTP_204_NO_CONTENT,
     operation_id="deleteDynoFile",
     responses=problem_responses(401, 404, 422),
-    summary="Delete a dyno file (correlations keep its hash)",
+    summary="Delete a dyno file (correlations keep its hash; the bytes stay while another interpretation reads them)",
 )
 def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     with session_scope(settings.database_url) as session:
@@ -238,3 +248,58 @@ def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
             raise NotFound(f"no dyno file {file_id}")
         repo.delete_dyno_file(session, row)
     return Response(status_code=status.HTTP_204_NO_CONTENT)
+
+
+@router.post(
+    "/{file_id}/interpretations",
+    status_code=status.HTTP_201_CREATED,
+    operation_id="reinterpretDynoFile",
+    responses={**created_response("dyno file"), **problem_responses(401, 404, 409, 413, 422, 503)},
+    response_model=DynoFileOut,  # the return type names the busy answer too
+    summary="Read a stored dyno file again with other parse options (a new dyno file of the same bytes)",
+)
+async def reinterpret(
+    file_id: str,
+    body: DynoInterpretationCreate,
+    team: TeamDep,
+    settings: SettingsDep,
+    request: Request,
+    response: Response,
+) -> DynoFileOut | JSONResponse:
+    hints = body.model_dump(mode="json", exclude_defaults=True)
+    try:
+        row = await run_in_threadpool(
+            reinterpret_dyno_file, settings, request.app.state.parse_pool, team, file_id, hints
+        )
+    except ReadersBusy as exc:
+        return busy_response(exc, request.url.path)
+    response.headers["Location"] = f"/v1/dyno-files/{row.id}"
+    return _out(row)
+
+
+@router.get(
+    "/{file_id}/interpretations",
+    operation_id="listDynoFileInterpretations",
+    responses=problem_responses(401, 404, 422),
+    summary="Every interpretation of a dyno file's bytes, oldest first",
+)
+def list_interpretations(
+    file_id: str, team: TeamDep, settings: SettingsDep, limit: Limit = 100, offset: Offset = 0
+) -> DynoInterpretationList:
+    with session_scope(settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, team, file_id)
+        if row is None:
+            raise NotFound(f"no dyno file {file_id}")
+        items = [
+            DynoInterpretationSummary(
+                id=r.id,
+                filename=r.filename,
+                created_at=r.created_at,
+                interpretation_of=r.interpretation_of,
+                hints=ParseHints(**r.hints),
+                kind=r.summary["kind"],
+                samples=r.summary["samples"],
+            )
+            for r in repo.dyno_interpretations(session, row.content_id, limit, offset)
+        ]
+    return DynoInterpretationList(items=items, limit=limit, offset=offset)

@@ -178,13 +178,16 @@ def _save_sweep(
 
 
 def _characterised(task: TaskRun, file_id: str) -> tuple[str, Characterisation]:
-    """(filename, characterisation) of a stored dyno file, read again with the bounds the upload
-    was read with (the settings', not the readers' defaults, so a file the API took is taken)."""
+    """(filename, characterisation) of a stored dyno file: its interpretation's bytes with that
+    interpretation's options (another interpretation of the same bytes changes nothing here), read
+    again with the bounds the upload was read with (the settings', not the readers' defaults, so a
+    file the API took is taken)."""
     with session_scope(task.settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, task.team_id, file_id)
         if row is None:
             raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
-        content, filename, hints = row.content, row.filename, row.hints
+        content = repo.dyno_content_bytes(session, row.content_id)
+        filename, hints = row.filename, row.hints
     _, characterisation = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
     assert characterisation is not None  # the submission took time series only (services.dyno)
     return filename, characterisation

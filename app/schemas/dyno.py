@@ -3,8 +3,9 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, ValidationInfo, field_validator, model_validator
 
+from app.dyno.model import Direction, ParseHints
 from app.physics import AdjusterSettings, Effects, SolverOptions
 
 from .common import Page, Strict
@@ -22,6 +23,48 @@ class DynoFileOut(BaseModel):
     detected: dict[str, Any] = Field(description="What the parser detected (separator, units, columns, sign ...).")
     metadata: dict[str, str] = Field(description="Key/value preamble of the file.")
     characterisation: dict[str, Any] | None = Field(None, description="Segments, cycles, static force, friction ...")
+    interpretation_of: str | None = Field(
+        None,
+        description="Id of the oldest interpretation of the same bytes when this one was read after it "
+        "(re-read, or the same bytes uploaded with other options); null for the oldest.",
+    )
+    hints: ParseHints = Field(description="The parse options this interpretation was read with.")
+
+
+class DynoInterpretationCreate(Strict, ParseHints):
+    """Parse options for reading a stored dyno file again: the names and meanings of the upload's
+    form fields, the mappings as JSON objects rather than JSON text."""
+
+    sample_rate_hz: float | None = Field(
+        None, gt=0, le=1e7, description="Sampling rate [Hz] for files without a time column."
+    )
+
+    # The two force options contradicting each other is checked by ParseHints for the whole model,
+    # which FastAPI would report at ["body"]; the upload names force_positive, and so does this
+    # check of the field (the same method name replaces the inherited model check).
+    @model_validator(mode="after")
+    def _one_force_sign(self) -> DynoInterpretationCreate:
+        return self
+
+    @field_validator("force_positive")
+    @classmethod
+    def _force_positive_agrees(cls, value: Direction, info: ValidationInfo) -> Direction:
+        ParseHints(sign_convention=info.data.get("sign_convention", "auto"), force_positive=value)
+        return value
+
+
+class DynoInterpretationSummary(BaseModel):
+    id: str
+    filename: str
+    created_at: datetime
+    interpretation_of: str | None = Field(None, description="Id of the oldest interpretation; null for it.")
+    hints: ParseHints = Field(description="The parse options this interpretation was read with.")
+    kind: Literal["time_series", "peak_velocity"]
+    samples: int = Field(description="Data rows read [-].")
+
+
+class DynoInterpretationList(Page[DynoInterpretationSummary]):
+    """A page of the interpretations of one file's bytes, oldest first."""
 
 
 class DynoFileSummary(BaseModel):

@@ -1,5 +1,6 @@
-"""Dyno logs in the service: upload (parse and characterise at once, so a bad file answers 422
-naming its line and column and nothing is stored), and the correlation and calibration jobs."""
+"""Dyno logs in the service: upload and re-reading of stored bytes with other options (parse and
+characterise at once, so a bad file answers 422 naming its line and column and nothing is stored),
+and the correlation and calibration jobs."""
 
 from __future__ import annotations
 
@@ -9,13 +10,13 @@ from app.core.bounded_pool import BoundedPool
 from app.core.config import Settings
 from app.core.read_limits import ReadLimits
 from app.core.version import MODEL_VERSION
-from app.dyno.model import DynoFormatError
+from app.dyno.model import DynoFormatError, ParseHints
 from app.physics.fitting import bounded_start
 from app.physics.packing import pack
 from app.schemas.dyno import CalibrationCreate, CorrelationCreate
 from app.services.problems import Conflict, LimitExceeded, NotFound, PayloadTooLarge
 from app.services.submissions import check_fit_bounds, configuration, resolve_damper
-from app.services.uploads import StagedUpload, dyno_summary, run_reader
+from app.services.uploads import StagedUpload, dyno_summary, run_reader, staged_bytes
 from app.storage import repo
 from app.storage.db import Session, session_scope
 from app.storage.models import DynoFile
@@ -26,25 +27,81 @@ def upload_dyno_file(
     settings: Settings, pool: BoundedPool, team_id: str, filename: str, upload: StagedUpload, hints: dict[str, Any]
 ) -> DynoFile:
     """Parse and characterise a staged upload in a reader process (bounded in rows, columns,
-    time and memory: ``app.services.uploads``), then store its bytes and summary; a duplicate answers
-    409 before it is parsed."""
+    time and memory: ``app.services.uploads``), then store its bytes and summary. Bytes the team
+    has already are not stored again: read with other options they make a new interpretation of
+    the stored ones; with the same options the upload is a duplicate, answered 409 before it is
+    parsed."""
     if upload.size_bytes > settings.max_upload_bytes:
         raise PayloadTooLarge(
             f"the file exceeds MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes", limit="MAX_UPLOAD_BYTES"
         )
     with session_scope(settings.database_url, write=False) as session:
-        existing = repo.find_dyno_file_by_hash(session, team_id, upload.sha256)
-        if existing is not None:
-            raise Conflict(
-                f"this file was uploaded already as {existing.id} ({existing.filename})",
-                existing_id=existing.id,
-                location=f"/v1/dyno-files/{existing.id}",
-            )
+        stored = repo.find_dyno_content(session, team_id, upload.sha256)
+        if stored is not None:
+            _refuse_duplicate(session, stored.id, hints)
     # raises DynoFormatError / CharacterisationError as the reader did, or a bound's service error
     summary = run_reader(pool, dyno_summary, upload.path, filename, hints, ReadLimits.of(settings))
-    content = upload.read_bytes()
     with session_scope(settings.database_url) as session:
-        return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
+        stored = repo.find_dyno_content(session, team_id, upload.sha256, lock=True)
+        if stored is None:
+            stored = repo.create_dyno_content(session, team_id, upload.read_bytes())
+        else:  # stored, or read this way, while this upload was being parsed
+            _refuse_duplicate(session, stored.id, hints)
+        return repo.add_dyno_interpretation(session, stored, filename, hints, summary)
+
+
+def reinterpret_dyno_file(
+    settings: Settings, pool: BoundedPool, team_id: str, file_id: str, hints: dict[str, Any]
+) -> DynoFile:
+    """A new interpretation of a stored dyno file's bytes, read with ``hints`` (ParseHints fields)
+    in a reader process with the bounds of an upload; the interpretations there are, and the jobs
+    that name them, are left as they are. Nothing is stored when the options cannot read the file."""
+    with session_scope(settings.database_url, write=False) as session:
+        source = repo.get_dyno_file(session, team_id, file_id)
+        if source is None:
+            raise NotFound(f"no dyno file {file_id}")
+        if source.size_bytes > settings.max_upload_bytes:  # the setting may have been lowered since
+            raise PayloadTooLarge(
+                f"the file's {source.size_bytes} bytes exceed MAX_UPLOAD_BYTES = {settings.max_upload_bytes} bytes",
+                limit="MAX_UPLOAD_BYTES",
+            )
+        _refuse_duplicate(session, source.content_id, hints)
+        content_id, sha256, filename = source.content_id, source.content_sha256, source.filename
+
+    def load() -> bytes:
+        with session_scope(settings.database_url, write=False) as session:
+            return repo.dyno_content_bytes(session, content_id)
+
+    with staged_bytes(load) as path:
+        summary = run_reader(pool, dyno_summary, path, filename, hints, ReadLimits.of(settings))
+    with session_scope(settings.database_url) as session:
+        stored = repo.find_dyno_content(session, team_id, sha256, lock=True)
+        if stored is None:
+            raise NotFound(f"dyno file {file_id} and every other interpretation of its bytes were deleted meanwhile")
+        _refuse_duplicate(session, stored.id, hints)
+        return repo.add_dyno_interpretation(session, stored, filename, hints, summary)
+
+
+def reading(hints: dict[str, Any]) -> dict[str, Any]:
+    """What parse options make the reader do, to tell a true duplicate: every option with its
+    default filled in, numbers as the parser takes them (2 and 2.0 alike), and the older
+    ``sign_convention`` folded into ``force_positive``, which it is another name for."""
+    parsed = ParseHints(**hints)
+    meaning = parsed.model_dump(mode="json")
+    meaning["force_positive"], meaning["sign_convention"] = parsed.force_direction, "auto"
+    return meaning
+
+
+def _refuse_duplicate(session: Session, content_id: str, hints: dict[str, Any]) -> None:
+    wanted = reading(hints)
+    for row in repo.dyno_interpretations(session, content_id):
+        if reading(row.hints) == wanted:
+            raise Conflict(
+                f"this file was read with the same options already as {row.id} ({row.filename}); "
+                "give other options to read it again",
+                existing_id=row.id,
+                location=f"/v1/dyno-files/{row.id}",
+            )
 
 
 def _dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile:

@@ -3,7 +3,9 @@
 The API process never parses an upload and never holds one it refuses: the multipart body is
 already spooled to disk by Starlette; :func:`staged` copies it to a named temporary file in a
 thread, hashing it on the way, so a reader process can open it by name. The parent reads the bytes
-back only to store a file its reader accepted.
+back only to store a file its reader accepted. Stored bytes read again with other options go the
+same way (:func:`staged_bytes`): written to a named temporary file and let go before the reader
+starts, so that the parent holds them once and only while it writes them.
 
 Reader tasks (run in a reader process; each returns a small picklable result):
 
@@ -22,7 +24,7 @@ import contextlib
 import hashlib
 import os
 import tempfile
-from collections.abc import AsyncIterator, Callable
+from collections.abc import AsyncIterator, Callable, Iterator
 from dataclasses import dataclass
 from typing import IO, Any, BinaryIO, Protocol, TypeVar
 
@@ -88,6 +90,19 @@ async def staged(upload: SpooledUpload, max_bytes: int) -> AsyncIterator[StagedU
         with os.fdopen(fd, "wb") as target:
             size, digest = await anyio.to_thread.run_sync(_copy, upload.file, target, max_bytes)
         yield StagedUpload(path, size, digest)
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(path)
+
+
+@contextlib.contextmanager
+def staged_bytes(load: Callable[[], bytes]) -> Iterator[str]:
+    """The path of a temporary file holding ``load()``, removed on the way out."""
+    fd, path = tempfile.mkstemp(prefix="damper-stored-")
+    try:
+        with os.fdopen(fd, "wb") as target:
+            target.write(load())  # the bytes are dropped as soon as they are written
+        yield path
     finally:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(path)

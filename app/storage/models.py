@@ -150,17 +150,36 @@ class SweepRun(Base):
     summary: Mapped[dict[str, Any]] = mapped_column(JSON)
 
 
-class DynoFile(Base):
-    """An uploaded dyno log: the original bytes, their hash, and what the parser detected."""
+class DynoContent(Base):
+    """The bytes of an uploaded dyno log, stored once per team and SHA-256 however many times they
+    are read: each reading is a :class:`DynoFile`. Removed with the last reading that uses it."""
 
-    __tablename__ = "dyno_files"
+    __tablename__ = "dyno_contents"
     __table_args__ = (UniqueConstraint("team_id", "content_sha256"),)
     id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
     team_id: Mapped[str] = mapped_column(ForeignKey("teams.id"), index=True)
-    filename: Mapped[str] = mapped_column(String(300))
     content_sha256: Mapped[str] = mapped_column(String(64))
     size_bytes: Mapped[int] = mapped_column(Integer)
     content: Mapped[bytes] = mapped_column(LargeBinary)
+    created_at: Mapped[datetime] = mapped_column(default=utc_now)
+
+
+class DynoFile(Base):
+    """One interpretation of an uploaded dyno log: which bytes (``content_id``; their hash and size
+    copied here, as they never change), the options they were read with and what the parser found.
+
+    ``interpretation_of`` is None for the oldest interpretation of the bytes and that one's id for
+    every later one (re-read with other options, or the same bytes uploaded with other options);
+    when the oldest is deleted the next oldest takes its place."""
+
+    __tablename__ = "dyno_files"
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    team_id: Mapped[str] = mapped_column(ForeignKey("teams.id"), index=True)
+    content_id: Mapped[str] = mapped_column(ForeignKey("dyno_contents.id", name="fk_dyno_files_content_id"), index=True)
+    interpretation_of: Mapped[str | None] = mapped_column(String(32), default=None)
+    filename: Mapped[str] = mapped_column(String(300))
+    content_sha256: Mapped[str] = mapped_column(String(64))
+    size_bytes: Mapped[int] = mapped_column(Integer)
     hints: Mapped[dict[str, Any]] = mapped_column(JSON)
     summary: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)

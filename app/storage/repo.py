@@ -31,7 +31,7 @@ from sqlalchemy import (
     select,
     update,
 )
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, defer
 
 from app.core.job_names import lone_job_id
 from app.core.problem import problem
@@ -43,6 +43,7 @@ from .models import (
     Damper,
     DamperVersion,
     DesignCandidate,
+    DynoContent,
     DynoFile,
     Job,
     SheetOutput,
@@ -580,27 +581,73 @@ def sha256_hex(content: bytes) -> str:
     return hashlib.sha256(content).hexdigest()
 
 
+def find_dyno_content(session: Session, team_id: str, content_sha256: str, *, lock: bool = False) -> DynoContent | None:
+    """The team's stored bytes of this hash (their id, hash and size: the bytes are not loaded).
+    ``lock`` holds the row until the transaction ends (PostgreSQL; SQLite's writers queue anyway),
+    so that two readings of the same bytes cannot both be added as new."""
+    query = (
+        select(DynoContent)
+        .options(defer(DynoContent.content))
+        .where(DynoContent.team_id == team_id, DynoContent.content_sha256 == content_sha256)
+    )
+    return session.scalar(query.with_for_update() if lock else query)
+
+
 def find_dyno_file_by_hash(session: Session, team_id: str, content_sha256: str) -> DynoFile | None:
+    """The oldest interpretation of the team's bytes of this hash."""
     return session.scalar(
-        select(DynoFile).where(DynoFile.team_id == team_id, DynoFile.content_sha256 == content_sha256)
+        select(DynoFile)
+        .where(DynoFile.team_id == team_id, DynoFile.content_sha256 == content_sha256)
+        .order_by(DynoFile.created_at, DynoFile.id)
+        .limit(1)
     )
 
 
-def create_dyno_file(
-    session: Session, team_id: str, filename: str, content: bytes, hints: dict[str, Any], summary: dict[str, Any]
+def create_dyno_content(session: Session, team_id: str, content: bytes) -> DynoContent:
+    row = DynoContent(team_id=team_id, content_sha256=sha256_hex(content), size_bytes=len(content), content=content)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def dyno_content_bytes(session: Session, content_id: str) -> bytes:
+    """The stored bytes of a dyno file (any of its interpretations: ``DynoFile.content_id``)."""
+    return bytes(session.scalars(select(DynoContent.content).where(DynoContent.id == content_id)).one())
+
+
+def add_dyno_interpretation(
+    session: Session, content: DynoContent, filename: str, hints: dict[str, Any], summary: dict[str, Any]
 ) -> DynoFile:
+    """A new reading of stored bytes; linked to the oldest one when there is one."""
+    first = session.scalar(
+        select(DynoFile.id)
+        .where(DynoFile.content_id == content.id, DynoFile.interpretation_of.is_(None))
+        .order_by(DynoFile.created_at, DynoFile.id)
+        .limit(1)
+    )
     row = DynoFile(
-        team_id=team_id,
+        team_id=content.team_id,
+        content_id=content.id,
+        interpretation_of=first,
         filename=filename,
-        content_sha256=sha256_hex(content),
-        size_bytes=len(content),
-        content=content,
+        content_sha256=content.content_sha256,
+        size_bytes=content.size_bytes,
         hints=hints,
         summary=summary,
     )
     session.add(row)
     session.flush()
     return row
+
+
+def create_dyno_file(
+    session: Session, team_id: str, filename: str, content: bytes, hints: dict[str, Any], summary: dict[str, Any]
+) -> DynoFile:
+    """Store an interpretation of ``content``, and the bytes themselves unless the team has them."""
+    stored = find_dyno_content(session, team_id, sha256_hex(content), lock=True)
+    if stored is None:
+        stored = create_dyno_content(session, team_id, content)
+    return add_dyno_interpretation(session, stored, filename, hints, summary)
 
 
 def get_dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile | None:
@@ -619,8 +666,34 @@ def list_dyno_files(session: Session, team_id: str, limit: int, offset: int) -> 
     )
 
 
+def dyno_interpretations(
+    session: Session, content_id: str, limit: int | None = None, offset: int = 0
+) -> list[DynoFile]:
+    """Every interpretation of the same stored bytes, oldest first."""
+    return list(
+        session.scalars(
+            select(DynoFile)
+            .where(DynoFile.content_id == content_id)
+            .order_by(DynoFile.created_at, DynoFile.id)
+            .limit(limit)
+            .offset(offset)
+        )
+    )
+
+
 def delete_dyno_file(session: Session, row: DynoFile) -> None:
+    """Delete one interpretation; the bytes go with the last one that reads them. When the oldest
+    goes, the next oldest becomes the one the others are interpretations of."""
+    others = [r for r in dyno_interpretations(session, row.content_id) if r.id != row.id]
     session.delete(row)
+    if not others:
+        session.flush()  # the interpretation before the bytes it references
+        session.execute(delete(DynoContent).where(DynoContent.id == row.content_id))
+    elif row.interpretation_of is None:
+        first, *rest = others
+        first.interpretation_of = None
+        for other in rest:
+            other.interpretation_of = first.id
 
 
 def save_correlation_output(
