@@ -24,6 +24,7 @@ from ..schemas.dyno import (
     DynoInterpretationCreate,
     DynoInterpretationList,
     DynoInterpretationSummary,
+    ParseOptions,
 )
 from ..schemas.results import binary, created_response
 from ..storage import repo
@@ -86,7 +87,7 @@ def _out(row: DynoFile) -> DynoFileOut:
         metadata=s["metadata"],
         characterisation=s.get("characterisation"),
         interpretation_of=row.interpretation_of,
-        hints=ParseHints(**row.hints),
+        hints=ParseOptions(**row.hints),
     )
 
 
@@ -254,7 +255,7 @@ def delete_file(file_id: str, team: TeamDep, settings: SettingsDep) -> Response:
     "/{file_id}/interpretations",
     status_code=status.HTTP_201_CREATED,
     operation_id="reinterpretDynoFile",
-    responses={**created_response("dyno file"), **problem_responses(401, 404, 409, 413, 422, 503)},
+    responses={**created_response("dyno file"), **problem_responses(400, 401, 404, 409, 413, 422, 503)},
     response_model=DynoFileOut,  # the return type names the busy answer too
     summary="Read a stored dyno file again with other parse options (a new dyno file of the same bytes)",
 )
@@ -296,7 +297,7 @@ def list_interpretations(
                 filename=r.filename,
                 created_at=r.created_at,
                 interpretation_of=r.interpretation_of,
-                hints=ParseHints(**r.hints),
+                hints=ParseOptions(**r.hints),
                 kind=r.summary["kind"],
                 samples=r.summary["samples"],
             )

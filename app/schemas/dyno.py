@@ -3,13 +3,32 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field, ValidationInfo, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from app.dyno.model import Direction, ParseHints
 from app.physics import AdjusterSettings, Effects, SolverOptions
 
 from .common import Page, Strict
 from .jobs import DamperRef
+
+_UNITS_OF_MAPPINGS = {
+    "columns": "[-]",
+    "scale": "[the role's unit per unit of the file's numbers]",
+    "offset": "[the role's unit]",
+    "sheet": "[-]",
+}
+
+
+def _units_in_descriptions(schema: dict[str, Any]) -> None:
+    for name, unit in _UNITS_OF_MAPPINGS.items():
+        schema["properties"][name]["description"] += f" {unit}"
+
+
+class ParseOptions(ParseHints):
+    """The parse options of a dyno file: ParseHints, whose descriptions the HTTP document completes
+    with the units of the mapping fields (numbers there are column numbers, factors and offsets)."""
+
+    model_config = ConfigDict(json_schema_extra=_units_in_descriptions)
 
 
 class DynoFileOut(BaseModel):
@@ -28,10 +47,10 @@ class DynoFileOut(BaseModel):
         description="Id of the oldest interpretation of the same bytes when this one was read after it "
         "(re-read, or the same bytes uploaded with other options); null for the oldest.",
     )
-    hints: ParseHints = Field(description="The parse options this interpretation was read with.")
+    hints: ParseOptions = Field(description="The parse options this interpretation was read with.")
 
 
-class DynoInterpretationCreate(Strict, ParseHints):
+class DynoInterpretationCreate(Strict, ParseOptions):
     """Parse options for reading a stored dyno file again: the names and meanings of the upload's
     form fields, the mappings as JSON objects rather than JSON text."""
 
@@ -58,7 +77,7 @@ class DynoInterpretationSummary(BaseModel):
     filename: str
     created_at: datetime
     interpretation_of: str | None = Field(None, description="Id of the oldest interpretation; null for it.")
-    hints: ParseHints = Field(description="The parse options this interpretation was read with.")
+    hints: ParseOptions = Field(description="The parse options this interpretation was read with.")
     kind: Literal["time_series", "peak_velocity"]
     samples: int = Field(description="Data rows read [-].")
 

@@ -205,12 +205,16 @@ def test_correlations_keep_the_interpretation_they_named(stack):
     correlate = {"damper": {"preset": PRESET}, "effects": {"inertia": False}}
     with stack.client("reread-h") as client:
         a = upload(client, "ccdb.csv", content).json()
-        on_a = wait(client, client.post("/v1/correlations", json={"dyno_file_id": a["id"], **correlate}).json()["id"], 90)
+        on_a = wait(
+            client, client.post("/v1/correlations", json={"dyno_file_id": a["id"], **correlate}).json()["id"], 90
+        )
         assert on_a["status"] == "succeeded", on_a
         before = client.get(f"/v1/correlations/{on_a['id']}").json()
 
         b = _reread(client, a["id"], scale={"force": 0.5}).json()
-        on_b = wait(client, client.post("/v1/correlations", json={"dyno_file_id": b["id"], **correlate}).json()["id"], 90)
+        on_b = wait(
+            client, client.post("/v1/correlations", json={"dyno_file_id": b["id"], **correlate}).json()["id"], 90
+        )
         assert on_b["status"] == "succeeded", on_b
         result_b = client.get(f"/v1/correlations/{on_b['id']}").json()
         # the worker read B's bytes with B's options: half the measured force, far from the model

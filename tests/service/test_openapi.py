@@ -46,6 +46,8 @@ OPERATIONS = {
     "getDynoFile": "GET /v1/dyno-files/{file_id}",
     "getDynoFileContent": "GET /v1/dyno-files/{file_id}/content",
     "deleteDynoFile": "DELETE /v1/dyno-files/{file_id}",
+    "reinterpretDynoFile": "POST /v1/dyno-files/{file_id}/interpretations",
+    "listDynoFileInterpretations": "GET /v1/dyno-files/{file_id}/interpretations",
     "createCorrelation": "POST /v1/correlations",
     "listCorrelations": "GET /v1/correlations",
     "getCorrelation": "GET /v1/correlations/{job_id}",

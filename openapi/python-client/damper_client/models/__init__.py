@@ -54,6 +54,21 @@ from .dyno_file_upload_position_unit import DynoFileUploadPositionUnit
 from .dyno_file_upload_sign_convention import DynoFileUploadSignConvention
 from .dyno_file_upload_time_unit import DynoFileUploadTimeUnit
 from .dyno_file_upload_velocity_unit import DynoFileUploadVelocityUnit
+from .dyno_interpretation_create import DynoInterpretationCreate
+from .dyno_interpretation_create_columns_type_0 import DynoInterpretationCreateColumnsType0
+from .dyno_interpretation_create_force_positive import DynoInterpretationCreateForcePositive
+from .dyno_interpretation_create_force_unit_type_0 import DynoInterpretationCreateForceUnitType0
+from .dyno_interpretation_create_offset_type_0 import DynoInterpretationCreateOffsetType0
+from .dyno_interpretation_create_position_increases import DynoInterpretationCreatePositionIncreases
+from .dyno_interpretation_create_position_unit_type_0 import DynoInterpretationCreatePositionUnitType0
+from .dyno_interpretation_create_scale_type_0 import DynoInterpretationCreateScaleType0
+from .dyno_interpretation_create_sign_convention import DynoInterpretationCreateSignConvention
+from .dyno_interpretation_create_time_unit_type_0 import DynoInterpretationCreateTimeUnitType0
+from .dyno_interpretation_create_units_type_0 import DynoInterpretationCreateUnitsType0
+from .dyno_interpretation_create_velocity_unit_type_0 import DynoInterpretationCreateVelocityUnitType0
+from .dyno_interpretation_list import DynoInterpretationList
+from .dyno_interpretation_summary import DynoInterpretationSummary
+from .dyno_interpretation_summary_kind import DynoInterpretationSummaryKind
 from .effects import Effects
 from .error_metrics import ErrorMetrics
 from .fitted_parameter_out import FittedParameterOut
@@ -73,6 +88,18 @@ from .job_out_status import JobOutStatus
 from .linear_damper_in import LinearDamperIn
 from .model_damper_in import ModelDamperIn
 from .needle_bleed_adjuster import NeedleBleedAdjuster
+from .parse_options import ParseOptions
+from .parse_options_columns_type_0 import ParseOptionsColumnsType0
+from .parse_options_force_positive import ParseOptionsForcePositive
+from .parse_options_force_unit_type_0 import ParseOptionsForceUnitType0
+from .parse_options_offset_type_0 import ParseOptionsOffsetType0
+from .parse_options_position_increases import ParseOptionsPositionIncreases
+from .parse_options_position_unit_type_0 import ParseOptionsPositionUnitType0
+from .parse_options_scale_type_0 import ParseOptionsScaleType0
+from .parse_options_sign_convention import ParseOptionsSignConvention
+from .parse_options_time_unit_type_0 import ParseOptionsTimeUnitType0
+from .parse_options_units_type_0 import ParseOptionsUnitsType0
+from .parse_options_velocity_unit_type_0 import ParseOptionsVelocityUnitType0
 from .passage import Passage
 from .passage_model import PassageModel
 from .peak_velocity_series import PeakVelocitySeries
@@ -193,6 +220,21 @@ __all__ = (
     "DynoFileUploadSignConvention",
     "DynoFileUploadTimeUnit",
     "DynoFileUploadVelocityUnit",
+    "DynoInterpretationCreate",
+    "DynoInterpretationCreateColumnsType0",
+    "DynoInterpretationCreateForcePositive",
+    "DynoInterpretationCreateForceUnitType0",
+    "DynoInterpretationCreateOffsetType0",
+    "DynoInterpretationCreatePositionIncreases",
+    "DynoInterpretationCreatePositionUnitType0",
+    "DynoInterpretationCreateScaleType0",
+    "DynoInterpretationCreateSignConvention",
+    "DynoInterpretationCreateTimeUnitType0",
+    "DynoInterpretationCreateUnitsType0",
+    "DynoInterpretationCreateVelocityUnitType0",
+    "DynoInterpretationList",
+    "DynoInterpretationSummary",
+    "DynoInterpretationSummaryKind",
     "Effects",
     "ErrorMetrics",
     "FittedParameterOut",
@@ -212,6 +254,18 @@ __all__ = (
     "LinearDamperIn",
     "ModelDamperIn",
     "NeedleBleedAdjuster",
+    "ParseOptions",
+    "ParseOptionsColumnsType0",
+    "ParseOptionsForcePositive",
+    "ParseOptionsForceUnitType0",
+    "ParseOptionsOffsetType0",
+    "ParseOptionsPositionIncreases",
+    "ParseOptionsPositionUnitType0",
+    "ParseOptionsScaleType0",
+    "ParseOptionsSignConvention",
+    "ParseOptionsTimeUnitType0",
+    "ParseOptionsUnitsType0",
+    "ParseOptionsVelocityUnitType0",
     "Passage",
     "PassageModel",
     "PeakVelocitySeries",

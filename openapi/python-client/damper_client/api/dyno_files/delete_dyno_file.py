@@ -69,7 +69,8 @@ def sync_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Delete a dyno file (correlations keep its hash)
+    """Delete a dyno file (correlations keep its hash; the bytes stay while another interpretation reads
+    them)
 
     Args:
         file_id (str):
@@ -98,7 +99,8 @@ def sync(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Delete a dyno file (correlations keep its hash)
+    """Delete a dyno file (correlations keep its hash; the bytes stay while another interpretation reads
+    them)
 
     Args:
         file_id (str):
@@ -122,7 +124,8 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient,
 ) -> Response[Any | Problem]:
-    """Delete a dyno file (correlations keep its hash)
+    """Delete a dyno file (correlations keep its hash; the bytes stay while another interpretation reads
+    them)
 
     Args:
         file_id (str):
@@ -149,7 +152,8 @@ async def asyncio(
     *,
     client: AuthenticatedClient,
 ) -> Any | Problem | None:
-    """Delete a dyno file (correlations keep its hash)
+    """Delete a dyno file (correlations keep its hash; the bytes stay while another interpretation reads
+    them)
 
     Args:
         file_id (str):

@@ -93,7 +93,8 @@ def sync_detailed(
     client: AuthenticatedClient,
     body: DynoFileUpload,
 ) -> Response[DynoFileOut | Problem]:
-    """Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)
+    """Upload a dyno log (original bytes kept once; the same bytes with the same options answer 409 with
+    the stored interpretation, with other options they make a new one)
 
     Args:
         body (DynoFileUpload):
@@ -122,7 +123,8 @@ def sync(
     client: AuthenticatedClient,
     body: DynoFileUpload,
 ) -> DynoFileOut | Problem | None:
-    """Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)
+    """Upload a dyno log (original bytes kept once; the same bytes with the same options answer 409 with
+    the stored interpretation, with other options they make a new one)
 
     Args:
         body (DynoFileUpload):
@@ -146,7 +148,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     body: DynoFileUpload,
 ) -> Response[DynoFileOut | Problem]:
-    """Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)
+    """Upload a dyno log (original bytes kept once; the same bytes with the same options answer 409 with
+    the stored interpretation, with other options they make a new one)
 
     Args:
         body (DynoFileUpload):
@@ -173,7 +176,8 @@ async def asyncio(
     client: AuthenticatedClient,
     body: DynoFileUpload,
 ) -> DynoFileOut | Problem | None:
-    """Upload a dyno log (original bytes kept; duplicates answer 409 with the stored one)
+    """Upload a dyno log (original bytes kept once; the same bytes with the same options answer 409 with
+    the stored interpretation, with other options they make a new one)
 
     Args:
         body (DynoFileUpload):

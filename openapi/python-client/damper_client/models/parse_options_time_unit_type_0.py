@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class ParseOptionsTimeUnitType0(StrEnum):
+    MS = "ms"
+    S = "s"
+
+    def __str__(self) -> str:
+        return str(self.value)
