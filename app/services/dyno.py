@@ -42,11 +42,8 @@ def upload_dyno_file(
     # raises DynoFormatError / CharacterisationError as the reader did, or a bound's service error
     summary = run_reader(pool, dyno_summary, upload.path, filename, hints, ReadLimits.of(settings))
     with session_scope(settings.database_url) as session:
-        stored = repo.find_dyno_content(session, team_id, upload.sha256, lock=True)
-        if stored is None:
-            stored = repo.create_dyno_content(session, team_id, upload.read_bytes())
-        else:  # stored, or read this way, while this upload was being parsed
-            _refuse_duplicate(session, stored.id, hints)
+        stored = repo.store_dyno_content(session, team_id, upload.sha256, upload.read_bytes)
+        _refuse_duplicate(session, stored.id, hints)  # read this way while this upload was being parsed
         return repo.add_dyno_interpretation(session, stored, filename, hints, summary)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import io
 import secrets
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import Any, TypeVar, cast
@@ -31,6 +31,7 @@ from sqlalchemy import (
     select,
     update,
 )
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, defer
 
 from app.core.job_names import lone_job_id
@@ -603,10 +604,23 @@ def find_dyno_file_by_hash(session: Session, team_id: str, content_sha256: str) 
     )
 
 
-def create_dyno_content(session: Session, team_id: str, content: bytes) -> DynoContent:
-    row = DynoContent(team_id=team_id, content_sha256=sha256_hex(content), size_bytes=len(content), content=content)
-    session.add(row)
-    session.flush()
+def store_dyno_content(session: Session, team_id: str, content_sha256: str, load: Callable[[], bytes]) -> DynoContent:
+    """The team's stored bytes of this hash, locked until the transaction ends; stored from
+    ``load()`` first when the team has none. An upload of the same new bytes that commits while
+    this one inserts them (PostgreSQL; SQLite's writers queue) makes this one find them instead."""
+    found = find_dyno_content(session, team_id, content_sha256, lock=True)
+    if found is not None:
+        return found
+    content = load()
+    row = DynoContent(team_id=team_id, content_sha256=content_sha256, size_bytes=len(content), content=content)
+    try:
+        with session.begin_nested():
+            session.add(row)
+    except IntegrityError:
+        found = find_dyno_content(session, team_id, content_sha256, lock=True)
+        if found is None:
+            raise
+        return found
     return row
 
 
@@ -644,9 +658,7 @@ def create_dyno_file(
     session: Session, team_id: str, filename: str, content: bytes, hints: dict[str, Any], summary: dict[str, Any]
 ) -> DynoFile:
     """Store an interpretation of ``content``, and the bytes themselves unless the team has them."""
-    stored = find_dyno_content(session, team_id, sha256_hex(content), lock=True)
-    if stored is None:
-        stored = create_dyno_content(session, team_id, content)
+    stored = store_dyno_content(session, team_id, sha256_hex(content), lambda: content)
     return add_dyno_interpretation(session, stored, filename, hints, summary)
 
 

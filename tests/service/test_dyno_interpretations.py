@@ -282,6 +282,30 @@ def test_the_bytes_of_two_teams_are_their_own(stack):
         assert two.get(f"/v1/dyno-files/{theirs.json()['id']}/content").content == content
 
 
+def test_the_same_new_bytes_uploaded_at_once_are_stored_once(stack):
+    """Two uploads of bytes the team does not have yet, parsed side by side: with other options
+    both are read and share one copy; with the same options one is the other's duplicate."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def both(team: str, content: bytes, options: list[dict]) -> list:
+        with stack.client(team) as first, stack.client(team) as second:
+            with ThreadPoolExecutor(2) as pool:
+                return list(pool.map(lambda c, o: upload(c, "log.csv", content, **o), [first, second], options))
+
+    content = _log(seed=19)
+    other = both("reread-l", content, [{}, {"position_increases": "compression"}])
+    assert [r.status_code for r in other] == [201, 201], [r.text for r in other]
+    ids = {r.json()["id"] for r in other}
+    assert {r.json()["interpretation_of"] for r in other} - ids == {None}  # one names the other
+    assert _stored_bytes(stack, "reread-l", other[0].json()["content_sha256"]) == 1
+
+    same = both("reread-m", content, [{}, {}])
+    assert sorted(r.status_code for r in same) == [201, 409], [r.text for r in same]
+    created, duplicate = sorted(same, key=lambda r: r.status_code)
+    assert duplicate.json()["existing_id"] == created.json()["id"]
+    assert _stored_bytes(stack, "reread-m", created.json()["content_sha256"]) == 1
+
+
 # --- the migration, from a database made at the revision before it --------------------------------
 
 

@@ -144,7 +144,10 @@ def test_a_dyno_upload_and_its_summary(client):
 
     again = upload_dyno_file.sync_detailed(
         client=client,
-        body=api.DynoFileUpload(file=File(payload=BytesIO(content), file_name="same bytes.csv", mime_type="text/csv")),
+        body=api.DynoFileUpload(
+            file=File(payload=BytesIO(content), file_name="same bytes.csv", mime_type="text/csv"),
+            position_unit=api.DynoFileUploadPositionUnit.MM,  # the same options: a duplicate
+        ),
     )
     assert again.status_code == 409 and isinstance(again.parsed, api.Problem)
     # a member of the problem's own type survives the parse beside the standard ones
