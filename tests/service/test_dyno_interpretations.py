@@ -288,9 +288,8 @@ def test_the_same_new_bytes_uploaded_at_once_are_stored_once(stack):
     from concurrent.futures import ThreadPoolExecutor
 
     def both(team: str, content: bytes, options: list[dict]) -> list:
-        with stack.client(team) as first, stack.client(team) as second:
-            with ThreadPoolExecutor(2) as pool:
-                return list(pool.map(lambda c, o: upload(c, "log.csv", content, **o), [first, second], options))
+        with stack.client(team) as first, stack.client(team) as second, ThreadPoolExecutor(2) as pool:
+            return list(pool.map(lambda c, o: upload(c, "log.csv", content, **o), [first, second], options))
 
     content = _log(seed=19)
     other = both("reread-l", content, [{}, {"position_increases": "compression"}])
@@ -304,6 +303,26 @@ def test_the_same_new_bytes_uploaded_at_once_are_stored_once(stack):
     created, duplicate = sorted(same, key=lambda r: r.status_code)
     assert duplicate.json()["existing_id"] == created.json()["id"]
     assert _stored_bytes(stack, "reread-m", created.json()["content_sha256"]) == 1
+
+
+def test_a_stored_file_over_a_lowered_upload_bound_is_not_read_again(tmp_path):
+    """MAX_UPLOAD_BYTES lowered after the upload: the stored bytes are refused before they are
+    loaded or a reader is asked (no pool is given: using one would fail)."""
+    from app.core.config import Settings
+    from app.services.dyno import reinterpret_dyno_file
+    from app.services.problems import PayloadTooLarge
+    from app.storage.migrate import upgrade
+
+    url = f"sqlite:///{tmp_path / 'damper.db'}"
+    upgrade(url)
+    content = _log(seed=20)
+    with session_scope(url) as session:
+        team = repo.team_for_key(session, repo.create_api_key(session, "alpha")).id
+        file_id = repo.create_dyno_file(session, team, "log.csv", content, {}, {"kind": "time_series"}).id
+    settings = Settings(database_url=url, max_upload_bytes=len(content) - 1)
+    with pytest.raises(PayloadTooLarge) as refused:
+        reinterpret_dyno_file(settings, None, team, file_id, {"scale": {"force": 2.0}})  # type: ignore[arg-type]
+    assert refused.value.extra["limit"] == "MAX_UPLOAD_BYTES" and str(len(content)) in str(refused.value)
 
 
 # --- the migration, from a database made at the revision before it --------------------------------
