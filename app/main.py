@@ -33,6 +33,7 @@ from .api import (
     setup_sheets,
     simulations,
     sweeps,
+    test_series,
     vehicle,
 )
 from .storage.db import start_checkpointer
@@ -95,6 +96,7 @@ def create_app(settings: Settings | None = None, *, run_reaper: bool = True) -> 
         jobs,
         dyno_files,
         correlations,
+        test_series,
         calibrations,
         designs,
         setup_sheets,

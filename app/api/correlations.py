@@ -9,16 +9,18 @@ from fastapi.responses import HTMLResponse, JSONResponse
 from app.api.deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
 from app.core.config import Settings
-from app.dyno.figures import FIGURES, render_figure
-from app.dyno.report import render_report
+from app.dyno.figures import FIGURES, SERIES_FIGURES, render_figure, render_series_figure
+from app.dyno.report import render_report, render_series_report
 from app.services.problems import NotFound
 
 from ..jobs.kinds import KINDS
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
 from ..schemas.results import CorrelationResultOut, figure, queued_response
+from ..schemas.series import SeriesCorrelationResultOut
 from ..storage import repo
 from ..storage.db import session_scope
+from ..storage.models import Job
 from .formats import json_response
 from .job_views import accepted
 from .results import finished_job
@@ -74,10 +76,12 @@ def list_correlations(
 
 
 def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any], dict[str, Any]]:
-    with finished_job(settings, team, job_id, "correlation") as (session, job):
+    with finished_job(settings, team, job_id, ("correlation", "series_correlation")) as (session, job):
         out = repo.get_correlation_output(session, job.id)
         assert out is not None  # saved with the job's success
         request = job.request
+        if job.kind == "series_correlation":
+            return out.result, _series_provenance(job)
         provenance = {
             "correlation_id": job.id,
             "dyno_file_id": request["dyno_file_id"],
@@ -95,12 +99,30 @@ def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any],
         return out.result, provenance
 
 
+def _series_provenance(job: Job) -> dict[str, Any]:
+    request = job.request
+    return {
+        "correlation_id": job.id,
+        "test_series_id": request["test_series_id"],
+        "test_series_name": request["name"],
+        "runs": request["runs"],
+        "team_id": job.team_id,
+        "damper_name": request["damper"].get("name"),
+        "damper_id": job.damper_id or job.preset or "inline",
+        "damper_version": job.damper_version,
+        "settings": request["settings"],
+        "model_version": job.model_version,
+        "created_at": repo.when(job.created_at),
+        "finished_at": repo.when(job.finished_at),
+    }
+
+
 @router.get(
     "/{job_id}",
     operation_id="getCorrelation",
-    response_model=CorrelationResultOut,
+    response_model=CorrelationResultOut | SeriesCorrelationResultOut,
     responses=problem_responses(401, 404, 409, 422),
-    summary="Metrics, series and provenance of a correlation",
+    summary="Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)",
 )
 def get_correlation(job_id: str, team: TeamDep, settings: SettingsDep) -> JSONResponse:
     result, provenance = _result(settings, team, job_id)
@@ -121,6 +143,8 @@ def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLRespons
         "title": f"Correlation {job_id}",
         "figure_url": f"/v1/correlations/{job_id}/figures/{{name}}.{{fmt}}",
     }
+    if result.get("kind") == "points":
+        return HTMLResponse(render_series_report(result, context))
     return HTMLResponse(render_report(result, context))
 
 
@@ -132,7 +156,11 @@ def get_report(job_id: str, team: TeamDep, settings: SettingsDep) -> HTMLRespons
     response_class=Response,
 )
 def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep, settings: SettingsDep) -> Response:
+    result, _ = _result(settings, team, job_id)
+    if result.get("kind") == "points":  # a test series' correlation
+        if name not in SERIES_FIGURES:
+            raise NotFound(f"no figure {name!r}; the report of a series has {', '.join(SERIES_FIGURES)}")
+        return Response(render_series_figure(result, name, fmt), media_type=MEDIA[fmt])
     if name not in FIGURES:
         raise NotFound(f"no figure {name!r}; the report has {', '.join(FIGURES)}")
-    result, _ = _result(settings, team, job_id)
     return Response(render_figure(result, name, fmt), media_type=MEDIA[fmt])

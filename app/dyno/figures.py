@@ -209,3 +209,71 @@ def render_figure(correlation: dict[str, Any], name: str, fmt: Literal["png", "s
     else:
         canvas.print_svg(buffer, metadata=metadata)  # type: ignore[no-untyped-call]  # as print_png
     return buffer.getvalue()
+
+
+# --- a test series' PVP (app.dyno.series): one point per run and direction -----------------------
+
+SERIES_FIGURES = ("series_pvp",)
+SERIES_TITLES = {"series_pvp": "Peak-velocity diagram of the series (one point per run)"}
+
+
+def _series_points(correlation: dict[str, Any], direction: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(speed [m/s], measured, model force [N]) of one direction, by speed; ValueError when the
+    correlation is not a points correlation (``kind: points``)."""
+    if correlation.get("kind") != "points":
+        raise ValueError("not a correlation of measured points (kind 'points')")
+    rows = sorted((correlation.get("points") or {}).get(direction) or [], key=lambda p: p["velocity_m_s"])
+    return (
+        np.array([p["velocity_m_s"] for p in rows], dtype=float),
+        np.array([p["measured_force_n"] for p in rows], dtype=float),
+        np.array([p["model_force_n"] for p in rows], dtype=float),
+    )
+
+
+def render_series_figure(correlation: dict[str, Any], name: str, fmt: Literal["png", "svg"]) -> bytes:
+    """The PVP of a points correlation (:meth:`app.dyno.pvp_points.PointsCorrelation.to_dict`):
+    measured points and the model's line through its points at the same speeds, per direction,
+    forces net of the static force, rebound drawn negative (thesis section 2.3).
+
+    ``name`` is one of ``SERIES_FIGURES``, ``fmt`` one of ``FORMATS``; ValueError otherwise.
+    """
+    if name not in SERIES_FIGURES:
+        raise ValueError(f"unknown figure {name!r}; allowed: {', '.join(SERIES_FIGURES)}")
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown figure format {fmt!r}; allowed: {', '.join(FORMATS)}")
+    figure = Figure(figsize=FIGSIZE_IN, dpi=DPI, layout="constrained")
+    canvas = FigureCanvasAgg(figure) if fmt == "png" else FigureCanvasSVG(figure)
+    ax = figure.add_subplot()
+    for direction, marker in (("compression", "o"), ("rebound", "s")):
+        speed, measured, model = _series_points(correlation, direction)
+        ax.plot(
+            speed,
+            measured,
+            marker,
+            linestyle="none",
+            color=MEASURED_COLOUR,
+            markersize=6,
+            label=f"measured, {direction}",
+        )
+        ax.plot(
+            speed,
+            model,
+            "-",
+            marker=marker,
+            color=MODEL_COLOUR,
+            markersize=3.5,
+            markerfacecolor="none",
+            linewidth=1.2,
+            label=f"model, {direction}",
+        )
+    _axes_style(
+        ax, "Peak speed |v| [m/s]", "Force at peak velocity, net [N] (compression +, rebound -)", SERIES_TITLES[name]
+    )
+    ax.legend(loc="best", fontsize="small", framealpha=0.9)
+    buffer = io.BytesIO()
+    metadata = {"Software": None} if fmt == "png" else {"Date": None, "Creator": None}
+    if isinstance(canvas, FigureCanvasAgg):
+        canvas.print_png(buffer, metadata=metadata)  # type: ignore[no-untyped-call]  # as render_figure
+    else:
+        canvas.print_svg(buffer, metadata=metadata)  # type: ignore[no-untyped-call]  # as render_figure
+    return buffer.getvalue()

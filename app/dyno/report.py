@@ -24,7 +24,7 @@ from html import escape
 from typing import Any
 
 from app.dyno.correlate import BANDS, KNEE_BAND
-from app.dyno.figures import FIGURES, TITLES, render_figure
+from app.dyno.figures import FIGURES, SERIES_FIGURES, SERIES_TITLES, TITLES, render_figure, render_series_figure
 
 PROVENANCE = (
     ("correlation_id", "Correlation"),
@@ -245,6 +245,136 @@ model's knee velocity of each direction.</p>
 {_metrics_table(correlation)}
 <h2>Figures</h2>
 {figures}
+</body>
+</html>
+"""
+
+
+# --- a test series' correlation (app.dyno.series, app.dyno.pvp_points) ---------------------------
+
+POINT_COLUMNS = (
+    # key, header, unit, decimals
+    ("velocity_m_s", "peak speed", "m/s", 4),
+    ("amplitude_m", "amplitude", "m", 4),
+    ("measured_force_n", "measured", "N", 1),
+    ("model_force_n", "model", "N", 1),
+    ("error_n", "error", "N", 1),
+    ("error_percent", "error", "%", 1),
+)
+"""Columns of a series report's per-point table (after direction and run)."""
+
+SUMMARY_COLUMNS = (
+    ("n", "points", "-", None),
+    ("rmse_n", "RMSE", "N", 2),
+    ("bias_n", "bias", "N", 2),
+    ("max_error_n", "max |error|", "N", 2),
+    ("mean_abs_error_percent", "mean |error|", "%", 1),
+    ("max_abs_error_percent", "max |error|", "%", 1),
+)
+
+
+def _header(columns: tuple[tuple[str, str, str, int | None], ...]) -> str:
+    return "".join(
+        f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>' for _, title, unit, _ in columns
+    )
+
+
+def _cells(row: dict[str, Any], columns: tuple[tuple[str, str, str, int | None], ...]) -> str:
+    return "".join(
+        f'<td data-metric="{key}">{escape(format_value(row.get(key), decimals))}</td>'
+        for key, _, _, decimals in columns
+    )
+
+
+def _points_table(correlation: dict[str, Any]) -> str:
+    body = []
+    for direction in ("compression", "rebound"):
+        for point in sorted((correlation.get("points") or {}).get(direction) or [], key=lambda p: p["velocity_m_s"]):
+            run = escape(str(point.get("run", "")))
+            body.append(
+                f'<tr class="point"><th scope="row">{direction}</th><td class="run">{run}</td>'
+                f"{_cells(point, POINT_COLUMNS)}</tr>"
+            )
+    rows = "\n".join(body)
+    return (
+        f'<table class="metrics points">\n<thead><tr><th scope="col">direction</th><th scope="col">run</th>'
+        f"{_header(POINT_COLUMNS)}</tr></thead>\n<tbody>\n{rows}\n</tbody>\n</table>"
+    )
+
+
+def _points_summary(correlation: dict[str, Any]) -> str:
+    by_direction = correlation.get("by_direction") or {}
+    rows = [("overall", "all points", correlation.get("overall") or {})]
+    rows += [("direction", d, by_direction.get(d) or {}) for d in ("compression", "rebound")]
+    body = "\n".join(
+        f'<tr class="{css}"><th scope="row">{label}</th>{_cells(metrics, SUMMARY_COLUMNS)}</tr>'
+        for css, label, metrics in rows
+    )
+    return (
+        f'<table class="metrics">\n<thead><tr><th scope="col">points</th>{_header(SUMMARY_COLUMNS)}</tr></thead>\n'
+        f"<tbody>\n{body}\n</tbody>\n</table>"
+    )
+
+
+def _series_figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> str:
+    png = base64.b64encode(render_series_figure(correlation, name, "png")).decode("ascii")
+    title = SERIES_TITLES[name]
+    links = ""
+    if figure_url:
+        links = "".join(
+            f' <a href="{escape(figure_url.format(name=name, fmt=fmt))}">{fmt.upper()}</a>' for fmt in ("png", "svg")
+        )
+    return (
+        f'<figure id="figure-{name}">\n<img src="data:image/png;base64,{png}" alt="{escape(title)}, '
+        f'measured and model">\n<figcaption>{escape(title)}{links}</figcaption>\n</figure>'
+    )
+
+
+def render_series_report(correlation: dict[str, Any], context: dict[str, Any]) -> str:
+    """The HTML report of a test series' correlation (the dict of
+    :meth:`app.dyno.pvp_points.PointsCorrelation.to_dict`, with ``series_warnings``): the PVP
+    figure, the summary per direction and the per-point table. ``context`` as for
+    :func:`render_report` (a series' provenance keys are printed under their own names)."""
+    title = context.get("title") or f"Correlation of test series {correlation.get('label', '')}"
+    figure_url = context.get("figure_url")
+    overall = correlation.get("overall") or {}
+    summary = (
+        f"<p>{escape(format_value(overall.get('n'), None))} points; RMSE "
+        f"{escape(format_value(overall.get('rmse_n'), 2))} N, mean |error| "
+        f"{escape(format_value(overall.get('mean_abs_error_percent'), 1))} %, bias "
+        f"{escape(format_value(overall.get('bias_n'), 2))} N (measured - model).</p>"
+    )
+    warnings = correlation.get("series_warnings") or []
+    warned = ""
+    if warnings:
+        items = "\n".join(f"<li>{escape(str(w))}</li>" for w in warnings)
+        warned = f'<h2>Warnings about the series</h2>\n<ul class="warnings">\n{items}\n</ul>'
+    figures = "\n".join(_series_figure(correlation, name, figure_url) for name in SERIES_FIGURES)
+    static = escape(format_value(correlation.get("static_force_n"), 1))
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{escape(str(title))}</title>
+<style>{_CSS}</style>
+</head>
+<body>
+<h1>{escape(str(title))}</h1>
+{summary}
+{warned}
+<h2>Provenance</h2>
+{_provenance(context)}
+<h2>Figures</h2>
+{figures}
+<h2>Points</h2>
+<p class="note">One point per run and direction (thesis section 2.3): the mean over the run's steady cycles of the
+force at its peak velocity, net of its own file's static force (the table's forces are net; the series' median,
+{static} N, is the static force the points were stated with). The model's point is its force at the same peak
+velocity, on a sine test of the run's amplitude (half its stroke). Error = measured - model; % of the measured
+force's magnitude.</p>
+{_points_summary(correlation)}
+{_points_table(correlation)}
 </body>
 </html>
 """

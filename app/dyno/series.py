@@ -111,23 +111,31 @@ def _number(value: object, what: str, where: str) -> float:
     return float(value)
 
 
+_SEGMENT_FIGURES = (
+    "frequency_hz",
+    "stroke_m",
+    "cycle_count",
+    "peak_compression_velocity_m_s",
+    "peak_rebound_velocity_m_s",
+    "force_at_peak_compression_velocity_n",
+    "force_at_peak_rebound_velocity_n",
+)
+
+
 def _values(run: Run, where: str) -> _RunValues:
     """The run's segment figures, from the object or its dict form."""
     source = run.characterisation
     if isinstance(source, Characterisation):
-        segments: Sequence[Any] = source.segments
+        segments: Sequence[Any] = [
+            {name: getattr(segment, name) for name in _SEGMENT_FIGURES} for segment in source.segments
+        ]
         kind = source.kind
         static = source.static_friction.static_force_n if source.static_friction is not None else None
-        get = getattr
     else:
         segments = source.get("segments") or []
         kind = source.get("kind", "periodic")
         friction = source.get("static_friction")
         static = friction.get("static_force_n") if isinstance(friction, Mapping) else None
-
-        def get(segment: Any, name: str) -> Any:
-            return segment.get(name)
-
     if not segments:
         what = "a random (non-periodic) log" if kind == "random" else "a log without steady cycles"
         raise SeriesError(f"{run.label} is {what}; a run needs a constant-frequency segment", where)
@@ -136,17 +144,19 @@ def _values(run: Run, where: str) -> _RunValues:
             f"{run.label}: the file has segments 0 to {len(segments) - 1}, not {run.segment}", f"{where}.segment"
         )
     segment = segments[run.segment]
-    stroke = _number(get(segment, "stroke_m"), "stroke", where)
+    if not isinstance(segment, Mapping):
+        raise SeriesError(f"{run.label}: the stored segment is not a table of figures", where)
+    stroke = _number(segment.get("stroke_m"), "stroke", where)
     if stroke <= 0:
         raise SeriesError(f"{run.label}: a segment of stroke {stroke} m has no motion", where)
     return _RunValues(
-        frequency_hz=_number(get(segment, "frequency_hz"), "frequency", where),
+        frequency_hz=_number(segment.get("frequency_hz"), "frequency", where),
         stroke_m=stroke,
-        cycle_count=int(_number(get(segment, "cycle_count"), "cycle count", where)),
-        compression_speed_m_s=abs(_number(get(segment, "peak_compression_velocity_m_s"), "peak velocity", where)),
-        rebound_speed_m_s=abs(_number(get(segment, "peak_rebound_velocity_m_s"), "peak velocity", where)),
-        compression_force_n=_number(get(segment, "force_at_peak_compression_velocity_n"), "force", where),
-        rebound_force_n=_number(get(segment, "force_at_peak_rebound_velocity_n"), "force", where),
+        cycle_count=int(_number(segment.get("cycle_count"), "cycle count", where)),
+        compression_speed_m_s=abs(_number(segment.get("peak_compression_velocity_m_s"), "peak velocity", where)),
+        rebound_speed_m_s=abs(_number(segment.get("peak_rebound_velocity_m_s"), "peak velocity", where)),
+        compression_force_n=_number(segment.get("force_at_peak_compression_velocity_n"), "force", where),
+        rebound_force_n=_number(segment.get("force_at_peak_rebound_velocity_n"), "force", where),
         static_force_n=None if static is None else _number(static, "static force", where),
     )
 

@@ -58,6 +58,26 @@ class CorrelationInputs(StoredInputs):
     solver: SolverOptions
 
 
+class SeriesRunPinned(StoredInputs):
+    """A run of a series as the series pinned it: the file's id, name and hash, and the segment."""
+
+    dyno_file_id: str
+    filename: str
+    content_sha256: str = Field(description="SHA-256 of the file's content when the series was made (hex).")
+    segment: int = Field(ge=0, description="Segment of the file [-].")
+
+
+class SeriesCorrelationInputs(StoredInputs):
+    test_series_id: str
+    name: str
+    runs: list[SeriesRunPinned] = Field(min_length=1)
+    pvp: dict[str, Any] = Field(description="The series' PVP as stored (`app.dyno.series.SeriesPVP.to_dict`).")
+    damper: DamperParameters
+    settings: AdjusterSettings
+    effects: Effects
+    solver: SolverOptions
+
+
 class CalibrationCaseInputs(StoredInputs):
     dyno_file_id: str
     content_sha256: str

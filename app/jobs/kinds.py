@@ -33,6 +33,8 @@ from app.dyno.calibrate import CalibrationCase, calibrate
 from app.dyno.characterise import Characterisation
 from app.dyno.correlate import correlate
 from app.dyno.model import DynoFormatError
+from app.dyno.pvp_points import correlate_points
+from app.dyno.series import points_from_dict
 from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, simulate
 from app.physics.diagrams import peak_velocity_diagram
 from app.physics.packing import pack
@@ -43,6 +45,7 @@ from app.physics.tables import json_ready
 from app.services.design import prepare_design
 from app.services.dyno import prepare_calibration, prepare_correlation
 from app.services.problems import StoredInputsInvalid, UnknownJobKind
+from app.services.series import prepare_series_correlation
 from app.services.sheets import prepare_setup_sheet
 from app.services.submissions import prepare_simulation, prepare_sweep
 from app.services.vehicle import prepare_vehicle_simulation
@@ -54,6 +57,7 @@ from .inputs import (
     CalibrationInputs,
     CorrelationInputs,
     DesignInputs,
+    SeriesCorrelationInputs,
     SetupSheetInputs,
     SimulationInputs,
     SweepInputs,
@@ -212,6 +216,24 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
 
 def _save_correlation(session: Session, task: TaskRun, inputs: CorrelationInputs, outcome: dict[str, Any]) -> None:
     repo.save_correlation_output(session, task.job_id, inputs.dyno_file_id, inputs.content_sha256, outcome)
+
+
+def _series_correlation(task: TaskRun, inputs: SeriesCorrelationInputs) -> dict[str, Any]:
+    """The model's force at each run's peak velocity and amplitude; the points are the stored
+    series', so no file is read again."""
+    points = points_from_dict(inputs.pvp, inputs.name)
+    correlation = correlate_points(
+        inputs.damper, inputs.settings, points, effects=inputs.effects, options=inputs.solver, monitor=task.monitor
+    )
+    result = correlation.to_dict()
+    result["series_warnings"] = list(inputs.pvp.get("warnings") or [])
+    return _json_object(result)
+
+
+def _save_series_correlation(
+    session: Session, task: TaskRun, inputs: SeriesCorrelationInputs, outcome: dict[str, Any]
+) -> None:
+    repo.save_series_correlation_output(session, task.job_id, inputs.test_series_id, outcome)
 
 
 def _calibration(task: TaskRun, inputs: CalibrationInputs) -> dict[str, Any]:
@@ -429,6 +451,14 @@ KINDS: dict[str, JobKind] = {
             _save_correlation,
             "/v1/correlations/{id}",
             prepare_correlation,
+        ),
+        JobKind(
+            "series_correlation",
+            SeriesCorrelationInputs,
+            _series_correlation,
+            _save_series_correlation,
+            "/v1/correlations/{id}",
+            prepare_series_correlation,
         ),
         JobKind(
             "calibration",

@@ -122,7 +122,9 @@ class DamperUsed(BaseModel):
 
 class JobOut(BaseModel):
     id: str
-    kind: Literal["simulation", "sweep", "correlation", "calibration", "design", "setup_sheet", "vehicle"]
+    kind: Literal[
+        "simulation", "sweep", "correlation", "series_correlation", "calibration", "design", "setup_sheet", "vehicle"
+    ]
     status: JobStatus
     progress: float = Field(
         description="Fraction done [-], 0 to 1: finished tasks and what the running ones "

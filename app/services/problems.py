@@ -31,6 +31,7 @@ from app.core.problem import problem as problem
 from app.core.read_limits import ReadLimitExceeded
 from app.dyno.characterise import CharacterisationError
 from app.dyno.model import DynoFormatError
+from app.dyno.series import SeriesError
 from app.exports.errors import ExportError
 from app.physics.errors import ConvergenceError, DamperInputError
 from app.sheets.errors import SheetError
@@ -105,6 +106,10 @@ def _dyno_format(exc: DynoFormatError) -> tuple[str, dict[str, object]]:
     return str(exc), {"line": exc.line, "column": jsonable(exc.column)}
 
 
+def _series(exc: SeriesError) -> tuple[str, dict[str, object]]:
+    return str(exc), {"field": exc.field}
+
+
 def _sheet(exc: SheetError) -> tuple[str, dict[str, object]]:
     return str(exc), exc.to_dict()
 
@@ -168,6 +173,7 @@ PROBLEMS: dict[type[BaseException], ProblemType[Any]] = {
     DamperInputError: ProblemType(422, "invalid-damper-input", "Invalid damper input", _damper_input),
     DynoFormatError: ProblemType(422, "invalid-dyno-file", "The dyno file cannot be read", _dyno_format),
     CharacterisationError: ProblemType(422, "dyno-file-unusable", "The dyno log cannot be characterised", _plain),
+    SeriesError: ProblemType(422, "invalid-test-series", "The test series cannot be built", _series),
     SheetError: ProblemType(422, "invalid-setup-sheet", "The setup sheet cannot be used", _sheet),
     ExportError: ProblemType(422, "not-exportable", "The result cannot be exported in this form", _export),
     ConvergenceError: ProblemType(422, "not-converged", "The solve did not converge", _converge),

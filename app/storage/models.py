@@ -167,11 +167,30 @@ class DynoFile(Base):
 
 
 class CorrelationOutput(Base):
+    """A finished correlation: of one dyno file (``dyno_file_id`` and its hash) or of a test
+    series' points (``test_series_id``; no single file, so no file id or hash)."""
+
     __tablename__ = "correlation_outputs"
     job_id: Mapped[str] = mapped_column(ForeignKey("jobs.id"), primary_key=True)
-    dyno_file_id: Mapped[str] = mapped_column(String(32), index=True)
-    content_sha256: Mapped[str] = mapped_column(String(64))
+    dyno_file_id: Mapped[str | None] = mapped_column(String(32), index=True)
+    content_sha256: Mapped[str | None] = mapped_column(String(64))
+    test_series_id: Mapped[str | None] = mapped_column(String(32), index=True, default=None)
     result: Mapped[dict[str, Any]] = mapped_column(JSON)
+    created_at: Mapped[datetime] = mapped_column(default=utc_now)
+
+
+class TestSeries(Base):
+    """Runs of one damper at one setting (segments of uploaded dyno files) and their peak-velocity
+    diagram, computed from the files' stored characterisations when the series was made
+    (`app.dyno.series`). ``runs`` pins each file's hash and name, so a series stays what it was
+    when a file is deleted; correlations keep the points they were given."""
+
+    __tablename__ = "test_series"
+    id: Mapped[str] = mapped_column(String(32), primary_key=True, default=new_id)
+    team_id: Mapped[str] = mapped_column(ForeignKey("teams.id"), index=True)
+    name: Mapped[str] = mapped_column(String(200))
+    runs: Mapped[list[dict[str, Any]]] = mapped_column(JSON)
+    pvp: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utc_now)
 
 

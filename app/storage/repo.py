@@ -50,6 +50,7 @@ from .models import (
     SweepRun,
     Task,
     Team,
+    TestSeries,
     new_id,
     utc_now,
 )
@@ -631,6 +632,10 @@ def save_correlation_output(
     )
 
 
+def save_series_correlation_output(session: Session, job_id: str, test_series_id: str, result: dict[str, Any]) -> None:
+    session.add(CorrelationOutput(job_id=job_id, test_series_id=test_series_id, result=result))
+
+
 def get_correlation_output(session: Session, job_id: str) -> CorrelationOutput | None:
     return session.get(CorrelationOutput, job_id)
 
@@ -648,6 +653,50 @@ def list_correlations(
     if dyno_file_id is not None:
         query = query.where(Job.request["dyno_file_id"].as_string() == dyno_file_id)
     return list(session.execute(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)).tuples())
+
+
+def create_test_series(
+    session: Session, team_id: str, name: str, runs: list[dict[str, Any]], pvp: dict[str, Any]
+) -> TestSeries:
+    row = TestSeries(team_id=team_id, name=name, runs=runs, pvp=pvp)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def get_test_series(session: Session, team_id: str, series_id: str) -> TestSeries | None:
+    return session.scalar(select(TestSeries).where(TestSeries.id == series_id, TestSeries.team_id == team_id))
+
+
+def list_test_series(session: Session, team_id: str, limit: int, offset: int) -> list[TestSeries]:
+    return list(
+        session.scalars(
+            select(TestSeries)
+            .where(TestSeries.team_id == team_id)
+            .order_by(TestSeries.created_at, TestSeries.id)
+            .limit(limit)
+            .offset(offset)
+        )
+    )
+
+
+def delete_test_series(session: Session, row: TestSeries) -> None:
+    session.delete(row)
+
+
+def series_correlation_ids(session: Session, team_id: str, series_id: str) -> list[str]:
+    """Ids of the team's correlation jobs of a series, oldest first."""
+    return list(
+        session.scalars(
+            select(Job.id)
+            .where(
+                Job.team_id == team_id,
+                Job.kind == "series_correlation",
+                Job.request["test_series_id"].as_string() == series_id,
+            )
+            .order_by(Job.created_at, Job.id)
+        )
+    )
 
 
 def save_calibration_output(

@@ -59,9 +59,9 @@ def _characterised(k: int) -> tuple[Characterisation, float, float]:
     return characterise(log), vc, vr
 
 
-def _runs(indices=range(len(TESTS)), stored: bool = True) -> list[Run]:
+def _runs(indices: range | None = None, stored: bool = True) -> list[Run]:
     runs = []
-    for k in indices:
+    for k in range(len(TESTS)) if indices is None else indices:
         ch = _characterised(k)[0]
         runs.append(Run(f"run{k}.csv#segment 0", ch.to_dict() if stored else ch, 0, file_id=f"file{k}"))
     return runs

@@ -214,6 +214,7 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
     from app.schemas.design import DesignCreate
     from app.schemas.dyno import CalibrationCreate, CorrelationCreate
     from app.schemas.jobs import SweepCreate
+    from app.schemas.series import SeriesCorrelationCreate
     from app.schemas.vehicle import VehicleSimulationCreate
 
     from .test_dyno_api import slider_crank_log
@@ -228,6 +229,34 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
             log,
             {"position_unit": "mm"},
             {"kind": "time_series", "characterisation": {"segments": []}},
+        )
+    pvp_row = {  # a series as app.dyno.series stores it (two runs of the file)
+        "dyno_file_id": dyno_file.id,
+        "segment": 0,
+        "frequency_hz": 1.6,
+        "stroke_m": 0.026,
+        "amplitude_m": 0.013,
+        "cycle_count": 3,
+        "static_force_n": 150.0,
+        "static_force_from": "file",
+        "compression_peak_speed_m_s": 0.13,
+        "compression_force_net_n": 300.0,
+        "rebound_peak_speed_m_s": 0.13,
+        "rebound_force_net_n": -250.0,
+        "flags": [],
+    }
+    with session_scope(settings.database_url) as session:
+        series = repo.create_test_series(
+            session,
+            team,
+            "mid",
+            [{"dyno_file_id": dyno_file.id, "filename": "run.csv", "content_sha256": "0" * 64, "segment": 0}],
+            {
+                "kind": "test_series_pvp",
+                "static_force_n": 150.0,
+                "runs": [{**pvp_row, "run": "run.csv#segment 0"}, {**pvp_row, "run": "run.csv#segment 1"}],
+                "warnings": [],
+            },
         )
     car = {
         "sprung_mass_kg": 60.0,
@@ -273,6 +302,11 @@ def _stored_inputs_of_every_kind(settings: Settings, team: str) -> dict[str, lis
                 settings,
                 team,
                 CorrelationCreate.model_validate({"dyno_file_id": dyno_file.id, "damper": {"preset": preset}}),
+            )
+        ],
+        "series_correlation": [
+            KINDS["series_correlation"].prepare(
+                settings, team, series.id, SeriesCorrelationCreate.model_validate({"damper": {"preset": preset}})
             )
         ],
         "calibration": [

@@ -63,6 +63,7 @@ SEMANTIC_RULES = {
     "invalid-dyno-file": "the content of an uploaded dyno file",
     "dyno-file-unusable": "a dyno log too short or too flat to characterise",
     "invalid-setup-sheet": "the cells of an uploaded setup sheet",
+    "invalid-test-series": "the runs of a test series against the stored files: segments they have, duplicates",
     "number-out-of-range": "arithmetic that overflows on numbers each valid alone",
     "unstorable-value": "a character the database cannot store (NUL on PostgreSQL)",
     "not-converged": "a solve that does not converge at submit time",
