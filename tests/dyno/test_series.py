@@ -115,7 +115,7 @@ def test_the_object_and_its_stored_dict_give_the_same_points_and_the_stored_tabl
 def test_a_correlation_at_the_logs_setting_is_close_and_at_another_setting_it_is_not():
     pvp = series_pvp(_runs(), "ccdb mid")
     same = correlate_points(cs.damper(), AdjusterSettings(), pvp.points)
-    other = correlate_points(cs.damper(), AdjusterSettings(ls_compression_clicks=20, ls_rebound_clicks=20), pvp.points)
+    other = correlate_points(cs.damper(), AdjusterSettings(hs_compression_turns=1.0, hs_rebound_turns=1.0), pvp.points)
     assert same.summary["overall"]["n"] == 2 * len(TESTS)
     assert same.summary["overall"]["rmse_n"] < NET_TOLERANCE_N
     assert other.summary["overall"]["rmse_n"] > 3 * same.summary["overall"]["rmse_n"]
