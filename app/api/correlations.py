@@ -16,8 +16,8 @@ from app.services.problems import NotFound
 from ..jobs.kinds import KINDS
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
-from ..schemas.results import CorrelationResultOut, figure, queued_response
-from ..schemas.series import SeriesCorrelationResultOut
+from ..schemas.results import figure, queued_response
+from ..schemas.series import AnyCorrelationResultOut
 from ..storage import repo
 from ..storage.db import session_scope
 from ..storage.models import Job
@@ -120,7 +120,7 @@ def _series_provenance(job: Job) -> dict[str, Any]:
 @router.get(
     "/{job_id}",
     operation_id="getCorrelation",
-    response_model=CorrelationResultOut | SeriesCorrelationResultOut,
+    response_model=AnyCorrelationResultOut,
     responses=problem_responses(401, 404, 409, 422),
     summary="Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)",
 )

@@ -46,7 +46,7 @@ def _out(row: TestSeries, correlations: list[str]) -> SeriesOut:
     "",
     status_code=status.HTTP_201_CREATED,
     operation_id="createTestSeries",
-    responses={**created_response("test series"), **problem_responses(400, 401, 404, 413, 422)},
+    responses={**created_response("test series"), **problem_responses(400, 401, 404, 413, 422, 503)},
     summary="Make a test series of runs of uploaded dyno files: its peak-velocity diagram (thesis 2.3)",
 )
 def create(body: SeriesCreate, team: TeamDep, settings: SettingsDep, response: Response) -> SeriesOut:

@@ -5,13 +5,14 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, RootModel
 
 from app.dyno.series import MAX_RUNS
 from app.physics import AdjusterSettings, Effects, SolverOptions
 
 from .common import Page, Strict
 from .jobs import DamperRef
+from .results import CorrelationResultOut
 
 MAX_SEGMENT = 10_000
 """Largest segment index a run may name [-] (a file has far fewer; the stored summary decides)."""
@@ -130,3 +131,7 @@ class SeriesCorrelationResultOut(BaseModel):
     by_direction: dict[str, PointMetrics]
     overall: PointMetrics
     series_warnings: list[str] = Field(description="The series' own warnings (near speeds, odd static forces).")
+
+
+class AnyCorrelationResultOut(RootModel[CorrelationResultOut | SeriesCorrelationResultOut]):
+    """A correlation of a dyno file's record, or of a test series' points (``kind: points``)."""

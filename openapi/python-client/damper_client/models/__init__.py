@@ -76,6 +76,8 @@ from .needle_bleed_adjuster import NeedleBleedAdjuster
 from .passage import Passage
 from .passage_model import PassageModel
 from .peak_velocity_series import PeakVelocitySeries
+from .point_metrics import PointMetrics
+from .point_out import PointOut
 from .points_damper_in import PointsDamperIn
 from .preset_ref import PresetRef
 from .preset_summary import PresetSummary
@@ -87,6 +89,20 @@ from .road_bump_shape import RoadBumpShape
 from .road_step import RoadStep
 from .saved_damper_ref import SavedDamperRef
 from .saved_version import SavedVersion
+from .series_correlation_create import SeriesCorrelationCreate
+from .series_correlation_provenance import SeriesCorrelationProvenance
+from .series_correlation_provenance_runs_item import SeriesCorrelationProvenanceRunsItem
+from .series_correlation_provenance_settings import SeriesCorrelationProvenanceSettings
+from .series_correlation_result_out import SeriesCorrelationResultOut
+from .series_correlation_result_out_by_direction import SeriesCorrelationResultOutByDirection
+from .series_correlation_result_out_points import SeriesCorrelationResultOutPoints
+from .series_create import SeriesCreate
+from .series_list import SeriesList
+from .series_out import SeriesOut
+from .series_run_in import SeriesRunIn
+from .series_run_out import SeriesRunOut
+from .series_run_out_static_force_from import SeriesRunOutStaticForceFrom
+from .series_summary import SeriesSummary
 from .setup_sheet_result_format import SetupSheetResultFormat
 from .setup_sheet_result_out import SetupSheetResultOut
 from .setup_sheet_result_out_dampers import SetupSheetResultOutDampers
@@ -215,6 +231,8 @@ __all__ = (
     "Passage",
     "PassageModel",
     "PeakVelocitySeries",
+    "PointMetrics",
+    "PointOut",
     "PointsDamperIn",
     "PresetRef",
     "PresetSummary",
@@ -226,6 +244,20 @@ __all__ = (
     "RoadStep",
     "SavedDamperRef",
     "SavedVersion",
+    "SeriesCorrelationCreate",
+    "SeriesCorrelationProvenance",
+    "SeriesCorrelationProvenanceRunsItem",
+    "SeriesCorrelationProvenanceSettings",
+    "SeriesCorrelationResultOut",
+    "SeriesCorrelationResultOutByDirection",
+    "SeriesCorrelationResultOutPoints",
+    "SeriesCreate",
+    "SeriesList",
+    "SeriesOut",
+    "SeriesRunIn",
+    "SeriesRunOut",
+    "SeriesRunOutStaticForceFrom",
+    "SeriesSummary",
     "SetupSheetResultFormat",
     "SetupSheetResultOut",
     "SetupSheetResultOutDampers",

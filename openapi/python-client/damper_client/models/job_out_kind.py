@@ -5,6 +5,7 @@ class JobOutKind(StrEnum):
     CALIBRATION = "calibration"
     CORRELATION = "correlation"
     DESIGN = "design"
+    SERIES_CORRELATION = "series_correlation"
     SETUP_SHEET = "setup_sheet"
     SIMULATION = "simulation"
     SWEEP = "sweep"

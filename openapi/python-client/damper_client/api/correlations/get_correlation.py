@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.correlation_result_out import CorrelationResultOut
 from ...models.problem import Problem
+from ...models.series_correlation_result_out import SeriesCorrelationResultOut
 from ...types import Response
 
 
@@ -27,9 +28,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> CorrelationResultOut | Problem | None:
+) -> CorrelationResultOut | SeriesCorrelationResultOut | Problem | None:
     if response.status_code == 200:
-        response_200 = CorrelationResultOut.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> CorrelationResultOut | SeriesCorrelationResultOut:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_correlation_result_out_type_0 = CorrelationResultOut.from_dict(data)
+
+                return componentsschemas_any_correlation_result_out_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_any_correlation_result_out_type_1 = SeriesCorrelationResultOut.from_dict(data)
+
+            return componentsschemas_any_correlation_result_out_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -66,7 +83,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[CorrelationResultOut | Problem]:
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,8 +96,8 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | Problem]:
-    """Metrics, series and provenance of a correlation
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | Problem]:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -90,7 +107,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | Problem]
+        Response[CorrelationResultOut | SeriesCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -108,8 +125,8 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | Problem | None:
-    """Metrics, series and provenance of a correlation
+) -> CorrelationResultOut | SeriesCorrelationResultOut | Problem | None:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -119,7 +136,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | Problem
+        CorrelationResultOut | SeriesCorrelationResultOut | Problem
     """
 
     return sync_detailed(
@@ -132,8 +149,8 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | Problem]:
-    """Metrics, series and provenance of a correlation
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | Problem]:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -143,7 +160,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | Problem]
+        Response[CorrelationResultOut | SeriesCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -159,8 +176,8 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | Problem | None:
-    """Metrics, series and provenance of a correlation
+) -> CorrelationResultOut | SeriesCorrelationResultOut | Problem | None:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -170,7 +187,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | Problem
+        CorrelationResultOut | SeriesCorrelationResultOut | Problem
     """
 
     return (
