@@ -17,7 +17,9 @@ import numpy as np
 import pytest
 
 from app.dyno.characterise import Characterisation, characterise
+from app.dyno.figures import render_series_figure
 from app.dyno.pvp_points import correlate_points
+from app.dyno.report import render_series_report
 from app.dyno.series import MAX_RUNS, Run, SeriesError, points_from_dict, series_pvp
 from app.physics import AdjusterSettings, PeakVelocitySeries
 from app.physics.diagrams import peak_velocity_diagram
@@ -210,3 +212,20 @@ def test_a_series_that_cannot_be_built_is_refused_naming_the_run(runs, field, wo
         series_pvp(runs)
     assert raised.value.field == field
     assert words in str(raised.value)
+
+
+def test_the_series_report_shows_every_point_escaped_with_its_figure():
+    runs = _runs(range(3))
+    runs[1] = Run("<script>x</script>.csv#segment 0", runs[1].characterisation, 0, "file1")
+    pvp = series_pvp(runs, "mid")
+    result = correlate_points(cs.damper(), AdjusterSettings(), pvp.points).to_dict() | {"series_warnings": ["w & w"]}
+    html = render_series_report(result, {"correlation_id": "c1", "test_series_id": "s1"})
+    assert html.count('<tr class="point">') == 6
+    assert "<script>x" not in html and "&lt;script&gt;x&lt;/script&gt;.csv#segment 0" in html
+    assert "w &amp; w" in html and html.count('<img src="data:image/png;base64,') == 1
+    assert render_series_figure(result, "series_pvp", "png").startswith(b"\x89PNG")
+    assert b"<svg" in render_series_figure(result, "series_pvp", "svg")
+    with pytest.raises(ValueError, match="kind 'points'"):
+        render_series_figure({"overall": {}}, "series_pvp", "png")
+    with pytest.raises(ValueError, match="allowed: series_pvp"):
+        render_series_figure(result, "cvp", "png")

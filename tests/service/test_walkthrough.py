@@ -186,6 +186,7 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
     versions = [int(v) for v in re.findall(r"^damper version (\d+): compression bleed coefficient", out, re.MULTILINE)]
     assert versions[0] == 1 and versions[1] > 1
     assert int(_printed(out, "design saved as damper version")) == versions[1] + 1
+    assert _number(out, "series correlation RMSE [N]") > 0
     assert _printed(out, "setup sheet rows") == "3"
     assert _number(out, "vehicle damping ratio") > 0
     assert (
