@@ -7,11 +7,12 @@ from typing import Any
 
 from app.core.config import Settings
 from app.core.version import MODEL_VERSION
-from app.dyno.series import MAX_RUNS, Run, SeriesError, series_pvp
+from app.dyno.pvp_points import MODEL_CYCLES, MODEL_STEPS_PER_CYCLE, MeasuredPoints
+from app.dyno.series import MAX_RUNS, Run, SeriesError, points_from_dict, series_pvp
 from app.physics.packing import pack
 from app.physics.solver import check_reach
 from app.schemas.series import SeriesCorrelationCreate, SeriesCreate
-from app.services.problems import NotFound
+from app.services.problems import LimitExceeded, NotFound
 from app.services.submissions import configuration, resolve_damper
 from app.storage import repo
 from app.storage.db import Session, session_scope
@@ -78,6 +79,26 @@ def get_series(settings: Settings, team_id: str, series_id: str) -> tuple[TestSe
         return row, repo.series_correlation_ids(session, team_id, series_id)
 
 
+def _check_steps(settings: Settings, points: MeasuredPoints) -> None:
+    """The model solves one sine test per distinct (speed, amplitude) of the points, all in one
+    batch: refuse a batch beyond MAX_STEPS_PER_SOLVE before it is queued."""
+    tests: set[tuple[float, float]] = set()
+    for speeds, amplitudes in (
+        (points.compression_velocity_m_s, points.compression_amplitude_m),
+        (points.rebound_velocity_m_s, points.rebound_amplitude_m),
+    ):
+        assert amplitudes is not None  # a series' points carry their runs' amplitudes
+        tests |= set(zip(speeds.tolist(), amplitudes.tolist(), strict=True))
+    steps = len(tests) * MODEL_CYCLES * MODEL_STEPS_PER_CYCLE
+    if steps > settings.max_steps_per_solve:
+        raise LimitExceeded(
+            f"the series' {len(tests)} model tests take {steps} time steps; the limit MAX_STEPS_PER_SOLVE is "
+            f"{settings.max_steps_per_solve}",
+            limit="MAX_STEPS_PER_SOLVE",
+            value=steps,
+        )
+
+
 def prepare_series_correlation(
     settings: Settings, team_id: str, series_id: str, body: SeriesCorrelationCreate
 ) -> NewJob:
@@ -90,7 +111,9 @@ def prepare_series_correlation(
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
+        points = points_from_dict(row.pvp, row.name)
         check_reach(damper, max(float(run["amplitude_m"]) for run in row.pvp["runs"]))
+        _check_steps(settings, points)
         request = {
             "test_series_id": row.id,
             "name": row.name,

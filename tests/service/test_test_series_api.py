@@ -172,3 +172,29 @@ def test_a_series_that_cannot_be_made_answers_naming_the_run(stack):
     assert too_many.status_code == 422 and too_many.json()["errors"][0]["loc"] == ["body", "runs"]
     assert no_series.status_code == 404
     assert listed == []
+
+
+def test_a_series_correlation_beyond_max_steps_per_solve_is_refused_before_it_is_queued():
+    """The model solves one two-cycle sine test of 400 steps a cycle per distinct (speed, amplitude)
+    of the points: three runs, each with its own compression and rebound speed, are six tests."""
+    from app.core.config import Settings
+    from app.dyno.series import points_from_dict
+    from app.services.problems import LimitExceeded
+    from app.services.series import _check_steps
+
+    row = {"amplitude_m": 0.013, "static_force_n": 150.0, "compression_force_net_n": 300.0}
+    rows = [
+        {
+            **row,
+            "run": f"r{k}",
+            "compression_peak_speed_m_s": v,
+            "rebound_peak_speed_m_s": v + 0.001,
+            "rebound_force_net_n": -200.0,
+        }
+        for k, v in enumerate((0.1, 0.2, 0.3))
+    ]
+    points = points_from_dict({"static_force_n": 150.0, "runs": rows}, "s")
+    _check_steps(Settings(max_steps_per_solve=6 * 800), points)
+    with pytest.raises(LimitExceeded) as raised:
+        _check_steps(Settings(max_steps_per_solve=6 * 800 - 1), points)
+    assert raised.value.extra == {"limit": "MAX_STEPS_PER_SOLVE", "value": 4800}
