@@ -17,6 +17,7 @@ MODULES = (
     "app.dyno.bands",
     "app.dyno.run_pvp",
     "app.dyno.figure_lines",
+    "app.dyno.series",
     "app.vehicle.simulation",
 )
 
