@@ -11,7 +11,8 @@ in this order (first match wins):
    is read, and only without a time column: loggers write it once); pressure: ``press``, ``pressure``, ``p_gas``;
    temperature: ``temp``, ``temperature``, ``T_<something>`` (``T_oil``);
 3. velocity: ``vel``, ``speed``, ``v``;
-4. peak-velocity compression force: ``comp``, ``compression``, ``bump``;
+4. a force-velocity table's direction column: ``direction``, ``dir`` (cells C/R, comp/reb, bump/rebound);
+   peak-velocity compression force: ``comp``, ``compression``, ``bump``;
    rebound force: ``reb``, ``rebound``, ``ext``, ``extension``, ``tension``, ``droop``
    (only with a force unit or none: ``Extension (mm)`` falls through to the unit rule below);
 5. force: ``force``, ``load``, ``kraft``, ``f``;
@@ -48,6 +49,8 @@ _BRACKETED = re.compile(r"^(?P<name>.*?)\s*(?P<open>[\[(])(?P<unit>[^\[\]()]*)[\
 _SUFFIX = re.compile(r"^(?P<name>.*?)[_\s]+(?P<unit>[A-Za-z°/]+)$")
 
 _PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = (
+    # a force-velocity table's C/R column; whole names only, so 'Dir. of travel [mm]' is no such column
+    ("direction", re.compile(r"^(dir|direction|richtung|stroke direction|test direction)$")),
     # not 'frequency': on a dyno that is the test's frequency, which a log may carry per row
     ("sample_rate", re.compile(r"sampl\w* ?rate|^rate$|^fs$|^sr$")),
     ("pressure", re.compile(r"\bpress|\bp (gas|oil|res|comp|reb)\b")),
@@ -256,10 +259,19 @@ class Selection:
     used: dict[str, Column]
     ignored: dict[str, str]
     raw: dict[str, Column]
+    columns: tuple[Column, ...] = ()
+    """Every column of the file, in file order (a force-velocity table may use several of one quantity)."""
 
     @property
     def kind(self) -> str:
-        return "peak_velocity" if {"compression_force", "rebound_force"} <= self.used.keys() else "time_series"
+        """``peak_velocity`` for a table of compression and rebound forces, or for one with a velocity
+        but neither time nor position (a signed or per-setting force-velocity table); else ``time_series``."""
+        used = self.used.keys()
+        if {"compression_force", "rebound_force"} <= used:
+            return "peak_velocity"
+        if "velocity" in used and not {"time", "position"} & used:
+            return "peak_velocity"
+        return "time_series"
 
 
 def select(columns: list[Column]) -> Selection:
@@ -279,7 +291,7 @@ def select(columns: list[Column]) -> Selection:
             ignored[col.name] = f"second {col.quantity} column: {used[col.quantity].name!r} is used"
         else:
             used[col.quantity] = col
-    return Selection(used=used, ignored=ignored, raw=raw)
+    return Selection(used=used, ignored=ignored, raw=raw, columns=tuple(columns))
 
 
 def require(selection: Selection, quantity: str, header_line: int | None, wanted: str) -> Column:

@@ -84,6 +84,30 @@ class VelocitySignRecord(TypedDict):
     evidence: str
 
 
+TableShape = Literal["compression_rebound", "per_direction", "direction_column", "signed"]
+"""How a force-velocity table lays out its points (``fv_tables``): one velocity column with a
+compression and a rebound force column per setting; a velocity column per direction; one direction
+column (C/R) splitting the rows; or signed velocity and force, the sign telling the direction."""
+
+
+class TableSettingRecord(TypedDict):
+    """One setting of a force-velocity table: its label, the file columns of each role and the
+    points read per direction."""
+
+    label: str
+    columns: dict[str, str]
+    points: dict[str, int]
+    sign_convention: SignRecord
+    units: dict[str, str]
+
+
+class TableRecord(TypedDict):
+    """``detected["table"]``: the table's shape and the settings found in it."""
+
+    shape: TableShape
+    settings: list[TableSettingRecord]
+
+
 class Detected(TypedDict, total=False):
     """What the parser detected, shown to the user so every guess can be checked and corrected.
     Keys are set as the parse goes; which ones a log has depends on its format and kind."""
@@ -118,6 +142,7 @@ class Detected(TypedDict, total=False):
     mapping: dict[str, str]
     calibration: dict[str, dict[str, float]]
     sheets: list[str]
+    table: TableRecord
 
 
 class ParseHints(BaseModel):
@@ -208,6 +233,28 @@ _FORCE_OF_CONVENTION: dict[SignConvention, Direction] = {
 
 
 @dataclass(frozen=True)
+class FvTable:
+    """The points of one setting of a force-velocity table, per direction, in SI with the thesis
+    signs: velocities are peak speeds (magnitudes, >= 0) [m/s]; forces [N] compression positive,
+    rebound negative, as the file gives them (with or without the static gas force). The two
+    directions may have different speeds and counts. ``label`` names the setting (the names row, or
+    the file name when the table holds one setting and its names say none); ``columns`` maps each
+    role (``compression_velocity``, ``compression_force``, ...) to the file column read for it."""
+
+    label: str
+    compression_velocity_m_s: npt.NDArray[np.float64]
+    compression_force_n: npt.NDArray[np.float64]
+    rebound_velocity_m_s: npt.NDArray[np.float64]
+    rebound_force_n: npt.NDArray[np.float64]
+    columns: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def points(self) -> dict[str, int]:
+        """Points per direction [-]."""
+        return {"compression": int(self.compression_velocity_m_s.size), "rebound": int(self.rebound_velocity_m_s.size)}
+
+
+@dataclass(frozen=True)
 class DynoLog:
     """A dyno file in SI units with the thesis sign convention (x > 0 rod inserted, v > 0 and
     F > 0 in compression). ``kind`` says which arrays are set:
@@ -215,8 +262,9 @@ class DynoLog:
     - ``time_series``: t_s [s], x_m [m] (centred on midstroke), force_n [N]; v_m_s [m/s] when the
       file has a velocity column; temperature_k [K] when it has a temperature channel;
       pressure_pa [Pa] when it has a pressure channel.
-    - ``peak_velocity``: pv_velocity_m_s [m/s] with pv_compression_force_n and pv_rebound_force_n [N]
-      (rebound negative).
+    - ``peak_velocity``: ``tables``, one :class:`FvTable` per setting of the file. A table of one
+      setting whose directions share their speeds also sets pv_velocity_m_s [m/s] with
+      pv_compression_force_n and pv_rebound_force_n [N] (rebound negative), row by row.
     """
 
     kind: Literal["time_series", "peak_velocity"]
@@ -229,10 +277,22 @@ class DynoLog:
     pv_velocity_m_s: npt.NDArray[np.float64] | None = None
     pv_compression_force_n: npt.NDArray[np.float64] | None = None
     pv_rebound_force_n: npt.NDArray[np.float64] | None = None
+    tables: tuple[FvTable, ...] = ()
     metadata: dict[str, str] = field(default_factory=dict)
     detected: Detected = field(default_factory=Detected)
 
     @property
     def samples(self) -> int:
-        arrays = (self.t_s, self.pv_velocity_m_s)
-        return int(next(a for a in arrays if a is not None).shape[0])
+        """Samples of a time series, rows of a table [-]."""
+        arrays = [a for a in (self.t_s, self.pv_velocity_m_s) if a is not None]
+        return int(arrays[0].shape[0]) if arrays else int(self.detected.get("samples", 0))
+
+    def table(self, label: str | None = None) -> FvTable:
+        """The setting ``label`` of a force-velocity table (the only one when None); KeyError names
+        the labels there are."""
+        if label is None and len(self.tables) == 1:
+            return self.tables[0]
+        for table in self.tables:
+            if table.label == label:
+                return table
+        raise KeyError(f"no setting {label!r} in the table; it has {', '.join(repr(t.label) for t in self.tables)}")

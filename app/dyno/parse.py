@@ -170,7 +170,7 @@ def parse_dyno_file(
     detected["warnings"] = warnings
     names = {c.index: c.name for c in columns}
     builder = peak_velocity.build if selection.kind == "peak_velocity" else timeseries.build
-    log = builder(source, layout, selection, hints, detected, names)
+    log = peak_velocity.name_settings(builder(source, layout, selection, hints, detected, names), filename)
     _unused_hints(hints, log.detected)
     return log
 

@@ -9,7 +9,8 @@ flipped, so that v > 0 is compression like x.
 
 Peak-velocity tables: compression forces must be positive. ``auto`` flips both force columns when
 the compression column's median is negative; rebound forces that are still positive (the file
-gives magnitudes) are then made negative.
+gives magnitudes) are then made negative. Signed tables (one force column per setting, its sign
+telling the direction): ``signed_table_directions``.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-from .model import AxisRecord, SignConvention, SignRecord, VelocitySignRecord
+from .model import AxisRecord, Direction, DynoFormatError, SignConvention, SignRecord, VelocitySignRecord
 
 
 def sign_record(force: AxisRecord) -> SignRecord:
@@ -77,3 +78,60 @@ def peak_velocity_forces(
     if rebound_n.size and float(np.median(rebound_n)) > 0:
         return compression_n, -rebound_n, record, "given as magnitudes: made negative"
     return compression_n, rebound_n, record, "given negative"
+
+
+def signed_table_directions(
+    velocity_m_s: npt.NDArray[np.float64],
+    force_n: npt.NDArray[np.float64],
+    force_positive: Direction,
+    column: str,
+    lines: list[int],
+) -> tuple[npt.NDArray[np.bool_], float, SignRecord]:
+    """Which rows of a signed force-velocity table are compression, the factor that turns its
+    forces to the thesis sign (+1 or -1), and the record for ``detected["sign_convention"]``.
+
+    A table cannot tell which sign is compression: negating velocity and force together gives the
+    same points with their directions swapped, and at one speed neither direction's force is
+    reliably the larger. So the hint ``force_positive`` says which way the force is positive, and
+    the velocity is taken to share the force's sign when most rows say so (the opposite when most
+    rows disagree: the velocity is then negated). Under ``auto`` the velocity and the force must
+    share their sign (a few rows may not: the gas force lifts slow rebound above zero) and
+    positive is taken as compression, the thesis convention; a table whose signs disagree on most
+    rows is refused, naming ``force_positive``. Velocities are non-zero here.
+    """
+    both = (velocity_m_s != 0) & (force_n != 0)
+    same = np.sign(velocity_m_s) == np.sign(force_n)
+    agree, disagree = int(np.count_nonzero(both & same)), int(np.count_nonzero(both & ~same))
+    n = agree + disagree
+    if force_positive == "auto":
+        if disagree > agree:
+            k = int(np.flatnonzero(both & ~same)[0])
+            raise DynoFormatError(
+                f"velocity and force have opposite signs in {disagree} of {n} rows of {column!r}: which direction "
+                f"is positive cannot be told; set ParseHints.force_positive ('compression' if positive force is "
+                f"compression, else 'extension')",
+                line=lines[k],
+                column=column,
+            )
+        force_sign = 1.0
+        record: SignRecord = {
+            "value": "compression_positive",
+            "source": "undetermined",
+            "evidence": f"velocity and force share their sign in {agree} of {n} rows: positive taken as "
+            f"compression (the thesis convention); a table cannot tell, set force_positive='extension' if "
+            f"positive is rebound",
+        }
+        velocity_sign = 1.0
+    else:
+        force_sign = 1.0 if force_positive == "compression" else -1.0
+        velocity_sign = force_sign if agree >= disagree else -force_sign
+        record = {
+            "value": "compression_positive" if force_sign > 0 else "compression_negative",
+            "source": "hint",
+            "evidence": f"velocity {'shares' if agree >= disagree else 'opposes'} the force's sign in "
+            f"{max(agree, disagree)} of {n} rows",
+        }
+        applied = (["forces negated"] if force_sign < 0 else []) + (["velocity negated"] if velocity_sign < 0 else [])
+        if applied:
+            record["applied"] = ", ".join(applied)
+    return np.sign(velocity_m_s) == velocity_sign, force_sign, record
