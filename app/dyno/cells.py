@@ -50,10 +50,25 @@ def strip_trailing(cells: list[str]) -> list[str]:
     return cells[:end]
 
 
+DIRECTION_WORDS = {
+    "compression": frozenset({"c", "comp", "compr", "compression", "bump", "druck"}),
+    "rebound": frozenset({"r", "reb", "rebound", "ext", "extension", "tension", "droop", "zug"}),
+}
+"""What a force-velocity table's direction column writes for each direction (case-insensitive)."""
+_DIRECTION_CELLS = DIRECTION_WORDS["compression"] | DIRECTION_WORDS["rebound"]
+
+
+def is_direction(cell: str) -> bool:
+    """A direction cell of a force-velocity table: C/R, comp/reb, bump/rebound ..."""
+    return cell.strip().lower() in _DIRECTION_CELLS
+
+
 def is_data_row(cells: list[str], decimal_comma: bool = False) -> bool:
-    """At least two non-empty cells and every non-empty cell a value."""
+    """At least two values, and every other non-empty cell a direction word (a force-velocity
+    table's C/R column)."""
     filled = [c for c in cells if c.strip()]
-    return len(filled) >= 2 and all(is_value(c, decimal_comma) for c in filled)
+    values = sum(is_value(c, decimal_comma) for c in filled)
+    return values >= 2 and all(is_value(c, decimal_comma) or is_direction(c) for c in filled)
 
 
 def is_comment(text: str) -> bool:

@@ -34,15 +34,12 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 
+from .cells import DIRECTION_WORDS
 from .columns import Column, Selection, split_name
 from .datablock import FloatParser
 from .model import DynoFormatError, TableShape
 
 DIRECTIONS = ("compression", "rebound")
-DIRECTION_WORDS = {
-    "compression": frozenset({"c", "comp", "compr", "compression", "bump", "druck"}),
-    "rebound": frozenset({"r", "reb", "rebound", "ext", "extension", "tension", "droop", "zug"}),
-}
 _LETTERS = frozenset({"c", "r"})
 _ROLE_WORDS = frozenset({"f", "force", "forces", "load", "kraft", "v", "vel", "velocity", "speed", "peak"})
 _SPLIT = re.compile(r"[\s_\-]+")
@@ -150,10 +147,22 @@ def describe(name: str) -> tuple[str | None, str, bool]:
     return direction, " ".join(tokens), letter
 
 
+_DEDUPED = re.compile(r"\s*\(column \d+\)$")
+"""The suffix ``columns.from_header`` gives a repeated name: not part of a setting's label."""
+
+
+_HEADERLESS = re.compile(r"^column \d+$")
+"""The name of a column of a table without a names row: it names no setting."""
+
+
+def _name(col: Column) -> str:
+    return "" if _HEADERLESS.match(col.name) else split_name(_DEDUPED.sub("", col.name))[0]
+
+
 def _table_column(col: Column, role: Literal["velocity", "force", "direction"]) -> TableColumn:
     if role == "direction":
         return TableColumn(col, role, None, "")
-    name = split_name(col.name)[0]
+    name = _name(col)
     direction, label, _ = describe(name)
     return TableColumn(col, role, direction, label)
 
@@ -163,12 +172,12 @@ def _resolve_letters(forces: list[TableColumn]) -> list[TableColumn]:
     (``Setting C`` of a signed table stays a label)."""
     out = []
     for tc in forces:
-        direction, label, letter = describe(split_name(tc.column.name)[0])
+        direction, label, letter = describe(_name(tc.column))
         if letter:
             other = "rebound" if direction == "compression" else "compression"
             partner = any(o is not tc and o.label == label and o.direction == other for o in forces)
             if not partner:
-                tc = replace(tc, direction=None, label=split_name(tc.column.name)[0])
+                tc = replace(tc, direction=None, label=_name(tc.column))
         out.append(tc)
     return out
 
@@ -295,7 +304,7 @@ def _direction_layout(
     settings = []
     seen: set[str] = set()
     for tc in forces:
-        label = tc.label if tc.label not in seen else split_name(tc.column.name)[0]
+        label = tc.label if tc.label not in seen else _name(tc.column)
         seen.add(label)
         settings.append(SettingColumns(label, signed=Pair(velocity, replace(tc, direction=None, label=label))))
     return TableLayout("direction_column", tuple(settings), direction, ignored)

@@ -167,7 +167,7 @@ def _signed(
         )
         v, force, lines = v[~zero], force[~zero], lines[~zero]
     compression, sign, record = signed_table_directions(
-        v, force, hints.force_direction, pair.force.column.name, [int(n) for n in lines]
+        v, force, hints.force_direction, pair.force.column.name, pair.force.column.number, [int(n) for n in lines]
     )
     speed, thesis_force = np.abs(v), sign * force
     columns = {"velocity": pair.velocity.column.name, "force": pair.force.column.name}
@@ -189,6 +189,8 @@ def build(
     source: Source, layout: Layout, selection: Selection, hints: ParseHints, detected: Detected, names: dict[int, str]
 ) -> DynoLog:
     table = lay_out(selection, layout.header_line)
+    for tc in table.used:  # select() kept one column per quantity; a table may use several
+        detected["ignored_columns"].pop(tc.column.name, None)
     detected["ignored_columns"] |= table.ignored
     for quantity, col in selection.used.items():
         if quantity in ("time", "position") and col.name not in detected["ignored_columns"]:

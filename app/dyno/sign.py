@@ -85,6 +85,7 @@ def signed_table_directions(
     force_n: npt.NDArray[np.float64],
     force_positive: Direction,
     column: str,
+    number: int,
     lines: list[int],
 ) -> tuple[npt.NDArray[np.bool_], float, SignRecord]:
     """Which rows of a signed force-velocity table are compression, the factor that turns its
@@ -111,7 +112,7 @@ def signed_table_directions(
                 f"is positive cannot be told; set ParseHints.force_positive ('compression' if positive force is "
                 f"compression, else 'extension')",
                 line=lines[k],
-                column=column,
+                column=number,
             )
         force_sign = 1.0
         record: SignRecord = {

@@ -14,6 +14,7 @@ MODULES = (
     "app.dyno.calibrate",
     "app.dyno.correlate",
     "app.dyno.pvp_points",
+    "app.dyno.fv_tables",
     "app.vehicle.simulation",
 )
 
