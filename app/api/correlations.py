@@ -135,4 +135,9 @@ def get_figure(job_id: str, name: str, fmt: Literal["png", "svg"], team: TeamDep
     if name not in FIGURES:
         raise NotFound(f"no figure {name!r}; the report has {', '.join(FIGURES)}")
     result, _ = _result(settings, team, job_id)
+    if result.get("kind") == "table":
+        raise NotFound(
+            f"no figure {name!r}: a force-velocity table's correlation has no time series to draw; its points are "
+            f"in the result and the report"
+        )
     return Response(render_figure(result, name, fmt), media_type=MEDIA[fmt])

@@ -4,7 +4,7 @@ and correct every guess (separator, units, sign convention, offsets, columns use
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Annotated, Literal, Required, TypedDict
+from typing import Annotated, Literal, NotRequired, Required, TypedDict
 
 import numpy as np
 import numpy.typing as npt
@@ -91,12 +91,13 @@ column (C/R) splitting the rows; or signed velocity and force, the sign telling 
 
 
 class TableSettingRecord(TypedDict):
-    """One setting of a force-velocity table: its label, the file columns of each role and the
-    points read per direction."""
+    """One setting of a force-velocity table: its label, the file columns of each role, the points
+    read per direction, its fastest point [m/s], how its force sign was settled and its units."""
 
     label: str
     columns: dict[str, str]
     points: dict[str, int]
+    max_velocity_m_s: NotRequired[float]
     sign_convention: SignRecord
     units: dict[str, str]
 

@@ -223,7 +223,14 @@ def build(
         notes.append(note)
         units = {role: cols.units[c.index]["unit"] for role, c in _columns_of(setting).items()}
         records.append(
-            {"label": fv.label, "columns": fv.columns, "points": fv.points, "sign_convention": record, "units": units}
+            {
+                "label": fv.label,
+                "columns": fv.columns,
+                "points": fv.points,
+                "max_velocity_m_s": _fastest(fv),
+                "sign_convention": record,
+                "units": units,
+            }
         )
         if fv.compression_force_n.size and float(np.median(fv.compression_force_n)) < 0:
             detected["warnings"].append(
@@ -245,6 +252,12 @@ def build(
         detected=detected,
         **_rows(table, tables, block.rows),
     )
+
+
+def _fastest(fv: FvTable) -> float:
+    """The setting's fastest point [m/s] (0 without points): the submission bounds its tests by it."""
+    speeds = np.concatenate([fv.compression_velocity_m_s, fv.rebound_velocity_m_s])
+    return float(np.max(speeds)) if speeds.size else 0.0
 
 
 def _columns_of(setting: SettingColumns) -> dict[str, Column]:

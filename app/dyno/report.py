@@ -12,6 +12,10 @@ except ``title`` and ``figure_url`` is printed after them under its own name):
 measured log) are listed under the summary. ``figure_url`` is a ``str.format`` pattern with ``{name}`` and ``{fmt}``
 (for the service: ``/v1/correlations/{id}/figures/{name}.{fmt}``); when given, each figure links to
 its PNG and SVG version.
+
+A correlation of a force-velocity table (``kind: "table"``, :mod:`app.dyno.table_correlate`) has no
+time series and so no figures: its page gives the figures per direction and a table of the
+points, measured against model.
 """
 
 from __future__ import annotations
@@ -211,6 +215,8 @@ def render_report(correlation: dict[str, Any], context: dict[str, Any], include_
     title = context.get("title") or "Damper model correlation"
     if context.get("correlation_id") is not None and not context.get("title"):
         title = f"{title} {context['correlation_id']}"
+    if correlation.get("kind") == "table":
+        return _table_report(correlation, context, str(title), include_check_script)
     figure_url = context.get("figure_url")
     overall = correlation.get("overall") or {}
     summary = (
@@ -245,6 +251,112 @@ model's knee velocity of each direction.</p>
 {_metrics_table(correlation)}
 <h2>Figures</h2>
 {figures}
+</body>
+</html>
+"""
+
+
+POINT_METRICS = (
+    # key, header, unit, decimals
+    ("n", "n", "-", None),
+    ("rmse_n", "RMSE", "N", 2),
+    ("bias_n", "bias", "N", 2),
+    ("max_error_n", "max |error|", "N", 2),
+    ("mean_abs_error_percent", "mean |error|", "%", 1),
+    ("max_abs_error_percent", "max |error|", "%", 1),
+)
+"""Columns of a table correlation's metrics table (``app.dyno.pvp_points`` summary keys)."""
+POINT_COLUMNS = (
+    ("velocity_m_s", "peak velocity", "m/s", 3),
+    ("measured_force_n", "measured", "N", 1),
+    ("model_force_n", "model", "N", 1),
+    ("error_n", "error", "N", 1),
+    ("error_percent", "error", "%", 1),
+)
+"""Columns of the points table: each point's speed and forces without the static force."""
+
+
+def _header(columns: tuple[tuple[str, str, str, int | None], ...]) -> str:
+    return "".join(
+        f'<th scope="col">{title}<br><span class="unit">[{unit}]</span></th>' for _, title, unit, _ in columns
+    )
+
+
+def _point_metrics(correlation: dict[str, Any]) -> str:
+    by_direction = correlation.get("by_direction") or {}
+    rows = [("overall", "all points", correlation.get("overall") or {})]
+    rows += [("direction", d, by_direction.get(d) or {}) for d in ("compression", "rebound")]
+    body = "\n".join(
+        f'<tr class="{css}"><th scope="row">{label}</th>'
+        + "".join(
+            f'<td data-metric="{key}">{escape(format_value(m.get(key), decimals))}</td>'
+            for key, _, _, decimals in POINT_METRICS
+        )
+        + "</tr>"
+        for css, label, m in rows
+    )
+    return (
+        f'<table class="metrics">\n<thead><tr><th scope="col">points</th>{_header(POINT_METRICS)}</tr></thead>\n'
+        f"<tbody>\n{body}\n</tbody>\n</table>"
+    )
+
+
+def _points_table(correlation: dict[str, Any]) -> str:
+    points = correlation.get("points") or {}
+    body = []
+    for direction in ("compression", "rebound"):
+        for point in points.get(direction) or []:
+            cells = "".join(
+                f'<td data-column="{key}">{escape(format_value(point.get(key), decimals))}</td>'
+                for key, _, _, decimals in POINT_COLUMNS
+            )
+            body.append(f'<tr><th scope="row">{direction}</th>{cells}</tr>')
+    rows = "\n".join(body)
+    return (
+        f'<table class="metrics points">\n<thead><tr><th scope="col">direction</th>{_header(POINT_COLUMNS)}</tr>'
+        f"</thead>\n<tbody>\n{rows}\n</tbody>\n</table>"
+    )
+
+
+def _table_report(correlation: dict[str, Any], context: dict[str, Any], title: str, include_check_script: bool) -> str:
+    """The page of a force-velocity table's correlation: metrics per direction and the points."""
+    overall = correlation.get("overall") or {}
+    setting = escape(str(correlation.get("table_setting") or correlation.get("label") or ""))
+    summary = (
+        f"<p>Table setting {setting}: {escape(format_value(overall.get('n'), None))} points; RMSE "
+        f"{escape(format_value(overall.get('rmse_n'), 2))} N, bias {escape(format_value(overall.get('bias_n'), 2))} N, "
+        f"mean |error| {escape(format_value(overall.get('mean_abs_error_percent'), 1))} % (measured - model).</p>"
+    )
+    dropped = correlation.get("dropped_points") or []
+    notes = [str(correlation.get("static_force_note") or "")]
+    if dropped:
+        notes.append(f"{len(dropped)} point(s) at zero speed left out: no sine test has that peak velocity.")
+    note_html = "".join(f'<p class="note">{escape(n)}</p>' for n in notes if n)
+    amplitude = escape(format_value(correlation.get("amplitude_m"), 4))
+    script = _CHECK_SCRIPT if include_check_script else ""
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{escape(title)}</title>
+<style>{_CSS}</style>
+{script}
+</head>
+<body>
+<h1>{escape(title)}</h1>
+{summary}
+{_log_warnings(correlation.get("log_warnings") or [])}
+<h2>Provenance</h2>
+{_provenance(context)}
+<h2>Metrics</h2>
+<p class="note">Each point is the force at one peak velocity; the model's is that of its sine test of amplitude
+{amplitude} m at the same peak velocity (thesis section 2.3). Error = measured - model force, both without the
+static (gas) force; % of the measured force's magnitude. Forces are positive in compression.</p>
+{note_html}
+{_point_metrics(correlation)}
+<h2>Points</h2>
+{_points_table(correlation)}
 </body>
 </html>
 """

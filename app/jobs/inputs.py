@@ -56,6 +56,11 @@ class CorrelationInputs(StoredInputs):
     effects: Effects
     segment: int | None = Field(description="Index of the file's segment simulated [-]; None: the whole log.")
     solver: SolverOptions
+    table_setting: str | None = Field(
+        None, description="Label of the force-velocity table's setting correlated; None: the file is a time series."
+    )
+    table_amplitude_m: float = Field(0.0125, gt=0.0, description="Amplitude of the model's test at each point [m].")
+    table_static_force_n: float = Field(0.0, description="Static force the table's forces include [N].")
 
 
 class CalibrationCaseInputs(StoredInputs):

@@ -33,6 +33,7 @@ from app.dyno.calibrate import CalibrationCase, calibrate
 from app.dyno.characterise import Characterisation
 from app.dyno.correlate import correlate
 from app.dyno.model import DynoFormatError
+from app.dyno.table_correlate import correlate_table
 from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, simulate
 from app.physics.diagrams import peak_velocity_diagram
 from app.physics.packing import pack
@@ -191,6 +192,8 @@ def _characterised(task: TaskRun, file_id: str) -> tuple[str, Characterisation]:
 
 
 def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
+    if inputs.table_setting is not None:
+        return _table_correlation(task, inputs)
     _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
@@ -207,6 +210,30 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
     result["log_warnings"] = list(characterisation.warnings)
+    return _json_object(result)
+
+
+def _table_correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
+    """One setting of a force-velocity table against the model's exact peak-velocity points."""
+    assert inputs.table_setting is not None  # the submission set it for a table (services.dyno)
+    with session_scope(task.settings.database_url, write=False) as session:
+        row = repo.get_dyno_file(session, task.team_id, inputs.dyno_file_id)
+        if row is None:
+            raise DynoFormatError(f"dyno file {inputs.dyno_file_id} was deleted before the job ran")
+        content, filename, hints = row.content, row.filename, row.hints
+    log, _ = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
+    task.report(0.05)
+    result = correlate_table(
+        inputs.damper,
+        inputs.settings,
+        log.table(inputs.table_setting),
+        inputs.table_amplitude_m,
+        inputs.table_static_force_n,
+        inputs.effects,
+        inputs.solver,
+        monitor=_part(task.monitor, 0.05, 1.0),
+    )
+    result["log_warnings"] = list(log.detected.get("warnings", []))
     return _json_object(result)
 
 

@@ -43,6 +43,27 @@ class CorrelationCreate(Strict):
     effects: Effects = Field(default_factory=Effects)
     segment: int | None = Field(None, ge=0, description="Only this test segment of a multi-speed file [-].")
     solver: SolverOptions = Field(default_factory=SolverOptions)
+    table_setting: str | None = Field(
+        None,
+        min_length=1,
+        max_length=200,
+        description="Force-velocity tables only: the label of the setting to correlate, as the upload's "
+        "detected.table.settings lists it; required when the table holds more than one.",
+    )
+    table_amplitude_m: float = Field(
+        0.0125,
+        gt=0.0,
+        le=0.5,
+        description="Force-velocity tables only: amplitude of the model's sine test at each point [m] "
+        "(half the dyno's stroke; the frequency follows from the point's peak speed).",
+    )
+    table_static_force_n: float = Field(
+        0.0,
+        ge=-1e5,
+        le=1e5,
+        description="Force-velocity tables only: the static (gas) force the table's forces include [N], taken "
+        "off before comparing; 0 (default): the table is net of it.",
+    )
 
 
 class CorrelationSummary(BaseModel):

@@ -10,6 +10,8 @@ from app.core.config import Settings
 from app.core.read_limits import ReadLimits
 from app.core.version import MODEL_VERSION
 from app.dyno.model import DynoFormatError
+from app.dyno.table_correlate import check_request as check_table_request
+from app.dyno.table_correlate import choose_setting
 from app.physics.fitting import bounded_start
 from app.physics.packing import pack
 from app.schemas.dyno import CalibrationCreate, CorrelationCreate
@@ -47,11 +49,12 @@ def upload_dyno_file(
         return repo.create_dyno_file(session, team_id, filename, content, hints, summary)
 
 
-def _dyno_file(session: Session, team_id: str, file_id: str) -> DynoFile:
+def _dyno_file(session: Session, team_id: str, file_id: str, *, table: bool = False) -> DynoFile:
+    """The team's dyno file; a force-velocity table only where ``table`` says the job takes one."""
     row = repo.get_dyno_file(session, team_id, file_id)
     if row is None:
         raise NotFound(f"no dyno file {file_id}")
-    if row.summary["kind"] != "time_series":
+    if row.summary["kind"] != "time_series" and not table:
         raise DynoFormatError(
             "a peak-velocity table has no motion to simulate; upload a time series", column="dyno_file_id"
         )
@@ -74,11 +77,29 @@ def _check_samples(settings: Settings, rows: list[DynoFile], field: str) -> None
 
 def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreate) -> NewJob:
     with session_scope(settings.database_url, write=False) as session:
-        row = _dyno_file(session, team_id, body.dyno_file_id)
+        row = _dyno_file(session, team_id, body.dyno_file_id, table=True)
         _check_samples(settings, [row], "dyno_file_id")
         data, provenance = resolve_damper(session, team_id, body.damper)
         damper, adjusters, effects = configuration(body.damper, data, body.settings, body.effects, {})
         pack(damper, adjusters, effects)
+        table_setting = None
+        if row.summary["kind"] == "peak_velocity":
+            if body.segment is not None:
+                raise DynoFormatError("a force-velocity table has no segments: leave segment out", column="segment")
+            records = (row.summary.get("detected") or {}).get("table", {}).get("settings", [])
+            if not records:
+                raise DynoFormatError(
+                    "the table was read by an earlier version that kept no settings: upload it again",
+                    column="dyno_file_id",
+                )
+            table_setting = choose_setting(records, body.table_setting)
+            record = next(r for r in records if r["label"] == table_setting)
+            check_table_request(record, body.table_amplitude_m, damper)
+        elif body.table_setting is not None:
+            raise DynoFormatError(
+                "table_setting names a setting of a force-velocity table; this file is a time series",
+                column="table_setting",
+            )
         if body.segment is not None:
             segments = len((row.summary.get("characterisation") or {}).get("segments", []))
             if body.segment >= segments:
@@ -94,6 +115,9 @@ def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreat
             "effects": effects.model_dump(mode="json"),
             "segment": body.segment,
             "solver": body.solver.model_dump(mode="json"),
+            "table_setting": table_setting,
+            "table_amplitude_m": body.table_amplitude_m,
+            "table_static_force_n": body.table_static_force_n,
         }
         return NewJob(
             team_id=team_id,

@@ -6,6 +6,7 @@ convention the manifest states; the refused samples name their line, column and 
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -14,7 +15,9 @@ import pytest
 from app.dyno.fv_tables import describe
 from app.dyno.model import DynoFormatError, ParseHints
 from app.dyno.parse import parse_dyno_file
-from app.physics import AdjusterSettings
+from app.dyno.report import render_report
+from app.dyno.table_correlate import check_request, choose_setting, correlate_table, measured_points
+from app.physics import AdjusterSettings, DamperInputError, load_preset
 
 from . import table_samples
 
@@ -22,6 +25,7 @@ DATA = Path(__file__).resolve().parents[1] / "data" / "dyno" / "tables"
 MANIFEST = json.loads((DATA / "manifest.json").read_text(encoding="utf-8"))
 SAMPLES = MANIFEST["samples"]
 REFUSED = MANIFEST["refused"]
+DAMPER = load_preset(table_samples.PRESET)
 VELOCITY_RESOLUTION_M_S = 1e-9
 """Speeds are round numbers of the file's unit, written exactly: only float rounding remains [m/s]."""
 
@@ -177,3 +181,72 @@ def test_a_lone_letter_is_a_direction_only_beside_its_partner():
     log = parse_dyno_file(text.encode(), "t.csv")
     assert [t.label for t in log.tables] == ["Setting B", "Setting C"]
     assert log.detected["table"]["shape"] == "signed"
+
+
+def _settings(name: str, label: str) -> AdjusterSettings:
+    return AdjusterSettings(**SAMPLES[name]["settings"][label])
+
+
+def test_a_table_made_at_its_setting_correlates_with_the_rounding_only_and_another_setting_shows():
+    """The points of LSC12/HSC2, read back, against the model at LSC12/HSC2: the error is the
+    file's rounding (0.05 N); against LSC4/HSC1 it is the difference of the two settings."""
+    name = "settings_lsc_hsc.csv"
+    log = _parse(name)
+    table = log.table("LSC12/HSC2")
+    same = correlate_table(DAMPER, _settings(name, "LSC12/HSC2"), table, MANIFEST["amplitude_m"])
+    assert same["kind"] == "table" and same["table_setting"] == "LSC12/HSC2"
+    assert same["overall"]["n"] == 16
+    assert same["overall"]["max_error_n"] <= SAMPLES[name]["force_resolution_n"] * (1 + 1e-9)
+    other = correlate_table(DAMPER, _settings(name, "LSC4/HSC1"), table, MANIFEST["amplitude_m"])
+    assert other["overall"]["rmse_n"] > 20.0
+    # the stiffer low-speed setting gives more force at the slowest point: the table reads softer
+    assert other["points"]["compression"][0]["error_n"] < -40.0
+
+
+def test_a_table_with_the_gas_force_in_it_correlates_once_the_static_force_is_given():
+    name = "cr_with_gas.csv"
+    table = _parse(name).table()
+    settings = _settings(name, table.label)
+    given = correlate_table(DAMPER, settings, table, static_force_n=table_samples.GAS_FORCE_N)
+    assert given["overall"]["max_error_n"] <= SAMPLES[name]["force_resolution_n"] * (1 + 1e-9)
+    assert "150 N of static" in given["static_force_note"]
+    net = correlate_table(DAMPER, settings, table)
+    assert net["overall"]["bias_n"] == pytest.approx(table_samples.GAS_FORCE_N, abs=0.05)
+    assert "net of the static" in net["static_force_note"]
+
+
+def test_a_zero_speed_row_is_left_out_of_the_correlation_and_listed():
+    text = "Velocity [m/s],Comp [N],Reb [N]\n0,23.4,23.4\n0.1,296.9,-225.4\n0.3,390.9,-299.3\n"
+    table = parse_dyno_file(text.encode(), "zero.csv").table()
+    points, dropped = measured_points(table)
+    assert points.count == 4 and [d["direction"] for d in dropped] == ["compression", "rebound"]
+
+
+def test_the_report_of_a_table_gives_its_points_and_no_figures():
+    name = "per_direction_lbf.csv"
+    table = _parse(name).table()
+    result = correlate_table(DAMPER, _settings(name, table.label), table)
+    html = render_report(result, {"correlation_id": "c1", "dyno_file_name": name})
+    assert "<img" not in html
+    assert html.count('<td data-column="velocity_m_s">') == 11  # 4 compression + 7 rebound points
+    assert "net of the static (gas) force" in html
+
+
+@pytest.mark.parametrize(
+    ("wanted", "fragment"),
+    [(None, "holds 2 settings ('12 clicks', '4 clicks'): say which"), ("8 clicks", "no setting '8 clicks'")],
+)
+def test_the_setting_to_correlate_is_named_or_refused_listing_the_labels(wanted, fragment):
+    records = _parse("settings_clicks_lbf.csv").detected["table"]["settings"]
+    with pytest.raises(DynoFormatError, match=re.escape(fragment)) as info:
+        choose_setting(records, wanted)
+    assert info.value.column == "table_setting"
+    assert choose_setting(records, "4 clicks") == "4 clicks"
+
+
+def test_a_request_the_model_cannot_run_is_refused_before_work():
+    record = _parse("cr_si.csv").detected["table"]["settings"][0]
+    with pytest.raises(DamperInputError, match="table_amplitude_m"):
+        check_request(record, DAMPER.stroke_m, DAMPER)
+    with pytest.raises(DamperInputError, match="peak acceleration"):
+        check_request({**record, "max_velocity_m_s": 90.0}, 0.001, DAMPER)
