@@ -37,6 +37,12 @@ class CorrelationCreate:
             relative to the flow the piston displaces (plus the passage flow carried over by inertia).
             Deviation: eq 4.51 tests the change of the residual between iterations; here the residual itself
             must fall below delta, because a stalled iteration would otherwise pass.
+        table_amplitude_m (float | Unset): Force-velocity tables only: amplitude of the model's sine test at each point
+            [m] (half the dyno's stroke; the frequency follows from the point's peak speed). Default: 0.0125.
+        table_setting (None | str | Unset): Force-velocity tables only: the label of the setting to correlate, as the
+            upload's detected.table.settings lists it; required when the table holds more than one.
+        table_static_force_n (float | Unset): Force-velocity tables only: the static (gas) force the table's forces
+            include [N], taken off before comparing; 0 (default): the table is net of it. Default: 0.0.
     """
 
     damper: InlineDamperRef | PresetRef | SavedDamperRef
@@ -45,6 +51,9 @@ class CorrelationCreate:
     segment: int | None | Unset = UNSET
     settings: AdjusterSettings | Unset = UNSET
     solver: SolverOptions | Unset = UNSET
+    table_amplitude_m: float | Unset = 0.0125
+    table_setting: None | str | Unset = UNSET
+    table_static_force_n: float | Unset = 0.0
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.preset_ref import PresetRef  # noqa: PLC0415
@@ -78,6 +87,16 @@ class CorrelationCreate:
         if not isinstance(self.solver, Unset):
             solver = self.solver.to_dict()
 
+        table_amplitude_m = self.table_amplitude_m
+
+        table_setting: None | str | Unset
+        if isinstance(self.table_setting, Unset):
+            table_setting = UNSET
+        else:
+            table_setting = self.table_setting
+
+        table_static_force_n = self.table_static_force_n
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -94,6 +113,12 @@ class CorrelationCreate:
             field_dict["settings"] = settings
         if solver is not UNSET:
             field_dict["solver"] = solver
+        if table_amplitude_m is not UNSET:
+            field_dict["table_amplitude_m"] = table_amplitude_m
+        if table_setting is not UNSET:
+            field_dict["table_setting"] = table_setting
+        if table_static_force_n is not UNSET:
+            field_dict["table_static_force_n"] = table_static_force_n
 
         return field_dict
 
@@ -165,6 +190,19 @@ class CorrelationCreate:
         else:
             solver = SolverOptions.from_dict(_solver)
 
+        table_amplitude_m = d.pop("table_amplitude_m", UNSET)
+
+        def _parse_table_setting(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        table_setting = _parse_table_setting(d.pop("table_setting", UNSET))
+
+        table_static_force_n = d.pop("table_static_force_n", UNSET)
+
         correlation_create = cls(
             damper=damper,
             dyno_file_id=dyno_file_id,
@@ -172,6 +210,9 @@ class CorrelationCreate:
             segment=segment,
             settings=settings,
             solver=solver,
+            table_amplitude_m=table_amplitude_m,
+            table_setting=table_setting,
+            table_static_force_n=table_static_force_n,
         )
 
         return correlation_create
