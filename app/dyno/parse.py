@@ -42,8 +42,10 @@ Everything guessed is recorded in ``DynoLog.detected`` so that the user can chec
 - ``sign_convention``: {"value", "source" (``hint``, ``detected``, ``undetermined``), "evidence",
   "applied"} (the force part of ``direction`` for a time series); ``velocity_sign`` (when a
   velocity column exists): {"flipped", "evidence"};
-- ``rebound_force`` (peak velocity): ``given negative`` or ``given as magnitudes: made negative``;
-  ``velocity_note`` when peak velocities were given negative;
+- ``rebound_force`` (peak velocity): ``given negative``, ``given as magnitudes: made negative`` or
+  ``signed: the sign gives the direction``; ``velocity_note`` when peak velocities were given negative;
+- ``table`` (peak velocity): {"shape", "settings": [{"label", "columns", "points", "max_velocity_m_s",
+  "sign_convention", "units"}]} (see ``peak_velocity`` and ``fv_tables``);
 - ``warnings``: list of notes (hints that were not needed, workbook warnings ...).
 """
 
