@@ -16,7 +16,7 @@ from app.services.problems import NotFound
 from ..jobs.kinds import KINDS
 from ..schemas.dyno import CorrelationCreate, CorrelationList, CorrelationSummary
 from ..schemas.jobs import JobOut
-from ..schemas.results import CorrelationResultOut, figure, queued_response
+from ..schemas.results import CorrelationAnswerOut, figure, queued_response
 from ..storage import repo
 from ..storage.db import session_scope
 from .formats import json_response
@@ -98,7 +98,7 @@ def _result(settings: Settings, team: str, job_id: str) -> tuple[dict[str, Any],
 @router.get(
     "/{job_id}",
     operation_id="getCorrelation",
-    response_model=CorrelationResultOut,
+    response_model=CorrelationAnswerOut,
     responses=problem_responses(401, 404, 409, 422),
     summary="Metrics, series and provenance of a correlation",
 )

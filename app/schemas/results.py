@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, Field, RootModel
 
 from .jobs import DamperUsed
 
@@ -113,6 +113,51 @@ class CorrelationResultOut(BaseModel):
         description=f"t_s, x_m, v_m_s, measured_force_n, model_force_n, error_n, decimated alike {_BY_SUFFIX}."
     )
     model_summary: SUMMARY = _summary_field("Summary of the model's run on the measured motion")
+
+
+class TablePointOut(BaseModel):
+    """One point of a force-velocity table against the model's sine test at its peak velocity."""
+
+    velocity_m_s: float = Field(description="Peak velocity of the point [m/s], a magnitude.")
+    amplitude_m: float = Field(description="Amplitude of the model's sine test [m].")
+    measured_force_n: float = Field(description="The table's force less the static force given [N].")
+    model_force_n: float = Field(description="The model's force at the peak velocity, no static force [N].")
+    error_n: float = Field(description="Measured - model [N].")
+    error_percent: float | None = Field(description="Error [% of |measured|]; null for a measured force of 0.")
+
+
+class TableErrorMetrics(BaseModel):
+    """Measured against model force at the table's points, per direction or overall."""
+
+    n: int = Field(description="Points compared [-].")
+    rmse_n: float | None = Field(description="Root-mean-square error [N].")
+    bias_n: float | None = Field(description="Mean error, measured - model [N].")
+    max_error_n: float | None = Field(description="Largest absolute error [N].")
+    mean_abs_error_percent: float | None = Field(description="Mean |error| [% of |measured|].")
+    max_abs_error_percent: float | None = Field(description="Largest |error| [% of |measured|].")
+
+
+class TableCorrelationResultOut(BaseModel):
+    """A force-velocity table's setting against the model's exact peak-velocity points (docs/dyno-tables.md)."""
+
+    id: str
+    provenance: CorrelationProvenance
+    kind: Literal["table"]
+    table_setting: str = Field(description="Label of the table's setting correlated.")
+    label: str
+    amplitude_m: float = Field(description="Amplitude of the model's sine tests [m].")
+    static_force_n: float = Field(description="Static force taken off the table's forces [N].")
+    static_force_note: str
+    points: dict[str, list[TablePointOut]] = Field(description="Per direction (compression, rebound).")
+    by_direction: dict[str, TableErrorMetrics] = Field(description="compression, rebound.")
+    overall: TableErrorMetrics
+    dropped_points: list[dict[str, Any]] = Field(description="Points at zero speed, left out: direction, force_n [N].")
+    log_warnings: list[str] = Field(description="The reader's warnings about the table.")
+
+
+class CorrelationAnswerOut(RootModel[CorrelationResultOut | TableCorrelationResultOut]):
+    """A correlation's result: of a time series (metrics by band, series) or of a force-velocity
+    table (``kind: "table"``, points)."""
 
 
 class FittedParameterOut(BaseModel):

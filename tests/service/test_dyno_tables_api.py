@@ -10,6 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from app.schemas.results import TableCorrelationResultOut
+
 from .test_api import wait
 from .test_dyno_api import slider_crank_log, upload
 
@@ -57,6 +59,7 @@ def test_a_two_setting_table_correlates_the_named_setting(stack):
         figure = client.get(f"/v1/correlations/{done['id']}/figures/cvp.png")
         listed = client.get("/v1/correlations", params={"dyno_file_id": body["id"]}).json()["items"]
     assert result["kind"] == "table" and result["table_setting"] == "4 clicks"
+    TableCorrelationResultOut.model_validate(result)  # the answer is what the OpenAPI document says
     assert result["overall"]["n"] == 16
     assert result["overall"]["max_error_n"] <= entry["force_resolution_n"] * (1 + 1e-9)
     assert len(result["points"]["compression"]) == 8 and result["points"]["rebound"][0]["model_force_n"] < 0

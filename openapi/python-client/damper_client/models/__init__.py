@@ -120,6 +120,12 @@ from .sweep_run_result_out_arrays import SweepRunResultOutArrays
 from .sweep_run_result_out_overrides import SweepRunResultOutOverrides
 from .sweep_run_result_out_summary import SweepRunResultOutSummary
 from .table_bleed_adjuster import TableBleedAdjuster
+from .table_correlation_result_out import TableCorrelationResultOut
+from .table_correlation_result_out_by_direction import TableCorrelationResultOutByDirection
+from .table_correlation_result_out_dropped_points_item import TableCorrelationResultOutDroppedPointsItem
+from .table_correlation_result_out_points import TableCorrelationResultOutPoints
+from .table_error_metrics import TableErrorMetrics
+from .table_point_out import TablePointOut
 from .table_preload_adjuster import TablePreloadAdjuster
 from .target import Target
 from .target_point import TargetPoint
@@ -259,6 +265,12 @@ __all__ = (
     "SweepRunResultOutOverrides",
     "SweepRunResultOutSummary",
     "TableBleedAdjuster",
+    "TableCorrelationResultOut",
+    "TableCorrelationResultOutByDirection",
+    "TableCorrelationResultOutDroppedPointsItem",
+    "TableCorrelationResultOutPoints",
+    "TableErrorMetrics",
+    "TablePointOut",
     "TablePreloadAdjuster",
     "Target",
     "TargetPoint",

@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.correlation_result_out import CorrelationResultOut
 from ...models.problem import Problem
+from ...models.table_correlation_result_out import TableCorrelationResultOut
 from ...types import Response
 
 
@@ -27,9 +28,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> CorrelationResultOut | Problem | None:
+) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
     if response.status_code == 200:
-        response_200 = CorrelationResultOut.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> CorrelationResultOut | TableCorrelationResultOut:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_correlation_answer_out_type_0 = CorrelationResultOut.from_dict(data)
+
+                return componentsschemas_correlation_answer_out_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_correlation_answer_out_type_1 = TableCorrelationResultOut.from_dict(data)
+
+            return componentsschemas_correlation_answer_out_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -66,7 +83,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[CorrelationResultOut | Problem]:
+) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -79,7 +96,7 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | Problem]:
+) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
     """Metrics, series and provenance of a correlation
 
     Args:
@@ -90,7 +107,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | Problem]
+        Response[CorrelationResultOut | TableCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -108,7 +125,7 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | Problem | None:
+) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
     """Metrics, series and provenance of a correlation
 
     Args:
@@ -119,7 +136,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | Problem
+        CorrelationResultOut | TableCorrelationResultOut | Problem
     """
 
     return sync_detailed(
@@ -132,7 +149,7 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | Problem]:
+) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
     """Metrics, series and provenance of a correlation
 
     Args:
@@ -143,7 +160,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | Problem]
+        Response[CorrelationResultOut | TableCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -159,7 +176,7 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | Problem | None:
+) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
     """Metrics, series and provenance of a correlation
 
     Args:
@@ -170,7 +187,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | Problem
+        CorrelationResultOut | TableCorrelationResultOut | Problem
     """
 
     return (
