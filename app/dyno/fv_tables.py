@@ -66,6 +66,14 @@ class TableColumn:
     direction: str | None
     label: str
 
+    @property
+    def quantity(self) -> str:
+        """What ``detected["columns"]`` calls it: velocity, direction, compression_force,
+        rebound_force, or force (signed, or one the direction column splits)."""
+        if self.role != "force":
+            return self.role
+        return {"compression": "compression_force", "rebound": "rebound_force"}.get(self.direction or "", "force")
+
 
 @dataclass(frozen=True)
 class Pair:

@@ -195,13 +195,7 @@ def build(
     for quantity, col in selection.used.items():
         if quantity in ("time", "position") and col.name not in detected["ignored_columns"]:
             detected["ignored_columns"][col.name] = f"{quantity} column: not used in a force-velocity table"
-    role = {"velocity": "velocity", "direction": "direction"}
-    detected["columns"] = {
-        tc.column.name: role.get(
-            tc.role, {"compression": "compression_force", "rebound": "rebound_force"}.get(tc.direction or "", "force")
-        )
-        for tc in table.used
-    }
+    detected["columns"] = {tc.column.name: tc.quantity for tc in table.used}
     block = extract(source, layout.data_start, layout.ncols, _parsers(table), names)
     report(block, detected)
     if block.rows < 1:
@@ -239,7 +233,7 @@ def build(
     detected["units"] = _units(table, cols)
     detected["sign_convention"] = records[0]["sign_convention"]
     detected["rebound_force"] = notes[0]
-    velocity_notes = {cols.notes[k] for k in cols.notes}
+    velocity_notes = set(cols.notes.values())
     if velocity_notes:
         detected["velocity_note"] = "; ".join(sorted(velocity_notes))
     detected["table"] = {"shape": table.shape, "settings": records}
@@ -277,14 +271,7 @@ def _units(table: TableLayout, cols: _Columns) -> dict[str, dict[str, str]]:
     for tc in table.used:
         if tc.column.index not in cols.units:
             continue
-        key = (
-            "velocity"
-            if tc.role == "velocity"
-            else {"compression": "compression_force", "rebound": "rebound_force"}.get(tc.direction or "", "force")
-        )
-        if table.shape in ("signed", "direction_column") and tc.role == "force":
-            key = "force"
-        units.setdefault(key, cols.units[tc.column.index])
+        units.setdefault(tc.quantity, cols.units[tc.column.index])
     return units
 
 

@@ -89,7 +89,7 @@ def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreat
             records = (row.summary.get("detected") or {}).get("table", {}).get("settings", [])
             if not records:
                 raise DynoFormatError(
-                    "the table was read by an earlier version that kept no settings: upload it again",
+                    "the table was read by an earlier version that kept no settings: delete the file and upload it again",
                     column="dyno_file_id",
                 )
             table_setting = choose_setting(records, body.table_setting)
