@@ -250,3 +250,46 @@ def test_a_request_the_model_cannot_run_is_refused_before_work():
         check_request(record, DAMPER.stroke_m, DAMPER)
     with pytest.raises(DamperInputError, match="peak acceleration"):
         check_request({**record, "max_velocity_m_s": 90.0}, 0.001, DAMPER)
+
+
+def test_a_workbook_with_a_direction_column_and_two_settings_reads_as_text_does():
+    """A dyno program's XLSX export: numbers as numeric cells, the direction as text, a title row."""
+    import io
+
+    import openpyxl
+
+    speeds = table_samples.SPEEDS["m/s"]
+    labels = list(table_samples.SETTINGS)
+    forces = {label: table_samples.model_forces(table_samples.SETTINGS[label], speeds) for label in labels}
+    book = openpyxl.Workbook()
+    sheet = book.active
+    sheet.append(["CVP export, CCDB"])
+    sheet.append([])
+    sheet.append(["Dir", "Speed [m/s]", "Force 12 clicks [N]", "Force 4 clicks [N]"])
+    for word, k in (("Comp", 0), ("Reb", 1)):
+        for j, v in enumerate(speeds):
+            sheet.append([word, v, *(round(abs(float(forces[label][k][j])), 1) for label in labels)])
+    buffer = io.BytesIO()
+    book.save(buffer)
+    log = parse_dyno_file(buffer.getvalue(), "cvp.xlsx")
+    assert log.detected["format"] == "xlsx" and log.detected["table"]["shape"] == "direction_column"
+    assert [t.label for t in log.tables] == ["12 clicks", "4 clicks"]
+    for label in labels:
+        table = log.table(label)
+        assert table.compression_velocity_m_s.tolist() == speeds
+        assert np.max(np.abs(table.compression_force_n - forces[label][0])) <= 0.05 + 1e-9
+        assert np.max(np.abs(table.rebound_force_n - forces[label][1])) <= 0.05 + 1e-9
+
+
+def test_columns_a_table_does_not_use_are_listed_with_the_reason():
+    text = "No.,Velocity (in/s),Comp (lbf),Reb (lbf),Oil temp (C)\n1,2,62.68,-47.42,31.5\n2,4,66.88,-50.79,32.0\n"
+    log = parse_dyno_file(text.encode(), "ccdb.csv")
+    assert log.detected["ignored_columns"] == {
+        "No.": "name not recognised",
+        "Oil temp (C)": "temperature column: not used in a force-velocity table",
+    }
+    assert log.detected["columns"] == {
+        "Velocity (in/s)": "velocity",
+        "Comp (lbf)": "compression_force",
+        "Reb (lbf)": "rebound_force",
+    }
