@@ -42,8 +42,10 @@ Everything guessed is recorded in ``DynoLog.detected`` so that the user can chec
 - ``sign_convention``: {"value", "source" (``hint``, ``detected``, ``undetermined``), "evidence",
   "applied"} (the force part of ``direction`` for a time series); ``velocity_sign`` (when a
   velocity column exists): {"flipped", "evidence"};
-- ``rebound_force`` (peak velocity): ``given negative`` or ``given as magnitudes: made negative``;
-  ``velocity_note`` when peak velocities were given negative;
+- ``rebound_force`` (peak velocity): ``given negative``, ``given as magnitudes: made negative`` or
+  ``signed: the sign gives the direction``; ``velocity_note`` when peak velocities were given negative;
+- ``table`` (peak velocity): {"shape", "settings": [{"label", "columns", "points", "max_velocity_m_s",
+  "sign_convention", "units"}]} (see ``peak_velocity`` and ``fv_tables``);
 - ``warnings``: list of notes (hints that were not needed, workbook warnings ...).
 """
 
@@ -170,7 +172,7 @@ def parse_dyno_file(
     detected["warnings"] = warnings
     names = {c.index: c.name for c in columns}
     builder = peak_velocity.build if selection.kind == "peak_velocity" else timeseries.build
-    log = builder(source, layout, selection, hints, detected, names)
+    log = peak_velocity.name_settings(builder(source, layout, selection, hints, detected, names), filename)
     _unused_hints(hints, log.detected)
     return log
 

@@ -15,6 +15,10 @@ under "Measurement". ``log_warnings`` of the correlation (the characterisation's
 measured log) are listed under the summary. ``figure_url`` is a ``str.format`` pattern with
 ``{name}`` and ``{fmt}`` (for the service: ``/v1/correlations/{id}/figures/{name}.{fmt}``); when
 given, each figure links to its PNG and SVG version. ``title`` replaces the page's title.
+
+A correlation of a force-velocity table (``kind: "table"``, :mod:`app.dyno.table_correlate`) has no
+time series and so no figures: its page gives the figures per direction and a table of the
+points, measured against model.
 """
 
 from __future__ import annotations
@@ -138,6 +142,8 @@ def render_report(correlation: dict[str, Any], context: dict[str, Any], include_
     title = context.get("title") or "Damper model correlation"
     if context.get("correlation_id") is not None and not context.get("title"):
         title = f"{title} {context['correlation_id']}"
+    if correlation.get("kind") == "table":
+        return _table_report(correlation, context, str(title), include_check_script)
     figure_url = context.get("figure_url")
     overall = correlation.get("overall") or {}
     summary = (
@@ -227,17 +233,19 @@ def _cells(row: dict[str, Any], columns: tuple[tuple[str, str, str, int | None],
 
 
 def _points_table(correlation: dict[str, Any]) -> str:
+    """Every point, by direction and speed; a column naming the run when the points come from runs
+    (a series), none for a table's rows."""
+    points = correlation.get("points") or {}
+    named = any("run" in p for d in ("compression", "rebound") for p in points.get(d) or [])
     body = []
     for direction in ("compression", "rebound"):
-        for point in sorted((correlation.get("points") or {}).get(direction) or [], key=lambda p: p["velocity_m_s"]):
-            run = escape(str(point.get("run", "")))
-            body.append(
-                f'<tr class="point"><th scope="row">{direction}</th><td class="run">{run}</td>'
-                f"{_cells(point, POINT_COLUMNS)}</tr>"
-            )
+        for point in sorted(points.get(direction) or [], key=lambda p: p["velocity_m_s"]):
+            run = f'<td class="run">{escape(str(point.get("run", "")))}</td>' if named else ""
+            body.append(f'<tr class="point"><th scope="row">{direction}</th>{run}{_cells(point, POINT_COLUMNS)}</tr>')
     rows = "\n".join(body)
+    run_header = '<th scope="col">run</th>' if named else ""
     return (
-        f'<table class="metrics points">\n<thead><tr><th scope="col">direction</th><th scope="col">run</th>'
+        f'<table class="metrics points">\n<thead><tr><th scope="col">direction</th>{run_header}'
         f"{_header(POINT_COLUMNS)}</tr></thead>\n<tbody>\n{rows}\n</tbody>\n</table>"
     )
 
@@ -314,6 +322,50 @@ force at its peak velocity, net of its own file's static force (the table's forc
 velocity, on a sine test of the run's amplitude (half its stroke). Error = measured - model; % of the measured
 force's magnitude.</p>
 {_points_summary(correlation)}
+{_points_table(correlation)}
+</body>
+</html>
+"""
+
+
+def _table_report(correlation: dict[str, Any], context: dict[str, Any], title: str, include_check_script: bool) -> str:
+    """The page of a force-velocity table's correlation: metrics per direction and the points."""
+    overall = correlation.get("overall") or {}
+    setting = escape(str(correlation.get("table_setting") or correlation.get("label") or ""))
+    summary = (
+        f"<p>Table setting {setting}: {escape(format_value(overall.get('n'), None))} points; RMSE "
+        f"{escape(format_value(overall.get('rmse_n'), 2))} N, bias {escape(format_value(overall.get('bias_n'), 2))} N, "
+        f"mean |error| {escape(format_value(overall.get('mean_abs_error_percent'), 1))} % (measured - model).</p>"
+    )
+    dropped = correlation.get("dropped_points") or []
+    notes = [str(correlation.get("static_force_note") or "")]
+    if dropped:
+        notes.append(f"{len(dropped)} point(s) at zero speed left out: no sine test has that peak velocity.")
+    note_html = "".join(f'<p class="note">{escape(n)}</p>' for n in notes if n)
+    amplitude = escape(format_value(correlation.get("amplitude_m"), 4))
+    script = _CHECK_SCRIPT if include_check_script else ""
+    return f"""<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>{escape(title)}</title>
+<style>{_CSS}</style>
+{script}
+</head>
+<body>
+<h1>{escape(title)}</h1>
+{summary}
+{_log_warnings(correlation.get("log_warnings") or [])}
+<h2>Provenance</h2>
+{_provenance(context)}
+<h2>Metrics</h2>
+<p class="note">Each point is the force at one peak velocity; the model's is that of its sine test of amplitude
+{amplitude} m at the same peak velocity (thesis section 2.3). Error = measured - model force, both without the
+static (gas) force; % of the measured force's magnitude. Forces are positive in compression.</p>
+{note_html}
+{_points_summary(correlation)}
+<h2>Points</h2>
 {_points_table(correlation)}
 </body>
 </html>

@@ -32,9 +32,10 @@ from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
 from app.dyno.characterise import Characterisation
 from app.dyno.correlate import correlate
-from app.dyno.model import DynoFormatError
+from app.dyno.model import DynoFormatError, DynoLog
 from app.dyno.pvp_points import correlate_points
 from app.dyno.series import points_from_dict
+from app.dyno.table_correlate import correlate_table
 from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, simulate
 from app.physics.diagrams import peak_velocity_diagram
 from app.physics.packing import pack
@@ -181,23 +182,31 @@ def _save_sweep(
 # --- correlation and calibration ----------------------------------------------------------------
 
 
-def _characterised(task: TaskRun, file_id: str) -> tuple[str, Characterisation]:
-    """(filename, characterisation) of a stored dyno file: its interpretation's bytes with that
-    interpretation's options (another interpretation of the same bytes changes nothing here), read
-    again with the bounds the upload was read with (the settings', not the readers' defaults, so a
-    file the API took is taken)."""
+def _read_stored(task: TaskRun, file_id: str) -> tuple[str, DynoLog, Characterisation | None]:
+    """(filename, log, characterisation or None for a table) of a stored dyno file: its
+    interpretation's bytes with that interpretation's options (another interpretation of the same
+    bytes changes nothing here), read again with the bounds the upload was read with (the
+    settings', not the readers' defaults, so a file the API took is taken)."""
     with session_scope(task.settings.database_url, write=False) as session:
         row = repo.get_dyno_file(session, task.team_id, file_id)
         if row is None:
             raise DynoFormatError(f"dyno file {file_id} was deleted before the job ran")
         content = repo.dyno_content_bytes(session, row.content_id)
         filename, hints = row.filename, row.hints
-    _, characterisation = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
+    log, characterisation = pipeline.read(content, filename, hints, ReadLimits.of(task.settings))
+    return filename, log, characterisation
+
+
+def _characterised(task: TaskRun, file_id: str) -> tuple[str, Characterisation]:
+    """(filename, characterisation) of a stored time series (:func:`_read_stored`)."""
+    filename, _, characterisation = _read_stored(task, file_id)
     assert characterisation is not None  # the submission took time series only (services.dyno)
     return filename, characterisation
 
 
 def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
+    if inputs.table_setting is not None:
+        return _table_correlation(task, inputs)
     _, characterisation = _characterised(task, inputs.dyno_file_id)
     task.report(0.1)
     run = pipeline.measured_run(characterisation, inputs.segment)
@@ -215,6 +224,25 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
     result["log_warnings"] = list(characterisation.warnings)
+    return _json_object(result)
+
+
+def _table_correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
+    """One setting of a force-velocity table against the model's exact peak-velocity points."""
+    assert inputs.table_setting is not None  # the submission set it for a table (services.dyno)
+    _, log, _ = _read_stored(task, inputs.dyno_file_id)
+    task.report(0.05)
+    result = correlate_table(
+        inputs.damper,
+        inputs.settings,
+        log.table(inputs.table_setting),
+        inputs.table_amplitude_m,
+        inputs.table_static_force_n,
+        inputs.effects,
+        inputs.solver,
+        monitor=_part(task.monitor, 0.05, 1.0),
+    )
+    result["log_warnings"] = list(log.detected.get("warnings", []))
     return _json_object(result)
 
 

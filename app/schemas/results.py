@@ -163,6 +163,46 @@ class CorrelationResultOut(BaseModel):
     model_summary: SUMMARY = _summary_field("Summary of the model's run on the measured motion")
 
 
+class TablePointOut(BaseModel):
+    """One point of a force-velocity table against the model's sine test at its peak velocity."""
+
+    velocity_m_s: float = Field(description="Peak velocity of the point [m/s], a magnitude.")
+    amplitude_m: float = Field(description="Amplitude of the model's sine test [m].")
+    measured_force_n: float = Field(description="The table's force less the static force given [N].")
+    model_force_n: float = Field(description="The model's force at the peak velocity, no static force [N].")
+    error_n: float = Field(description="Measured - model [N].")
+    error_percent: float | None = Field(description="Error [% of |measured|]; null for a measured force of 0.")
+
+
+class TableErrorMetrics(BaseModel):
+    """Measured against model force at the table's points, per direction or overall."""
+
+    n: int = Field(description="Points compared [-].")
+    rmse_n: float | None = Field(description="Root-mean-square error [N].")
+    bias_n: float | None = Field(description="Mean error, measured - model [N].")
+    max_error_n: float | None = Field(description="Largest absolute error [N].")
+    mean_abs_error_percent: float | None = Field(description="Mean |error| [% of |measured|].")
+    max_abs_error_percent: float | None = Field(description="Largest |error| [% of |measured|].")
+
+
+class TableCorrelationResultOut(BaseModel):
+    """A force-velocity table's setting against the model's exact peak-velocity points (docs/dyno-tables.md)."""
+
+    id: str
+    provenance: CorrelationProvenance
+    kind: Literal["table"]
+    table_setting: str = Field(description="Label of the table's setting correlated.")
+    label: str
+    amplitude_m: float = Field(description="Amplitude of the model's sine tests [m].")
+    static_force_n: float = Field(description="Static force taken off the table's forces [N].")
+    static_force_note: str
+    points: dict[str, list[TablePointOut]] = Field(description="Per direction (compression, rebound).")
+    by_direction: dict[str, TableErrorMetrics] = Field(description="compression, rebound.")
+    overall: TableErrorMetrics
+    dropped_points: list[dict[str, Any]] = Field(description="Points at zero speed, left out: direction, force_n [N].")
+    log_warnings: list[str] = Field(description="The reader's warnings about the table.")
+
+
 class FittedParameterOut(BaseModel):
     path: str = Field(description="Dotted path of the fitted parameter.")
     initial: float = Field(description="Value before the fit [the path's SI unit].")

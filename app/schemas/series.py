@@ -12,7 +12,7 @@ from app.physics import AdjusterSettings, Effects, SolverOptions
 
 from .common import Page, Strict
 from .jobs import DamperRef
-from .results import CorrelationResultOut
+from .results import CorrelationResultOut, TableCorrelationResultOut
 
 MAX_SEGMENT = 10_000
 """Largest segment index a run may name [-] (a file has far fewer; the stored summary decides)."""
@@ -133,5 +133,6 @@ class SeriesCorrelationResultOut(BaseModel):
     series_warnings: list[str] = Field(description="The series' own warnings (near speeds, odd static forces).")
 
 
-class AnyCorrelationResultOut(RootModel[CorrelationResultOut | SeriesCorrelationResultOut]):
-    """A correlation of a dyno file's record, or of a test series' points (``kind: points``)."""
+class AnyCorrelationResultOut(RootModel[CorrelationResultOut | TableCorrelationResultOut | SeriesCorrelationResultOut]):
+    """A correlation's result: of a time series (metrics by band, series), of a force-velocity
+    table (``kind: "table"``, points) or of a test series' points (``kind: "points"``)."""

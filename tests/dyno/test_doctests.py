@@ -18,6 +18,7 @@ MODULES = (
     "app.dyno.run_pvp",
     "app.dyno.figure_lines",
     "app.dyno.series",
+    "app.dyno.fv_tables",
     "app.vehicle.simulation",
 )
 
