@@ -97,6 +97,7 @@ types (lists, floats, None for NaN), with diagram arrays decimated to ``max_diag
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, fields
 from typing import Any, Literal
@@ -110,7 +111,7 @@ from app.physics.tables import json_ready
 
 from . import cycles as cyc
 from . import diagrams as dia
-from . import sanity, signals
+from . import ramps, sanity, signals
 from .diagrams import LowSpeedFit
 from .model import DynoLog
 from .signals import TimeBase
@@ -178,6 +179,14 @@ class CharacteriseOptions(BaseModel):
     sample_rate_tolerance: float = Field(
         0.01, gt=0, lt=1, description="Stated sampling rate vs the time stamps: warn beyond this [-]."
     )
+    plateau_speed_tolerance: float = Field(
+        0.03, gt=0, lt=0.5, description="Constant-velocity plateau: largest relative deviation from its speed [-]."
+    )
+    plateau_min_duration_s: PositiveFloat = Field(0.02, description="Shortest constant-velocity plateau [s].")
+    plateau_min_stroke_m: PositiveFloat = Field(5e-4, description="Least travel of a constant-velocity plateau [m].")
+    constant_velocity_min_coverage: float = Field(
+        0.5, gt=0, le=1, description="Least fraction of the moving samples on plateaus of a constant-velocity log [-]."
+    )
 
     @model_validator(mode="after")
     def _consistent(self) -> CharacteriseOptions:
@@ -195,7 +204,7 @@ WindowFrom = Literal["savgol_window_samples", "savgol_window_s", "fraction_of_pe
 """Which option set the Savitzky-Golay window (``position_resolution``: widened from the fraction of
 the period so that the quantisation and noise of the position pass little into the velocity)."""
 
-LogKind = Literal["periodic", "random"]
+LogKind = Literal["periodic", "random", "constant_velocity"]
 
 
 @dataclass(frozen=True)
@@ -379,6 +388,8 @@ class ForceVelocityScatter:
     force_n: npt.NDArray[np.float64]
     velocity: VelocityEstimate
     zero_crossing_frequency_hz: float  # upward midstroke crossings per second [Hz]
+    a_m_s2: npt.NDArray[np.float64] | None = None  # the same filter's second derivative [m/s^2]
+    static_friction: StaticFriction | None = None  # low-speed fit over the scatter (module docstring)
 
 
 @dataclass(frozen=True)
@@ -400,17 +411,19 @@ class Characterisation:
     kind: LogKind = "periodic"
     detection: CycleDetection | None = None
     scatter: ForceVelocityScatter | None = None
+    constant_velocity: ramps.ConstantVelocity | None = None
 
     def to_dict(self, max_diagram_points: int | Literal["default"] | None = "default") -> dict[str, Any]:
         """Plain JSON types. Each segment's ``continuous_velocity_diagram`` and ``work_diagram``
         keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
         options' value by default, None keeps all); the per-sample series itself is left out."""
         limit = self.options.max_diagram_points if max_diagram_points == "default" else max_diagram_points
-        skip = ("segments", "options", "scatter")
+        skip = ("segments", "options", "scatter", "constant_velocity")
         out = {f.name: json_ready(getattr(self, f.name)) for f in fields(self) if f.name not in skip}
         out["options"] = self.options.model_dump(mode="json")
         out["segments"] = [_segment_dict(segment, limit) for segment in self.segments]
         out["scatter"] = None if self.scatter is None else _scatter_dict(self.scatter, limit)
+        out["constant_velocity"] = None if self.constant_velocity is None else self.constant_velocity.to_dict()
         return out
 
 
@@ -422,6 +435,7 @@ def _scatter_dict(scatter: ForceVelocityScatter, max_points: int | None) -> dict
         "diagram_stride": stride,
         "velocity": json_ready(scatter.velocity),
         "zero_crossing_frequency_hz": scatter.zero_crossing_frequency_hz,
+        "static_friction": json_ready(scatter.static_friction),
         "velocity_m_s": json_ready(scatter.v_m_s[pick]),
         "force_n": json_ready(scatter.force_n[pick]),
     }
@@ -708,6 +722,10 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
         sanity.stated_sample_rates(log.metadata, log.detected), ch.base.sample_rate_hz, options.sample_rate_tolerance
     )
 
+    search = ramps.find_plateaus(ch.t_s, ch.x_m, ch.force_n, ch.base.dt_s, _plateau_settings(options))
+    if search.coverage >= options.constant_velocity_min_coverage and search.plateaus:
+        return _constant_velocity(log, ch, options, search, warnings)
+
     # Midstroke crossings of the whole log (the midrange of the 0.5 / 99.5 percentiles).
     x = ch.x_m
     low, high = np.percentile(x, [0.5, 99.5])
@@ -873,6 +891,7 @@ def _random(
     p = options.savgol_polyorder
     source: Literal["log", "savitzky_golay"] = "log" if ch.v_m_s is not None else "savitzky_golay"
     v = ch.v_m_s if ch.v_m_s is not None else signals.savgol(ch.x_m, window, p, 1, dt)
+    a = signals.savgol(ch.v_m_s, window, p, 1, dt) if ch.v_m_s is not None else signals.savgol(ch.x_m, window, p, 2, dt)
     scatter = ForceVelocityScatter(
         ch.t_s.copy(),
         ch.x_m.copy(),
@@ -880,6 +899,8 @@ def _random(
         ch.force_n.copy(),
         VelocityEstimate(source, window, window * dt, p, window_from),
         float(crossing_hz),
+        np.array(a),
+        _scatter_static(np.asarray(v), ch.force_n, ch.x_m - 0.5 * float(low + high), options),
     )
     peak = detection.autocorrelation_peak
     warnings.append(
@@ -906,6 +927,108 @@ def _random(
         kind="random",
         detection=detection,
         scatter=scatter,
+    )
+
+
+def _scatter_static(
+    v_m_s: npt.NDArray[np.float64],
+    force_n: npt.NDArray[np.float64],
+    x_rel_m: npt.NDArray[np.float64],
+    options: CharacteriseOptions,
+) -> StaticFriction | None:
+    """Static force and friction of a random log: the low-speed fit of a segment's CVP over the
+    whole scatter, its band ``low_speed_band_fraction`` of the 99th percentile of the speed in
+    each direction (a random motion has no peak velocity; the percentile ignores a stray spike).
+    ``symmetric_friction`` unless the static force is given; a rest reading is not looked for."""
+    band = options.low_speed_band_fraction
+    comp, reb = v_m_s[v_m_s > 0], -v_m_s[v_m_s < 0]
+    if comp.size == 0 or reb.size == 0:
+        return None
+    top_c, top_r = float(np.percentile(comp, 99.0)), float(np.percentile(reb, 99.0))
+    fit = dia.low_speed_fit(
+        v_m_s,
+        force_n,
+        x_rel_m,
+        (band[0] * top_c, band[1] * top_c),
+        (band[0] * top_r, band[1] * top_r),
+        options.fit_gas_stiffness,
+    )
+    method: StaticForceMethod = "given" if options.static_force_method == "given" else "symmetric_friction"
+    return _static_friction(fit, method, options.static_force_n)
+
+
+def _plateau_settings(options: CharacteriseOptions) -> ramps.PlateauSettings:
+    return ramps.PlateauSettings(
+        polyorder=options.savgol_polyorder,
+        speed_tolerance=options.plateau_speed_tolerance,
+        min_duration_s=options.plateau_min_duration_s,
+        min_stroke_m=options.plateau_min_stroke_m,
+        min_coverage=options.constant_velocity_min_coverage,
+    )
+
+
+def _constant_velocity(
+    log: DynoLog, ch: _Channels, options: CharacteriseOptions, search: ramps.PlateauSearch, warnings: list[str]
+) -> Characterisation:
+    """A log of constant-velocity runs: one force-velocity point per plateau (:mod:`app.dyno.ramps`)."""
+    plateaus = tuple(
+        dataclasses.replace(pl, start_index=ch.original_index(pl.start_index), end_index=ch.original_index(pl.end_index, end=True))
+        for pl in search.plateaus
+    )
+    search = dataclasses.replace(search, plateaus=plateaus)
+    runs = ramps.pair_runs(plateaus, 2.0 * options.plateau_speed_tolerance)
+    stiffness = ramps.pooled_gas_stiffness(plateaus)
+    rest: tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]] | None = None
+    if options.static_force_method != "given":
+        low, high = np.percentile(ch.x_m, [0.5, 99.5])
+        sigma = max(signals.noise_std(ch.x_m), search.position_step_m / math.sqrt(12.0))
+        window = max(1, round(options.rest_min_duration_s / ch.base.dt_s))
+        resting = signals.rest_mask(ch.x_m, window, max(10.0 * sigma, 0.005 * float(high - low)))
+        if int(resting.sum()) >= window:
+            rest = (ch.x_m[resting], ch.force_n[resting])
+    static, static_warnings = ramps.static_force(search, runs, stiffness, rest, options.static_force_n)
+    warnings.append(
+        f"constant-velocity runs: {len(plateaus)} plateaus of constant speed cover "
+        f"{100 * search.coverage:.0f} % of the moving samples; one force-velocity point each, no cycles"
+    )
+    warnings += static_warnings
+    by = {pl.index: pl for pl in plateaus}
+    static_n = 0.0 if static is None else static.static_force_n
+
+    def column(side: int, name: str, sign: float = 1.0) -> npt.NDArray[np.float64]:
+        return np.array([sign * getattr(by[r[side]], name) if r[side] is not None else math.nan for r in runs])
+
+    fc, fr = column(0, "force_at_midstroke_n"), column(1, "force_at_midstroke_n")
+    stroke = np.array([float(np.mean([by[i].stroke_m for i in r if i is not None])) for r in runs])
+    pvp = MeasuredPeakVelocityDiagram(
+        segment_index=np.arange(len(runs), dtype=np.int64),
+        frequency_hz=np.full(len(runs), math.nan),
+        stroke_m=stroke,
+        compression_velocity_m_s=column(0, "speed_m_s"),
+        compression_force_n=fc,
+        rebound_velocity_m_s=column(1, "speed_m_s", -1.0),
+        rebound_force_n=fr,
+        compression_force_net_n=fc - static_n,
+        rebound_force_net_n=fr - static_n,
+        static_force_n=static_n,
+    )
+    return Characterisation(
+        samples=int(log.samples),
+        duration_s=float(ch.original_t_s[-1] - ch.original_t_s[0]),
+        time_base=ch.base,
+        velocity_source="savitzky_golay",
+        segments=(),
+        trimmed=(),
+        peak_velocity_diagram=pvp,
+        static_friction=None,
+        static_friction_segment=None,
+        temperature=_drift(
+            ch.original_t_s, None if log.temperature_k is None else np.asarray(log.temperature_k, float)
+        ),
+        warnings=tuple(warnings),
+        options=options,
+        kind="constant_velocity",
+        constant_velocity=ramps.ConstantVelocity(search, runs, stiffness, static),
     )
 
 
