@@ -238,3 +238,45 @@ def correlate(
         knee_velocity_rebound_m_s=knee_r,
         model_summary=result.summary,
     )
+
+
+def plateau_means(correlation: Correlation, plateaus: list[tuple[int, int, int]]) -> list[dict[str, Any]]:
+    """Measured and model mean net force per plateau of a constant-velocity run [N].
+
+    Parameters
+    ----------
+    correlation : Correlation
+        The correlation of the run's samples.
+    plateaus : list of (int, int, int)
+        (plateau index, first sample, end sample exclusive) into the correlation's series.
+
+    Returns
+    -------
+    list of dict
+        Per plateau: ``plateau``, mean ``velocity_m_s`` [m/s], ``measured_force_n`` and
+        ``model_force_n`` [N] (static force removed), their difference ``error_n`` [N] and
+        ``error_fraction`` of the measured force [-] (None at zero measured force).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> c = Correlation(None, {}, np.arange(4.0), np.zeros(4), np.full(4, 0.1), np.array([10.0, 10, 20, 20]),
+    ...                 np.array([9.0, 9, 21, 21]), 0.04, 0.05, {})
+    >>> [(m["plateau"], m["measured_force_n"], m["error_n"]) for m in plateau_means(c, [(0, 0, 2), (1, 2, 4)])]
+    [(0, 10.0, 1.0), (1, 20.0, -1.0)]
+    """
+    out: list[dict[str, Any]] = []
+    for index, first, end in plateaus:
+        measured = float(np.mean(correlation.measured_force_n[first:end]))
+        model = float(np.mean(correlation.model_force_n[first:end]))
+        out.append(
+            {
+                "plateau": index,
+                "velocity_m_s": float(np.mean(correlation.v_m_s[first:end])),
+                "measured_force_n": measured,
+                "model_force_n": model,
+                "error_n": measured - model,
+                "error_fraction": (measured - model) / abs(measured) if measured != 0 else None,
+            }
+        )
+    return out

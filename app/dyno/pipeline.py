@@ -3,8 +3,8 @@ measured motion with its force less the measured static force (thesis section 5.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -19,12 +19,18 @@ from .parse import parse_dyno_file
 
 @dataclass(frozen=True)
 class MeasuredRun:
-    """The steady cycles of a log (or of one segment), ready to be simulated on the same samples."""
+    """The steady cycles of a log (or of one segment), every sample of a random log, or the
+    plateaus of a constant-velocity log, ready to be simulated on the same samples.
+    ``plateaus`` are (plateau index, first, end) sample ranges into the run's arrays, end
+    exclusive (constant-velocity logs only)."""
 
     motion: MotionArrays
     measured_net_force_n: npt.NDArray[np.float64]
     static_force_n: float
     segments: list[int]
+    test_kind: Literal["periodic", "random", "constant_velocity"] = "periodic"
+    static_force_method: str | None = None
+    plateaus: list[tuple[int, int, int]] = field(default_factory=list)
 
 
 def read(
@@ -94,6 +100,12 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
     """Concatenate the steady series of every segment (or of one); the gaps between segments
     only lengthen one time step of the solve.
 
+    A random log (``kind: "random"``) gives every sample of its scatter: position, the scatter's
+    velocity and acceleration (the same Savitzky-Golay filter), and force less the static force of
+    the scatter's low-speed fit (symmetric friction; zero, with the method None, when the fit
+    lacks samples). A constant-velocity log gives its plateaus one after another, force less the
+    log's static force (a rest reading or the equal-speed pairs, :mod:`app.dyno.ramps`).
+
     Parameters
     ----------
     characterisation : Characterisation
@@ -110,7 +122,8 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
     Raises
     ------
     DynoFormatError
-        A log without a steady cycle, or a ``segment`` it does not have (``column="segment"``).
+        A periodic log without a steady cycle, or a ``segment`` it does not have (a random or
+        constant-velocity log has none; ``column="segment"``).
 
     Examples
     --------
@@ -128,6 +141,14 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
     >>> round(float(run.measured_net_force_n.max()), 1)
     314.2
     """
+    if characterisation.kind != "periodic":
+        if segment is not None:
+            raise DynoFormatError(
+                f"a {characterisation.kind.replace('_', '-')} log has no segments; leave segment out", column="segment"
+            )
+        if characterisation.kind == "random":
+            return _random_run(characterisation)
+        return _plateau_run(characterisation)
     segments = characterisation.segments
     if not segments:
         raise DynoFormatError("the log holds no steady cycle to correlate")
@@ -147,4 +168,41 @@ def measured_run(characterisation: Characterisation, segment: int | None = None)
         cycles=float(sum(s.cycle_count for s in chosen)),
     )
     force = np.concatenate([s.force_n for s in series])[order] - static
-    return MeasuredRun(motion, force, float(static), [s.index for s in chosen])
+    method = characterisation.static_friction.method if characterisation.static_friction else None
+    return MeasuredRun(motion, force, float(static), [s.index for s in chosen], "periodic", method)
+
+
+def _random_run(characterisation: Characterisation) -> MeasuredRun:
+    scatter = characterisation.scatter
+    if scatter is None or scatter.a_m_s2 is None:
+        raise DynoFormatError("the random log holds no force-velocity scatter to correlate")
+    fit = scatter.static_friction
+    static = fit.static_force_n if fit is not None else 0.0
+    motion = MotionArrays(scatter.t_s, scatter.x_m, scatter.v_m_s, scatter.a_m_s2, periodic=False, cycles=1.0)
+    return MeasuredRun(
+        motion, scatter.force_n - static, float(static), [], "random", None if fit is None else fit.method
+    )
+
+
+def _plateau_run(characterisation: Characterisation) -> MeasuredRun:
+    runs = characterisation.constant_velocity
+    if runs is None or not runs.plateaus:
+        raise DynoFormatError("the constant-velocity log holds no plateau to correlate")
+    static = runs.static_force.static_force_n if runs.static_force is not None else 0.0
+    series = [pl.series for pl in runs.plateaus]
+    bounds: list[tuple[int, int, int]] = []
+    first = 0
+    for pl in runs.plateaus:
+        bounds.append((pl.index, first, first + pl.series.t_s.size))
+        first += pl.series.t_s.size
+    motion = MotionArrays(
+        t_s=np.concatenate([s.t_s for s in series]),
+        x_m=np.concatenate([s.x_m for s in series]),
+        v_m_s=np.concatenate([s.v_m_s for s in series]),
+        a_m_s2=np.concatenate([s.a_m_s2 for s in series]),
+        periodic=False,
+        cycles=1.0,
+    )
+    force = np.concatenate([s.force_n for s in series]) - static
+    method = runs.static_force.method if runs.static_force is not None else None
+    return MeasuredRun(motion, force, float(static), [], "constant_velocity", method, bounds)

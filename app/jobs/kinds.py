@@ -31,7 +31,7 @@ from app.design.target import Target
 from app.dyno import pipeline
 from app.dyno.calibrate import CalibrationCase, calibrate
 from app.dyno.characterise import Characterisation
-from app.dyno.correlate import correlate
+from app.dyno.correlate import correlate, plateau_means
 from app.dyno.model import DynoFormatError
 from app.physics import AdjusterSettings, Effects, PeakVelocitySeries, simulate
 from app.physics.diagrams import peak_velocity_diagram
@@ -206,6 +206,11 @@ def _correlation(task: TaskRun, inputs: CorrelationInputs) -> dict[str, Any]:
     result = correlation.to_dict()
     result["measured_static_force_n"] = run.static_force_n
     result["segments"] = run.segments
+    # Which samples were simulated: steady cycles, every sample (random), or the plateaus.
+    result["test_kind"] = run.test_kind
+    result["measured_static_force_method"] = run.static_force_method
+    if run.plateaus:
+        result["plateaus"] = plateau_means(correlation, run.plateaus)
     result["log_warnings"] = list(characterisation.warnings)
     return _json_object(result)
 
