@@ -247,6 +247,8 @@ def _slopes(v: FloatArray, f: FloatArray, sign: float, knee: float) -> tuple[flo
 
 
 def _fit_slope(v: FloatArray, f: FloatArray) -> float | None:
-    if v.size < 3 or np.ptp(v) <= 0:
+    # Velocities bunched at one speed (a constant-velocity run's plateau in the band) give no
+    # slope, only the noise of the filtered velocity: none below 1 % of their mean speed.
+    if v.size < 3 or np.ptp(v) <= 0.01 * float(np.mean(np.abs(v))):
         return None
     return float(np.polyfit(v, f, 1)[0])
