@@ -496,6 +496,10 @@ def _array(name: str, value: npt.NDArray[np.float64] | None, size: int | None) -
     return array
 
 
+MAX_GRID_GROWTH = 4
+"""Most samples a resampled uniform grid may have per row of the log [-]."""
+
+
 def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
     if log.kind != "time_series":
         raise CharacterisationError(
@@ -516,6 +520,15 @@ def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
             f"time stamps must increase: t_s[{int(bad[0]) + 1}] = {t[bad[0] + 1]!r} s after {t[bad[0]]!r} s"
         )
     base = signals.time_base(t, jitter_tolerance=options.time_jitter_tolerance)
+    if base.samples_used > MAX_GRID_GROWTH * n:
+        # The uniform grid of a log with a long pause would hold far more samples than its rows,
+        # and every later step (a random log's correlation simulates each one) would pay for them.
+        gap = int(np.argmax(steps))
+        raise CharacterisationError(
+            f"resampling onto the median step {base.dt_s:.6g} s would make {base.samples_used} samples of "
+            f"{n} rows (more than {MAX_GRID_GROWTH}x): the largest gap is {steps[gap]:.6g} s after "
+            f"t_s[{gap}] = {t[gap]!r} s; split the log there"
+        )
     if base.method != "resampled":
         return _Channels(t, x, force, v, temperature, base, t)
     grid = t[0] + base.dt_s * np.arange(base.samples_used, dtype=float)
@@ -972,7 +985,9 @@ def _constant_velocity(
 ) -> Characterisation:
     """A log of constant-velocity runs: one force-velocity point per plateau (:mod:`app.dyno.ramps`)."""
     plateaus = tuple(
-        dataclasses.replace(pl, start_index=ch.original_index(pl.start_index), end_index=ch.original_index(pl.end_index, end=True))
+        dataclasses.replace(
+            pl, start_index=ch.original_index(pl.start_index), end_index=ch.original_index(pl.end_index, end=True)
+        )
         for pl in search.plateaus
     )
     search = dataclasses.replace(search, plateaus=plateaus)
@@ -996,7 +1011,8 @@ def _constant_velocity(
     static_n = 0.0 if static is None else static.static_force_n
 
     def column(side: int, name: str, sign: float = 1.0) -> npt.NDArray[np.float64]:
-        return np.array([sign * getattr(by[r[side]], name) if r[side] is not None else math.nan for r in runs])
+        picked = [r[side] for r in runs]
+        return np.array([math.nan if i is None else sign * getattr(by[i], name) for i in picked])
 
     fc, fr = column(0, "force_at_midstroke_n"), column(1, "force_at_midstroke_n")
     stroke = np.array([float(np.mean([by[i].stroke_m for i in r if i is not None])) for r in runs])

@@ -134,7 +134,9 @@ def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
     return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _stroke_window(speed_m_s: float, duration_samples: int, resolution_m: float, dt_s: float, p: int, tol: float) -> int:
+def _stroke_window(
+    speed_m_s: float, duration_samples: int, resolution_m: float, dt_s: float, p: int, tol: float
+) -> int:
     widest = signals.odd_window(max(duration_samples // 5, 1), p)
     target = 0.25 * tol * speed_m_s
     window = signals.odd_window(p + 2, p)
@@ -143,7 +145,9 @@ def _stroke_window(speed_m_s: float, duration_samples: int, resolution_m: float,
     return min(window, widest)
 
 
-def _candidates(v: npt.NDArray[np.float64], lo: int, hi: int, floor: float, tol: float, least: int) -> list[tuple[int, int]]:
+def _candidates(
+    v: npt.NDArray[np.float64], lo: int, hi: int, floor: float, tol: float, least: int
+) -> list[tuple[int, int]]:
     """Runs within tolerance of the median of v[lo:hi], searched again on either side."""
     if hi - lo < least:
         return []
@@ -159,7 +163,11 @@ def _candidates(v: npt.NDArray[np.float64], lo: int, hi: int, floor: float, tol:
     a, b = max(runs, key=lambda r: r[1] - r[0])
     if b - a < least:
         return []
-    return [*_candidates(v, lo, lo + a, floor, tol, least), (lo + a, lo + b), *_candidates(v, lo + b, hi, floor, tol, least)]
+    return [
+        *_candidates(v, lo, lo + a, floor, tol, least),
+        (lo + a, lo + b),
+        *_candidates(v, lo + b, hi, floor, tol, least),
+    ]
 
 
 def _smooth_range(t_s: npt.NDArray[np.float64], v_m_s: npt.NDArray[np.float64]) -> float:
@@ -354,7 +362,11 @@ def pair_runs(plateaus: tuple[Plateau, ...], tolerance: float) -> tuple[tuple[in
         runs.append((pl.index, None if partner is None else partner.index))
     runs += [(None, r.index) for r in free.values()]
     speed = {pl.index: pl.speed_m_s for pl in plateaus}
-    return tuple(sorted(runs, key=lambda r: speed[r[0] if r[0] is not None else r[1]]))  # type: ignore[index]
+
+    def level(run: tuple[int | None, int | None]) -> float:
+        return min(speed[i] for i in run if i is not None)
+
+    return tuple(sorted(runs, key=level))
 
 
 def _intercepts(plateaus: tuple[Plateau, ...], pairs: list[tuple[int, int]]) -> tuple[float, float]:

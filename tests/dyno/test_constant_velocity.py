@@ -37,7 +37,7 @@ def _cases():
 @pytest.mark.parametrize(("rates", "rate_hz"), _cases())
 def test_each_plateau_reads_the_models_steady_force(rates, rate_hz):
     sample = rs.ramp_sample(rates, rate_hz, rest_s=0.5)
-    log, result = read(sample.text.encode(), "ramps.csv")
+    _, result = read(sample.text.encode(), "ramps.csv")
     assert result is not None and result.kind == "constant_velocity"
     assert result.segments == () and result.constant_velocity is not None
     plateaus = result.constant_velocity.plateaus

@@ -4,12 +4,13 @@ agree with the model at that setting and clearly not at another; calibration tak
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from app.dyno.calibrate import CalibrationCase, calibrate
-from app.dyno.characterise import characterise
+from app.dyno.characterise import CharacterisationError, characterise
 from app.dyno.correlate import correlate, plateau_means
-from app.dyno.model import DynoFormatError
+from app.dyno.model import DynoFormatError, DynoLog
 from app.dyno.pipeline import measured_run, read
 from app.physics import AdjusterSettings, Effects, load_preset, preset_data
 from app.physics.packing import static_force_n
@@ -81,3 +82,14 @@ def test_calibration_takes_a_random_log():
     case = CalibrationCase(run.motion, run.measured_net_force_n, SETTING, "random.csv")
     fitted = calibrate(preset_data(cs.PRESET), [case], {"friction_rebound_n": (0.0, 100.0)}, EFFECTS)
     assert fitted.after[0].rmse_n <= fitted.before[0].rmse_n
+
+
+def test_a_log_whose_grid_would_outgrow_its_rows_is_refused_before_resampling():
+    """A random log is simulated on every sample of its uniform grid: a pause of 100x the log's
+    length would have made 100x the samples MAX_JOB_DYNO_SAMPLES counted (the rows)."""
+    log = cs.random_log("random_road", 200.0, 1e-5)
+    t = np.asarray(log.t_s).copy()
+    t[2000:] += 100.0 * float(t[-1])
+    gapped = DynoLog(kind="time_series", t_s=t, x_m=log.x_m, force_n=log.force_n)
+    with pytest.raises(CharacterisationError, match=r"largest gap is .* after t_s\[1999\]"):
+        characterise(gapped)
