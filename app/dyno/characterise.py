@@ -4,11 +4,34 @@
 thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
 :class:`Characterisation`:
 
+Kinds of test, decided in this order (``kind``):
+
+- ``constant_velocity``: a materials test machine pushing the rod at fixed rates. The plateaus of
+  constant speed (:mod:`app.dyno.ramps`: per stroke, velocity within ``plateau_speed_tolerance`` of
+  its median for ``plateau_min_duration_s`` and ``plateau_min_stroke_m``, accelerations trimmed,
+  no trend or curve left in it) cover at least ``constant_velocity_min_coverage`` of the samples in
+  which the rod moves. A sine or crank run is near one speed for a short stretch of each half
+  cycle only and random motion for less (their coverage stays below 0.1 on the test logs, a ramp
+  log's above 0.8), so neither passes. Each plateau is one force-velocity point in
+  ``constant_velocity`` (speed, force and their spreads, position, stroke, the gas-spring slope
+  within it and the force at midstroke along it); ``peak_velocity_diagram`` holds one row per
+  run (a compression and a rebound plateau at equal speed; frequency None). Static force: as
+  given, else from a rest reading (each resting sample moved to midstroke along the gas
+  stiffness pooled over the plateaus), else from the two slowest equal-speed pairs extrapolated
+  to v -> 0 with the ``symmetric_friction`` assumption below, else none, with a warning. The
+  position is differentiated even when the log has a velocity column.
+- ``periodic``: segments of steady cycles (steps 2 to 5 below).
+- ``random``: no steady cycle and no periodic motion (step 3): the force-velocity scatter of every
+  sample, its acceleration from the same filter, and a static force from the low-speed fit below
+  over the whole scatter (its band of the 99th percentile of the speed in each direction, as a
+  random motion has no peak; ``symmetric_friction`` or as given).
+
 1. Time base. Uniform stamps are used as they are; stamps that jitter by at most
    ``time_jitter_tolerance`` of the median step keep their samples and use the median step as the
    derivative step; anything more irregular (gaps, mixed rates) is linearly resampled onto a uniform
-   grid of the median step. ``time_base.method`` says which; all sample indices in the result are
-   indices of the log as given (mapped back from the grid when resampled).
+   grid of the median step, unless that grid would hold more than ``MAX_GRID_GROWTH`` (4) samples
+   a row (a long pause: the error names the gap). ``time_base.method`` says which; all sample
+   indices in the result are indices of the log as given (mapped back from the grid when resampled).
 2. Cycles. A cycle runs from one upward crossing of midstroke to the next (Schmitt trigger,
    hysteresis ``crossing_hysteresis_fraction`` of the half range, at least 4 noise sigmas and two
    position steps), so a crank or slider-crank motion, which is periodic but no sine, is cut the
@@ -28,7 +51,8 @@ thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
    Without a segment the whole log's autocorrelation decides: a periodic motion too short for a
    segment (above ``periodicity_threshold``) keeps its longest steady run, with a warning; anything
    else (white noise, a random road, a sweep) is ``kind="random"``: no cycles, no segments, its
-   force-velocity scatter in ``scatter`` and a note in ``warnings``, never "1 cycle".
+   force-velocity scatter in ``scatter`` and a note in ``warnings``, never "1 cycle"; the log-level
+   ``static_friction`` stays None, the scatter's own low-speed fit is ``scatter.static_friction``.
 4. Velocity. The log's velocity when it has one, else a Savitzky-Golay derivative
    (``scipy.signal.savgol_filter`` with deriv=1, delta=dt; order ``savgol_polyorder``, default 3)
    over each segment with a window of about 1/20 of the segment's period (odd, at least
@@ -394,7 +418,9 @@ class ForceVelocityScatter:
 
 @dataclass(frozen=True)
 class Characterisation:
-    """Everything :func:`characterise` measured in one log (see the module docstring)."""
+    """Everything :func:`characterise` measured in one log (see the module docstring):
+    ``segments`` for a periodic log, ``scatter`` for a random one, ``constant_velocity`` (its
+    plateaus and static force) for constant-velocity runs."""
 
     samples: int
     duration_s: float
@@ -716,7 +742,8 @@ def _segment(
 def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Characterisation:
     """Characterise a time-series dyno log: segments, steady cycles, diagrams, energy, hysteresis,
     static force and friction, temperature drift, physics sanity checks (module docstring). A log
-    without steady cycles comes back as ``kind="random"`` with its force-velocity scatter. Raises
+    of constant-velocity runs comes back as ``kind="constant_velocity"`` with its plateaus, a log
+    without steady cycles as ``kind="random"`` with its force-velocity scatter. Raises
     :class:`CharacterisationError` for a log without motion or with bad time stamps."""
     options = options or CharacteriseOptions()
     ch = _channels(log, options)
@@ -895,7 +922,8 @@ def _random(
     detection: CycleDetection,
     warnings: list[str],
 ) -> Characterisation:
-    """A log without steady cycles: its force-velocity scatter, no segment, no static force."""
+    """A log without steady cycles: its force-velocity scatter (with the scatter's own low-speed
+    static fit), no segment, no log-level static force."""
     dt = ch.base.dt_s
     duration = float(ch.t_s[-1] - ch.t_s[0])
     crossing_hz = (crossings.size - 1) / float(ch.t_s[round(crossings[-1])] - ch.t_s[round(crossings[0])])
@@ -920,7 +948,8 @@ def _random(
         f"no steady cycles: the motion does not repeat itself (autocorrelation peak "
         f"{0.0 if peak is None else peak:.2f}, a periodic run is above {options.periodicity_threshold:g}; "
         f"{crossings.size} midstroke crossings over {duration:.4g} s at varying period or stroke); "
-        "characterised as random excitation: the force-velocity scatter, no cycles, no static force"
+        "characterised as random excitation: the force-velocity scatter, no cycles; a static force only from "
+        "the scatter's low-speed fit (scatter.static_friction)"
     )
     return Characterisation(
         samples=int(log.samples),
