@@ -762,8 +762,9 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
         sanity.stated_sample_rates(log.metadata, log.detected), ch.base.sample_rate_hz, options.sample_rate_tolerance
     )
 
-    search = ramps.find_plateaus(ch.t_s, ch.x_m, ch.force_n, ch.base.dt_s, _plateau_settings(options))
-    if search.coverage >= options.constant_velocity_min_coverage and search.plateaus:
+    plateau_settings = _plateau_settings(options)
+    search = ramps.find_plateaus(ch.t_s, ch.x_m, ch.force_n, ch.base.dt_s, plateau_settings)
+    if search.is_constant_velocity(plateau_settings):
         return _constant_velocity(log, ch, options, search, warnings)
 
     # Midstroke crossings of the whole log (the midrange of the 0.5 / 99.5 percentiles).

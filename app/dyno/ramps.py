@@ -38,6 +38,7 @@ repeats) is constant-velocity by this rule too, which is what it is.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -45,7 +46,7 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 from scipy.ndimage import binary_closing
-from scipy.signal import savgol_coeffs
+from scipy.signal import savgol_coeffs, savgol_filter
 
 from app.physics.tables import json_ready
 
@@ -64,7 +65,7 @@ class PlateauSettings:
     speed_tolerance: float = 0.03  # relative deviation of a plateau's velocity from its median [-]
     min_duration_s: float = 0.02  # shortest plateau after trimming [s]
     min_stroke_m: float = 5e-4  # least travel of a plateau after trimming [m]
-    min_coverage: float = 0.6  # least fraction of moving samples on plateaus of a constant-velocity log [-]
+    min_coverage: float = 0.5  # least fraction of moving samples on plateaus of a constant-velocity log [-]
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class Plateau:
     """One run at constant speed: one force-velocity point. Indices are grid indices (the caller
     maps them to the log as given), ``end_index`` exclusive. ``velocity_m_s`` is signed (positive
     in compression), ``speed_m_s`` its magnitude; ``force_at_midstroke_n`` is the force line at the
-    log's midstroke; ``gas_slope_n_m`` is None when the plateau's travel is too short for it."""
+    log's midstroke along ``gas_slope_n_m``, the slope of the force over the position within it."""
 
     index: int
     direction: RunDirection
@@ -99,7 +100,7 @@ class Plateau:
     force_std_n: float
     position_m: float
     stroke_m: float
-    gas_slope_n_m: float | None
+    gas_slope_n_m: float
     force_at_midstroke_n: float
     savgol_window_samples: int
     series: RunSeries
@@ -123,6 +124,7 @@ class PlateauSearch:
         return bool(self.plateaus) and self.coverage >= settings.min_coverage
 
 
+@functools.lru_cache(maxsize=256)
 def _gain(window: int, polyorder: int, dt_s: float) -> float:
     """How much white position noise of unit sigma the derivative filter passes [1/s]."""
     return float(np.linalg.norm(savgol_coeffs(window, polyorder, deriv=1, delta=dt_s)))
@@ -154,7 +156,8 @@ def _candidates(
     piece = v[lo:hi]
     median = float(np.median(piece))
     band = max(tol * abs(median), floor)
-    # A noise spike out of the band must not split a plateau: gaps shorter than the filter close.
+    # A noise spike out of the band must not split a plateau: gaps shorter than half the shortest
+    # plateau close, unless a sample there is three bands off (a real change of speed).
     inside = binary_closing(np.abs(piece - median) <= band, np.ones(max(1, least // 2), dtype=bool), border_value=1)
     inside &= np.abs(piece - median) <= 3.0 * band
     runs = _runs(inside)
@@ -170,11 +173,32 @@ def _candidates(
     ]
 
 
+def _derivative(y: npt.NDArray[np.float64], window: int, p: int, deriv: int, dt_s: float) -> npt.NDArray[np.float64]:
+    """Savitzky-Golay derivative without the polynomial edge fits of :func:`app.dyno.signals.savgol`:
+    every sample used lies half a window or more inside the slice (the slice is padded by a window,
+    or starts at the log's end, where the trim keeps half a window off), so the edges never count,
+    and a random log's thousand short strokes would pay for them."""
+    window = min(window, y.size if y.size % 2 == 1 else y.size - 1)
+    if window <= p:
+        return np.zeros(y.size)
+    return np.asarray(savgol_filter(y, window, p, deriv=deriv, delta=dt_s, mode="nearest"), dtype=float)
+
+
+def _acceleration(
+    x_m: npt.NDArray[np.float64], i0: int, i1: int, window: int, p: int, dt_s: float
+) -> npt.NDArray[np.float64]:
+    """The stroke's Savitzky-Golay second derivative over samples i0:i1 [m/s^2]."""
+    lo, hi = max(0, i0 - window), min(x_m.size, i1 + window)
+    return _derivative(x_m[lo:hi], window, p, 2, dt_s)[i0 - lo : i1 - lo]
+
+
 def _smooth_range(t_s: npt.NDArray[np.float64], v_m_s: npt.NDArray[np.float64]) -> float:
     """Range [m/s] of a quadratic fitted to v(t): what is left of the velocity's trend and curve once
     the noise is averaged out. A plateau's is near zero; a piece of a sine or of a speed ramp
     spans most of the tolerance band it was cut from."""
-    fitted = np.polyval(np.polyfit(t_s, v_m_s, 2), t_s)
+    half = 0.5 * float(t_s[-1] - t_s[0])
+    tau = (t_s - t_s[0]) / half - 1.0 if half > 0 else np.zeros(t_s.size)  # [-1, 1]: well conditioned
+    fitted = np.polyval(np.polyfit(tau, v_m_s, 2), tau)
     return float(np.ptp(fitted))
 
 
@@ -208,7 +232,6 @@ def find_plateaus(
     low, high = np.percentile(x_m, [0.5, 99.5])
     midstroke = float(0.5 * (low + high))
     coarse = signals.odd_window(round(settings.stroke_window_s / dt_s), p)
-    coarse = min(coarse, signals.odd_window(n - 2 if n % 2 == 0 else n - 1, p)) if coarse > n else coarse
     v0 = signals.savgol(x_m, coarse, p, 1, dt_s)
     floor = 4.0 * max(resolution, 1e-12) * _gain(coarse, p, dt_s)
     moving = np.abs(v0) > floor
@@ -221,13 +244,13 @@ def find_plateaus(
     for a, b in strokes:
         if b - a < least_samples:
             continue
-        speed = abs(float(x_m[b - 1] - x_m[a])) / ((b - a) * dt_s)
-        if not speed > 0:
-            continue
+        travel = abs(float(x_m[b - 1] - x_m[a]))
+        if travel < least_stroke:
+            continue  # a plateau inside it could not travel far enough
+        speed = travel / ((b - a) * dt_s)
         window = _stroke_window(speed, b - a, resolution, dt_s, p, settings.speed_tolerance)
         lo, hi = max(0, a - window), min(n, b + window)
-        v = signals.savgol(x_m[lo:hi], window, p, 1, dt_s)
-        acc = signals.savgol(x_m[lo:hi], window, p, 2, dt_s)
+        v = _derivative(x_m[lo:hi], window, p, 1, dt_s)
         v_floor = 4.0 * resolution * _gain(window, p, dt_s)
         trim = window // 2
         for c0, c1 in _candidates(v, a - lo, b - lo, v_floor, settings.speed_tolerance, least_samples):
@@ -260,7 +283,9 @@ def find_plateaus(
                     gas_slope_n_m=float(k),
                     force_at_midstroke_n=float(f_mid + k * (midstroke - x_mean)),
                     savgol_window_samples=window,
-                    series=RunSeries(t.copy(), x.copy(), np.array(vp), np.array(acc[c0 + trim : c1 - trim]), f.copy()),
+                    series=RunSeries(
+                        t.copy(), x.copy(), np.array(vp), _acceleration(x_m, i0, i1, window, p, dt_s), f.copy()
+                    ),
                 )
             )
     # The coarse filter spreads a stroke by half its window into a rest next to it (a rest at

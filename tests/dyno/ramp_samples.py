@@ -11,7 +11,7 @@ exactly (piecewise quadratic position); the force is ``app.physics.simulate`` of
 The recording is as coarse as such a rig makes it: white noise on both channels, position
 quantised to 0.01 mm, force written in kN with four decimals (0.1 N), at 100 Hz or 1 kHz, with
 position growing in compression or read from a far datum (datum - x), force positive in
-compression or in extension.
+compression or in extension, under a preamble of the test's name, rates and sampling rate.
 
     ramp_sample(rates_mm_s, sample_rate_hz, ...) -> RampSample
 
@@ -139,4 +139,6 @@ def ramp_sample(
     x_mm = 1000.0 * x if position_increases == "compression" else DATUM_MM - 1000.0 * x
     f_kn = (f if force_positive == "compression" else -f) / 1000.0
     rows = "\n".join(f"{t:.4f},{a:.2f},{b:.4f}" for t, a, b in zip(motion.t_s, x_mm, f_kn, strict=True))
-    return RampSample("Time [s],Position [mm],Force [kN]\n" + rows + "\n", motion, force)
+    rates = " ".join(f"{r:g}" for r in rates_mm_s)
+    preamble = f"Test,Constant velocity\nRates [mm/s],{rates}\nSample rate,{sample_rate_hz:g} Hz\n\n"
+    return RampSample(preamble + "Time [s],Position [mm],Force [kN]\n" + rows + "\n", motion, force)

@@ -37,7 +37,9 @@ def _cases():
 @pytest.mark.parametrize(("rates", "rate_hz"), _cases())
 def test_each_plateau_reads_the_models_steady_force(rates, rate_hz):
     sample = rs.ramp_sample(rates, rate_hz, rest_s=0.5)
-    _, result = read(sample.text.encode(), "ramps.csv")
+    log, result = read(sample.text.encode(), "ramps.csv")
+    assert log.metadata["Test"] == "Constant velocity"  # the preamble is read as metadata
+    assert log.detected["units"]["force"]["unit"] == "kN"
     assert result is not None and result.kind == "constant_velocity"
     assert result.segments == () and result.constant_velocity is not None
     plateaus = result.constant_velocity.plateaus
@@ -50,18 +52,19 @@ def test_each_plateau_reads_the_models_steady_force(rates, rate_hz):
         expected = rs.steady_force_n(sign * commanded)
         assert abs(pl.force_at_midstroke_n - expected) < FORCE_TOLERANCE_N, (pl.direction, commanded)
         # the gas spring: the force rises as the rod goes in (the preset's ~150 N/m)
-        assert pl.gas_slope_n_m is not None and 0.0 < pl.gas_slope_n_m < 400.0
+        assert 0.0 < pl.gas_slope_n_m < 400.0
         assert pl.stroke_m > 0.005 and pl.end_s > pl.start_s and pl.end_index > pl.start_index
     assert result.constant_velocity.gas_stiffness_n_m == pytest.approx(150.0, rel=0.15)
 
 
+@pytest.mark.parametrize(("rates", "rate_hz"), _cases())
 @pytest.mark.parametrize("position_increases", ["compression", "extension"])
 @pytest.mark.parametrize("force_positive", ["compression", "extension"])
-def test_sign_conventions_come_back_right(position_increases, force_positive):
+def test_sign_conventions_come_back_right(position_increases, force_positive, rates, rate_hz):
     """A position read from a far datum and a force positive in extension are detected
     (app.dyno.direction) and turned, so the plateaus are those of the plain file."""
-    plain = rs.ramp_sample(RATES_100HZ, 100.0)
-    turned = rs.ramp_sample(RATES_100HZ, 100.0, position_increases=position_increases, force_positive=force_positive)
+    plain = rs.ramp_sample(rates, rate_hz)
+    turned = rs.ramp_sample(rates, rate_hz, position_increases=position_increases, force_positive=force_positive)
     log, result = read(turned.text.encode(), "turned.csv")
     _, reference = read(plain.text.encode(), "plain.csv")
     direction = log.detected["direction"]
