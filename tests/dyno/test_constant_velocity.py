@@ -149,3 +149,47 @@ def test_periodic_and_random_logs_are_not_constant_velocity(log):
     motion for less: their plateau coverage stays far below the 50 % of the rule."""
     result = characterise(log())
     assert result.kind != "constant_velocity" and result.constant_velocity is None
+
+
+def test_a_clean_ramp_gives_its_own_numbers():
+    """Hand-made anchor: 1 s of rest, a push at exactly 10 mm/s over 20 mm, 1 s of rest, at
+    1 kHz, force 100 N + 150 N/m x + 2000 N s/m v with no noise: the plateau's speed is 10 mm/s,
+    its gas slope 150 N/m, its force at midstroke (x = 0) 100 + 20 = 120 N, and the rest reading
+    (100 - 1.5 N at the ends, moved back along 150 N/m) 100 N."""
+    dt = 1e-3
+    rest = np.full(1000, -0.01)
+    push = -0.01 + 0.01 * np.arange(1, 2001) * dt
+    x = np.concatenate([rest, push, np.full(1000, 0.01)])
+    v = np.concatenate([np.zeros(1000), np.full(2000, 0.01), np.zeros(1000)])
+    t = np.arange(x.size) * dt
+    log = DynoLog(kind="time_series", t_s=t, x_m=x, force_n=100.0 + 150.0 * x + 2000.0 * v)
+    result = characterise(log)
+    assert result.kind == "constant_velocity"
+    (plateau,) = result.constant_velocity.plateaus
+    assert plateau.direction == "compression" and plateau.speed_m_s == pytest.approx(0.01, rel=1e-9)
+    assert plateau.gas_slope_n_m == pytest.approx(150.0, rel=1e-6)
+    assert plateau.force_at_midstroke_n == pytest.approx(120.0, abs=1e-6)
+    assert 1000 < plateau.start_index < plateau.end_index < 3000 and plateau.stroke_m > 0.015
+    static = result.constant_velocity.static_force
+    assert static is not None and static.method == "rest"
+    assert static.static_force_n == pytest.approx(100.0, abs=1e-6)
+    assert static.friction_compression_n is None  # no rebound plateau to pair with
+
+
+def test_a_resampled_ramp_log_maps_its_plateaus_back_to_the_rows():
+    """Every 7th row dropped by the logger: the channels are resampled, and the plateaus' indices
+    are rows of the log as given (their time stamps are the plateaus' start and end)."""
+    sample = rs.ramp_sample((5.0, 50.0), 1000.0, rest_s=0.5)
+    keep = np.arange(sample.motion.steps) % 7 != 3
+    t = sample.motion.t_s[keep]
+    x = np.round(sample.motion.x_m[keep] / rs.POSITION_QUANTUM_M) * rs.POSITION_QUANTUM_M
+    log = DynoLog(kind="time_series", t_s=t, x_m=x, force_n=sample.force_n[keep].copy())
+    result = characterise(log)
+    assert result.time_base.method == "resampled" and result.kind == "constant_velocity"
+    assert len(result.constant_velocity.plateaus) == 4
+    for pl in result.constant_velocity.plateaus:
+        assert abs(t[pl.start_index] - pl.start_s) <= 1.5e-3
+        assert abs(t[pl.end_index - 1] - pl.end_s) <= 1.5e-3
+        sign = 1.0 if pl.direction == "compression" else -1.0
+        expected = rs.steady_force_n(sign * round(pl.speed_m_s * 1000.0) / 1000.0)
+        assert abs(pl.force_at_midstroke_n - expected) < FORCE_TOLERANCE_N
