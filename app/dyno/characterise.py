@@ -11,8 +11,8 @@ Kinds of test, decided in this order (``kind``):
   its median for ``plateau_min_duration_s`` and ``plateau_min_stroke_m``, accelerations trimmed,
   no trend or curve left in it) cover at least ``constant_velocity_min_coverage`` of the samples in
   which the rod moves. A sine or crank run is near one speed for a short stretch of each half
-  cycle only and random motion for less (their coverage stays below 0.1 on the test logs, a ramp
-  log's above 0.8), so neither passes. Each plateau is one force-velocity point in
+  cycle only and random motion for less (their coverage is at most 0.07 on the test logs, a ramp
+  log's at least 0.79), so neither passes. Each plateau is one force-velocity point in
   ``constant_velocity`` (speed, force and their spreads, position, stroke, the gas-spring slope
   within it and the force at midstroke along it); ``peak_velocity_diagram`` holds one row per
   run (a compression and a rebound plateau at equal speed; frequency None). Static force: as

@@ -7,11 +7,13 @@ plateau of constant speed is one force-velocity point; nothing in such a log is 
 ``find_plateaus(t_s, x_m, force_n, dt_s, settings)`` finds them:
 
 1. Resolution. The position's quantisation step and white-noise sigma (as for cycles,
-   :mod:`app.dyno.cycles`) give its resolution sigma r = max(sigma, step / sqrt(12)) [m].
+   :mod:`app.dyno.cycles`) give its resolution sigma r = sqrt(sigma^2 + step^2 / 12) [m]
+   (a quantised reading of a noisy position carries both).
 2. Strokes. A coarse Savitzky-Golay velocity (window ``stroke_window_s``) against a floor of four
    times what r passes into it cuts the log into strokes: maximal runs of samples moving one way.
-   Samples under the floor are rests. The moving samples are counted less half a window for each
-   end of a stroke at a rest, by which the coarse filter spreads the stroke into it.
+   Samples under the floor are rests, and so are runs shorter than a plateau (the filter ringing
+   at a stop). The moving samples are counted less half a window for each end of a stroke at a
+   rest, by which the coarse filter spreads the stroke into it.
 3. Velocity per stroke. Each stroke gets its own Savitzky-Golay window (order ``polyorder``): the
    shortest whose noise gain puts r at most a quarter of the speed tolerance of the stroke's mean
    speed (its travel over its duration), at most a fifth of the stroke's duration. A 1 mm/s run
@@ -19,9 +21,13 @@ plateau of constant speed is one force-velocity point; nothing in such a log is 
 4. Plateaus. Within a stroke, the longest run of samples whose velocity is within the tolerance of
    the stroke's median velocity (``speed_tolerance`` of it, or four noise sigmas of the velocity,
    whichever is larger) is a candidate; the parts left on either side are searched the same way,
-   so a stroke that changes rate without stopping gives one plateau per rate. Half a window is
-   trimmed off each end, where the filter still sees the acceleration. A candidate is a plateau
-   when what is left lasts ``min_duration_s`` and covers ``min_stroke_m`` and ten resolutions.
+   so a stroke that changes rate without stopping gives one plateau per rate (a gap shorter than
+   half the shortest plateau does not split one, unless a sample in it is three bands off). Half
+   a window is trimmed off each end, where the filter still sees the acceleration. A candidate is
+   a plateau when what is left lasts ``min_duration_s``, covers ``min_stroke_m`` and ten
+   resolutions, and a quadratic fitted to its velocity spans at most ``speed_tolerance`` of its
+   speed: no trend or curve is left in it, which a stretch of a sine or of a speed ramp, cut
+   from the band, always has.
 5. Per plateau: mean speed [m/s] (slope of a straight line through x(t), which a quantised reading
    does not bias) and the spread of the filtered velocity, mean force and spread [N], mean
    position and stroke covered [m], and the line F = F_mid + k (x - x_mean) [N, N/m]: k is the gas
@@ -30,8 +36,11 @@ plateau of constant speed is one force-velocity point; nothing in such a log is 
 Classification (used by :func:`app.dyno.characterise.characterise`): a log is constant-velocity
 when its plateaus, before trimming, cover at least ``min_coverage`` of its moving samples. A sine
 or crank motion is within a few percent of one speed for a tenth of each half cycle at most (about
-a fifth of the time in all), random excitation for less; a materials test machine's log spends
-all but its accelerations on plateaus. A triangle wave (a constant-velocity dyno test that
+a fifth of the time in all) and the curve test takes even those out, random excitation is less;
+a materials test machine's log spends all but its accelerations on plateaus. On the test logs
+(tests/dyno/cycle_samples.py, ramp_samples.py) periodic and random logs cover at most 0.07, ramp
+logs at least 0.79 (1 kHz, 10 mm strokes, up to 100 mm/s: half of such a stroke accelerates),
+0.94 to 0.98 with 20 mm strokes. A triangle wave (a constant-velocity dyno test that
 repeats) is constant-velocity by this rule too, which is what it is.
 """
 
@@ -235,15 +244,17 @@ def find_plateaus(
     v0 = signals.savgol(x_m, coarse, p, 1, dt_s)
     floor = 4.0 * max(resolution, 1e-12) * _gain(coarse, p, dt_s)
     moving = np.abs(v0) > floor
-    strokes = _runs(moving & (v0 > 0)) + _runs(moving & (v0 < 0))
-    strokes.sort()
     least_samples = max(p + 2, math.ceil(settings.min_duration_s / dt_s))
+    # Runs shorter than a plateau are the filter ringing at a stop, or noise: rest, not strokes.
+    strokes = [r for r in _runs(moving & (v0 > 0)) + _runs(moving & (v0 < 0)) if r[1] - r[0] >= least_samples]
+    strokes.sort()
+    moving = np.zeros(n, dtype=bool)
+    for a, b in strokes:
+        moving[a:b] = True
     plateaus: list[Plateau] = []
     covered = 0
     least_stroke = max(settings.min_stroke_m, 10.0 * resolution)
     for a, b in strokes:
-        if b - a < least_samples:
-            continue
         travel = abs(float(x_m[b - 1] - x_m[a]))
         if travel < least_stroke:
             continue  # a plateau inside it could not travel far enough
@@ -293,7 +304,7 @@ def find_plateaus(
     half = coarse // 2
     rests = _runs(~moving)
     rest_ends = {a for a, b in rests if b - a >= half} | {b for a, b in rests if b - a >= half}
-    moving_samples = int(moving.sum()) - half * sum((a in rest_ends) + (b in rest_ends) for a, b in strokes)
+    moving_samples = sum(max(0, b - a - half * ((a in rest_ends) + (b in rest_ends))) for a, b in strokes)
     plateaus.sort(key=lambda pl: pl.start_index)
     plateaus = [dataclasses.replace(pl, index=k) for k, pl in enumerate(plateaus)]
     return PlateauSearch(
