@@ -5,7 +5,9 @@ that simulates their measured motion."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
+from app.physics import preset_data
 from tests.dyno import cycle_samples as cs
 from tests.dyno import ramp_samples as rs
 
@@ -71,3 +73,35 @@ def test_a_random_log_is_correlated_on_every_sample(stack):
     assert result["overall"]["rmse_n"] < 8.0 and other["overall"]["rmse_n"] > 4.0 * result["overall"]["rmse_n"]
     assert "plateaus" not in result
     assert report.status_code == 200 and "Warnings about the log" in report.text
+
+
+def test_a_calibration_job_takes_a_constant_velocity_and_a_random_log(stack):
+    """The compression friction of a damper that starts at 20 N comes back to the preset's 38 N
+    from one constant-velocity log and one random-road log of the preset."""
+    base = preset_data(PRESET)
+    content = rs.ramp_sample((1.0, 5.0, 10.0, 50.0, 100.0), 100.0, seed=7).text.encode()
+    with stack.client("dyno-kinds-calibration") as client:
+        damper = client.post(
+            "/v1/dampers", json={"name": "to fit", "parameters": dict(base, friction_compression_n=20.0)}
+        ).json()
+        cases = [
+            {"dyno_file_id": upload(client, name, body).json()["id"], "settings": {}}
+            for name, body in (("ramps.csv", content), ("road.csv", _random_csv()))
+        ]
+        job = client.post(
+            "/v1/calibrations",
+            json={
+                "damper": {"id": damper["id"]},
+                "cases": cases,
+                "parameters": {"friction_compression_n": {"lower": 0.0, "upper": 100.0}},
+                "effects": {"inertia": False},
+            },
+        )
+        assert job.status_code == 202, job.text
+        done = wait(client, job.json()["id"], 120)
+        assert done["status"] == "succeeded", done
+        result = client.get(f"/v1/calibrations/{done['id']}").json()
+    (fitted,) = result["parameters"]
+    # 38.0 N from the ramp log alone, 38.4 N from the random one, 38.2 N from both (dyno-level runs)
+    assert fitted["fitted"] == pytest.approx(base["friction_compression_n"], abs=1.0)
+    assert all(a["rmse_n"] < b["rmse_n"] for a, b in zip(result["after"], result["before"], strict=True))
