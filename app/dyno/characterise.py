@@ -18,8 +18,9 @@ Kinds of test, decided in this order (``kind``):
   run (a compression and a rebound plateau at equal speed; frequency None). Static force: as
   given, else from a rest reading (each resting sample moved to midstroke along the gas
   stiffness pooled over the plateaus), else from the two slowest equal-speed pairs extrapolated
-  to v -> 0 with the ``symmetric_friction`` assumption below, else none, with a warning. The
-  position is differentiated even when the log has a velocity column.
+  to v -> 0 with the ``symmetric_friction`` assumption below, else none, with a warning; the
+  pairs' frictions are checked like a segment's (below). The position is differentiated even
+  when the log has a velocity column.
 - ``periodic``: segments of steady cycles (steps 2 to 5 below).
 - ``random``: no steady cycle and no periodic motion (step 3): the force-velocity scatter of every
   sample, its acceleration from the same filter, and a static force from the low-speed fit below
@@ -1037,6 +1038,10 @@ def _constant_velocity(
         f"{100 * search.coverage:.0f} % of the moving samples; one force-velocity point each, no cycles"
     )
     warnings += static_warnings
+    if static is not None and static.friction_compression_n is not None and static.friction_rebound_n is not None:
+        warnings += sanity.friction(
+            None, static.friction_compression_n, static.friction_rebound_n, options.friction_tolerance_n
+        )
     by = {pl.index: pl for pl in plateaus}
     static_n = 0.0 if static is None else static.static_force_n
 

@@ -193,3 +193,17 @@ def test_a_resampled_ramp_log_maps_its_plateaus_back_to_the_rows():
         sign = 1.0 if pl.direction == "compression" else -1.0
         expected = rs.steady_force_n(sign * round(pl.speed_m_s * 1000.0) / 1000.0)
         assert abs(pl.force_at_midstroke_n - expected) < FORCE_TOLERANCE_N
+
+
+def test_a_rest_reading_far_above_the_plateaus_warns_of_negative_friction():
+    """The load cell's zero drifted by +60 N during the rests only (a rig re-zeroed between runs):
+    the rest reading is above the slowest compression force, friction in compression comes out
+    below zero, and the sanity check says so."""
+    sample = rs.ramp_sample((1.0, 5.0, 10.0), 100.0, rest_s=1.0)
+    resting = sample.motion.v_m_s == 0.0
+    x = np.round(sample.motion.x_m / rs.POSITION_QUANTUM_M) * rs.POSITION_QUANTUM_M
+    log = DynoLog(kind="time_series", t_s=sample.motion.t_s, x_m=x, force_n=sample.force_n + 60.0 * resting)
+    result = characterise(log)
+    static = result.constant_velocity.static_force
+    assert static.method == "rest" and static.friction_compression_n < -5.0
+    assert any("friction in compression" in w and "< 0" in w for w in result.warnings)
