@@ -54,8 +54,7 @@ from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
-from scipy.ndimage import binary_closing
-from scipy.signal import savgol_coeffs, savgol_filter
+from scipy.signal import oaconvolve, savgol_coeffs, savgol_filter
 
 from app.physics.tables import json_ready
 
@@ -134,15 +133,31 @@ class PlateauSearch:
 
 
 @functools.lru_cache(maxsize=256)
+def _taps(window: int, polyorder: int, deriv: int, dt_s: float) -> npt.NDArray[np.float64]:
+    """Savitzky-Golay convolution taps (read only: shared by every stroke with this window)."""
+    taps = np.asarray(savgol_coeffs(window, polyorder, deriv=deriv, delta=dt_s, use="conv"), dtype=float)
+    taps.flags.writeable = False
+    return taps
+
+
 def _gain(window: int, polyorder: int, dt_s: float) -> float:
     """How much white position noise of unit sigma the derivative filter passes [1/s]."""
-    return float(np.linalg.norm(savgol_coeffs(window, polyorder, deriv=1, delta=dt_s)))
+    return float(np.linalg.norm(_taps(window, polyorder, 1, dt_s)))
 
 
 def _runs(mask: npt.NDArray[np.bool_]) -> list[tuple[int, int]]:
     """Half-open ranges of consecutive True samples."""
     edges = np.flatnonzero(np.diff(np.concatenate(([0], mask.astype(np.int8), [0]))))
     return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+
+def _close_gaps(mask: npt.NDArray[np.bool_], shortest: int) -> npt.NDArray[np.bool_]:
+    """``mask`` with every run of False shorter than ``shortest`` between two True runs set True."""
+    out = mask.copy()
+    for a, b in _runs(~mask):
+        if a > 0 and b < mask.size and b - a < shortest:
+            out[a:b] = True
+    return out
 
 
 def _stroke_window(
@@ -167,8 +182,8 @@ def _candidates(
     band = max(tol * abs(median), floor)
     # A noise spike out of the band must not split a plateau: gaps shorter than half the shortest
     # plateau close, unless a sample there is three bands off (a real change of speed).
-    inside = binary_closing(np.abs(piece - median) <= band, np.ones(max(1, least // 2), dtype=bool), border_value=1)
-    inside &= np.abs(piece - median) <= 3.0 * band
+    off = np.abs(piece - median)
+    inside = _close_gaps(off <= band, least // 2) & (off <= 3.0 * band)
     runs = _runs(inside)
     if not runs:
         return []
@@ -186,11 +201,14 @@ def _derivative(y: npt.NDArray[np.float64], window: int, p: int, deriv: int, dt_
     """Savitzky-Golay derivative without the polynomial edge fits of :func:`app.dyno.signals.savgol`:
     every sample used lies half a window or more inside the slice (the slice is padded by a window,
     or starts at the log's end, where the trim keeps half a window off), so the edges never count,
-    and a random log's thousand short strokes would pay for them."""
+    and a random log's thousand short strokes would pay for them. Long windows convolve by FFT (a
+    sine's half cycles at 10 kHz take windows of a thousand taps)."""
     window = min(window, y.size if y.size % 2 == 1 else y.size - 1)
     if window <= p:
         return np.zeros(y.size)
-    return np.asarray(savgol_filter(y, window, p, deriv=deriv, delta=dt_s, mode="nearest"), dtype=float)
+    if window <= 64:
+        return np.asarray(savgol_filter(y, window, p, deriv=deriv, delta=dt_s, mode="nearest"), dtype=float)
+    return np.asarray(oaconvolve(y, _taps(window, p, deriv, dt_s), mode="same"), dtype=float)
 
 
 def _acceleration(
