@@ -946,6 +946,11 @@ def _random(
         _scatter_static(np.asarray(v), ch.force_n, ch.x_m - 0.5 * float(low + high), options),
     )
     peak = detection.autocorrelation_peak
+    if scatter.static_friction is None:
+        warnings.append(
+            "too few low-speed samples in one direction of the scatter for its static force: a correlation "
+            "compares the measured force as it is"
+        )
     warnings.append(
         f"no steady cycles: the motion does not repeat itself (autocorrelation peak "
         f"{0.0 if peak is None else peak:.2f}, a periodic run is above {options.periodicity_threshold:g}; "
