@@ -4,11 +4,35 @@
 thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
 :class:`Characterisation`:
 
+Kinds of test, decided in this order (``kind``):
+
+- ``constant_velocity``: a materials test machine pushing the rod at fixed rates. The plateaus of
+  constant speed (:mod:`app.dyno.ramps`: per stroke, velocity within ``plateau_speed_tolerance`` of
+  its median for ``plateau_min_duration_s`` and ``plateau_min_stroke_m``, accelerations trimmed,
+  no trend or curve left in it) cover at least ``constant_velocity_min_coverage`` of the samples in
+  which the rod moves. A sine or crank run is near one speed for a short stretch of each half
+  cycle only and random motion for less (their coverage is at most 0.07 on the test logs, a ramp
+  log's at least 0.79), so neither passes. Each plateau is one force-velocity point in
+  ``constant_velocity`` (speed, force and their spreads, position, stroke, the gas-spring slope
+  within it and the force at midstroke along it); ``peak_velocity_diagram`` holds one row per
+  run (a compression and a rebound plateau at equal speed; frequency None). Static force: as
+  given, else from a rest reading (each resting sample moved to midstroke along the gas
+  stiffness pooled over the plateaus), else from the two slowest equal-speed pairs extrapolated
+  to v -> 0 with the ``symmetric_friction`` assumption below, else none, with a warning; the
+  pairs' frictions are checked like a segment's (below). The position is differentiated even
+  when the log has a velocity column.
+- ``periodic``: segments of steady cycles (steps 2 to 5 below).
+- ``random``: no steady cycle and no periodic motion (step 3): the force-velocity scatter of every
+  sample, its acceleration from the same filter, and a static force from the low-speed fit below
+  over the whole scatter (its band of the 99th percentile of the speed in each direction, as a
+  random motion has no peak; ``symmetric_friction`` or as given).
+
 1. Time base. Uniform stamps are used as they are; stamps that jitter by at most
    ``time_jitter_tolerance`` of the median step keep their samples and use the median step as the
    derivative step; anything more irregular (gaps, mixed rates) is linearly resampled onto a uniform
-   grid of the median step. ``time_base.method`` says which; all sample indices in the result are
-   indices of the log as given (mapped back from the grid when resampled).
+   grid of the median step, unless that grid would hold more than ``MAX_GRID_GROWTH`` (4) samples
+   a row (a long pause: the error names the gap). ``time_base.method`` says which; all sample
+   indices in the result are indices of the log as given (mapped back from the grid when resampled).
 2. Cycles. A cycle runs from one upward crossing of midstroke to the next (Schmitt trigger,
    hysteresis ``crossing_hysteresis_fraction`` of the half range, at least 4 noise sigmas and two
    position steps), so a crank or slider-crank motion, which is periodic but no sine, is cut the
@@ -28,7 +52,8 @@ thesis signs: x > 0 rod inserted, v > 0 and F > 0 in compression) and returns a
    Without a segment the whole log's autocorrelation decides: a periodic motion too short for a
    segment (above ``periodicity_threshold``) keeps its longest steady run, with a warning; anything
    else (white noise, a random road, a sweep) is ``kind="random"``: no cycles, no segments, its
-   force-velocity scatter in ``scatter`` and a note in ``warnings``, never "1 cycle".
+   force-velocity scatter in ``scatter`` and a note in ``warnings``, never "1 cycle"; the log-level
+   ``static_friction`` stays None, the scatter's own low-speed fit is ``scatter.static_friction``.
 4. Velocity. The log's velocity when it has one, else a Savitzky-Golay derivative
    (``scipy.signal.savgol_filter`` with deriv=1, delta=dt; order ``savgol_polyorder``, default 3)
    over each segment with a window of about 1/20 of the segment's period (odd, at least
@@ -97,6 +122,7 @@ types (lists, floats, None for NaN), with diagram arrays decimated to ``max_diag
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, fields
 from typing import Any, Literal
@@ -110,7 +136,7 @@ from app.physics.tables import json_ready
 
 from . import cycles as cyc
 from . import diagrams as dia
-from . import sanity, signals
+from . import ramps, sanity, signals
 from .diagrams import LowSpeedFit
 from .model import DynoLog
 from .signals import TimeBase
@@ -178,6 +204,14 @@ class CharacteriseOptions(BaseModel):
     sample_rate_tolerance: float = Field(
         0.01, gt=0, lt=1, description="Stated sampling rate vs the time stamps: warn beyond this [-]."
     )
+    plateau_speed_tolerance: float = Field(
+        0.03, gt=0, lt=0.5, description="Constant-velocity plateau: largest relative deviation from its speed [-]."
+    )
+    plateau_min_duration_s: PositiveFloat = Field(0.02, description="Shortest constant-velocity plateau [s].")
+    plateau_min_stroke_m: PositiveFloat = Field(5e-4, description="Least travel of a constant-velocity plateau [m].")
+    constant_velocity_min_coverage: float = Field(
+        0.5, gt=0, le=1, description="Least fraction of the moving samples on plateaus of a constant-velocity log [-]."
+    )
 
     @model_validator(mode="after")
     def _consistent(self) -> CharacteriseOptions:
@@ -195,7 +229,7 @@ WindowFrom = Literal["savgol_window_samples", "savgol_window_s", "fraction_of_pe
 """Which option set the Savitzky-Golay window (``position_resolution``: widened from the fraction of
 the period so that the quantisation and noise of the position pass little into the velocity)."""
 
-LogKind = Literal["periodic", "random"]
+LogKind = Literal["periodic", "random", "constant_velocity"]
 
 
 @dataclass(frozen=True)
@@ -379,11 +413,15 @@ class ForceVelocityScatter:
     force_n: npt.NDArray[np.float64]
     velocity: VelocityEstimate
     zero_crossing_frequency_hz: float  # upward midstroke crossings per second [Hz]
+    a_m_s2: npt.NDArray[np.float64] | None = None  # the same filter's second derivative [m/s^2]
+    static_friction: StaticFriction | None = None  # low-speed fit over the scatter (module docstring)
 
 
 @dataclass(frozen=True)
 class Characterisation:
-    """Everything :func:`characterise` measured in one log (see the module docstring)."""
+    """Everything :func:`characterise` measured in one log (see the module docstring):
+    ``segments`` for a periodic log, ``scatter`` for a random one, ``constant_velocity`` (its
+    plateaus and static force) for constant-velocity runs."""
 
     samples: int
     duration_s: float
@@ -400,17 +438,19 @@ class Characterisation:
     kind: LogKind = "periodic"
     detection: CycleDetection | None = None
     scatter: ForceVelocityScatter | None = None
+    constant_velocity: ramps.ConstantVelocity | None = None
 
     def to_dict(self, max_diagram_points: int | Literal["default"] | None = "default") -> dict[str, Any]:
         """Plain JSON types. Each segment's ``continuous_velocity_diagram`` and ``work_diagram``
         keep every ``diagram_stride``-th steady sample, at most ``max_diagram_points`` (the
         options' value by default, None keeps all); the per-sample series itself is left out."""
         limit = self.options.max_diagram_points if max_diagram_points == "default" else max_diagram_points
-        skip = ("segments", "options", "scatter")
+        skip = ("segments", "options", "scatter", "constant_velocity")
         out = {f.name: json_ready(getattr(self, f.name)) for f in fields(self) if f.name not in skip}
         out["options"] = self.options.model_dump(mode="json")
         out["segments"] = [_segment_dict(segment, limit) for segment in self.segments]
         out["scatter"] = None if self.scatter is None else _scatter_dict(self.scatter, limit)
+        out["constant_velocity"] = None if self.constant_velocity is None else self.constant_velocity.to_dict()
         return out
 
 
@@ -422,6 +462,7 @@ def _scatter_dict(scatter: ForceVelocityScatter, max_points: int | None) -> dict
         "diagram_stride": stride,
         "velocity": json_ready(scatter.velocity),
         "zero_crossing_frequency_hz": scatter.zero_crossing_frequency_hz,
+        "static_friction": json_ready(scatter.static_friction),
         "velocity_m_s": json_ready(scatter.v_m_s[pick]),
         "force_n": json_ready(scatter.force_n[pick]),
     }
@@ -482,6 +523,10 @@ def _array(name: str, value: npt.NDArray[np.float64] | None, size: int | None) -
     return array
 
 
+MAX_GRID_GROWTH = 4
+"""Most samples a resampled uniform grid may have per row of the log [-]."""
+
+
 def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
     if log.kind != "time_series":
         raise CharacterisationError(
@@ -502,6 +547,15 @@ def _channels(log: DynoLog, options: CharacteriseOptions) -> _Channels:
             f"time stamps must increase: t_s[{int(bad[0]) + 1}] = {t[bad[0] + 1]!r} s after {t[bad[0]]!r} s"
         )
     base = signals.time_base(t, jitter_tolerance=options.time_jitter_tolerance)
+    if base.samples_used > MAX_GRID_GROWTH * n:
+        # The uniform grid of a log with a long pause would hold far more samples than its rows,
+        # and every later step (a random log's correlation simulates each one) would pay for them.
+        gap = int(np.argmax(steps))
+        raise CharacterisationError(
+            f"resampling onto the median step {base.dt_s:.6g} s would make {base.samples_used} samples of "
+            f"{n} rows (more than {MAX_GRID_GROWTH}x): the largest gap is {steps[gap]:.6g} s after "
+            f"t_s[{gap}] = {t[gap]!r} s; split the log there"
+        )
     if base.method != "resampled":
         return _Channels(t, x, force, v, temperature, base, t)
     grid = t[0] + base.dt_s * np.arange(base.samples_used, dtype=float)
@@ -689,7 +743,8 @@ def _segment(
 def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Characterisation:
     """Characterise a time-series dyno log: segments, steady cycles, diagrams, energy, hysteresis,
     static force and friction, temperature drift, physics sanity checks (module docstring). A log
-    without steady cycles comes back as ``kind="random"`` with its force-velocity scatter. Raises
+    of constant-velocity runs comes back as ``kind="constant_velocity"`` with its plateaus, a log
+    without steady cycles as ``kind="random"`` with its force-velocity scatter. Raises
     :class:`CharacterisationError` for a log without motion or with bad time stamps."""
     options = options or CharacteriseOptions()
     ch = _channels(log, options)
@@ -707,6 +762,11 @@ def characterise(log: DynoLog, options: CharacteriseOptions | None = None) -> Ch
     warnings += sanity.sample_rate(
         sanity.stated_sample_rates(log.metadata, log.detected), ch.base.sample_rate_hz, options.sample_rate_tolerance
     )
+
+    plateau_settings = _plateau_settings(options)
+    search = ramps.find_plateaus(ch.t_s, ch.x_m, ch.force_n, ch.base.dt_s, plateau_settings)
+    if search.is_constant_velocity(plateau_settings):
+        return _constant_velocity(log, ch, options, search, warnings)
 
     # Midstroke crossings of the whole log (the midrange of the 0.5 / 99.5 percentiles).
     x = ch.x_m
@@ -864,7 +924,8 @@ def _random(
     detection: CycleDetection,
     warnings: list[str],
 ) -> Characterisation:
-    """A log without steady cycles: its force-velocity scatter, no segment, no static force."""
+    """A log without steady cycles: its force-velocity scatter (with the scatter's own low-speed
+    static fit), no segment, no log-level static force."""
     dt = ch.base.dt_s
     duration = float(ch.t_s[-1] - ch.t_s[0])
     crossing_hz = (crossings.size - 1) / float(ch.t_s[round(crossings[-1])] - ch.t_s[round(crossings[0])])
@@ -873,6 +934,7 @@ def _random(
     p = options.savgol_polyorder
     source: Literal["log", "savitzky_golay"] = "log" if ch.v_m_s is not None else "savitzky_golay"
     v = ch.v_m_s if ch.v_m_s is not None else signals.savgol(ch.x_m, window, p, 1, dt)
+    a = signals.savgol(ch.v_m_s, window, p, 1, dt) if ch.v_m_s is not None else signals.savgol(ch.x_m, window, p, 2, dt)
     scatter = ForceVelocityScatter(
         ch.t_s.copy(),
         ch.x_m.copy(),
@@ -880,13 +942,21 @@ def _random(
         ch.force_n.copy(),
         VelocityEstimate(source, window, window * dt, p, window_from),
         float(crossing_hz),
+        np.array(a),
+        _scatter_static(np.asarray(v), ch.force_n, ch.x_m - 0.5 * float(low + high), options),
     )
     peak = detection.autocorrelation_peak
+    if scatter.static_friction is None:
+        warnings.append(
+            "too few low-speed samples in one direction of the scatter for its static force: a correlation "
+            "compares the measured force as it is"
+        )
     warnings.append(
         f"no steady cycles: the motion does not repeat itself (autocorrelation peak "
         f"{0.0 if peak is None else peak:.2f}, a periodic run is above {options.periodicity_threshold:g}; "
         f"{crossings.size} midstroke crossings over {duration:.4g} s at varying period or stroke); "
-        "characterised as random excitation: the force-velocity scatter, no cycles, no static force"
+        "characterised as random excitation: the force-velocity scatter, no cycles; a static force only from "
+        "the scatter's low-speed fit (scatter.static_friction)"
     )
     return Characterisation(
         samples=int(log.samples),
@@ -906,6 +976,115 @@ def _random(
         kind="random",
         detection=detection,
         scatter=scatter,
+    )
+
+
+def _scatter_static(
+    v_m_s: npt.NDArray[np.float64],
+    force_n: npt.NDArray[np.float64],
+    x_rel_m: npt.NDArray[np.float64],
+    options: CharacteriseOptions,
+) -> StaticFriction | None:
+    """Static force and friction of a random log: the low-speed fit of a segment's CVP over the
+    whole scatter, its band ``low_speed_band_fraction`` of the 99th percentile of the speed in
+    each direction (a random motion has no peak velocity; the percentile ignores a stray spike).
+    ``symmetric_friction`` unless the static force is given; a rest reading is not looked for."""
+    band = options.low_speed_band_fraction
+    comp, reb = v_m_s[v_m_s > 0], -v_m_s[v_m_s < 0]
+    if comp.size == 0 or reb.size == 0:
+        return None
+    top_c, top_r = float(np.percentile(comp, 99.0)), float(np.percentile(reb, 99.0))
+    fit = dia.low_speed_fit(
+        v_m_s,
+        force_n,
+        x_rel_m,
+        (band[0] * top_c, band[1] * top_c),
+        (band[0] * top_r, band[1] * top_r),
+        options.fit_gas_stiffness,
+    )
+    method: StaticForceMethod = "given" if options.static_force_method == "given" else "symmetric_friction"
+    return _static_friction(fit, method, options.static_force_n)
+
+
+def _plateau_settings(options: CharacteriseOptions) -> ramps.PlateauSettings:
+    return ramps.PlateauSettings(
+        polyorder=options.savgol_polyorder,
+        speed_tolerance=options.plateau_speed_tolerance,
+        min_duration_s=options.plateau_min_duration_s,
+        min_stroke_m=options.plateau_min_stroke_m,
+        min_coverage=options.constant_velocity_min_coverage,
+    )
+
+
+def _constant_velocity(
+    log: DynoLog, ch: _Channels, options: CharacteriseOptions, search: ramps.PlateauSearch, warnings: list[str]
+) -> Characterisation:
+    """A log of constant-velocity runs: one force-velocity point per plateau (:mod:`app.dyno.ramps`)."""
+    plateaus = tuple(
+        dataclasses.replace(
+            pl, start_index=ch.original_index(pl.start_index), end_index=ch.original_index(pl.end_index, end=True)
+        )
+        for pl in search.plateaus
+    )
+    search = dataclasses.replace(search, plateaus=plateaus)
+    runs = ramps.pair_runs(plateaus, 2.0 * options.plateau_speed_tolerance)
+    stiffness = ramps.pooled_gas_stiffness(plateaus)
+    rest: tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]] | None = None
+    if options.static_force_method != "given":
+        low, high = np.percentile(ch.x_m, [0.5, 99.5])
+        sigma = max(signals.noise_std(ch.x_m), search.position_step_m / math.sqrt(12.0))
+        window = max(1, round(options.rest_min_duration_s / ch.base.dt_s))
+        resting = signals.rest_mask(ch.x_m, window, max(10.0 * sigma, 0.005 * float(high - low)))
+        if int(resting.sum()) >= window:
+            rest = (ch.x_m[resting], ch.force_n[resting])
+    static, static_warnings = ramps.static_force(search, runs, stiffness, rest, options.static_force_n)
+    warnings.append(
+        f"constant-velocity runs: {len(plateaus)} plateaus of constant speed cover "
+        f"{100 * search.coverage:.0f} % of the moving samples; one force-velocity point each, no cycles"
+    )
+    warnings += static_warnings
+    if static is not None and static.friction_compression_n is not None and static.friction_rebound_n is not None:
+        warnings += sanity.friction(
+            None, static.friction_compression_n, static.friction_rebound_n, options.friction_tolerance_n
+        )
+    by = {pl.index: pl for pl in plateaus}
+    static_n = 0.0 if static is None else static.static_force_n
+
+    def column(side: int, name: str, sign: float = 1.0) -> npt.NDArray[np.float64]:
+        picked = [r[side] for r in runs]
+        return np.array([math.nan if i is None else sign * getattr(by[i], name) for i in picked])
+
+    fc, fr = column(0, "force_at_midstroke_n"), column(1, "force_at_midstroke_n")
+    stroke = np.array([float(np.mean([by[i].stroke_m for i in r if i is not None])) for r in runs])
+    pvp = MeasuredPeakVelocityDiagram(
+        segment_index=np.arange(len(runs), dtype=np.int64),
+        frequency_hz=np.full(len(runs), math.nan),
+        stroke_m=stroke,
+        compression_velocity_m_s=column(0, "speed_m_s"),
+        compression_force_n=fc,
+        rebound_velocity_m_s=column(1, "speed_m_s", -1.0),
+        rebound_force_n=fr,
+        compression_force_net_n=fc - static_n,
+        rebound_force_net_n=fr - static_n,
+        static_force_n=static_n,
+    )
+    return Characterisation(
+        samples=int(log.samples),
+        duration_s=float(ch.original_t_s[-1] - ch.original_t_s[0]),
+        time_base=ch.base,
+        velocity_source="savitzky_golay",
+        segments=(),
+        trimmed=(),
+        peak_velocity_diagram=pvp,
+        static_friction=None,
+        static_friction_segment=None,
+        temperature=_drift(
+            ch.original_t_s, None if log.temperature_k is None else np.asarray(log.temperature_k, float)
+        ),
+        warnings=tuple(warnings),
+        options=options,
+        kind="constant_velocity",
+        constant_velocity=ramps.ConstantVelocity(search, runs, stiffness, static),
     )
 
 
