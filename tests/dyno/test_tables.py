@@ -228,7 +228,7 @@ def test_the_report_of_a_table_gives_its_points_and_no_figures():
     result = correlate_table(DAMPER, _settings(name, table.label), table)
     html = render_report(result, {"correlation_id": "c1", "dyno_file_name": name})
     assert "<img" not in html
-    assert html.count('<td data-column="velocity_m_s">') == 11  # 4 compression + 7 rebound points
+    assert html.count('<td data-metric="velocity_m_s">') == 11  # 4 compression + 7 rebound points
     assert "net of the static (gas) force" in html
 
 
