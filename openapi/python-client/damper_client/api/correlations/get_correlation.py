@@ -8,6 +8,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.correlation_result_out import CorrelationResultOut
 from ...models.problem import Problem
+from ...models.series_correlation_result_out import SeriesCorrelationResultOut
 from ...models.table_correlation_result_out import TableCorrelationResultOut
 from ...types import Response
 
@@ -28,23 +29,33 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
+) -> CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem | None:
     if response.status_code == 200:
 
-        def _parse_response_200(data: object) -> CorrelationResultOut | TableCorrelationResultOut:
+        def _parse_response_200(
+            data: object,
+        ) -> CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
-                componentsschemas_correlation_answer_out_type_0 = CorrelationResultOut.from_dict(data)
+                componentsschemas_any_correlation_result_out_type_0 = CorrelationResultOut.from_dict(data)
 
-                return componentsschemas_correlation_answer_out_type_0
+                return componentsschemas_any_correlation_result_out_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_any_correlation_result_out_type_1 = TableCorrelationResultOut.from_dict(data)
+
+                return componentsschemas_any_correlation_result_out_type_1
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
             if not isinstance(data, dict):
                 raise TypeError()
-            componentsschemas_correlation_answer_out_type_1 = TableCorrelationResultOut.from_dict(data)
+            componentsschemas_any_correlation_result_out_type_2 = SeriesCorrelationResultOut.from_dict(data)
 
-            return componentsschemas_correlation_answer_out_type_1
+            return componentsschemas_any_correlation_result_out_type_2
 
         response_200 = _parse_response_200(response.json())
 
@@ -83,7 +94,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -96,8 +107,8 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
-    """Metrics, series and provenance of a correlation
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem]:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -107,7 +118,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | TableCorrelationResultOut | Problem]
+        Response[CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -125,8 +136,8 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
-    """Metrics, series and provenance of a correlation
+) -> CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem | None:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -136,7 +147,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | TableCorrelationResultOut | Problem
+        CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem
     """
 
     return sync_detailed(
@@ -149,8 +160,8 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> Response[CorrelationResultOut | TableCorrelationResultOut | Problem]:
-    """Metrics, series and provenance of a correlation
+) -> Response[CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem]:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -160,7 +171,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[CorrelationResultOut | TableCorrelationResultOut | Problem]
+        Response[CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -176,8 +187,8 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient,
-) -> CorrelationResultOut | TableCorrelationResultOut | Problem | None:
-    """Metrics, series and provenance of a correlation
+) -> CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem | None:
+    """Metrics, series and provenance of a correlation (of a dyno file, or of a test series' points)
 
     Args:
         job_id (str):
@@ -187,7 +198,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        CorrelationResultOut | TableCorrelationResultOut | Problem
+        CorrelationResultOut | SeriesCorrelationResultOut | TableCorrelationResultOut | Problem
     """
 
     return (
