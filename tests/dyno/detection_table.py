@@ -131,10 +131,34 @@ def _row(case: Case) -> list[str]:
         except CharacterisationError as exc:
             test = f"refused: {str(exc)[:60]}"
         else:
-            test = f"{c.kind}, {len(c.segments)} segment(s)" if c.kind == "periodic" else c.kind
+            test = c.kind
+            if c.kind == "periodic":
+                test = f"periodic, {len(c.segments)} segment(s)"
+            elif c.constant_velocity is not None:
+                test = f"constant velocity, {len(c.constant_velocity.plateaus)} plateaus"
+                if c.constant_velocity.static_force is not None:
+                    static = f"{c.constant_velocity.static_force.static_force_n:.1f}"
+            elif c.scatter is not None and c.scatter.static_friction is not None:
+                static = f"{c.scatter.static_friction.static_force_n:.1f} (scatter)"
             if c.static_friction is not None:
                 static = f"{c.static_friction.static_force_n:.1f}"
             warnings += list(c.warnings)
+    table = d.get("table")
+    if table:
+        test = f"table ({table.get('shape')}): " + ", ".join(str(t.get("label")) for t in table.get("settings", []))
+        sign = d.get("sign_convention") or {}
+        return [
+            case.cls,
+            case.name,
+            hints,
+            read_as,
+            log.kind,
+            test,
+            "-",
+            f"{sign.get('value')} ({sign.get('source')})",
+            "-",
+            f"{len(warnings)}: {warnings[0][:70]}" if warnings else "0",
+        ]
     direction = d.get("direction")
     return [
         case.cls,

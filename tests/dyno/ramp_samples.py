@@ -115,7 +115,9 @@ def _model(
 def steady_force_n(speed_m_s: float, settings: AdjusterSettings | None = None) -> float:
     """The model's force at a constant velocity (signed, > 0 compression) at midstroke [N]: a
     straight pass through midstroke at that speed, read where x = 0."""
-    t = np.arange(-200, 201) * 1e-3
+    # 0.4 s of travel, or 40 mm at a speed that would leave the stroke in that time
+    half_s = min(0.2, 0.02 / abs(speed_m_s)) if speed_m_s else 0.2
+    t = np.linspace(-half_s, half_s, 401)
     motion = MotionArrays(t, speed_m_s * t, np.full(t.size, speed_m_s), np.zeros(t.size), False, 1.0)
     force = simulate(load_preset(PRESET), settings or AdjusterSettings(), motion, EFFECTS).force_n
     return float(force[200])
@@ -142,3 +144,17 @@ def ramp_sample(
     rates = " ".join(f"{r:g}" for r in rates_mm_s)
     preamble = f"Test,Constant velocity\nRates [mm/s],{rates}\nSample rate,{sample_rate_hz:g} Hz\n\n"
     return RampSample(preamble + "Time [s],Position [mm],Force [kN]\n" + rows + "\n", motion, force)
+
+
+def detection_cases() -> list[tuple[str, str, bytes, dict[str, object]]]:
+    """(class, name, bytes, hints) of constant-velocity logs written all four ways at 100 Hz and 1 kHz,
+    for tests/dyno/detection_table.py."""
+    rates = (2.0, 10.0, 50.0, 150.0)
+    cases = []
+    for rate_hz in (100.0, 1000.0):
+        for position in ("compression", "extension"):
+            for force in ("compression", "extension"):
+                sample = ramp_sample(rates, rate_hz, position_increases=position, force_positive=force)  # type: ignore[arg-type]
+                name = f"{rate_hz:g} Hz, {', '.join(f'{r:g}' for r in rates)} mm/s, position grows in {position}, force + in {force}"
+                cases.append(("constant velocity", name, sample.text.encode(), {}))
+    return cases

@@ -448,3 +448,13 @@ def write(out: Path = OUT) -> None:
 
 if __name__ == "__main__":
     write()
+
+
+def detection_cases() -> list[tuple[str, str, bytes, dict[str, Any]]]:
+    """(class, name, bytes, hints) of every committed table sample, for tests/dyno/detection_table.py."""
+    manifest = json.loads((OUT / "manifest.json").read_text())
+    cases = []
+    for group, cls in (("samples", "force-velocity table"), ("refused", "force-velocity table (refused)")):
+        for name, entry in manifest[group].items():
+            cases.append((cls, name, (OUT / name).read_bytes(), dict(entry.get("hints") or {})))
+    return cases
