@@ -289,8 +289,8 @@ def plateau_means(correlation: Correlation, plateaus: list[tuple[int, int, int]]
     Examples
     --------
     >>> import numpy as np
-    >>> c = Correlation(None, {}, np.arange(4.0), np.zeros(4), np.full(4, 0.1), np.array([10.0, 10, 20, 20]),
-    ...                 np.array([9.0, 9, 21, 21]), 0.04, 0.05, {})
+    >>> c = Correlation(None, {}, {}, {}, {}, np.arange(4.0), np.zeros(4), np.full(4, 0.1),
+    ...                 np.array([10.0, 10, 20, 20]), np.array([9.0, 9, 21, 21]), 0.04, 0.05, {})
     >>> [(m["plateau"], m["measured_force_n"], m["error_n"]) for m in plateau_means(c, [(0, 0, 2), (1, 2, 4)])]
     [(0, 10.0, 1.0), (1, 20.0, -1.0)]
     """

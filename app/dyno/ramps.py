@@ -19,9 +19,8 @@ plateau of constant speed is one force-velocity point; nothing in such a log is 
    speed (its travel over its duration), at most a fifth of the stroke's duration. A 1 mm/s run
    needs a long window, a 100 mm/s run a short one; one window for the log would fit neither.
 4. Plateaus. Within a stroke, the longest run of samples whose velocity is within the tolerance of
-   the stroke's top level (``speed_tolerance`` of it, or four noise sigmas of the velocity,
-   whichever is larger; the level is the densest such band of the stroke's velocities, not their
-   median, which on a fast push over a short stroke lies on the ramps) is a candidate; the parts left on either side are searched the same way,
+   the stroke's median velocity (``speed_tolerance`` of it, or four noise sigmas of the velocity,
+   whichever is larger) is a candidate; the parts left on either side are searched the same way,
    so a stroke that changes rate without stopping gives one plateau per rate (a gap shorter than
    half the shortest plateau does not split one, unless a sample in it is three bands off). Half
    a window is trimmed off each end, where the filter still sees the acceleration. A candidate is
@@ -172,34 +171,18 @@ def _stroke_window(
     return min(window, widest)
 
 
-def _level(piece: npt.NDArray[np.float64], floor: float, tol: float) -> float:
-    """The velocity the piece dwells at most: the densest band of its samples (a band being the
-    plateau tolerance around its centre), then the median of the samples in that band. Not the
-    piece's median: a fast push over a short stroke spends more samples speeding up and slowing
-    down than at its rate, so the median lies on a ramp (150 mm/s over 20 mm at 2 m/s^2: 58 ms at
-    speed, 150 ms ramping), while the ramps spread their samples over every speed and the rate
-    gathers its own in one band."""
-    ordered = np.sort(piece)
-    half = np.maximum(tol * np.abs(ordered), floor)
-    counts = np.searchsorted(ordered, ordered + half, side="right") - np.searchsorted(ordered, ordered - half)
-    centre = float(ordered[int(np.argmax(counts))])
-    band = max(tol * abs(centre), floor)
-    return float(np.median(piece[np.abs(piece - centre) <= band]))
-
-
 def _candidates(
     v: npt.NDArray[np.float64], lo: int, hi: int, floor: float, tol: float, least: int
 ) -> list[tuple[int, int]]:
-    """Runs within tolerance of the level v[lo:hi] dwells at (:func:`_level`), searched again on
-    either side."""
+    """Runs within tolerance of the median of v[lo:hi], searched again on either side."""
     if hi - lo < least:
         return []
     piece = v[lo:hi]
-    level = _level(piece, floor, tol)
-    band = max(tol * abs(level), floor)
+    median = float(np.median(piece))
+    band = max(tol * abs(median), floor)
     # A noise spike out of the band must not split a plateau: gaps shorter than half the shortest
     # plateau close, unless a sample there is three bands off (a real change of speed).
-    off = np.abs(piece - level)
+    off = np.abs(piece - median)
     inside = _close_gaps(off <= band, least // 2) & (off <= 3.0 * band)
     runs = _runs(inside)
     if not runs:

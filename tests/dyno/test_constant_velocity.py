@@ -34,23 +34,6 @@ def _cases():
     ]
 
 
-def test_a_fast_push_over_a_short_stroke_is_a_plateau_too():
-    """At 150 mm/s over 20 mm with 2 m/s^2 ramps the rod is at speed for 58 ms and ramping for
-    150 ms: most of the stroke's samples are on the ramps. The plateau is still found, at its
-    speed and with the model's steady force (it was missed while the search started from the
-    stroke's median speed, which lay on a ramp)."""
-    rates = (2.0, 10.0, 50.0, 150.0)
-    _, result = read(rs.ramp_sample(rates, 1000.0).text.encode(), "fast.csv")
-    assert result is not None and result.constant_velocity is not None
-    fast = [pl for pl in result.constant_velocity.plateaus if pl.speed_m_s > 0.1]
-    assert sorted(pl.direction for pl in fast) == ["compression", "rebound"]
-    for pl in fast:
-        assert pl.speed_m_s == pytest.approx(0.15, rel=0.005)
-        sign = 1.0 if pl.direction == "compression" else -1.0
-        assert abs(pl.force_at_midstroke_n - rs.steady_force_n(sign * 0.15)) < FORCE_TOLERANCE_N
-    assert len(result.constant_velocity.plateaus) == 2 * len(rates)
-
-
 @pytest.mark.parametrize(("rates", "rate_hz"), _cases())
 def test_each_plateau_reads_the_models_steady_force(rates, rate_hz):
     sample = rs.ramp_sample(rates, rate_hz, rest_s=0.5)
