@@ -108,9 +108,11 @@ def _provenance(context: dict[str, Any]) -> str:
     return f'<dl class="provenance">\n{items}\n</dl>'
 
 
-def _figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> str:
-    png = base64.b64encode(render_figure(correlation, name, "png")).decode("ascii")
-    title = TITLES[name]
+def _figure(correlation: dict[str, Any], name: str, figure_url: str | None, *, series: bool = False) -> str:
+    """One figure as an embedded PNG with links to its PNG and SVG; ``series``: a test series' figure."""
+    render, titles = (render_series_figure, SERIES_TITLES) if series else (render_figure, TITLES)
+    png = base64.b64encode(render(correlation, name, "png")).decode("ascii")
+    title = titles[name]
     links = ""
     if figure_url:
         links = "".join(
@@ -264,20 +266,6 @@ def _points_summary(correlation: dict[str, Any]) -> str:
     )
 
 
-def _series_figure(correlation: dict[str, Any], name: str, figure_url: str | None) -> str:
-    png = base64.b64encode(render_series_figure(correlation, name, "png")).decode("ascii")
-    title = SERIES_TITLES[name]
-    links = ""
-    if figure_url:
-        links = "".join(
-            f' <a href="{escape(figure_url.format(name=name, fmt=fmt))}">{fmt.upper()}</a>' for fmt in ("png", "svg")
-        )
-    return (
-        f'<figure id="figure-{name}">\n<img src="data:image/png;base64,{png}" alt="{escape(title)}, '
-        f'measured and model">\n<figcaption>{escape(title)}{links}</figcaption>\n</figure>'
-    )
-
-
 def render_series_report(correlation: dict[str, Any], context: dict[str, Any]) -> str:
     """The HTML report of a test series' correlation (the dict of
     :meth:`app.dyno.pvp_points.PointsCorrelation.to_dict`, with ``series_warnings``): the PVP
@@ -297,7 +285,7 @@ def render_series_report(correlation: dict[str, Any], context: dict[str, Any]) -
     if warnings:
         items = "\n".join(f"<li>{escape(str(w))}</li>" for w in warnings)
         warned = f'<h2>Warnings about the series</h2>\n<ul class="warnings">\n{items}\n</ul>'
-    figures = "\n".join(_series_figure(correlation, name, figure_url) for name in SERIES_FIGURES)
+    figures = "\n".join(_figure(correlation, name, figure_url, series=True) for name in SERIES_FIGURES)
     static = escape(format_value(correlation.get("static_force_n"), 1))
     return f"""<!DOCTYPE html>
 <html lang="en">

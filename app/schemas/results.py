@@ -163,19 +163,21 @@ class CorrelationResultOut(BaseModel):
     model_summary: SUMMARY = _summary_field("Summary of the model's run on the measured motion")
 
 
-class TablePointOut(BaseModel):
-    """One point of a force-velocity table against the model's sine test at its peak velocity."""
+class PeakVelocityPointOut(BaseModel):
+    """One measured peak-velocity point (a table's row, a series' run) against the model's sine
+    test at the same peak velocity (``app.dyno.pvp_points``)."""
 
     velocity_m_s: float = Field(description="Peak velocity of the point [m/s], a magnitude.")
     amplitude_m: float = Field(description="Amplitude of the model's sine test [m].")
-    measured_force_n: float = Field(description="The table's force less the static force given [N].")
+    measured_force_n: float = Field(description="The measured force less the static force [N].")
     model_force_n: float = Field(description="The model's force at the peak velocity, no static force [N].")
     error_n: float = Field(description="Measured - model [N].")
     error_percent: float | None = Field(description="Error [% of |measured|]; null for a measured force of 0.")
+    run: str | None = Field(None, description="The series' run the point is (absent for a table's rows).")
 
 
-class TableErrorMetrics(BaseModel):
-    """Measured against model force at the table's points, per direction or overall."""
+class PointErrorMetrics(BaseModel):
+    """Measured against model force at the points, per direction or overall."""
 
     n: int = Field(description="Points compared [-].")
     rmse_n: float | None = Field(description="Root-mean-square error [N].")
@@ -196,9 +198,9 @@ class TableCorrelationResultOut(BaseModel):
     amplitude_m: float = Field(description="Amplitude of the model's sine tests [m].")
     static_force_n: float = Field(description="Static force taken off the table's forces [N].")
     static_force_note: str
-    points: dict[str, list[TablePointOut]] = Field(description="Per direction (compression, rebound).")
-    by_direction: dict[str, TableErrorMetrics] = Field(description="compression, rebound.")
-    overall: TableErrorMetrics
+    points: dict[str, list[PeakVelocityPointOut]] = Field(description="Per direction (compression, rebound).")
+    by_direction: dict[str, PointErrorMetrics] = Field(description="compression, rebound.")
+    overall: PointErrorMetrics
     dropped_points: list[dict[str, Any]] = Field(description="Points at zero speed, left out: direction, force_n [N].")
     log_warnings: list[str] = Field(description="The reader's warnings about the table.")
 

@@ -12,7 +12,7 @@ from app.physics import AdjusterSettings, Effects, SolverOptions
 
 from .common import Page, Strict
 from .jobs import DamperRef
-from .results import CorrelationResultOut, TableCorrelationResultOut
+from .results import CorrelationResultOut, PeakVelocityPointOut, PointErrorMetrics, TableCorrelationResultOut
 
 MAX_SEGMENT = 10_000
 """Largest segment index a run may name [-] (a file has far fewer; the stored summary decides)."""
@@ -85,25 +85,6 @@ class SeriesCorrelationCreate(Strict):
     solver: SolverOptions = Field(default_factory=SolverOptions)
 
 
-class PointOut(BaseModel):
-    velocity_m_s: float = Field(description="Peak speed of the run [m/s].")
-    amplitude_m: float = Field(description="Amplitude of the model's sine test [m].")
-    measured_force_n: float = Field(description="Measured force at peak velocity, net of the static force [N].")
-    model_force_n: float = Field(description="The model's force at the same peak velocity, net [N].")
-    error_n: float = Field(description="Measured - model [N].")
-    error_percent: float | None = Field(description="Error in % of the measured force's magnitude [%].")
-    run: str | None = None
-
-
-class PointMetrics(BaseModel):
-    n: int = Field(description="Points [-].")
-    rmse_n: float | None = Field(description="Root-mean-square error [N].")
-    bias_n: float | None = Field(description="Mean error, measured - model [N].")
-    max_error_n: float | None = Field(description="Largest |error| [N].")
-    mean_abs_error_percent: float | None = Field(description="Mean |error| [%].")
-    max_abs_error_percent: float | None = Field(description="Largest |error| [%].")
-
-
 class SeriesCorrelationProvenance(BaseModel):
     correlation_id: str
     test_series_id: str
@@ -127,9 +108,9 @@ class SeriesCorrelationResultOut(BaseModel):
     provenance: SeriesCorrelationProvenance
     label: str
     static_force_n: float = Field(description="Static force the points were taken net of (the series' median) [N].")
-    points: dict[str, list[PointOut]] = Field(description="Per direction (compression, rebound).")
-    by_direction: dict[str, PointMetrics]
-    overall: PointMetrics
+    points: dict[str, list[PeakVelocityPointOut]] = Field(description="Per direction (compression, rebound).")
+    by_direction: dict[str, PointErrorMetrics]
+    overall: PointErrorMetrics
     series_warnings: list[str] = Field(description="The series' own warnings (near speeds, odd static forces).")
 
 

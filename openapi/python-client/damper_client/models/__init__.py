@@ -106,9 +106,9 @@ from .parse_options_units_type_0 import ParseOptionsUnitsType0
 from .parse_options_velocity_unit_type_0 import ParseOptionsVelocityUnitType0
 from .passage import Passage
 from .passage_model import PassageModel
+from .peak_velocity_point_out import PeakVelocityPointOut
 from .peak_velocity_series import PeakVelocitySeries
-from .point_metrics import PointMetrics
-from .point_out import PointOut
+from .point_error_metrics import PointErrorMetrics
 from .points_damper_in import PointsDamperIn
 from .preset_ref import PresetRef
 from .preset_summary import PresetSummary
@@ -172,8 +172,6 @@ from .table_correlation_result_out import TableCorrelationResultOut
 from .table_correlation_result_out_by_direction import TableCorrelationResultOutByDirection
 from .table_correlation_result_out_dropped_points_item import TableCorrelationResultOutDroppedPointsItem
 from .table_correlation_result_out_points import TableCorrelationResultOutPoints
-from .table_error_metrics import TableErrorMetrics
-from .table_point_out import TablePointOut
 from .table_preload_adjuster import TablePreloadAdjuster
 from .target import Target
 from .target_point import TargetPoint
@@ -299,9 +297,9 @@ __all__ = (
     "ParseOptionsVelocityUnitType0",
     "Passage",
     "PassageModel",
+    "PeakVelocityPointOut",
     "PeakVelocitySeries",
-    "PointMetrics",
-    "PointOut",
+    "PointErrorMetrics",
     "PointsDamperIn",
     "PresetRef",
     "PresetSummary",
@@ -365,8 +363,6 @@ __all__ = (
     "TableCorrelationResultOutByDirection",
     "TableCorrelationResultOutDroppedPointsItem",
     "TableCorrelationResultOutPoints",
-    "TableErrorMetrics",
-    "TablePointOut",
     "TablePreloadAdjuster",
     "Target",
     "TargetPoint",

@@ -7,7 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
-    from ..models.point_metrics import PointMetrics
+    from ..models.point_error_metrics import PointErrorMetrics
     from ..models.series_correlation_provenance import SeriesCorrelationProvenance
     from ..models.series_correlation_result_out_by_direction import SeriesCorrelationResultOutByDirection
     from ..models.series_correlation_result_out_points import SeriesCorrelationResultOutPoints
@@ -25,7 +25,7 @@ class SeriesCorrelationResultOut:
         id (str):
         kind (Literal['points']):
         label (str):
-        overall (PointMetrics):
+        overall (PointErrorMetrics): Measured against model force at the points, per direction or overall.
         points (SeriesCorrelationResultOutPoints): Per direction (compression, rebound).
         provenance (SeriesCorrelationProvenance):
         series_warnings (list[str]): The series' own warnings (near speeds, odd static forces).
@@ -36,7 +36,7 @@ class SeriesCorrelationResultOut:
     id: str
     kind: Literal["points"]
     label: str
-    overall: PointMetrics
+    overall: PointErrorMetrics
     points: SeriesCorrelationResultOutPoints
     provenance: SeriesCorrelationProvenance
     series_warnings: list[str]
@@ -82,7 +82,7 @@ class SeriesCorrelationResultOut:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.point_metrics import PointMetrics  # noqa: PLC0415
+        from ..models.point_error_metrics import PointErrorMetrics  # noqa: PLC0415
         from ..models.series_correlation_provenance import SeriesCorrelationProvenance  # noqa: PLC0415
         from ..models.series_correlation_result_out_by_direction import SeriesCorrelationResultOutByDirection  # noqa: PLC0415
         from ..models.series_correlation_result_out_points import SeriesCorrelationResultOutPoints  # noqa: PLC0415
@@ -98,7 +98,7 @@ class SeriesCorrelationResultOut:
 
         label = d.pop("label")
 
-        overall = PointMetrics.from_dict(d.pop("overall"))
+        overall = PointErrorMetrics.from_dict(d.pop("overall"))
 
         points = SeriesCorrelationResultOutPoints.from_dict(d.pop("points"))
 

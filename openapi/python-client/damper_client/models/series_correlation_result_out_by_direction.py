@@ -7,7 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
-    from ..models.point_metrics import PointMetrics
+    from ..models.point_error_metrics import PointErrorMetrics
 
 
 T = TypeVar("T", bound="SeriesCorrelationResultOutByDirection")
@@ -15,7 +15,7 @@ T = TypeVar("T", bound="SeriesCorrelationResultOutByDirection")
 
 @_attrs_define
 class SeriesCorrelationResultOutByDirection:
-    additional_properties: dict[str, PointMetrics] = _attrs_field(init=False, factory=dict)
+    additional_properties: dict[str, PointErrorMetrics] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
 
@@ -27,14 +27,14 @@ class SeriesCorrelationResultOutByDirection:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.point_metrics import PointMetrics  # noqa: PLC0415
+        from ..models.point_error_metrics import PointErrorMetrics  # noqa: PLC0415
 
         d = dict(src_dict)
         series_correlation_result_out_by_direction = cls()
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
-            additional_property = PointMetrics.from_dict(prop_dict)
+            additional_property = PointErrorMetrics.from_dict(prop_dict)
 
             additional_properties[prop_name] = additional_property
 
@@ -45,10 +45,10 @@ class SeriesCorrelationResultOutByDirection:
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> PointMetrics:
+    def __getitem__(self, key: str) -> PointErrorMetrics:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: PointMetrics) -> None:
+    def __setitem__(self, key: str, value: PointErrorMetrics) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

@@ -7,7 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
-    from ..models.point_out import PointOut
+    from ..models.peak_velocity_point_out import PeakVelocityPointOut
 
 
 T = TypeVar("T", bound="SeriesCorrelationResultOutPoints")
@@ -17,7 +17,7 @@ T = TypeVar("T", bound="SeriesCorrelationResultOutPoints")
 class SeriesCorrelationResultOutPoints:
     """Per direction (compression, rebound)."""
 
-    additional_properties: dict[str, list[PointOut]] = _attrs_field(init=False, factory=dict)
+    additional_properties: dict[str, list[PeakVelocityPointOut]] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
 
@@ -32,7 +32,7 @@ class SeriesCorrelationResultOutPoints:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.point_out import PointOut  # noqa: PLC0415
+        from ..models.peak_velocity_point_out import PeakVelocityPointOut  # noqa: PLC0415
 
         d = dict(src_dict)
         series_correlation_result_out_points = cls()
@@ -42,7 +42,7 @@ class SeriesCorrelationResultOutPoints:
             additional_property = []
             _additional_property = prop_dict
             for additional_property_item_data in _additional_property:
-                additional_property_item = PointOut.from_dict(additional_property_item_data)
+                additional_property_item = PeakVelocityPointOut.from_dict(additional_property_item_data)
 
                 additional_property.append(additional_property_item)
 
@@ -55,10 +55,10 @@ class SeriesCorrelationResultOutPoints:
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> list[PointOut]:
+    def __getitem__(self, key: str) -> list[PeakVelocityPointOut]:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: list[PointOut]) -> None:
+    def __setitem__(self, key: str, value: list[PeakVelocityPointOut]) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

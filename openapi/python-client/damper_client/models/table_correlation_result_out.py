@@ -8,10 +8,10 @@ from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
     from ..models.correlation_provenance import CorrelationProvenance
+    from ..models.point_error_metrics import PointErrorMetrics
     from ..models.table_correlation_result_out_by_direction import TableCorrelationResultOutByDirection
     from ..models.table_correlation_result_out_dropped_points_item import TableCorrelationResultOutDroppedPointsItem
     from ..models.table_correlation_result_out_points import TableCorrelationResultOutPoints
-    from ..models.table_error_metrics import TableErrorMetrics
 
 
 T = TypeVar("T", bound="TableCorrelationResultOut")
@@ -30,7 +30,7 @@ class TableCorrelationResultOut:
         kind (Literal['table']):
         label (str):
         log_warnings (list[str]): The reader's warnings about the table.
-        overall (TableErrorMetrics): Measured against model force at the table's points, per direction or overall.
+        overall (PointErrorMetrics): Measured against model force at the points, per direction or overall.
         points (TableCorrelationResultOutPoints): Per direction (compression, rebound).
         provenance (CorrelationProvenance):
         static_force_n (float): Static force taken off the table's forces [N].
@@ -45,7 +45,7 @@ class TableCorrelationResultOut:
     kind: Literal["table"]
     label: str
     log_warnings: list[str]
-    overall: TableErrorMetrics
+    overall: PointErrorMetrics
     points: TableCorrelationResultOutPoints
     provenance: CorrelationProvenance
     static_force_n: float
@@ -108,10 +108,10 @@ class TableCorrelationResultOut:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.correlation_provenance import CorrelationProvenance  # noqa: PLC0415
+        from ..models.point_error_metrics import PointErrorMetrics  # noqa: PLC0415
         from ..models.table_correlation_result_out_by_direction import TableCorrelationResultOutByDirection  # noqa: PLC0415
         from ..models.table_correlation_result_out_dropped_points_item import TableCorrelationResultOutDroppedPointsItem  # noqa: PLC0415
         from ..models.table_correlation_result_out_points import TableCorrelationResultOutPoints  # noqa: PLC0415
-        from ..models.table_error_metrics import TableErrorMetrics  # noqa: PLC0415
 
         d = dict(src_dict)
         amplitude_m = d.pop("amplitude_m")
@@ -135,7 +135,7 @@ class TableCorrelationResultOut:
 
         log_warnings = cast(list[str], d.pop("log_warnings"))
 
-        overall = TableErrorMetrics.from_dict(d.pop("overall"))
+        overall = PointErrorMetrics.from_dict(d.pop("overall"))
 
         points = TableCorrelationResultOutPoints.from_dict(d.pop("points"))
 

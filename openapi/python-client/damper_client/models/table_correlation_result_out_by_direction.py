@@ -7,7 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 if TYPE_CHECKING:
-    from ..models.table_error_metrics import TableErrorMetrics
+    from ..models.point_error_metrics import PointErrorMetrics
 
 
 T = TypeVar("T", bound="TableCorrelationResultOutByDirection")
@@ -17,7 +17,7 @@ T = TypeVar("T", bound="TableCorrelationResultOutByDirection")
 class TableCorrelationResultOutByDirection:
     """compression, rebound."""
 
-    additional_properties: dict[str, TableErrorMetrics] = _attrs_field(init=False, factory=dict)
+    additional_properties: dict[str, PointErrorMetrics] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
 
@@ -29,14 +29,14 @@ class TableCorrelationResultOutByDirection:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.table_error_metrics import TableErrorMetrics  # noqa: PLC0415
+        from ..models.point_error_metrics import PointErrorMetrics  # noqa: PLC0415
 
         d = dict(src_dict)
         table_correlation_result_out_by_direction = cls()
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
-            additional_property = TableErrorMetrics.from_dict(prop_dict)
+            additional_property = PointErrorMetrics.from_dict(prop_dict)
 
             additional_properties[prop_name] = additional_property
 
@@ -47,10 +47,10 @@ class TableCorrelationResultOutByDirection:
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> TableErrorMetrics:
+    def __getitem__(self, key: str) -> PointErrorMetrics:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: TableErrorMetrics) -> None:
+    def __setitem__(self, key: str, value: PointErrorMetrics) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

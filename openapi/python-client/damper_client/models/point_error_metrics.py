@@ -6,18 +6,19 @@ from typing import Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="PointMetrics")
+T = TypeVar("T", bound="PointErrorMetrics")
 
 
 @_attrs_define
-class PointMetrics:
-    """
+class PointErrorMetrics:
+    """Measured against model force at the points, per direction or overall.
+
     Attributes:
         bias_n (float | None): Mean error, measured - model [N].
-        max_abs_error_percent (float | None): Largest |error| [%].
-        max_error_n (float | None): Largest |error| [N].
-        mean_abs_error_percent (float | None): Mean |error| [%].
-        n (int): Points [-].
+        max_abs_error_percent (float | None): Largest |error| [% of |measured|].
+        max_error_n (float | None): Largest absolute error [N].
+        mean_abs_error_percent (float | None): Mean |error| [% of |measured|].
+        n (int): Points compared [-].
         rmse_n (float | None): Root-mean-square error [N].
     """
 
@@ -103,7 +104,7 @@ class PointMetrics:
 
         rmse_n = _parse_rmse_n(d.pop("rmse_n"))
 
-        point_metrics = cls(
+        point_error_metrics = cls(
             bias_n=bias_n,
             max_abs_error_percent=max_abs_error_percent,
             max_error_n=max_error_n,
@@ -112,8 +113,8 @@ class PointMetrics:
             rmse_n=rmse_n,
         )
 
-        point_metrics.additional_properties = d
-        return point_metrics
+        point_error_metrics.additional_properties = d
+        return point_error_metrics
 
     @property
     def additional_keys(self) -> list[str]:

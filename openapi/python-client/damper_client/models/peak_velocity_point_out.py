@@ -6,20 +6,24 @@ from typing import Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-T = TypeVar("T", bound="TablePointOut")
+from ..types import UNSET, Unset
+
+T = TypeVar("T", bound="PeakVelocityPointOut")
 
 
 @_attrs_define
-class TablePointOut:
-    """One point of a force-velocity table against the model's sine test at its peak velocity.
+class PeakVelocityPointOut:
+    """One measured peak-velocity point (a table's row, a series' run) against the model's sine
+    test at the same peak velocity (``app.dyno.pvp_points``).
 
-    Attributes:
-        amplitude_m (float): Amplitude of the model's sine test [m].
-        error_n (float): Measured - model [N].
-        error_percent (float | None): Error [% of |measured|]; null for a measured force of 0.
-        measured_force_n (float): The table's force less the static force given [N].
-        model_force_n (float): The model's force at the peak velocity, no static force [N].
-        velocity_m_s (float): Peak velocity of the point [m/s], a magnitude.
+        Attributes:
+            amplitude_m (float): Amplitude of the model's sine test [m].
+            error_n (float): Measured - model [N].
+            error_percent (float | None): Error [% of |measured|]; null for a measured force of 0.
+            measured_force_n (float): The measured force less the static force [N].
+            model_force_n (float): The model's force at the peak velocity, no static force [N].
+            velocity_m_s (float): Peak velocity of the point [m/s], a magnitude.
+            run (None | str | Unset): The series' run the point is (absent for a table's rows).
     """
 
     amplitude_m: float
@@ -28,6 +32,7 @@ class TablePointOut:
     measured_force_n: float
     model_force_n: float
     velocity_m_s: float
+    run: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -44,6 +49,12 @@ class TablePointOut:
 
         velocity_m_s = self.velocity_m_s
 
+        run: None | str | Unset
+        if isinstance(self.run, Unset):
+            run = UNSET
+        else:
+            run = self.run
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -56,6 +67,8 @@ class TablePointOut:
                 "velocity_m_s": velocity_m_s,
             }
         )
+        if run is not UNSET:
+            field_dict["run"] = run
 
         return field_dict
 
@@ -79,17 +92,27 @@ class TablePointOut:
 
         velocity_m_s = d.pop("velocity_m_s")
 
-        table_point_out = cls(
+        def _parse_run(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        run = _parse_run(d.pop("run", UNSET))
+
+        peak_velocity_point_out = cls(
             amplitude_m=amplitude_m,
             error_n=error_n,
             error_percent=error_percent,
             measured_force_n=measured_force_n,
             model_force_n=model_force_n,
             velocity_m_s=velocity_m_s,
+            run=run,
         )
 
-        table_point_out.additional_properties = d
-        return table_point_out
+        peak_velocity_point_out.additional_properties = d
+        return peak_velocity_point_out
 
     @property
     def additional_keys(self) -> list[str]:
