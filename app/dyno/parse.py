@@ -180,12 +180,9 @@ def parse_dyno_file(
 def _unused_hints(hints: ParseHints, detected: Detected) -> None:
     """A unit, scale or offset given for a role the log has no column of is noted, not silently dropped."""
     read = set(detected.get("units", {}))
-    peak = detected.get("kind") == "peak_velocity"
-    if peak:
-        read |= {"force"}
+    if detected.get("kind") == "peak_velocity":
+        read = {"velocity", "force"}  # a table's units are recorded per column; these roles it has
     for name, given in (("units", hints.units), ("scale", hints.scale), ("offset", hints.offset)):
         for role in given or {}:
-            if peak and name != "units":
-                detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: a peak-velocity table takes none")
-            elif role not in read:
+            if role not in read:
                 detected["warnings"].append(f"ParseHints.{name}[{role!r}] ignored: the log has no {role} column")

@@ -25,7 +25,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import units as U
-from .columns import MAX_SI_DEFAULT, Column, Selection, unit_of
+from .columns import MAX_SI_DEFAULT, Column, Selection, calibration, unit_of
 from .datablock import Block, CellParser, FloatParser, extract, report
 from .fv_tables import BlankFloatParser, DirectionParser, Pair, SettingColumns, TableLayout, lay_out
 from .layout import Layout, Source
@@ -63,10 +63,16 @@ class _Columns:
             return self.si[col.index]
         raw = np.asarray(self.block.values[col.index], dtype=np.float64)
         finite = raw[np.isfinite(raw)]
-        entry = unit_of(dataclasses.replace(col, quantity=quantity), finite, self.hints)
+        # a table's calibration applies to every column of its role (each force column of each
+        # setting), before the unit: (value * scale + offset) in the unit, as for a time series
+        scale = (self.hints.scale or {}).get(quantity, 1.0)  # type: ignore[call-overload]
+        offset = (self.hints.offset or {}).get(quantity, 0.0)  # type: ignore[call-overload]
+        with np.errstate(over="ignore", invalid="ignore"):
+            scaled = finite * scale + offset
+        entry = unit_of(dataclasses.replace(col, quantity=quantity), scaled[np.isfinite(scaled)], self.hints)
         self.units[col.index] = entry
-        si = U.to_si(raw, quantity, entry["unit"])
-        with np.errstate(invalid="ignore"):
+        with np.errstate(over="ignore", invalid="ignore"):  # an overflow is found below, by its row
+            si = U.to_si(raw * scale + offset, quantity, entry["unit"])
             beyond = np.flatnonzero(np.abs(si) > MAX_SI_DEFAULT)
         if beyond.size:
             k = int(beyond[0])
@@ -231,6 +237,8 @@ def build(
                 f"compression forces of {fv.label or 'the table'!r} are negative after the sign convention was applied"
             )
     detected["units"] = _units(table, cols)
+    if hints.scale or hints.offset:
+        detected["calibration"] = calibration(hints)
     detected["sign_convention"] = records[0]["sign_convention"]
     detected["rebound_force"] = notes[0]
     velocity_notes = set(cols.notes.values())

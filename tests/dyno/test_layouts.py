@@ -344,10 +344,26 @@ def test_a_calibration_for_a_role_without_a_column_is_a_warning():
     assert "ParseHints.units['temperature'] ignored: the log has no temperature column" in log.detected["warnings"]
 
 
-def test_a_peak_velocity_table_says_it_takes_no_calibration():
+def test_a_peak_velocity_table_takes_a_force_and_velocity_calibration():
+    """A table logged in load-cell counts (0.5 N a count, zero at count 100) and speed in tenths of
+    the unit: the scale and offset apply to every column of the role; a role it has no column of
+    is named as ignored."""
     content = (L.HERE.parent / "peak_velocity_si.csv").read_bytes()
-    log = parse_dyno_file(content, "pv.csv", ParseHints(scale={"force": 2.0}))
-    assert log.detected["warnings"] == ["ParseHints.scale['force'] ignored: a peak-velocity table takes none"]
+    plain = parse_dyno_file(content, "pv.csv", ParseHints())
+    lines = content.decode().splitlines()
+    header, rows = lines[0], [line.split(";") for line in lines[1:] if line.strip()]
+
+    def counts(cell: str) -> str:
+        return f"{float(cell.replace(',', '.')) / 0.5 + 100:.0f}"
+
+    raw = [header] + [";".join([f"{float(r[0].replace(',', '.')) * 10:g}", counts(r[1]), counts(r[2])]) for r in rows]
+    hints = ParseHints(scale={"force": 0.5, "velocity": 0.1}, offset={"force": -50.0, "position": 1.0})
+    log = parse_dyno_file("\n".join(raw).encode(), "pv.csv", hints)
+    np.testing.assert_allclose(log.pv_velocity_m_s, plain.pv_velocity_m_s, rtol=1e-12)
+    np.testing.assert_allclose(log.pv_compression_force_n, plain.pv_compression_force_n, atol=0.25 + 1e-9)
+    np.testing.assert_allclose(log.pv_rebound_force_n, plain.pv_rebound_force_n, atol=0.25 + 1e-9)
+    assert log.detected["calibration"]["force"] == {"scale": 0.5, "offset": -50.0}
+    assert log.detected["warnings"] == ["ParseHints.offset['position'] ignored: the log has no position column"]
 
 
 def test_a_sample_rate_column_beside_a_time_column_is_left_out():

@@ -4,6 +4,8 @@ cut or dropped, cells swapped, junk bytes, huge and non-finite numbers, a trunca
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -14,9 +16,19 @@ from app.dyno.parse import parse_dyno_file
 
 from . import layout_samples as L
 
-TEXT = {p.name: p.read_bytes() for p in sorted(L.HERE.iterdir()) if p.suffix in (".csv", ".txt", ".tsv")}
+TABLES = L.HERE.parent / "tables"
+TEXT = {
+    p.name: p.read_bytes()
+    for folder in (L.HERE, TABLES)
+    for p in sorted(folder.iterdir())
+    if p.suffix in (".csv", ".txt", ".tsv")
+}
 BOOKS = {p.name: p.read_bytes() for p in sorted(L.HERE.iterdir()) if p.suffix in (".xls", ".xlsx")}
-HINTS = {s.name: s.hints for s in L.samples(L.model_signal())}
+HINTS = {s.name: s.hints for s in L.samples(L.model_signal())} | {
+    name: dict(entry.get("hints") or {})
+    for group in ("samples", "refused")
+    for name, entry in json.loads((TABLES / "manifest.json").read_text())[group].items()
+}
 LIMITS = ReadLimits(max_dyno_rows=5_000, max_file_columns=64)
 HUGE = [b"1e308", b"-1e309", b"9" * 400, b"nan", b"inf", b"-0", b"1e-320", b"0x1F", b"1,5e3"]
 
@@ -27,6 +39,9 @@ def _parse(content: bytes, name: str, hints: dict) -> None:
     except (DynoFormatError, ReadLimitExceeded):
         return
     arrays = [a for a in (log.t_s, log.x_m, log.force_n, log.v_m_s) if a is not None]
+    for table in log.tables:  # a force-velocity table: speeds are magnitudes, forces finite
+        assert np.all(table.compression_velocity_m_s >= 0) and np.all(table.rebound_velocity_m_s >= 0)
+        arrays += [table.compression_force_n, table.rebound_force_n]
     assert all(np.isfinite(a).all() for a in arrays)  # what is read is finite
     if log.t_s is not None:
         assert np.all(np.diff(log.t_s) > 0)
