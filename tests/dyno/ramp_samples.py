@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from pathlib import Path
 from typing import Literal
 
 import numpy as np
@@ -158,3 +159,35 @@ def detection_cases() -> list[tuple[str, str, bytes, dict[str, object]]]:
                 name = f"{rate_hz:g} Hz, {', '.join(f'{r:g}' for r in rates)} mm/s, position grows in {position}, force + in {force}"
                 cases.append(("constant velocity", name, sample.text.encode(), {}))
     return cases
+
+
+COMMITTED = {
+    "ramps_100hz.csv": {"rates_mm_s": (1.0, 5.0, 10.0, 50.0, 100.0), "sample_rate_hz": 100.0},
+    "ramps_100hz_position_falls_force_negative.csv": {
+        "rates_mm_s": (1.0, 5.0, 10.0, 50.0, 100.0),
+        "sample_rate_hz": 100.0,
+        "position_increases": "extension",
+        "force_positive": "extension",
+    },
+}
+"""The constant-velocity samples committed under tests/data/dyno/ramps/ (the corpus of issue 12):
+`python -m tests.dyno.ramp_samples` writes them."""
+
+HERE = Path(__file__).resolve().parents[1] / "data" / "dyno" / "ramps"
+
+
+def committed_text(name: str) -> str:
+    spec = dict(COMMITTED[name])
+    rates, rate_hz = spec.pop("rates_mm_s"), spec.pop("sample_rate_hz")
+    return ramp_sample(rates, rate_hz, **spec).text  # type: ignore[arg-type]
+
+
+def main() -> None:
+    HERE.mkdir(parents=True, exist_ok=True)
+    for name in COMMITTED:
+        (HERE / name).write_text(committed_text(name))
+        print(f"wrote {name}")
+
+
+if __name__ == "__main__":
+    main()

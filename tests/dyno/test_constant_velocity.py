@@ -207,3 +207,19 @@ def test_a_rest_reading_far_above_the_plateaus_warns_of_negative_friction():
     static = result.constant_velocity.static_force
     assert static.method == "rest" and static.friction_compression_n < -5.0
     assert any("friction in compression" in w and "< 0" in w for w in result.warnings)
+
+
+@pytest.mark.parametrize("name", sorted(rs.COMMITTED))
+def test_the_committed_constant_velocity_samples_are_the_generators_and_read_as_such(name):
+    """tests/data/dyno/ramps/ holds what the generator writes; each reads as five runs at their
+    rates, the directions decided from the gas force whichever way the file writes them."""
+    content = (rs.HERE / name).read_text()
+    assert content == rs.committed_text(name), "run python -m tests.dyno.ramp_samples"
+    log, result = read(content.encode(), name)
+    spec = rs.COMMITTED[name]
+    assert result is not None and result.kind == "constant_velocity" and result.constant_velocity is not None
+    speeds = sorted({round(pl.speed_m_s * 1000.0) for pl in result.constant_velocity.plateaus})
+    assert speeds == sorted(round(r) for r in spec["rates_mm_s"])
+    for axis in ("position_increases", "force_positive"):
+        decided = log.detected["direction"][axis]
+        assert (decided["value"], decided["source"]) == (spec.get(axis, "compression"), "detected")
