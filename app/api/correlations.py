@@ -47,24 +47,27 @@ async def create_correlation(
     "",
     operation_id="listCorrelations",
     responses=problem_responses(401, 422),
-    summary="The team's correlations, by damper or dyno file",
+    summary="The team's correlations (of dyno files and of test series), by damper, dyno file or test series",
 )
 def list_correlations(
     team: TeamDep,
     settings: SettingsDep,
     damper_id: str | None = None,
     dyno_file_id: str | None = None,
+    test_series_id: str | None = None,
     limit: Limit = 100,
     offset: Offset = 0,
 ) -> CorrelationList:
     with session_scope(settings.database_url, write=False) as session:
-        rows = repo.list_correlations(session, team, damper_id, dyno_file_id, limit, offset)
+        rows = repo.list_correlations(session, team, damper_id, dyno_file_id, limit, offset, test_series_id)
         items = [
             CorrelationSummary(
                 id=job.id,
                 status=job.status,
                 created_at=job.created_at,
-                dyno_file_id=job.request["dyno_file_id"],
+                kind="series_correlation" if job.kind == "series_correlation" else "correlation",
+                dyno_file_id=job.request.get("dyno_file_id"),
+                test_series_id=job.request.get("test_series_id"),
                 damper_id=job.damper_id,
                 damper_version=job.damper_version,
                 preset=job.preset,

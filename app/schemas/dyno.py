@@ -132,7 +132,11 @@ class CorrelationSummary(BaseModel):
     id: str
     status: str
     created_at: datetime
-    dyno_file_id: str
+    kind: Literal["correlation", "series_correlation"] = Field(
+        description="A dyno file's correlation, or a test series' (then dyno_file_id is null)."
+    )
+    dyno_file_id: str | None
+    test_series_id: str | None = Field(None, description="The test series correlated (series correlations only).")
     damper_id: str | None
     damper_version: int | None = Field(None, description="Damper version used [-].")
     preset: str | None

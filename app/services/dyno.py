@@ -156,7 +156,15 @@ def prepare_correlation(settings: Settings, team_id: str, body: CorrelationCreat
                 column="table_setting",
             )
         if body.segment is not None:
-            segments = len((row.summary.get("characterisation") or {}).get("segments", []))
+            characterisation = row.summary.get("characterisation") or {}
+            kind = characterisation.get("kind", "periodic")
+            if kind != "periodic":
+                raise DynoFormatError(
+                    f"the log is a {kind.replace('_', '-')} test, which has no segments (they are runs of steady "
+                    "cycles): leave segment out to correlate all of it",
+                    column="segment",
+                )
+            segments = len(characterisation.get("segments", []))
             if body.segment >= segments:
                 raise DynoFormatError(
                     f"the file has {segments} segment(s); segment must be below that", column="segment"

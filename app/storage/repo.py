@@ -726,17 +726,26 @@ def get_correlation_output(session: Session, job_id: str) -> CorrelationOutput |
 
 
 def list_correlations(
-    session: Session, team_id: str, damper_id: str | None, dyno_file_id: str | None, limit: int, offset: int
+    session: Session,
+    team_id: str,
+    damper_id: str | None,
+    dyno_file_id: str | None,
+    limit: int,
+    offset: int,
+    test_series_id: str | None = None,
 ) -> list[tuple[Job, CorrelationOutput | None]]:
+    """The team's correlations of dyno files and of test series, oldest first, with their outputs."""
     query = (
         select(Job, CorrelationOutput)
         .outerjoin(CorrelationOutput, CorrelationOutput.job_id == Job.id)
-        .where(Job.team_id == team_id, Job.kind == "correlation")
+        .where(Job.team_id == team_id, Job.kind.in_(("correlation", "series_correlation")))
     )
     if damper_id is not None:
         query = query.where(Job.damper_id == damper_id)
     if dyno_file_id is not None:
         query = query.where(Job.request["dyno_file_id"].as_string() == dyno_file_id)
+    if test_series_id is not None:
+        query = query.where(Job.request["test_series_id"].as_string() == test_series_id)
     return list(session.execute(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)).tuples())
 
 

@@ -49,7 +49,8 @@ def test_a_constant_velocity_log_is_characterised_and_correlated(stack):
             "/v1/correlations",
             json={"dyno_file_id": body["id"], "damper": {"preset": PRESET}, "segment": 0},
         )
-        assert refused.status_code == 422 and "segment" in refused.text
+        assert refused.status_code == 422 and refused.json()["column"] == "segment"
+        assert "constant-velocity test, which has no segments" in refused.json()["detail"]
         result = _correlate(client, body["id"])
         report = client.get(f"/v1/correlations/{result['id']}/report")
     assert report.status_code == 200

@@ -103,6 +103,7 @@ def test_a_series_of_three_files_is_made_read_correlated_and_reported(stack):
         svg = client.get(f"/v1/correlations/{done[0]['id']}/figures/series_pvp.svg")
         no_cvp = client.get(f"/v1/correlations/{done[0]['id']}/figures/cvp.png")
         with_correlations = client.get(f"/v1/test-series/{series['id']}").json()
+        by_series = client.get("/v1/correlations", params={"test_series_id": series["id"]}).json()["items"]
         assert client.delete(f"/v1/test-series/{series['id']}").status_code == 204
         gone = client.get(f"/v1/test-series/{series['id']}")
         kept = client.get(f"/v1/correlations/{done[0]['id']}")
@@ -134,6 +135,11 @@ def test_a_series_of_three_files_is_made_read_correlated_and_reported(stack):
     assert png.content.startswith(b"\x89PNG") and b"<svg" in svg.content
     assert no_cvp.status_code == 404
     assert with_correlations["correlations"] == [d["id"] for d in done]
+    # the team's list of correlations holds the series' too, found again by the series' id
+    assert [(c["id"], c["kind"], c["dyno_file_id"], c["test_series_id"]) for c in by_series] == [
+        (d["id"], "series_correlation", None, series["id"]) for d in done
+    ]
+    assert by_series[0]["rmse_n"] == pytest.approx(close["overall"]["rmse_n"])
     assert gone.status_code == 404 and kept.status_code == 200
 
 

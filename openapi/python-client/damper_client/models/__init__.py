@@ -24,6 +24,7 @@ from .correlation_result_out_model_summary import CorrelationResultOutModelSumma
 from .correlation_result_out_peak_velocity_points_type_0 import CorrelationResultOutPeakVelocityPointsType0
 from .correlation_result_out_series import CorrelationResultOutSeries
 from .correlation_summary import CorrelationSummary
+from .correlation_summary_kind import CorrelationSummaryKind
 from .damper_create import DamperCreate
 from .damper_list import DamperList
 from .damper_out import DamperOut
@@ -215,6 +216,7 @@ __all__ = (
     "CorrelationResultOutPeakVelocityPointsType0",
     "CorrelationResultOutSeries",
     "CorrelationSummary",
+    "CorrelationSummaryKind",
     "DamperCreate",
     "DamperList",
     "DamperOut",

@@ -7,6 +7,7 @@ from typing import Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.correlation_summary_kind import CorrelationSummaryKind
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="CorrelationSummary")
@@ -18,22 +19,26 @@ class CorrelationSummary:
     Attributes:
         created_at (datetime.datetime):
         damper_id (None | str):
-        dyno_file_id (str):
+        dyno_file_id (None | str):
         id (str):
+        kind (CorrelationSummaryKind): A dyno file's correlation, or a test series' (then dyno_file_id is null).
         preset (None | str):
         status (str):
         damper_version (int | None | Unset): Damper version used [-].
         rmse_n (float | None | Unset): Overall RMSE of force [N].
+        test_series_id (None | str | Unset): The test series correlated (series correlations only).
     """
 
     created_at: datetime.datetime
     damper_id: None | str
-    dyno_file_id: str
+    dyno_file_id: None | str
     id: str
+    kind: CorrelationSummaryKind
     preset: None | str
     status: str
     damper_version: int | None | Unset = UNSET
     rmse_n: float | None | Unset = UNSET
+    test_series_id: None | str | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -42,9 +47,12 @@ class CorrelationSummary:
         damper_id: None | str
         damper_id = self.damper_id
 
+        dyno_file_id: None | str
         dyno_file_id = self.dyno_file_id
 
         id = self.id
+
+        kind = self.kind.value
 
         preset: None | str
         preset = self.preset
@@ -63,6 +71,12 @@ class CorrelationSummary:
         else:
             rmse_n = self.rmse_n
 
+        test_series_id: None | str | Unset
+        if isinstance(self.test_series_id, Unset):
+            test_series_id = UNSET
+        else:
+            test_series_id = self.test_series_id
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -71,6 +85,7 @@ class CorrelationSummary:
                 "damper_id": damper_id,
                 "dyno_file_id": dyno_file_id,
                 "id": id,
+                "kind": kind,
                 "preset": preset,
                 "status": status,
             }
@@ -79,6 +94,8 @@ class CorrelationSummary:
             field_dict["damper_version"] = damper_version
         if rmse_n is not UNSET:
             field_dict["rmse_n"] = rmse_n
+        if test_series_id is not UNSET:
+            field_dict["test_series_id"] = test_series_id
 
         return field_dict
 
@@ -94,9 +111,16 @@ class CorrelationSummary:
 
         damper_id = _parse_damper_id(d.pop("damper_id"))
 
-        dyno_file_id = d.pop("dyno_file_id")
+        def _parse_dyno_file_id(data: object) -> None | str:
+            if data is None:
+                return data
+            return cast(None | str, data)
+
+        dyno_file_id = _parse_dyno_file_id(d.pop("dyno_file_id"))
 
         id = d.pop("id")
+
+        kind = CorrelationSummaryKind(d.pop("kind"))
 
         def _parse_preset(data: object) -> None | str:
             if data is None:
@@ -125,15 +149,26 @@ class CorrelationSummary:
 
         rmse_n = _parse_rmse_n(d.pop("rmse_n", UNSET))
 
+        def _parse_test_series_id(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        test_series_id = _parse_test_series_id(d.pop("test_series_id", UNSET))
+
         correlation_summary = cls(
             created_at=created_at,
             damper_id=damper_id,
             dyno_file_id=dyno_file_id,
             id=id,
+            kind=kind,
             preset=preset,
             status=status,
             damper_version=damper_version,
             rmse_n=rmse_n,
+            test_series_id=test_series_id,
         )
 
         correlation_summary.additional_properties = d

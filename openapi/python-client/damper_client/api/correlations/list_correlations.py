@@ -14,6 +14,7 @@ def _get_kwargs(
     *,
     damper_id: None | str | Unset = UNSET,
     dyno_file_id: None | str | Unset = UNSET,
+    test_series_id: None | str | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
 ) -> dict[str, Any]:
@@ -33,6 +34,13 @@ def _get_kwargs(
     else:
         json_dyno_file_id = dyno_file_id
     params["dyno_file_id"] = json_dyno_file_id
+
+    json_test_series_id: None | str | Unset
+    if isinstance(test_series_id, Unset):
+        json_test_series_id = UNSET
+    else:
+        json_test_series_id = test_series_id
+    params["test_series_id"] = json_test_series_id
 
     params["limit"] = limit
 
@@ -94,14 +102,16 @@ def sync_detailed(
     client: AuthenticatedClient,
     damper_id: None | str | Unset = UNSET,
     dyno_file_id: None | str | Unset = UNSET,
+    test_series_id: None | str | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
 ) -> Response[CorrelationList | Problem]:
-    """The team's correlations, by damper or dyno file
+    """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
         damper_id (None | str | Unset):
         dyno_file_id (None | str | Unset):
+        test_series_id (None | str | Unset):
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -116,6 +126,7 @@ def sync_detailed(
     kwargs = _get_kwargs(
         damper_id=damper_id,
         dyno_file_id=dyno_file_id,
+        test_series_id=test_series_id,
         limit=limit,
         offset=offset,
     )
@@ -132,14 +143,16 @@ def sync(
     client: AuthenticatedClient,
     damper_id: None | str | Unset = UNSET,
     dyno_file_id: None | str | Unset = UNSET,
+    test_series_id: None | str | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
 ) -> CorrelationList | Problem | None:
-    """The team's correlations, by damper or dyno file
+    """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
         damper_id (None | str | Unset):
         dyno_file_id (None | str | Unset):
+        test_series_id (None | str | Unset):
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -155,6 +168,7 @@ def sync(
         client=client,
         damper_id=damper_id,
         dyno_file_id=dyno_file_id,
+        test_series_id=test_series_id,
         limit=limit,
         offset=offset,
     ).parsed
@@ -165,14 +179,16 @@ async def asyncio_detailed(
     client: AuthenticatedClient,
     damper_id: None | str | Unset = UNSET,
     dyno_file_id: None | str | Unset = UNSET,
+    test_series_id: None | str | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
 ) -> Response[CorrelationList | Problem]:
-    """The team's correlations, by damper or dyno file
+    """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
         damper_id (None | str | Unset):
         dyno_file_id (None | str | Unset):
+        test_series_id (None | str | Unset):
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -187,6 +203,7 @@ async def asyncio_detailed(
     kwargs = _get_kwargs(
         damper_id=damper_id,
         dyno_file_id=dyno_file_id,
+        test_series_id=test_series_id,
         limit=limit,
         offset=offset,
     )
@@ -201,14 +218,16 @@ async def asyncio(
     client: AuthenticatedClient,
     damper_id: None | str | Unset = UNSET,
     dyno_file_id: None | str | Unset = UNSET,
+    test_series_id: None | str | Unset = UNSET,
     limit: int | Unset = 100,
     offset: int | Unset = 0,
 ) -> CorrelationList | Problem | None:
-    """The team's correlations, by damper or dyno file
+    """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
         damper_id (None | str | Unset):
         dyno_file_id (None | str | Unset):
+        test_series_id (None | str | Unset):
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -225,6 +244,7 @@ async def asyncio(
             client=client,
             damper_id=damper_id,
             dyno_file_id=dyno_file_id,
+            test_series_id=test_series_id,
             limit=limit,
             offset=offset,
         )
