@@ -34,6 +34,7 @@ from app.dyno.report_tables import (
     format_value,
     measurement_block,
     overall_table,
+    plateau_table,
     pvp_table,
     settings_table,
     text,
@@ -191,6 +192,7 @@ band's mean measured |force| and of the direction's peak measured |force|.</p>
 <p class="note">One point per run (segment) of the log and direction: the force at the run's peak speed, mean over
 its strokes, measured and model at the same instants; error in % of the measured force.</p>
 {pvp_table(correlation)}
+{plateau_table(correlation)}
 <h2>Figures</h2>
 {figures}
 </body>

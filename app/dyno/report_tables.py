@@ -55,6 +55,15 @@ PVP_COLUMNS = (
 )
 """Columns of the peak-velocity points table."""
 
+PLATEAU_COLUMNS = (
+    ("velocity_m_s", "velocity", "m/s", 4),
+    ("measured_force_n", "measured", "N", 1),
+    ("model_force_n", "model", "N", 1),
+    ("error_n", "error", "N", 1),
+    ("error_pct", "error", "% of measured", 1),
+)
+"""Columns of a constant-velocity log's plateau table (``app.dyno.correlate.plateau_means``)."""
+
 Columns = tuple[tuple[str, str, str, int | None], ...]
 
 
@@ -156,6 +165,27 @@ def pvp_table(correlation: dict[str, Any]) -> str:
         if isinstance(point, dict)
     ]
     return _table(PVP_COLUMNS, "direction", rows, "pvp")
+
+
+def plateau_table(correlation: dict[str, Any]) -> str:
+    """A constant-velocity log's plateaus, one row each: mean force over the plateau, measured and
+    model; empty for the other kinds of test."""
+    plateaus = correlation.get("plateaus")
+    if not isinstance(plateaus, list) or not plateaus:
+        return ""
+    rows: list[tuple[str, str, dict[str, Any] | None]] = []
+    for p in plateaus:
+        if not isinstance(p, dict):
+            continue
+        fraction = p.get("error_fraction")
+        values = {**p, "error_pct": None if fraction is None else 100.0 * float(fraction)}
+        rows.append(("plateau", escape(str(p.get("plateau", ""))), values))
+    note = (
+        '<p class="note">A constant-velocity log: one row per plateau of speed (velocity signed, compression '
+        "positive), the mean force over the plateau without the static force, measured and model on the same "
+        "samples.</p>"
+    )
+    return "<h3>Plateaus</h3>\n" + note + "\n" + _table(PLATEAU_COLUMNS, "plateau", rows, "plateaus")
 
 
 def settings_table(settings: object) -> str:

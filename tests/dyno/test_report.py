@@ -522,3 +522,31 @@ def test_the_stored_result_matches_the_published_schema(coarse):
     assert out.band_edges_m_s == correlation["band_edges_m_s"]
     assert [p.segment for p in out.peak_velocity_points["rebound"]] == [0, 1]
     assert out.by_band["compression.0.1-0.2_m_s"].rmse_pct_of_peak is not None
+
+
+def test_a_constant_velocity_correlation_lists_its_plateaus(correlation, context):
+    """A constant-velocity log's result carries a mean per plateau: the report gives one row each,
+    with the error in N and in % of the measured force; other results have no plateau table."""
+    plateaus = [
+        {
+            "plateau": 0,
+            "velocity_m_s": 0.01,
+            "measured_force_n": 50.0,
+            "model_force_n": 48.0,
+            "error_n": 2.0,
+            "error_fraction": 0.04,
+        },
+        {
+            "plateau": 1,
+            "velocity_m_s": -0.01,
+            "measured_force_n": -40.0,
+            "model_force_n": -41.0,
+            "error_n": 1.0,
+            "error_fraction": -0.025,
+        },
+    ]
+    html = render_report({**correlation, "test_kind": "constant_velocity", "plateaus": plateaus}, context)
+    rows = re.findall(r'<tr class="plateau">(.*?)</tr>', html)
+    assert len(rows) == 2
+    assert '<td data-metric="error_pct">4.0</td>' in rows[0] and '<td data-metric="error_pct">-2.5</td>' in rows[1]
+    assert "<h3>Plateaus</h3>" not in render_report(correlation, context)
