@@ -12,7 +12,7 @@ from fastapi import Response
 from app.core.config import Settings
 from app.jobs.kinds import KINDS
 from app.jobs.writer import JobWriter
-from app.schemas.jobs import DamperUsed, JobOut
+from app.schemas.jobs import DamperUsed, JobOut, JobSummary
 from app.services.problems import NotFound
 from app.storage import repo
 from app.storage.db import session_scope
@@ -39,9 +39,31 @@ def job_out(job: Job | NewJob, progress: float, attempts: int) -> JobOut:
             "model_version": job.model_version,
             "tasks": job.task_count,
             "attempts": attempts,
-            "links": {"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)},
+            "links": links(job),
         }
     )
+
+
+def job_summary(job: Job) -> JobSummary:
+    """A stored job as a list shows it (no progress: that reads its tasks)."""
+    return JobSummary.model_validate(
+        {
+            "id": job.id,
+            "kind": job.kind,
+            "status": job.status,
+            "created_at": job.created_at,
+            "started_at": job.started_at,
+            "finished_at": job.finished_at,
+            "damper": DamperUsed(id=job.damper_id, version=job.damper_version, preset=job.preset),
+            "model_version": job.model_version,
+            "error_title": (job.error or {}).get("title"),
+            "links": links(job),
+        }
+    )
+
+
+def links(job: Job | NewJob) -> dict[str, str]:
+    return {"self": f"/v1/jobs/{job.id}", "result": KINDS[job.kind].result_link.format(id=job.id)}
 
 
 def timing(

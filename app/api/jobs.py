@@ -6,19 +6,43 @@ from typing import Annotated
 from fastapi import APIRouter, Query, Request
 from fastapi.concurrency import run_in_threadpool
 
-from app.api.deps import SettingsDep, TeamDep
+from app.api.deps import Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import problem_responses
-from app.api.job_views import job_view
+from app.api.job_views import job_summary, job_view
 from app.jobs.events import publish_job_event
 from app.services.problems import Conflict, NotFound
 
-from ..schemas.jobs import JobOut
+from ..schemas.jobs import JobKindName, JobList, JobOut, JobStatus
 from ..storage import repo
 from ..storage.db import session_scope
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 POLL_FIRST_S, POLL_GROWTH, POLL_MAX_S = 0.005, 1.5, 0.25
 """Long-poll re-reads: soon at first (most solves end within tens of ms), then less often."""
+
+
+@router.get(
+    "",
+    operation_id="listJobs",
+    responses=problem_responses(401, 422),
+    summary="The team's jobs, oldest first, by kind, status or damper (a lost job id is not a lost result)",
+)
+def list_jobs(
+    team: TeamDep,
+    settings: SettingsDep,
+    kind: JobKindName | None = None,
+    status: JobStatus | None = None,
+    damper_id: Annotated[str | None, Query(max_length=64, description="A saved damper's id.")] = None,
+    preset: Annotated[str | None, Query(max_length=100, description="A preset's name.")] = None,
+    limit: Limit = 100,
+    offset: Offset = 0,
+) -> JobList:
+    with session_scope(settings.database_url, write=False) as session:
+        rows = repo.list_jobs(
+            session, team, limit, offset, kind=kind, status=status, damper_id=damper_id, preset=preset
+        )
+        items = [job_summary(job) for job in rows]
+    return JobList(items=items, limit=limit, offset=offset)
 
 
 @router.get(

@@ -164,3 +164,26 @@ class CalibrationCreate(Strict):
     effects: Effects = Field(default_factory=Effects)
     solver: SolverOptions = Field(default_factory=SolverOptions)
     save_as_new_version: bool = Field(True, description="Save the fitted damper as a new version of a saved damper.")
+
+
+class CalibrationSummary(BaseModel):
+    """A calibration in a list: its damper, its cases, and once it has succeeded the saved fit and
+    the RMSE of each case before and after."""
+
+    id: str
+    status: str
+    created_at: datetime
+    finished_at: datetime | None
+    damper_id: str | None
+    damper_version: int | None = Field(None, description="Damper version the fit started from [-].")
+    preset: str | None
+    dyno_file_ids: list[str] = Field(description="The cases' dyno files, in order.")
+    parameters: list[str] = Field(description="Dotted paths of the fitted parameters.")
+    fitted_damper_id: str | None = None
+    fitted_damper_version: int | None = Field(None, description="Saved version of the fitted damper [-].")
+    rmse_before_n: list[float | None] | None = Field(None, description="Per case, RMSE before the fit [N].")
+    rmse_after_n: list[float | None] | None = Field(None, description="Per case, RMSE after the fit [N].")
+
+
+class CalibrationList(Page[CalibrationSummary]):
+    """A page of the team's calibrations, oldest first."""

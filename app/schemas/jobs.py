@@ -9,7 +9,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 from app.physics import AdjusterSettings, DamperParameters, Effects, SolverOptions
 from app.physics.motion import Motion, SineMotion
 
-from .common import Strict
+from .common import Page, Strict
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "canceled"]
 
@@ -120,11 +120,14 @@ class DamperUsed(BaseModel):
     preset: str | None = None
 
 
+JobKindName = Literal[
+    "simulation", "sweep", "correlation", "series_correlation", "calibration", "design", "setup_sheet", "vehicle"
+]
+
+
 class JobOut(BaseModel):
     id: str
-    kind: Literal[
-        "simulation", "sweep", "correlation", "series_correlation", "calibration", "design", "setup_sheet", "vehicle"
-    ]
+    kind: JobKindName
     status: JobStatus
     progress: float = Field(
         description="Fraction done [-], 0 to 1: finished tasks and what the running ones "
@@ -150,3 +153,23 @@ class JobOut(BaseModel):
     tasks: int = Field(description="Worker tasks the job was split into [-].")
     attempts: int = Field(description="Most runs any one task needed [-]; above 1 after a lost worker.")
     links: dict[str, str]
+
+
+class JobSummary(BaseModel):
+    """A job in a list: what it is, how it stands and where its result is (``GET /v1/jobs/{id}``
+    adds the progress, timing and attempts)."""
+
+    id: str
+    kind: JobKindName
+    status: JobStatus
+    created_at: datetime
+    started_at: datetime | None
+    finished_at: datetime | None
+    damper: DamperUsed
+    model_version: str
+    error_title: str | None = Field(None, description="Title of a failed job's problem.")
+    links: dict[str, str]
+
+
+class JobList(Page[JobSummary]):
+    """A page of the team's jobs, oldest first."""

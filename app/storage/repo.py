@@ -725,6 +725,42 @@ def get_correlation_output(session: Session, job_id: str) -> CorrelationOutput |
     return session.get(CorrelationOutput, job_id)
 
 
+def list_jobs(
+    session: Session,
+    team_id: str,
+    limit: int,
+    offset: int,
+    *,
+    kind: str | None = None,
+    status: str | None = None,
+    damper_id: str | None = None,
+    preset: str | None = None,
+) -> list[Job]:
+    """The team's jobs, oldest first, filtered by kind, status and the damper they ran (a saved
+    damper's id or a preset's name)."""
+    query = select(Job).where(Job.team_id == team_id)
+    for column, value in ((Job.kind, kind), (Job.status, status), (Job.damper_id, damper_id), (Job.preset, preset)):
+        if value is not None:
+            query = query.where(column == value)
+    return list(session.scalars(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)))
+
+
+def list_calibrations(
+    session: Session, team_id: str, limit: int, offset: int, *, status: str | None = None, damper_id: str | None = None
+) -> list[tuple[Job, CalibrationOutput | None]]:
+    """The team's calibrations, oldest first, with their outputs once they have one."""
+    query = (
+        select(Job, CalibrationOutput)
+        .outerjoin(CalibrationOutput, CalibrationOutput.job_id == Job.id)
+        .where(Job.team_id == team_id, Job.kind == "calibration")
+    )
+    if status is not None:
+        query = query.where(Job.status == status)
+    if damper_id is not None:
+        query = query.where(Job.damper_id == damper_id)
+    return list(session.execute(query.order_by(Job.created_at, Job.id).limit(limit).offset(offset)).tuples())
+
+
 def list_correlations(
     session: Session,
     team_id: str,

@@ -223,6 +223,18 @@ def test_calibration_round_trip_recovers_parameters_and_saves_a_version(stack):
         assert done["status"] == "succeeded", done
         result = client.get(f"/v1/calibrations/{done['id']}").json()
         saved = client.get(f"/v1/dampers/{damper['id']}").json()
+        listed = client.get("/v1/calibrations", params={"damper_id": damper["id"]}).json()["items"]
+        none_failed = client.get("/v1/calibrations", params={"status": "failed"}).json()["items"]
+        as_job = client.get("/v1/jobs", params={"kind": "calibration", "damper_id": damper["id"]}).json()["items"]
+    # found again without the job id: by the damper, with the saved fit and each case's RMSE
+    assert [c["id"] for c in listed] == [done["id"]] and none_failed == []
+    assert listed[0]["dyno_file_ids"] == [c["dyno_file_id"] for c in cases]
+    assert listed[0]["parameters"] == list(truth)
+    assert (listed[0]["fitted_damper_id"], listed[0]["fitted_damper_version"]) == (damper["id"], 2)
+    assert listed[0]["rmse_after_n"] == [a["rmse_n"] for a in result["after"]]
+    assert [(j["id"], j["status"], j["links"]["result"]) for j in as_job] == [
+        (done["id"], "succeeded", f"/v1/calibrations/{done['id']}")
+    ]
     fitted = {p["path"]: p for p in result["parameters"]}
     for path, value in truth.items():
         # stated tolerance: 2 % (the fit lands within 0.7 % on these logs; 2 N noise, SG velocities)

@@ -9,8 +9,10 @@ from .by_volume import ByVolume
 from .calibration_case_in import CalibrationCaseIn
 from .calibration_create import CalibrationCreate
 from .calibration_create_parameters import CalibrationCreateParameters
+from .calibration_list import CalibrationList
 from .calibration_result_out import CalibrationResultOut
 from .calibration_result_out_cases_item import CalibrationResultOutCasesItem
+from .calibration_summary import CalibrationSummary
 from .correlation_create import CorrelationCreate
 from .correlation_figure_format import CorrelationFigureFormat
 from .correlation_list import CorrelationList
@@ -86,11 +88,19 @@ from .inline_damper_ref import InlineDamperRef
 from .iso_8608_road import Iso8608Road
 from .iso_8608_road_road_class import Iso8608RoadRoadClass
 from .job_error import JobError
+from .job_list import JobList
 from .job_out import JobOut
 from .job_out_kind import JobOutKind
 from .job_out_links import JobOutLinks
 from .job_out_status import JobOutStatus
+from .job_summary import JobSummary
+from .job_summary_kind import JobSummaryKind
+from .job_summary_links import JobSummaryLinks
+from .job_summary_status import JobSummaryStatus
 from .linear_damper_in import LinearDamperIn
+from .list_calibrations_status_type_0 import ListCalibrationsStatusType0
+from .list_jobs_kind_type_0 import ListJobsKindType0
+from .list_jobs_status_type_0 import ListJobsStatusType0
 from .model_damper_in import ModelDamperIn
 from .needle_bleed_adjuster import NeedleBleedAdjuster
 from .parse_options import ParseOptions
@@ -201,8 +211,10 @@ __all__ = (
     "CalibrationCaseIn",
     "CalibrationCreate",
     "CalibrationCreateParameters",
+    "CalibrationList",
     "CalibrationResultOut",
     "CalibrationResultOutCasesItem",
+    "CalibrationSummary",
     "CorrelationCreate",
     "CorrelationFigureFormat",
     "CorrelationList",
@@ -278,11 +290,19 @@ __all__ = (
     "Iso8608Road",
     "Iso8608RoadRoadClass",
     "JobError",
+    "JobList",
     "JobOut",
     "JobOutKind",
     "JobOutLinks",
     "JobOutStatus",
+    "JobSummary",
+    "JobSummaryKind",
+    "JobSummaryLinks",
+    "JobSummaryStatus",
     "LinearDamperIn",
+    "ListCalibrationsStatusType0",
+    "ListJobsKindType0",
+    "ListJobsStatusType0",
     "ModelDamperIn",
     "NeedleBleedAdjuster",
     "ParseOptions",

@@ -1,0 +1,273 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.job_list import JobList
+from ...models.list_jobs_kind_type_0 import ListJobsKindType0
+from ...models.list_jobs_status_type_0 import ListJobsStatusType0
+from ...models.problem import Problem
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    kind: ListJobsKindType0 | None | Unset = UNSET,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    damper_id: None | str | Unset = UNSET,
+    preset: None | str | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> dict[str, Any]:
+
+    params: dict[str, Any] = {}
+
+    json_kind: None | str | Unset
+    if isinstance(kind, Unset):
+        json_kind = UNSET
+    elif isinstance(kind, ListJobsKindType0):
+        json_kind = kind.value
+    else:
+        json_kind = kind
+    params["kind"] = json_kind
+
+    json_status: None | str | Unset
+    if isinstance(status, Unset):
+        json_status = UNSET
+    elif isinstance(status, ListJobsStatusType0):
+        json_status = status.value
+    else:
+        json_status = status
+    params["status"] = json_status
+
+    json_damper_id: None | str | Unset
+    if isinstance(damper_id, Unset):
+        json_damper_id = UNSET
+    else:
+        json_damper_id = damper_id
+    params["damper_id"] = json_damper_id
+
+    json_preset: None | str | Unset
+    if isinstance(preset, Unset):
+        json_preset = UNSET
+    else:
+        json_preset = preset
+    params["preset"] = json_preset
+
+    params["limit"] = limit
+
+    params["offset"] = offset
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/v1/jobs",
+        "params": params,
+    }
+
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> JobList | Problem | None:
+    if response.status_code == 200:
+        response_200 = JobList.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = Problem.from_dict(response.json())
+
+        return response_401
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = Problem.from_dict(response.json())
+
+        return response_500
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[JobList | Problem]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient,
+    kind: ListJobsKindType0 | None | Unset = UNSET,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    damper_id: None | str | Unset = UNSET,
+    preset: None | str | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[JobList | Problem]:
+    """The team's jobs, oldest first, by kind, status or damper (a lost job id is not a lost result)
+
+    Args:
+        kind (ListJobsKindType0 | None | Unset):
+        status (ListJobsStatusType0 | None | Unset):
+        damper_id (None | str | Unset): A saved damper's id.
+        preset (None | str | Unset): A preset's name.
+        limit (int | Unset): Page size [-]. Default: 100.
+        offset (int | Unset): Items to skip [-]. Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[JobList | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        kind=kind,
+        status=status,
+        damper_id=damper_id,
+        preset=preset,
+        limit=limit,
+        offset=offset,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient,
+    kind: ListJobsKindType0 | None | Unset = UNSET,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    damper_id: None | str | Unset = UNSET,
+    preset: None | str | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> JobList | Problem | None:
+    """The team's jobs, oldest first, by kind, status or damper (a lost job id is not a lost result)
+
+    Args:
+        kind (ListJobsKindType0 | None | Unset):
+        status (ListJobsStatusType0 | None | Unset):
+        damper_id (None | str | Unset): A saved damper's id.
+        preset (None | str | Unset): A preset's name.
+        limit (int | Unset): Page size [-]. Default: 100.
+        offset (int | Unset): Items to skip [-]. Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        JobList | Problem
+    """
+
+    return sync_detailed(
+        client=client,
+        kind=kind,
+        status=status,
+        damper_id=damper_id,
+        preset=preset,
+        limit=limit,
+        offset=offset,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient,
+    kind: ListJobsKindType0 | None | Unset = UNSET,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    damper_id: None | str | Unset = UNSET,
+    preset: None | str | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> Response[JobList | Problem]:
+    """The team's jobs, oldest first, by kind, status or damper (a lost job id is not a lost result)
+
+    Args:
+        kind (ListJobsKindType0 | None | Unset):
+        status (ListJobsStatusType0 | None | Unset):
+        damper_id (None | str | Unset): A saved damper's id.
+        preset (None | str | Unset): A preset's name.
+        limit (int | Unset): Page size [-]. Default: 100.
+        offset (int | Unset): Items to skip [-]. Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[JobList | Problem]
+    """
+
+    kwargs = _get_kwargs(
+        kind=kind,
+        status=status,
+        damper_id=damper_id,
+        preset=preset,
+        limit=limit,
+        offset=offset,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient,
+    kind: ListJobsKindType0 | None | Unset = UNSET,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    damper_id: None | str | Unset = UNSET,
+    preset: None | str | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+) -> JobList | Problem | None:
+    """The team's jobs, oldest first, by kind, status or damper (a lost job id is not a lost result)
+
+    Args:
+        kind (ListJobsKindType0 | None | Unset):
+        status (ListJobsStatusType0 | None | Unset):
+        damper_id (None | str | Unset): A saved damper's id.
+        preset (None | str | Unset): A preset's name.
+        limit (int | Unset): Page size [-]. Default: 100.
+        offset (int | Unset): Items to skip [-]. Default: 0.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        JobList | Problem
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            kind=kind,
+            status=status,
+            damper_id=damper_id,
+            preset=preset,
+            limit=limit,
+            offset=offset,
+        )
+    ).parsed
