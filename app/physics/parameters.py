@@ -137,6 +137,15 @@ class NeedleBleedAdjuster(_Strict):
     sealing position is h = closed_lift_m + clicks * thread_pitch_m / clicks_per_turn; the open
     area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
     orifice area.
+
+    Where the area rises: with the gap g = h sin(phi) the cone formula A(g) = pi g (d_o - g cos(phi))
+    [m^2] peaks at g = d_o / (2 cos(phi)) at pi d_o^2 / (4 cos(phi)), above the orifice area
+    A_o = pi d_o^2 / 4, so the capped area is A_o from where A(g) first reaches A_o up to where it
+    falls back to it, g_fall = d_o (1 + sqrt(1 - cos(phi))) / (2 cos(phi)) [m]; beyond, it falls,
+    to zero at g = d_o / cos(phi) and negative after. Over 0 < g <= g_fall the area is positive and
+    never falls with clicks, so validation refuses a needle whose top click retracts it past
+    h_fall = g_fall / sin(phi) = d_o (1 + sqrt(1 - cos(phi))) / sin(2 phi) [m], naming
+    ``click_range`` (with the most clicks that fit), or ``closed_lift_m`` when click 0 already does.
     """
 
     kind: Literal["needle"] = "needle"
@@ -151,24 +160,93 @@ class NeedleBleedAdjuster(_Strict):
         description="Needle retraction at click 0 [m]; > 0 because the needle never seals the bleed."
     )
 
+    @model_validator(mode="after")
+    def _rising(self) -> NeedleBleedAdjuster:
+        try:
+            return self._check_rising()
+        except OverflowError as exc:  # an orifice of 1e300 m: its area is beyond a float
+            raise _Constraint(
+                "orifice_diameter_m", self.orifice_diameter_m, f"so large that its area overflows a float ({exc})"
+            ) from exc
+
+    def _check_rising(self) -> NeedleBleedAdjuster:
+        if not self.area_m2(0) > 0.0:  # a lift of 1e-320 m: the area underflows to zero
+            raise _Constraint("closed_lift_m", self.closed_lift_m, "so small that the bleed area at click 0 is zero")
+        limit = self.falling_lift_m
+        if not self._rises_to(self.closed_lift_m):
+            raise _Constraint(
+                "closed_lift_m",
+                self.closed_lift_m,
+                f"the needle is already past the lift of its largest bleed area at click 0: at most {limit:.6g} m "
+                f"for this orifice_diameter_m and needle_half_angle_deg (beyond, the area falls with clicks)",
+            )
+        top = self.closed_lift_m + self.click_range * self.thread_pitch_m / self.clicks_per_turn
+        if not self._rises_to(top):
+            fit = (limit - self.closed_lift_m) * self.clicks_per_turn / self.thread_pitch_m
+            allowed = (
+                f"at most {math.floor(fit)} clicks" if 1.0 <= fit < 1e15 else "not even one click fits: a finer pitch"
+            )
+            raise _Constraint(
+                "click_range",
+                self.click_range,
+                f"the top click retracts the needle {top:.6g} m, past {limit:.6g} m where the bleed area starts to "
+                f"fall with clicks (and then goes negative); {allowed} with this needle and orifice",
+            )
+        return self
+
     @property
     def max_clicks(self) -> int:
         return self.click_range
 
+    @property
+    def falling_lift_m(self) -> float:
+        """Retraction h_fall = d_o (1 + sqrt(1 - cos(phi))) / sin(2 phi) beyond which the bleed area
+        falls with clicks [m] (see the class docstring)."""
+        phi = math.radians(self.needle_half_angle_deg)
+        return self.orifice_diameter_m * (1.0 + math.sqrt(1.0 - math.cos(phi))) / math.sin(2.0 * phi)
+
+    def _rises_to(self, lift_m: float) -> bool:
+        """Whether the area is non-decreasing up to retraction lift_m [m], tested with the very
+        float expression `area_m2` evaluates: up to the cone formula's peak, or past it while the
+        formula still reaches the orifice area (so the cap holds the area there, exactly)."""
+        phi = math.radians(self.needle_half_angle_deg)
+        gap = lift_m * math.sin(phi)
+        if gap <= self.orifice_diameter_m / (2.0 * math.cos(phi)):
+            return True
+        return self._cone_area_m2(lift_m) >= self._orifice_area_m2()
+
+    def _orifice_area_m2(self) -> float:
+        return math.pi * self.orifice_diameter_m**2 / 4.0
+
+    def _cone_area_m2(self, lift_m: float) -> float:
+        phi = math.radians(self.needle_half_angle_deg)
+        gap = lift_m * math.sin(phi)
+        return math.pi * gap * (self.orifice_diameter_m - gap * math.cos(phi))
+
     def area_m2(self, clicks: float) -> float:
         """Bleed area at a click setting [m^2]."""
         h = self.closed_lift_m + clicks * self.thread_pitch_m / self.clicks_per_turn
-        phi = math.radians(self.needle_half_angle_deg)
-        gap = h * math.sin(phi)
-        area = math.pi * gap * (self.orifice_diameter_m - gap * math.cos(phi))
-        return min(area, math.pi * self.orifice_diameter_m**2 / 4.0)
+        return min(self._cone_area_m2(h), self._orifice_area_m2())
 
 
 class TableBleedAdjuster(_Strict):
     """Low-speed adjuster given as a measured table: areas_m2[i] is the bleed area at click i."""
 
     kind: Literal["table"] = "table"
-    areas_m2: list[PositiveFloat] = Field(min_length=1, description="Bleed area per click from 0 [m^2].")
+    areas_m2: list[PositiveFloat] = Field(
+        min_length=1, description="Bleed area per click from 0 [m^2], never falling with clicks."
+    )
+
+    @model_validator(mode="after")
+    def _rising(self) -> TableBleedAdjuster:
+        # Clicks count out from full stiff: a bleed that closes as it is opened is a typo or a
+        # table in the wrong order, and the solver's bracket assumes neither.
+        for i, (before, after) in enumerate(itertools.pairwise(self.areas_m2), start=1):
+            if after < before:
+                raise _Constraint(
+                    f"areas_m2.{i}", after, f"bleed area must not fall with clicks ({before:g} m^2 at click {i - 1})"
+                )
+        return self
 
     @property
     def max_clicks(self) -> int:
@@ -369,7 +447,11 @@ def _interp(x: float, xs: list[float], ys: list[float]) -> float:
     if x <= xs[0]:
         return ys[0]
     for (x0, y0), (x1, y1) in itertools.pairwise(zip(xs, ys, strict=True)):
-        if x <= x1:
+        if x == x1:
+            # Exactly the table's value: y0 + (y1 - y0) * 1 rounds, and a preload falling to 0 N
+            # came out at -3e-14 N, which the solver's crack point takes the square root of.
+            return y1
+        if x < x1:
             return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     return ys[-1]
 
@@ -396,9 +478,10 @@ def _parse(model: type[_Model], data: object, prefix: str) -> _Model:
 def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
     error = exc.errors(include_url=False)[0]
     ctx_error = (error.get("ctx") or {}).get("error")
-    if isinstance(ctx_error, _Constraint):
-        return DamperInputError(prefix + ctx_error.field, ctx_error.value, ctx_error.constraint)
     loc = [str(part) for part in error["loc"] if str(part) not in ("needle", "table", "thread")]
+    if isinstance(ctx_error, _Constraint):
+        # A constraint of a nested model (an adjuster) names its field within that model.
+        return DamperInputError(prefix + ".".join([*loc, ctx_error.field]), ctx_error.value, ctx_error.constraint)
     field = prefix + ".".join(loc) if loc else prefix.rstrip(".") or "damper"
     message = error["msg"].removeprefix("Value error, ")
     return DamperInputError(field, error.get("input"), message)
