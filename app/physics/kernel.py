@@ -76,6 +76,15 @@ from .parameters import ATMOSPHERIC_PRESSURE_PA
 
 CLOSED, OPEN, ON_STOP = 0, 1, 2
 
+GEOMETRIC_AFTER_HALVINGS = 40
+"""Bisections towards a lower bracket end of exactly 0 after which a step that ran out of
+iterations gets a second pass of as many, bisecting geometrically [-]. A valve without preload at a
+near-zero velocity has its lift root decades below the previous step's (5e-47 m at 1e-16 m/s,
+found by tests/physics/test_valid_box.py): Newton overshoots below 0 there (the bleed flow grows
+like sqrt(y)) and halving from 2.6e-17 m took all 100 iterations. Dividing by 1024, then taking
+geometric means, reaches such a root in tens. Only as a second pass, so that every step that
+converged in the first takes the same path to the same bits."""
+
 # Per-step output columns.
 (
     O_FORCE,
@@ -276,7 +285,10 @@ def solve_step(
             x0 = (a_flow - p[LEAK_C]) * absv
     x = guess if (guess_regime == regime and lo <= guess <= hi) else min(max(x0, lo), hi)
     r = 0.0
-    for it in range(1, max_it + 1):
+    it, limit = 0, max_it
+    halvings, geometric = 0, False  # bisections towards a lower end of exactly 0; the second pass
+    while it < limit:
+        it += 1
         r, dr = volume_residual(p, b, regime, x, absv, q_prev, dt, inertia)
         if abs(r) <= tol_r:  # eq 4.51 (on the residual itself)
             return regime, x, it, r, tol_r, True
@@ -286,7 +298,14 @@ def solve_step(
             hi = x
         xn = x - r / dr if dr > 0.0 else lo - 1.0
         if not (lo < xn < hi):
-            xn = 0.5 * (lo + hi)
+            if not geometric:
+                xn = 0.5 * (lo + hi)
+                if lo == 0.0:
+                    halvings += 1
+            elif lo == 0.0:
+                xn = hi * 2.0**-10
+            else:
+                xn = math.sqrt(lo * hi) if hi > 4.0 * lo else 0.5 * (lo + hi)
         # eq 4.50, relative to the unknown itself (a root near zero, a just-cracked valve where
         # flow grows like sqrt(y), needs full relative precision), and only once the bracket has
         # closed around the root too: a tiny Newton step at a steep point proves nothing.
@@ -295,7 +314,11 @@ def solve_step(
             r, _ = volume_residual(p, b, regime, xn, absv, q_prev, dt, inertia)
             return regime, xn, it, r, tol_r, True
         x = xn
-    return regime, x, max_it, r, tol_r, False
+        if it == max_it and halvings >= GEOMETRIC_AFTER_HALVINGS:
+            # Out of iterations while halving towards 0: the root lies decades below (see
+            # GEOMETRIC_AFTER_HALVINGS); a second pass from this bracket bisects geometrically.
+            geometric, limit = True, 2 * max_it
+    return regime, x, it, r, tol_r, False
 
 
 @njit(cache=True)
