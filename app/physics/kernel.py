@@ -19,7 +19,8 @@ brackets the root: r is evaluated at the valve's crack point (s A_v = F_p, y = 0
 (y = y_max); both branches meet there with equal flows, so the switch is exact and cannot chatter.
 Newton's method runs inside that bracket, warm-started from the previous step, with a bisection
 step whenever Newton would leave it (globalisation): a valid damper therefore converges at every
-step. Fluid inertia makes each step depend on the previous passage flow, so configurations run in
+step. A step that runs out of iterations while halving towards a lower end of 0 (a root decades
+below, see GEOMETRIC_AFTER_HALVINGS) gets a second pass that bisects geometrically. Fluid inertia makes each step depend on the previous passage flow, so configurations run in
 parallel while time is marched in order; without it a configuration's steps are also cut into blocks
 of a fixed length (``solver.TIME_BLOCK_STEPS``), each marched from a cold start, in parallel. The
 blocks depend on the motion alone, never on the thread count or the batch, so a configuration gives
@@ -314,7 +315,7 @@ def solve_step(
             r, _ = volume_residual(p, b, regime, xn, absv, q_prev, dt, inertia)
             return regime, xn, it, r, tol_r, True
         x = xn
-        if it == max_it and halvings >= GEOMETRIC_AFTER_HALVINGS:
+        if it == max_it and halvings >= GEOMETRIC_AFTER_HALVINGS and math.isfinite(r):
             # Out of iterations while halving towards 0: the root lies decades below (see
             # GEOMETRIC_AFTER_HALVINGS); a second pass from this bracket bisects geometrically.
             geometric, limit = True, 2 * max_it

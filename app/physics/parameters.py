@@ -170,7 +170,7 @@ class NeedleBleedAdjuster(_Strict):
             ) from exc
 
     def _check_rising(self) -> NeedleBleedAdjuster:
-        if not self.area_m2(0) > 0.0:  # a lift of 1e-320 m: the area underflows to zero
+        if not self.area_m2(0) > 0.0:  # a lift of 5e-324 m: the area underflows to zero
             raise _Constraint("closed_lift_m", self.closed_lift_m, "so small that the bleed area at click 0 is zero")
         limit = self.falling_lift_m
         if not self._rises_to(self.closed_lift_m):
@@ -439,7 +439,9 @@ class SolverOptions(_Strict):
         1e-11, description="delta of eq 4.51, relative to the displaced flow [-]."
     )
     max_iterations: Annotated[int, Field(ge=5, le=500)] = Field(
-        100, description="Newton iterations a step may take [-]."
+        100,
+        description="Newton iterations a step may take [-]; twice as many for a root decades below its bracket "
+        "(a second, geometric pass: docs/physics.md 12.7).",
     )
 
 

@@ -17,6 +17,15 @@ class NeedleBleedAdjuster:
     area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
     orifice area.
 
+    Where the area rises: with the gap g = h sin(phi) the cone formula A(g) = pi g (d_o - g cos(phi))
+    [m^2] peaks at g = d_o / (2 cos(phi)) at pi d_o^2 / (4 cos(phi)), above the orifice area
+    A_o = pi d_o^2 / 4, so the capped area is A_o from where A(g) first reaches A_o up to where it
+    falls back to it, g_fall = d_o (1 + sqrt(1 - cos(phi))) / (2 cos(phi)) [m]; beyond, it falls,
+    to zero at g = d_o / cos(phi) and negative after. Over 0 < g <= g_fall the area is positive and
+    never falls with clicks, so validation refuses a needle whose top click retracts it past
+    h_fall = g_fall / sin(phi) = d_o (1 + sqrt(1 - cos(phi))) / sin(2 phi) [m], naming
+    ``click_range`` (with the most clicks that fit), or ``closed_lift_m`` when click 0 already does.
+
         Attributes:
             click_range (int): Clicks from fully closed to fully open [-].
             clicks_per_turn (int): Detent clicks per turn [-].

@@ -21,7 +21,8 @@ class SolverOptions:
     must fall below delta, because a stalled iteration would otherwise pass.
 
         Attributes:
-            max_iterations (int | Unset): Newton iterations a step may take [-]. Default: 100.
+            max_iterations (int | Unset): Newton iterations a step may take [-]; twice as many for a root decades below its
+                bracket (a second, geometric pass: docs/physics.md 12.7). Default: 100.
             residual_tolerance (float | Unset): delta of eq 4.51, relative to the displaced flow [-]. Default: 1e-11.
             step_tolerance (float | Unset): epsilon of eq 4.50, relative to the unknown [-]. Default: 1e-13.
     """

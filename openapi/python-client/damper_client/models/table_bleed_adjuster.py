@@ -13,7 +13,7 @@ class TableBleedAdjuster:
     """Low-speed adjuster given as a measured table: areas_m2[i] is the bleed area at click i.
 
     Attributes:
-        areas_m2 (list[float]): Bleed area per click from 0 [m^2].
+        areas_m2 (list[float]): Bleed area per click from 0 [m^2], never falling with clicks.
         kind (Literal['table']):  Default: 'table'.
     """
 
