@@ -3,6 +3,7 @@ refused at validation naming the field (issue 13, item 7)."""
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -54,7 +55,7 @@ def test_the_preset_needle_rises_over_its_whole_range():
     for direction in ("compression", "rebound"):
         needle = getattr(damper.valves, direction).low_speed_adjuster
         areas = [needle.area_m2(c) for c in np.linspace(0, needle.max_clicks, 241)]
-        assert areas[0] > 0.0 and all(b > a for a, b in zip(areas, areas[1:], strict=False))
+        assert areas[0] > 0.0 and all(b > a for a, b in itertools.pairwise(areas))
         top = needle.closed_lift_m + needle.click_range * needle.thread_pitch_m / needle.clicks_per_turn
         assert top < needle.falling_lift_m
 
@@ -92,7 +93,7 @@ def test_a_click_range_past_the_area_peak_is_refused_naming_it_with_the_clicks_t
     assert f"at most {fit} clicks" in error.constraint
     accepted = parse_damper(_with_needle(thread_pitch_m=pitch, clicks_per_turn=per_turn, click_range=fit))
     areas = [accepted.valves.compression.low_speed_adjuster.area_m2(c) for c in range(fit + 1)]
-    assert all(b >= a > 0.0 for a, b in zip(areas, areas[1:], strict=False))
+    assert all(b >= a > 0.0 for a, b in itertools.pairwise(areas))
 
 
 def test_a_needle_past_its_peak_at_click_0_is_refused_naming_the_closed_lift():
@@ -166,7 +167,7 @@ def test_a_needle_is_accepted_exactly_when_its_area_never_falls_over_its_travel(
         return
     areas = [needle.area_m2(c) for c in np.linspace(0.0, clicks, 4 * clicks + 1)]
     assert areas[0] > 0.0
-    assert all(b >= a for a, b in zip(areas, areas[1:], strict=False))
+    assert all(b >= a for a, b in itertools.pairwise(areas))
 
 
 def test_a_valve_without_preload_converges_at_a_near_zero_velocity():
@@ -179,13 +180,17 @@ def test_a_valve_without_preload_converges_at_a_near_zero_velocity():
         data["valves"][direction]["high_speed_adjuster"]["base_preload_n"] = 0.0
     row = pack(parse_damper(data), AdjusterSettings(hs_compression_turns=0, hs_rebound_turns=0), Effects(inertia=False))
     v = np.array([-0.07, -1e-16])
-    motion = MotionArrays(t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=v, a_m_s2=np.zeros(2), periodic=False, cycles=1.0)
+    motion = MotionArrays(
+        t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=v, a_m_s2=np.zeros(2), periodic=False, cycles=1.0
+    )
     short = solve_rows(row, motion, options=SolverOptions(max_iterations=50)).stored_steps()[0]
     full = solve_rows(row, motion).stored_steps()[0]
     assert short[1, kernel.O_ITERATIONS] > 50  # the second pass was needed, and converged
     # Both meet eq 4.51 within delta = 1e-11 of the displaced flow, and a drop that goes as the
     # flow squared moves the force by a few delta: 10 delta is the bound.
-    assert short[1, kernel.O_FORCE] == pytest.approx(full[1, kernel.O_FORCE], rel=10 * SolverOptions().residual_tolerance)
+    assert short[1, kernel.O_FORCE] == pytest.approx(
+        full[1, kernel.O_FORCE], rel=10 * SolverOptions().residual_tolerance
+    )
 
 
 def test_a_step_that_cannot_converge_still_names_its_iterations():
@@ -193,7 +198,9 @@ def test_a_step_that_cannot_converge_still_names_its_iterations():
     towards 0, still fails after exactly max_iterations."""
     row = pack(load_preset(PRESET), AdjusterSettings(), Effects())
     v = np.array([0.1, np.nan])
-    motion = MotionArrays(t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=v, a_m_s2=np.zeros(2), periodic=False, cycles=1.0)
+    motion = MotionArrays(
+        t_s=np.array([0.0, 1e-3]), x_m=np.zeros(2), v_m_s=v, a_m_s2=np.zeros(2), periodic=False, cycles=1.0
+    )
     with pytest.raises(ConvergenceError) as caught:
         solve_rows(row, motion, options=SolverOptions(max_iterations=60))
     assert caught.value.iterations == 60 and caught.value.step == 1

@@ -36,7 +36,11 @@ REFUSED_FIELDS = {
     "gas.charge_position_m",
     "piston_leakage_gap_m",
     # The needle whose cone would run past the area's peak (or whose closed lift already does).
-    *(f"valves.{d}.low_speed_adjuster.{f}" for d in ("compression", "rebound") for f in ("click_range", "closed_lift_m")),
+    *(
+        f"valves.{d}.low_speed_adjuster.{f}"
+        for d in ("compression", "rebound")
+        for f in ("click_range", "closed_lift_m")
+    ),
 }
 """Every field a damper drawn from the box may be refused by (a table adjuster's index is checked
 by its prefix, see :func:`refusal_is_named`)."""
@@ -236,7 +240,7 @@ def sample_case(u: Draw) -> tuple[dict[str, Any], AdjusterSettings, Effects, lis
     # The fast sine reaches a peak velocity of 0.5-6 m/s, a hard hit on a real damper.
     fast_hz = min(u.log(0.5, 6.0) / (2 * math.pi * fast_amplitude), 200.0)
     fast = SineMotion(amplitude_m=fast_amplitude, frequency_hz=fast_hz, steps_per_cycle=u.integer(40, 400))
-    return data, AdjusterSettings(**chosen), effects, [slow, fast]  # type: ignore[arg-type]
+    return data, AdjusterSettings(**chosen), effects, [slow, fast]
 
 
 def run_case(
