@@ -20,8 +20,9 @@ brackets the root: r is evaluated at the valve's crack point (s A_v = F_p, y = 0
 Newton's method runs inside that bracket, warm-started from the previous step, with a bisection
 step whenever Newton would leave it (globalisation): a valid damper therefore converges at every
 step. A step that runs out of iterations while halving towards a lower end of 0 (a root decades
-below, see GEOMETRIC_AFTER_HALVINGS) gets a second pass that bisects geometrically. Fluid inertia makes each step depend on the previous passage flow, so configurations run in
-parallel while time is marched in order; without it a configuration's steps are also cut into blocks
+below, see GEOMETRIC_AFTER_HALVINGS) gets a second pass that bisects geometrically. Fluid inertia
+makes each step depend on the previous passage flow, so configurations run in parallel while time
+is marched in order; without it a configuration's steps are also cut into blocks
 of a fixed length (``solver.TIME_BLOCK_STEPS``), each marched from a cold start, in parallel. The
 blocks depend on the motion alone, never on the thread count or the batch, so a configuration gives
 the same bits alone, in any sweep and on any number of threads.
@@ -287,7 +288,8 @@ def solve_step(
     x = guess if (guess_regime == regime and lo <= guess <= hi) else min(max(x0, lo), hi)
     r = 0.0
     it, limit = 0, max_it
-    halvings, geometric = 0, False  # bisections towards a lower end of exactly 0; the second pass
+    halvings = 0  # bisections towards a lower bracket end of exactly 0
+    geometric = False  # in the second pass
     while it < limit:
         it += 1
         r, dr = volume_residual(p, b, regime, x, absv, q_prev, dt, inertia)

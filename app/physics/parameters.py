@@ -183,9 +183,10 @@ class NeedleBleedAdjuster(_Strict):
         top = self.closed_lift_m + self.click_range * self.thread_pitch_m / self.clicks_per_turn
         if not self._rises_to(top):
             fit = (limit - self.closed_lift_m) * self.clicks_per_turn / self.thread_pitch_m
-            allowed = (
-                f"at most {math.floor(fit)} clicks" if 1.0 <= fit < 1e15 else "not even one click fits: a finer pitch"
-            )
+            if math.isfinite(fit) and fit >= 1.0:
+                allowed = f"at most {math.floor(fit)} clicks"
+            else:
+                allowed = "not even one click fits: a finer thread_pitch_m or more clicks_per_turn"
             raise _Constraint(
                 "click_range",
                 self.click_range,
