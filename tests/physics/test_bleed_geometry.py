@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,14 +16,16 @@ from app.physics import (
     AdjusterSettings,
     ConvergenceError,
     DamperInputError,
+    DamperParameters,
     Effects,
     SolverOptions,
     kernel,
     load_preset,
     parse_damper,
     preset_data,
+    simulate,
 )
-from app.physics.motion import MotionArrays
+from app.physics.motion import MotionArrays, SineMotion
 from app.physics.packing import pack
 from app.physics.parameters import NeedleBleedAdjuster
 from app.physics.solver import solve_rows
@@ -204,3 +207,49 @@ def test_a_step_that_cannot_converge_still_names_its_iterations():
     with pytest.raises(ConvergenceError) as caught:
         solve_rows(row, motion, options=SolverOptions(max_iterations=60))
     assert caught.value.iterations == 60 and caught.value.step == 1
+
+
+GOLDEN = Path(__file__).parents[1] / "data" / "physics" / "before_robust_geometry.npz"
+
+
+def golden_cases() -> list[tuple[str, DamperParameters, AdjusterSettings, SineMotion, Effects]]:
+    """Valid dampers whose results this change must keep bit for bit: both presets at soft, mid and
+    stiff settings, and the twin tube without preload, whose steps near a reversal take up to 73
+    iterations (the closest a converging step comes to the second pass)."""
+    zero = preset_data(PRESET)
+    for direction in ("compression", "rebound"):
+        zero["valves"][direction]["high_speed_adjuster"]["base_preload_n"] = 0.0
+    twin, mono = load_preset(PRESET), load_preset(PRESET + "-monotube")
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=400)
+    fast = SineMotion(amplitude_m=0.02, frequency_hz=12.0, steps_per_cycle=400)
+    soft = AdjusterSettings(ls_compression_clicks=24, ls_rebound_clicks=24, hs_compression_turns=0, hs_rebound_turns=0)
+    stiff = AdjusterSettings(ls_compression_clicks=0, ls_rebound_clicks=0, hs_compression_turns=4, hs_rebound_turns=4)
+    no_preload = AdjusterSettings(hs_compression_turns=0, hs_rebound_turns=0)
+    return [
+        ("twin_default", twin, AdjusterSettings(), sine, Effects()),
+        ("twin_soft_fast", twin, soft, fast, Effects()),
+        ("mono_stiff", mono, stiff, sine, Effects()),
+        ("twin_zero_preload", parse_damper(zero), no_preload, sine, Effects(inertia=False)),
+    ]
+
+
+def golden_arrays() -> dict[str, np.ndarray]:
+    """Force [N], lift [m] and compression-chamber pressure [Pa gauge] of every golden case."""
+    out = {}
+    for name, damper, chosen, motion, effects in golden_cases():
+        result = simulate(damper, chosen, motion, effects, parallel=False)
+        out[f"{name}.force_n"] = result.force_n
+        out[f"{name}.lift_m"] = result.lift_m
+        out[f"{name}.p_compression_pa"] = result.p_compression_pa
+    return out
+
+
+def test_valid_dampers_keep_their_results_bit_for_bit():
+    """The golden file was written by the code before this change (commit 5933355, these cases run
+    on its app/ package: `np.savez_compressed(GOLDEN, **golden_arrays())`); the validators, the
+    exact knot value and the solver's second pass must leave every array identical."""
+    before = np.load(GOLDEN)
+    now = golden_arrays()
+    assert sorted(before.files) == sorted(now)
+    for key, values in now.items():
+        np.testing.assert_array_equal(values, before[key], err_msg=key)
