@@ -134,6 +134,12 @@ def add_configuration_options(parser: argparse.ArgumentParser) -> None:
         default=True,
         help="fluid inertia in the external passage (twin tube; default on)",
     )
+    parser.add_argument(
+        "--friction",
+        choices=("coulomb", "smooth"),
+        default="coulomb",
+        help="friction law: coulomb (the thesis; default) or smooth through zero velocity (docs/physics.md 12.6)",
+    )
 
 
 def _add_motion_options(parser: argparse.ArgumentParser) -> None:
@@ -221,7 +227,7 @@ def build_configuration(args: argparse.Namespace) -> Configuration:
     """Base damper, settings and effects, and the overrides (--architecture, then --set)."""
     damper_data = load_damper_data(args)
     given = {name: getattr(args, name) for name in _SETTING_FLAGS if getattr(args, name) is not None}
-    settings, effects = AdjusterSettings(), Effects(viscous=args.viscous, inertia=args.inertia)
+    settings, effects = AdjusterSettings(), Effects(viscous=args.viscous, inertia=args.inertia, friction=args.friction)
     overrides: dict[str, object] = {"architecture": args.architecture} if args.architecture else {}
     overrides.update({f"settings.{name}": value for name, value in given.items()})
     overrides.update(parse_set_options(args.set))

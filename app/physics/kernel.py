@@ -53,6 +53,9 @@ from .packing import (
     F_PRELOAD,
     FRIC_C,
     FRIC_R,
+    FRIC_STRIBECK,
+    FRIC_V,
+    FRIC_V_STRIBECK,
     GAS_INERTIA,
     GAS_N,
     GAS_P_REF_ABS,
@@ -308,6 +311,32 @@ def gas_pressure(p: FloatArray, x: float) -> float:
 
 
 @njit(cache=True)
+def friction_force(p: FloatArray, v: float) -> float:
+    """Friction F_f of eq 4.3 [N] at rod velocity v [m/s] (+ = compression).
+
+    Coulomb (the thesis; FRIC_V = 0): +F_fc for v > 0, -F_fr for v < 0, 0 at v = 0. Smooth
+    (docs/physics.md 12.6): F_f = F (1 + (r - 1) exp(-(v / v_s)^2)) tanh(v / v_f), F the sliding
+    friction of the direction, as in the tanh-regularised Coulomb law with a Stribeck term of
+    Andersson, Soderberg and Bjorklund (2007); it tends to the Coulomb value as v_f -> 0.
+    """
+    if v > 0.0:
+        sliding = p[FRIC_C]
+    elif v < 0.0:
+        sliding = p[FRIC_R]
+    else:
+        return 0.0
+    v_f = p[FRIC_V]
+    if v_f <= 0.0:
+        return sliding if v > 0.0 else -sliding
+    law = sliding * math.tanh(v / v_f)
+    excess = p[FRIC_STRIBECK]
+    if excess > 0.0:
+        ratio = v / p[FRIC_V_STRIBECK]
+        law *= 1.0 + excess * math.exp(-ratio * ratio)
+    return law
+
+
+@njit(cache=True)
 def fill_outputs(
     p: FloatArray,
     b: int,
@@ -345,12 +374,7 @@ def fill_outputs(
     else:
         p_v = p_up - d_o
         p_t = p_v - s
-    if v > 0.0:
-        friction = p[FRIC_C]
-    elif v < 0.0:
-        friction = -p[FRIC_R]
-    else:
-        friction = 0.0
+    friction = friction_force(p, v)
     force = p_c * p[A_C] - p_r * p[A_R] + friction + p[MASS] * a  # eq 4.3
     lowest = min(min(p_c, p_r), min(p_v, p_t))
     o[O_FORCE] = force

@@ -41,7 +41,11 @@ STATIC_FORCE_REF = 20  # P_g(x = 0) A_rod [N], subtracted for force_net
 CIRCUIT_BASE = 21
 TOPOLOGY, C_O, C_B, C_V, A_V, K_SPRING, F_PRELOAD, Y_MAX, BETA, A_FLOW = range(10)
 CIRCUIT_SIZE = 10
-ROW_SIZE = CIRCUIT_BASE + 2 * CIRCUIT_SIZE
+# The smooth friction law (docs/physics.md 12.6), after the circuits so that no index above moves.
+FRIC_V = CIRCUIT_BASE + 2 * CIRCUIT_SIZE  # tanh velocity scale v_f [m/s]; 0 = Coulomb (the thesis)
+FRIC_STRIBECK = FRIC_V + 1  # breakaway ratio F_s / F - 1 [-]; 0 = no Stribeck peak
+FRIC_V_STRIBECK = FRIC_V + 2  # Stribeck velocity v_s [m/s]
+ROW_SIZE = FRIC_V + 3
 
 SERIES, PARALLEL = 0.0, 1.0
 
@@ -86,7 +90,8 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         m^3, m], passage resistance [Pa s/m^3] and inertance [Pa s^2/m^3] ...; then the valve
         circuits, compression at CIRCUIT_BASE and rebound at CIRCUIT_BASE + CIRCUIT_SIZE: orifice
         and bleed conductances [m^3/s per sqrt(Pa)], valve area [m^2], spring rate [N/m], preload
-        [N], stop [m] ...
+        [N], stop [m] ...; then the smooth friction law (FRIC_V [m/s], FRIC_STRIBECK [-],
+        FRIC_V_STRIBECK [m/s]; zeros for Coulomb friction).
 
     Raises
     ------
@@ -122,6 +127,10 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     row[LEAK_C] = math.pi * d_p * gap / 2.0
     row[MASS] = damper.rod_piston_mass_kg
     row[FRIC_C], row[FRIC_R] = damper.friction_compression_n, damper.friction_rebound_n
+    if effects.friction == "smooth":
+        row[FRIC_V] = damper.friction_velocity_m_s
+        row[FRIC_STRIBECK] = damper.friction_breakaway_ratio - 1.0
+        row[FRIC_V_STRIBECK] = damper.friction_stribeck_velocity_m_s
     row[RHO] = rho
     row[P_VAP_GAUGE] = fluid.vapour_pressure_pa_abs - ATMOSPHERIC_PRESSURE_PA
     row[GAS_P_REF_ABS] = gas.charge_pressure_pa_gauge + ATMOSPHERIC_PRESSURE_PA

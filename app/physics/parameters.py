@@ -268,6 +268,20 @@ class DamperParameters(_Strict):
     rod_piston_mass_kg: NonNegativeFloat = Field(description="Moving mass m_rp of rod and piston [kg] (eq 4.3).")
     friction_compression_n: NonNegativeFloat = Field(description="Coulomb friction in compression F_fc [N].")
     friction_rebound_n: NonNegativeFloat = Field(description="Coulomb friction in rebound F_fr [N].")
+    # The smooth law's shape (used only with effects.friction = "smooth"; docs/physics.md 12.6).
+    friction_velocity_m_s: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        0.01,
+        description="Velocity scale v_f of the smooth friction law [m/s]: F_f = F tanh(v / v_f), 76 % of the "
+        "sliding friction at |v| = v_f; Coulomb is its limit v_f -> 0 (estimate, to calibrate).",
+    )
+    friction_breakaway_ratio: Annotated[float, Field(ge=1.0, le=5.0)] = Field(
+        1.0,
+        description="Stribeck peak of the smooth law: breakaway over sliding friction F_s / F [-]; "
+        "1 = no peak (the thesis gives none).",
+    )
+    friction_stribeck_velocity_m_s: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
+        0.02, description="Stribeck velocity v_s over which the breakaway excess decays [m/s] (smooth law)."
+    )
     fluid: FluidProperties
     gas: GasChamber
     passage: Passage
@@ -338,10 +352,17 @@ class AdjusterSettings(_Strict):
 
 
 class Effects(_Strict):
-    """Which passage effects of section 4.4 are included (twin tube only)."""
+    """Which effects are included: the passage effects of section 4.4 (twin tube only) and, beyond the
+    thesis, the friction law of eq 4.3 (docs/physics.md 12.6). Each default is the thesis model."""
 
     viscous: bool = Field(True, description="Viscous pressure drop in the external passage (eq 4.44/4.45).")
     inertia: bool = Field(True, description="Fluid inertia in the external passage (eqs 4.38-4.39).")
+    friction: Literal["coulomb", "smooth"] = Field(
+        "coulomb",
+        description="Friction law of eq 4.3: 'coulomb' (the thesis; steps by F_fc + F_fr at a reversal) or "
+        "'smooth' (tanh through zero velocity with an optional Stribeck peak; the damper's "
+        "friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s).",
+    )
 
 
 class SolverOptions(_Strict):

@@ -79,7 +79,8 @@ def instruction_rows() -> list[tuple[str, str | None]]:
                 "instance valves.compression.spring_stiffness_n_m), the cell its value for that row. An empty cell",
                 "keeps the damper's own value. Values are SI, with the unit in the path name (_m metres, _m2 square",
                 "metres, _n newtons, _n_m N/m, _pa_gauge Pa gauge, _kg kilograms ...). effects.viscous and",
-                "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube. The paths of the preset are",
+                "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube; effects.friction (coulomb or",
+                "smooth) picks the friction law. The paths of the preset are",
                 "listed at the end of this sheet; a path a row's damper lacks is rejected for that row.",
             ),
         ),
@@ -148,7 +149,9 @@ def instruction_rows() -> list[tuple[str, str | None]]:
     for path, description, value in parameter_glossary(example):
         rows.append((path, f"{description} Preset value: {value!r}."))
     for path in EFFECTS_PATHS:
-        rows.append((path, f"{Effects.model_fields[path.split('.', 1)[1]].description} Default TRUE."))
+        field = Effects.model_fields[path.split(".", 1)[1]]
+        default = ("TRUE" if field.default else "FALSE") if isinstance(field.default, bool) else field.default
+        rows.append((path, f"{field.description} Default {default}."))
     return rows
 
 
