@@ -270,17 +270,18 @@ class DamperParameters(_Strict):
     friction_rebound_n: NonNegativeFloat = Field(description="Coulomb friction in rebound F_fr [N].")
     # The smooth law's shape (used only with effects.friction = "smooth"; docs/physics.md 12.6).
     friction_velocity_m_s: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
-        0.01,
+        0.0005,
         description="Velocity scale v_f of the smooth friction law [m/s]: F_f = F tanh(v / v_f), 76 % of the "
-        "sliding friction at |v| = v_f; Coulomb is its limit v_f -> 0 (estimate, to calibrate).",
+        "sliding friction at |v| = v_f; Coulomb is its limit v_f -> 0. The default keeps 99 % of F at the "
+        "1.3 mm/s where thesis 6.1.1 measured the friction.",
     )
     friction_breakaway_ratio: Annotated[float, Field(ge=1.0, le=5.0)] = Field(
         1.0,
         description="Stribeck peak of the smooth law: breakaway over sliding friction F_s / F [-]; "
-        "1 = no peak (the thesis gives none).",
+        "1 = no peak (thesis 6.1.1 measured one friction per direction).",
     )
     friction_stribeck_velocity_m_s: Annotated[float, Field(gt=0.0, le=1.0)] = Field(
-        0.02, description="Stribeck velocity v_s over which the breakaway excess decays [m/s] (smooth law)."
+        0.005, description="Stribeck velocity v_s over which the breakaway excess decays [m/s] (smooth law)."
     )
     fluid: FluidProperties
     gas: GasChamber

@@ -70,7 +70,7 @@ def coulomb_law(v: np.ndarray, f_c: float = F_COMPRESSION_N, f_r: float = F_REBO
 
 
 def smooth_law(
-    v: np.ndarray, v_f: float, ratio: float = 1.0, v_s: float = 0.02, f_c=F_COMPRESSION_N, f_r=F_REBOUND_N
+    v: np.ndarray, v_f: float, ratio: float = 1.0, v_s: float = 0.005, f_c=F_COMPRESSION_N, f_r=F_REBOUND_N
 ) -> np.ndarray:
     """The smooth law [N], written from its equation (docs/physics.md 12.6)."""
     sliding = np.where(v > 0.0, f_c, f_r)
@@ -177,7 +177,7 @@ def test_stribeck_peak_rises_above_the_sliding_friction_at_low_speed_only():
     """With v_f << v_s the law peaks near r F at a few v_f and falls back to F past v_s."""
     v = np.array([1e-4, 5e-3, 0.01, 0.2, -5e-3, -0.2])
     law = smooth_law(v, v_f=1e-3, ratio=2.0, v_s=0.02)
-    assert 1.8 * F_COMPRESSION_N < law[1] < 2.0 * F_COMPRESSION_N  # 2 exp(-1/16) tanh(5) = 1.88
+    assert 1.9 * F_COMPRESSION_N < law[1] < 2.0 * F_COMPRESSION_N  # (1 + exp(-1/16)) tanh(5) = 1.94
     assert law[3] == pytest.approx(F_COMPRESSION_N, rel=1e-12)  # exp(-100) is nothing
     assert law[5] == pytest.approx(-F_REBOUND_N, rel=1e-12)
     assert abs(law[0]) < 0.2 * F_COMPRESSION_N
@@ -187,7 +187,7 @@ def test_stribeck_peak_rises_above_the_sliding_friction_at_low_speed_only():
     excess = result.force_n - coulomb.force_n
     slow = (np.abs(result.v_m_s) > 3e-3) & (np.abs(result.v_m_s) < 1e-2)
     assert slow.sum() >= 4
-    assert np.all(np.abs(excess[slow]) > 0.7 * F_REBOUND_N)  # the peak adds 0.78-0.98 F there
+    assert np.all(np.abs(excess[slow]) > 0.7 * F_REBOUND_N)  # the peak adds 0.78-0.96 F there
     fast = np.abs(result.v_m_s) > 0.2
     assert np.abs(excess[fast]).max() < 1e-9
 
@@ -195,30 +195,61 @@ def test_stribeck_peak_rises_above_the_sliding_friction_at_low_speed_only():
 # ---------------------------------------------------------------- continuity through reversals
 
 
-def test_smooth_force_is_continuous_through_the_reversals(twin_tube):
-    """Coulomb friction steps by F_fc + F_fr = 68 N at each reversal whatever the sampling; the smooth
-    law's step across a reversal is a tenth of it at 1000 samples a cycle and falls in proportion to
-    the sample spacing, as a continuous force's must."""
+def _reversal_step_ratios(damper, samples: tuple[int, ...]) -> tuple[dict[int, float], dict[int, float]]:
+    """Per sample count: the smooth law's largest force step across a reversal, and within 5 samples
+    of one, each over the Coulomb step across the reversal of the same run [-]."""
     across, near = {}, {}
-    for n in (1000, 4000, 16000):
-        coulomb = simulate(twin_tube, motion=sine(n))
-        smooth = simulate(twin_tube, motion=sine(n), effects=SMOOTH)
+    for n in samples:
+        coulomb = simulate(damper, motion=sine(n))
+        smooth = simulate(damper, motion=sine(n), effects=SMOOTH)
         coulomb_step = reversal_steps_n(coulomb.force_n, coulomb.v_m_s, reach=0).max()
+        # Coulomb friction steps by F_fc + F_fr = 68 N at each reversal whatever the sampling.
         assert coulomb_step > 0.98 * (F_COMPRESSION_N + F_REBOUND_N)
         across[n] = reversal_steps_n(smooth.force_n, smooth.v_m_s, reach=0).max() / coulomb_step
         near[n] = reversal_steps_n(smooth.force_n, smooth.v_m_s, reach=5).max() / coulomb_step
-    # Measured: 7.2 N of 69.0 N at 1000 samples (v_f = 10 mm/s, 1.6 mm/s between samples), 1.7 N at
-    # 4000, 0.46 N at 16000; within 5 samples of a reversal at most 8.6 N (the low-speed damping slope
-    # adds to the friction's).
+    return across, near
+
+
+def test_smooth_force_is_continuous_through_the_reversals():
+    """At v_f = 10 mm/s the step across a reversal is a tenth of Coulomb's at 1000 samples a cycle
+    (1.6 mm/s between samples there) and falls in proportion to the sample spacing, as a continuous
+    force's must. Measured: 7.2 N of 69.0 N at 1000 samples, 1.7 N at 4000, 0.46 N at 16000; within 5
+    samples of a reversal at most 8.6 N (the low-speed damping slope adds to the friction's)."""
+    across, near = _reversal_step_ratios(with_law(friction_velocity_m_s=0.01), (1000, 4000, 16000))
     assert across[1000] < 0.11
     assert near[1000] < 0.13
     assert across[4000] < 0.3 * across[1000] and across[16000] < 0.3 * across[4000]
 
 
-def test_smooth_friction_step_is_bounded_by_the_law_s_slope(twin_tube):
+def test_preset_law_is_continuous_once_the_sampling_resolves_its_velocity_scale(twin_tube):
+    """The preset's v_f = 0.5 mm/s is resolved where samples near a reversal are much closer than
+    that in velocity: 0.05 mm/s apart at 32768 samples a cycle, where the step is 3.8 N of 68 N
+    (14.6 N at 8192). At 1000 samples (1.6 mm/s apart) it is still 39 N: one sample near v = 0."""
+    across, near = _reversal_step_ratios(twin_tube, (1000, 8192, 32768))
+    assert 0.5 < across[1000] < 0.6
+    assert across[32768] < 0.06 and near[32768] < 0.06
+    assert across[32768] < 0.3 * across[8192]
+
+
+def test_preset_law_keeps_the_friction_thesis_6_1_1_measured():
+    """Thesis 6.1.1 read 38 N / 30 N at zero displacement of a 0.016 Hz test (1.3 mm/s there): the
+    preset's smooth law gives F tanh(1.307 / 0.5) = 98.9 % of it at that point."""
+    motion = SineMotion(amplitude_m=0.013, frequency_hz=0.016, cycles=1, steps_per_cycle=1000)
+    coulomb = simulate(load_preset(TWIN_TUBE), motion=motion)
+    smooth = simulate(load_preset(TWIN_TUBE), motion=motion, effects=SMOOTH)
+    midstroke = [0, 500]  # x = 0 at peak compression and at peak rebound velocity
+    v = coulomb.v_m_s[midstroke]
+    assert v[0] == pytest.approx(1.307e-3, rel=1e-3) and v[1] == pytest.approx(-1.307e-3, rel=1e-3)
+    lost = coulomb.force_n[midstroke] - smooth.force_n[midstroke]
+    np.testing.assert_allclose(lost, [F_COMPRESSION_N, -F_REBOUND_N] * (1.0 - np.tanh(np.abs(v) / 5e-4)), rtol=1e-9)
+    assert np.all(np.abs(lost) < 0.011 * np.array([F_COMPRESSION_N, F_REBOUND_N]))
+
+
+def test_smooth_friction_step_is_bounded_by_the_law_s_slope():
     """Between neighbouring samples the friction changes by at most max|dF_f/dv| |dv| = F_fc / v_f |dv|."""
-    smooth = simulate(twin_tube, motion=sine(1000), effects=SMOOTH)
-    coulomb = simulate(twin_tube, motion=sine(1000))
+    damper = with_law(friction_velocity_m_s=0.01)
+    smooth = simulate(damper, motion=sine(1000), effects=SMOOTH)
+    coulomb = simulate(damper, motion=sine(1000))
     friction = smooth.force_n - (coulomb.force_n - coulomb_law(coulomb.v_m_s))
     dv = np.abs(np.diff(smooth.v_m_s))
     assert np.all(np.abs(np.diff(friction)) <= F_COMPRESSION_N / 0.01 * dv + 1e-9)
@@ -227,10 +258,11 @@ def test_smooth_friction_step_is_bounded_by_the_law_s_slope(twin_tube):
 # ---------------------------------------------------------------- Coulomb as the limit
 
 
-def test_smooth_tends_to_coulomb_away_from_zero_velocity(twin_tube):
+def test_smooth_tends_to_coulomb_away_from_zero_velocity():
     """For |v| >= 5 v_f the two laws differ by at most F (1 - tanh 5) = 1.8e-4 F."""
-    coulomb = simulate(twin_tube, motion=sine())
-    smooth = simulate(twin_tube, motion=sine(), effects=SMOOTH)
+    damper = with_law(friction_velocity_m_s=0.01)
+    coulomb = simulate(damper, motion=sine())
+    smooth = simulate(damper, motion=sine(), effects=SMOOTH)
     away = np.abs(coulomb.v_m_s) >= 5 * 0.01
     assert away.mean() > 0.75
     bound = F_COMPRESSION_N * (1.0 - math.tanh(5.0))
@@ -275,7 +307,8 @@ def test_solver_friction_is_continuous_at_zero_velocity(twin_tube):
     smooth = simulate(twin_tube, motion=motion, effects=Effects(inertia=False, friction="smooth"))
     friction = smooth.force_n - (coulomb.force_n - coulomb_law(speeds))
     assert friction[2] == 0.0
-    np.testing.assert_allclose(friction, np.where(speeds > 0, 3800.0, 3000.0) * speeds, rtol=1e-6, atol=1e-9)
+    slope = np.where(speeds > 0, F_COMPRESSION_N, F_REBOUND_N) / twin_tube.friction_velocity_m_s  # [N s/m]
+    np.testing.assert_allclose(friction, slope * speeds, rtol=1e-5, atol=1e-9)
     assert coulomb.force_n[3] - coulomb.force_n[1] == pytest.approx(F_COMPRESSION_N + F_REBOUND_N, abs=1e-3)
     assert abs(smooth.force_n[3] - smooth.force_n[1]) < 1e-3
 
@@ -283,7 +316,7 @@ def test_solver_friction_is_continuous_at_zero_velocity(twin_tube):
 # ---------------------------------------------------------------- energy per cycle
 
 
-def _friction_energy_change_j(v_f: float, ratio: float = 1.0, v_s: float = 0.02) -> float:
+def _friction_energy_change_j(v_f: float, ratio: float, v_s: float) -> float:
     """Coulomb minus smooth friction work over one sine cycle [J], by quadrature of the law:
     closed integral of (F_coulomb(v) - F_smooth(v)) dx with dx = v dt."""
     omega = 2.0 * math.pi * FREQUENCY_HZ
@@ -304,8 +337,8 @@ def test_energy_per_cycle_changes_by_the_friction_work_of_the_law(v_f, ratio):
     about (F_fc + F_fr) pi^2 v_f^2 / (12 A omega^2) a cycle (1.06 mJ at v_f = 10 mm/s); with a peak
     (r = 2) it dissipates more. The solver's central-difference work converges to the quadrature at
     second order in the sample spacing."""
-    damper = with_law(friction_velocity_m_s=v_f, friction_breakaway_ratio=ratio)
-    expected = _friction_energy_change_j(v_f, ratio)
+    damper = with_law(friction_velocity_m_s=v_f, friction_breakaway_ratio=ratio, friction_stribeck_velocity_m_s=0.02)
+    expected = _friction_energy_change_j(v_f, ratio, 0.02)
     errors = []
     for n in (1000, 4000, 16000):
         coulomb = simulate(damper, motion=sine(n)).summary["energy_per_cycle_j"]
@@ -354,8 +387,9 @@ def test_dampers_without_the_law_fields_take_the_documented_defaults():
     for key in ("friction_velocity_m_s", "friction_breakaway_ratio", "friction_stribeck_velocity_m_s"):
         del data[key]
     damper = parse_damper(data)
-    assert (damper.friction_velocity_m_s, damper.friction_breakaway_ratio) == (0.01, 1.0)
-    assert damper.friction_stribeck_velocity_m_s == 0.02
+    assert (damper.friction_velocity_m_s, damper.friction_breakaway_ratio) == (0.0005, 1.0)
+    assert damper.friction_stribeck_velocity_m_s == 0.005
+    assert damper == load_preset(TWIN_TUBE)  # the preset states the defaults
 
 
 def test_cli_takes_the_switch_as_a_flag_and_by_dotted_path(capsys):
@@ -364,7 +398,7 @@ def test_cli_takes_the_switch_as_a_flag_and_by_dotted_path(capsys):
     for argv in (
         ["--friction", "smooth"],
         ["--set", "effects.friction=smooth"],
-        ["--set", "effects.friction=smooth", "--set", "friction_velocity_m_s=0.01"],
+        ["--set", "effects.friction=smooth", "--set", "friction_velocity_m_s=0.0005"],
         [],
     ):
         assert main(["solve", "--preset", TWIN_TUBE, *motion, *argv]) == 0
