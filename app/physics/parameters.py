@@ -353,8 +353,7 @@ class AdjusterSettings(_Strict):
 
 
 class Effects(_Strict):
-    """Which effects are included: the passage effects of section 4.4 (twin tube only) and, beyond the
-    thesis, the friction law of eq 4.3 (docs/physics.md 12.6). Each default is the thesis model."""
+    """Which effects are included: passage effects of section 4.4 (twin tube only), friction law of eq 4.3."""
 
     viscous: bool = Field(True, description="Viscous pressure drop in the external passage (eq 4.44/4.45).")
     inertia: bool = Field(True, description="Fluid inertia in the external passage (eqs 4.38-4.39).")
@@ -362,7 +361,7 @@ class Effects(_Strict):
         "coulomb",
         description="Friction law of eq 4.3: 'coulomb' (the thesis; steps by F_fc + F_fr at a reversal) or "
         "'smooth' (tanh through zero velocity with an optional Stribeck peak; the damper's "
-        "friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s).",
+        "friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).",
     )
 
 

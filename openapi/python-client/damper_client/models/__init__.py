@@ -74,6 +74,7 @@ from .dyno_interpretation_list import DynoInterpretationList
 from .dyno_interpretation_summary import DynoInterpretationSummary
 from .dyno_interpretation_summary_kind import DynoInterpretationSummaryKind
 from .effects import Effects
+from .effects_friction import EffectsFriction
 from .error_metrics import ErrorMetrics
 from .fitted_parameter_out import FittedParameterOut
 from .fluid_properties import FluidProperties
@@ -265,6 +266,7 @@ __all__ = (
     "DynoInterpretationSummary",
     "DynoInterpretationSummaryKind",
     "Effects",
+    "EffectsFriction",
     "ErrorMetrics",
     "FittedParameterOut",
     "FluidProperties",

@@ -27,7 +27,8 @@ class CalibrationCreate:
         cases (list[CalibrationCaseIn]):
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         parameters (CalibrationCreateParameters): Dotted path -> bounds.
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         save_as_new_version (bool | Unset): Save the fitted damper as a new version of a saved damper. Default: True.
         solver (SolverOptions | Unset): Convergence criteria of eqs 4.50-4.51 and the iteration cap.
 

@@ -25,7 +25,8 @@ class CorrelationCreate:
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         dyno_file_id (str):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         segment (int | None | Unset): Only this test segment of a multi-speed file [-].
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);

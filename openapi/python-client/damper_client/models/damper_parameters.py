@@ -45,6 +45,13 @@ class DamperParameters:
         rod_piston_mass_kg (float): Moving mass m_rp of rod and piston [kg] (eq 4.3).
         stroke_m (float): Total stroke [m]; x spans -stroke/2 .. +stroke/2.
         valves (Valves):
+        friction_breakaway_ratio (float | Unset): Stribeck peak of the smooth law: breakaway over sliding friction F_s /
+            F [-]; 1 = no peak (thesis 6.1.1 measured one friction per direction). Default: 1.0.
+        friction_stribeck_velocity_m_s (float | Unset): Stribeck velocity v_s over which the breakaway excess decays
+            [m/s] (smooth law). Default: 0.005.
+        friction_velocity_m_s (float | Unset): Velocity scale v_f of the smooth friction law [m/s]: F_f = F tanh(v /
+            v_f), 76 % of the sliding friction at |v| = v_f; Coulomb is its limit v_f -> 0. The default keeps 99 % of F at
+            the 1.3 mm/s where thesis 6.1.1 measured the friction. Default: 0.0005.
         name (str | Unset): Free-text name. Default: 'custom'.
         provenance (DamperParametersProvenance | Unset): Where values come from, by dotted path (thesis section or
             estimate).
@@ -63,6 +70,9 @@ class DamperParameters:
     rod_piston_mass_kg: float
     stroke_m: float
     valves: Valves
+    friction_breakaway_ratio: float | Unset = 1.0
+    friction_stribeck_velocity_m_s: float | Unset = 0.005
+    friction_velocity_m_s: float | Unset = 0.0005
     name: str | Unset = "custom"
     provenance: DamperParametersProvenance | Unset = UNSET
 
@@ -99,6 +109,12 @@ class DamperParameters:
 
         valves = self.valves.to_dict()
 
+        friction_breakaway_ratio = self.friction_breakaway_ratio
+
+        friction_stribeck_velocity_m_s = self.friction_stribeck_velocity_m_s
+
+        friction_velocity_m_s = self.friction_velocity_m_s
+
         name = self.name
 
         provenance: dict[str, Any] | Unset = UNSET
@@ -124,6 +140,12 @@ class DamperParameters:
                 "valves": valves,
             }
         )
+        if friction_breakaway_ratio is not UNSET:
+            field_dict["friction_breakaway_ratio"] = friction_breakaway_ratio
+        if friction_stribeck_velocity_m_s is not UNSET:
+            field_dict["friction_stribeck_velocity_m_s"] = friction_stribeck_velocity_m_s
+        if friction_velocity_m_s is not UNSET:
+            field_dict["friction_velocity_m_s"] = friction_velocity_m_s
         if name is not UNSET:
             field_dict["name"] = name
         if provenance is not UNSET:
@@ -182,6 +204,12 @@ class DamperParameters:
 
         valves = Valves.from_dict(d.pop("valves"))
 
+        friction_breakaway_ratio = d.pop("friction_breakaway_ratio", UNSET)
+
+        friction_stribeck_velocity_m_s = d.pop("friction_stribeck_velocity_m_s", UNSET)
+
+        friction_velocity_m_s = d.pop("friction_velocity_m_s", UNSET)
+
         name = d.pop("name", UNSET)
 
         _provenance = d.pop("provenance", UNSET)
@@ -205,6 +233,9 @@ class DamperParameters:
             rod_piston_mass_kg=rod_piston_mass_kg,
             stroke_m=stroke_m,
             valves=valves,
+            friction_breakaway_ratio=friction_breakaway_ratio,
+            friction_stribeck_velocity_m_s=friction_stribeck_velocity_m_s,
+            friction_velocity_m_s=friction_velocity_m_s,
             name=name,
             provenance=provenance,
         )

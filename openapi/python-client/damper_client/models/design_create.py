@@ -29,7 +29,8 @@ class DesignCreate:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         target (Target): Points per direction: compression forces > 0, rebound forces < 0 (speeds are positive).
         adjusters (AdjusterSearch | None | Unset): Search the adjuster grid (null: do not).
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);
             turns count in from the softest preload (0 = softest).

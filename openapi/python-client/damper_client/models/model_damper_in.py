@@ -28,7 +28,8 @@ class ModelDamperIn:
             kind (Literal['model']):  Default: 'model'.
             amplitude_m (float | Unset): Amplitude of the sine tests [m]; 0.1 mm to 0.5 m, within half the stroke. Default:
                 0.013.
-            effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+            effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+                law of eq 4.3.
             settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
                 closed (0 = full stiff);
                 turns count in from the softest preload (0 = softest).

@@ -25,7 +25,8 @@ class SeriesCorrelationCreate:
 
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);
             turns count in from the softest preload (0 = softest).

@@ -29,7 +29,8 @@ class SimulationCreate:
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         motion (DisplacementHistory | PeakVelocitySeries | SineMotion):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         overrides (SimulationCreateOverrides | Unset): Parameter overrides by dotted path (settings.* and effects.*
             too).
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully

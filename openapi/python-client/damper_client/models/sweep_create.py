@@ -29,7 +29,8 @@ class SweepCreate:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         motion (SineMotion): Sinusoidal dyno test, x = A sin(2 pi f t), sampled at steps_per_cycle points a cycle.
         vary (SweepCreateVary): Dotted path -> values to sweep (at least one each).
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which effects are included: passage effects of section 4.4 (twin tube only), friction
+            law of eq 4.3.
         mode (SweepCreateMode | Unset):  Default: SweepCreateMode.GRID.
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);
