@@ -10,6 +10,8 @@
 (e) cost of a monitor (progress callback): a 200,000-step solve (MAX_STEPS_PER_SOLVE) with and
     without inertia, and the (b) sweep, each with and without a monitor, runs alternated; the
     longest gap between two calls (target: overhead < 2 %, a call at least every ~0.2 s)
+(f) the (a) cycle with smooth friction (effects.friction = "smooth", issue 13 item 6) against
+    Coulomb friction, runs alternated (no target of its own; issue 13's is <= 2 ms with every effect on)
 """
 
 from __future__ import annotations
@@ -204,8 +206,34 @@ def bench_monitor() -> None:
     print(_cost("sweep 10000 x 500 quasi-static end to end", *figures))
 
 
+def bench_smooth_friction() -> None:
+    damper = load_preset("cane-creek-double-barrel")
+    arrays = CYCLE.sample()
+    rows = {
+        law: pack(damper, AdjusterSettings(), Effects(viscous=True, inertia=True, friction=law))
+        for law in ("coulomb", "smooth")
+    }
+    times: dict[str, list[float]] = {law: [] for law in rows}
+    for law, row in rows.items():
+        solve_rows(row, arrays)  # warm-up
+    for _ in range(300):
+        for law, row in rows.items():
+            start = time.perf_counter()
+            solve_rows(row, arrays)
+            times[law].append(time.perf_counter() - start)
+    coulomb_ms, smooth_ms = (1e3 * statistics.median(times[law]) for law in ("coulomb", "smooth"))
+    full_ms = _median_ms(
+        lambda: simulate(damper, AdjusterSettings(), CYCLE, Effects(viscous=True, inertia=True, friction="smooth")),
+        300,
+    )
+    print(
+        f"(f) 1000-step cycle, viscous + inertia + smooth friction: solve {smooth_ms:.3f} ms "
+        f"(Coulomb {coulomb_ms:.3f} ms, {100 * (smooth_ms / coulomb_ms - 1):+.1f} %), simulate() {full_ms:.3f} ms"
+    )
+
+
 def main() -> None:
-    which = set(sys.argv[1:]) or {"a", "b", "c", "d", "e"}
+    which = set(sys.argv[1:]) or {"a", "b", "c", "d", "e", "f"}
     compiled_ms = bench_cycle() if ("a" in which or "c" in which) else None
     if "b" in which:
         bench_sweep()
@@ -215,6 +243,8 @@ def main() -> None:
         bench_memory()
     if "e" in which:
         bench_monitor()
+    if "f" in which:
+        bench_smooth_friction()
     print(f"machine: {resource.getpagesize()}-byte pages, numba threads {__import__('numba').get_num_threads()}")
 
 
