@@ -214,7 +214,7 @@ def bench_smooth_friction() -> None:
         for law in ("coulomb", "smooth")
     }
     times: dict[str, list[float]] = {law: [] for law in rows}
-    for law, row in rows.items():
+    for row in rows.values():
         solve_rows(row, arrays)  # warm-up
     for _ in range(300):
         for law, row in rows.items():

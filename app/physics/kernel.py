@@ -320,7 +320,7 @@ def friction_force(p: FloatArray, v: float) -> float:
     Andersson, Soderberg and Bjorklund (2007); it tends to the Coulomb value as v_f -> 0.
     """
     if v > 0.0:
-        sliding = p[FRIC_C]
+        sliding: float = p[FRIC_C]
     elif v < 0.0:
         sliding = p[FRIC_R]
     else:

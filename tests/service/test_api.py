@@ -11,7 +11,7 @@ import httpx
 import numpy as np
 import pytest
 
-from app.physics import AdjusterSettings, SineMotion, load_preset, preset_data, simulate
+from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, preset_data, simulate
 
 from .live import wait_for
 
@@ -342,3 +342,26 @@ def test_cancels_racing_the_workers_never_fail(stack):
             response = client.delete(f"/v1/jobs/{job_id}")
             assert response.status_code in (200, 409), response.text
             assert wait(client, job_id, 30)["status"] in ("canceled", "succeeded")
+
+
+def test_smooth_friction_runs_through_the_api_and_an_unknown_law_names_the_field(stack):
+    """effects.friction reaches the worker's solve; the damper's law fields take overrides."""
+    body = {
+        "damper": {"preset": PRESET},
+        "motion": MOTION,
+        "effects": {"friction": "smooth"},
+        "overrides": {"friction_velocity_m_s": 0.01},
+    }
+    with stack.client() as client:
+        job_id = submit(client, "/v1/simulations", body)
+        assert wait(client, job_id)["status"] == "succeeded"
+        result = client.get(f"/v1/simulations/{job_id}/result").json()
+        bad = client.post("/v1/simulations", json={**body, "effects": {"friction": "lugre"}})
+    damper = load_preset(PRESET).model_copy(update={"friction_velocity_m_s": 0.01})
+    motion = SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=200)
+    expected = simulate(damper, motion=motion, effects=Effects(friction="smooth"))
+    np.testing.assert_allclose(result["arrays"]["force_n"], expected.force_n, rtol=1e-12)
+    coulomb = simulate(damper, motion=motion)
+    assert not np.allclose(result["arrays"]["force_n"], coulomb.force_n, rtol=0.0, atol=1.0)
+    assert bad.status_code == 422 and bad.headers["content-type"] == "application/problem+json"
+    assert bad.json()["errors"][0]["loc"][-2:] == ["effects", "friction"], bad.text

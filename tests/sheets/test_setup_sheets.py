@@ -473,3 +473,14 @@ def test_garbage_bytes_are_a_sheet_error_not_a_crash():
         read_setup_sheet(b"\x9f\r9\x18\xd5\x9e\xf0\x13\xe6lG", "file")
     with pytest.raises(SheetError):
         read_setup_sheet(b'setup,damper\n"FL,cane\n', "file.csv")
+
+
+def test_an_effects_friction_column_reaches_the_solve():
+    """effects.friction (text) and friction_velocity_m_s override columns switch the smooth law on
+    for their row only: at peak velocity v the force falls by F_fc (1 - tanh(v / v_f))."""
+    header = HEADER + ",effects.friction,friction_velocity_m_s"
+    content = (header + f"\nC,{PRESET},12,2,12,2,,\nS,{PRESET},12,2,12,2,smooth,0.05\n").encode()
+    result = evaluate(read_setup_sheet(content, "friction.csv"))
+    coulomb, smooth = (np.array(setup.compression_force_n) for setup in result.setups)
+    velocities = np.array(VELOCITIES_M_S)
+    np.testing.assert_allclose(coulomb - smooth, 38.0 * (1.0 - np.tanh(velocities / 0.05)), rtol=1e-9)
