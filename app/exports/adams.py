@@ -153,6 +153,7 @@ def write_dpr(
                 f"tests: {c.peak_velocity_m_s.size} velocities, {c.cycles} cycle(s) of {c.steps_per_cycle} steps each",
                 f"passage effects: viscous {'on' if c.effects.viscous else 'off'}, inertia "
                 + ("on" if c.effects.inertia else "off"),
+                f"friction: {c.effects.friction} (effects.friction)",
                 f"sign: {POSITIVE_VELOCITY_TEXT[positive_velocity]}",
                 ORIGIN_TEXT,
                 *(f"{name}: {text}" for name, text in c.notes),

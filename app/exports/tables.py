@@ -49,6 +49,7 @@ def write_characteristic_csv(characteristic: Characteristic, stream: TextIO) -> 
         "steps_per_cycle": c.steps_per_cycle,
         "viscous": c.effects.viscous,
         "inertia": c.effects.inertia,
+        "friction": c.effects.friction,
         **dict(c.notes),
     }
     for key, value in about.items():
