@@ -315,9 +315,13 @@ def friction_force(p: FloatArray, v: float) -> float:
     """Friction F_f of eq 4.3 [N] at rod velocity v [m/s] (+ = compression).
 
     Coulomb (the thesis; FRIC_V = 0): +F_fc for v > 0, -F_fr for v < 0, 0 at v = 0. Smooth
-    (docs/physics.md 12.6): F_f = F (1 + (r - 1) exp(-(v / v_s)^2)) tanh(v / v_f), F the sliding
-    friction of the direction, as in the tanh-regularised Coulomb law with a Stribeck term of
-    Andersson, Soderberg and Bjorklund (2007); it tends to the Coulomb value as v_f -> 0.
+    (docs/physics.md 12.6): F_f = F (1 + (r - 1) exp(-(v / v_s)^2)) tanh(v / v_f) [N], F the
+    sliding friction of the direction [N], v_f and v_s [m/s], r [-]: the tanh-regularised Coulomb
+    law with a Stribeck term of Andersson, Soderberg and Bjorklund, "Friction models for sliding
+    dry, boundary and lubricated contacts" (2007), with the Gaussian Stribeck curve of
+    Armstrong-Helouvry, Dupont and Canudas de Wit, "A survey of models, analysis tools and
+    compensation methods for the control of machines with friction" (1994). It tends to the
+    Coulomb value at every v != 0 as v_f -> 0.
     """
     if v > 0.0:
         sliding: float = p[FRIC_C]
