@@ -55,6 +55,9 @@ from .packing import (
     F_PRELOAD,
     FRIC_C,
     FRIC_R,
+    FRIC_STRIBECK,
+    FRIC_V,
+    FRIC_V_STRIBECK,
     GAS_INERTIA,
     GAS_N,
     GAS_P_REF_ABS,
@@ -334,6 +337,36 @@ def gas_pressure(p: FloatArray, x: float) -> float:
 
 
 @njit(cache=True)
+def friction_force(p: FloatArray, v: float) -> float:
+    """Friction F_f of eq 4.3 [N] at rod velocity v [m/s] (+ = compression).
+
+    Coulomb (the thesis; FRIC_V = 0): +F_fc for v > 0, -F_fr for v < 0, 0 at v = 0. Smooth
+    (docs/physics.md 12.6): F_f = F (1 + (r - 1) exp(-(v / v_s)^2)) tanh(v / v_f) [N], F the
+    sliding friction of the direction [N], v_f and v_s [m/s], r [-]: the tanh-regularised Coulomb
+    law with a Stribeck term of Andersson, Soderberg and Bjorklund, "Friction models for sliding
+    dry, boundary and lubricated contacts" (2007), with the Gaussian Stribeck curve of
+    Armstrong-Helouvry, Dupont and Canudas de Wit, "A survey of models, analysis tools and
+    compensation methods for the control of machines with friction" (1994). It tends to the
+    Coulomb value at every v != 0 as v_f -> 0.
+    """
+    if v > 0.0:
+        sliding: float = p[FRIC_C]
+    elif v < 0.0:
+        sliding = p[FRIC_R]
+    else:
+        return 0.0
+    v_f = p[FRIC_V]
+    if v_f <= 0.0:
+        return sliding if v > 0.0 else -sliding
+    law = sliding * math.tanh(v / v_f)
+    excess = p[FRIC_STRIBECK]
+    if excess > 0.0:
+        ratio = v / p[FRIC_V_STRIBECK]
+        law *= 1.0 + excess * math.exp(-ratio * ratio)
+    return law
+
+
+@njit(cache=True)
 def fill_outputs(
     p: FloatArray,
     b: int,
@@ -371,12 +404,7 @@ def fill_outputs(
     else:
         p_v = p_up - d_o
         p_t = p_v - s
-    if v > 0.0:
-        friction = p[FRIC_C]
-    elif v < 0.0:
-        friction = -p[FRIC_R]
-    else:
-        friction = 0.0
+    friction = friction_force(p, v)
     force = p_c * p[A_C] - p_r * p[A_R] + friction + p[MASS] * a  # eq 4.3
     lowest = min(min(p_c, p_r), min(p_v, p_t))
     o[O_FORCE] = force
