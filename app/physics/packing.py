@@ -21,6 +21,7 @@ from .parameters import (
     ValveCircuit,
     check_settings,
 )
+from .temperature import at_run_temperature
 
 # Global coefficients.
 A_C, A_R, A_ROD = 0, 1, 2
@@ -112,7 +113,11 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
 
 def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     """The part of the row that does not depend on the adjuster settings; `pack_settings` fills
-    the rest. A sweep over settings packs this once and copies it (two thirds of `pack`'s time)."""
+    the rest. A sweep over settings packs this once and copies it (two thirds of `pack`'s time).
+
+    With ``effects.temperature`` the damper's fluid and gas are first taken to the run's
+    temperature (:mod:`.temperature`), so the row carries them and the kernel needs no flag."""
+    damper = at_run_temperature(damper, effects)
     row = np.zeros(ROW_SIZE)
     fluid, gas = damper.fluid, damper.gas
     mu, rho = fluid.dynamic_viscosity_pa_s, fluid.density_kg_m3
@@ -139,7 +144,7 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
 def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterSettings) -> None:
     """Fill the valve circuits of a `pack_base` row for these settings (checked against the adjusters)."""
     check_settings(damper, settings)
-    rho = damper.fluid.density_kg_m3
+    rho = float(row[RHO])  # the base row's, which is the run temperature's with effects.temperature
     twin = damper.architecture == "twin_tube"
     flow_areas = {
         "compression": damper.compression_area_m2 if twin else damper.rebound_area_m2,

@@ -22,6 +22,7 @@ from pydantic import (
     PositiveFloat,
     PositiveInt,
     ValidationError,
+    field_validator,
     model_validator,
 )
 
@@ -30,19 +31,58 @@ from .errors import DamperInputError
 ATMOSPHERIC_PRESSURE_PA = 101_325.0
 """Absolute pressure of the atmosphere [Pa]; gauge + this = absolute."""
 
+MIN_TEMPERATURE_K = 233.15
+"""Coldest temperature a damper's oil, gas or run may be given at, -40 C [K]."""
+
+MAX_TEMPERATURE_K = 423.15
+"""Hottest, 150 C [K]: beyond it a damper oil is past its use, and the viscosity law its data."""
+
+TemperatureK = Annotated[float, Field(ge=MIN_TEMPERATURE_K, le=MAX_TEMPERATURE_K)]
+DataSheetViscosity = Annotated[float, Field(ge=2e-6, le=1e-2)]
+"""A data-sheet kinematic viscosity [m^2/s]: 2 to 10,000 mm^2/s, where ASTM D341's simple form holds."""
+
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True, allow_inf_nan=False)
 
 
 class FluidProperties(_Strict):
-    """Damper oil at the test temperature."""
+    """Damper oil at the test temperature.
+
+    The last four fields are optional oil data for ``effects.temperature`` (docs/physics.md 12.5):
+    density and viscosity are then the values at ``reference_temperature_k`` and follow the oil's
+    data sheet from there. Without them a damper is the thesis's, at one temperature.
+    """
 
     density_kg_m3: PositiveFloat = Field(description="Fluid density [kg/m^3].")
     dynamic_viscosity_pa_s: PositiveFloat = Field(description="Dynamic viscosity [Pa s].")
     vapour_pressure_pa_abs: NonNegativeFloat = Field(
         description="Vapour pressure, absolute [Pa]; a node below it is flagged as cavitating."
     )
+    reference_temperature_k: TemperatureK | None = Field(
+        None, description="Temperature at which density_kg_m3 and dynamic_viscosity_pa_s hold [K]."
+    )
+    kinematic_viscosity_40c_m2_s: DataSheetViscosity | None = Field(
+        None, description="The oil's data-sheet kinematic viscosity at 40 C [m^2/s] (1 mm^2/s = 1e-6)."
+    )
+    kinematic_viscosity_100c_m2_s: DataSheetViscosity | None = Field(
+        None, description="The oil's data-sheet kinematic viscosity at 100 C [m^2/s]."
+    )
+    thermal_expansion_1_k: Annotated[float, Field(gt=0.0, le=2e-3)] | None = Field(
+        None, description="Volumetric thermal expansion coefficient alpha of the oil [1/K] (mineral oil ~7e-4)."
+    )
+
+    @model_validator(mode="after")
+    def _viscosities(self) -> FluidProperties:
+        nu_40, nu_100 = self.kinematic_viscosity_40c_m2_s, self.kinematic_viscosity_100c_m2_s
+        if (nu_40 is None) != (nu_100 is None):
+            missing = "kinematic_viscosity_100c_m2_s" if nu_100 is None else "kinematic_viscosity_40c_m2_s"
+            raise _Constraint(f"fluid.{missing}", None, "give both data-sheet viscosities (40 C and 100 C) or neither")
+        if nu_40 is not None and nu_100 is not None and not nu_100 < nu_40:
+            raise _Constraint(
+                "fluid.kinematic_viscosity_100c_m2_s", nu_100, f"must be below the 40 C viscosity ({nu_40:g} m^2/s)"
+            )
+        return self
 
 
 class GasChamber(_Strict):
@@ -65,6 +105,11 @@ class GasChamber(_Strict):
         1.0, description="Polytropic exponent n of P V^n = const [-]; 1 = isothermal (thesis eq 4.28)."
     )
     floating_piston_mass_kg: NonNegativeFloat = Field(0.0, description="Floating piston mass [kg] (eq 4.34).")
+    charge_temperature_k: TemperatureK | None = Field(
+        None,
+        description="Gas temperature at which the charge is stated [K]; None = fluid.reference_temperature_k "
+        "(used by effects.temperature only).",
+    )
 
     # The JSON schema states what _one_size checks, so that a schema-valid chamber is a valid one.
     model_config = ConfigDict(
@@ -338,10 +383,35 @@ class AdjusterSettings(_Strict):
 
 
 class Effects(_Strict):
-    """Which passage effects of section 4.4 are included (twin tube only)."""
+    """Which passage effects of section 4.4 are included (twin tube only), and the effects beyond
+    the thesis (docs/physics.md 12), each off by default so that the thesis model is the default."""
 
     viscous: bool = Field(True, description="Viscous pressure drop in the external passage (eq 4.44/4.45).")
     inertia: bool = Field(True, description="Fluid inertia in the external passage (eqs 4.38-4.39).")
+    temperature: bool = Field(
+        False,
+        description="Take the oil's viscosity and density and the gas charge to temperature_k (docs/physics.md "
+        "12.5); needs the fluid's oil data.",
+    )
+    temperature_k: TemperatureK | None = Field(
+        None,
+        description="Oil and gas temperature of the run [K], one value; with temperature on, None = the fluid's "
+        "reference temperature.",
+    )
+
+    @field_validator("temperature_k", mode="before")
+    @classmethod
+    def _one_temperature(cls, value: object) -> object:
+        if isinstance(value, (list, tuple)):
+            # A dyno log's temperature channel would need per-step coefficients in the kernel.
+            raise ValueError("a temperature series is not supported yet: give one temperature [K]")
+        return value
+
+    @model_validator(mode="after")
+    def _temperature_on(self) -> Effects:
+        if self.temperature_k is not None and not self.temperature:
+            raise _Constraint("temperature_k", self.temperature_k, "is used only with effects.temperature true")
+        return self
 
 
 class SolverOptions(_Strict):
@@ -381,6 +451,11 @@ def parse_damper(data: object) -> DamperParameters:
 
 def parse_settings(data: object) -> AdjusterSettings:
     return _parse(AdjusterSettings, data, prefix="settings.")
+
+
+def parse_effects(data: object) -> Effects:
+    """Validate effects, raising :class:`DamperInputError` naming the field (``effects.*``)."""
+    return _parse(Effects, data, prefix="effects.")
 
 
 _Model = TypeVar("_Model", bound=BaseModel)

@@ -4,7 +4,7 @@ The JSON form is ``DamperParameters.model_dump(mode="json")``. A path names one 
 ``valves.compression.orifice_area_m2``, ``passage.model``, list items by index
 (``valves.compression.low_speed_adjuster.areas_m2.3``). Besides the damper, an override may
 address the adjuster settings (``settings.ls_compression_clicks`` ...) and the effects
-(``effects.viscous``, ``effects.inertia``).
+(``effects.viscous``, ``effects.inertia``, ``effects.temperature``, ``effects.temperature_k`` ...).
 """
 
 from __future__ import annotations
@@ -15,10 +15,9 @@ import json
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-from pydantic import ValidationError
 
 from .errors import DamperInputError
-from .parameters import AdjusterSettings, DamperParameters, Effects, parse_damper, parse_settings
+from .parameters import AdjusterSettings, DamperParameters, Effects, parse_damper, parse_effects, parse_settings
 
 SETTINGS_PREFIX = "settings."
 EFFECTS_PREFIX = "effects."
@@ -170,14 +169,5 @@ def apply_setting_overrides(
     if settings_overrides:
         settings = parse_settings({**settings.model_dump(), **settings_overrides})
     if effects_overrides:
-        effects = _parse_effects({**effects.model_dump(), **effects_overrides})
+        effects = parse_effects({**effects.model_dump(), **effects_overrides})
     return settings, effects
-
-
-def _parse_effects(data: dict[str, object]) -> Effects:
-    try:
-        return Effects.model_validate(data)
-    except ValidationError as exc:
-        error = exc.errors(include_url=False)[0]
-        field = EFFECTS_PREFIX + ".".join(str(part) for part in error["loc"])
-        raise DamperInputError(field, error.get("input"), error["msg"]) from None

@@ -4,7 +4,9 @@
 does not give are estimates, marked so in ``provenance`` and calibrated with
 ``bench/calibrate_preset.py`` against the chapter 6 figures listed in PHYSICS.md (the script prints
 target against achieved). ``cane-creek-double-barrel-monotube`` is the same inputs built as a
-monotube (section 6.3).
+monotube (section 6.3). The oil's data-sheet viscosities and expansion (typical of a 5W damper
+oil, estimates) serve ``effects.temperature`` only; the fitted viscosity, about ten times that
+oil's at 22 C, is kept until the preset is calibrated again with the temperature law.
 """
 
 from __future__ import annotations
@@ -19,6 +21,10 @@ from .parameters import DamperParameters, parse_damper
 
 _ESTIMATE = "estimate"
 _CALIBRATED = "estimate, calibrated to chapter 6 (bench/calibrate_preset.py)"
+_OIL_ESTIMATE = (
+    "estimate: typical data-sheet value of a 5W damper oil, not one product; the fitted viscosity is not yet "
+    "recalibrated to it"
+)
 
 
 def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
@@ -90,7 +96,16 @@ _CANE_CREEK: dict[str, Any] = {
     "rod_piston_mass_kg": 0.12,
     "friction_compression_n": 38.0,
     "friction_rebound_n": 30.0,
-    "fluid": {"density_kg_m3": 870.0, "dynamic_viscosity_pa_s": 0.283, "vapour_pressure_pa_abs": 2000.0},
+    "fluid": {
+        "density_kg_m3": 870.0,
+        "dynamic_viscosity_pa_s": 0.283,
+        "vapour_pressure_pa_abs": 2000.0,
+        # Used by effects.temperature only (off by default): the chapter 6 figures do not see them.
+        "reference_temperature_k": 295.15,
+        "kinematic_viscosity_40c_m2_s": 16.0e-6,
+        "kinematic_viscosity_100c_m2_s": 5.8e-6,
+        "thermal_expansion_1_k": 7.0e-4,
+    },
     "gas": {
         "charge_pressure_pa_gauge": 4.6e5,
         "charge_position_m": 0.0,
@@ -117,6 +132,10 @@ _CANE_CREEK: dict[str, Any] = {
         "fluid.density_kg_m3": "estimate: mineral damper oil at 20 C",
         "fluid.dynamic_viscosity_pa_s": _CALIBRATED + " (passage drop 1.28 bar, 6.2)",
         "fluid.vapour_pressure_pa_abs": "estimate (air release of a mineral oil)",
+        "fluid.reference_temperature_k": "thesis chapter 6 (tested at 22 +- 2 C)",
+        "fluid.kinematic_viscosity_40c_m2_s": _OIL_ESTIMATE,
+        "fluid.kinematic_viscosity_100c_m2_s": _OIL_ESTIMATE,
+        "fluid.thermal_expansion_1_k": "estimate: typical of a mineral oil",
         "gas.charge_pressure_pa_gauge": "thesis 6.1.1 (4.6 bar at midstroke from the 23.4 N static force)",
         "gas.charge_position_m": "thesis 6.1.1 (midstroke)",
         "gas.floating_piston_diameter_m": _ESTIMATE,

@@ -12,7 +12,7 @@ from types import ModuleType
 
 import pytest
 
-from app.physics import diagrams, packing, solver, sweep
+from app.physics import diagrams, packing, solver, sweep, temperature
 
 OPTIONS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
@@ -21,6 +21,7 @@ DOCUMENTED = {
     packing: ("pack",),
     sweep: ("run_sweep",),
     diagrams: ("peak_velocity_diagram",),
+    temperature: ("WaltherLaw", "damper_at_temperature", "fluid_from_data_sheet"),
 }
 
 
