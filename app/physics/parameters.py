@@ -22,6 +22,7 @@ from pydantic import (
     PositiveFloat,
     PositiveInt,
     ValidationError,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -407,11 +408,13 @@ class Effects(_Strict):
             raise ValueError("a temperature series is not supported yet: give one temperature [K]")
         return value
 
-    @model_validator(mode="after")
-    def _temperature_on(self) -> Effects:
-        if self.temperature_k is not None and not self.temperature:
-            raise _Constraint("temperature_k", self.temperature_k, "is used only with effects.temperature true")
-        return self
+    @field_validator("temperature_k", mode="after")
+    @classmethod
+    def _temperature_on(cls, value: float | None, info: ValidationInfo) -> float | None:
+        # A field validator, so that the error's path is the field's; `temperature` comes first.
+        if value is not None and info.data.get("temperature") is False:
+            raise ValueError("is used only with effects.temperature true")
+        return value
 
 
 class SolverOptions(_Strict):

@@ -15,7 +15,6 @@ import json
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-
 from .errors import DamperInputError
 from .parameters import AdjusterSettings, DamperParameters, Effects, parse_damper, parse_effects, parse_settings
 

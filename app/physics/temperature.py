@@ -99,7 +99,7 @@ class WaltherLaw:
 
     def kinematic_viscosity_m2_s(self, temperature_k: float) -> float:
         """Kinematic viscosity at a temperature [K], in [m^2/s]; always above 0.3 mm^2/s."""
-        z_mm2_s = 10.0 ** (10.0 ** (self.a - self.b * math.log10(temperature_k)))
+        z_mm2_s = float(10.0 ** (10.0 ** (self.a - self.b * math.log10(temperature_k))))
         return (z_mm2_s - WALTHER_OFFSET_MM2_S) * M2_S_PER_MM2_S
 
 

@@ -175,8 +175,9 @@ def test_damping_force_falls_as_the_oil_warms(preset, frequency_hz):
 
 
 def test_hot_oil_is_thinner_lighter_and_the_gas_pushes_harder(twin_tube):
-    cold, hot = pack(twin_tube, AdjusterSettings(), ON), pack(
-        twin_tube, AdjusterSettings(), Effects(temperature=True, temperature_k=353.15)
+    cold, hot = (
+        pack(twin_tube, AdjusterSettings(), ON),
+        pack(twin_tube, AdjusterSettings(), Effects(temperature=True, temperature_k=353.15)),
     )
     assert hot[RHO] < cold[RHO]
     assert hot[LEAK_P] > 3 * cold[LEAK_P]  # laminar leakage goes as 1 / mu
@@ -253,7 +254,11 @@ def test_the_law_without_oil_data_names_the_first_missing_field():
             "below the 40 C",
         ),
         # cSt given as if they were m^2/s: far beyond any damper oil.
-        ({"kinematic_viscosity_40c_m2_s": 16.0, "kinematic_viscosity_100c_m2_s": 5.8}, "fluid.kinematic_viscosity_40c_m2_s", "0.01"),
+        (
+            {"kinematic_viscosity_40c_m2_s": 16.0, "kinematic_viscosity_100c_m2_s": 5.8},
+            "fluid.kinematic_viscosity_40c_m2_s",
+            "0.01",
+        ),
         ({"reference_temperature_k": 22.0}, "fluid.reference_temperature_k", "233.15"),
         ({"thermal_expansion_1_k": 0.7}, "fluid.thermal_expansion_1_k", "0.002"),
     ],
@@ -286,8 +291,8 @@ def test_bad_run_temperature_names_effects_temperature_k(effects, words):
 # ---------------------------------------------------------------- dotted paths, sweeps, CLI
 
 
-def test_overrides_switch_the_law_on_by_dotted_path(twin_tube, dyno_test):
-    damper, settings, effects = apply_overrides(
+def test_overrides_switch_the_law_on_by_dotted_path():
+    damper, _settings, effects = apply_overrides(
         preset_data(TWIN_TUBE),
         AdjusterSettings(),
         Effects(),

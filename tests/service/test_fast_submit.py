@@ -231,7 +231,12 @@ def test_an_unchanged_preset_packs_for_every_setting_its_adjusters_allow(preset)
         settings = AdjusterSettings(
             ls_compression_clicks=lc, hs_compression_turns=hc, ls_rebound_clicks=lr, hs_rebound_turns=hr
         )
-        for effects in (Effects(), Effects(viscous=False, inertia=False)):
+        for effects in (
+            Effects(),
+            Effects(viscous=False, inertia=False),
+            Effects(temperature=True, temperature_k=233.15),  # the bounds of a run's temperature
+            Effects(temperature=True, temperature_k=423.15),
+        ):
             assert np.isfinite(pack(damper, settings, effects)).all()
 
 
@@ -241,5 +246,28 @@ async def test_a_json_body_under_any_json_media_type_is_accepted_by_both_paths(d
     fast, route = _app(database_url, True), _app(database_url, False)
     answers = [await _post(app, key, SIMULATION, content_type) for app in (fast, route)]
     assert [a.status_code for a in answers] == [202, 202] and fast.state.fast_submits == 1
+    fast.state.job_writer.stop()
+    route.state.job_writer.stop()
+
+
+async def test_the_temperature_effect_is_accepted_and_its_errors_named_alike_by_both_paths(database_url, key):
+    """effects.temperature flows through the request's Effects; a temperature without the switch, a
+    series, and a damper without oil data are 422s naming the field, from either path."""
+    fast, route = _app(database_url, True), _app(database_url, False)
+    await _post(fast, key, SIMULATION)  # caches the key
+    hot = {**SIMULATION, "effects": {"temperature": True, "temperature_k": 353.15}}
+    answers = [await _post(fast, key, hot), await _post(route, key, hot)]
+    assert [answer.status_code for answer in answers] == [202, 202]
+    for body, field in (
+        ({**SIMULATION, "effects": {"temperature_k": 353.15}}, "effects.temperature true"),
+        ({**SIMULATION, "effects": {"temperature": True, "temperature_k": [300.0, 310.0]}}, "series"),
+        (
+            {**SIMULATION, "effects": {"temperature": True}, "overrides": {"fluid.reference_temperature_k": None}},
+            "fluid.reference_temperature_k",
+        ),
+    ):
+        answers = [await _post(fast, key, body), await _post(route, key, body)]
+        assert _stable(answers[0]) == _stable(answers[1])
+        assert answers[0].status_code == 422 and field in answers[0].text, answers[0].text
     fast.state.job_writer.stop()
     route.state.job_writer.stop()

@@ -27,7 +27,9 @@ class CalibrationCreate:
         cases (list[CalibrationCaseIn]):
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         parameters (CalibrationCreateParameters): Dotted path -> bounds.
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+            beyond
+            the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         save_as_new_version (bool | Unset): Save the fitted damper as a new version of a saved damper. Default: True.
         solver (SolverOptions | Unset): Convergence criteria of eqs 4.50-4.51 and the iteration cap.
 

@@ -25,7 +25,9 @@ class CorrelationCreate:
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         dyno_file_id (str):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+            beyond
+            the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         segment (int | None | Unset): Only this test segment of a multi-speed file [-].
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);

@@ -27,6 +27,10 @@ class DamperParameters:
     Attributes:
         architecture (DamperParametersArchitecture): Where the valving and gas act.
         fluid (FluidProperties): Damper oil at the test temperature.
+
+            The last four fields are optional oil data for ``effects.temperature`` (docs/physics.md 12.5):
+            density and viscosity are then the values at ``reference_temperature_k`` and follow the oil's
+            data sheet from there. Without them a damper is the thesis's, at one temperature.
         friction_compression_n (float): Coulomb friction in compression F_fc [N].
         friction_rebound_n (float): Coulomb friction in rebound F_fr [N].
         gas (ByLength | ByVolume): Gas spring behind the floating piston (thesis section 4.2.7, eqs 4.28-4.34).

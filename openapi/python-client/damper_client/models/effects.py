@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
@@ -12,18 +12,33 @@ T = TypeVar("T", bound="Effects")
 
 @_attrs_define
 class Effects:
-    """Which passage effects of section 4.4 are included (twin tube only).
+    """Which passage effects of section 4.4 are included (twin tube only), and the effects beyond
+    the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
 
-    Attributes:
-        inertia (bool | Unset): Fluid inertia in the external passage (eqs 4.38-4.39). Default: True.
-        viscous (bool | Unset): Viscous pressure drop in the external passage (eq 4.44/4.45). Default: True.
+        Attributes:
+            inertia (bool | Unset): Fluid inertia in the external passage (eqs 4.38-4.39). Default: True.
+            temperature (bool | Unset): Take the oil's viscosity and density and the gas charge to temperature_k
+                (docs/physics.md 12.5); needs the fluid's oil data. Default: False.
+            temperature_k (float | None | Unset): Oil and gas temperature of the run [K], one value; with temperature on,
+                None = the fluid's reference temperature.
+            viscous (bool | Unset): Viscous pressure drop in the external passage (eq 4.44/4.45). Default: True.
     """
 
     inertia: bool | Unset = True
+    temperature: bool | Unset = False
+    temperature_k: float | None | Unset = UNSET
     viscous: bool | Unset = True
 
     def to_dict(self) -> dict[str, Any]:
         inertia = self.inertia
+
+        temperature = self.temperature
+
+        temperature_k: float | None | Unset
+        if isinstance(self.temperature_k, Unset):
+            temperature_k = UNSET
+        else:
+            temperature_k = self.temperature_k
 
         viscous = self.viscous
 
@@ -32,6 +47,10 @@ class Effects:
         field_dict.update({})
         if inertia is not UNSET:
             field_dict["inertia"] = inertia
+        if temperature is not UNSET:
+            field_dict["temperature"] = temperature
+        if temperature_k is not UNSET:
+            field_dict["temperature_k"] = temperature_k
         if viscous is not UNSET:
             field_dict["viscous"] = viscous
 
@@ -42,10 +61,23 @@ class Effects:
         d = dict(src_dict)
         inertia = d.pop("inertia", UNSET)
 
+        temperature = d.pop("temperature", UNSET)
+
+        def _parse_temperature_k(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        temperature_k = _parse_temperature_k(d.pop("temperature_k", UNSET))
+
         viscous = d.pop("viscous", UNSET)
 
         effects = cls(
             inertia=inertia,
+            temperature=temperature,
+            temperature_k=temperature_k,
             viscous=viscous,
         )
 

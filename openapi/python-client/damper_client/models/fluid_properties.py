@@ -1,9 +1,11 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="FluidProperties")
 
@@ -12,15 +14,30 @@ T = TypeVar("T", bound="FluidProperties")
 class FluidProperties:
     """Damper oil at the test temperature.
 
-    Attributes:
-        density_kg_m3 (float): Fluid density [kg/m^3].
-        dynamic_viscosity_pa_s (float): Dynamic viscosity [Pa s].
-        vapour_pressure_pa_abs (float): Vapour pressure, absolute [Pa]; a node below it is flagged as cavitating.
+    The last four fields are optional oil data for ``effects.temperature`` (docs/physics.md 12.5):
+    density and viscosity are then the values at ``reference_temperature_k`` and follow the oil's
+    data sheet from there. Without them a damper is the thesis's, at one temperature.
+
+        Attributes:
+            density_kg_m3 (float): Fluid density [kg/m^3].
+            dynamic_viscosity_pa_s (float): Dynamic viscosity [Pa s].
+            vapour_pressure_pa_abs (float): Vapour pressure, absolute [Pa]; a node below it is flagged as cavitating.
+            kinematic_viscosity_100c_m2_s (float | None | Unset): The oil's data-sheet kinematic viscosity at 100 C [m^2/s].
+            kinematic_viscosity_40c_m2_s (float | None | Unset): The oil's data-sheet kinematic viscosity at 40 C [m^2/s] (1
+                mm^2/s = 1e-6).
+            reference_temperature_k (float | None | Unset): Temperature at which density_kg_m3 and dynamic_viscosity_pa_s
+                hold [K].
+            thermal_expansion_1_k (float | None | Unset): Volumetric thermal expansion coefficient alpha of the oil [1/K]
+                (mineral oil ~7e-4).
     """
 
     density_kg_m3: float
     dynamic_viscosity_pa_s: float
     vapour_pressure_pa_abs: float
+    kinematic_viscosity_100c_m2_s: float | None | Unset = UNSET
+    kinematic_viscosity_40c_m2_s: float | None | Unset = UNSET
+    reference_temperature_k: float | None | Unset = UNSET
+    thermal_expansion_1_k: float | None | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         density_kg_m3 = self.density_kg_m3
@@ -28,6 +45,30 @@ class FluidProperties:
         dynamic_viscosity_pa_s = self.dynamic_viscosity_pa_s
 
         vapour_pressure_pa_abs = self.vapour_pressure_pa_abs
+
+        kinematic_viscosity_100c_m2_s: float | None | Unset
+        if isinstance(self.kinematic_viscosity_100c_m2_s, Unset):
+            kinematic_viscosity_100c_m2_s = UNSET
+        else:
+            kinematic_viscosity_100c_m2_s = self.kinematic_viscosity_100c_m2_s
+
+        kinematic_viscosity_40c_m2_s: float | None | Unset
+        if isinstance(self.kinematic_viscosity_40c_m2_s, Unset):
+            kinematic_viscosity_40c_m2_s = UNSET
+        else:
+            kinematic_viscosity_40c_m2_s = self.kinematic_viscosity_40c_m2_s
+
+        reference_temperature_k: float | None | Unset
+        if isinstance(self.reference_temperature_k, Unset):
+            reference_temperature_k = UNSET
+        else:
+            reference_temperature_k = self.reference_temperature_k
+
+        thermal_expansion_1_k: float | None | Unset
+        if isinstance(self.thermal_expansion_1_k, Unset):
+            thermal_expansion_1_k = UNSET
+        else:
+            thermal_expansion_1_k = self.thermal_expansion_1_k
 
         field_dict: dict[str, Any] = {}
 
@@ -38,6 +79,14 @@ class FluidProperties:
                 "vapour_pressure_pa_abs": vapour_pressure_pa_abs,
             }
         )
+        if kinematic_viscosity_100c_m2_s is not UNSET:
+            field_dict["kinematic_viscosity_100c_m2_s"] = kinematic_viscosity_100c_m2_s
+        if kinematic_viscosity_40c_m2_s is not UNSET:
+            field_dict["kinematic_viscosity_40c_m2_s"] = kinematic_viscosity_40c_m2_s
+        if reference_temperature_k is not UNSET:
+            field_dict["reference_temperature_k"] = reference_temperature_k
+        if thermal_expansion_1_k is not UNSET:
+            field_dict["thermal_expansion_1_k"] = thermal_expansion_1_k
 
         return field_dict
 
@@ -50,10 +99,52 @@ class FluidProperties:
 
         vapour_pressure_pa_abs = d.pop("vapour_pressure_pa_abs")
 
+        def _parse_kinematic_viscosity_100c_m2_s(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        kinematic_viscosity_100c_m2_s = _parse_kinematic_viscosity_100c_m2_s(
+            d.pop("kinematic_viscosity_100c_m2_s", UNSET)
+        )
+
+        def _parse_kinematic_viscosity_40c_m2_s(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        kinematic_viscosity_40c_m2_s = _parse_kinematic_viscosity_40c_m2_s(d.pop("kinematic_viscosity_40c_m2_s", UNSET))
+
+        def _parse_reference_temperature_k(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        reference_temperature_k = _parse_reference_temperature_k(d.pop("reference_temperature_k", UNSET))
+
+        def _parse_thermal_expansion_1_k(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        thermal_expansion_1_k = _parse_thermal_expansion_1_k(d.pop("thermal_expansion_1_k", UNSET))
+
         fluid_properties = cls(
             density_kg_m3=density_kg_m3,
             dynamic_viscosity_pa_s=dynamic_viscosity_pa_s,
             vapour_pressure_pa_abs=vapour_pressure_pa_abs,
+            kinematic_viscosity_100c_m2_s=kinematic_viscosity_100c_m2_s,
+            kinematic_viscosity_40c_m2_s=kinematic_viscosity_40c_m2_s,
+            reference_temperature_k=reference_temperature_k,
+            thermal_expansion_1_k=thermal_expansion_1_k,
         )
 
         return fluid_properties

@@ -28,7 +28,9 @@ class ModelDamperIn:
             kind (Literal['model']):  Default: 'model'.
             amplitude_m (float | Unset): Amplitude of the sine tests [m]; 0.1 mm to 0.5 m, within half the stroke. Default:
                 0.013.
-            effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+            effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+                beyond
+                the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
             settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
                 closed (0 = full stiff);
                 turns count in from the softest preload (0 = softest).

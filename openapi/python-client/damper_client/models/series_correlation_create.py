@@ -25,7 +25,9 @@ class SeriesCorrelationCreate:
 
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+            beyond
+            the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);
             turns count in from the softest preload (0 = softest).

@@ -29,7 +29,9 @@ class SimulationCreate:
     Attributes:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         motion (DisplacementHistory | PeakVelocitySeries | SineMotion):
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+            beyond
+            the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         overrides (SimulationCreateOverrides | Unset): Parameter overrides by dotted path (settings.* and effects.*
             too).
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully

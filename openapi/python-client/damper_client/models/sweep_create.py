@@ -29,7 +29,9 @@ class SweepCreate:
         damper (InlineDamperRef | PresetRef | SavedDamperRef):
         motion (SineMotion): Sinusoidal dyno test, x = A sin(2 pi f t), sampled at steps_per_cycle points a cycle.
         vary (SweepCreateVary): Dotted path -> values to sweep (at least one each).
-        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only).
+        effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
+            beyond
+            the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         mode (SweepCreateMode | Unset):  Default: SweepCreateMode.GRID.
         settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
             closed (0 = full stiff);
