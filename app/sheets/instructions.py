@@ -79,8 +79,9 @@ def instruction_rows() -> list[tuple[str, str | None]]:
                 "instance valves.compression.spring_stiffness_n_m), the cell its value for that row. An empty cell",
                 "keeps the damper's own value. Values are SI, with the unit in the path name (_m metres, _m2 square",
                 "metres, _n newtons, _n_m N/m, _pa_gauge Pa gauge, _kg kilograms ...). effects.viscous and",
-                "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube. The paths of the preset are",
-                "listed at the end of this sheet; a path a row's damper lacks is rejected for that row.",
+                "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube; effects.temperature (TRUE/FALSE)",
+                "with effects.temperature_k (kelvin) takes the oil and the gas to that temperature. The paths of the",
+                "preset are listed at the end of this sheet; a path a row's damper lacks is rejected for that row.",
             ),
         ),
         ("Units", None),
@@ -148,8 +149,16 @@ def instruction_rows() -> list[tuple[str, str | None]]:
     for path, description, value in parameter_glossary(example):
         rows.append((path, f"{description} Preset value: {value!r}."))
     for path in EFFECTS_PATHS:
-        rows.append((path, f"{Effects.model_fields[path.split('.', 1)[1]].description} Default TRUE."))
+        field = Effects.model_fields[path.split(".", 1)[1]]
+        rows.append((path, f"{field.description} Default {_default_text(field.default)}."))
     return rows
+
+
+def _default_text(default: object) -> str:
+    """An effect's default as a sheet's cell shows it (TRUE/FALSE), None as an empty cell."""
+    if default is None:
+        return "empty (none)"
+    return str(default).upper() if isinstance(default, bool) else str(default)
 
 
 def parameter_glossary(damper: DamperParameters) -> list[tuple[str, str, object]]:

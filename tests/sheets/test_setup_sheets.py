@@ -473,3 +473,17 @@ def test_garbage_bytes_are_a_sheet_error_not_a_crash():
         read_setup_sheet(b"\x9f\r9\x18\xd5\x9e\xf0\x13\xe6lG", "file")
     with pytest.raises(SheetError):
         read_setup_sheet(b'setup,damper\n"FL,cane\n', "file.csv")
+
+
+def test_a_sheet_takes_the_oil_temperature_by_its_effect_columns():
+    """A setup row at 80 C (effects.temperature, effects.temperature_k) has less force at every
+    velocity than the same row at the preset's 22 C; a temperature without the switch names its cell."""
+    header = HEADER + ",effects.temperature,effects.temperature_k"
+    rows = [f"cold,{PRESET},12,2,12,2,,", f"hot,{PRESET},12,2,12,2,TRUE,353.15"]
+    result = evaluate(read_setup_sheet(("\n".join([header, *rows]) + "\n").encode(), "s.csv"))
+    cold, hot = result.setups
+    assert all(h < c for h, c in zip(hot.compression_force_n, cold.compression_force_n, strict=True))
+    assert all(abs(h) < abs(c) for h, c in zip(hot.rebound_force_n, cold.rebound_force_n, strict=True))
+    with pytest.raises(SheetError) as error:  # refused as the sheet is read, before any solve
+        read_setup_sheet(f"{header}\nbad,{PRESET},12,2,12,2,,353.15\n".encode(), "s.csv")
+    assert str(error.value).startswith("row 2, column H (effects.temperature_k): is used only with effects.temperature")
