@@ -77,7 +77,8 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         The four adjusters [clicks out, turns in], each within its adjuster's range.
     effects : Effects
         Which passage effects are on; one switched off (or the passage of a monotube) packs as
-        zero coefficients.
+        zero coefficients. With ``temperature`` on, the fluid and gas are packed at
+        ``temperature_k`` [K].
 
     Returns
     -------

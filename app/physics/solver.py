@@ -253,7 +253,8 @@ def simulate(
         (+ = compression), acceleration [m/s^2]; default the 3.2 Hz, 13 mm sine of thesis section
         6.2 (0.26 m/s peak) in 1000 steps.
     effects : Effects, optional
-        Viscous drop and fluid inertia of the external passage (twin tube); default both on.
+        Viscous drop and fluid inertia of the external passage (twin tube); default both on. With
+        ``temperature`` on, the oil and gas at ``temperature_k`` [K] (docs/physics.md 12.5).
     options : SolverOptions, optional
         Tolerances [-] and iteration limit [-] of every step (eqs 4.50-4.51).
     monitor : callable, optional

@@ -136,3 +136,25 @@ def test_a_monitored_correlation_reports_its_solve_and_gives_the_same_result():
     with pytest.raises(Stop) as raised:
         correlate(damper, AdjusterSettings(), arrays, measured, monitor=cancel)
     assert raised.value is stop
+
+
+def test_calibration_with_the_temperature_law_recovers_the_viscosity_at_the_reference():
+    """Logs of a hot damper (60 C) fitted with effects.temperature at 60 C give back its viscosity at
+    the reference (22 C); fitted without the law, the same logs give the hot oil's, less than half."""
+    rng = np.random.default_rng(5)
+    base = preset_data("cane-creek-double-barrel")
+    true_data = set_paths(base, {"fluid.dynamic_viscosity_pa_s": 0.15})
+    hot = Effects(inertia=False, temperature=True, temperature_k=333.15)
+    from app.physics import parse_damper
+
+    cases = []
+    for frequency_hz, settings in ((0.8, AdjusterSettings()), (3.2, AdjusterSettings(ls_compression_clicks=6))):
+        sine = SineMotion(amplitude_m=0.013, frequency_hz=frequency_hz, cycles=4, steps_per_cycle=150).sample()
+        motion = MotionArrays(sine.t_s, sine.x_m, sine.v_m_s, sine.a_m_s2, False, 1.0)
+        force = simulate(parse_damper(true_data), settings, motion, hot).force_net_n
+        cases.append(CalibrationCase(motion, force + rng.normal(0.0, 2.0, force.size), settings, f"{frequency_hz} Hz"))
+    bounds = {"fluid.dynamic_viscosity_pa_s": (0.01, 0.5)}
+    with_law = calibrate(base, cases, bounds, hot).parameters[0]
+    assert with_law.fitted == pytest.approx(0.15, rel=0.02)
+    without_law = calibrate(base, cases, bounds, Effects(inertia=False)).parameters[0]
+    assert without_law.fitted < 0.5 * 0.15
