@@ -11,7 +11,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.physics import AdjusterSettings, DamperInputError, Effects, SineMotion, load_preset, parse_damper, simulate
+from app.physics import (
+    AdjusterSettings,
+    DamperInputError,
+    Effects,
+    SineMotion,
+    load_preset,
+    packing,
+    parse_damper,
+    simulate,
+)
 from app.physics.cli import main
 from app.physics.packing import GAS_P_REF_ABS, LEAK_P, RHO, STATIC_FORCE_REF, pack
 from app.physics.parameters import ATMOSPHERIC_PRESSURE_PA, parse_effects
@@ -41,6 +50,12 @@ OIL_DATA = {
 # shock oil and an ISO VG 32 hydraulic oil (typical values, not one product each).
 DATA_SHEETS = [(9.0, 3.6), (16.0, 5.8), (33.0, 6.5), (32.0, 5.4)]
 ON = Effects(temperature=True)
+GLOBAL_SLOTS = (
+    *("A_C", "A_R", "A_ROD", "LEAK_P", "LEAK_C", "MASS", "FRIC_C", "FRIC_R", "RHO", "P_VAP_GAUGE"),
+    *("GAS_P_REF_ABS", "GAS_V_REF", "GAS_X_REF", "GAS_N", "GAS_INERTIA", "TWIN"),
+    *("PASS_R_LAM", "PASS_INERTANCE", "PASS_K_TURB", "PASS_RE_PER_Q", "STATIC_FORCE_REF"),
+)
+CIRCUIT_SLOTS = ("TOPOLOGY", "C_O", "C_B", "C_V", "A_V", "K_SPRING", "F_PRELOAD", "Y_MAX", "BETA", "A_FLOW")
 
 
 def cst(nu_m2_s: float) -> float:
@@ -119,13 +134,23 @@ def cases_before() -> dict[str, dict]:
     return cases
 
 
+def named(row) -> dict[str, str]:
+    """The row's coefficients by name (float.hex), so that slots other effects add or move do not
+    matter; a slot the stored rows name must still exist."""
+    slots = {name: getattr(packing, name) for name in GLOBAL_SLOTS}
+    for i, direction in enumerate(("compression", "rebound")):
+        base = packing.CIRCUIT_BASE + i * packing.CIRCUIT_SIZE
+        slots.update({f"{direction}.{name}": base + getattr(packing, name) for name in CIRCUIT_SLOTS})
+    return {name: float(row[index]).hex() for name, index in slots.items()}
+
+
 @pytest.mark.parametrize("name", list(cases_before()))
 def test_rows_with_the_law_off_are_the_bits_packed_before_it(name):
-    """Guards the default: the same damper, settings and effects pack, to the last bit, the row the
-    code packed before the temperature law existed (the kernel reads nothing else)."""
+    """Guards the default: the same damper, settings and effects pack, to the last bit, the
+    coefficients the code packed before the temperature law existed (the kernel reads nothing else)."""
     case = cases_before()[name]
     row = pack(parse_damper(case["damper"]), AdjusterSettings(**case["settings"]), Effects(**case["effects"]))
-    assert [float(value).hex() for value in row] == case["row"]
+    assert named(row) == case["row"]
 
 
 @pytest.mark.parametrize("name", list(cases_before()))
@@ -139,7 +164,7 @@ def test_oil_data_and_the_law_at_the_reference_leave_the_bits_alone(name):
         Effects(**case["effects"], temperature=True),
         Effects(**case["effects"], temperature=True, temperature_k=REFERENCE_K),
     ):
-        assert [float(value).hex() for value in pack(damper, settings, effects)] == case["row"], effects
+        assert named(pack(damper, settings, effects)) == case["row"], effects
 
 
 def test_a_run_at_the_reference_temperature_is_the_thesis_run_bit_for_bit(twin_tube, dyno_test):
@@ -183,6 +208,10 @@ def test_hot_oil_is_thinner_lighter_and_the_gas_pushes_harder(twin_tube):
     assert hot[LEAK_P] > 3 * cold[LEAK_P]  # laminar leakage goes as 1 / mu
     assert hot[GAS_P_REF_ABS] / cold[GAS_P_REF_ABS] == pytest.approx(353.15 / REFERENCE_K, rel=1e-14)
     assert hot[STATIC_FORCE_REF] > cold[STATIC_FORCE_REF]
+    # The valve circuits are packed with the hot density too: C = C_d A sqrt(2 / rho) (eq 4.12).
+    for base in (packing.CIRCUIT_BASE, packing.CIRCUIT_BASE + packing.CIRCUIT_SIZE):
+        for slot in (packing.C_O, packing.C_B, packing.C_V):
+            assert hot[base + slot] / cold[base + slot] == pytest.approx(math.sqrt(cold[RHO] / hot[RHO]), rel=1e-14)
 
 
 def test_a_fluid_made_from_its_data_sheet_follows_the_data_sheet_at_every_temperature():
