@@ -80,7 +80,8 @@ def instruction_rows() -> list[tuple[str, str | None]]:
                 "keeps the damper's own value. Values are SI, with the unit in the path name (_m metres, _m2 square",
                 "metres, _n newtons, _n_m N/m, _pa_gauge Pa gauge, _kg kilograms ...). effects.viscous and",
                 "effects.inertia (TRUE/FALSE) switch the passage effects of a twin tube; effects.friction (coulomb or",
-                "smooth) picks the friction law. The paths of the preset are",
+                "smooth) picks the friction law; effects.temperature (TRUE/FALSE) with effects.temperature_k",
+                "(kelvin) takes the oil and the gas to that temperature. The paths of the preset are",
                 "listed at the end of this sheet; a path a row's damper lacks is rejected for that row.",
             ),
         ),
@@ -150,9 +151,15 @@ def instruction_rows() -> list[tuple[str, str | None]]:
         rows.append((path, f"{description} Preset value: {value!r}."))
     for path in EFFECTS_PATHS:
         field = Effects.model_fields[path.split(".", 1)[1]]
-        default = ("TRUE" if field.default else "FALSE") if isinstance(field.default, bool) else field.default
-        rows.append((path, f"{field.description} Default {default}."))
+        rows.append((path, f"{field.description} Default {_default_text(field.default)}."))
     return rows
+
+
+def _default_text(default: object) -> str:
+    """An effect's default as a sheet's cell shows it (TRUE/FALSE), None as an empty cell."""
+    if default is None:
+        return "empty (none)"
+    return str(default).upper() if isinstance(default, bool) else str(default)
 
 
 def parameter_glossary(damper: DamperParameters) -> list[tuple[str, str, object]]:
