@@ -5,6 +5,7 @@ from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.effects_friction import EffectsFriction
 from ..types import UNSET, Unset
 
 T = TypeVar("T", bound="Effects")
@@ -16,6 +17,10 @@ class Effects:
     the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
 
         Attributes:
+            friction (EffectsFriction | Unset): Friction law of eq 4.3: 'coulomb' (the thesis; steps by F_fc + F_fr at a
+                reversal) or 'smooth' (tanh through zero velocity with an optional Stribeck peak; the damper's
+                friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).
+                Default: EffectsFriction.COULOMB.
             inertia (bool | Unset): Fluid inertia in the external passage (eqs 4.38-4.39). Default: True.
             temperature (bool | Unset): Take the oil's viscosity and density and the gas charge to temperature_k
                 (docs/physics.md 12.5); needs the fluid's oil data. Default: False.
@@ -24,12 +29,17 @@ class Effects:
             viscous (bool | Unset): Viscous pressure drop in the external passage (eq 4.44/4.45). Default: True.
     """
 
+    friction: EffectsFriction | Unset = EffectsFriction.COULOMB
     inertia: bool | Unset = True
     temperature: bool | Unset = False
     temperature_k: float | None | Unset = UNSET
     viscous: bool | Unset = True
 
     def to_dict(self) -> dict[str, Any]:
+        friction: str | Unset = UNSET
+        if not isinstance(self.friction, Unset):
+            friction = self.friction.value
+
         inertia = self.inertia
 
         temperature = self.temperature
@@ -45,6 +55,8 @@ class Effects:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
+        if friction is not UNSET:
+            field_dict["friction"] = friction
         if inertia is not UNSET:
             field_dict["inertia"] = inertia
         if temperature is not UNSET:
@@ -59,6 +71,13 @@ class Effects:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        _friction = d.pop("friction", UNSET)
+        friction: EffectsFriction | Unset
+        if isinstance(_friction, Unset):
+            friction = UNSET
+        else:
+            friction = EffectsFriction(_friction)
+
         inertia = d.pop("inertia", UNSET)
 
         temperature = d.pop("temperature", UNSET)
@@ -75,6 +94,7 @@ class Effects:
         viscous = d.pop("viscous", UNSET)
 
         effects = cls(
+            friction=friction,
             inertia=inertia,
             temperature=temperature,
             temperature_k=temperature_k,
