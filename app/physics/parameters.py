@@ -78,10 +78,10 @@ class FluidProperties(_Strict):
         nu_40, nu_100 = self.kinematic_viscosity_40c_m2_s, self.kinematic_viscosity_100c_m2_s
         if (nu_40 is None) != (nu_100 is None):
             missing = "kinematic_viscosity_100c_m2_s" if nu_100 is None else "kinematic_viscosity_40c_m2_s"
-            raise _Constraint(f"fluid.{missing}", None, "give both data-sheet viscosities (40 C and 100 C) or neither")
+            raise _Constraint(missing, None, "give both data-sheet viscosities (40 C and 100 C) or neither")
         if nu_40 is not None and nu_100 is not None and not nu_100 < nu_40:
             raise _Constraint(
-                "fluid.kinematic_viscosity_100c_m2_s", nu_100, f"must be below the 40 C viscosity ({nu_40:g} m^2/s)"
+                "kinematic_viscosity_100c_m2_s", nu_100, f"must be below the 40 C viscosity ({nu_40:g} m^2/s)"
             )
         return self
 
