@@ -85,6 +85,21 @@ class PlottedLine:
     marker: str
 
 
+def _model_line(ax: Any, x: Any, y: Any, marker: str, direction: str, markersize: float) -> None:
+    """The model's points of one direction, joined in the given order (open markers)."""
+    ax.plot(
+        x,
+        y,
+        "-",
+        marker=marker,
+        color=MODEL_COLOUR,
+        markersize=markersize,
+        markerfacecolor="none",
+        linewidth=1.2,
+        label=f"model, {direction}",
+    )
+
+
 def force_envelope(
     v_m_s: npt.NDArray[np.float64],
     measured_force_n: npt.NDArray[np.float64],
@@ -197,17 +212,7 @@ def _draw_pvp(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correlation: dict
             markersize=6,
             label=f"measured, {direction}",
         )
-        ax.plot(
-            speed,
-            np.array([p["model_force_n"] for p in ordered], dtype=float),
-            "-",
-            marker=marker,
-            color=MODEL_COLOUR,
-            markersize=4,
-            markerfacecolor="none",
-            linewidth=1.2,
-            label=f"model, {direction}",
-        )
+        _model_line(ax, speed, np.array([p["model_force_n"] for p in ordered], dtype=float), marker, direction, 4)
     _axes_style(
         ax, "Peak speed |v| of the run [m/s]", "Force at peak speed [N] (compression +, rebound -)", TITLES["pvp"]
     )
@@ -226,17 +231,7 @@ def _draw_force_envelope(ax: Axes, s: dict[str, npt.NDArray[np.float64]], correl
             markersize=5,
             label=f"measured, {direction}",
         )
-        ax.plot(
-            p.speed_m_s,
-            p.model_force_n,
-            "-",
-            marker=marker,
-            color=MODEL_COLOUR,
-            markersize=3.5,
-            markerfacecolor="none",
-            linewidth=1.2,
-            label=f"model, {direction}",
-        )
+        _model_line(ax, p.speed_m_s, p.model_force_n, marker, direction, 3.5)
     _axes_style(
         ax,
         f"Speed |v| [m/s] (bin centre, {ENVELOPE_BINS} bins)",
@@ -367,17 +362,7 @@ def render_series_figure(correlation: dict[str, Any], name: str, fmt: Literal["p
             markersize=6,
             label=f"measured, {direction}",
         )
-        ax.plot(
-            speed,
-            model,
-            "-",
-            marker=marker,
-            color=MODEL_COLOUR,
-            markersize=3.5,
-            markerfacecolor="none",
-            linewidth=1.2,
-            label=f"model, {direction}",
-        )
+        _model_line(ax, speed, model, marker, direction, 3.5)
     _axes_style(
         ax, "Peak speed |v| [m/s]", "Force at peak velocity, net [N] (compression +, rebound -)", SERIES_TITLES[name]
     )
