@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from .motion import SineMotion
-from .packing import gas_pressure_pa_gauge
+from .packing import gas_pressure_pa_gauge, preload_n
 from .parameters import AdjusterSettings, Effects, parse_damper
 from .results import SimulationResult
 from .solver import simulate
@@ -123,7 +123,7 @@ def model_figures(data: dict[str, Any], settings: AdjusterSettings = REFERENCE_S
 
     # Section 6.4.3 compares stiffnesses at the same preload, so the turns are reset to keep it.
     circuit = damper.valves.compression
-    preload = circuit.high_speed_adjuster.preload_n(settings.hs_compression_turns, circuit.spring_stiffness_n_m)
+    preload = preload_n(damper, settings, "compression")
     stiffer = _with(data, "valves.compression.spring_stiffness_n_m", circuit.spring_stiffness_n_m + 20_000.0)
     table = {"kind": "table", "turns": [0.0, 1.0], "preloads_n": [preload, preload]}
     stiffer = _with(stiffer, "valves.compression.high_speed_adjuster", table)

@@ -39,10 +39,20 @@ EXIT_OUTPUT_CLOSED = 1
 
 # Settings field -> (flag, type, metavar, help).
 _SETTING_FLAGS = {
-    "ls_compression_clicks": ("--ls-compression-clicks", int, "N", "low-speed compression [clicks out from closed]"),
-    "hs_compression_turns": ("--hs-compression-turns", float, "T", "high-speed compression [turns in, 0 = softest]"),
-    "ls_rebound_clicks": ("--ls-rebound-clicks", int, "N", "low-speed rebound [clicks out from closed]"),
-    "hs_rebound_turns": ("--hs-rebound-turns", float, "T", "high-speed rebound [turns in, 0 = softest]"),
+    "ls_compression_clicks": (
+        "--ls-compression-clicks",
+        int,
+        "N",
+        "low-speed compression [clicks, as the adjuster counts]",
+    ),
+    "hs_compression_turns": (
+        "--hs-compression-turns",
+        float,
+        "T",
+        "high-speed compression [turns, as the adjuster counts]",
+    ),
+    "ls_rebound_clicks": ("--ls-rebound-clicks", int, "N", "low-speed rebound [clicks, as the adjuster counts]"),
+    "hs_rebound_turns": ("--hs-rebound-turns", float, "T", "high-speed rebound [turns, as the adjuster counts]"),
 }
 
 _SOLVE_CSV_HELP = (

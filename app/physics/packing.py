@@ -162,9 +162,32 @@ def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterS
     }
     for i, direction in enumerate(("compression", "rebound")):
         circuit: ValveCircuit = getattr(damper.valves, direction)
-        clicks = getattr(settings, f"ls_{direction}_clicks")
-        turns = getattr(settings, f"hs_{direction}_turns")
+        clicks, turns = model_positions(damper, settings, direction)
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
+
+
+def model_positions(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> tuple[float, float]:
+    """One direction's settings, given as the maker counts them, in the model's convention.
+
+    Parameters
+    ----------
+    damper : DamperParameters
+        The damper, whose adjusters state the end each counts from (``counts_from``).
+    settings : AdjusterSettings
+        The settings as the maker counts them [clicks, turns].
+    direction : str
+        ``compression`` or ``rebound``.
+
+    Returns
+    -------
+    tuple of float
+        Clicks out from full stiff (closed) [clicks] and turns in from full soft [turns; positions
+        for a click table]; unchanged for adjusters counting from those ends (the thesis's).
+    """
+    circuit: ValveCircuit = getattr(damper.valves, direction)
+    clicks = circuit.low_speed_adjuster.clicks_from_closed(getattr(settings, f"ls_{direction}_clicks"))
+    turns = circuit.high_speed_adjuster.turns_from_soft(getattr(settings, f"hs_{direction}_turns"))
+    return clicks, turns
 
 
 def _pack_passage(row: FloatArray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:
@@ -188,7 +211,7 @@ def _pack_passage(row: FloatArray, damper: DamperParameters, effects: Effects, *
 
 
 def _pack_circuit(
-    row: FloatArray, base: int, circuit: ValveCircuit, clicks: int, turns: float, rho: float, flow_area: float
+    row: FloatArray, base: int, circuit: ValveCircuit, clicks: float, turns: float, rho: float, flow_area: float
 ) -> None:
     root = math.sqrt(2.0 / rho)
     bleed_area = circuit.low_speed_adjuster.area_m2(clicks)
@@ -209,14 +232,14 @@ def _pack_circuit(
 
 
 def bleed_area_m2(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> float:
-    """Bleed area of one direction at the given settings [m^2]."""
+    """Bleed area of one direction at the given settings (as the maker counts them) [m^2]."""
     circuit: ValveCircuit = getattr(damper.valves, direction)
-    return circuit.low_speed_adjuster.area_m2(getattr(settings, f"ls_{direction}_clicks"))
+    clicks, _ = model_positions(damper, settings, direction)
+    return circuit.low_speed_adjuster.area_m2(clicks)
 
 
 def preload_n(damper: DamperParameters, settings: AdjusterSettings, direction: str) -> float:
-    """Valve preload of one direction at the given settings [N]."""
+    """Valve preload of one direction at the given settings (as the maker counts them) [N]."""
     circuit: ValveCircuit = getattr(damper.valves, direction)
-    return circuit.high_speed_adjuster.preload_n(
-        getattr(settings, f"hs_{direction}_turns"), circuit.spring_stiffness_n_m
-    )
+    _, turns = model_positions(damper, settings, direction)
+    return circuit.high_speed_adjuster.preload_n(turns, circuit.spring_stiffness_n_m)

@@ -38,6 +38,12 @@ MIN_TEMPERATURE_K = 233.15
 MAX_TEMPERATURE_K = 423.15
 """Hottest, 150 C [K]: beyond it a damper oil is past its use, and the viscosity law its data."""
 
+LowSpeedEnd = Literal["closed", "open"]
+"""Which end a low-speed adjuster's click 0 is: 'closed' = full stiff (the thesis's), 'open' = full soft."""
+
+HighSpeedEnd = Literal["soft", "stiff"]
+"""Which end a high-speed adjuster's turn 0 is: 'soft' = least preload (the thesis's), 'stiff' = most."""
+
 TemperatureK = Annotated[float, Field(ge=MIN_TEMPERATURE_K, le=MAX_TEMPERATURE_K)]
 DataSheetViscosity = Annotated[float, Field(ge=2e-6, le=1e-2)]
 """A data-sheet kinematic viscosity [m^2/s]: 2 to 10,000 mm^2/s, where ASTM D341's simple form holds."""
@@ -179,8 +185,10 @@ class Passage(_Strict):
 class NeedleBleedAdjuster(_Strict):
     """Low-speed adjuster: a conical needle in a sharp-edged bleed orifice (section 5.2).
 
-    Clicks count out from fully closed: click 0 is full stiff. The needle's retraction from the
-    sealing position is h = closed_lift_m + clicks * thread_pitch_m / clicks_per_turn; the open
+    ``counts_from`` says which end the maker's click 0 is: ``closed`` (full stiff, the Cane Creek's
+    clicks counting out, thesis 5.2) or ``open`` (full soft). In clicks from closed c (see
+    :meth:`clicks_from_closed`) the needle's retraction from the
+    sealing position is h = closed_lift_m + c * thread_pitch_m / clicks_per_turn; the open
     area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
     orifice area.
 
@@ -203,7 +211,11 @@ class NeedleBleedAdjuster(_Strict):
     clicks_per_turn: PositiveInt = Field(description="Detent clicks per turn [-].")
     click_range: PositiveInt = Field(description="Clicks from fully closed to fully open [-].")
     closed_lift_m: PositiveFloat = Field(
-        description="Needle retraction at click 0 [m]; > 0 because the needle never seals the bleed."
+        description="Needle retraction when fully closed (full stiff) [m]; > 0 because the needle never seals "
+        "the bleed."
+    )
+    counts_from: LowSpeedEnd = Field(
+        "closed", description="Which end the maker's click 0 is: 'closed' (full stiff) or 'open' (full soft)."
     )
 
     @model_validator(mode="after")
@@ -245,6 +257,10 @@ class NeedleBleedAdjuster(_Strict):
     def max_clicks(self) -> int:
         return self.click_range
 
+    def clicks_from_closed(self, clicks: float) -> float:
+        """The maker's click count as clicks out from full stiff [clicks] (``counts_from``)."""
+        return _from_end(clicks, self.max_clicks, mirrored=self.counts_from == "open")
+
     @property
     def falling_lift_m(self) -> float:
         """Retraction h_fall = d_o (1 + sqrt(1 - cos(phi))) / sin(2 phi) beyond which the bleed area
@@ -271,27 +287,38 @@ class NeedleBleedAdjuster(_Strict):
         return math.pi * gap * (self.orifice_diameter_m - gap * math.cos(phi))
 
     def area_m2(self, clicks: float) -> float:
-        """Bleed area at a click setting [m^2]."""
+        """Bleed area at clicks out from full stiff [m^2]; a maker's count goes through
+        :meth:`clicks_from_closed` first."""
         h = self.closed_lift_m + clicks * self.thread_pitch_m / self.clicks_per_turn
         return min(self._cone_area_m2(h), self._orifice_area_m2())
 
 
 class TableBleedAdjuster(_Strict):
-    """Low-speed adjuster given as a measured table: areas_m2[i] is the bleed area at click i."""
+    """Low-speed adjuster given as a measured table: areas_m2[i] is the bleed area at the maker's click i.
+
+    With ``counts_from`` ``closed`` click 0 is full stiff and the areas never fall with clicks; with
+    ``open`` click 0 is full soft and they never rise: either way the bleed opens toward soft.
+    """
 
     kind: Literal["table"] = "table"
     areas_m2: list[PositiveFloat] = Field(
-        min_length=1, description="Bleed area per click from 0 [m^2], never falling with clicks."
+        min_length=1,
+        description="Bleed area per click from the maker's click 0 [m^2], never falling toward full soft.",
+    )
+    counts_from: LowSpeedEnd = Field(
+        "closed", description="Which end the maker's click 0 is: 'closed' (full stiff) or 'open' (full soft)."
     )
 
     @model_validator(mode="after")
     def _rising(self) -> TableBleedAdjuster:
-        # Clicks count out from full stiff: a bleed that closes as it is opened is a typo or a
-        # table in the wrong order, and the solver's bracket assumes neither.
+        # A bleed that closes as it is opened is a typo or a table in the wrong order, and the
+        # solver's bracket assumes neither.
+        opening = self.counts_from == "closed"
         for i, (before, after) in enumerate(itertools.pairwise(self.areas_m2), start=1):
-            if after < before:
+            if (after < before) if opening else (after > before):
+                way = "fall with clicks from closed" if opening else "rise with clicks from open"
                 raise _Constraint(
-                    f"areas_m2.{i}", after, f"bleed area must not fall with clicks ({before:g} m^2 at click {i - 1})"
+                    f"areas_m2.{i}", after, f"bleed area must not {way} ({before:g} m^2 at click {i - 1})"
                 )
         return self
 
@@ -299,31 +326,54 @@ class TableBleedAdjuster(_Strict):
     def max_clicks(self) -> int:
         return len(self.areas_m2) - 1
 
+    def clicks_from_closed(self, clicks: float) -> float:
+        """The maker's click count as clicks out from full stiff [clicks] (``counts_from``)."""
+        return _from_end(clicks, self.max_clicks, mirrored=self.counts_from == "open")
+
     def area_m2(self, clicks: float) -> float:
-        """Bleed area at a click setting [m^2] (integer clicks; fractional ones interpolated)."""
-        index = range(len(self.areas_m2))
-        return float(_interp(clicks, list(index), self.areas_m2))
+        """Bleed area at clicks out from full stiff [m^2] (integer clicks; fractional ones
+        interpolated); a maker's count goes through :meth:`clicks_from_closed` first."""
+        areas = self.areas_m2 if self.counts_from == "closed" else self.areas_m2[::-1]
+        return float(_interp(clicks, list(range(len(areas))), areas))
 
 
 class ThreadPreloadAdjuster(_Strict):
-    """High-speed adjuster: a threaded spring seat; F_p = base + k * pitch * turns (section 6.1.3)."""
+    """High-speed adjuster: a threaded spring seat; F_p = base + k * pitch * t (section 6.1.3), t in
+    turns from full soft.
+
+    ``counts_from`` says which end the maker's turn 0 is: ``soft`` (the least preload, the Cane
+    Creek's) or ``stiff`` (the most); :meth:`turns_from_soft` converts the maker's count.
+    """
 
     kind: Literal["thread"] = "thread"
-    base_preload_n: NonNegativeFloat = Field(description="Spring preload at 0 turns [N].")
+    base_preload_n: NonNegativeFloat = Field(description="Spring preload at full soft (0 turns from soft) [N].")
     thread_pitch_m: PositiveFloat = Field(description="Adjuster thread pitch [m per turn].")
-    max_turns: PositiveFloat = Field(description="Turns of adjustment from 0 [-].")
+    max_turns: PositiveFloat = Field(description="Turns of adjustment from end to end [-].")
+    counts_from: HighSpeedEnd = Field(
+        "soft", description="Which end the maker's turn 0 is: 'soft' (least preload) or 'stiff' (most)."
+    )
+
+    def turns_from_soft(self, turns: float) -> float:
+        """The maker's turn count as turns in from full soft [turns] (``counts_from``)."""
+        return _from_end(turns, self.max_turns, mirrored=self.counts_from == "stiff")
 
     def preload_n(self, turns: float, spring_stiffness_n_m: float) -> float:
-        """Valve preload at a turn setting [N]."""
+        """Valve preload at turns from full soft [N]."""
         return self.base_preload_n + spring_stiffness_n_m * self.thread_pitch_m * turns
 
 
 class TablePreloadAdjuster(_Strict):
-    """High-speed adjuster given as a table of (turns, preload) points, linearly interpolated."""
+    """High-speed adjuster given as a table of (turns, preload) points, linearly interpolated.
+
+    The points are at the maker's turns; with ``counts_from`` ``stiff`` turn 0 is the stiff end.
+    """
 
     kind: Literal["table"] = "table"
     turns: list[NonNegativeFloat] = Field(min_length=2, description="Turn settings, increasing [-].")
     preloads_n: list[NonNegativeFloat] = Field(min_length=2, description="Preload at each setting [N].")
+    counts_from: HighSpeedEnd = Field(
+        "soft", description="Which end the maker's turn 0 is: 'soft' (least preload) or 'stiff' (most)."
+    )
 
     @model_validator(mode="after")
     def _matched(self) -> TablePreloadAdjuster:
@@ -337,12 +387,72 @@ class TablePreloadAdjuster(_Strict):
     def max_turns(self) -> float:
         return self.turns[-1]
 
+    def turns_from_soft(self, turns: float) -> float:
+        """The maker's turn count as turns in from full soft [turns] (``counts_from``)."""
+        return _from_end(turns, self.max_turns, mirrored=self.counts_from == "stiff")
+
     def preload_n(self, turns: float, spring_stiffness_n_m: float) -> float:
-        return float(_interp(turns, self.turns, self.preloads_n))
+        """Valve preload at turns from full soft [N]."""
+        if self.counts_from == "soft":
+            return float(_interp(turns, self.turns, self.preloads_n))
+        top = self.max_turns
+        return float(_interp(turns, [top - t for t in self.turns[::-1]], self.preloads_n[::-1]))
+
+
+class ClickTablePreloadAdjuster(_Strict):
+    """High-speed adjuster given as measured preloads per click (or per marked turn): preloads_n[i]
+    is the valve preload at the maker's position i, fractional positions linearly interpolated.
+
+    With ``counts_from`` ``soft`` position 0 is the least preload and the preloads never fall with
+    the index; with ``stiff`` it is the most and they never rise: either way the preload grows
+    toward stiff, and a table that does not is refused naming the index.
+    """
+
+    kind: Literal["click_table"] = "click_table"
+    preloads_n: list[NonNegativeFloat] = Field(
+        min_length=2, description="Valve preload at each position from the maker's 0 [N], never falling toward stiff."
+    )
+    counts_from: HighSpeedEnd = Field(
+        "soft", description="Which end the maker's position 0 is: 'soft' (least preload) or 'stiff' (most)."
+    )
+
+    @model_validator(mode="after")
+    def _toward_stiff(self) -> ClickTablePreloadAdjuster:
+        stiffening = self.counts_from == "soft"
+        for i, (before, after) in enumerate(itertools.pairwise(self.preloads_n), start=1):
+            if (after < before) if stiffening else (after > before):
+                way = "fall with clicks from soft" if stiffening else "rise with clicks from stiff"
+                raise _Constraint(
+                    f"preloads_n.{i}", after, f"preload must not {way} ({before:g} N at position {i - 1})"
+                )
+        return self
+
+    @property
+    def max_turns(self) -> float:
+        """The top position [clicks or marked turns, as the maker counts]."""
+        return float(len(self.preloads_n) - 1)
+
+    def turns_from_soft(self, turns: float) -> float:
+        """The maker's position as positions in from full soft (``counts_from``)."""
+        return _from_end(turns, self.max_turns, mirrored=self.counts_from == "stiff")
+
+    def preload_n(self, turns: float, spring_stiffness_n_m: float) -> float:
+        """Valve preload at positions from full soft [N] (the spring rate is not used: the table is measured)."""
+        preloads = self.preloads_n if self.counts_from == "soft" else self.preloads_n[::-1]
+        return float(_interp(turns, [float(i) for i in range(len(preloads))], preloads))
+
+
+def _from_end(count: float, top: float, *, mirrored: bool) -> float:
+    """A count from one end of an adjuster's range as a count from the other when mirrored: c -> top - c.
+
+    The one place the maker's convention is turned into the model's (clicks from closed, turns from soft)."""
+    return top - count if mirrored else count
 
 
 LowSpeedAdjuster = Annotated[NeedleBleedAdjuster | TableBleedAdjuster, Field(discriminator="kind")]
-HighSpeedAdjuster = Annotated[ThreadPreloadAdjuster | TablePreloadAdjuster, Field(discriminator="kind")]
+HighSpeedAdjuster = Annotated[
+    ThreadPreloadAdjuster | TablePreloadAdjuster | ClickTablePreloadAdjuster, Field(discriminator="kind")
+]
 
 
 class ValveCircuit(_Strict):
@@ -468,13 +578,27 @@ class _Constraint(ValueError):
 
 
 class AdjusterSettings(_Strict):
-    """The four external adjusters (section 5.2). Clicks count out from fully closed (0 = full stiff);
-    turns count in from the softest preload (0 = softest)."""
+    """The four external adjusters (section 5.2), each as its maker counts it: from the end its
+    adjuster's ``counts_from`` names (the Cane Creek's clicks count out from full stiff, its turns
+    in from the softest preload). The physics converts them (``clicks_from_closed``,
+    ``turns_from_soft``)."""
 
-    ls_compression_clicks: Annotated[int, Field(ge=0)] = Field(12, description="Low-speed compression [clicks].")
-    hs_compression_turns: NonNegativeFloat = Field(2.0, description="High-speed compression [turns].")
-    ls_rebound_clicks: Annotated[int, Field(ge=0)] = Field(12, description="Low-speed rebound [clicks].")
-    hs_rebound_turns: NonNegativeFloat = Field(2.0, description="High-speed rebound [turns].")
+    ls_compression_clicks: Annotated[int, Field(ge=0)] = Field(
+        12, description="Low-speed compression [clicks], from the end the adjuster counts from."
+    )
+    hs_compression_turns: NonNegativeFloat = Field(
+        2.0,
+        description="High-speed compression [turns; clicks for a click_table adjuster], from the end the adjuster "
+        "counts from.",
+    )
+    ls_rebound_clicks: Annotated[int, Field(ge=0)] = Field(
+        12, description="Low-speed rebound [clicks], from the end the adjuster counts from."
+    )
+    hs_rebound_turns: NonNegativeFloat = Field(
+        2.0,
+        description="High-speed rebound [turns; clicks for a click_table adjuster], from the end the adjuster "
+        "counts from.",
+    )
 
 
 class Effects(_Strict):
@@ -580,7 +704,7 @@ def _parse(model: type[_Model], data: object, prefix: str) -> _Model:
 def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
     error = exc.errors(include_url=False)[0]
     ctx_error = (error.get("ctx") or {}).get("error")
-    loc = [str(part) for part in error["loc"] if str(part) not in ("needle", "table", "thread")]
+    loc = [str(part) for part in error["loc"] if str(part) not in ("needle", "table", "thread", "click_table")]
     if isinstance(ctx_error, _Constraint):
         # A constraint of a nested model (an adjuster) names its field within that model.
         return DamperInputError(prefix + ".".join([*loc, ctx_error.field]), ctx_error.value, ctx_error.constraint)
@@ -590,16 +714,38 @@ def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
 
 
 def check_settings(damper: DamperParameters, settings: AdjusterSettings) -> None:
-    """Check each setting against its adjuster's range (raises :class:`DamperInputError`)."""
+    """Check each setting against its adjuster's range (raises :class:`DamperInputError`).
+
+    The message states the range and the end the adjuster counts from, since a user who counts
+    from the other end reads an out-of-range number as a typo of the convention."""
     for direction in ("compression", "rebound"):
         circuit: ValveCircuit = getattr(damper.valves, direction)
         clicks = getattr(settings, f"ls_{direction}_clicks")
         turns = getattr(settings, f"hs_{direction}_turns")
-        top = circuit.low_speed_adjuster.max_clicks
+        low = circuit.low_speed_adjuster
+        top = low.max_clicks
         if clicks > top:
-            raise DamperInputError(f"settings.ls_{direction}_clicks", clicks, f"must be between 0 and {top} clicks")
-        top_turns = circuit.high_speed_adjuster.max_turns
-        if turns > top_turns + 1e-12:
             raise DamperInputError(
-                f"settings.hs_{direction}_turns", turns, f"must be between 0 and {top_turns:g} turns"
+                f"settings.ls_{direction}_clicks", clicks, f"must be between 0 and {top} clicks, {_low_end(low)}"
             )
+        high = circuit.high_speed_adjuster
+        top_turns = high.max_turns
+        if turns > top_turns + 1e-12:
+            unit = "clicks" if high.kind == "click_table" else "turns"
+            raise DamperInputError(
+                f"settings.hs_{direction}_turns",
+                turns,
+                f"must be between 0 and {top_turns:g} {unit}, {_high_end(high)}",
+            )
+
+
+def _low_end(adjuster: NeedleBleedAdjuster | TableBleedAdjuster) -> str:
+    if adjuster.counts_from == "closed":
+        return "counted out from closed (click 0 = full stiff)"
+    return "counted in from open (click 0 = full soft)"
+
+
+def _high_end(adjuster: ThreadPreloadAdjuster | TablePreloadAdjuster | ClickTablePreloadAdjuster) -> str:
+    if adjuster.counts_from == "soft":
+        return "counted from full soft (0 = least preload)"
+    return "counted from full stiff (0 = most preload)"

@@ -39,6 +39,7 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
             "clicks_per_turn": 6,
             "click_range": 24,
             "closed_lift_m": 0.659e-3,
+            "counts_from": "closed",
         },
         "orifice_area_m2": 1.545e-5,
         "orifice_discharge_coefficient": 0.68,
@@ -52,6 +53,7 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
             "base_preload_n": base_preload_n,
             "thread_pitch_m": 0.75e-3,
             "max_turns": 4.0,
+            "counts_from": "soft",
         },
         "momentum_coefficient": 0.3,
         "max_lift_m": 1.5e-3,
@@ -70,6 +72,8 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         needle + "clicks_per_turn": "thesis 5.2 (one click = 1/6 turn)",
         needle + "click_range": "thesis 5.2 (24 clicks)",
         needle + "closed_lift_m": _CALIBRATED + " (the needle always covers part of the orifice, 5.2)",
+        needle
+        + "counts_from": "thesis 5.2 (clockwise is stiffer; clicks counted out from fully closed: click 0 = full stiff)",
         p + "orifice_area_m2": _CALIBRATED + " (4.4 mm equivalent diameter)",
         p + "orifice_discharge_coefficient": "thesis 6.1.4 (0.68)",
         p + "valve_diameter_m": "thesis 5.2 (about 10 mm)",
@@ -80,6 +84,8 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         p + "high_speed_adjuster.base_preload_n": preload_source,
         p + "high_speed_adjuster.thread_pitch_m": "thesis 6.1.3 (0.75 mm thread; 15 N a turn)",
         p + "high_speed_adjuster.max_turns": "thesis 5.2 (4 turns)",
+        p
+        + "high_speed_adjuster.counts_from": "thesis 6.1.3 (each turn stiffer from soft adds 15 N of preload: turn 0 = least preload)",
         p + "momentum_coefficient": "thesis 4.2.5 (Lang: 0.3)",
         p + "max_lift_m": _ESTIMATE,
     }
