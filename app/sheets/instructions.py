@@ -58,14 +58,16 @@ def instruction_rows() -> list[tuple[str, str | None]]:
         (
             ls_c,
             _text(
-                f"Required. {setting[ls_c]} A whole number; 0 = fully closed (full stiff).",
-                f"The {EXAMPLE_PRESET} preset has 0 to {clicks} clicks.",
+                f"Required. {setting[ls_c]} A whole number, counted as the damper's adjuster counts it",
+                "(its low_speed_adjuster.counts_from: 'closed', 0 = full stiff, or 'open', 0 = full soft).",
+                f"The {EXAMPLE_PRESET} preset counts from closed and has 0 to {clicks} clicks.",
             ),
         ),
         (
             hs_c,
             _text(
-                f"Required. {setting[hs_c]} 0 = softest preload. The {EXAMPLE_PRESET} preset has",
+                f"Required. {setting[hs_c]} Its high_speed_adjuster.counts_from says whether 0 is the softest",
+                f"preload ('soft') or the stiffest ('stiff'). The {EXAMPLE_PRESET} preset counts from soft and has",
                 f"0 to {turns:g} turns; fractions of a turn are allowed.",
             ),
         ),

@@ -7,8 +7,8 @@ column                      required  meaning
 ==========================  ========  ==========================================================
 setup                       yes       name of the setup (FL, FR, RL, RR ...), unique in the sheet
 damper                      yes       preset name or saved damper id
-ls_compression_clicks       yes       low-speed compression [clicks out from closed]
-hs_compression_turns        yes       high-speed compression [turns in from softest]
+ls_compression_clicks       yes       low-speed compression [clicks, as the adjuster counts]
+hs_compression_turns        yes       high-speed compression [turns, as the adjuster counts]
 ls_rebound_clicks           yes       low-speed rebound [clicks]
 hs_rebound_turns            yes       high-speed rebound [turns]
 notes                       no        free text, kept as it is

@@ -43,7 +43,7 @@ def template_xlsx() -> bytes:
         formula1="0",
         allow_blank=False,
         promptTitle="clicks",
-        prompt="Whole clicks out from fully closed (0 = full stiff).",
+        prompt="Whole clicks as the damper's adjuster counts them (the preset: from closed, 0 = full stiff).",
     )
     turns = DataValidation(
         type="decimal",
@@ -51,7 +51,7 @@ def template_xlsx() -> bytes:
         formula1="0",
         allow_blank=False,
         promptTitle="turns",
-        prompt="Turns in from the softest preload (0 = softest).",
+        prompt="Turns as the damper's adjuster counts them (the preset: from soft, 0 = softest).",
     )
     sheet.add_data_validation(clicks)
     sheet.add_data_validation(turns)
