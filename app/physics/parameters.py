@@ -716,8 +716,9 @@ def _as_input_error(exc: ValidationError, prefix: str) -> DamperInputError:
 def check_settings(damper: DamperParameters, settings: AdjusterSettings) -> None:
     """Check each setting against its adjuster's range (raises :class:`DamperInputError`).
 
-    The message states the range and the end the adjuster counts from, since a user who counts
-    from the other end reads an out-of-range number as a typo of the convention."""
+    The message states the end the adjuster counts from and the range, since a user who counts
+    from the other end would otherwise read the refusal as a typo; the range comes last, so that
+    the sheet's "(got n)" follows it."""
     for direction in ("compression", "rebound"):
         circuit: ValveCircuit = getattr(damper.valves, direction)
         clicks = getattr(settings, f"ls_{direction}_clicks")
@@ -726,7 +727,7 @@ def check_settings(damper: DamperParameters, settings: AdjusterSettings) -> None
         top = low.max_clicks
         if clicks > top:
             raise DamperInputError(
-                f"settings.ls_{direction}_clicks", clicks, f"must be between 0 and {top} clicks, {_low_end(low)}"
+                f"settings.ls_{direction}_clicks", clicks, f"{_low_end(low)}, must be between 0 and {top} clicks"
             )
         high = circuit.high_speed_adjuster
         top_turns = high.max_turns
@@ -735,7 +736,7 @@ def check_settings(damper: DamperParameters, settings: AdjusterSettings) -> None
             raise DamperInputError(
                 f"settings.hs_{direction}_turns",
                 turns,
-                f"must be between 0 and {top_turns:g} {unit}, {_high_end(high)}",
+                f"{_high_end(high)}, must be between 0 and {top_turns:g} {unit}",
             )
 
 

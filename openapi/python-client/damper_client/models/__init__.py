@@ -13,6 +13,8 @@ from .calibration_list import CalibrationList
 from .calibration_result_out import CalibrationResultOut
 from .calibration_result_out_cases_item import CalibrationResultOutCasesItem
 from .calibration_summary import CalibrationSummary
+from .click_table_preload_adjuster import ClickTablePreloadAdjuster
+from .click_table_preload_adjuster_counts_from import ClickTablePreloadAdjusterCountsFrom
 from .correlation_create import CorrelationCreate
 from .correlation_figure_format import CorrelationFigureFormat
 from .correlation_list import CorrelationList
@@ -104,6 +106,7 @@ from .list_jobs_kind_type_0 import ListJobsKindType0
 from .list_jobs_status_type_0 import ListJobsStatusType0
 from .model_damper_in import ModelDamperIn
 from .needle_bleed_adjuster import NeedleBleedAdjuster
+from .needle_bleed_adjuster_counts_from import NeedleBleedAdjusterCountsFrom
 from .parse_options import ParseOptions
 from .parse_options_columns_type_0 import ParseOptionsColumnsType0
 from .parse_options_force_positive import ParseOptionsForcePositive
@@ -180,14 +183,17 @@ from .sweep_run_result_out_arrays import SweepRunResultOutArrays
 from .sweep_run_result_out_overrides import SweepRunResultOutOverrides
 from .sweep_run_result_out_summary import SweepRunResultOutSummary
 from .table_bleed_adjuster import TableBleedAdjuster
+from .table_bleed_adjuster_counts_from import TableBleedAdjusterCountsFrom
 from .table_correlation_result_out import TableCorrelationResultOut
 from .table_correlation_result_out_by_direction import TableCorrelationResultOutByDirection
 from .table_correlation_result_out_dropped_points_item import TableCorrelationResultOutDroppedPointsItem
 from .table_correlation_result_out_points import TableCorrelationResultOutPoints
 from .table_preload_adjuster import TablePreloadAdjuster
+from .table_preload_adjuster_counts_from import TablePreloadAdjusterCountsFrom
 from .target import Target
 from .target_point import TargetPoint
 from .thread_preload_adjuster import ThreadPreloadAdjuster
+from .thread_preload_adjuster_counts_from import ThreadPreloadAdjusterCountsFrom
 from .unsprung_step_force import UnsprungStepForce
 from .validation_issue import ValidationIssue
 from .valve_circuit import ValveCircuit
@@ -216,6 +222,8 @@ __all__ = (
     "CalibrationResultOut",
     "CalibrationResultOutCasesItem",
     "CalibrationSummary",
+    "ClickTablePreloadAdjuster",
+    "ClickTablePreloadAdjusterCountsFrom",
     "CorrelationCreate",
     "CorrelationFigureFormat",
     "CorrelationList",
@@ -307,6 +315,7 @@ __all__ = (
     "ListJobsStatusType0",
     "ModelDamperIn",
     "NeedleBleedAdjuster",
+    "NeedleBleedAdjusterCountsFrom",
     "ParseOptions",
     "ParseOptionsColumnsType0",
     "ParseOptionsForcePositive",
@@ -383,14 +392,17 @@ __all__ = (
     "SweepRunResultOutOverrides",
     "SweepRunResultOutSummary",
     "TableBleedAdjuster",
+    "TableBleedAdjusterCountsFrom",
     "TableCorrelationResultOut",
     "TableCorrelationResultOutByDirection",
     "TableCorrelationResultOutDroppedPointsItem",
     "TableCorrelationResultOutPoints",
     "TablePreloadAdjuster",
+    "TablePreloadAdjusterCountsFrom",
     "Target",
     "TargetPoint",
     "ThreadPreloadAdjuster",
+    "ThreadPreloadAdjusterCountsFrom",
     "UnsprungStepForce",
     "ValidationIssue",
     "ValveCircuit",

@@ -12,14 +12,19 @@ T = TypeVar("T", bound="AdjusterSettings")
 
 @_attrs_define
 class AdjusterSettings:
-    """The four external adjusters (section 5.2). Clicks count out from fully closed (0 = full stiff);
-    turns count in from the softest preload (0 = softest).
+    """The four external adjusters (section 5.2), each as its maker counts it: from the end its
+    adjuster's ``counts_from`` names (the Cane Creek's clicks count out from full stiff, its turns
+    in from the softest preload). The physics converts them (``clicks_from_closed``,
+    ``turns_from_soft``).
 
         Attributes:
-            hs_compression_turns (float | Unset): High-speed compression [turns]. Default: 2.0.
-            hs_rebound_turns (float | Unset): High-speed rebound [turns]. Default: 2.0.
-            ls_compression_clicks (int | Unset): Low-speed compression [clicks]. Default: 12.
-            ls_rebound_clicks (int | Unset): Low-speed rebound [clicks]. Default: 12.
+            hs_compression_turns (float | Unset): High-speed compression [turns; clicks for a click_table adjuster], from
+                the end the adjuster counts from. Default: 2.0.
+            hs_rebound_turns (float | Unset): High-speed rebound [turns; clicks for a click_table adjuster], from the end
+                the adjuster counts from. Default: 2.0.
+            ls_compression_clicks (int | Unset): Low-speed compression [clicks], from the end the adjuster counts from.
+                Default: 12.
+            ls_rebound_clicks (int | Unset): Low-speed rebound [clicks], from the end the adjuster counts from. Default: 12.
     """
 
     hs_compression_turns: float | Unset = 2.0

@@ -19,9 +19,11 @@ class CalibrationCaseIn:
     """
     Attributes:
         dyno_file_id (str):
-        settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
-            closed (0 = full stiff);
-            turns count in from the softest preload (0 = softest).
+        settings (AdjusterSettings | Unset): The four external adjusters (section 5.2), each as its maker counts it:
+            from the end its
+            adjuster's ``counts_from`` names (the Cane Creek's clicks count out from full stiff, its turns
+            in from the softest preload). The physics converts them (``clicks_from_closed``,
+            ``turns_from_soft``).
     """
 
     dyno_file_id: str

@@ -31,9 +31,11 @@ class ModelDamperIn:
             effects (Effects | Unset): Which passage effects of section 4.4 are included (twin tube only), and the effects
                 beyond
                 the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
-            settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
-                closed (0 = full stiff);
-                turns count in from the softest preload (0 = softest).
+            settings (AdjusterSettings | Unset): The four external adjusters (section 5.2), each as its maker counts it:
+                from the end its
+                adjuster's ``counts_from`` names (the Cane Creek's clicks count out from full stiff, its turns
+                in from the softest preload). The physics converts them (``clicks_from_closed``,
+                ``turns_from_soft``).
             velocities_m_s (list[float] | Unset): Peak speeds of the diagram [m/s].
     """
 

@@ -5,6 +5,9 @@ from typing import Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.needle_bleed_adjuster_counts_from import NeedleBleedAdjusterCountsFrom
+from ..types import UNSET, Unset
+
 T = TypeVar("T", bound="NeedleBleedAdjuster")
 
 
@@ -12,8 +15,10 @@ T = TypeVar("T", bound="NeedleBleedAdjuster")
 class NeedleBleedAdjuster:
     """Low-speed adjuster: a conical needle in a sharp-edged bleed orifice (section 5.2).
 
-    Clicks count out from fully closed: click 0 is full stiff. The needle's retraction from the
-    sealing position is h = closed_lift_m + clicks * thread_pitch_m / clicks_per_turn; the open
+    ``counts_from`` says which end the maker's click 0 is: ``closed`` (full stiff, the Cane Creek's
+    clicks counting out, thesis 5.2) or ``open`` (full soft). In clicks from closed c (see
+    :meth:`clicks_from_closed`) the needle's retraction from the
+    sealing position is h = closed_lift_m + c * thread_pitch_m / clicks_per_turn; the open
     area between cone and orifice edge is pi h sin(phi) (d_o - h sin(phi) cos(phi)), capped at the
     orifice area.
 
@@ -29,11 +34,14 @@ class NeedleBleedAdjuster:
         Attributes:
             click_range (int): Clicks from fully closed to fully open [-].
             clicks_per_turn (int): Detent clicks per turn [-].
-            closed_lift_m (float): Needle retraction at click 0 [m]; > 0 because the needle never seals the bleed.
+            closed_lift_m (float): Needle retraction when fully closed (full stiff) [m]; > 0 because the needle never seals
+                the bleed.
             kind (Literal['needle']):  Default: 'needle'.
             needle_half_angle_deg (float): Half-angle phi of the needle cone [deg].
             orifice_diameter_m (float): Bleed orifice diameter d_o [m].
             thread_pitch_m (float): Needle thread pitch [m per turn].
+            counts_from (NeedleBleedAdjusterCountsFrom | Unset): Which end the maker's click 0 is: 'closed' (full stiff) or
+                'open' (full soft). Default: NeedleBleedAdjusterCountsFrom.CLOSED.
     """
 
     click_range: int
@@ -43,6 +51,7 @@ class NeedleBleedAdjuster:
     orifice_diameter_m: float
     thread_pitch_m: float
     kind: Literal["needle"] = "needle"
+    counts_from: NeedleBleedAdjusterCountsFrom | Unset = NeedleBleedAdjusterCountsFrom.CLOSED
 
     def to_dict(self) -> dict[str, Any]:
         click_range = self.click_range
@@ -59,6 +68,10 @@ class NeedleBleedAdjuster:
 
         thread_pitch_m = self.thread_pitch_m
 
+        counts_from: str | Unset = UNSET
+        if not isinstance(self.counts_from, Unset):
+            counts_from = self.counts_from.value
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -72,6 +85,8 @@ class NeedleBleedAdjuster:
                 "thread_pitch_m": thread_pitch_m,
             }
         )
+        if counts_from is not UNSET:
+            field_dict["counts_from"] = counts_from
 
         return field_dict
 
@@ -94,6 +109,13 @@ class NeedleBleedAdjuster:
 
         thread_pitch_m = d.pop("thread_pitch_m")
 
+        _counts_from = d.pop("counts_from", UNSET)
+        counts_from: NeedleBleedAdjusterCountsFrom | Unset
+        if isinstance(_counts_from, Unset):
+            counts_from = UNSET
+        else:
+            counts_from = NeedleBleedAdjusterCountsFrom(_counts_from)
+
         needle_bleed_adjuster = cls(
             click_range=click_range,
             clicks_per_turn=clicks_per_turn,
@@ -102,6 +124,7 @@ class NeedleBleedAdjuster:
             needle_half_angle_deg=needle_half_angle_deg,
             orifice_diameter_m=orifice_diameter_m,
             thread_pitch_m=thread_pitch_m,
+            counts_from=counts_from,
         )
 
         return needle_bleed_adjuster

@@ -33,9 +33,11 @@ class SweepCreate:
             beyond
             the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
         mode (SweepCreateMode | Unset):  Default: SweepCreateMode.GRID.
-        settings (AdjusterSettings | Unset): The four external adjusters (section 5.2). Clicks count out from fully
-            closed (0 = full stiff);
-            turns count in from the softest preload (0 = softest).
+        settings (AdjusterSettings | Unset): The four external adjusters (section 5.2), each as its maker counts it:
+            from the end its
+            adjuster's ``counts_from`` names (the Cane Creek's clicks count out from full stiff, its turns
+            in from the softest preload). The physics converts them (``clicks_from_closed``,
+            ``turns_from_soft``).
         solver (SolverOptions | Unset): Convergence criteria of eqs 4.50-4.51 and the iteration cap.
 
             ``step_tolerance`` (epsilon, eq 4.50) is relative to the unknown itself and counts only once the

@@ -5,6 +5,9 @@ from typing import Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.table_preload_adjuster_counts_from import TablePreloadAdjusterCountsFrom
+from ..types import UNSET, Unset
+
 T = TypeVar("T", bound="TablePreloadAdjuster")
 
 
@@ -12,15 +15,20 @@ T = TypeVar("T", bound="TablePreloadAdjuster")
 class TablePreloadAdjuster:
     """High-speed adjuster given as a table of (turns, preload) points, linearly interpolated.
 
-    Attributes:
-        kind (Literal['table']):  Default: 'table'.
-        preloads_n (list[float]): Preload at each setting [N].
-        turns (list[float]): Turn settings, increasing [-].
+    The points are at the maker's turns; with ``counts_from`` ``stiff`` turn 0 is the stiff end.
+
+        Attributes:
+            kind (Literal['table']):  Default: 'table'.
+            preloads_n (list[float]): Preload at each setting [N].
+            turns (list[float]): Turn settings, increasing [-].
+            counts_from (TablePreloadAdjusterCountsFrom | Unset): Which end the maker's turn 0 is: 'soft' (least preload) or
+                'stiff' (most). Default: TablePreloadAdjusterCountsFrom.SOFT.
     """
 
     preloads_n: list[float]
     turns: list[float]
     kind: Literal["table"] = "table"
+    counts_from: TablePreloadAdjusterCountsFrom | Unset = TablePreloadAdjusterCountsFrom.SOFT
 
     def to_dict(self) -> dict[str, Any]:
         kind = self.kind
@@ -28,6 +36,10 @@ class TablePreloadAdjuster:
         preloads_n = self.preloads_n
 
         turns = self.turns
+
+        counts_from: str | Unset = UNSET
+        if not isinstance(self.counts_from, Unset):
+            counts_from = self.counts_from.value
 
         field_dict: dict[str, Any] = {}
 
@@ -38,6 +50,8 @@ class TablePreloadAdjuster:
                 "turns": turns,
             }
         )
+        if counts_from is not UNSET:
+            field_dict["counts_from"] = counts_from
 
         return field_dict
 
@@ -52,10 +66,18 @@ class TablePreloadAdjuster:
 
         turns = cast(list[float], d.pop("turns"))
 
+        _counts_from = d.pop("counts_from", UNSET)
+        counts_from: TablePreloadAdjusterCountsFrom | Unset
+        if isinstance(_counts_from, Unset):
+            counts_from = UNSET
+        else:
+            counts_from = TablePreloadAdjusterCountsFrom(_counts_from)
+
         table_preload_adjuster = cls(
             kind=kind,
             preloads_n=preloads_n,
             turns=turns,
+            counts_from=counts_from,
         )
 
         return table_preload_adjuster

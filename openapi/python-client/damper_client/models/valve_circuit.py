@@ -8,6 +8,7 @@ from attrs import define as _attrs_define
 from ..models.valve_circuit_topology import ValveCircuitTopology
 
 if TYPE_CHECKING:
+    from ..models.click_table_preload_adjuster import ClickTablePreloadAdjuster
     from ..models.needle_bleed_adjuster import NeedleBleedAdjuster
     from ..models.table_bleed_adjuster import TableBleedAdjuster
     from ..models.table_preload_adjuster import TablePreloadAdjuster
@@ -27,7 +28,8 @@ class ValveCircuit:
         Attributes:
             bleed_discharge_coefficient (float): C_Db of the bleed orifice [-] (eq 4.13).
             flow_correction_alpha (float): Area flow correction alpha [-] (eq 4.16).
-            high_speed_adjuster (TablePreloadAdjuster | ThreadPreloadAdjuster): Turns -> preload F_p.
+            high_speed_adjuster (ClickTablePreloadAdjuster | TablePreloadAdjuster | ThreadPreloadAdjuster): Turns -> preload
+                F_p.
             low_speed_adjuster (NeedleBleedAdjuster | TableBleedAdjuster): Clicks -> bleed area A_b.
             max_lift_m (float): Valve travel to its stop y_max [m].
             momentum_coefficient (float): C_f of the jet momentum force [-] (eq 4.21).
@@ -42,7 +44,7 @@ class ValveCircuit:
 
     bleed_discharge_coefficient: float
     flow_correction_alpha: float
-    high_speed_adjuster: TablePreloadAdjuster | ThreadPreloadAdjuster
+    high_speed_adjuster: ClickTablePreloadAdjuster | TablePreloadAdjuster | ThreadPreloadAdjuster
     low_speed_adjuster: NeedleBleedAdjuster | TableBleedAdjuster
     max_lift_m: float
     momentum_coefficient: float
@@ -56,6 +58,7 @@ class ValveCircuit:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.needle_bleed_adjuster import NeedleBleedAdjuster  # noqa: PLC0415
+        from ..models.table_preload_adjuster import TablePreloadAdjuster  # noqa: PLC0415
         from ..models.thread_preload_adjuster import ThreadPreloadAdjuster  # noqa: PLC0415
 
         bleed_discharge_coefficient = self.bleed_discharge_coefficient
@@ -64,6 +67,8 @@ class ValveCircuit:
 
         high_speed_adjuster: dict[str, Any]
         if isinstance(self.high_speed_adjuster, ThreadPreloadAdjuster):
+            high_speed_adjuster = self.high_speed_adjuster.to_dict()
+        elif isinstance(self.high_speed_adjuster, TablePreloadAdjuster):
             high_speed_adjuster = self.high_speed_adjuster.to_dict()
         else:
             high_speed_adjuster = self.high_speed_adjuster.to_dict()
@@ -116,6 +121,7 @@ class ValveCircuit:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.click_table_preload_adjuster import ClickTablePreloadAdjuster  # noqa: PLC0415
         from ..models.needle_bleed_adjuster import NeedleBleedAdjuster  # noqa: PLC0415
         from ..models.table_bleed_adjuster import TableBleedAdjuster  # noqa: PLC0415
         from ..models.table_preload_adjuster import TablePreloadAdjuster  # noqa: PLC0415
@@ -126,7 +132,9 @@ class ValveCircuit:
 
         flow_correction_alpha = d.pop("flow_correction_alpha")
 
-        def _parse_high_speed_adjuster(data: object) -> TablePreloadAdjuster | ThreadPreloadAdjuster:
+        def _parse_high_speed_adjuster(
+            data: object,
+        ) -> ClickTablePreloadAdjuster | TablePreloadAdjuster | ThreadPreloadAdjuster:
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
@@ -135,11 +143,19 @@ class ValveCircuit:
                 return high_speed_adjuster_type_0
             except (TypeError, ValueError, AttributeError, KeyError):
                 pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                high_speed_adjuster_type_1 = TablePreloadAdjuster.from_dict(data)
+
+                return high_speed_adjuster_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
             if not isinstance(data, dict):
                 raise TypeError()
-            high_speed_adjuster_type_1 = TablePreloadAdjuster.from_dict(data)
+            high_speed_adjuster_type_2 = ClickTablePreloadAdjuster.from_dict(data)
 
-            return high_speed_adjuster_type_1
+            return high_speed_adjuster_type_2
 
         high_speed_adjuster = _parse_high_speed_adjuster(d.pop("high_speed_adjuster"))
 

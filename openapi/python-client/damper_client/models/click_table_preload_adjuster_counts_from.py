@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class ClickTablePreloadAdjusterCountsFrom(StrEnum):
+    SOFT = "soft"
+    STIFF = "stiff"
+
+    def __str__(self) -> str:
+        return str(self.value)
