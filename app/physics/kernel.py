@@ -52,6 +52,8 @@ from .packing import (
     C_V,
     CIRCUIT_BASE,
     CIRCUIT_SIZE,
+    DISCHARGE_BASE,
+    DISCHARGE_SIZE,
     F_PRELOAD,
     FRIC_C,
     FRIC_R,
@@ -72,6 +74,8 @@ from .packing import (
     PASS_K_TURB,
     PASS_R_LAM,
     PASS_RE_PER_Q,
+    R_BLEED,
+    R_ORIFICE,
     STATIC_FORCE_REF,
     TOPOLOGY,
     TWIN,
@@ -153,6 +157,41 @@ StepSolution = tuple[int, float, int, float, float, bool]
 
 
 @njit(cache=True)
+def laminar_resistances(p: FloatArray, b: int) -> tuple[float, float]:
+    """(R_bleed, R_orifice) [Pa s/m^3] of the circuit at ``b``; zeros for constant C_d."""
+    d = DISCHARGE_BASE + ((b - CIRCUIT_BASE) // CIRCUIT_SIZE) * DISCHARGE_SIZE
+    return p[d + R_BLEED], p[d + R_ORIFICE]
+
+
+@njit(cache=True)
+def orifice_drop(q: float, c: float, r: float) -> tuple[float, float]:
+    """Two-term orifice law dP = R Q + Q |Q| / C^2 [Pa] and dP/dQ (docs/physics.md 12.3)."""
+    return r * q + q * abs(q) / (c * c), r + 2.0 * abs(q) / (c * c)
+
+
+@njit(cache=True)
+def orifice_flow(dp: float, c: float, r: float) -> tuple[float, float]:
+    """The two-term law inverted: Q [m^3/s] for dP [Pa], and dQ/ddP.
+
+    The root is taken in the form 2 dP / (R + sqrt(R^2 + 4 |dP| / C^2)), which has no
+    cancellation when the laminar term dominates."""
+    q = 2.0 * dp / (r + math.sqrt(r * r + 4.0 * abs(dp) / (c * c)))
+    return q, 1.0 / (r + 2.0 * abs(q) / (c * c))
+
+
+@njit(cache=True)
+def crack_flow(p: FloatArray, b: int) -> float:
+    """Bleed flow at the valve's crack point, s A_v = F_p, y = 0 [m^3/s]."""
+    s_crack = p[b + F_PRELOAD] / p[b + A_V]
+    r_b, _ = laminar_resistances(p, b)
+    if r_b > 0.0:
+        q, _ = orifice_flow(s_crack, p[b + C_B], r_b)
+        return q
+    q_crack: float = p[b + C_B] * math.sqrt(s_crack)
+    return q_crack
+
+
+@njit(cache=True)
 def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState:
     """Circuit quantities for the regime's unknown ``th``.
 
@@ -160,6 +199,9 @@ def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState
     [m^3/s], drop = P_in - P_out across the valving [Pa] and s = P_v - P_out, the valve (and, in
     series, bleed) pressure difference [Pa].
     """
+    r_b, r_o = laminar_resistances(p, b)
+    if r_b > 0.0 or r_o > 0.0:
+        return circuit_state_reynolds(p, b, regime, th, r_b, r_o)
     c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
     a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
     series = p[b + TOPOLOGY] < 0.5
@@ -217,6 +259,61 @@ def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState
 
 
 @njit(cache=True)
+def circuit_state_reynolds(p: FloatArray, b: int, regime: int, th: float, r_b: float, r_o: float) -> CircuitState:
+    """:func:`circuit_state` with the two-term law dP = R Q + Q |Q| / C^2 on the bleed and the
+    valve orifice (``effects.discharge = "reynolds"``, docs/physics.md 12.3); the valve curtain
+    keeps its constant C_Dv. Every regime stays explicit in its unknown."""
+    c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
+    a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
+    series = p[b + TOPOLOGY] < 0.5
+    if regime == CLOSED:
+        s, ds = orifice_drop(th, c_b, r_b)  # signed: the bleed may run backwards with inertia
+        if series:
+            d_o, dd_o = orifice_drop(th, c_o, r_o)
+        else:
+            d_o, dd_o = 0.0, 0.0
+        return th, 1.0, s + d_o, ds + dd_o, s, 0.0, th, 0.0
+    if regime == OPEN:
+        y = th
+        den = a_v + beta * y * y
+        num = k * y + f_p
+        s = num / den  # eq 4.22 with F_m = BETA y^2 s (eqs 4.17, 4.21)
+        ds = (k * den - num * 2.0 * beta * y) / (den * den)
+        rs = math.sqrt(s)
+        q_v = c_v * y * rs  # eq 4.17
+        dq_v = c_v * rs + c_v * y * ds / (2.0 * rs)
+        if series:
+            q_b, g_b = orifice_flow(s, c_b, r_b)
+            q = q_v + q_b
+            dq = dq_v + g_b * ds
+            d_o, k_o = orifice_drop(q, c_o, r_o)
+            return q, dq, s + d_o, ds + k_o * dq, s, q_v, q_b, y
+        d_o, k_o = orifice_drop(q_v, c_o, r_o)
+        dd_o = k_o * dq_v
+        drop = s + d_o
+        q_b, g_b = orifice_flow(drop, c_b, r_b)
+        return q_v + q_b, dq_v + g_b * (ds + dd_o), drop, ds + dd_o, s, q_v, q_b, y
+    y = y_max
+    a = c_v * y_max
+    d_o, k_o = orifice_drop(th, c_o, r_o)
+    if series:
+        # Valve a u and bleed share s = u^2: th = a u + Q_b with u^2 = R_b Q_b + Q_b^2 / C_b^2, a
+        # quadratic in u, (C_b^2 - a^2) u^2 + a (R_b C_b^2 + 2 th) u - th (R_b C_b^2 + th) = 0, whose
+        # discriminant is C_b^2 (a^2 R_b^2 C_b^2 + 4 R_b C_b^2 th + 4 th^2) >= 0.
+        rc2 = r_b * c_b * c_b
+        root = c_b * math.sqrt(a * a * rc2 * r_b + 4.0 * rc2 * th + 4.0 * th * th)
+        lin = a * (rc2 + 2.0 * th)
+        u = 2.0 * th * (rc2 + th) / (lin + root) if lin + root > 0.0 else 0.0
+        du = (rc2 + 2.0 * (th - a * u)) / root if root > 0.0 else 1.0 / (a + c_b)
+        s, ds = u * u, 2.0 * u * du
+        return th, 1.0, s + d_o, ds + k_o, s, a * u, th - a * u, y
+    s, ds = (th / a) ** 2, 2.0 * th / (a * a)
+    drop = s + d_o
+    q_b, g_b = orifice_flow(drop, c_b, r_b)
+    return th + q_b, 1.0 + g_b * (ds + k_o), drop, ds + k_o, s, th, q_b, y
+
+
+@njit(cache=True)
 def passage_drop(p: FloatArray, q: float, q_prev: float, dt: float, inertia_on: bool) -> tuple[float, float]:
     """Pressure drop over the external passage for circuit flow q [m^3/s] and its derivative.
 
@@ -271,7 +368,7 @@ def solve_step(
     a_flow = p[b + A_FLOW]
     q_scale = a_flow * absv + abs(q_prev)
     tol_r = delta * q_scale
-    th_crack = p[b + C_B] * math.sqrt(p[b + F_PRELOAD] / p[b + A_V])
+    th_crack = crack_flow(p, b)
     r_crack, _ = volume_residual(p, b, CLOSED, th_crack, absv, q_prev, dt, inertia)
     y_max = p[b + Y_MAX]
     if r_crack >= 0.0:

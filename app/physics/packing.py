@@ -46,7 +46,13 @@ CIRCUIT_SIZE = 10
 FRIC_V = CIRCUIT_BASE + 2 * CIRCUIT_SIZE  # tanh velocity scale v_f [m/s]; 0 = Coulomb (the thesis)
 FRIC_STRIBECK = FRIC_V + 1  # breakaway ratio F_s / F - 1 [-]; 0 = no Stribeck peak
 FRIC_V_STRIBECK = FRIC_V + 2  # Stribeck velocity v_s [m/s]
-ROW_SIZE = FRIC_V + 3
+# The Reynolds-number discharge law (docs/physics.md 12.3), after the friction law.
+DISCHARGE_MU = FRIC_V + 3  # viscosity the laminar terms use [Pa s]; 0 = constant C_d (the thesis)
+# Per direction (compression first): laminar resistances dP = R Q + Q |Q| / C^2, zero when off.
+DISCHARGE_BASE = DISCHARGE_MU + 1
+R_BLEED, R_ORIFICE = 0, 1  # bleed and valve orifice [Pa s/m^3]
+DISCHARGE_SIZE = 2
+ROW_SIZE = DISCHARGE_BASE + 2 * DISCHARGE_SIZE
 
 SERIES, PARALLEL = 0.0, 1.0
 
@@ -93,7 +99,9 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         circuits, compression at CIRCUIT_BASE and rebound at CIRCUIT_BASE + CIRCUIT_SIZE: orifice
         and bleed conductances [m^3/s per sqrt(Pa)], valve area [m^2], spring rate [N/m], preload
         [N], stop [m] ...; then the smooth friction law (FRIC_V [m/s], FRIC_STRIBECK [-],
-        FRIC_V_STRIBECK [m/s]; zeros for Coulomb friction).
+        FRIC_V_STRIBECK [m/s]; zeros for Coulomb friction); then the discharge law (DISCHARGE_MU [Pa s]
+        and per direction the bleed and orifice laminar resistances [Pa s/m^3]; zeros for constant
+        C_d).
 
     Raises
     ------
@@ -138,6 +146,8 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
         row[FRIC_STRIBECK] = damper.friction_breakaway_ratio - 1.0
         row[FRIC_V_STRIBECK] = damper.friction_stribeck_velocity_m_s
     row[RHO] = rho
+    if effects.discharge == "reynolds":
+        row[DISCHARGE_MU] = mu  # the run temperature's with effects.temperature
     row[P_VAP_GAUGE] = fluid.vapour_pressure_pa_abs - ATMOSPHERIC_PRESSURE_PA
     row[GAS_P_REF_ABS] = gas.charge_pressure_pa_gauge + ATMOSPHERIC_PRESSURE_PA
     row[GAS_V_REF] = gas.volume_at_charge_m3
@@ -165,6 +175,49 @@ def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterS
         clicks = getattr(settings, f"ls_{direction}_clicks")
         turns = getattr(settings, f"hs_{direction}_turns")
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, clicks, turns, rho, flow_areas[direction])
+        d = DISCHARGE_BASE + i * DISCHARGE_SIZE
+        mu = float(row[DISCHARGE_MU])  # 0 with the constant law, which zeroes both resistances
+        row[d + R_BLEED] = laminar_resistance_pa_s_m3(
+            mu, circuit.bleed_laminar_flow_coefficient, circuit.low_speed_adjuster.area_m2(clicks)
+        )
+        row[d + R_ORIFICE] = laminar_resistance_pa_s_m3(
+            mu, circuit.orifice_laminar_flow_coefficient, circuit.orifice_area_m2
+        )
+
+
+def laminar_resistance_pa_s_m3(viscosity_pa_s: float, laminar_flow_coefficient: float, area_m2: float) -> float:
+    """Laminar resistance R = mu / (2 delta^2 d A) of a sharp-edged orifice [Pa s/m^3].
+
+    The laminar limit C_d = delta sqrt(Re) of an orifice (Merritt, *Hydraulic Control Systems*,
+    1967), with Re = rho Q d / (mu A) on the orifice's equivalent diameter d = sqrt(4 A / pi),
+    put into Q = C_d A sqrt(2 dP / rho) gives dP = R Q. Added to the turbulent drop of the
+    constant C_d, it makes C_d = (1 / C_d^2 + 1 / (delta^2 Re))^-1/2 (docs/physics.md 12.3).
+
+    Parameters
+    ----------
+    viscosity_pa_s : float
+        Dynamic viscosity mu [Pa s]; 0 gives 0 (the constant-C_d law).
+    laminar_flow_coefficient : float
+        delta [-], 0.2 for a sharp edge.
+    area_m2 : float
+        Orifice area A [m^2].
+
+    Returns
+    -------
+    float
+        R [Pa s/m^3].
+
+    Examples
+    --------
+    A 1 mm^2 bleed in a 0.0283 Pa s oil: d = 1.128 mm, R = 0.0283 / (2 0.04 1.128e-3 1e-6):
+
+    >>> print(f"{laminar_resistance_pa_s_m3(0.0283, 0.2, 1e-6):.4g} Pa s/m^3")
+    3.135e+08 Pa s/m^3
+    """
+    if viscosity_pa_s == 0.0:
+        return 0.0
+    diameter_m = math.sqrt(4.0 * area_m2 / math.pi)
+    return viscosity_pa_s / (2.0 * laminar_flow_coefficient**2 * diameter_m * area_m2)
 
 
 def _pack_passage(row: FloatArray, damper: DamperParameters, effects: Effects, *, active: bool) -> None:

@@ -373,6 +373,18 @@ class ValveCircuit(_Strict):
     high_speed_adjuster: HighSpeedAdjuster = Field(description="Turns -> preload F_p.")
     momentum_coefficient: NonNegativeFloat = Field(description="C_f of the jet momentum force [-] (eq 4.21).")
     max_lift_m: PositiveFloat = Field(description="Valve travel to its stop y_max [m].")
+    # The laminar limit of the bleed and orifice (used only with effects.discharge = "reynolds";
+    # docs/physics.md 12.3).
+    bleed_laminar_flow_coefficient: Annotated[float, Field(gt=0.0, le=1.0e6)] = Field(
+        0.2,
+        description="delta_b of the bleed [-]: C_d -> delta_b sqrt(Re) at low Reynolds number (Merritt 1967, "
+        "sharp-edged orifice 0.2); large values tend to the constant C_Db.",
+    )
+    orifice_laminar_flow_coefficient: Annotated[float, Field(gt=0.0, le=1.0e6)] = Field(
+        0.2,
+        description="delta_o of the valve orifice [-]: C_d -> delta_o sqrt(Re) at low Reynolds number "
+        "(Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do.",
+    )
 
 
 class Valves(_Strict):
@@ -488,6 +500,12 @@ class Effects(_Strict):
         description="Friction law of eq 4.3: 'coulomb' (the thesis; steps by F_fc + F_fr at a reversal) or "
         "'smooth' (tanh through zero velocity with an optional Stribeck peak; the damper's "
         "friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).",
+    )
+    discharge: Literal["constant", "reynolds"] = Field(
+        "constant",
+        description="Discharge law of the bleeds and valve orifices: 'constant' C_d (the thesis, eq 4.12) or "
+        "'reynolds' (laminar plus turbulent drop, C_d = (1/C_d^2 + 1/(delta^2 Re))^-1/2, the circuits' "
+        "bleed_laminar_flow_coefficient and orifice_laminar_flow_coefficient; docs/physics.md 12.3).",
     )
     temperature: bool = Field(
         False,

@@ -13,11 +13,8 @@ from .arrays import AnyArray, FloatArray
 from .motion import MotionArrays
 from .packing import (
     A_FLOW,
-    A_V,
-    C_B,
     CIRCUIT_BASE,
     CIRCUIT_SIZE,
-    F_PRELOAD,
     LEAK_C,
     LEAK_P,
     PASS_K_TURB,
@@ -61,7 +58,7 @@ def knee_velocity_m_s(row: FloatArray, direction: str) -> float:
     |v| = (Q_b + LEAK_P dP) / (A_flow - LEAK_C), dP including the viscous passage drop.
     """
     b = CIRCUIT_BASE + (0 if direction == "compression" else CIRCUIT_SIZE)
-    q_crack = row[b + C_B] * math.sqrt(row[b + F_PRELOAD] / row[b + A_V])
+    q_crack = kernel.crack_flow(row, b)
     q, _, drop, _, _, _, _, _ = kernel.circuit_state(row, b, kernel.CLOSED, q_crack)
     dp, _ = kernel.passage_drop(row, q, 0.0, 1.0, False)
     return float((q + row[LEAK_P] * (drop + dp)) / (row[b + A_FLOW] - row[LEAK_C]))
