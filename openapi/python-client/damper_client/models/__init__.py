@@ -77,6 +77,7 @@ from .dyno_interpretation_list import DynoInterpretationList
 from .dyno_interpretation_summary import DynoInterpretationSummary
 from .dyno_interpretation_summary_kind import DynoInterpretationSummaryKind
 from .effects import Effects
+from .effects_discharge import EffectsDischarge
 from .effects_friction import EffectsFriction
 from .error_metrics import ErrorMetrics
 from .fitted_parameter_out import FittedParameterOut
@@ -280,6 +281,7 @@ __all__ = (
     "DynoInterpretationSummary",
     "DynoInterpretationSummaryKind",
     "Effects",
+    "EffectsDischarge",
     "EffectsFriction",
     "ErrorMetrics",
     "FittedParameterOut",

@@ -5,6 +5,7 @@ from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 
+from ..models.effects_discharge import EffectsDischarge
 from ..models.effects_friction import EffectsFriction
 from ..types import UNSET, Unset
 
@@ -17,6 +18,10 @@ class Effects:
     the thesis (docs/physics.md 12), each off by default so that the thesis model is the default.
 
         Attributes:
+            discharge (EffectsDischarge | Unset): Discharge law of the bleeds and valve orifices: 'constant' C_d (the
+                thesis, eq 4.12) or 'reynolds' (laminar plus turbulent drop, C_d = (1/C_d^2 + 1/(delta^2 Re))^-1/2, the
+                circuits' bleed_laminar_flow_coefficient and orifice_laminar_flow_coefficient; docs/physics.md 12.3). Default:
+                EffectsDischarge.CONSTANT.
             friction (EffectsFriction | Unset): Friction law of eq 4.3: 'coulomb' (the thesis; steps by F_fc + F_fr at a
                 reversal) or 'smooth' (tanh through zero velocity with an optional Stribeck peak; the damper's
                 friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).
@@ -29,6 +34,7 @@ class Effects:
             viscous (bool | Unset): Viscous pressure drop in the external passage (eq 4.44/4.45). Default: True.
     """
 
+    discharge: EffectsDischarge | Unset = EffectsDischarge.CONSTANT
     friction: EffectsFriction | Unset = EffectsFriction.COULOMB
     inertia: bool | Unset = True
     temperature: bool | Unset = False
@@ -36,6 +42,10 @@ class Effects:
     viscous: bool | Unset = True
 
     def to_dict(self) -> dict[str, Any]:
+        discharge: str | Unset = UNSET
+        if not isinstance(self.discharge, Unset):
+            discharge = self.discharge.value
+
         friction: str | Unset = UNSET
         if not isinstance(self.friction, Unset):
             friction = self.friction.value
@@ -55,6 +65,8 @@ class Effects:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({})
+        if discharge is not UNSET:
+            field_dict["discharge"] = discharge
         if friction is not UNSET:
             field_dict["friction"] = friction
         if inertia is not UNSET:
@@ -71,6 +83,13 @@ class Effects:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        _discharge = d.pop("discharge", UNSET)
+        discharge: EffectsDischarge | Unset
+        if isinstance(_discharge, Unset):
+            discharge = UNSET
+        else:
+            discharge = EffectsDischarge(_discharge)
+
         _friction = d.pop("friction", UNSET)
         friction: EffectsFriction | Unset
         if isinstance(_friction, Unset):
@@ -94,6 +113,7 @@ class Effects:
         viscous = d.pop("viscous", UNSET)
 
         effects = cls(
+            discharge=discharge,
             friction=friction,
             inertia=inertia,
             temperature=temperature,

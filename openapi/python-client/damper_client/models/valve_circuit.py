@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 from attrs import define as _attrs_define
 
 from ..models.valve_circuit_topology import ValveCircuitTopology
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.needle_bleed_adjuster import NeedleBleedAdjuster
@@ -38,6 +39,11 @@ class ValveCircuit:
             topology (ValveCircuitTopology): Bleed/valve layout.
             valve_diameter_m (float): Valve diameter D_v [m] (eq 4.16).
             valve_discharge_coefficient (float): C_Dv of the valve curtain [-] (eq 4.17).
+            bleed_laminar_flow_coefficient (float | Unset): delta_b of the bleed [-]: C_d -> delta_b sqrt(Re) at low
+                Reynolds number (Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Db. Default: 0.2.
+            orifice_laminar_flow_coefficient (float | Unset): delta_o of the valve orifice [-]: C_d -> delta_o sqrt(Re) at
+                low Reynolds number (Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do. Default:
+                0.2.
     """
 
     bleed_discharge_coefficient: float
@@ -53,6 +59,8 @@ class ValveCircuit:
     topology: ValveCircuitTopology
     valve_diameter_m: float
     valve_discharge_coefficient: float
+    bleed_laminar_flow_coefficient: float | Unset = 0.2
+    orifice_laminar_flow_coefficient: float | Unset = 0.2
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.needle_bleed_adjuster import NeedleBleedAdjuster  # noqa: PLC0415
@@ -92,6 +100,10 @@ class ValveCircuit:
 
         valve_discharge_coefficient = self.valve_discharge_coefficient
 
+        bleed_laminar_flow_coefficient = self.bleed_laminar_flow_coefficient
+
+        orifice_laminar_flow_coefficient = self.orifice_laminar_flow_coefficient
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -111,6 +123,10 @@ class ValveCircuit:
                 "valve_discharge_coefficient": valve_discharge_coefficient,
             }
         )
+        if bleed_laminar_flow_coefficient is not UNSET:
+            field_dict["bleed_laminar_flow_coefficient"] = bleed_laminar_flow_coefficient
+        if orifice_laminar_flow_coefficient is not UNSET:
+            field_dict["orifice_laminar_flow_coefficient"] = orifice_laminar_flow_coefficient
 
         return field_dict
 
@@ -178,6 +194,10 @@ class ValveCircuit:
 
         valve_discharge_coefficient = d.pop("valve_discharge_coefficient")
 
+        bleed_laminar_flow_coefficient = d.pop("bleed_laminar_flow_coefficient", UNSET)
+
+        orifice_laminar_flow_coefficient = d.pop("orifice_laminar_flow_coefficient", UNSET)
+
         valve_circuit = cls(
             bleed_discharge_coefficient=bleed_discharge_coefficient,
             flow_correction_alpha=flow_correction_alpha,
@@ -192,6 +212,8 @@ class ValveCircuit:
             topology=topology,
             valve_diameter_m=valve_diameter_m,
             valve_discharge_coefficient=valve_discharge_coefficient,
+            bleed_laminar_flow_coefficient=bleed_laminar_flow_coefficient,
+            orifice_laminar_flow_coefficient=orifice_laminar_flow_coefficient,
         )
 
         return valve_circuit
