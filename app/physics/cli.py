@@ -140,6 +140,13 @@ def add_configuration_options(parser: argparse.ArgumentParser) -> None:
         default="coulomb",
         help="friction law: coulomb (the thesis; default) or smooth through zero velocity (docs/physics.md 12.6)",
     )
+    parser.add_argument(
+        "--discharge",
+        choices=("constant", "reynolds"),
+        default="constant",
+        help="discharge law of bleeds and valve orifices: constant C_d (the thesis; default) or reynolds, "
+        "laminar to turbulent (docs/physics.md 12.3)",
+    )
 
 
 def _add_motion_options(parser: argparse.ArgumentParser) -> None:
@@ -227,7 +234,10 @@ def build_configuration(args: argparse.Namespace) -> Configuration:
     """Base damper, settings and effects, and the overrides (--architecture, then --set)."""
     damper_data = load_damper_data(args)
     given = {name: getattr(args, name) for name in _SETTING_FLAGS if getattr(args, name) is not None}
-    settings, effects = AdjusterSettings(), Effects(viscous=args.viscous, inertia=args.inertia, friction=args.friction)
+    settings, effects = (
+        AdjusterSettings(),
+        Effects(viscous=args.viscous, inertia=args.inertia, friction=args.friction, discharge=args.discharge),
+    )
     overrides: dict[str, object] = {"architecture": args.architecture} if args.architecture else {}
     overrides.update({f"settings.{name}": value for name, value in given.items()})
     overrides.update(parse_set_options(args.set))

@@ -55,6 +55,9 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
         },
         "momentum_coefficient": 0.3,
         "max_lift_m": 1.5e-3,
+        # Used by effects.discharge = "reynolds" only (off by default).
+        "bleed_laminar_flow_coefficient": 0.2,
+        "orifice_laminar_flow_coefficient": 0.2,
     }
 
 
@@ -82,6 +85,8 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         p + "high_speed_adjuster.max_turns": "thesis 5.2 (4 turns)",
         p + "momentum_coefficient": "thesis 4.2.5 (Lang: 0.3)",
         p + "max_lift_m": _ESTIMATE,
+        p + "bleed_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
+        p + "orifice_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
     }
 
 

@@ -10,6 +10,7 @@ expected values below are written from those formulas, not read from the solver.
 from __future__ import annotations
 
 import copy
+import json
 import math
 from typing import Any
 
@@ -31,6 +32,7 @@ from app.physics import (
     preset_data,
     simulate,
 )
+from app.physics.cli import main
 from app.physics.packing import (
     CIRCUIT_BASE,
     CIRCUIT_SIZE,
@@ -42,6 +44,7 @@ from app.physics.packing import (
     ROW_SIZE,
     pack,
 )
+from app.physics.sweep import SweepSpec, run_sweep
 from tests.physics.test_friction_smooth import BASELINE_CASES, BASELINE_SHA256, outputs_digest
 from tests.physics.test_valid_box import HypothesisDraw, refusal_is_named, run_case, sample_case
 
@@ -301,3 +304,44 @@ def test_dampers_without_the_law_fields_take_the_documented_default():
     circuit = load_preset(TWIN_TUBE).valves.compression
     assert circuit.bleed_laminar_flow_coefficient == 0.2
     assert circuit.orifice_laminar_flow_coefficient == 0.2
+
+
+# ---------------------------------------------------------------- the switch through the CLI and sweeps
+
+
+def test_cli_takes_the_switch_as_a_flag_and_by_dotted_path(capsys):
+    motion = ["--frequency-hz", "1.6", "--amplitude-mm", "13", "--steps-per-cycle", "200"]
+    outputs = []
+    for argv in (
+        ["--discharge", "reynolds"],
+        ["--set", "effects.discharge=reynolds"],
+        ["--set", "effects.discharge=reynolds", "--set", "valves.compression.bleed_laminar_flow_coefficient=0.05"],
+        [],
+    ):
+        assert main(["solve", "--preset", TWIN_TUBE, *motion, *argv]) == 0
+        outputs.append(json.loads(capsys.readouterr().out))
+    assert outputs[0]["force_n"] == outputs[1]["force_n"]
+    assert outputs[0]["force_n"] != outputs[2]["force_n"] != outputs[3]["force_n"]
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=1, steps_per_cycle=200)
+    assert outputs[0]["force_n"] == simulate(load_preset(TWIN_TUBE), motion=sine, effects=REYNOLDS).force_n.tolist()
+
+
+def test_sweep_varies_the_law_and_a_circuit_s_coefficient_by_dotted_path():
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=1, steps_per_cycle=500)
+    result = run_sweep(
+        preset_data(TWIN_TUBE),
+        AdjusterSettings(),
+        Effects(),
+        sine,
+        SweepSpec(
+            vary={
+                "effects.discharge": ["constant", "reynolds"],
+                "valves.compression.bleed_laminar_flow_coefficient": [0.2, 0.05],
+            }
+        ),
+    )
+    knees = [summary["knee_velocity_compression_m_s"] for summary in result.summaries]
+    assert knees[0] == knees[1]  # the constant law ignores delta
+    assert knees[0] == simulate(load_preset(TWIN_TUBE), motion=sine).summary["knee_velocity_compression_m_s"]
+    # A smaller delta is a larger laminar resistance: the bleed chokes sooner, the valve cracks sooner.
+    assert knees[0] > knees[2] > knees[3]
