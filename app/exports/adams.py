@@ -154,6 +154,7 @@ def write_dpr(
                 f"passage effects: viscous {'on' if c.effects.viscous else 'off'}, inertia "
                 + ("on" if c.effects.inertia else "off"),
                 f"friction: {c.effects.friction} (effects.friction)",
+                f"discharge: {c.effects.discharge} (effects.discharge)",
                 f"sign: {POSITIVE_VELOCITY_TEXT[positive_velocity]}",
                 ORIGIN_TEXT,
                 *(f"{name}: {text}" for name, text in c.notes),

@@ -50,6 +50,7 @@ def write_characteristic_csv(characteristic: Characteristic, stream: TextIO) -> 
         "viscous": c.effects.viscous,
         "inertia": c.effects.inertia,
         "friction": c.effects.friction,
+        "discharge": c.effects.discharge,
         **dict(c.notes),
     }
     for key, value in about.items():

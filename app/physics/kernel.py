@@ -27,6 +27,11 @@ of a fixed length (``solver.TIME_BLOCK_STEPS``), each marched from a cold start,
 blocks depend on the motion alone, never on the thread count or the batch, so a configuration gives
 the same bits alone, in any sweep and on any number of threads.
 
+With ``effects.discharge = "reynolds"`` (docs/physics.md 12.3) the bleed and the valve orifice
+follow dP = R Q + Q |Q| / C^2 instead of eq 4.12 (:func:`circuit_state_reynolds`); every regime
+stays explicit in its unknown, and a row with zero laminar resistances takes the thesis's code
+path unchanged.
+
 Deviation from the thesis: section 4.5 iterates Newton on all six or seven unknowns in a
 closed-valve and an open-valve loop; the reduction solves the same equations with one unknown,
 which is what makes the batch fast, and `thesis_system` keeps the full form for verification.

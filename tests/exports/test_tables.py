@@ -89,6 +89,7 @@ def test_the_header_carries_units_and_the_comments_what_made_it(table):
     assert about["model_version"] == "test-version" and about["damper_source"] == "preset x"
     assert about["method"] == "peak_velocity_diagram" and (about["cycles"], about["steps_per_cycle"]) == ("2", "100")
     assert (about["viscous"], about["inertia"], about["friction"]) == ("1", "0", "coulomb")
+    assert about["discharge"] == "constant"
     assert "compression" in about["sign"]
 
 

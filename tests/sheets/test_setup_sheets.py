@@ -486,6 +486,19 @@ def test_an_effects_friction_column_reaches_the_solve():
     np.testing.assert_allclose(coulomb - smooth, 38.0 * (1.0 - np.tanh(velocities / 0.05)), rtol=1e-9)
 
 
+def test_an_effects_discharge_column_reaches_the_solve():
+    """effects.discharge = reynolds on one row only: below the knee (0.025 m/s) the laminar drop adds
+    force, above it (0.3 m/s, valve open) the two laws are within a few percent."""
+    header = HEADER + ",effects.discharge,valves.compression.bleed_laminar_flow_coefficient"
+    content = (header + f"\nC,{PRESET},12,2,12,2,,\nR,{PRESET},12,2,12,2,reynolds,0.1\n").encode()
+    constant, reynolds = (np.array(s.compression_force_n) for s in evaluate(read_setup_sheet(content, "d.csv")).setups)
+    assert reynolds[0] > constant[0]
+    assert reynolds[-1] == pytest.approx(constant[-1], rel=0.05)
+    with pytest.raises(SheetError) as error:
+        read_setup_sheet(f"{header}\nbad,{PRESET},12,2,12,2,blasius,\n".encode(), "d.csv")
+    assert "effects.discharge" in str(error.value)
+
+
 def test_a_sheet_takes_the_oil_temperature_by_its_effect_columns():
     """A setup row at 80 C (effects.temperature, effects.temperature_k) has less force at every
     velocity than the same row at the preset's 22 C; a temperature without the switch names its cell."""
