@@ -1,8 +1,9 @@
 """``damper export adams|csv``: a damper's peak-velocity characteristic per setting, to a file.
 
 The damper and its settings are given as to ``damper solve`` (--preset or --damper, --set, the four
-adjuster flags, --architecture, --viscous/--inertia, --friction, --discharge); each ``--setting`` adds one curve, its
-settings changed from those. Units at this edge: the amplitude in millimetres; velocities in m/s.
+adjuster flags, --architecture, --viscous/--inertia, --friction, --discharge); each ``--setting``
+adds one curve, its settings changed from those. Units at this edge: the amplitude in millimetres;
+velocities in m/s.
 
 Exit status as ``damper solve``: 0 on success, 2 for invalid input or work beyond a bound (one line
 naming the option or the bound), 1 when a solve does not converge.

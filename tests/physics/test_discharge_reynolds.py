@@ -45,6 +45,7 @@ from app.physics.packing import (
     pack,
 )
 from app.physics.sweep import SweepSpec, run_sweep
+from app.physics.temperature import at_run_temperature
 from tests.physics.test_friction_smooth import BASELINE_CASES, BASELINE_SHA256, outputs_digest
 from tests.physics.test_valid_box import HypothesisDraw, refusal_is_named, run_case, sample_case
 
@@ -345,3 +346,17 @@ def test_sweep_varies_the_law_and_a_circuit_s_coefficient_by_dotted_path():
     assert knees[0] == simulate(load_preset(TWIN_TUBE), motion=sine).summary["knee_velocity_compression_m_s"]
     # A smaller delta is a larger laminar resistance: the bleed chokes sooner, the valve cracks sooner.
     assert knees[0] > knees[2] > knees[3]
+
+
+def test_laminar_terms_take_the_viscosity_of_the_run_temperature():
+    """With effects.temperature the laminar resistances use the oil's viscosity at temperature_k:
+    R is proportional to mu, so an 80 C run packs R in the ratio of the two viscosities."""
+    damper = load_preset(TWIN_TUBE)
+    hot = Effects(discharge="reynolds", temperature=True, temperature_k=353.15)
+    row_hot, row_ref = pack(damper, AdjusterSettings(), hot), pack(damper, AdjusterSettings(), REYNOLDS)
+    mu_hot = at_run_temperature(damper, hot).fluid.dynamic_viscosity_pa_s
+    assert mu_hot < 0.5 * damper.fluid.dynamic_viscosity_pa_s
+    assert row_hot[DISCHARGE_MU] == mu_hot
+    ratio = mu_hot / damper.fluid.dynamic_viscosity_pa_s
+    for i in range(2 * DISCHARGE_SIZE):
+        assert row_hot[DISCHARGE_BASE + i] == pytest.approx(ratio * row_ref[DISCHARGE_BASE + i], rel=1e-13)
