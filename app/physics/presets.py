@@ -57,6 +57,9 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
         },
         "momentum_coefficient": 0.3,
         "max_lift_m": 1.5e-3,
+        # Used by effects.discharge = "reynolds" only (off by default).
+        "bleed_laminar_flow_coefficient": 0.2,
+        "orifice_laminar_flow_coefficient": 0.2,
     }
 
 
@@ -88,6 +91,8 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         + "high_speed_adjuster.counts_from": "thesis 6.1.3 (each turn stiffer from soft adds 15 N of preload: turn 0 = least preload)",
         p + "momentum_coefficient": "thesis 4.2.5 (Lang: 0.3)",
         p + "max_lift_m": _ESTIMATE,
+        p + "bleed_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
+        p + "orifice_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
     }
 
 
