@@ -189,6 +189,8 @@ def test_the_readme_walkthrough_runs_top_to_bottom(walk_stack, tmp_path):
     assert _number(out, "series correlation RMSE [N]") > 0
     assert _printed(out, "setup sheet rows") == "3"
     assert _number(out, "vehicle damping ratio") > 0
+    assert int(_printed(out, "calibration jobs found")) >= 1
+    assert _printed(out, "calibration found again") == f"saved as version {versions[1]}"
     assert (
         _printed(out, "correlation after the deletes")
         == f"cane_creek_1p6hz.csv, RMSE {_printed(out, 'correlation RMSE [N]')} N"
