@@ -32,6 +32,10 @@ follow dP = R Q + Q |Q| / C^2 instead of eq 4.12 (:func:`circuit_state_reynolds`
 stays explicit in its unknown, and a row with zero laminar resistances takes the thesis's code
 path unchanged.
 
+With ``effects.seat_leakage`` (docs/physics.md 12.4) a laminar leak Q_s = G s crosses each valve's
+seat beside the valve (:func:`circuit_state_seat`): it is explicit in the valve drop s, so it adds
+to the circuit flow in every regime with its derivative; a row with G = 0 takes the thesis's path.
+
 Deviation from the thesis: section 4.5 iterates Newton on all six or seven unknowns in a
 closed-valve and an open-valve loop; the reduction solves the same equations with one unknown,
 which is what makes the batch fast, and `thesis_system` keeps the full form for verification.
@@ -81,6 +85,7 @@ from .packing import (
     PASS_RE_PER_Q,
     R_BLEED,
     R_ORIFICE,
+    SEAT_BASE,
     STATIC_FORCE_REF,
     TOPOLOGY,
     TWIN,
@@ -185,9 +190,21 @@ def orifice_flow(dp: float, c: float, r: float) -> tuple[float, float]:
 
 
 @njit(cache=True)
+def seat_conductance(p: FloatArray, b: int) -> float:
+    """Seat-leak conductance G [m^3/s per Pa] of the circuit at ``b``; 0 without the leak."""
+    conductance: float = p[SEAT_BASE + (b - CIRCUIT_BASE) // CIRCUIT_SIZE]
+    return conductance
+
+
+@njit(cache=True)
 def crack_flow(p: FloatArray, b: int) -> float:
     """Bleed flow at the valve's crack point, s A_v = F_p, y = 0 [m^3/s]."""
     s_crack = p[b + F_PRELOAD] / p[b + A_V]
+    g = seat_conductance(p, b)
+    if g > 0.0 and p[b + TOPOLOGY] > 0.5:
+        # Parallel: the seat leak G s_crack passes the orifice too, so the bleed sees more than s.
+        q_s = g * s_crack
+        return p[b + C_B] * math.sqrt(s_crack + q_s * q_s / (p[b + C_O] * p[b + C_O]))
     r_b, _ = laminar_resistances(p, b)
     if r_b > 0.0:
         q, _ = orifice_flow(s_crack, p[b + C_B], r_b)
@@ -207,6 +224,9 @@ def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState
     r_b, r_o = laminar_resistances(p, b)
     if r_b > 0.0 or r_o > 0.0:
         return circuit_state_reynolds(p, b, regime, th, r_b, r_o)
+    g = seat_conductance(p, b)
+    if g > 0.0:
+        return circuit_state_seat(p, b, regime, th, g)
     c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
     a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
     series = p[b + TOPOLOGY] < 0.5
@@ -316,6 +336,72 @@ def circuit_state_reynolds(p: FloatArray, b: int, regime: int, th: float, r_b: f
     drop = s + d_o
     q_b, g_b = orifice_flow(drop, c_b, r_b)
     return th + q_b, 1.0 + g_b * (ds + k_o), drop, ds + k_o, s, th, q_b, y
+
+
+@njit(cache=True)
+def circuit_state_seat(p: FloatArray, b: int, regime: int, th: float, g: float) -> CircuitState:
+    """:func:`circuit_state` with a laminar leak Q_s = G s across the valve seat, beside the valve
+    (``effects.seat_leakage``, docs/physics.md 12.4). The returned Q_v is the curtain's alone; the
+    circuit flow Q_ext carries Q_s too. Every regime stays explicit in its unknown.
+
+    Series: orifice, then valve, bleed and seat leak side by side at s. Parallel: the leak is in the
+    orifice-then-valve branch, so in it the orifice carries Q_v + Q_s; the bleed sees the whole drop.
+    """
+    c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
+    a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
+    series = p[b + TOPOLOGY] < 0.5
+    co2, cb2 = c_o * c_o, c_b * c_b
+    if regime == CLOSED:
+        if series:
+            s = th * abs(th) / cb2  # eq 4.13 inverted, signed
+            ds = 2.0 * abs(th) / cb2
+            q, dq = th + g * s, 1.0 + g * ds
+            return q, dq, s + q * abs(q) / co2, ds + 2.0 * abs(q) * dq / co2, s, 0.0, th, 0.0
+        # The leak branch is the orifice in series with the seat: drop = Q_s / G + Q_s |Q_s| / C_o^2,
+        # the two-term law that orifice_flow inverts.
+        drop = th * abs(th) / cb2
+        ddrop = 2.0 * abs(th) / cb2
+        q_s, dq_s = orifice_flow(drop, c_o, 1.0 / g)
+        return th + q_s, 1.0 + dq_s * ddrop, drop, ddrop, q_s / g, 0.0, th, 0.0
+    if regime == OPEN:
+        y = th
+        den = a_v + beta * y * y
+        num = k * y + f_p
+        s = num / den  # eq 4.22 with F_m = BETA y^2 s (eqs 4.17, 4.21)
+        ds = (k * den - num * 2.0 * beta * y) / (den * den)
+        rs = math.sqrt(s)
+        q_v = c_v * y * rs  # eq 4.17
+        dq_v = c_v * rs + c_v * y * ds / (2.0 * rs)
+        q_s, dq_s = g * s, g * ds
+        if series:
+            q_b = c_b * rs
+            q = q_v + q_b + q_s
+            dq = dq_v + c_b * ds / (2.0 * rs) + dq_s
+            return q, dq, s + q * q / co2, ds + 2.0 * q * dq / co2, s, q_v, q_b, y
+        q_branch, dq_branch = q_v + q_s, dq_v + dq_s
+        d_o, dd_o = q_branch * q_branch / co2, 2.0 * q_branch * dq_branch / co2
+        drop = s + d_o
+        rd = math.sqrt(drop)
+        q_b = c_b * rd
+        dq_b = c_b * (ds + dd_o) / (2.0 * rd)
+        return q_branch + q_b, dq_branch + dq_b, drop, ds + dd_o, s, q_v, q_b, y
+    y = y_max
+    a = c_v * y_max
+    if series:
+        # th = (a + C_b) u + G u^2 with u = sqrt(s), solved without cancellation.
+        lin = a + c_b
+        u = 2.0 * th / (lin + math.sqrt(lin * lin + 4.0 * g * abs(th)))
+        du = 1.0 / (lin + 2.0 * g * abs(u))
+        s, ds = u * abs(u), 2.0 * abs(u) * du
+        return th, 1.0, s + th * th / co2, ds + 2.0 * th / co2, s, a * u, c_b * u, y
+    s, ds = (th / a) ** 2, 2.0 * th / (a * a)
+    q_branch, dq_branch = th + g * s, 1.0 + g * ds
+    d_o, dd_o = q_branch * q_branch / co2, 2.0 * q_branch * dq_branch / co2
+    drop = s + d_o
+    rd = math.sqrt(drop)
+    q_b = c_b * rd
+    dq_b = c_b * (ds + dd_o) / (2.0 * rd)
+    return q_branch + q_b, dq_branch + dq_b, drop, ds + dd_o, s, th, q_b, y
 
 
 @njit(cache=True)

@@ -52,7 +52,10 @@ DISCHARGE_MU = FRIC_V + 3  # viscosity the laminar terms use [Pa s]; 0 = constan
 DISCHARGE_BASE = DISCHARGE_MU + 1
 R_BLEED, R_ORIFICE = 0, 1  # bleed and valve orifice [Pa s/m^3]
 DISCHARGE_SIZE = 2
-ROW_SIZE = DISCHARGE_BASE + 2 * DISCHARGE_SIZE
+# Valve seat leakage (docs/physics.md 12.4), after the discharge law: per direction (compression
+# first) the laminar seat-gap conductance G = pi D_v h^3 / (12 mu L) [m^3/s per Pa]; 0 = no leak.
+SEAT_BASE = DISCHARGE_BASE + 2 * DISCHARGE_SIZE
+ROW_SIZE = SEAT_BASE + 2
 
 SERIES, PARALLEL = 0.0, 1.0
 
@@ -101,7 +104,8 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         [N], stop [m] ...; then the smooth friction law (FRIC_V [m/s], FRIC_STRIBECK [-],
         FRIC_V_STRIBECK [m/s]; zeros for Coulomb friction); then the discharge law (DISCHARGE_MU [Pa s]
         and per direction the bleed and orifice laminar resistances [Pa s/m^3]; zeros for constant
-        C_d).
+        C_d); then per direction the seat-leak conductance (SEAT_BASE [m^3/s per Pa]; zeros without
+        effects.seat_leakage).
 
     Raises
     ------
@@ -158,7 +162,31 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     row[TWIN] = 1.0 if twin else 0.0
     _pack_passage(row, damper, effects, active=twin)
     row[STATIC_FORCE_REF] = static_force_n(damper, 0.0)
+    if effects.seat_leakage:
+        for i, direction in enumerate(("compression", "rebound")):
+            row[SEAT_BASE + i] = seat_conductance_m3_s_pa(getattr(damper.valves, direction), mu)
     return row
+
+
+def seat_conductance_m3_s_pa(circuit: ValveCircuit, viscosity_pa_s: float) -> float:
+    """Laminar conductance of the leak across a closed valve's seat, G = pi D_v h^3 / (12 mu L)
+    [m^3/s per Pa] (docs/physics.md 12.4).
+
+    The plane-Poiseuille flow through a gap of height h and length L over the seat circumference
+    pi D_v (Merritt, *Hydraulic Control Systems*, 1967), with D_v the valve diameter [m], h the
+    circuit's seat_leakage_gap_m [m], L its seat_land_length_m [m] and mu [Pa s] the run's viscosity.
+
+    >>> from app.physics.presets import load_preset
+    >>> circuit = load_preset("cane-creek-double-barrel").valves.compression
+    >>> g = seat_conductance_m3_s_pa(circuit, 0.01)
+    >>> expected = math.pi * circuit.valve_diameter_m * circuit.seat_leakage_gap_m**3 / (
+    ...     12.0 * 0.01 * circuit.seat_land_length_m
+    ... )
+    >>> bool(math.isclose(g, expected, rel_tol=1e-15))
+    True
+    """
+    gap = circuit.seat_leakage_gap_m
+    return math.pi * circuit.valve_diameter_m * gap**3 / (12.0 * viscosity_pa_s * circuit.seat_land_length_m)
 
 
 def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterSettings) -> None:

@@ -32,6 +32,10 @@ from .errors import DamperInputError
 ATMOSPHERIC_PRESSURE_PA = 101_325.0
 """Absolute pressure of the atmosphere [Pa]; gauge + this = absolute."""
 
+SEAT_LEAKAGE_GAP_M = 1.55e-4
+SEAT_LAND_LENGTH_M = 1.0e-3
+"""Default seat gap h [m] and land length L [m] of the valve seat leak (docs/physics.md 12.4)."""
+
 MIN_TEMPERATURE_K = 233.15
 """Coldest temperature a damper's oil, gas or run may be given at, -40 C [K]."""
 
@@ -495,6 +499,16 @@ class ValveCircuit(_Strict):
         description="delta_o of the valve orifice [-]: C_d -> delta_o sqrt(Re) at low Reynolds number "
         "(Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do.",
     )
+    # The leak across the closed valve's seat (used only with effects.seat_leakage; docs/physics.md
+    # 12.4). Defaults are estimates, calibrated on the thesis's knee (section 6.1.2), not measured.
+    seat_leakage_gap_m: Annotated[float, Field(gt=0.0, le=5.0e-4)] = Field(
+        SEAT_LEAKAGE_GAP_M,
+        description="Mean height h of the gap between the closed valve and its seat [m] (a flat or "
+        "imperfect seat; laminar leak G = pi D_v h^3 / (12 mu L)).",
+    )
+    seat_land_length_m: Annotated[float, Field(ge=1.0e-4, le=0.02)] = Field(
+        SEAT_LAND_LENGTH_M, description="Radial length L of the seat land the leak crosses [m]."
+    )
 
 
 class Valves(_Strict):
@@ -641,6 +655,21 @@ class Effects(_Strict):
         description="Oil and gas temperature of the run [K], one value; with temperature on, None = the fluid's "
         "reference temperature.",
     )
+    seat_leakage: bool = Field(
+        False,
+        description="A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu L) (the "
+        "circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of "
+        "breaking. Not yet with discharge 'reynolds'.",
+    )
+
+    @field_validator("seat_leakage", mode="after")
+    @classmethod
+    def _seat_leakage_constant_discharge(cls, value: bool, info: ValidationInfo) -> bool:
+        # The two-term orifice law and the seat leak each keep the valve regimes explicit, but the
+        # kernel has no branch with both yet (docs/physics.md 12.4).
+        if value and info.data.get("discharge") == "reynolds":
+            raise ValueError("is not yet supported with effects.discharge 'reynolds': use 'constant'")
+        return value
 
     @field_validator("temperature_k", mode="before")
     @classmethod

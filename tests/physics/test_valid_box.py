@@ -15,6 +15,7 @@ import math
 from typing import Any, Protocol
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -261,10 +262,27 @@ def run_case(
     return None
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+def with_seat_leakage(
+    u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
+) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
+    """The case with effects.seat_leakage on and a seat gap and land drawn across their bounds
+    (docs/physics.md 12.4); drawn after the case so that the case itself is the same draw."""
+    data, chosen, effects, motions = case
+    for direction in ("compression", "rebound"):
+        data["valves"][direction]["seat_leakage_gap_m"] = u.log(1e-7, 5e-4)
+        data["valves"][direction]["seat_land_length_m"] = u.log(1e-4, 0.02)
+    return data, chosen, effects.model_copy(update={"seat_leakage": True}), motions
+
+
+# 150 dampers with each setting of the seat leak: the 300 of the budget before the switch existed.
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
-def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(data):
-    case = sample_case(HypothesisDraw(data.draw))
+@pytest.mark.parametrize("seat_leakage", [False, True])
+def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(seat_leakage, data):
+    u = HypothesisDraw(data.draw)
+    case = sample_case(u)
+    if seat_leakage:
+        case = with_seat_leakage(u, case)
     try:
         refusal = run_case(*case)
     except ConvergenceError as error:
