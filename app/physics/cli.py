@@ -24,7 +24,7 @@ from pydantic import ValidationError
 
 from .errors import ConvergenceError, DamperInputError
 from .motion import SineMotion
-from .parameters import AdjusterSettings, DamperParameters, Effects
+from .parameters import AdjusterSettings, DamperParameters, Effects, parse_effects
 from .paths import apply_overrides, parse_value
 from .presets import load_preset, preset_data, preset_names
 from .results import SimulationResult
@@ -157,6 +157,12 @@ def add_configuration_options(parser: argparse.ArgumentParser) -> None:
         help="discharge law of bleeds and valve orifices: constant C_d (the thesis; default) or reynolds, "
         "laminar to turbulent (docs/physics.md 12.3)",
     )
+    parser.add_argument(
+        "--seat-leakage",
+        action=argparse.BooleanOptionalAction,
+        default=False,
+        help="laminar leak across each valve seat, beside the valve (docs/physics.md 12.4; default off)",
+    )
 
 
 def _add_motion_options(parser: argparse.ArgumentParser) -> None:
@@ -246,7 +252,16 @@ def build_configuration(args: argparse.Namespace) -> Configuration:
     given = {name: getattr(args, name) for name in _SETTING_FLAGS if getattr(args, name) is not None}
     settings, effects = (
         AdjusterSettings(),
-        Effects(viscous=args.viscous, inertia=args.inertia, friction=args.friction, discharge=args.discharge),
+        # parse_effects, so that flags that do not go together are refused naming the field.
+        parse_effects(
+            {
+                "viscous": args.viscous,
+                "inertia": args.inertia,
+                "friction": args.friction,
+                "discharge": args.discharge,
+                "seat_leakage": args.seat_leakage,
+            }
+        ),
     )
     overrides: dict[str, object] = {"architecture": args.architecture} if args.architecture else {}
     overrides.update({f"settings.{name}": value for name, value in given.items()})

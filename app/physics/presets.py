@@ -17,7 +17,7 @@ import json
 from typing import Any
 
 from .errors import unknown_name_error
-from .parameters import DamperParameters, parse_damper
+from .parameters import SEAT_LAND_LENGTH_M, SEAT_LEAKAGE_GAP_M, DamperParameters, parse_damper
 
 _ESTIMATE = "estimate"
 _CALIBRATED = "estimate, calibrated to chapter 6 (bench/calibrate_preset.py)"
@@ -60,6 +60,9 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
         # Used by effects.discharge = "reynolds" only (off by default).
         "bleed_laminar_flow_coefficient": 0.2,
         "orifice_laminar_flow_coefficient": 0.2,
+        # Used by effects.seat_leakage only (off by default).
+        "seat_leakage_gap_m": SEAT_LEAKAGE_GAP_M,
+        "seat_land_length_m": SEAT_LAND_LENGTH_M,
     }
 
 
@@ -93,6 +96,9 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         p + "max_lift_m": _ESTIMATE,
         p + "bleed_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
         p + "orifice_laminar_flow_coefficient": "estimate: Merritt 1967, sharp-edged orifice (0.2; Reynolds law)",
+        p + "seat_leakage_gap_m": "estimate, calibrated: the full-soft knee at 1.6 Hz at the ~0.09 m/s of thesis 6.1.2 "
+        "(seat leakage, docs/physics.md 12.4)",
+        p + "seat_land_length_m": _ESTIMATE + " (1 mm seat land; seat leakage)",
     }
 
 

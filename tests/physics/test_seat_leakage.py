@@ -9,6 +9,7 @@ with G -> 0 the thesis model comes back.
 from __future__ import annotations
 
 import copy
+import json
 import math
 from typing import Any
 
@@ -26,9 +27,11 @@ from app.physics import (
     simulate,
 )
 from app.physics import kernel
+from app.physics.cli import main
 from app.physics.packing import A_FLOW, A_V, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, ROW_SIZE, SEAT_BASE, pack
 from app.physics.parameters import SEAT_LEAKAGE_GAP_M
 from app.physics.results import knee_velocity_m_s
+from app.physics.sweep import SweepSpec, run_sweep
 from tests.physics.test_friction_smooth import BASELINE_CASES, BASELINE_SHA256, outputs_digest
 
 TWIN_TUBE = "cane-creek-double-barrel"
@@ -261,3 +264,44 @@ def test_every_step_converges_over_slow_and_hard_sines(name, topology, gap, sett
     ):
         result = simulate(damper, settings, motion, LEAK)  # a step that fails raises ConvergenceError
         assert np.all(np.isfinite(result.force_n))
+
+
+# ---------------------------------------------------------------- the switch through the CLI and sweeps
+
+
+def test_cli_takes_the_switch_as_a_flag_and_by_dotted_path(capsys):
+    motion = ["--frequency-hz", "1.6", "--amplitude-mm", "13", "--steps-per-cycle", "200"]
+    outputs = []
+    for argv in (
+        ["--seat-leakage"],
+        ["--set", "effects.seat_leakage=true"],
+        ["--seat-leakage", "--set", "valves.compression.seat_leakage_gap_m=5e-5"],
+        [],
+    ):
+        assert main(["solve", "--preset", TWIN_TUBE, *motion, *argv]) == 0
+        outputs.append(json.loads(capsys.readouterr().out))
+    assert outputs[0]["force_n"] == outputs[1]["force_n"]
+    assert outputs[0]["force_n"] != outputs[2]["force_n"] != outputs[3]["force_n"]
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=1, steps_per_cycle=200)
+    assert outputs[0]["force_n"] == simulate(load_preset(TWIN_TUBE), motion=sine, effects=LEAK).force_n.tolist()
+
+
+def test_cli_refuses_the_flag_with_the_reynolds_law_naming_the_field(capsys):
+    motion = ["--frequency-hz", "1.6", "--amplitude-mm", "13"]
+    assert main(["solve", "--preset", TWIN_TUBE, *motion, "--seat-leakage", "--discharge", "reynolds"]) != 0
+    assert "effects.seat_leakage" in capsys.readouterr().err
+
+
+def test_sweep_varies_the_switch_and_a_circuit_s_gap_by_dotted_path():
+    sine = SineMotion(amplitude_m=0.013, frequency_hz=1.6, cycles=1, steps_per_cycle=500)
+    result = run_sweep(
+        preset_data(TWIN_TUBE),
+        FULL_SOFT,
+        Effects(),
+        sine,
+        SweepSpec(vary={"effects.seat_leakage": [False, True], "valves.compression.seat_leakage_gap_m": [1e-7, 1.55e-4]}),
+    )
+    knees = [row["knee_velocity_compression_m_s"] for row in result.summaries]
+    assert knees[0] == knees[1]  # the gap changes nothing while the switch is off
+    assert knees[2] == pytest.approx(knees[0], rel=1e-9)
+    assert knees[3] == pytest.approx(0.0909, abs=5e-4)
