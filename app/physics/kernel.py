@@ -204,7 +204,8 @@ def crack_flow(p: FloatArray, b: int) -> float:
     if g > 0.0 and p[b + TOPOLOGY] > 0.5:
         # Parallel: the seat leak G s_crack passes the orifice too, so the bleed sees more than s.
         q_s = g * s_crack
-        return p[b + C_B] * math.sqrt(s_crack + q_s * q_s / (p[b + C_O] * p[b + C_O]))
+        q_leaking: float = p[b + C_B] * math.sqrt(s_crack + q_s * q_s / (p[b + C_O] * p[b + C_O]))
+        return q_leaking
     r_b, _ = laminar_resistances(p, b)
     if r_b > 0.0:
         q, _ = orifice_flow(s_crack, p[b + C_B], r_b)

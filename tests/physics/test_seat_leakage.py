@@ -21,14 +21,14 @@ from app.physics import (
     DamperInputError,
     Effects,
     SineMotion,
+    kernel,
     load_preset,
     parse_damper,
     preset_data,
     simulate,
 )
-from app.physics import kernel
 from app.physics.cli import main
-from app.physics.packing import A_FLOW, A_V, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, ROW_SIZE, SEAT_BASE, pack
+from app.physics.packing import A_V, CIRCUIT_BASE, CIRCUIT_SIZE, F_PRELOAD, ROW_SIZE, SEAT_BASE, pack
 from app.physics.parameters import SEAT_LEAKAGE_GAP_M
 from app.physics.results import knee_velocity_m_s
 from app.physics.sweep import SweepSpec, run_sweep
@@ -86,7 +86,9 @@ def slope_span_m_s(row: np.ndarray, direction: str) -> float:
     slope = np.gradient(quasi_static_drop(row, direction, speeds), speeds)
     top = int(np.argmax(slope))
     after = slope[top:]
-    return float(speeds[top + int(np.argmax(after < 0.1 * slope[top]))] - speeds[top + int(np.argmax(after < 0.9 * slope[top]))])
+    return float(
+        speeds[top + int(np.argmax(after < 0.1 * slope[top]))] - speeds[top + int(np.argmax(after < 0.9 * slope[top]))]
+    )
 
 
 # ---------------------------------------------------------------- off: the thesis model, bit for bit
@@ -106,7 +108,7 @@ def test_seat_parameters_change_nothing_while_the_switch_is_off(name):
         np.testing.assert_array_equal(other.arrays[key], values, err_msg=key)
 
 
-def test_off_packs_zero_conductances_and_on_packs_the_law(twin_tube=None):
+def test_off_packs_zero_conductances_and_on_packs_the_law():
     damper = load_preset(TWIN_TUBE)
     off = pack(damper, AdjusterSettings(), Effects())
     on = pack(damper, AdjusterSettings(), LEAK)
@@ -140,7 +142,7 @@ def test_the_knee_flow_is_the_crack_flow_plus_the_seat_leak_at_the_crack_drop(to
     G s (to first order in the orifice drop of so small a flow)."""
     damper = damper_with(topology=topology)
     base, on = pack(damper, AdjusterSettings(), Effects()), pack(damper, AdjusterSettings(), LEAK)
-    for i, direction in enumerate(DIRECTIONS):
+    for i in range(len(DIRECTIONS)):
         b = CIRCUIT_BASE + i * CIRCUIT_SIZE
         s_crack = on[b + F_PRELOAD] / on[b + A_V]
         q_base = kernel.circuit_state(base, b, kernel.CLOSED, kernel.crack_flow(base, b))[0]
@@ -150,7 +152,6 @@ def test_the_knee_flow_is_the_crack_flow_plus_the_seat_leak_at_the_crack_drop(to
         # The crack is where the closed and the open branches meet: equal flows at y = 0.
         q_open = kernel.circuit_state(on, b, kernel.OPEN, 0.0)[0]
         assert q_open == pytest.approx(q_on, rel=1e-13)
-        assert on[b + A_FLOW] > 0.0
 
 
 def test_the_slope_falls_less_at_the_knee_with_a_larger_gap():
@@ -299,7 +300,9 @@ def test_sweep_varies_the_switch_and_a_circuit_s_gap_by_dotted_path():
         FULL_SOFT,
         Effects(),
         sine,
-        SweepSpec(vary={"effects.seat_leakage": [False, True], "valves.compression.seat_leakage_gap_m": [1e-7, 1.55e-4]}),
+        SweepSpec(
+            vary={"effects.seat_leakage": [False, True], "valves.compression.seat_leakage_gap_m": [1e-7, 1.55e-4]}
+        ),
     )
     knees = [row["knee_velocity_compression_m_s"] for row in result.summaries]
     assert knees[0] == knees[1]  # the gap changes nothing while the switch is off

@@ -27,6 +27,9 @@ class Effects:
                 friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).
                 Default: EffectsFriction.COULOMB.
             inertia (bool | Unset): Fluid inertia in the external passage (eqs 4.38-4.39). Default: True.
+            seat_leakage (bool | Unset): A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu
+                L) (the circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of
+                breaking. Not yet with discharge 'reynolds'. Default: False.
             temperature (bool | Unset): Take the oil's viscosity and density and the gas charge to temperature_k
                 (docs/physics.md 12.5); needs the fluid's oil data. Default: False.
             temperature_k (float | None | Unset): Oil and gas temperature of the run [K], one value; with temperature on,
@@ -37,6 +40,7 @@ class Effects:
     discharge: EffectsDischarge | Unset = EffectsDischarge.CONSTANT
     friction: EffectsFriction | Unset = EffectsFriction.COULOMB
     inertia: bool | Unset = True
+    seat_leakage: bool | Unset = False
     temperature: bool | Unset = False
     temperature_k: float | None | Unset = UNSET
     viscous: bool | Unset = True
@@ -51,6 +55,8 @@ class Effects:
             friction = self.friction.value
 
         inertia = self.inertia
+
+        seat_leakage = self.seat_leakage
 
         temperature = self.temperature
 
@@ -71,6 +77,8 @@ class Effects:
             field_dict["friction"] = friction
         if inertia is not UNSET:
             field_dict["inertia"] = inertia
+        if seat_leakage is not UNSET:
+            field_dict["seat_leakage"] = seat_leakage
         if temperature is not UNSET:
             field_dict["temperature"] = temperature
         if temperature_k is not UNSET:
@@ -99,6 +107,8 @@ class Effects:
 
         inertia = d.pop("inertia", UNSET)
 
+        seat_leakage = d.pop("seat_leakage", UNSET)
+
         temperature = d.pop("temperature", UNSET)
 
         def _parse_temperature_k(data: object) -> float | None | Unset:
@@ -116,6 +126,7 @@ class Effects:
             discharge=discharge,
             friction=friction,
             inertia=inertia,
+            seat_leakage=seat_leakage,
             temperature=temperature,
             temperature_k=temperature_k,
             viscous=viscous,

@@ -46,6 +46,9 @@ class ValveCircuit:
             orifice_laminar_flow_coefficient (float | Unset): delta_o of the valve orifice [-]: C_d -> delta_o sqrt(Re) at
                 low Reynolds number (Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do. Default:
                 0.2.
+            seat_land_length_m (float | Unset): Radial length L of the seat land the leak crosses [m]. Default: 0.001.
+            seat_leakage_gap_m (float | Unset): Mean height h of the gap between the closed valve and its seat [m] (a flat
+                or imperfect seat; laminar leak G = pi D_v h^3 / (12 mu L)). Default: 0.000155.
     """
 
     bleed_discharge_coefficient: float
@@ -63,6 +66,8 @@ class ValveCircuit:
     valve_discharge_coefficient: float
     bleed_laminar_flow_coefficient: float | Unset = 0.2
     orifice_laminar_flow_coefficient: float | Unset = 0.2
+    seat_land_length_m: float | Unset = 0.001
+    seat_leakage_gap_m: float | Unset = 0.000155
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.needle_bleed_adjuster import NeedleBleedAdjuster  # noqa: PLC0415
@@ -109,6 +114,10 @@ class ValveCircuit:
 
         orifice_laminar_flow_coefficient = self.orifice_laminar_flow_coefficient
 
+        seat_land_length_m = self.seat_land_length_m
+
+        seat_leakage_gap_m = self.seat_leakage_gap_m
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -132,6 +141,10 @@ class ValveCircuit:
             field_dict["bleed_laminar_flow_coefficient"] = bleed_laminar_flow_coefficient
         if orifice_laminar_flow_coefficient is not UNSET:
             field_dict["orifice_laminar_flow_coefficient"] = orifice_laminar_flow_coefficient
+        if seat_land_length_m is not UNSET:
+            field_dict["seat_land_length_m"] = seat_land_length_m
+        if seat_leakage_gap_m is not UNSET:
+            field_dict["seat_leakage_gap_m"] = seat_leakage_gap_m
 
         return field_dict
 
@@ -214,6 +227,10 @@ class ValveCircuit:
 
         orifice_laminar_flow_coefficient = d.pop("orifice_laminar_flow_coefficient", UNSET)
 
+        seat_land_length_m = d.pop("seat_land_length_m", UNSET)
+
+        seat_leakage_gap_m = d.pop("seat_leakage_gap_m", UNSET)
+
         valve_circuit = cls(
             bleed_discharge_coefficient=bleed_discharge_coefficient,
             flow_correction_alpha=flow_correction_alpha,
@@ -230,6 +247,8 @@ class ValveCircuit:
             valve_discharge_coefficient=valve_discharge_coefficient,
             bleed_laminar_flow_coefficient=bleed_laminar_flow_coefficient,
             orifice_laminar_flow_coefficient=orifice_laminar_flow_coefficient,
+            seat_land_length_m=seat_land_length_m,
+            seat_leakage_gap_m=seat_leakage_gap_m,
         )
 
         return valve_circuit
