@@ -55,7 +55,8 @@ def knee_velocity_m_s(row: FloatArray, direction: str) -> float:
     """Piston speed at which the valve of ``direction`` cracks open, quasi-static [m/s].
 
     At the crack point the bleed carries Q_b = C_b sqrt(F_p / A_v) and the volume balance gives
-    |v| = (Q_b + LEAK_P dP) / (A_flow - LEAK_C), dP including the viscous passage drop.
+    |v| = (Q_b + Q_s + LEAK_P dP) / (A_flow - LEAK_C), dP including the viscous passage drop and
+    Q_s the seat leak at the crack drop (``effects.seat_leakage``, docs/physics.md 12.4; else 0).
     """
     b = CIRCUIT_BASE + (0 if direction == "compression" else CIRCUIT_SIZE)
     q_crack = kernel.crack_flow(row, b)
