@@ -51,6 +51,7 @@ def write_characteristic_csv(characteristic: Characteristic, stream: TextIO) -> 
         "inertia": c.effects.inertia,
         "friction": c.effects.friction,
         "discharge": c.effects.discharge,
+        "seat_leakage": c.effects.seat_leakage,
         **dict(c.notes),
     }
     for key, value in about.items():

@@ -90,6 +90,7 @@ def test_the_header_carries_units_and_the_comments_what_made_it(table):
     assert about["method"] == "peak_velocity_diagram" and (about["cycles"], about["steps_per_cycle"]) == ("2", "100")
     assert (about["viscous"], about["inertia"], about["friction"]) == ("1", "0", "coulomb")
     assert about["discharge"] == "constant"
+    assert about["seat_leakage"] == "0"
     assert "compression" in about["sign"]
 
 
