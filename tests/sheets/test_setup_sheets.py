@@ -499,6 +499,19 @@ def test_an_effects_discharge_column_reaches_the_solve():
     assert "effects.discharge" in str(error.value)
 
 
+def test_an_effects_seat_leakage_column_reaches_the_solve():
+    """effects.seat_leakage on one row only: the seat leak carries flow the bleed would, so below the
+    knee (0.025 m/s) the force is lower; with the Reynolds law on the same row it names the cell."""
+    header = HEADER + ",effects.seat_leakage"
+    content = (header + f"\nC,{PRESET},12,2,12,2,\nL,{PRESET},12,2,12,2,TRUE\n").encode()
+    thesis, leaking = (np.array(s.compression_force_n) for s in evaluate(read_setup_sheet(content, "l.csv")).setups)
+    assert leaking[0] < thesis[0]
+    both = header + ",effects.discharge"
+    with pytest.raises(SheetError) as error:
+        evaluate(read_setup_sheet(f"{both}\nbad,{PRESET},12,2,12,2,TRUE,reynolds\n".encode(), "l.csv"))
+    assert "effects.seat_leakage" in str(error.value)
+
+
 def test_a_sheet_takes_the_oil_temperature_by_its_effect_columns():
     """A setup row at 80 C (effects.temperature, effects.temperature_k) has less force at every
     velocity than the same row at the preset's 22 C; a temperature without the switch names its cell."""
