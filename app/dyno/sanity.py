@@ -25,10 +25,13 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 import numpy.typing as npt
 
+from app.core.units import factor
+
 from .signals import rest_mask
 
-# SI value of one unit of each velocity unit a rig writes [m/s].
-_VELOCITY_UNITS_M_S = {"m/s": 1.0, "cm/s": 0.01, "mm/s": 0.001, "in/s": 0.0254, "ft/s": 0.3048}
+_VELOCITY_UNITS = ("m/s", "cm/s", "mm/s", "in/s", "ft/s")
+"""The velocity units a rig writes, whose mix-ups the velocity check names (factors from the unit
+registry, :mod:`app.core.units`)."""
 
 _RATE_KEY = re.compile(r"(sampl\w*|scan|acquisition|logging|daq)[\s_-]*(rate|freq\w*)|^fs$|^rate$", re.I)
 _RATE_VALUE = re.compile(r"^\s*([0-9]+(?:[.,][0-9]*)?(?:[eE][+-]?[0-9]+)?)\s*(k?hz|/s|sps|s-1)?\s*$", re.I)
@@ -120,10 +123,11 @@ def velocity_column(segment: int, ratio: float | None, tolerance: float) -> list
     unit mix-up whose factor the ratio matches within the same tolerance."""
     if ratio is None or abs(ratio - 1.0) <= tolerance:
         return []
+    si_m_s = {unit: factor(unit, "velocity") for unit in _VELOCITY_UNITS}
     matches = [
         f"a {true} column read as {read}"
-        for read, read_si in _VELOCITY_UNITS_M_S.items()
-        for true, true_si in _VELOCITY_UNITS_M_S.items()
+        for read, read_si in si_m_s.items()
+        for true, true_si in si_m_s.items()
         if read != true and abs(ratio / (read_si / true_si) - 1.0) <= tolerance
     ]
     looks = f"; it looks like {' or '.join(matches)}: set velocity_unit" if matches else ""
