@@ -6,7 +6,7 @@ from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import JSONResponse
 
-from app.api.deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
+from app.api.deps import IdFilter, Limit, Offset, SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
 
 from ..jobs.kinds import KINDS
@@ -70,7 +70,7 @@ def list_calibrations(
     team: TeamDep,
     settings: SettingsDep,
     status: JobStatus | None = None,
-    damper_id: str | None = None,
+    damper_id: IdFilter = None,
     limit: Limit = 100,
     offset: Offset = 0,
 ) -> CalibrationList:

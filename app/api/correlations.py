@@ -6,7 +6,7 @@ from fastapi import APIRouter, Response, status
 from fastapi.concurrency import run_in_threadpool
 from fastapi.responses import HTMLResponse, JSONResponse
 
-from app.api.deps import Limit, Offset, SettingsDep, TeamDep, WriterDep
+from app.api.deps import IdFilter, Limit, Offset, SettingsDep, TeamDep, WriterDep
 from app.api.errors import problem_responses
 from app.core.config import Settings
 from app.dyno.figures import FIGURES, SERIES_FIGURES, render_figure, render_series_figure
@@ -52,9 +52,9 @@ async def create_correlation(
 def list_correlations(
     team: TeamDep,
     settings: SettingsDep,
-    damper_id: str | None = None,
-    dyno_file_id: str | None = None,
-    test_series_id: str | None = None,
+    damper_id: IdFilter = None,
+    dyno_file_id: IdFilter = None,
+    test_series_id: IdFilter = None,
     limit: Limit = 100,
     offset: Offset = 0,
 ) -> CorrelationList:

@@ -126,4 +126,6 @@ async def current_team(
 
 TeamDep = Annotated[str, Depends(current_team)]
 Limit = Annotated[int, Query(ge=1, le=500, description="Page size [-].")]
+IdFilter = Annotated[str | None, Query(max_length=64, description="An id to filter by.")]
+"""A list's filter by a stored id (ids are 32 hex characters; longer is no id, and no work)."""
 Offset = Annotated[int, Query(ge=0, le=10_000_000, description="Items to skip [-].")]

@@ -6,7 +6,7 @@ from typing import Annotated
 from fastapi import APIRouter, Query, Request
 from fastapi.concurrency import run_in_threadpool
 
-from app.api.deps import Limit, Offset, SettingsDep, TeamDep
+from app.api.deps import IdFilter, Limit, Offset, SettingsDep, TeamDep
 from app.api.errors import problem_responses
 from app.api.job_views import job_summary, job_view
 from app.jobs.events import publish_job_event
@@ -32,7 +32,7 @@ def list_jobs(
     settings: SettingsDep,
     kind: JobKindName | None = None,
     status: JobStatus | None = None,
-    damper_id: Annotated[str | None, Query(max_length=64, description="A saved damper's id.")] = None,
+    damper_id: IdFilter = None,
     preset: Annotated[str | None, Query(max_length=100, description="A preset's name.")] = None,
     limit: Limit = 100,
     offset: Offset = 0,

@@ -104,7 +104,7 @@ def sync_detailed(
 
     Args:
         status (ListCalibrationsStatusType0 | None | Unset):
-        damper_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -142,7 +142,7 @@ def sync(
 
     Args:
         status (ListCalibrationsStatusType0 | None | Unset):
-        damper_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -175,7 +175,7 @@ async def asyncio_detailed(
 
     Args:
         status (ListCalibrationsStatusType0 | None | Unset):
-        damper_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -211,7 +211,7 @@ async def asyncio(
 
     Args:
         status (ListCalibrationsStatusType0 | None | Unset):
-        damper_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 

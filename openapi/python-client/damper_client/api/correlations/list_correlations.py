@@ -109,9 +109,9 @@ def sync_detailed(
     """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
-        damper_id (None | str | Unset):
-        dyno_file_id (None | str | Unset):
-        test_series_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
+        dyno_file_id (None | str | Unset): An id to filter by.
+        test_series_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -150,9 +150,9 @@ def sync(
     """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
-        damper_id (None | str | Unset):
-        dyno_file_id (None | str | Unset):
-        test_series_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
+        dyno_file_id (None | str | Unset): An id to filter by.
+        test_series_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -186,9 +186,9 @@ async def asyncio_detailed(
     """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
-        damper_id (None | str | Unset):
-        dyno_file_id (None | str | Unset):
-        test_series_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
+        dyno_file_id (None | str | Unset): An id to filter by.
+        test_series_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 
@@ -225,9 +225,9 @@ async def asyncio(
     """The team's correlations (of dyno files and of test series), by damper, dyno file or test series
 
     Args:
-        damper_id (None | str | Unset):
-        dyno_file_id (None | str | Unset):
-        test_series_id (None | str | Unset):
+        damper_id (None | str | Unset): An id to filter by.
+        dyno_file_id (None | str | Unset): An id to filter by.
+        test_series_id (None | str | Unset): An id to filter by.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
 

@@ -122,7 +122,7 @@ def sync_detailed(
     Args:
         kind (ListJobsKindType0 | None | Unset):
         status (ListJobsStatusType0 | None | Unset):
-        damper_id (None | str | Unset): A saved damper's id.
+        damper_id (None | str | Unset): An id to filter by.
         preset (None | str | Unset): A preset's name.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
@@ -166,7 +166,7 @@ def sync(
     Args:
         kind (ListJobsKindType0 | None | Unset):
         status (ListJobsStatusType0 | None | Unset):
-        damper_id (None | str | Unset): A saved damper's id.
+        damper_id (None | str | Unset): An id to filter by.
         preset (None | str | Unset): A preset's name.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
@@ -205,7 +205,7 @@ async def asyncio_detailed(
     Args:
         kind (ListJobsKindType0 | None | Unset):
         status (ListJobsStatusType0 | None | Unset):
-        damper_id (None | str | Unset): A saved damper's id.
+        damper_id (None | str | Unset): An id to filter by.
         preset (None | str | Unset): A preset's name.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
@@ -247,7 +247,7 @@ async def asyncio(
     Args:
         kind (ListJobsKindType0 | None | Unset):
         status (ListJobsStatusType0 | None | Unset):
-        damper_id (None | str | Unset): A saved damper's id.
+        damper_id (None | str | Unset): An id to filter by.
         preset (None | str | Unset): A preset's name.
         limit (int | Unset): Page size [-]. Default: 100.
         offset (int | Unset): Items to skip [-]. Default: 0.
