@@ -50,6 +50,7 @@ from .packing import (
     TOPOLOGY,
     TWIN,
 )
+from .results import OTHER_CIRCUIT_COLUMN
 
 if TYPE_CHECKING:
     from .parameters import DamperParameters
@@ -335,7 +336,13 @@ def step_budget(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Ste
     gap = p_v - p_out
     q_seat = direction * seat[circuit] * gap if np.any(seat > 0.0) else np.zeros_like(v)
     circuit_flow = q_v + q_b + q_seat
-    check = check_valve_drop_pa(coefficients, direction, np.abs(v))
+    compliant_twin = twin and coefficients[COMPLIANT] > 0.5
+    if compliant_twin:
+        # Both chambers are states (docs/physics.md 12.8): the one refilling sits below the reservoir
+        # by what its check valve takes, at the flow its own balance asks for.
+        check = reservoir_pa(arrays, coefficients) - p_down
+    else:
+        check = check_valve_drop_pa(coefficients, direction, np.abs(v))
     viscous, inertia = _passage_parts(coefficients, passage, direction * circuit_flow)
     drops = {
         "orifice": p_in - p_v,
@@ -354,10 +361,16 @@ def step_budget(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Ste
         "leakage": q_leak,
         "passage": circuit_flow if twin else np.zeros_like(v),
     }
-    two_paths = _both_chambers_draining(arrays, coefficients) if twin and coefficients[COMPLIANT] > 0.5 else None
+    two_paths = None
+    if compliant_twin:
+        # Just after a reversal both circuits of a compressible twin tube can carry flow at once,
+        # each chamber draining through its own, or a passage column coasting out through the old
+        # one; or neither, both chambers shut between their cracking check valves and the
+        # reservoir. The budget follows one flowing path, so such a step has none.
+        reservoir = reservoir_pa(arrays, coefficients)
+        shut = (q_v + q_b == 0.0) & (np.abs(p_up - reservoir) > 1e-9 * np.abs(p_up))
+        two_paths = _both_circuits_flowing(arrays, coefficients) | shut
     if two_paths is not None and np.any(two_paths):
-        # Just after a reversal both chambers of a compressible twin tube can drain at once, each
-        # through its own circuit; the outputs carry one circuit, so such a step has no budget.
         for table in (drops, flows):
             for name in table:
                 if name != "leakage":
@@ -365,16 +378,26 @@ def step_budget(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Ste
     return StepBudget(direction, series, p_up - p_down, drops, flows, base_budget(arrays, coefficients, direction))
 
 
-def _both_chambers_draining(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> FloatArray:
-    """Steps at which both chambers of a compressible twin tube sit above the reservoir they drain
-    into (the gas with its piston's inertia, eqs 4.31 and 4.34; docs/physics.md 12.8): a chamber
-    that refills is at the reservoir's pressure through its ideal check valve, so above it means
-    draining through its circuit. Above by more than 1e-9 of the pressure, the outputs' round-off."""
-    p_c = np.asarray(arrays["p_compression_pa"], dtype=float)
-    p_r = np.asarray(arrays["p_rebound_pa"], dtype=float)
-    reservoir = np.asarray(arrays["p_gas_pa"], dtype=float) + coefficients[GAS_INERTIA] * np.asarray(
+def reservoir_pa(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> FloatArray:
+    """The reservoir a compressible twin tube's chambers drain into and refill from, per step [Pa
+    gauge]: the gas with its floating piston's inertia (eqs 4.31 and 4.34; docs/physics.md 12.8)."""
+    reservoir: FloatArray = np.asarray(arrays["p_gas_pa"], dtype=float) + coefficients[GAS_INERTIA] * np.asarray(
         arrays["a_m_s2"], dtype=float
     )
+    return reservoir
+
+
+def _both_circuits_flowing(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> FloatArray:
+    """Steps at which both circuits of a compressible twin tube carry flow (docs/physics.md 12.8):
+    the other circuit's flow output is not zero, or, for outputs without it, both chambers sit above
+    the reservoir (by more than 1e-9 of the pressure, the outputs' round-off)."""
+    other = arrays.get(OTHER_CIRCUIT_COLUMN)
+    if other is not None:
+        flowing: FloatArray = np.asarray(other, dtype=float) != 0.0
+        return flowing
+    p_c = np.asarray(arrays["p_compression_pa"], dtype=float)
+    p_r = np.asarray(arrays["p_rebound_pa"], dtype=float)
+    reservoir = reservoir_pa(arrays, coefficients)
     margin = 1e-9 * np.maximum(np.abs(p_c), np.abs(p_r))
     both: FloatArray = (p_c > reservoir + margin) & (p_r > reservoir + margin)
     return both

@@ -54,6 +54,8 @@ class ConvergenceError(PhysicsError, ArithmeticError):
         Residual the step had to reach [m^3/s].
     iterations : int
         Newton iterations spent on the step.
+    reason : str
+        Why the step has no solution, when the solver knows ("" when the iterations ran out).
     """
 
     def __init__(
@@ -65,6 +67,7 @@ class ConvergenceError(PhysicsError, ArithmeticError):
         residual_m3_s: float,
         tolerance_m3_s: float,
         iterations: int,
+        reason: str = "",
     ) -> None:
         self.configuration = configuration
         self.step = step
@@ -72,10 +75,11 @@ class ConvergenceError(PhysicsError, ArithmeticError):
         self.residual_m3_s = residual_m3_s
         self.tolerance_m3_s = tolerance_m3_s
         self.iterations = iterations
+        self.reason = reason
         super().__init__(
             f"solve did not converge at step {step} (t = {time_s:.6g} s, configuration {configuration}): "
             f"volume-balance residual {residual_m3_s:.3e} m^3/s > tolerance {tolerance_m3_s:.3e} m^3/s "
-            f"after {iterations} iterations"
+            f"after {iterations} iterations" + (f": {reason}" if reason else "")
         )
 
     def shifted(self, offset: int) -> ConvergenceError:
@@ -88,6 +92,7 @@ class ConvergenceError(PhysicsError, ArithmeticError):
             residual_m3_s=self.residual_m3_s,
             tolerance_m3_s=self.tolerance_m3_s,
             iterations=self.iterations,
+            reason=self.reason,
         )
 
 

@@ -192,7 +192,11 @@ converged in the first takes the same path to the same bits."""
     O_DP_BASE,
     O_BASE_ITERATIONS,
 ) = range(25, 32)
-N_OUT = 32
+# A compressible twin tube's other circuit (docs/physics.md 12.8): the flow through the circuit that
+# is not the outputs' active one, signed as the outputs' flows (+ = compression) [m^3/s]; both
+# carry flow for a few steps after a reversal. Zero for every other layout.
+O_Q_OTHER = 32
+N_OUT = 33
 
 # Per-configuration summary columns (accumulated while marching).
 (
@@ -216,9 +220,22 @@ N_OUT = 32
 ) = range(17)
 N_SUM = 17
 
-# Failure record columns: step (-1 = none), residual, tolerance, iterations.
-F_STEP, F_RESIDUAL, F_TOLERANCE, F_ITERATIONS = range(4)
-N_FAIL = 4
+# Failure record columns: step (-1 = none), residual, tolerance, iterations, and the cause when one
+# is known (a FAIL_* code; FAIL_UNKNOWN = the iterations ran out).
+F_STEP, F_RESIDUAL, F_TOLERANCE, F_ITERATIONS, F_CAUSE = range(5)
+N_FAIL = 5
+FAIL_UNKNOWN, FAIL_COUPLING_JUMP = 0, 1
+"""FAIL_COUPLING_JUMP: a compressible twin tube's two chambers have no coupled state at this step: the
+leak mismatch h jumps across zero (docs/physics.md 12.8), as where a circuit's flow jumps with its
+pressure because its valve's drop falls as it opens (the flow force of eq 4.21 outgrowing the spring;
+8 of the 11 such failures over 1,600 drawn compressible twin tubes)."""
+
+COLLAPSE_SLACK = 1e3
+"""How far above its limit the leak mismatch of a compressible twin tube's coupling may end when
+the bracket has closed to adjacent floats [-] (docs/physics.md 12.8). With h continuous it then
+holds the two chamber solves' own rounding, whose unknowns stop at float resolution: at most 610
+times the limit (6e-9 of the displaced flow) over 1,600 compressible twin tubes of the valid box,
+against at least 8.7e5 where h jumps (FAIL_COUPLING_JUMP)."""
 
 # State a block carries from one window of steps to the next: previous passage flow [m^3/s], regime
 # (-1 = none yet), regime unknown, direction (+1 compression, -1 rebound, 0 none yet); with the
@@ -229,7 +246,10 @@ ST_Q_PREV, ST_REGIME, ST_UNKNOWN, ST_DIRECTION, ST_P_SOLVED, ST_VAPOUR = range(6
 ST_P_OTHER, ST_REGIME_OTHER, ST_UNKNOWN_OTHER = 6, 7, 8
 # With valve dynamics (docs/physics.md 12.10) the active valve's lifts of the last two steps [m].
 ST_Y1, ST_Y2 = 9, 10
-N_STATE = 11
+# A twin tube's compliant march carries each chamber's path's passage flow [m^3/s]: the compression
+# chamber's in ST_Q_PREV, the rebound chamber's in ST_Q_PREV_OTHER (docs/physics.md 12.8).
+ST_Q_PREV_OTHER = 11
+N_STATE = 12
 
 GAS_LAW_FLOOR_PA = 100.0
 """Lowest absolute pressure down to which entrained gas expands [Pa] (the floor is the fluid's
@@ -965,6 +985,7 @@ def _begin_block(summ: FloatArray, fail: FloatArray, state: FloatArray) -> None:
     steady), no vapour, the valve at rest on its seat."""
     _init_summary(summ)
     fail[F_STEP] = -1.0
+    fail[F_CAUSE] = FAIL_UNKNOWN
     state[:] = 0.0
     state[ST_REGIME] = -1.0
     state[ST_REGIME_OTHER] = -1.0
@@ -1046,6 +1067,15 @@ def bulk_modulus_pa(p: FloatArray, p_gauge: float) -> float:
 # What the compliant residual balances: the volume (mode 0) or the drop against a target (mode 1).
 BALANCE, DROP_TARGET = 0, 1
 
+ChamberPath = tuple[float, float, float, float, float, float]
+"""What a chamber's path to the reservoir adds to its circuit in :func:`compliant_residual`, by the
+PATH_* indices: the passage in series (1.0, a twin tube's), its fluid inertia on this step (1.0),
+the path's column's previous flow along it [m^3/s], the step [s], and the refill check valve's
+opening pressure P_k [Pa gauge] and constant C [m^3/s per sqrt(Pa)] (0: ideal, or none)."""
+PATH_PASSAGE, PATH_INERTIA, PATH_Q_PREV, PATH_DT, PATH_CHECK_OPENS, PATH_CHECK = range(6)
+NO_PATH: ChamberPath = (0.0, 0.0, 0.0, 1.0, 0.0, 0.0)
+"""A monotube's rebound chamber: its circuit alone."""
+
 
 @njit(cache=True)
 def compliant_residual(
@@ -1061,11 +1091,13 @@ def compliant_residual(
     inv_dt: float,
     target_flow: float,
     target_drop: float,
-    passage: bool,
+    path: ChamberPath,
 ) -> tuple[float, float]:
     """Residual and derivative of one chamber's balance in its circuit's frame: drop >= 0 across
-    the circuit (and the passage, when ``passage``: a twin tube's, without inertia), the chamber at
-    P = p_base + sign drop (docs/physics.md 12.8).
+    the circuit (and a twin tube's passage, with its fluid inertia on the path's own column, when
+    ``path`` says so), the chamber at P = p_base + sign drop (docs/physics.md 12.8). Below the
+    path's refill check valve's opening pressure P_k the chamber also refills through it,
+    Q_in = C sqrt(P_k - P) (14.5), which takes from r.
 
     BALANCE, backward Euler on the chamber's oil:
         r = Q_ext + LEAK_P drop + sign (Vc(P) - Vc(P_prev)) / dt - target_flow,
@@ -1074,16 +1106,22 @@ def compliant_residual(
     r rises with the regime unknown, since Vc rises with pressure. DROP_TARGET: r = drop - target [Pa].
     """
     q, dq, drop, ddrop, _s, _q_v, _q_b, _y = circuit_state(p, b, regime, th)
-    if passage:
-        dp, ddp = passage_drop(p, q, 0.0, 1.0, False)
+    if path[PATH_PASSAGE] > 0.5:
+        dp, ddp = passage_drop(p, q, path[PATH_Q_PREV], path[PATH_DT], path[PATH_INERTIA] > 0.5)
         drop += dp
         ddrop += ddp * dq
     if mode == DROP_TARGET:
         return drop - target_drop, ddrop
-    v_comp, compliance = compressed_volume(p, volume, p_base + sign * drop)
+    pressure = p_base + sign * drop
+    v_comp, compliance = compressed_volume(p, volume, pressure)
     leak_p = p[LEAK_P]
     r = q + leak_p * drop + sign * (v_comp - v_comp_prev) * inv_dt - target_flow
     dr = dq + (leak_p + compliance * inv_dt) * ddrop
+    check = path[PATH_CHECK]
+    if check > 0.0 and pressure < path[PATH_CHECK_OPENS]:
+        root = math.sqrt(path[PATH_CHECK_OPENS] - pressure)
+        r -= check * root
+        dr += sign * check * ddrop / (2.0 * root)
     return r, dr
 
 
@@ -1099,7 +1137,7 @@ def solve_compliant(
     inv_dt: float,
     target_flow: float,
     target_drop: float,
-    passage: bool,
+    path: ChamberPath,
     upper: float,
     tol_r: float,
     guess_regime: int,
@@ -1113,7 +1151,7 @@ def solve_compliant(
     C_o sqrt(target) in DROP_TARGET (the orifice alone drops th^2 / C_o^2 at the stop)."""
     th_crack = crack_flow(p, b)
     r_crack, _ = compliant_residual(
-        p, b, CLOSED, th_crack, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, passage
+        p, b, CLOSED, th_crack, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, path
     )
     y_max = p[b + Y_MAX]
     if r_crack >= 0.0:
@@ -1121,7 +1159,7 @@ def solve_compliant(
         x0 = 0.5 * th_crack
     else:
         r_stop, _ = compliant_residual(
-            p, b, OPEN, y_max, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, passage
+            p, b, OPEN, y_max, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, path
         )
         if r_stop >= 0.0:
             regime, lo, hi = OPEN, 0.0, y_max
@@ -1135,10 +1173,14 @@ def solve_compliant(
     x = guess if (guess_regime == regime and lo <= guess <= hi) else x0
     r = 0.0
     it = 0
+    # With a cracking refill on the path the residual's slope is unbounded at its opening pressure,
+    # where Newton's steps shrink towards nothing: bisect when two steps have not halved the bracket.
+    safeguard = path[PATH_CHECK] > 0.0
+    width_before = width_last = math.inf
     while it < max_it:
         it += 1
         r, dr = compliant_residual(
-            p, b, regime, x, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, passage
+            p, b, regime, x, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, path
         )
         if abs(r) <= tol_r:
             return regime, x, it, r, tol_r, True
@@ -1147,19 +1189,20 @@ def solve_compliant(
         else:
             hi = x
         xn = x - r / dr if dr > 0.0 else lo - 1.0
-        if not (lo < xn < hi):
+        if not (lo < xn < hi) or (safeguard and hi - lo > 0.5 * width_before):
             xn = 0.5 * (lo + hi)
+        width_before, width_last = width_last, hi - lo
         tol_x = eps * max(abs(x), 1e-300)
         if abs(xn - x) <= tol_x and hi - lo <= 4.0 * tol_x:
             r, _ = compliant_residual(
-                p, b, regime, xn, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, passage
+                p, b, regime, xn, mode, sign, p_base, volume, v_comp_prev, inv_dt, target_flow, target_drop, path
             )
             return regime, xn, it, r, tol_r, True
         x = xn
     return regime, x, it, r, tol_r, False
 
 
-GAUSS_SEIDEL_SWEEPS = 60
+GAUSS_SEIDEL_SWEEPS = 200
 """Most sweeps (a compression solve, then a rebound solve) in one step of a twin tube [-]. The two
 chambers couple only through the piston leak; a plain Gauss-Seidel sweep contracts by
 LEAK_P / (LEAK_P + C / dt + dQ/dP) < 1, which a steady first step with a closed, fine bleed and a
@@ -1167,33 +1210,167 @@ wide gap brings near 1, so the sweeps are steered by regula falsi on the couplin
 :func:`march_twin_compliant`); a step that needs more fails naming itself (docs/physics.md 12.8)."""
 
 
+ChamberSolution = tuple[float, int, float, float, int, float, float, bool]
+"""What :func:`solve_chamber` returns: (pressure [Pa gauge], regime (-1: no circuit flow), regime
+unknown, circuit flow [m^3/s], iterations, residual, tolerance, converged)."""
+
+
+@njit(cache=True)
+def refilling_residual(
+    p: FloatArray,
+    pressure: float,
+    p_res: float,
+    volume: float,
+    v_comp_prev: float,
+    inv_dt: float,
+    target_flow: float,
+    opens: float,
+    check: float,
+) -> tuple[float, float]:
+    """Balance r [m^3/s] and dr/dP of a twin tube chamber whose circuit carries no flow, at gauge
+    ``pressure`` [Pa]: the piston leak, the compression term and the refill Q_in = C sqrt(P_k - P)
+    below the check valve's opening pressure P_k = ``opens`` (docs/physics.md 12.8, 14.5)."""
+    v_comp, compliance = compressed_volume(p, volume, pressure)
+    r = p[LEAK_P] * (pressure - p_res) + (v_comp - v_comp_prev) * inv_dt - target_flow
+    dr = p[LEAK_P] + compliance * inv_dt
+    if pressure < opens:
+        root = math.sqrt(opens - pressure)
+        r -= check * root
+        dr += 0.5 * check / root
+    return r, dr
+
+
+@njit(cache=True)
+def solve_refilling(
+    p: FloatArray,
+    p_res: float,
+    volume: float,
+    v_comp_prev: float,
+    inv_dt: float,
+    target_flow: float,
+    opens: float,
+    check: float,
+    p_high: float,
+    tol_r: float,
+    eps: float,
+    max_it: int,
+) -> tuple[float, int, float, bool]:
+    """Pressure [Pa gauge] of a chamber shut from its circuit, between the refill that a cracking
+    check valve lets in below ``opens`` and ``p_high``, at which the balance is >= 0:
+    (pressure, iterations, residual, converged). :func:`refilling_residual` rises with P, so the
+    root is bracketed: at P_low the refill alone exceeds everything else the balance holds at
+    p_high, since those terms rise with P."""
+    r_high, _ = refilling_residual(p, p_high, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
+    rest = r_high + (check * math.sqrt(opens - p_high) if p_high < opens else 0.0)
+    lo = min(opens, p_high) - ((max(rest, 0.0) + tol_r) / check) ** 2
+    hi = p_high
+    x = min(max(opens, lo), hi)
+    r = 0.0
+    it = 0
+    width_before = width_last = math.inf
+    while it < max_it:
+        it += 1
+        r, dr = refilling_residual(p, x, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
+        if abs(r) <= tol_r:
+            return x, it, r, True
+        if r < 0.0:
+            lo = x
+        else:
+            hi = x
+        xn = x - r / dr if dr > 0.0 else 0.5 * (lo + hi)
+        # Bisect when two steps have not halved the bracket: just below the opening pressure the
+        # refill's slope is unbounded and Newton's steps shrink towards nothing.
+        if not (lo < xn < hi) or hi - lo > 0.5 * width_before:
+            xn = 0.5 * (lo + hi)
+        width_before, width_last = width_last, hi - lo
+        if hi - lo <= 4.0 * eps * max(abs(x), 1.0):
+            return xn, it, r, True
+        x = xn
+    return x, it, r, False
+
+
 @njit(cache=True)
 def solve_chamber(
     p: FloatArray,
     b: int,
+    check_at: int,
     p_res: float,
     volume: float,
     v_comp_prev: float,
     inv_dt: float,
     target_flow: float,
     scale: float,
+    q_prev: float,
+    dt: float,
+    inertia_on: bool,
     guess_regime: int,
     guess: float,
     eps: float,
     delta: float,
     max_it: int,
-) -> tuple[float, int, float, int, float, float, bool]:
-    """One twin tube chamber over its circuit to the reservoir at ``p_res`` (gauge [Pa]), with an
-    ideal check valve: (pressure [Pa], regime, unknown, iterations, residual, tolerance, converged).
+) -> ChamberSolution:
+    """One twin tube chamber over its circuit and the passage to the reservoir at ``p_res`` (gauge
+    [Pa]), refilled from it through the check valve at ``check_at`` (docs/physics.md 12.8).
 
-    The balance at zero drop, r0 = (Vc(P_res) - Vc(P_prev)) / dt - target: r0 >= 0 means the
-    chamber would fall below the reservoir, so the check valve refills it and it sits at P_res;
-    else the circuit carries the flow the chamber's balance asks for (:func:`solve_compliant`)."""
+    The path's flow q >= 0 sets the chamber at P = P_res + drop(q), the passage's fluid inertia on
+    the path's own column, of previous flow ``q_prev``. The chamber's balance, with the refill, rises
+    with P, and the flow q(P) the path carries rises with P too (0 while P <= P_res + drop(0+)), so
+    the state is unique and one of:
+    - draining: q > 0, the bracketed solve of :func:`solve_compliant` on the circuit's unknown;
+    - on an ideal check valve: P = P_res, with q = 0, or with the decelerating column's flow that
+      makes drop(q) = 0 (the column coasts out while the chamber refills);
+    - shut from its circuit behind a cracking check valve: q = 0, P from :func:`solve_refilling`.
+    """
+    opens, check = p_res - p[check_at + P_CRACK], p[check_at + C_CHECK]
+    inertia = inertia_on and p[PASS_INERTANCE] > 0.0
     v_comp_res, _ = compressed_volume(p, volume, p_res)
-    r0 = (v_comp_res - v_comp_prev) * inv_dt - target_flow
-    if r0 >= 0.0:
-        return p_res, -1, 0.0, 0, 0.0, 0.0, True  # regime -1: the check valve, no circuit flow
-    tol = delta * (scale - r0)
+    r_res = (v_comp_res - v_comp_prev) * inv_dt - target_flow  # the balance at P_res, no flow
+    tol = delta * (scale + abs(r_res))
+    # A coasting column's flow decays geometrically and never reaches 0: below the flow tolerance
+    # it is taken to have stopped, as round-off would lose it.
+    column = q_prev if (inertia and q_prev > tol) else 0.0
+    coasting = column > 0.0
+    path: ChamberPath = (1.0, 1.0 if inertia else 0.0, column, dt, opens, check)
+    upper = max(-r_res, column)  # r >= q + r_res once drop(q) >= 0, which q >= column ensures
+    if check <= 0.0:
+        if coasting:
+            # The flow of zero drop along the path: below it the chamber would sit under P_res.
+            reg_s, th_s, it_s, _, _, ok_s = solve_compliant(
+                p,
+                b,
+                DROP_TARGET,
+                1.0,
+                p_res,
+                volume,
+                v_comp_prev,
+                inv_dt,
+                target_flow,
+                0.0,
+                path,
+                column,
+                delta * p[PASS_INERTANCE] * column / dt,
+                guess_regime,
+                guess,
+                eps,
+                max_it,
+            )
+            r_s, _ = compliant_residual(
+                p, b, reg_s, th_s, BALANCE, 1.0, p_res, volume, v_comp_prev, inv_dt, target_flow, 0.0, path
+            )
+            if not ok_s or r_s >= 0.0:
+                q_s = circuit_state(p, b, reg_s, th_s)[0]
+                return p_res, reg_s, th_s, q_s, it_s, 0.0, tol, ok_s
+        elif r_res >= 0.0:
+            return p_res, -1, 0.0, 0.0, 0, 0.0, 0.0, True  # regime -1: on the check valve, no circuit flow
+    else:
+        # A cracking check valve: the balance with no circuit flow, at the path's P(0+).
+        p_zero = p_res - (p[PASS_INERTANCE] * column / dt if coasting else 0.0)
+        r_zero, _ = refilling_residual(p, p_zero, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
+        if r_zero >= 0.0:
+            pressure, iters, res, ok = solve_refilling(
+                p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, tol, eps, max_it
+            )
+            return pressure, -1, 0.0, 0.0, iters, res, tol, ok
     regime, th, iters, res, tol, ok = solve_compliant(
         p,
         b,
@@ -1205,8 +1382,8 @@ def solve_chamber(
         inv_dt,
         target_flow,
         0.0,
-        True,
-        -r0,
+        path,
+        upper,
         tol,
         guess_regime,
         guess,
@@ -1214,8 +1391,8 @@ def solve_chamber(
         max_it,
     )
     q, _, drop, _, _, _, _, _ = circuit_state(p, b, regime, th)
-    dp, _ = passage_drop(p, q, 0.0, 1.0, False)
-    return p_res + drop + dp, regime, th, iters, res, tol, ok
+    dp, _ = passage_drop(p, q, column, dt, inertia)
+    return p_res + drop + dp, regime, th, q, iters, res, tol, ok
 
 
 @njit(cache=True)
@@ -1241,9 +1418,10 @@ def march_twin_compliant(
     """:func:`march` for a twin tube whose two chamber pressures are states (docs/physics.md 12.8).
 
     Each chamber drains to the reservoir (the gas, eqs 4.31, 4.34) through its circuit and the
-    passage (viscous law only: fluid inertia is refused with compressibility), and refills from it
-    through an ideal check valve, so it never falls below the reservoir:
-        C: Vc_c'(P_c) = A_c v - Q_comp - Q_lp,    R: Vc_r'(P_r) = -A_r v + Q_lp - Q_reb,
+    passage, whose fluid inertia acts on each path's own column (its previous flow carried in the
+    state), and refills from it through its check valve: an ideal one keeps it at or above the
+    reservoir, a cracking one (docs/physics.md 14.5) opens below P_res - P_crack (:func:`solve_chamber`):
+        C: Vc_c'(P_c) = A_c v - Q_comp - Q_lp + Q_in,c,    R: Vc_r'(P_r) = -A_r v + Q_lp - Q_reb + Q_in,r,
     Q_lp = LEAK_P (P_c - P_r) + LEAK_C v the piston leak (eq 4.27), the only coupling. A step solves
     the chambers in turn, each by its bracketed scalar solve given the other's pressure (block
     Gauss-Seidel), until the leak flow the compression chamber assumed differs from the final one by
@@ -1258,8 +1436,13 @@ def march_twin_compliant(
     p_c_prev, p_r_prev = state[ST_P_OTHER], state[ST_P_SOLVED]
     reg_c, th_c = int(state[ST_REGIME_OTHER]), state[ST_UNKNOWN_OTHER]
     reg_r, th_r = int(state[ST_REGIME]), state[ST_UNKNOWN]
+    q_c_prev, q_r_prev = state[ST_Q_PREV], state[ST_Q_PREV_OTHER]
     a_c, a_r, leak_p, leak_c, p_vap = p[A_C], p[A_R], p[LEAK_P], p[LEAK_C], p[P_VAP_GAUGE]
     b_c, b_r = CIRCUIT_BASE, CIRCUIT_BASE + CIRCUIT_SIZE
+    # The rebound chamber refills in compression, through the compression valving's check valve,
+    # and the compression chamber in rebound (kernel.refill_check_drop).
+    check_c, check_r = CHECK_BASE + CHECK_SIZE, CHECK_BASE
+    ideal_r = p[check_r + C_CHECK] <= 0.0
     for k in range(start, stop):
         vk = v[k]
         dt = (t[k] - t[k - 1]) if k > 0 else (t[1] - t[0])
@@ -1271,13 +1454,19 @@ def march_twin_compliant(
         v_comp_c_prev, _ = compressed_volume(p, volume_c, p_c_prev)
         v_comp_r_prev, _ = compressed_volume(p, volume_r, p_r_prev)
         scale = a_c * abs(vk)
-        p_r = max(p_r_prev, p_res) if not steady else p_res
         # The coupling unknown is the rebound pressure the compression solve assumes: h(P) = G(P) - P,
         # G the rebound pressure that the two solves in turn give, falls strictly with P (G rises with
-        # slope < 1), and h(P_res) >= 0 since the check valve keeps G >= P_res. So its root is bracketed
-        # and regula falsi (Illinois) finds it, however strong the leak coupling.
+        # slope < 1), and h(P_res) >= 0 where an ideal check valve keeps G >= P_res (a cracking one
+        # lets G fall below: the lower end is then searched for). So its root is bracketed and regula
+        # falsi (Illinois) finds it, however strong the leak coupling.
         iters, ok, converged = 0, True, False
-        guess = max(p_r_prev, p_res) if not steady else p_res
+        if steady:
+            guess = p_res
+        else:
+            guess = max(p_r_prev, p_res) if ideal_r else p_r_prev
+        inertia_on = not steady
+        down = 0.0
+        width_before = width_last = math.inf
         lo, h_lo, hi, h_hi = p_res, -1.0, 0.0, 1.0  # h_lo < 0 / h_hi > 0: that end not yet known
         x_try = guess
         res = tol = mismatch = 0.0
@@ -1286,12 +1475,44 @@ def march_twin_compliant(
         p_c = p_r = p_res
         for _evaluation in range(GAUSS_SEIDEL_SWEEPS):
             target_c = (a_c - leak_c) * vk - leak_p * (p_res - x_try)
-            p_c, reg_c, th_c, it_c, res_c, tol_c, ok_c = solve_chamber(
-                p, b_c, p_res, volume_c, v_comp_c_prev, inv_dt, target_c, scale, reg_c, th_c, eps, delta, max_it
+            p_c, reg_c, th_c, q_c, it_c, res_c, tol_c, ok_c = solve_chamber(
+                p,
+                b_c,
+                check_c,
+                p_res,
+                volume_c,
+                v_comp_c_prev,
+                inv_dt,
+                target_c,
+                scale,
+                q_c_prev,
+                dt,
+                inertia_on,
+                reg_c,
+                th_c,
+                eps,
+                delta,
+                max_it,
             )
             target_r = -(a_r - leak_c) * vk + leak_p * (p_c - p_res)
-            p_r, reg_r, th_r, it_r, res_r, tol_r, ok_r = solve_chamber(
-                p, b_r, p_res, volume_r, v_comp_r_prev, inv_dt, target_r, scale, reg_r, th_r, eps, delta, max_it
+            p_r, reg_r, th_r, q_r, it_r, res_r, tol_r, ok_r = solve_chamber(
+                p,
+                b_r,
+                check_r,
+                p_res,
+                volume_r,
+                v_comp_r_prev,
+                inv_dt,
+                target_r,
+                scale,
+                q_r_prev,
+                dt,
+                inertia_on,
+                reg_r,
+                th_r,
+                eps,
+                delta,
+                max_it,
             )
             iters += it_c + it_r
             res, tol = (res_c, tol_c) if abs(res_c) >= abs(res_r) else (res_r, tol_r)
@@ -1318,18 +1539,38 @@ def march_twin_compliant(
                 if h_last > h and x_last < x_try:
                     step = max(step, 1.5 * h * (x_try - x_last) / (h_last - h))
                 x_next = lo + step
-            elif h_lo < 0.0:  # the guess overshot: the check valve's end h(P_res) >= 0 is the other
+            elif h_lo < 0.0 and ideal_r:  # the guess overshot: the check valve's end h(P_res) >= 0 is the other
                 x_next = p_res
+            elif h_lo < 0.0:  # overshot, and no known end below: step down, at least doubling
+                down = max(2.0 * abs(h) + 1.0, 2.0 * down)
+                if h_last < h and x_last > x_try:
+                    down = max(down, 1.5 * h * (x_try - x_last) / (h_last - h))
+                x_next = hi - down
             else:
                 x_next = hi - h_hi * (hi - lo) / (h_hi - h_lo)
-                if not lo < x_next < hi:
+                # Bisect when two evaluations have not halved the bracket: near a kink of h (a
+                # chamber switching between its check valve and its circuit) the secant crawls.
+                if not lo < x_next < hi or hi - lo > 0.5 * width_before:
                     x_next = 0.5 * (lo + hi)
+                width_before, width_last = width_last, hi - lo
             if x_next == x_try:
-                converged = True  # no float between the ends: the mismatch is rounding
+                # No float between the ends: with h continuous the mismatch is then the rounding of
+                # the two chamber solves (COLLAPSE_SLACK). A jump of h (a circuit whose drop falls as
+                # its valve opens: the flow force of eq 4.21) leaves it far above, and the step fails
+                # naming that cause.
+                converged = mismatch <= COLLAPSE_SLACK * limit
+                if converged:
+                    res, tol = mismatch, limit  # reported: the summary's largest relative residual
+                else:
+                    fail[F_CAUSE] = FAIL_COUPLING_JUMP
                 break
             x_try = x_next
         if ok and not converged:
             ok, res, tol = False, mismatch, limit
+            if h_lo > 0.0 and h_hi < 0.0:
+                # Bracketed and bisected at least every other evaluation, yet not closed: the ends
+                # alternate at adjacent floats across a jump of h.
+                fail[F_CAUSE] = FAIL_COUPLING_JUMP
         if not ok:
             fail[F_STEP] = k
             fail[F_RESIDUAL] = res
@@ -1337,15 +1578,15 @@ def march_twin_compliant(
             fail[F_ITERATIONS] = iters
             return
         # Outputs: the circuit carrying the larger flow is the active one (section 8).
-        q_c = circuit_state(p, b_c, reg_c, th_c)[0] if reg_c >= 0 else 0.0
-        q_r = circuit_state(p, b_r, reg_r, th_r)[0] if reg_r >= 0 else 0.0
         dirn = 1.0 if (q_c > q_r or (q_c == q_r and vk >= 0.0)) else -1.0
         b, regime, th = (b_c, reg_c, th_c) if dirn > 0.0 else (b_r, reg_r, th_r)
+        column = q_c_prev if dirn > 0.0 else q_r_prev
+        dp = 0.0
         if regime >= 0:
             q, _, drop, _, s, q_v, q_b, y = circuit_state(p, b, regime, th)
-        else:  # the chamber sits on its check valve: no flow through its circuit
+            dp, _ = passage_drop(p, q, column, dt, inertia_on)
+        else:  # the chamber sits on its check valve, or behind a cracking one: no flow through its circuit
             regime, q, drop, s, q_v, q_b, y = CLOSED, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
-        dp, _ = passage_drop(p, q, 0.0, 1.0, False)
         d_o = drop - s
         if dirn > 0.0:  # compression: valves, then the passage to the reservoir
             p_v = p_c - d_o
@@ -1378,6 +1619,7 @@ def march_twin_compliant(
         o[O_VOLUME_R] = volume_r
         o[O_VAPOUR] = 0.0
         o[O_BULK] = bulk_modulus_pa(p, p_c if dirn > 0.0 else p_r)
+        o[O_Q_OTHER] = -dirn * (q_r if dirn > 0.0 else q_c)
         o[O_ITERATIONS] = iters
         o[O_RESIDUAL] = res
         if tol > 0.0:
@@ -1386,6 +1628,8 @@ def march_twin_compliant(
         if store:
             out[k, :] = o
         p_c_prev, p_r_prev = p_c, p_r
+        q_c_prev, q_r_prev = q_c, q_r
+    state[ST_Q_PREV], state[ST_Q_PREV_OTHER] = q_c_prev, q_r_prev
     state[ST_P_OTHER] = p_c_prev
     state[ST_P_SOLVED] = p_r_prev
     state[ST_REGIME_OTHER], state[ST_UNKNOWN_OTHER] = reg_c, th_c
@@ -1466,7 +1710,7 @@ def march_compliant(
                 inv_dt,
                 dirn * demand,
                 0.0,
-                False,
+                NO_PATH,
                 -dirn * f0,
                 tol,
                 guess_regime,
@@ -1496,7 +1740,7 @@ def march_compliant(
                     inv_dt,
                     dirn * demand,
                     drop_vap,
-                    False,
+                    NO_PATH,
                     p[b + C_O] * math.sqrt(drop_vap),
                     delta * drop_vap,
                     regime,
@@ -1507,7 +1751,19 @@ def march_compliant(
                 iters += it2
                 if ok:
                     r_vap, _ = compliant_residual(
-                        p, b, regime, th, BALANCE, -dirn, p_c, volume_r, v_comp_prev, inv_dt, dirn * demand, 0.0, False
+                        p,
+                        b,
+                        regime,
+                        th,
+                        BALANCE,
+                        -dirn,
+                        p_c,
+                        volume_r,
+                        v_comp_prev,
+                        inv_dt,
+                        dirn * demand,
+                        0.0,
+                        NO_PATH,
                     )
                     vapour = max(-dt * r_vap, 0.0)  # backward Euler on the vapour volume
                     res = 0.0

@@ -241,10 +241,8 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
 
 def check_effects(damper: DamperParameters, effects: Effects) -> None:
     """Refuse effects this damper's architecture cannot take yet (:class:`DamperInputError`
-    naming the effect): a twin tube's compressibility leaves out the passage's fluid inertia, whose
-    flow state would couple the two chambers' solves, and a refill check valve's cracking pressure
-    (docs/physics.md 12.8); and a base-valve twin tube's compressibility and vapour, whose base
-    circuit the compliant march does not solve yet (docs/physics.md 17); and valve dynamics with a
+    naming the effect): a base-valve twin tube's compressibility and vapour, whose base circuit the
+    compliant march does not solve yet (docs/physics.md 17); and valve dynamics with a
     chamber-pressure state or a base valve, whose marches do not carry the valve's motion yet
     (docs/physics.md 12.10)."""
     if effects.valve_dynamics:
@@ -269,23 +267,6 @@ def check_effects(damper: DamperParameters, effects: Effects) -> None:
                     "is not yet built for a twin_tube_base_valve damper (its base circuit is solved by the "
                     "incompressible march only; docs/physics.md 17)",
                 )
-    if not (effects.compressibility and damper.architecture == "twin_tube"):
-        return
-    if effects.inertia:
-        raise DamperInputError(
-            "effects.compressibility",
-            True,
-            "needs effects.inertia false for a twin tube (the passage's fluid inertia is not yet coupled to the "
-            "chamber pressures)",
-        )
-    for direction in ("compression", "rebound"):
-        if getattr(damper.valves, direction).refill_check_valve is not None:
-            raise DamperInputError(
-                "effects.compressibility",
-                True,
-                f"takes the ideal refill check valves of the thesis for a twin tube (valves.{direction}."
-                "refill_check_valve is given; docs/physics.md 14.5)",
-            )
 
 
 def _pack_chambers(row: FloatArray, damper: DamperParameters, effects: Effects) -> None:

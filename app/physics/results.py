@@ -16,11 +16,13 @@ from .packing import (
     BASE_VALVE,
     CIRCUIT_BASE,
     CIRCUIT_SIZE,
+    COMPLIANT,
     LEAK_C,
     LEAK_P,
     PASS_K_TURB,
     PASS_R_LAM,
     STATIC_FORCE_REF,
+    TWIN,
     VAPOUR,
 )
 from .parameters import AdjusterSettings, DamperParameters, Effects
@@ -68,6 +70,10 @@ columns, absent for every other layout: the flow through the base (+ = compressi
 reservoir) and its valve's and bleed's shares [m^3/s], the base valve's lift [m], the node between
 its orifice and valve [Pa gauge], the drop across the base along its flow [Pa] and the base
 solve's iterations [-]. ``p_valve_pa`` and ``p_passage_pa`` stay the piston circuit's."""
+OTHER_CIRCUIT_COLUMN = "q_other_circuit_m3_s"
+"""The per-step array of a compressible twin tube (docs/physics.md 12.8): the flow through the circuit
+that is not the active one [m^3/s, + = compression], nonzero for a few steps after a reversal, when
+both chambers drain at once; after the kernel's columns, absent for every other layout."""
 TEMPERATURE_COLUMN = "temperature_k"
 """The per-step array of a run with effects.temperature: the temperature each step was solved at [K]
 (a series' window mean, docs/physics.md 12.5); after the kernel's columns, absent with the law off."""
@@ -244,6 +250,8 @@ class SimulationResult:
             for name, column in BASE_VALVE_COLUMNS.items():
                 base_values: AnyArray = steps[:, column]
                 arrays[name] = base_values.astype(np.int64) if name == "base_iterations" else base_values
+        if row[COMPLIANT] > 0.5 and row[TWIN] > 0.5:
+            arrays[OTHER_CIRCUIT_COLUMN] = steps[:, kernel.O_Q_OTHER]
         if temperature_k is not None:
             arrays[TEMPERATURE_COLUMN] = temperature_k
         summary = summary_from_row(solution.summary[0], row, motion, solution.solve_time_s)

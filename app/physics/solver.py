@@ -291,7 +291,18 @@ def _raise_first_failure(fail: FloatArray, item_cfg: IntArray, t: FloatArray) ->
             residual_m3_s=float(fail[item, kernel.F_RESIDUAL]),
             tolerance_m3_s=float(fail[item, kernel.F_TOLERANCE]),
             iterations=int(fail[item, kernel.F_ITERATIONS]),
+            reason=FAILURE_REASONS.get(int(fail[item, kernel.F_CAUSE]), ""),
         )
+
+
+FAILURE_REASONS = {
+    kernel.FAIL_COUPLING_JUMP: (
+        "the two chambers have no coupled state here: the pressure one chamber's solve gives jumps across the "
+        "other's, so the piston leak between them cannot balance (as where a valve's drop falls as it opens, its "
+        "flow force outgrowing its spring, eq 4.21; docs/physics.md 12.8)"
+    ),
+}
+"""What a kernel failure cause (kernel.FAIL_*) means, for the ConvergenceError's message."""
 
 
 def simulate(

@@ -101,6 +101,7 @@ def peak_velocity_batch(
                 residual_m3_s=exc.residual_m3_s,
                 tolerance_m3_s=exc.tolerance_m3_s,
                 iterations=exc.iterations,
+                reason=exc.reason,
             ) from exc
         assert solution.steps is not None  # asked for with store_steps=True
         forces = solution.steps[:, :, kernel.O_FORCE_NET]

@@ -104,7 +104,8 @@ def evaluate(
         raise SheetSolveError(
             f"setup {row.setup!r} at {velocity:g} {options.velocity_unit}: the solve did not converge at step "
             f"{exc.step} (t = {exc.time_s:.6g} s): volume-balance residual {exc.residual_m3_s:.3e} m^3/s > "
-            f"tolerance {exc.tolerance_m3_s:.3e} m^3/s after {exc.iterations} iterations",
+            f"tolerance {exc.tolerance_m3_s:.3e} m^3/s after {exc.iterations} iterations"
+            + (f": {exc.reason}" if exc.reason else ""),
             velocity_m_s=float(options.velocities_m_s[test]),
             row=where.row,
             column=where.column,

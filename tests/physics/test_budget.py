@@ -392,3 +392,29 @@ def test_a_compressible_twin_tube_s_budget_closes_where_one_chamber_drains(topol
     for path, closure in budget.path_closures_pa().items():
         assert np.all(np.abs(closure[~empty]) <= 4.0 * EPS * scale[~empty]), path
     assert np.all(np.isfinite(budget.drops_pa["leakage"]))  # the piston's drop is always known
+
+
+def test_a_compressible_twin_tube_with_inertia_and_cracking_check_valves_closes_its_budget():
+    """With the passage's inertia and cracking refill check valves (docs/physics.md 12.8, 14.5) the
+    refilling chamber sits below the reservoir by its check valve's drop, which the budget takes
+    from the pressures; steps on which both circuits carry flow (the other circuit's output is not
+    zero: a chamber draining, or a passage column coasting out) have none, and every other step
+    closes to round-off; so does every step with no flowing path, both chambers shut between their
+    check valves and the reservoir around a reversal."""
+    check = {"cracking_pressure_pa": 0.3e5, "flow_area_m2": 5e-5, "discharge_coefficient": 0.7}
+    twin = damper(TWIN_TUBE, "series", refill_check_valve=check)
+    result = simulate(twin, AdjusterSettings(), REFERENCE, Effects(compressibility=True))
+    budget = step_budget(result.arrays, result.coefficients)
+    scale = pressure_scale(result)
+    empty = np.isnan(budget.drops_pa["orifice"])
+    reservoir = result.arrays["p_gas_pa"] + result.coefficients[GAS_INERTIA] * result.a_m_s2
+    flow = result.q_valve_m3_s + result.q_bleed_m3_s
+    up = np.where(flow > 0.0, result.p_compression_pa, result.p_rebound_pa)
+    no_path = (flow == 0.0) & (np.abs(up - reservoir) > 1.0)
+    np.testing.assert_array_equal(empty[~no_path], result.arrays["q_other_circuit_m3_s"][~no_path] != 0.0)
+    assert np.all(empty[no_path]) and 0 < no_path.sum() < 0.05 * empty.size
+    for path, closure in budget.path_closures_pa().items():
+        assert np.all(np.abs(closure[~empty]) <= 4.0 * EPS * scale[~empty]), path
+    drop = budget.drops_pa["check_valve"][~empty]
+    assert np.all(drop >= -4.0 * EPS * scale[~empty])
+    assert np.mean(drop >= check["cracking_pressure_pa"]) > 0.5  # refilling through the opened valve

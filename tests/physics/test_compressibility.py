@@ -20,16 +20,31 @@ from app.physics import (
     Effects,
     MotionArrays,
     SineMotion,
+    budget,
     kernel,
     load_preset,
     parse_damper,
     preset_data,
     simulate,
 )
-from app.physics.packing import COMPLIANT, GAS_INERTIA, ROW_SIZE, VAPOUR, pack
+from app.physics.packing import (
+    C_CHECK,
+    CHECK_BASE,
+    CHECK_SIZE,
+    COMPLIANT,
+    GAS_INERTIA,
+    LEAK_C,
+    LEAK_P,
+    P_CRACK,
+    PASS_INERTANCE,
+    ROW_SIZE,
+    VAPOUR,
+    pack,
+)
 from app.physics.parameters import ATMOSPHERIC_PRESSURE_PA as P0
 from app.physics.parameters import parse_effects
 from app.physics.paths import apply_damper_overrides, set_paths
+from app.physics.results import OTHER_CIRCUIT_COLUMN
 from app.physics.solver import solve_rows
 from app.physics.sweep import parse_sweep_spec, run_sweep
 
@@ -74,13 +89,6 @@ def test_off_by_default_and_packed_only_when_on():
     on = pack(damper, AdjusterSettings(), COMPRESSIBLE)
     assert off.shape == on.shape == (ROW_SIZE,)
     assert off[COMPLIANT] == 0.0 and on[COMPLIANT] == 1.0 and on[VAPOUR] == 0.0
-
-
-def test_twin_tube_with_compressibility_and_passage_inertia_is_refused_naming_the_effect():
-    with pytest.raises(DamperInputError) as caught:
-        simulate(load_preset(TWIN_TUBE), motion=sine(), effects=COMPRESSIBLE)
-    assert caught.value.field == "effects.compressibility"
-    assert "effects.inertia false" in caught.value.constraint
 
 
 @pytest.mark.parametrize(
@@ -391,14 +399,132 @@ def test_twin_tube_hysteresis_and_pressure_lag_grow_with_frequency():
     assert lags[0] > 0.0 and lags == sorted(lags)
 
 
-def test_twin_tube_compressibility_with_a_cracking_check_valve_is_refused_naming_the_effect():
+def near_reversals(v_m_s: np.ndarray, half_width: int = 2) -> np.ndarray:
+    """Steps within ``half_width`` of a change of the velocity's sign."""
+    changes = np.flatnonzero(np.sign(v_m_s[1:]) != np.sign(v_m_s[:-1])) + 1
+    near = np.zeros(v_m_s.size, dtype=bool)
+    for k in changes:
+        near[max(k - half_width, 0) : k + half_width + 1] = True
+    return near
+
+
+def stiff_oil(damper):
+    """``damper`` with gas-free oil of the given modulus and rigid walls, as a function of B [Pa]."""
+
+    def at(modulus_pa: float):
+        fluid = damper.fluid.model_copy(update={"bulk_modulus_pa": modulus_pa, "entrained_gas_fraction": 0.0})
+        return damper.model_copy(update={"fluid": fluid, "chamber_compliance_m3_pa": 0.0})
+
+    return at
+
+
+def test_twin_tube_with_passage_inertia_tends_to_the_incompressible_model_but_at_reversals():
+    """With the passage's fluid inertia (the preset's default) the limit holds tenfold a decade away
+    from the reversals. At a reversal each chamber's path starts its own column from rest where the
+    thesis's one passage reverses its column (docs/physics.md 12.8): there the difference settles
+    within the incompressible model's own inertia term at that step, and no further."""
+    twin = load_preset(TWIN_TUBE)
+    with_inertia = simulate(twin, motion=sine(), effects=Effects())
+    without = simulate(twin, motion=sine(), effects=TWIN_STIFF)
+    near = near_reversals(with_inertia.v_m_s)
+    inertia_term = np.abs(with_inertia.force_n - without.force_n)
+    away, at_reversals = [], []
+    for modulus in (1e10, 1e11, 1e12, 1e13):
+        result = simulate(stiff_oil(twin)(modulus), motion=sine(), effects=COMPRESSIBLE)
+        difference = np.abs(result.force_n - with_inertia.force_n)
+        away.append(float(np.max(difference[~near])))
+        at_reversals.append(float(np.max(difference[near] - inertia_term[near])))
+    assert all(later < 0.2 * earlier for earlier, later in itertools.pairwise(away))
+    assert away[-1] < 0.01
+    assert max(at_reversals[1:]) < 1e-9
+    assert np.max(inertia_term[near]) < 0.25  # thesis 6.2 puts the inertia within 0.21 N
+
+
+def test_twin_tube_path_columns_carry_their_own_previous_flow():
+    """The passage's inertial drop on a draining path is I (Q_k - Q_k-1) / dt with Q its own
+    circuit's flow, from rest on the first step its circuit carries flow after a reversal."""
+    twin = load_preset(TWIN_TUBE)
+    result = simulate(twin, motion=sine(), effects=COMPRESSIBLE)
+    row = pack(twin, AdjusterSettings(), COMPRESSIBLE)
+    dt = result.t_s[1] - result.t_s[0]
+    flow = result.q_valve_m3_s + result.q_bleed_m3_s  # signed by the active circuit, + = compression
+    # The passage drop is along the active path's own flow (+ from its chamber to the reservoir).
+    inertial = result.passage_pressure_drop_pa - budget.passage_viscous_drop_pa(row, np.abs(flow))
+    alone = result.arrays[OTHER_CIRCUIT_COLUMN] == 0.0
+    steady = np.zeros_like(alone)
+    steady[1:] = alone[1:] & alone[:-1] & (np.sign(flow[1:]) == np.sign(flow[:-1])) & (flow[1:] != 0.0)
+    steady[:2] = False
+    expected = row[PASS_INERTANCE] * (np.abs(flow[1:]) - np.abs(flow[:-1])) / dt
+    scale = row[PASS_INERTANCE] * float(np.max(np.abs(np.diff(flow)))) / dt
+    assert steady.sum() > 1500
+    np.testing.assert_allclose(inertial[1:][steady[1:]], expected[steady[1:]], atol=1e-6 * scale)
+    starts = np.flatnonzero((np.sign(flow[1:]) != np.sign(flow[:-1])) & (flow[:-1] != 0.0)) + 1
+    starts = starts[result.arrays[OTHER_CIRCUIT_COLUMN][starts - 1] == 0.0]
+    assert starts.size >= 2
+    np.testing.assert_allclose(
+        inertial[starts], row[PASS_INERTANCE] * np.abs(flow[starts]) / dt, rtol=1e-9, atol=1e-9 * scale
+    )
+
+
+def cracking(check_pa: float = 0.3e5, area_m2: float = 5e-5):
     data = preset_data(TWIN_TUBE)
-    data["valves"]["rebound"]["refill_check_valve"] = {
-        "cracking_pressure_pa": 0.3e5,
-        "flow_area_m2": 5e-5,
-        "discharge_coefficient": 0.7,
-    }
-    with pytest.raises(DamperInputError) as caught:
-        simulate(parse_damper(data), motion=sine(), effects=TWIN_COMPRESSIBLE)
-    assert caught.value.field == "effects.compressibility"
-    assert "valves.rebound.refill_check_valve" in caught.value.constraint
+    for direction in ("compression", "rebound"):
+        data["valves"][direction]["refill_check_valve"] = {
+            "cracking_pressure_pa": check_pa,
+            "flow_area_m2": area_m2,
+            "discharge_coefficient": 0.7,
+        }
+    return parse_damper(data)
+
+
+def test_cracking_check_valves_tend_to_the_incompressible_model_but_for_the_leak_it_leaves_out():
+    """The incompressible model's check drop takes the refill as (A - LEAK_C) |v|, leaving out the
+    pressure-driven leak into the refilling chamber (docs/physics.md 14.5); the compliant march
+    balances the chamber whole. In the limit the difference is that leak's share of the check
+    drop, A (Q_approx^2 - Q^2) / C^2, computed here from the incompressible outputs."""
+    twin = cracking()
+    incompressible = simulate(twin, motion=sine(), effects=Effects())
+    row = pack(twin, AdjusterSettings(), Effects())
+    v = incompressible.v_m_s
+    compression = v > 0.0
+    growth = np.where(compression, twin.rebound_area_m2, twin.compression_area_m2)
+    constant = np.where(compression, row[CHECK_BASE + C_CHECK], row[CHECK_BASE + CHECK_SIZE + C_CHECK])
+    approx = (growth - row[LEAK_C]) * np.abs(v)
+    leak = row[LEAK_P] * np.abs(incompressible.p_compression_pa - incompressible.p_rebound_pa)
+    raised = (approx**2 - (approx - leak) ** 2) / constant**2  # the refilling chamber sits higher [Pa]
+    predicted = np.where(compression, -raised * twin.rebound_area_m2, raised * twin.compression_area_m2)
+    near = near_reversals(v, 3)
+    misses = []
+    for modulus in (1e10, 1e11, 1e13):
+        result = simulate(stiff_oil(twin)(modulus), motion=sine(), effects=COMPRESSIBLE)
+        misses.append(float(np.max(np.abs(result.force_n - incompressible.force_n - predicted)[~near])))
+    assert misses == sorted(misses, reverse=True)
+    assert np.max(np.abs(predicted)) > 0.2
+    assert misses[-1] < 0.1 * np.max(np.abs(predicted))
+
+
+@pytest.mark.parametrize("effects", [TWIN_COMPRESSIBLE, COMPRESSIBLE], ids=["viscous passage", "with inertia"])
+def test_chambers_refill_through_cracking_check_valves_by_their_law(effects):
+    """Below P_res - P_crack a chamber refills by Q_in = C sqrt(P_res - P_crack - P); its balance,
+    with that inflow, holds on every such step, and no chamber sits below the reservoir without it."""
+    twin = cracking()
+    result = simulate(twin, motion=sine(steps_per_cycle=2000), effects=effects)
+    row = pack(twin, AdjusterSettings(), effects)
+    reservoir = result.p_gas_pa + row[GAS_INERTIA] * result.a_m_s2
+    dt = result.t_s[1] - result.t_s[0]
+    v, leak = result.v_m_s, result.q_leak_m3_s
+    scale = dt * twin.compression_area_m2 * float(np.max(np.abs(v)))
+    for key, volume_key, displaced, check in (
+        ("p_compression_pa", "volume_compression_m3", twin.compression_area_m2 * v - leak, CHECK_BASE + CHECK_SIZE),
+        ("p_rebound_pa", "volume_rebound_m3", -twin.rebound_area_m2 * v + leak, CHECK_BASE),
+    ):
+        p, volume = result.arrays[key], result.arrays[volume_key]
+        opens = reservoir - row[check + P_CRACK]
+        assert np.all(p >= opens - (np.max(np.abs(displaced)) / row[check + C_CHECK]) ** 2 * 1.01)
+        refilling = np.flatnonzero(p[1:] < opens[1:] - 1.0) + 1
+        assert refilling.size > 200
+        inflow = row[check + C_CHECK] * np.sqrt(opens[refilling] - p[refilling])
+        lost = compressed_volume_m3(twin, p[refilling], volume[refilling]) - compressed_volume_m3(
+            twin, p[refilling - 1], volume[refilling]
+        )
+        np.testing.assert_allclose(lost, dt * (displaced[refilling] + inflow), atol=1e-8 * scale)

@@ -281,11 +281,17 @@ def with_compressibility(
 ) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
     """The case with effects.compressibility on (docs/physics.md 12.8), cavitation either way, and
     the oil, gas content, compliance and chamber lengths drawn across their bounds (a chamber
-    length at or below half the stroke is refused naming it); a twin tube without passage inertia,
-    the combination compressibility is refused with."""
+    length at or below half the stroke is refused naming it); a twin tube's refill check valves
+    ideal or cracking, drawn across their range, and its passage inertia as the case drew it."""
     data, chosen, effects, motions = case
     if data["architecture"] == "twin_tube":
-        effects = effects.model_copy(update={"inertia": False})
+        for direction in ("compression", "rebound"):
+            if u.choice([False, True]):
+                data["valves"][direction]["refill_check_valve"] = {
+                    "cracking_pressure_pa": u.choice([0.0, u.log(1e2, 2e5)]),
+                    "flow_area_m2": u.log(1e-6, 1e-3),
+                    "discharge_coefficient": u.uniform(0.3, 1.0),
+                }
     data["fluid"]["bulk_modulus_pa"] = u.log(1e8, 1e13)
     data["fluid"]["entrained_gas_fraction"] = u.choice([0.0, u.log(1e-6, 0.2)])
     data["fluid"]["entrained_gas_polytropic_exponent"] = u.uniform(1.0, 1.4)
