@@ -10,12 +10,15 @@ gas law.
 from __future__ import annotations
 
 import itertools
+import json
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from app.physics import (
     AdjusterSettings,
+    ConvergenceError,
     DamperInputError,
     Effects,
     MotionArrays,
@@ -528,3 +531,22 @@ def test_chambers_refill_through_cracking_check_valves_by_their_law(effects):
             twin, p[refilling - 1], volume[refilling]
         )
         np.testing.assert_allclose(lost, dt * (displaced[refilling] + inflow), atol=1e-8 * scale)
+
+
+def test_a_step_with_no_coupled_state_is_named_with_its_cause():
+    """A twin tube whose compression valve's drop falls as it opens (the flow force of eq 4.21
+    beyond its spring) has no coupled chamber state at its first step with compressibility: the
+    solver says so instead of taking a collapsed bracket with a leak mismatch a million times its
+    tolerance (docs/physics.md 12.8). The incompressible model, whose flow is prescribed, solves it."""
+    case = json.loads((Path(__file__).parents[1] / "data" / "physics" / "no_coupled_state.json").read_text())
+    damper = parse_damper(case["damper"])
+    settings = AdjusterSettings(**case["settings"])
+    motion = SineMotion(**case["motion"])
+    effects = Effects(**case["effects"])
+    with pytest.raises(ConvergenceError) as caught:
+        simulate(damper, settings, motion, effects)
+    assert caught.value.step == 0
+    assert "no coupled state" in caught.value.reason and caught.value.reason in str(caught.value)
+    assert caught.value.residual_m3_s > 1e5 * caught.value.tolerance_m3_s
+    stiff = simulate(damper, settings, motion, effects.model_copy(update={"compressibility": False}))
+    assert np.all(np.isfinite(stiff.force_n))

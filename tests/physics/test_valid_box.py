@@ -332,11 +332,16 @@ def test_the_bench_sampler_draws_the_same_box():
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(data=st.data())
 def test_every_compressible_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(data):
+    """A compressible twin tube may have no coupled state at a step (about 0.7 % of those drawn by
+    hand: docs/physics.md 12.8); the solver must then say so (ConvergenceError.reason). Any other
+    failure is a bug."""
     u = HypothesisDraw(data.draw)
     case = with_compressibility(u, sample_case(u))
     try:
         refusal = run_case(*case)
     except ConvergenceError as error:
+        if case[0]["architecture"] == "twin_tube" and "no coupled state" in error.reason:
+            return
         raise AssertionError(f"a valid damper did not converge: {error}") from error
     if refusal is not None:
         assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
