@@ -157,6 +157,7 @@ def write_dpr(
                 f"discharge: {c.effects.discharge} (effects.discharge)",
                 f"seat leakage: {'on' if c.effects.seat_leakage else 'off'} (effects.seat_leakage)",
                 f"valve dynamics: {'on' if c.effects.valve_dynamics else 'off'} (effects.valve_dynamics)",
+                f"preload spread: {'on' if c.effects.preload_spread else 'off'} (effects.preload_spread)",
                 f"sign: {POSITIVE_VELOCITY_TEXT[positive_velocity]}",
                 ORIGIN_TEXT,
                 *(f"{name}: {text}" for name, text in c.notes),

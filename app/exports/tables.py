@@ -53,6 +53,7 @@ def write_characteristic_csv(characteristic: Characteristic, stream: TextIO) -> 
         "discharge": c.effects.discharge,
         "seat_leakage": c.effects.seat_leakage,
         "valve_dynamics": c.effects.valve_dynamics,
+        "preload_spread": c.effects.preload_spread,
         **dict(c.notes),
     }
     for key, value in about.items():

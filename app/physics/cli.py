@@ -169,6 +169,13 @@ def add_configuration_options(parser: argparse.ArgumentParser) -> None:
         help="laminar leak across each valve seat, beside the valve (docs/physics.md 12.4; default off)",
     )
     parser.add_argument(
+        "--preload-spread",
+        action=argparse.BooleanOptionalAction,
+        default=False,
+        help="the valve's seat preload spread over a range, so parts of the seat crack before others and the knee "
+        "bends over a range of velocity (docs/physics.md 12.11; default off)",
+    )
+    parser.add_argument(
         "--valve-dynamics",
         action=argparse.BooleanOptionalAction,
         default=False,
@@ -286,6 +293,7 @@ def build_configuration(args: argparse.Namespace) -> Configuration:
                 "friction": args.friction,
                 "discharge": args.discharge,
                 "seat_leakage": args.seat_leakage,
+                "preload_spread": args.preload_spread,
                 "valve_dynamics": args.valve_dynamics,
                 "compressibility": args.compressibility,
                 "cavitation": args.cavitation,

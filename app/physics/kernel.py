@@ -41,6 +41,12 @@ force past its crossover (:func:`spring_force`); a twin tube's refill check valv
 pressure (14.5) lowers the refilling chamber's pressure in :func:`fill_outputs` only, since the
 valving depends on pressure differences alone. Zero columns take the thesis's path unchanged.
 
+With ``effects.preload_spread`` (docs/physics.md 12.11) the seat preload is spread uniformly over
+[F_p - D, F_p + D], so parts of the valve crack before others and the OPEN regime's unknown is the
+mean lift: F_PRELOAD is packed as the first crack F_p - D (so the CLOSED/OPEN switch is where the
+first part lifts) and :func:`spring_force` adds S(y) = 2 sqrt(D k_s y) - k_s y up to the lift D / k_s
+at which every part has lifted, D beyond; a row with D = 0 takes the thesis's path.
+
 With ``effects.valve_dynamics`` (docs/physics.md 12.10) the valve's lift is a state: its mass and
 damping, by backward Euler, fold into the active circuit's spring rate and preload on a scratch
 copy of the row (:func:`valve_dynamics_row`), so each step is the same one-unknown solve; a moving
@@ -77,6 +83,7 @@ from .packing import (
     BASE_DISCHARGE,
     BASE_SEAT,
     BASE_SHIM,
+    BASE_SPREAD,
     BASE_VALVE,
     BETA,
     C_B,
@@ -123,6 +130,10 @@ from .packing import (
     SEAT_BASE,
     SHIM_BASE,
     SHIM_SIZE,
+    SPREAD_BASE,
+    SPREAD_D,
+    SPREAD_K,
+    SPREAD_SIZE,
     STATIC_FORCE_REF,
     TOPOLOGY,
     TWIN,
@@ -274,17 +285,40 @@ def seat_conductance(p: FloatArray, b: int) -> float:
     return conductance
 
 
+SPREAD_SLOPE_LIFT_FLOOR_M = 1e-300
+"""Lift [m] below which the preload spread's slope sqrt(D k_s / y) is taken at this lift: the slope
+is infinite at y = 0 (the first part of the seat just cracking), and a finite one, however large,
+keeps Newton's step and every derivative of the open regime finite (about 1e153 N/m for D k_s ~
+1e6 N^2/m; the bracketed Newton bisects where it would step out)."""
+
+
 @njit(cache=True)
 def spring_force(p: FloatArray, b: int, y: float, k: float, f_p: float) -> tuple[float, float]:
     """Valve spring force k y + F_p [N] at lift y [m] and its slope [N/m]; a two-stage shim stack
-    adds K2 (y - Y_CROSS) once its crossover gap has closed (docs/physics.md 14). A row with K2 = 0
-    takes the thesis's expression unchanged."""
+    adds K2 (y - Y_CROSS) once its crossover gap has closed (docs/physics.md 14); a preload spread
+    over the seat (docs/physics.md 12.11) adds S(y) = 2 sqrt(D k_s y) - k_s y below the lift D / k_s
+    at which the last part of the seat has lifted, and D above it, with the half-width D [N] and the
+    valve's static rate k_s [N/m] (so that valve dynamics, which folds its mass and damping into k
+    and F_p, leaves S alone). A row with K2 = 0 and D = 0 takes the thesis's expression unchanged."""
     force = k * y + f_p
-    c = SHIM_BASE + ((b - CIRCUIT_BASE) // CIRCUIT_SIZE) * SHIM_SIZE
+    slope = k
+    i = (b - CIRCUIT_BASE) // CIRCUIT_SIZE
+    c = SHIM_BASE + i * SHIM_SIZE
     k2 = p[c + K2]
     if k2 > 0.0 and y > p[c + Y_CROSS]:
-        return force + k2 * (y - p[c + Y_CROSS]), k + k2
-    return force, k
+        force = force + k2 * (y - p[c + Y_CROSS])
+        slope = k + k2
+    d = p[SPREAD_BASE + i * SPREAD_SIZE + SPREAD_D]
+    if d > 0.0:
+        k_s = p[SPREAD_BASE + i * SPREAD_SIZE + SPREAD_K]
+        if k_s * y >= d:
+            force += d
+        else:
+            root = math.sqrt(d * k_s)
+            lift = max(y, 0.0)
+            force += 2.0 * root * math.sqrt(lift) - k_s * lift
+            slope += root / math.sqrt(max(lift, SPREAD_SLOPE_LIFT_FLOOR_M)) - k_s
+    return force, slope
 
 
 @njit(cache=True)
@@ -717,13 +751,18 @@ def newton_in_bracket(
 @njit(cache=True)
 def zero_force_lift(p: FloatArray, b: int) -> float:
     """Lift y_lo [m] at which the spring force k y + F_p (+ K2 (y - Y_CROSS) past a two-stage
-    stack's crossover) of a negative preload F_p is 0, nudged up until it is > 0, so that the
-    open regime's valve drop s(y) = force / (A_v + BETA y^2) is positive inside the bracket."""
+    stack's crossover, + the preload spread's S(y) of docs/physics.md 12.11) of a negative preload
+    F_p is 0, nudged up until it is > 0, so that the open regime's valve drop s(y) = force / (A_v +
+    BETA y^2) is positive inside the bracket."""
     k, f_p = p[b + K_SPRING], p[b + F_PRELOAD]
     y: float = -f_p / k
-    c = SHIM_BASE + ((b - CIRCUIT_BASE) // CIRCUIT_SIZE) * SHIM_SIZE
+    i = (b - CIRCUIT_BASE) // CIRCUIT_SIZE
+    c = SHIM_BASE + i * SHIM_SIZE
     k2, y_cross = p[c + K2], p[c + Y_CROSS]
-    if k2 > 0.0 and y > y_cross:
+    d = p[SPREAD_BASE + i * SPREAD_SIZE + SPREAD_D]
+    if d > 0.0:
+        y = _zero_force_lift_spread(p, b, k, f_p, k2, y_cross, d, p[SPREAD_BASE + i * SPREAD_SIZE + SPREAD_K])
+    elif k2 > 0.0 and y > y_cross:
         y = (k2 * y_cross - f_p) / (k + k2)
     for _nudge in range(64):
         force, _ = spring_force(p, b, y, k, f_p)
@@ -731,6 +770,42 @@ def zero_force_lift(p: FloatArray, b: int) -> float:
             break
         y += max(abs(y), 1e-30) * 2.0**-50
     return y
+
+
+@njit(cache=True)
+def _zero_force_lift_spread(
+    p: FloatArray, b: int, k: float, f_p: float, k2: float, y_cross: float, d: float, k_s: float
+) -> float:
+    """:func:`zero_force_lift` with a preload spread: the force, increasing in y, is A y + B sqrt(y)
+    + C on each piece between the lifts D / k_s and Y_CROSS, so the piece whose end has a force >= 0
+    holds the zero, the root of a quadratic in sqrt(y) taken without cancellation (A >= 0: k is k_s
+    plus the valve's folded mass and damping, C <= 0 at a piece whose start has no force)."""
+    y_full = d / k_s
+    first = min(y_full, y_cross) if k2 > 0.0 else y_full
+    second = max(y_full, y_cross) if k2 > 0.0 else math.inf
+    lo = 0.0
+    for end in (first, second, math.inf):
+        if end < math.inf:
+            force_end, _ = spring_force(p, b, end, k, f_p)
+            if force_end < 0.0:
+                lo = end
+                continue
+        mid = 0.5 * (lo + end) if end < math.inf else lo + 1.0
+        a, bq, cq = k, 0.0, f_p
+        if mid < y_full:
+            a -= k_s
+            bq = 2.0 * math.sqrt(d * k_s)
+        else:
+            cq += d
+        if k2 > 0.0 and mid > y_cross:
+            a += k2
+            cq -= k2 * y_cross
+        a = max(a, 0.0)
+        if bq == 0.0:
+            return max(-cq / a, lo)
+        u = -2.0 * cq / (bq + math.sqrt(max(bq * bq - 4.0 * a * cq, 0.0)))
+        return max(u * u, lo)
+    return lo
 
 
 @njit(cache=True)
@@ -771,6 +846,8 @@ def base_valve_row(p: FloatArray) -> FloatArray:
     q[SEAT_BASE] = p[BASE_SEAT]
     q[SHIM_BASE + K2] = p[BASE_SHIM + K2]
     q[SHIM_BASE + Y_CROSS] = p[BASE_SHIM + Y_CROSS]
+    for j in range(SPREAD_SIZE):
+        q[SPREAD_BASE + j] = p[BASE_SPREAD + j]
     return q
 
 

@@ -97,7 +97,16 @@ VALVE_DYNAMICS = BASE_CHECK + CHECK_SIZE  # 1.0: the valve's lift is a state (ke
 DYNAMICS_BASE = VALVE_DYNAMICS + 1
 V_MASS, V_DAMPING = 0, 1
 DYNAMICS_SIZE = 2
-ROW_SIZE = DYNAMICS_BASE + 2 * DYNAMICS_SIZE
+# The preload spread over the valve's seat (docs/physics.md 12.11), after the valve dynamics: per
+# direction (compression first) the spread fraction w [-] (pack_base), and for the settings'
+# preload F_p its half-width D = w F_p [N] and the valve's static spring rate k_s [N/m]
+# (pack_settings, which packs F_PRELOAD as the first part's crack F_p - D); then the base valve's
+# three. Zeros without effects.preload_spread, and D = 0 takes the thesis's path.
+SPREAD_BASE = DYNAMICS_BASE + 2 * DYNAMICS_SIZE
+SPREAD_W, SPREAD_D, SPREAD_K = 0, 1, 2
+SPREAD_SIZE = 3
+BASE_SPREAD = SPREAD_BASE + 2 * SPREAD_SIZE  # + SPREAD_W, SPREAD_D, SPREAD_K of the base circuit
+ROW_SIZE = BASE_SPREAD + SPREAD_SIZE
 
 SERIES, PARALLEL = 0.0, 1.0
 
@@ -153,7 +162,9 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         then a twin_tube_base_valve's base valve (BASE_VALVE flag, the BASE_CIRCUIT block and its
         own auxiliary columns; zeros for every other layout); then the VALVE_DYNAMICS flag and per
         direction the valve's mass [kg] and damping [N s/m] (DYNAMICS_BASE; zeros without
-        effects.valve_dynamics).
+        effects.valve_dynamics); then per direction, and for the base valve, the preload spread's
+        fraction [-], half-width D [N] and static spring rate [N/m] (SPREAD_BASE, BASE_SPREAD; zeros
+        without effects.preload_spread; with it F_PRELOAD is the first crack F_p - D).
 
     Raises
     ------
@@ -227,9 +238,14 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
             circuit = getattr(damper.valves, direction)
             row[DYNAMICS_BASE + i * DYNAMICS_SIZE + V_MASS] = circuit.valve_mass_kg
             row[DYNAMICS_BASE + i * DYNAMICS_SIZE + V_DAMPING] = circuit.valve_damping_n_s_m
+    if effects.preload_spread:
+        for i, direction in enumerate(("compression", "rebound")):
+            row[SPREAD_BASE + i * SPREAD_SIZE + SPREAD_W] = getattr(damper.valves, direction).preload_spread
     base = damper.valves.base
     if base is not None:
         row[BASE_VALVE] = 1.0
+        if effects.preload_spread:
+            row[BASE_SPREAD + SPREAD_W] = base.preload_spread
         if effects.seat_leakage:
             row[BASE_SEAT] = seat_conductance_m3_s_pa(base, mu)
         if base.refill_check_valve is not None:
@@ -349,6 +365,7 @@ def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterS
         clicks, turns = model_positions(damper, settings, direction)
         spring = circuit.valve_spring(turns)
         _pack_circuit(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, circuit, spring, clicks, rho, flow_areas[direction])
+        _pack_spread(row, CIRCUIT_BASE + i * CIRCUIT_SIZE, SPREAD_BASE + i * SPREAD_SIZE, spring)
         row[SHIM_BASE + i * SHIM_SIZE + K2] = spring.second_stage_stiffness_n_m
         row[SHIM_BASE + i * SHIM_SIZE + Y_CROSS] = spring.crossover_lift_m
         d = DISCHARGE_BASE + i * DISCHARGE_SIZE
@@ -369,6 +386,7 @@ def _pack_base_valve(row: FloatArray, base: BaseValve, rod_area_m2: float, rho: 
     clicks, turns = base.model_positions()
     spring = base.valve_spring(turns)
     _pack_circuit(row, BASE_CIRCUIT, base, spring, clicks, rho, rod_area_m2)
+    _pack_spread(row, BASE_CIRCUIT, BASE_SPREAD, spring)
     row[BASE_SHIM + K2] = spring.second_stage_stiffness_n_m
     row[BASE_SHIM + Y_CROSS] = spring.crossover_lift_m
     mu = float(row[DISCHARGE_MU])
@@ -378,6 +396,21 @@ def _pack_base_valve(row: FloatArray, base: BaseValve, rod_area_m2: float, rho: 
     row[BASE_DISCHARGE + R_ORIFICE] = laminar_resistance_pa_s_m3(
         mu, base.orifice_laminar_flow_coefficient, base.orifice_area_m2
     )
+
+
+def _pack_spread(row: FloatArray, block: int, spread: int, spring: ValveSpring) -> None:
+    """The preload spread's half-width D = w F_p [N] and static rate k_s [N/m] at this setting's
+    preload, and the circuit's preload packed as the first part's crack F_p - D (docs/physics.md
+    12.11), for the fraction w that `pack_base` wrote (0: nothing changes, the thesis's row)."""
+    fraction = float(row[spread + SPREAD_W])
+    half_width = fraction * spring.preload_n
+    if half_width <= 0.0:
+        row[spread + SPREAD_D] = 0.0
+        row[spread + SPREAD_K] = 0.0
+        return
+    row[block + F_PRELOAD] = spring.preload_n - half_width
+    row[spread + SPREAD_D] = half_width
+    row[spread + SPREAD_K] = spring.stiffness_n_m
 
 
 def laminar_resistance_pa_s_m3(viscosity_pa_s: float, laminar_flow_coefficient: float, area_m2: float) -> float:

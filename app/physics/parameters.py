@@ -49,6 +49,12 @@ SEAT_LEAKAGE_GAP_M = 1.55e-4
 SEAT_LAND_LENGTH_M = 1.0e-3
 """Default seat gap h [m] and land length L [m] of the valve seat leak (docs/physics.md 12.4)."""
 
+PRELOAD_SPREAD = 0.2
+"""Default spread w [-] of a valve's seat preload over [F_p (1 - w), F_p (1 + w)]
+(effects.preload_spread, docs/physics.md 12.11): an estimate, not measured. A shim's flatness and a
+seat's, a few hundredths of a millimetre, against a preload deflection of about a tenth (a 0.1-0.2 mm
+ring or dish), vary the local preload by about a fifth; a poppet cocked on its seat does the like."""
+
 VALVE_MASS_KG = 5.0e-3
 VALVE_DAMPING_N_S_M = 10.0
 """Default moving mass [kg] and viscous damping [N s/m] of a valve (effects.valve_dynamics,
@@ -282,6 +288,13 @@ class ValveCircuit(_Strict):
     )
     seat_land_length_m: Annotated[float, Field(ge=1.0e-4, le=0.02)] = Field(
         SEAT_LAND_LENGTH_M, description="Radial length L of the seat land the leak crosses [m]."
+    )
+    # The preload spread over the seat (used only with effects.preload_spread; docs/physics.md 12.11).
+    preload_spread: Annotated[float, Field(ge=0.0, le=1.0)] = Field(
+        PRELOAD_SPREAD,
+        description="Spread w of the seat preload [-]: the valve's parts crack at preloads spread uniformly over "
+        "F_p (1 - w) to F_p (1 + w) (a shim's contact force between ports and lands, a cocked poppet), so the knee "
+        "bends over a range of velocity; 0 = one crack (the thesis).",
     )
     # The valve's motion as a state (used only with effects.valve_dynamics; docs/physics.md 12.10).
     valve_mass_kg: Annotated[float, Field(gt=0.0, le=0.5)] = Field(
@@ -646,6 +659,12 @@ class Effects(_Strict):
         description="A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu L) (the "
         "circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of "
         "breaking. Not yet with discharge 'reynolds'.",
+    )
+    preload_spread: bool = Field(
+        False,
+        description="The valve's seat preload spread uniformly over F_p (1 - w) to F_p (1 + w), so that parts of "
+        "the seat lift before others (the circuits' preload_spread w; docs/physics.md 12.11): the knee bends over "
+        "a range of velocity instead of breaking at one crack.",
     )
 
     compressibility: bool = Field(

@@ -36,6 +36,7 @@ from typing import Any
 
 from .errors import unknown_name_error
 from .parameters import (
+    PRELOAD_SPREAD,
     SEAT_LAND_LENGTH_M,
     SEAT_LEAKAGE_GAP_M,
     VALVE_DAMPING_N_S_M,
@@ -88,6 +89,8 @@ def _circuit(*, bleed_cd: float, base_preload_n: float) -> dict[str, Any]:
         # Used by effects.seat_leakage only (off by default).
         "seat_leakage_gap_m": SEAT_LEAKAGE_GAP_M,
         "seat_land_length_m": SEAT_LAND_LENGTH_M,
+        # Used by effects.preload_spread only (off by default).
+        "preload_spread": PRELOAD_SPREAD,
         # Used by effects.valve_dynamics only (off by default).
         "valve_mass_kg": VALVE_MASS_KG,
         "valve_damping_n_s_m": VALVE_DAMPING_N_S_M,
@@ -127,6 +130,8 @@ def _circuit_provenance(direction: str, bleed_cd_source: str, preload_source: st
         p + "seat_leakage_gap_m": "estimate, calibrated: the full-soft knee at 1.6 Hz at the ~0.09 m/s of thesis 6.1.2 "
         "(seat leakage, docs/physics.md 12.4)",
         p + "seat_land_length_m": _ESTIMATE + " (1 mm seat land; seat leakage)",
+        p + "preload_spread": _ESTIMATE
+        + " (0.2: seat and shim flatness against the preload deflection; preload spread, docs/physics.md 12.11)",
         p + "valve_mass_kg": _ESTIMATE + " (5 g: a small poppet or a few shims; valve dynamics, docs/physics.md 12.10)",
         p + "valve_damping_n_s_m": _ESTIMATE + " (10 N s/m, half of critical on the 20 N/mm spring; valve dynamics)",
     }

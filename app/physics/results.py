@@ -77,7 +77,8 @@ MOTION_COLUMNS = ("t_s", "x_m", "v_m_s", "a_m_s2")
 
 
 def knee_velocity_m_s(row: FloatArray, direction: str) -> float:
-    """Piston speed at which the valve of ``direction`` cracks open, quasi-static [m/s].
+    """Piston speed at which the valve of ``direction`` cracks open, quasi-static [m/s]: with
+    ``effects.preload_spread`` the first part of its seat to lift, at F_p - D (docs/physics.md 12.11).
 
     At the crack point the bleed carries Q_b = C_b sqrt(F_p / A_v) and the volume balance gives
     |v| = (Q_b + Q_s + LEAK_P dP) / (A_flow - LEAK_C), dP including the viscous passage drop and

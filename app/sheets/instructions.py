@@ -85,6 +85,7 @@ def instruction_rows() -> list[tuple[str, str | None]]:
                 "smooth) picks the friction law; effects.discharge (constant or reynolds) the discharge law of",
                 "the bleeds and valve orifices; effects.seat_leakage (TRUE/FALSE) a leak across each valve seat;",
                 "effects.valve_dynamics (TRUE/FALSE) each valve's mass and damping as a state;",
+                "effects.preload_spread (TRUE/FALSE) each valve's seat preload spread, so parts crack before others;",
                 "effects.compressibility (TRUE/FALSE) the oil's bulk modulus and the tube's compliance, so the",
                 "chamber pressures lag (a twin tube with effects.inertia FALSE); effects.cavitation (flag or",
                 "vapour) whether a chamber below the vapour pressure opens a vapour volume;",

@@ -92,6 +92,7 @@ def test_the_header_carries_units_and_the_comments_what_made_it(table):
     assert about["discharge"] == "constant"
     assert about["seat_leakage"] == "0"
     assert about["valve_dynamics"] == "0"
+    assert about["preload_spread"] == "0"
     assert "compression" in about["sign"]
 
 

@@ -22,9 +22,9 @@ def test_the_presets_notes_all_have_a_kind() -> None:
     damper = load_preset(PRESET)
     check_provenance(damper)
     groups = provenance_by_kind(damper)
-    # 50 estimates: 40, the chamber lengths, compliance and oil's bulk modulus and gas (docs/physics.md 12.8),
-    # and each circuit's valve mass and damping (12.10).
-    assert len(groups["thesis"]) == 41 and len(groups["estimate"]) == 50
+    # 52 estimates: 40, the chamber lengths, compliance and oil's bulk modulus and gas (docs/physics.md 12.8),
+    # each circuit's valve mass and damping (12.10) and its preload spread (12.11).
+    assert len(groups["thesis"]) == 41 and len(groups["estimate"]) == 52
     # gas.length_m and the gas's charge temperature carry no note in the preset.
     assert "gas.length_m" in groups["unrecorded"]
 

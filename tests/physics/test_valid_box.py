@@ -276,6 +276,22 @@ def with_seat_leakage(
     return data, chosen, effects.model_copy(update={"seat_leakage": True}), motions
 
 
+def with_preload_spread(
+    u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
+) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
+    """The case with effects.preload_spread on and each circuit's spread w drawn over [0, 1]
+    (docs/physics.md 12.11), and valve dynamics either way with the valve's mass and damping drawn
+    across their bounds (docs/physics.md 12.10); drawn after the case, as the seat leak's."""
+    data, chosen, effects, motions = case
+    dynamics = u.choice([False, True])
+    for direction in ("compression", "rebound"):
+        data["valves"][direction]["preload_spread"] = u.uniform(0.0, 1.0)
+        if dynamics:
+            data["valves"][direction]["valve_mass_kg"] = u.log(1e-5, 0.5)
+            data["valves"][direction]["valve_damping_n_s_m"] = u.choice([0.0, u.log(1e-3, 1e4)])
+    return data, chosen, effects.model_copy(update={"preload_spread": True, "valve_dynamics": dynamics}), motions
+
+
 def with_compressibility(
     u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
 ) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
@@ -305,6 +321,21 @@ def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(se
     case = sample_case(u)
     if seat_leakage:
         case = with_seat_leakage(u, case)
+    try:
+        refusal = run_case(*case)
+    except ConvergenceError as error:
+        raise AssertionError(f"a valid damper did not converge: {error}") from error
+    if refusal is not None:
+        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+
+
+# 100 dampers with the preload spread (and valve dynamics on for about half): the spread's slope is
+# infinite where the first part of the seat cracks, which the bracketed Newton must take everywhere.
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(data=st.data())
+def test_every_damper_of_the_valid_box_with_a_preload_spread_converges_or_is_refused_naming_a_field(data):
+    u = HypothesisDraw(data.draw)
+    case = with_preload_spread(u, sample_case(u))
     try:
         refusal = run_case(*case)
     except ConvergenceError as error:
