@@ -3,8 +3,8 @@
 
 One 1000-step 3.2 Hz, 13 mm cycle (simulate(), with packing and the result's arrays), after
 compilation and warm-up, median of alternated runs, for each damper with every effect its layout
-takes switched on: compressibility, vapour, seat leakage, smooth friction with a Stribeck peak and
-the temperature law at 40 C. The Reynolds discharge law is the alternative to seat leakage (the two
+takes switched on: compressibility, vapour, seat leakage, the preload spread over the seat, smooth
+friction with a Stribeck peak and the temperature law at 40 C. The Reynolds discharge law is the alternative to seat leakage (the two
 are not yet combined), so it has its own rows. A twin tube takes compressibility without passage
 inertia; the base-valve layout takes none of the compliant effects yet (docs/physics.md 17). Valve
 dynamics (docs/physics.md 12.10) takes the incompressible march only, so it has its own rows.
@@ -25,37 +25,37 @@ from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, simu
 CYCLE = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=1, steps_per_cycle=1000)
 REPEATS = 100
 WARM_K = 313.15
-COMMON = {"friction": "smooth", "temperature": True, "temperature_k": WARM_K}
+COMMON = {"friction": "smooth", "temperature": True, "temperature_k": WARM_K, "preload_spread": True}
 CASES = {
-    "monotube, compressibility + vapour + seat leakage + smooth friction + 40 C": (
+    "monotube, compressibility + vapour + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel-monotube",
         Effects(compressibility=True, cavitation="vapour", seat_leakage=True, **COMMON),
     ),
-    "monotube, compressibility + vapour + Reynolds discharge + smooth friction + 40 C": (
+    "monotube, compressibility + vapour + Reynolds discharge + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel-monotube",
         Effects(compressibility=True, cavitation="vapour", discharge="reynolds", **COMMON),
     ),
-    "twin tube, compressibility (no inertia) + seat leakage + smooth friction + 40 C": (
+    "twin tube, compressibility (no inertia) + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",
         Effects(inertia=False, compressibility=True, seat_leakage=True, **COMMON),
     ),
-    "twin tube, thesis passage effects + seat leakage + smooth friction + 40 C": (
+    "twin tube, thesis passage effects + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",
         Effects(seat_leakage=True, **COMMON),
     ),
-    "shim-stack race monotube, compressibility + vapour + seat leakage + smooth friction + 40 C": (
+    "shim-stack race monotube, compressibility + vapour + seat leakage + preload spread + smooth friction + 40 C": (
         "shim-stack-race-monotube",
         Effects(compressibility=True, cavitation="vapour", seat_leakage=True, **COMMON),
     ),
-    "twin tube, thesis passage effects + valve dynamics + seat leakage + smooth friction + 40 C": (
+    "twin tube, thesis passage effects + valve dynamics + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",
         Effects(valve_dynamics=True, seat_leakage=True, **COMMON),
     ),
-    "monotube, valve dynamics + seat leakage + smooth friction + 40 C": (
+    "monotube, valve dynamics + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel-monotube",
         Effects(valve_dynamics=True, seat_leakage=True, **COMMON),
     ),
-    "twin tube with a base valve, seat leakage + smooth friction + 40 C": (
+    "twin tube with a base valve, seat leakage + preload spread + smooth friction + 40 C": (
         "twin-tube-base-valve-example",
         Effects(seat_leakage=True, **COMMON),
     ),
