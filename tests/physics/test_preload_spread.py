@@ -137,7 +137,6 @@ def test_the_row_packs_the_first_crack_the_half_width_and_the_static_rate():
 
 
 def test_the_base_valve_has_its_own_spread_which_its_scratch_row_carries():
-    damper = load_preset(BASE_VALVE)
     data = copy.deepcopy(preset_data(BASE_VALVE))
     data["valves"]["base"]["preload_spread"] = 0.4
     data["valves"]["base"]["high_speed_adjuster"] = {"kind": "fixed", "valve_preload_n": 30.0}
