@@ -56,6 +56,9 @@ class BaseValve:
             orifice_laminar_flow_coefficient (float | Unset): delta_o of the valve orifice [-]: C_d -> delta_o sqrt(Re) at
                 low Reynolds number (Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do. Default:
                 0.2.
+            preload_spread (float | Unset): Spread w of the seat preload [-]: the valve's parts crack at preloads spread
+                uniformly over F_p (1 - w) to F_p (1 + w) (a shim's contact force between ports and lands, a cocked poppet), so
+                the knee bends over a range of velocity; 0 = one crack (the thesis). Default: 0.2.
             pressure_area_m2 (float | None | Unset): Area A_v the valve pressure acts on [m^2] (eq 4.18); spring valves
                 only.
             refill_check_valve (CheckValve | None | Unset): Twin tube only: the check valve that refills the chamber held at
@@ -90,6 +93,7 @@ class BaseValve:
     hs_turns: float | Unset = 0.0
     ls_clicks: int | Unset = 0
     orifice_laminar_flow_coefficient: float | Unset = 0.2
+    preload_spread: float | Unset = 0.2
     pressure_area_m2: float | None | Unset = UNSET
     refill_check_valve: CheckValve | None | Unset = UNSET
     seat_land_length_m: float | Unset = 0.001
@@ -151,6 +155,8 @@ class BaseValve:
         ls_clicks = self.ls_clicks
 
         orifice_laminar_flow_coefficient = self.orifice_laminar_flow_coefficient
+
+        preload_spread = self.preload_spread
 
         pressure_area_m2: float | None | Unset
         if isinstance(self.pressure_area_m2, Unset):
@@ -222,6 +228,8 @@ class BaseValve:
             field_dict["ls_clicks"] = ls_clicks
         if orifice_laminar_flow_coefficient is not UNSET:
             field_dict["orifice_laminar_flow_coefficient"] = orifice_laminar_flow_coefficient
+        if preload_spread is not UNSET:
+            field_dict["preload_spread"] = preload_spread
         if pressure_area_m2 is not UNSET:
             field_dict["pressure_area_m2"] = pressure_area_m2
         if refill_check_valve is not UNSET:
@@ -342,6 +350,8 @@ class BaseValve:
 
         orifice_laminar_flow_coefficient = d.pop("orifice_laminar_flow_coefficient", UNSET)
 
+        preload_spread = d.pop("preload_spread", UNSET)
+
         def _parse_pressure_area_m2(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -433,6 +443,7 @@ class BaseValve:
             hs_turns=hs_turns,
             ls_clicks=ls_clicks,
             orifice_laminar_flow_coefficient=orifice_laminar_flow_coefficient,
+            preload_spread=preload_spread,
             pressure_area_m2=pressure_area_m2,
             refill_check_valve=refill_check_valve,
             seat_land_length_m=seat_land_length_m,

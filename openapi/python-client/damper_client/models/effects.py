@@ -36,6 +36,9 @@ class Effects:
                 friction_velocity_m_s, friction_breakaway_ratio and friction_stribeck_velocity_m_s; docs/physics.md 12.6).
                 Default: EffectsFriction.COULOMB.
             inertia (bool | Unset): Fluid inertia in the external passage (eqs 4.38-4.39). Default: True.
+            preload_spread (bool | Unset): The valve's seat preload spread uniformly over F_p (1 - w) to F_p (1 + w), so
+                that parts of the seat lift before others (the circuits' preload_spread w; docs/physics.md 12.11): the knee
+                bends over a range of velocity instead of breaking at one crack. Default: False.
             seat_leakage (bool | Unset): A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu
                 L) (the circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of
                 breaking. Not yet with discharge 'reynolds'. Default: False.
@@ -56,6 +59,7 @@ class Effects:
     discharge: EffectsDischarge | Unset = EffectsDischarge.CONSTANT
     friction: EffectsFriction | Unset = EffectsFriction.COULOMB
     inertia: bool | Unset = True
+    preload_spread: bool | Unset = False
     seat_leakage: bool | Unset = False
     temperature: bool | Unset = False
     temperature_k: float | list[float] | None | Unset = UNSET
@@ -78,6 +82,8 @@ class Effects:
             friction = self.friction.value
 
         inertia = self.inertia
+
+        preload_spread = self.preload_spread
 
         seat_leakage = self.seat_leakage
 
@@ -109,6 +115,8 @@ class Effects:
             field_dict["friction"] = friction
         if inertia is not UNSET:
             field_dict["inertia"] = inertia
+        if preload_spread is not UNSET:
+            field_dict["preload_spread"] = preload_spread
         if seat_leakage is not UNSET:
             field_dict["seat_leakage"] = seat_leakage
         if temperature is not UNSET:
@@ -150,6 +158,8 @@ class Effects:
 
         inertia = d.pop("inertia", UNSET)
 
+        preload_spread = d.pop("preload_spread", UNSET)
+
         seat_leakage = d.pop("seat_leakage", UNSET)
 
         temperature = d.pop("temperature", UNSET)
@@ -181,6 +191,7 @@ class Effects:
             discharge=discharge,
             friction=friction,
             inertia=inertia,
+            preload_spread=preload_spread,
             seat_leakage=seat_leakage,
             temperature=temperature,
             temperature_k=temperature_k,
