@@ -5,8 +5,9 @@ One 1000-step 3.2 Hz, 13 mm cycle (simulate(), with packing and the result's arr
 compilation and warm-up, median of alternated runs, for each damper with every effect its layout
 takes switched on: compressibility, vapour, seat leakage, the preload spread over the seat, smooth
 friction with a Stribeck peak and the temperature law at 40 C. The Reynolds discharge law is the alternative to seat leakage (the two
-are not yet combined), so it has its own rows. A twin tube takes compressibility without passage
-inertia; the base-valve layout takes none of the compliant effects yet (docs/physics.md 17). Valve
+are not yet combined), so it has its own rows. A twin tube takes compressibility with the passage's
+fluid inertia, with the thesis's ideal refill check valves and with cracking ones (docs/physics.md
+12.8); the base-valve layout takes none of the compliant effects yet (docs/physics.md 17). Valve
 dynamics (docs/physics.md 12.10) takes the incompressible march only, so it has its own rows.
 """
 
@@ -20,12 +21,23 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from app.physics import AdjusterSettings, Effects, SineMotion, load_preset, simulate  # noqa: E402
+from app.physics import (  # noqa: E402
+    AdjusterSettings,
+    DamperParameters,
+    Effects,
+    SineMotion,
+    load_preset,
+    parse_damper,
+    preset_data,
+    simulate,
+)
 
 CYCLE = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=1, steps_per_cycle=1000)
 REPEATS = 100
 WARM_K = 313.15
 COMMON = {"friction": "smooth", "temperature": True, "temperature_k": WARM_K, "preload_spread": True}
+CRACKING = "cane-creek-double-barrel with cracking check valves"
+CHECK_VALVE = {"cracking_pressure_pa": 0.3e5, "flow_area_m2": 5e-5, "discharge_coefficient": 0.7}
 CASES = {
     "monotube, compressibility + vapour + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel-monotube",
@@ -35,9 +47,14 @@ CASES = {
         "cane-creek-double-barrel-monotube",
         Effects(compressibility=True, cavitation="vapour", discharge="reynolds", **COMMON),
     ),
-    "twin tube, compressibility (no inertia) + seat leakage + preload spread + smooth friction + 40 C": (
+    "twin tube, compressibility + passage inertia + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",
-        Effects(inertia=False, compressibility=True, seat_leakage=True, **COMMON),
+        Effects(compressibility=True, seat_leakage=True, **COMMON),
+    ),
+    "twin tube with cracking check valves, compressibility + passage inertia + seat leakage + preload spread + "
+    "smooth friction + 40 C": (
+        CRACKING,
+        Effects(compressibility=True, seat_leakage=True, **COMMON),
     ),
     "twin tube, thesis passage effects + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",
@@ -62,8 +79,18 @@ CASES = {
 }
 
 
+def damper_named(name: str) -> DamperParameters:
+    """A preset, or the Cane Creek with a cracking refill check valve on both circuits."""
+    if name != CRACKING:
+        return load_preset(name)
+    data = preset_data("cane-creek-double-barrel")
+    for direction in ("compression", "rebound"):
+        data["valves"][direction]["refill_check_valve"] = dict(CHECK_VALVE)
+    return parse_damper(data)
+
+
 def main() -> None:
-    dampers = {label: (load_preset(name), effects) for label, (name, effects) in CASES.items()}
+    dampers = {label: (damper_named(name), effects) for label, (name, effects) in CASES.items()}
     for damper, effects in dampers.values():  # compile and warm up
         simulate(damper, AdjusterSettings(), CYCLE, effects, parallel=False)
     times: dict[str, list[float]] = {label: [] for label in dampers}

@@ -257,7 +257,9 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
 
 def check_effects(damper: DamperParameters, effects: Effects) -> None:
     """Refuse effects this damper's architecture cannot take yet (:class:`DamperInputError`
-    naming the effect): a base-valve twin tube's compressibility and vapour, whose base circuit the
+    naming the effect): vapour in a twin tube with a cracking refill check valve, whose refilling
+    chamber may fall below the vapour pressure with no vapour volume to open; a base-valve twin tube's
+    compressibility and vapour, whose base circuit the
     compliant march does not solve yet (docs/physics.md 17); and valve dynamics with a
     chamber-pressure state or a base valve, whose marches do not carry the valve's motion yet
     (docs/physics.md 12.10)."""
@@ -273,6 +275,16 @@ def check_effects(damper: DamperParameters, effects: Effects) -> None:
                     True,
                     f"is not yet built with {name} (only the incompressible march carries the valve's motion; "
                     "docs/physics.md 12.10)",
+                )
+    if damper.architecture == "twin_tube" and effects.cavitation == "vapour":
+        for direction in ("compression", "rebound"):
+            if getattr(damper.valves, direction).refill_check_valve is not None:
+                raise DamperInputError(
+                    "effects.cavitation",
+                    effects.cavitation,
+                    f"'vapour' is not yet built for a twin tube with a cracking refill check valve (valves.{direction}."
+                    "refill_check_valve: the chamber refilling through it may fall below the vapour pressure, and "
+                    "the twin tube's marches open no vapour volume; 'flag' flags it; docs/physics.md 12.9)",
                 )
     if damper.architecture == "twin_tube_base_valve":
         for name, on in (("compressibility", effects.compressibility), ("cavitation", effects.cavitation == "vapour")):

@@ -672,8 +672,9 @@ class Effects(_Strict):
         description="Oil compressibility with entrained gas and chamber compliance (docs/physics.md 12.8): the "
         "solved chamber's pressure becomes a state, so force lags velocity (hysteresis). The fluid's "
         "bulk_modulus_pa, entrained_gas_fraction and entrained_gas_polytropic_exponent and the damper's "
-        "chamber_compliance_m3_pa and chamber lengths. A twin tube's two chambers both become states; it needs "
-        "inertia false.",
+        "chamber_compliance_m3_pa and chamber lengths. A twin tube's two chambers both become states, each "
+        "draining through its circuit and the passage (with its fluid inertia) and refilling through its check "
+        "valve. Not yet for a twin_tube_base_valve damper.",
     )
     cavitation: Literal["flag", "vapour"] = Field(
         "flag",

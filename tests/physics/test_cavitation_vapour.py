@@ -139,5 +139,8 @@ def test_cli_takes_both_switches_as_flags_and_by_dotted_path(capsys):
     expected = simulate(load_preset(MONOTUBE), motion=sine, effects=Effects(compressibility=True, cavitation="vapour"))
     assert outputs[0]["force_n"] == expected.force_n.tolist()
     assert outputs[0]["bulk_modulus_pa"] == expected.bulk_modulus_pa.tolist()
-    assert main(["solve", "--preset", "cane-creek-double-barrel", *motion, "--compressibility"]) != 0
-    assert "effects.compressibility" in capsys.readouterr().err
+    assert main(["solve", "--preset", "cane-creek-double-barrel", *motion, "--compressibility"]) == 0
+    twin = json.loads(capsys.readouterr().out)
+    expected = simulate(load_preset("cane-creek-double-barrel"), motion=sine, effects=Effects(compressibility=True))
+    assert twin["force_n"] == expected.force_n.tolist()
+    assert twin["q_other_circuit_m3_s"] == expected.arrays["q_other_circuit_m3_s"].tolist()

@@ -550,3 +550,14 @@ def test_a_step_with_no_coupled_state_is_named_with_its_cause():
     assert caught.value.residual_m3_s > 1e5 * caught.value.tolerance_m3_s
     stiff = simulate(damper, settings, motion, effects.model_copy(update={"compressibility": False}))
     assert np.all(np.isfinite(stiff.force_n))
+
+
+def test_vapour_in_a_twin_tube_with_a_cracking_check_valve_is_refused_naming_the_effect():
+    """The refilling chamber may fall below the vapour pressure behind a cracking check valve and
+    the twin tube's marches open no vapour volume: 'vapour' is refused there, 'flag' runs."""
+    with pytest.raises(DamperInputError) as caught:
+        simulate(cracking(), motion=sine(), effects=Effects(compressibility=True, cavitation="vapour"))
+    assert caught.value.field == "effects.cavitation"
+    assert "valves.compression.refill_check_valve" in caught.value.constraint
+    flagged = simulate(cracking(), motion=sine(), effects=Effects(compressibility=True, cavitation="flag"))
+    assert np.all(np.isfinite(flagged.force_n))

@@ -393,7 +393,8 @@ def test_smooth_friction_runs_through_the_api_and_an_unknown_law_names_the_field
 def test_compressibility_and_vapour_run_through_the_api_with_the_new_fields(stack):
     """effects.compressibility and effects.cavitation reach the worker's solve, the fluid's bulk
     modulus takes an override by its dotted path, and the new per-step arrays come back; a twin
-    tube with compressibility is refused naming the effect (docs/physics.md 12.8-12.9)."""
+    tube with compressibility and passage inertia runs too, and vapour with a cracking refill check
+    valve is refused naming the effect (docs/physics.md 12.8-12.9)."""
     monotube = "cane-creek-double-barrel-monotube"
     body = {
         "damper": {"preset": monotube},
@@ -405,7 +406,15 @@ def test_compressibility_and_vapour_run_through_the_api_with_the_new_fields(stac
         job_id = submit(client, "/v1/simulations", body)
         assert wait(client, job_id)["status"] == "succeeded"
         result = client.get(f"/v1/simulations/{job_id}/result").json()
-        twin = client.post("/v1/simulations", json={**body, "damper": {"preset": PRESET}, "overrides": {}})
+        twin_body = {**body, "damper": {"preset": PRESET}, "effects": {"compressibility": True}, "overrides": {}}
+        twin_id = submit(client, "/v1/simulations", twin_body)
+        assert wait(client, twin_id)["status"] == "succeeded"
+        twin_result = client.get(f"/v1/simulations/{twin_id}/result").json()
+        check = {"cracking_pressure_pa": 0.3e5, "flow_area_m2": 5e-5, "discharge_coefficient": 0.7}
+        refused = client.post(
+            "/v1/simulations",
+            json={**body, "damper": {"preset": PRESET}, "overrides": {"valves.rebound.refill_check_valve": check}},
+        )
     fluid = load_preset(monotube).fluid.model_copy(update={"bulk_modulus_pa": 0.8e9})
     damper = load_preset(monotube).model_copy(update={"fluid": fluid})
     motion = SineMotion(amplitude_m=0.013, frequency_hz=3.2, steps_per_cycle=200)
@@ -413,7 +422,10 @@ def test_compressibility_and_vapour_run_through_the_api_with_the_new_fields(stac
     for key in ("force_n", "bulk_modulus_pa", "vapour_volume_m3", "volume_rebound_m3"):
         np.testing.assert_allclose(result["arrays"][key], expected.arrays[key], rtol=1e-12, err_msg=key)
     assert result["summary"]["pressure_lag_s"] == pytest.approx(expected.summary["pressure_lag_s"], rel=1e-12)
-    assert twin.status_code == 422 and twin.json()["field"] == "effects.compressibility", twin.text
+    twin = simulate(load_preset(PRESET), motion=motion, effects=Effects(compressibility=True))
+    for key in ("force_n", "q_other_circuit_m3_s", "p_rebound_pa"):
+        np.testing.assert_allclose(twin_result["arrays"][key], twin.arrays[key], rtol=1e-12, err_msg=key)
+    assert refused.status_code == 422 and refused.json()["field"] == "effects.cavitation", refused.text
 
 
 def test_a_temperature_series_runs_through_the_api_and_bad_ones_answer_422(stack):

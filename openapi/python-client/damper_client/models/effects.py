@@ -25,8 +25,9 @@ class Effects:
             compressibility (bool | Unset): Oil compressibility with entrained gas and chamber compliance (docs/physics.md
                 12.8): the solved chamber's pressure becomes a state, so force lags velocity (hysteresis). The fluid's
                 bulk_modulus_pa, entrained_gas_fraction and entrained_gas_polytropic_exponent and the damper's
-                chamber_compliance_m3_pa and chamber lengths. A twin tube's two chambers both become states; it needs inertia
-                false. Default: False.
+                chamber_compliance_m3_pa and chamber lengths. A twin tube's two chambers both become states, each draining
+                through its circuit and the passage (with its fluid inertia) and refilling through its check valve. Not yet for
+                a twin_tube_base_valve damper. Default: False.
             discharge (EffectsDischarge | Unset): Discharge law of the bleeds and valve orifices: 'constant' C_d (the
                 thesis, eq 4.12) or 'reynolds' (laminar plus turbulent drop, C_d = (1/C_d^2 + 1/(delta^2 Re))^-1/2, the
                 circuits' bleed_laminar_flow_coefficient and orifice_laminar_flow_coefficient; docs/physics.md 12.3). Default:
