@@ -1328,6 +1328,7 @@ def solve_refilling(
     opens: float,
     check: float,
     p_high: float,
+    p_guess: float,
     tol_r: float,
     eps: float,
     max_it: int,
@@ -1341,7 +1342,7 @@ def solve_refilling(
     rest = r_high + (check * math.sqrt(opens - p_high) if p_high < opens else 0.0)
     lo = min(opens, p_high) - ((max(rest, 0.0) + tol_r) / check) ** 2
     hi = p_high
-    x = min(max(opens, lo), hi)
+    x = p_guess if lo < p_guess < hi else min(max(opens, lo), hi)
     r = 0.0
     it = 0
     width_before = width_last = math.inf
@@ -1367,6 +1368,50 @@ def solve_refilling(
 
 
 @njit(cache=True)
+def coasting_flow(
+    p: FloatArray,
+    b: int,
+    q_prev: float,
+    dt: float,
+    inertia_on: bool,
+    guess_regime: int,
+    guess: float,
+    eps: float,
+    delta: float,
+    max_it: int,
+) -> tuple[int, float, int, bool]:
+    """The flow of zero drop along a chamber's path whose column moved at ``q_prev`` [m^3/s] the
+    step before, decelerating against the circuit and the passage's viscous loss (docs/physics.md
+    12.8): (regime, unknown, iterations, converged); regime -1 without inertia or a moving column.
+    It does not depend on the chamber's balance, so a step computes it once for all its coupling
+    evaluations, from the chamber's last state (a coasting column's flow falls by a like ratio each
+    step, so the last one is a near guess)."""
+    if not (inertia_on and q_prev > 0.0 and p[PASS_INERTANCE] > 0.0):
+        return -1, 0.0, 0, True
+    path: ChamberPath = (1.0, 1.0, q_prev, dt, 0.0, 0.0)
+    regime, th, iters, _, _, ok = solve_compliant(
+        p,
+        b,
+        DROP_TARGET,
+        1.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        path,
+        q_prev,
+        delta * p[PASS_INERTANCE] * q_prev / dt,
+        guess_regime,
+        guess,
+        eps,
+        max_it,
+    )
+    return regime, th, iters, ok
+
+
+@njit(cache=True)
 def solve_chamber(
     p: FloatArray,
     b: int,
@@ -1380,6 +1425,8 @@ def solve_chamber(
     q_prev: float,
     dt: float,
     inertia_on: bool,
+    coast: FloatArray,
+    p_guess: float,
     guess_regime: int,
     guess: float,
     eps: float,
@@ -1395,8 +1442,12 @@ def solve_chamber(
     the state is unique and one of:
     - draining: q > 0, the bracketed solve of :func:`solve_compliant` on the circuit's unknown;
     - on an ideal check valve: P = P_res, with q = 0, or with the decelerating column's flow that
-      makes drop(q) = 0 (the column coasts out while the chamber refills);
-    - shut from its circuit behind a cracking check valve: q = 0, P from :func:`solve_refilling`.
+      makes drop(q) = 0 where the draining root would sit below P_res (the column coasts out while
+      the chamber refills). That flow (:func:`coasting_flow`) depends on the step alone: ``coast``
+      (regime, unknown; regime -2 = not yet solved this step) keeps it for the step's
+      other coupling evaluations;
+    - shut from its circuit behind a cracking check valve: q = 0, P from :func:`solve_refilling`,
+      started from ``p_guess`` [Pa gauge] when that lies in its bracket.
     """
     opens, check = p_res - p[check_at + P_CRACK], p[check_at + C_CHECK]
     inertia = inertia_on and p[PASS_INERTANCE] > 0.0
@@ -1411,33 +1462,46 @@ def solve_chamber(
     upper = max(-r_res, column)  # r >= q + r_res once drop(q) >= 0, which q >= column ensures
     if check <= 0.0:
         if coasting:
-            # The flow of zero drop along the path: below it the chamber would sit under P_res.
-            reg_s, th_s, it_s, _, _, ok_s = solve_compliant(
-                p,
-                b,
-                DROP_TARGET,
-                1.0,
-                p_res,
-                volume,
-                v_comp_prev,
-                inv_dt,
-                target_flow,
-                0.0,
-                path,
-                column,
-                delta * p[PASS_INERTANCE] * column / dt,
-                guess_regime,
-                guess,
-                eps,
-                max_it,
-            )
-            r_s, _ = compliant_residual(
-                p, b, reg_s, th_s, BALANCE, 1.0, p_res, volume, v_comp_prev, inv_dt, target_flow, 0.0, path
-            )
-            if not ok_s or r_s >= 0.0:
-                q_s = circuit_state(p, b, reg_s, th_s)[0]
-                return p_res, reg_s, th_s, q_s, it_s, 0.0, tol, ok_s
-        elif r_res >= 0.0:
+            # The draining root, unless none lies above zero flow; below P_res the column pulls the
+            # chamber onto its check valve, and the circuit carries the coasting flow.
+            p_zero = p_res - p[PASS_INERTANCE] * column / dt
+            v_comp_zero, _ = compressed_volume(p, volume, p_zero)
+            r_zero = p[LEAK_P] * (p_zero - p_res) + (v_comp_zero - v_comp_prev) * inv_dt - target_flow
+            iters = 0
+            if r_zero < 0.0:
+                regime, th, iters, res, tol, ok = solve_compliant(
+                    p,
+                    b,
+                    BALANCE,
+                    1.0,
+                    p_res,
+                    volume,
+                    v_comp_prev,
+                    inv_dt,
+                    target_flow,
+                    0.0,
+                    path,
+                    upper,
+                    tol,
+                    guess_regime,
+                    guess,
+                    eps,
+                    max_it,
+                )
+                q, _, drop, _, _, _, _, _ = circuit_state(p, b, regime, th)
+                dp, _ = passage_drop(p, q, column, dt, inertia)
+                if not ok or drop + dp >= 0.0:
+                    return p_res + drop + dp, regime, th, q, iters, res, tol, ok
+            if coast[0] < -1.5:
+                coast[0], coast[1], it_s, ok_s = coasting_flow(
+                    p, b, column, dt, True, guess_regime, guess, eps, delta, max_it
+                )
+                iters += it_s
+                if not ok_s:
+                    return p_res, int(coast[0]), coast[1], 0.0, iters, 0.0, tol, False
+            q_s = circuit_state(p, b, int(coast[0]), coast[1])[0]
+            return p_res, int(coast[0]), coast[1], q_s, iters, 0.0, tol, True
+        if r_res >= 0.0:
             return p_res, -1, 0.0, 0.0, 0, 0.0, 0.0, True  # regime -1: on the check valve, no circuit flow
     else:
         # A cracking check valve: the balance with no circuit flow, at the path's P(0+).
@@ -1445,7 +1509,7 @@ def solve_chamber(
         r_zero, _ = refilling_residual(p, p_zero, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
         if r_zero >= 0.0:
             pressure, iters, res, ok = solve_refilling(
-                p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, tol, eps, max_it
+                p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, p_guess, tol, eps, max_it
             )
             return pressure, -1, 0.0, 0.0, iters, res, tol, ok
     regime, th, iters, res, tol, ok = solve_compliant(
@@ -1520,6 +1584,7 @@ def march_twin_compliant(
     # and the compression chamber in rebound (kernel.refill_check_drop).
     check_c, check_r = CHECK_BASE + CHECK_SIZE, CHECK_BASE
     ideal_r = p[check_r + C_CHECK] <= 0.0
+    coast_c, coast_r = np.empty(2), np.empty(2)  # each chamber's coasting flow of the step (solve_chamber)
     for k in range(start, stop):
         vk = v[k]
         dt = (t[k] - t[k - 1]) if k > 0 else (t[1] - t[0])
@@ -1536,12 +1601,13 @@ def march_twin_compliant(
         # slope < 1), and h(P_res) >= 0 where an ideal check valve keeps G >= P_res (a cracking one
         # lets G fall below: the lower end is then searched for). So its root is bracketed and regula
         # falsi (Illinois) finds it, however strong the leak coupling.
+        inertia_on = not steady
+        coast_c[0] = coast_r[0] = -2.0  # the coasting flows not yet solved this step
         iters, ok, converged = 0, True, False
         if steady:
             guess = p_res
         else:
             guess = max(p_r_prev, p_res) if ideal_r else p_r_prev
-        inertia_on = not steady
         down = 0.0
         width_before = width_last = math.inf
         lo, h_lo, hi, h_hi = p_res, -1.0, 0.0, 1.0  # h_lo < 0 / h_hi > 0: that end not yet known
@@ -1549,7 +1615,7 @@ def march_twin_compliant(
         res = tol = mismatch = 0.0
         limit = 0.0
         side = 0
-        p_c = p_r = p_res
+        p_c, p_r = p_c_prev, p_r_prev  # the refilling solves' first guesses
         for _evaluation in range(GAUSS_SEIDEL_SWEEPS):
             target_c = (a_c - leak_c) * vk - leak_p * (p_res - x_try)
             p_c, reg_c, th_c, q_c, it_c, res_c, tol_c, ok_c = solve_chamber(
@@ -1565,6 +1631,8 @@ def march_twin_compliant(
                 q_c_prev,
                 dt,
                 inertia_on,
+                coast_c,
+                p_c,
                 reg_c,
                 th_c,
                 eps,
@@ -1585,6 +1653,8 @@ def march_twin_compliant(
                 q_r_prev,
                 dt,
                 inertia_on,
+                coast_r,
+                p_r,
                 reg_r,
                 th_r,
                 eps,

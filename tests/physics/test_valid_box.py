@@ -315,6 +315,8 @@ def with_compressibility(
     for name in ("compression_chamber_length_m", "rebound_chamber_length_m"):
         data[name] = data["stroke_m"] / 2 * u.log(0.98, 10.0)
     cavitation = u.choice(["flag", "vapour"])
+    if any(data["valves"][direction].get("refill_check_valve") for direction in ("compression", "rebound")):
+        cavitation = "flag"  # vapour is refused behind a cracking check valve (docs/physics.md 12.9)
     return data, chosen, effects.model_copy(update={"compressibility": True, "cavitation": cavitation}), motions
 
 
