@@ -1469,17 +1469,14 @@ def solve_chamber(
             r_zero = p[LEAK_P] * (p_zero - p_res) + (v_comp_zero - v_comp_prev) * inv_dt - target_flow
             iters = 0
             if r_zero < 0.0:
-                regime, th, iters, res, tol, ok = solve_compliant(
+                solution = drain_chamber(
                     p,
                     b,
-                    BALANCE,
-                    1.0,
                     p_res,
                     volume,
                     v_comp_prev,
                     inv_dt,
                     target_flow,
-                    0.0,
                     path,
                     upper,
                     tol,
@@ -1488,10 +1485,9 @@ def solve_chamber(
                     eps,
                     max_it,
                 )
-                q, _, drop, _, _, _, _, _ = circuit_state(p, b, regime, th)
-                dp, _ = passage_drop(p, q, column, dt, inertia)
-                if not ok or drop + dp >= 0.0:
-                    return p_res + drop + dp, regime, th, q, iters, res, tol, ok
+                if not solution[7] or solution[0] >= p_res:
+                    return solution
+                iters = solution[4]
             if coast[0] < -1.5:
                 coast[0], coast[1], it_s, ok_s = coasting_flow(
                     p, b, column, dt, True, guess_regime, guess, eps, delta, max_it
@@ -1512,6 +1508,30 @@ def solve_chamber(
                 p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, p_guess, tol, eps, max_it
             )
             return pressure, -1, 0.0, 0.0, iters, res, tol, ok
+    return drain_chamber(
+        p, b, p_res, volume, v_comp_prev, inv_dt, target_flow, path, upper, tol, guess_regime, guess, eps, max_it
+    )
+
+
+@njit(cache=True)
+def drain_chamber(
+    p: FloatArray,
+    b: int,
+    p_res: float,
+    volume: float,
+    v_comp_prev: float,
+    inv_dt: float,
+    target_flow: float,
+    path: ChamberPath,
+    upper: float,
+    tol: float,
+    guess_regime: int,
+    guess: float,
+    eps: float,
+    max_it: int,
+) -> ChamberSolution:
+    """:func:`solve_chamber`'s draining state: the bracketed solve of :func:`solve_compliant` on
+    the circuit's unknown, and the chamber's pressure P_res + drop along the path."""
     regime, th, iters, res, tol, ok = solve_compliant(
         p,
         b,
@@ -1532,7 +1552,7 @@ def solve_chamber(
         max_it,
     )
     q, _, drop, _, _, _, _, _ = circuit_state(p, b, regime, th)
-    dp, _ = passage_drop(p, q, column, dt, inertia)
+    dp, _ = passage_drop(p, q, path[PATH_Q_PREV], path[PATH_DT], path[PATH_INERTIA] > 0.5)
     return p_res + drop + dp, regime, th, q, iters, res, tol, ok
 
 
