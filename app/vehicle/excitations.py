@@ -250,7 +250,9 @@ class Iso8608Road(Strict):
     kind: Literal["iso8608_road"] = "iso8608_road"
     road_class: RoadClass = Field(description="ISO 8608 class A (best) .. H (worst).")
     speed_m_s: float = Field(ge=0.1, le=MAX_SPEED_M_S, description="Vehicle speed [m/s]; 0.1 to 150 m/s.")
-    seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the random phases (numpy default_rng) [-].")
+    # At most 2**53: the OpenAPI document writes the bound as a JSON number, and 2**63 - 1 became
+    # 9.223372036854776e18 there, 2**63, so a seed the document allowed was refused (found by the fuzz).
+    seed: int = Field(0, ge=0, le=2**53, description="Seed of the random phases (numpy default_rng) [-].")
     min_spatial_frequency_cycles_m: float = Field(
         0.011,
         ge=1e-3,
