@@ -4,8 +4,9 @@
 One 1000-step 3.2 Hz, 13 mm cycle (simulate(), with packing and the result's arrays), after
 compilation and warm-up, median of alternated runs, for each damper with every effect its layout
 takes switched on: compressibility, vapour, seat leakage, the preload spread over the seat, smooth
-friction with a Stribeck peak and the temperature law at 40 C. The Reynolds discharge law is the alternative to seat leakage (the two
-are not yet combined), so it has its own rows. A twin tube takes compressibility with the passage's
+friction with a Stribeck peak and the temperature law at 40 C. The Reynolds laws of the bleeds,
+orifices and valve curtains are the alternative to seat leakage (not yet combined), so they have
+their own rows. A twin tube takes compressibility with the passage's
 fluid inertia, with the thesis's ideal refill check valves and with cracking ones (docs/physics.md
 12.8); the base-valve layout takes none of the compliant effects yet (docs/physics.md 17). Valve
 dynamics (docs/physics.md 12.10) takes the incompressible march only, so it has its own rows.
@@ -36,6 +37,9 @@ CYCLE = SineMotion(amplitude_m=0.013, frequency_hz=3.2, cycles=1, steps_per_cycl
 REPEATS = 100
 WARM_K = 313.15
 COMMON = {"friction": "smooth", "temperature": True, "temperature_k": WARM_K, "preload_spread": True}
+# The Reynolds laws of the bleeds and orifices (docs/physics.md 12.3) and of the curtain (12.3.1), the
+# alternative to seat leakage (not yet combined with either).
+REYNOLDS = {"discharge": "reynolds", "curtain_discharge": "reynolds"}
 CRACKING = "cane-creek-double-barrel with cracking check valves"
 CHECK_VALVE = {"cracking_pressure_pa": 0.3e5, "flow_area_m2": 5e-5, "discharge_coefficient": 0.7}
 CASES = {
@@ -43,9 +47,23 @@ CASES = {
         "cane-creek-double-barrel-monotube",
         Effects(compressibility=True, cavitation="vapour", seat_leakage=True, **COMMON),
     ),
-    "monotube, compressibility + vapour + Reynolds discharge + preload spread + smooth friction + 40 C": (
+    "monotube, compressibility + vapour + Reynolds discharge and curtain + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel-monotube",
-        Effects(compressibility=True, cavitation="vapour", discharge="reynolds", **COMMON),
+        Effects(compressibility=True, cavitation="vapour", **REYNOLDS, **COMMON),
+    ),
+    "twin tube, compressibility + passage inertia + Reynolds discharge and curtain + preload spread + smooth "
+    "friction + 40 C": (
+        "cane-creek-double-barrel",
+        Effects(compressibility=True, **REYNOLDS, **COMMON),
+    ),
+    "twin tube, thesis passage effects + valve dynamics + Reynolds discharge and curtain + preload spread + smooth "
+    "friction + 40 C": (
+        "cane-creek-double-barrel",
+        Effects(valve_dynamics=True, **REYNOLDS, **COMMON),
+    ),
+    "twin tube with a base valve, Reynolds discharge and curtain + preload spread + smooth friction + 40 C": (
+        "twin-tube-base-valve-example",
+        Effects(**REYNOLDS, **COMMON),
     ),
     "twin tube, compressibility + passage inertia + seat leakage + preload spread + smooth friction + 40 C": (
         "cane-creek-double-barrel",

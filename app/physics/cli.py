@@ -163,6 +163,13 @@ def add_configuration_options(parser: argparse.ArgumentParser) -> None:
         "laminar to turbulent (docs/physics.md 12.3)",
     )
     parser.add_argument(
+        "--curtain-discharge",
+        choices=("constant", "reynolds"),
+        default="constant",
+        help="discharge law of the valve curtains: constant C_Dv (the thesis; default) or reynolds, the laminar "
+        "gap over the seat land at a small lift (docs/physics.md 12.3.1)",
+    )
+    parser.add_argument(
         "--seat-leakage",
         action=argparse.BooleanOptionalAction,
         default=False,
@@ -292,6 +299,7 @@ def build_configuration(args: argparse.Namespace) -> Configuration:
                 "inertia": args.inertia,
                 "friction": args.friction,
                 "discharge": args.discharge,
+                "curtain_discharge": args.curtain_discharge,
                 "seat_leakage": args.seat_leakage,
                 "preload_spread": args.preload_spread,
                 "valve_dynamics": args.valve_dynamics,

@@ -30,7 +30,11 @@ the same bits alone, in any sweep and on any number of threads.
 With ``effects.discharge = "reynolds"`` (docs/physics.md 12.3) the bleed and the valve orifice
 follow dP = R Q + Q |Q| / C^2 instead of eq 4.12 (:func:`circuit_state_reynolds`); every regime
 stays explicit in its unknown, and a row with zero laminar resistances takes the thesis's code
-path unchanged.
+path unchanged. With ``effects.curtain_discharge = "reynolds"`` (docs/physics.md 12.3.1) the valve
+curtain takes the same two-term law with a laminar resistance K_V / y^3 that grows as the lift
+closes (:func:`curtain_flow`): the open regime stays explicit in the lift, and on the stop in series,
+where the curtain and the bleed share one drop, the drop is found by a safeguarded Newton inside the
+circuit function (:func:`stop_drop_series`), so the step keeps one unknown.
 
 With ``effects.seat_leakage`` (docs/physics.md 12.4) a laminar leak Q_s = G s crosses each valve's
 seat beside the valve (:func:`circuit_state_seat`): it is explicit in the valve drop s, so it adds
@@ -80,6 +84,7 @@ from .packing import (
     A_V,
     BASE_CHECK,
     BASE_CIRCUIT,
+    BASE_CURTAIN,
     BASE_DISCHARGE,
     BASE_SEAT,
     BASE_SHIM,
@@ -99,6 +104,7 @@ from .packing import (
     COMP_INV_B,
     COMP_WALL,
     COMPLIANT,
+    CURTAIN_BASE,
     DISCHARGE_BASE,
     DISCHARGE_SIZE,
     DYNAMICS_BASE,
@@ -294,8 +300,90 @@ def orifice_flow(dp: float, c: float, r: float) -> tuple[float, float]:
 
     The root is taken in the form 2 dP / (R + sqrt(R^2 + 4 |dP| / C^2)), which has no
     cancellation when the laminar term dominates."""
+    if r == 0.0:
+        # The constant law itself (a curtain law with the bleed's and orifice's constant, 12.3.1):
+        # the same value as the thesis's C sqrt(dP), and no 0 / 0 at dP = 0.
+        rs = math.sqrt(abs(dp))
+        q0 = c * rs if dp >= 0.0 else -c * rs
+        return q0, c / (2.0 * rs) if rs > 0.0 else math.inf
     q = 2.0 * dp / (r + math.sqrt(r * r + 4.0 * abs(dp) / (c * c)))
     return q, 1.0 / (r + 2.0 * abs(q) / (c * c))
+
+
+@njit(cache=True)
+def curtain_coefficient(p: FloatArray, b: int) -> float:
+    """K_V = 12 mu L / (pi D_v) [Pa s] of the curtain of the circuit at ``b`` (docs/physics.md
+    12.3.1), its laminar resistance at lift y being K_V / y^3 [Pa s/m^3]; 0 = the thesis's curtain."""
+    k_v: float = p[CURTAIN_BASE + (b - CIRCUIT_BASE) // CIRCUIT_SIZE]
+    return k_v
+
+
+@njit(cache=True)
+def curtain_flow(s: float, y: float, c_v: float, k_v: float) -> tuple[float, float, float]:
+    """Flow Q_v [m^3/s] through the valve curtain at drop s [Pa] and lift y [m], with dQ_v/ds and
+    dQ_v/dy, for the curtain law s = R_v(y) Q_v + Q_v |Q_v| / (C_v y)^2, R_v = K_V / y^3
+    (docs/physics.md 12.3.1): the laminar gap over the seat land in series with eq 4.17. K_V > 0.
+
+    It is :func:`orifice_flow` at R = K_V / y^3, C = C_v y, taken multiplied through by y^3, so that
+    it stays finite as y -> 0 (R -> infinity): Q_v = 2 s y^3 / (K_V + T), T = S y^3 =
+    sqrt(K_V^2 + 4 |s| y^4 / C_v^2), S = sqrt(R^2 + 4 |s| / C^2). With dQ/ds = 1 / S, dQ/dR = -Q / S
+    and dQ/dC = 2 Q^2 / (S C^3) of the two-term law, dQ_v/dy = (3 K_V Q_v / y + 2 Q_v^2 / C_v^2) / T."""
+    y2 = y * y
+    t = math.sqrt(k_v * k_v + 4.0 * abs(s) * y2 * y2 / (c_v * c_v))
+    q_per_y = 2.0 * s * y2 / (k_v + t)
+    q = q_per_y * y
+    return q, y2 * y / t, (3.0 * k_v * q_per_y + 2.0 * q * q / (c_v * c_v)) / t
+
+
+CURTAIN_STOP_ITERATIONS = 100
+"""Most Newton (or bisection) steps :func:`stop_drop_series` takes [-]; from its lower bound on a
+concave f it converges from below in a handful (it stops within 4 ulp of s)."""
+
+STOP_DROP_REL_STEP = 4.0 * 2.0**-52
+"""Relative Newton step (or bracket) of :func:`stop_drop_series` below which its drop is taken as
+solved: 4 ulp [-]."""
+
+
+@njit(cache=True)
+def stop_drop_series(
+    th: float, a: float, c_v: float, y_max: float, k_v: float, c_b: float, r_b: float
+) -> tuple[float, float, float]:
+    """Drop s [Pa] shared by the curtain at its stop and the bleed of a series circuit carrying
+    ``th`` [m^3/s] between them, with ds/dth and the curtain's share Q_v [m^3/s] (docs/physics.md
+    12.3.1): the root of f(s) = Q_v(s) + Q_b(s) - th, both two-term laws, a = C_v y_max.
+
+    f is increasing and concave (each flow is the inverse of a convex drop), so Newton from a point
+    below the root stays below it and converges to it monotonically; the start is the constant-law
+    closed form s = (th / (a + C_b))^2, below the root since the laminar terms only add drop, and a
+    step that would leave the bracket [that, the bleed's drop carrying th alone] bisects instead."""
+    if th <= 0.0:
+        return 0.0, 0.0, 0.0
+    u0 = th / (a + c_b)
+    lo = u0 * u0
+    hi, _ = orifice_drop(th, c_b, r_b)
+    hi = max(hi, lo)
+    s = lo
+    for _ in range(CURTAIN_STOP_ITERATIONS):
+        q_v, g_v, _ = curtain_flow(s, y_max, c_v, k_v)
+        q_b, g_b = orifice_flow(s, c_b, r_b)
+        f = q_v + q_b - th
+        if f == 0.0:
+            break
+        if f < 0.0:
+            lo = s
+        else:
+            hi = s
+        step = -f / (g_v + g_b)
+        if s > 0.0 and abs(step) <= STOP_DROP_REL_STEP * s:
+            break
+        s = s + step
+        if not (lo < s < hi):  # also a zero or NaN step (an infinite slope at s = 0)
+            s = 0.5 * (lo + hi)
+        if hi - lo <= STOP_DROP_REL_STEP * hi:
+            break
+    q_v, g_v, _ = curtain_flow(s, y_max, c_v, k_v)
+    _, g_b = orifice_flow(s, c_b, r_b)
+    return s, 1.0 / (g_v + g_b), q_v
 
 
 @njit(cache=True)
@@ -403,8 +491,9 @@ def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState
     series, bleed) pressure difference [Pa].
     """
     r_b, r_o = laminar_resistances(p, b)
-    if r_b > 0.0 or r_o > 0.0:
-        return circuit_state_reynolds(p, b, regime, th, r_b, r_o)
+    k_v = curtain_coefficient(p, b)
+    if r_b > 0.0 or r_o > 0.0 or k_v > 0.0:
+        return circuit_state_reynolds(p, b, regime, th, r_b, r_o, k_v)
     g = seat_conductance(p, b)
     if g > 0.0:
         return circuit_state_seat(p, b, regime, th, g)
@@ -465,10 +554,15 @@ def circuit_state(p: FloatArray, b: int, regime: int, th: float) -> CircuitState
 
 
 @njit(cache=True)
-def circuit_state_reynolds(p: FloatArray, b: int, regime: int, th: float, r_b: float, r_o: float) -> CircuitState:
+def circuit_state_reynolds(
+    p: FloatArray, b: int, regime: int, th: float, r_b: float, r_o: float, k_v: float
+) -> CircuitState:
     """:func:`circuit_state` with the two-term law dP = R Q + Q |Q| / C^2 on the bleed and the
-    valve orifice (``effects.discharge = "reynolds"``, docs/physics.md 12.3); the valve curtain
-    keeps its constant C_Dv. Every regime stays explicit in its unknown."""
+    valve orifice (``effects.discharge = "reynolds"``, docs/physics.md 12.3; R_b = R_o = 0 with the
+    constant law) and, with K_V > 0 (``effects.curtain_discharge = "reynolds"``, 12.3.1), on the valve
+    curtain with R_v = K_V / y^3, C = C_v y; K_V = 0 keeps its constant C_Dv (eq 4.17). Every regime
+    stays explicit in its unknown but the series stop with the curtain law, whose shared drop
+    :func:`stop_drop_series` solves."""
     c_o, c_b, c_v = p[b + C_O], p[b + C_B], p[b + C_V]
     a_v, k, f_p, y_max, beta = p[b + A_V], p[b + K_SPRING], p[b + F_PRELOAD], p[b + Y_MAX], p[b + BETA]
     series = p[b + TOPOLOGY] < 0.5
@@ -485,9 +579,14 @@ def circuit_state_reynolds(p: FloatArray, b: int, regime: int, th: float, r_b: f
         num, k_y = spring_force(p, b, y, k, f_p)
         s = num / den  # eq 4.22 with F_m = BETA y^2 s (eqs 4.17, 4.21)
         ds = (k_y * den - num * 2.0 * beta * y) / (den * den)
-        rs = math.sqrt(s)
-        q_v = c_v * y * rs  # eq 4.17
-        dq_v = c_v * rs + c_v * y * ds / (2.0 * rs)
+        if k_v > 0.0:
+            # The flow force keeps eq 4.21's BETA y^2 s (docs/physics.md 12.3.1), so s stays explicit.
+            q_v, g_v, h_v = curtain_flow(s, y, c_v, k_v)
+            dq_v = g_v * ds + h_v
+        else:
+            rs = math.sqrt(s)
+            q_v = c_v * y * rs  # eq 4.17
+            dq_v = c_v * rs + c_v * y * ds / (2.0 * rs)
         if series:
             q_b, g_b = orifice_flow(s, c_b, r_b)
             q = q_v + q_b
@@ -502,6 +601,14 @@ def circuit_state_reynolds(p: FloatArray, b: int, regime: int, th: float, r_b: f
     y = y_max
     a = c_v * y_max
     d_o, k_o = orifice_drop(th, c_o, r_o)
+    if k_v > 0.0:
+        if series:
+            s, ds, q_v = stop_drop_series(th, a, c_v, y_max, k_v, c_b, r_b)
+            return th, 1.0, s + d_o, ds + k_o, s, q_v, th - q_v, y
+        s, ds = orifice_drop(th, a, k_v / (y_max * y_max * y_max))  # the curtain's law at the stop
+        drop = s + d_o
+        q_b, g_b = orifice_flow(drop, c_b, r_b)
+        return th + q_b, 1.0 + g_b * (ds + k_o), drop, ds + k_o, s, th, q_b, y
     if series:
         # Valve a u and bleed share s = u^2: th = a u + Q_b with u^2 = R_b Q_b + Q_b^2 / C_b^2, a
         # quadratic in u, (C_b^2 - a^2) u^2 + a (R_b C_b^2 + 2 th) u - th (R_b C_b^2 + th) = 0, whose
@@ -864,6 +971,7 @@ def base_valve_row(p: FloatArray) -> FloatArray:
     q[DISCHARGE_BASE + R_BLEED] = p[BASE_DISCHARGE + R_BLEED]
     q[DISCHARGE_BASE + R_ORIFICE] = p[BASE_DISCHARGE + R_ORIFICE]
     q[SEAT_BASE] = p[BASE_SEAT]
+    q[CURTAIN_BASE] = p[BASE_CURTAIN]
     q[SHIM_BASE + K2] = p[BASE_SHIM + K2]
     q[SHIM_BASE + Y_CROSS] = p[BASE_SHIM + Y_CROSS]
     for j in range(SPREAD_SIZE):

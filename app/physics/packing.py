@@ -106,7 +106,13 @@ SPREAD_BASE = DYNAMICS_BASE + 2 * DYNAMICS_SIZE
 SPREAD_W, SPREAD_D, SPREAD_K = 0, 1, 2
 SPREAD_SIZE = 3
 BASE_SPREAD = SPREAD_BASE + 2 * SPREAD_SIZE  # + SPREAD_W, SPREAD_D, SPREAD_K of the base circuit
-ROW_SIZE = BASE_SPREAD + SPREAD_SIZE
+# The valve curtain's laminar term (docs/physics.md 12.3.1), after the preload spread: per direction
+# (compression first), then the base valve's, K_V = 12 mu L / (pi D_v) [Pa s], so that the curtain's
+# laminar resistance at lift y is R_v = K_V / y^3 [Pa s/m^3]. Zeros without effects.curtain_discharge
+# 'reynolds', and K_V = 0 takes the thesis's curtain (eq 4.17).
+CURTAIN_BASE = BASE_SPREAD + SPREAD_SIZE
+BASE_CURTAIN = CURTAIN_BASE + 2
+ROW_SIZE = BASE_CURTAIN + 1
 
 SERIES, PARALLEL = 0.0, 1.0
 
@@ -164,7 +170,9 @@ def pack(damper: DamperParameters, settings: AdjusterSettings, effects: Effects)
         direction the valve's mass [kg] and damping [N s/m] (DYNAMICS_BASE; zeros without
         effects.valve_dynamics); then per direction, and for the base valve, the preload spread's
         fraction [-], half-width D [N] and static spring rate [N/m] (SPREAD_BASE, BASE_SPREAD; zeros
-        without effects.preload_spread; with it F_PRELOAD is the first crack F_p - D).
+        without effects.preload_spread; with it F_PRELOAD is the first crack F_p - D); then per
+        direction, and for the base valve, the curtain's laminar coefficient K_V [Pa s] (CURTAIN_BASE,
+        BASE_CURTAIN; zeros without effects.curtain_discharge 'reynolds').
 
     Raises
     ------
@@ -225,6 +233,9 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
     if effects.seat_leakage:
         for i, direction in enumerate(("compression", "rebound")):
             row[SEAT_BASE + i] = seat_conductance_m3_s_pa(getattr(damper.valves, direction), mu)
+    if effects.curtain_discharge == "reynolds":
+        for i, direction in enumerate(("compression", "rebound")):
+            row[CURTAIN_BASE + i] = curtain_laminar_coefficient_pa_s(getattr(damper.valves, direction), mu)
     for i, direction in enumerate(("compression", "rebound")):
         check = getattr(damper.valves, direction).refill_check_valve
         if check is not None and twin:
@@ -248,6 +259,8 @@ def pack_base(damper: DamperParameters, effects: Effects) -> FloatArray:
             row[BASE_SPREAD + SPREAD_W] = base.preload_spread
         if effects.seat_leakage:
             row[BASE_SEAT] = seat_conductance_m3_s_pa(base, mu)
+        if effects.curtain_discharge == "reynolds":
+            row[BASE_CURTAIN] = curtain_laminar_coefficient_pa_s(base, mu)
         if base.refill_check_valve is not None:
             check = base.refill_check_valve
             row[BASE_CHECK + P_CRACK] = check.cracking_pressure_pa
@@ -342,6 +355,29 @@ def seat_conductance_m3_s_pa(circuit: ValveCircuit, viscosity_pa_s: float) -> fl
     """
     gap = circuit.seat_leakage_gap_m
     return math.pi * circuit.curtain_diameter_m * gap**3 / (12.0 * viscosity_pa_s * circuit.seat_land_length_m)
+
+
+def curtain_laminar_coefficient_pa_s(circuit: ValveCircuit, viscosity_pa_s: float) -> float:
+    """K_V = 12 mu L / (pi D_v) [Pa s] of the valve curtain's laminar resistance R_v = K_V / y^3
+    [Pa s/m^3] at lift y [m] (docs/physics.md 12.3.1).
+
+    The curtain at a small lift is a gap of height y over the seat land: the plane-Poiseuille law
+    Q = pi D_v y^3 s / (12 mu L) of the seat leak (docs/physics.md 12.4; Merritt, *Hydraulic Control
+    Systems*, 1967) with the lift as the gap, D_v the curtain diameter [m] (eq 4.16), L the
+    circuit's seat_land_length_m [m] and mu [Pa s] the run's viscosity.
+
+    >>> from app.physics.presets import load_preset
+    >>> circuit = load_preset("cane-creek-double-barrel").valves.compression
+    >>> k_v = curtain_laminar_coefficient_pa_s(circuit, 0.01)
+
+    At a lift y it is the seat leak's law at a gap of y (docs/physics.md 12.4):
+
+    >>> y = 1e-4
+    >>> gap_y = circuit.model_copy(update={"seat_leakage_gap_m": y})
+    >>> bool(math.isclose(y**3 / k_v, seat_conductance_m3_s_pa(gap_y, 0.01), rel_tol=1e-14))
+    True
+    """
+    return 12.0 * viscosity_pa_s * circuit.seat_land_length_m / (math.pi * circuit.curtain_diameter_m)
 
 
 def pack_settings(row: FloatArray, damper: DamperParameters, settings: AdjusterSettings) -> None:

@@ -280,14 +280,16 @@ class ValveCircuit(_Strict):
         "(Merritt 1967, sharp-edged orifice 0.2); large values tend to the constant C_Do.",
     )
     # The leak across the closed valve's seat (used only with effects.seat_leakage; docs/physics.md
-    # 12.4). Defaults are estimates, calibrated on the thesis's knee (section 6.1.2), not measured.
+    # 12.4; the land's length also by effects.curtain_discharge 'reynolds', 12.3.1). Defaults are estimates, calibrated on the thesis's knee (section 6.1.2), not measured.
     seat_leakage_gap_m: Annotated[float, Field(gt=0.0, le=5.0e-4)] = Field(
         SEAT_LEAKAGE_GAP_M,
         description="Mean height h of the gap between the closed valve and its seat [m] (a flat or "
         "imperfect seat; laminar leak G = pi D_v h^3 / (12 mu L)).",
     )
     seat_land_length_m: Annotated[float, Field(ge=1.0e-4, le=0.02)] = Field(
-        SEAT_LAND_LENGTH_M, description="Radial length L of the seat land the leak crosses [m]."
+        SEAT_LAND_LENGTH_M,
+        description="Radial length L of the seat land the leak crosses [m]; also the length of the open "
+        "valve's laminar curtain gap (effects.curtain_discharge 'reynolds').",
     )
     # The preload spread over the seat (used only with effects.preload_spread; docs/physics.md 12.11).
     preload_spread: Annotated[float, Field(ge=0.0, le=1.0)] = Field(
@@ -643,6 +645,13 @@ class Effects(_Strict):
         "'reynolds' (laminar plus turbulent drop, C_d = (1/C_d^2 + 1/(delta^2 Re))^-1/2, the circuits' "
         "bleed_laminar_flow_coefficient and orifice_laminar_flow_coefficient; docs/physics.md 12.3).",
     )
+    curtain_discharge: Literal["constant", "reynolds"] = Field(
+        "constant",
+        description="Discharge law of the valve curtains: 'constant' C_Dv (the thesis, eq 4.17) or 'reynolds' "
+        "(the laminar gap law over the seat land in series with eq 4.17, s = 12 mu L Q / (pi D_v y^3) + "
+        "Q^2 / (C_v y)^2, the circuits' seat_land_length_m; docs/physics.md 12.3.1); the bleeds and orifices "
+        "follow discharge. Not yet with seat_leakage.",
+    )
     temperature: bool = Field(
         False,
         description="Take the oil's viscosity and density and the gas charge to temperature_k (docs/physics.md "
@@ -658,7 +667,7 @@ class Effects(_Strict):
         False,
         description="A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu L) (the "
         "circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of "
-        "breaking. Not yet with discharge 'reynolds'.",
+        "breaking. Not yet with discharge or curtain_discharge 'reynolds'.",
     )
     preload_spread: bool = Field(
         False,
@@ -697,6 +706,8 @@ class Effects(_Strict):
         # kernel has no branch with both yet (docs/physics.md 12.4).
         if value and info.data.get("discharge") == "reynolds":
             raise ValueError("is not yet supported with effects.discharge 'reynolds': use 'constant'")
+        if value and info.data.get("curtain_discharge") == "reynolds":
+            raise ValueError("is not yet supported with effects.curtain_discharge 'reynolds': use 'constant'")
         return value
 
     @field_validator("temperature_k", mode="before")

@@ -147,7 +147,9 @@ def test_the_base_valve_has_its_own_spread_which_its_scratch_row_carries():
     assert half_width == pytest.approx(0.4 * (row[BASE_CIRCUIT + F_PRELOAD] + half_width), rel=1e-15)
     assert row[BASE_SPREAD + SPREAD_K] == row[BASE_CIRCUIT + K_SPRING]
     scratch = kernel.base_valve_row(row)
-    np.testing.assert_array_equal(scratch[SPREAD_BASE : SPREAD_BASE + SPREAD_SIZE], row[BASE_SPREAD:])
+    np.testing.assert_array_equal(
+        scratch[SPREAD_BASE : SPREAD_BASE + SPREAD_SIZE], row[BASE_SPREAD : BASE_SPREAD + SPREAD_SIZE]
+    )
     lift = 0.5 * half_width / row[BASE_SPREAD + SPREAD_K]
     force, _ = kernel.spring_force(
         scratch, CIRCUIT_BASE, lift, scratch[CIRCUIT_BASE + K_SPRING], scratch[CIRCUIT_BASE + F_PRELOAD]

@@ -292,6 +292,22 @@ def with_preload_spread(
     return data, chosen, effects.model_copy(update={"preload_spread": True, "valve_dynamics": dynamics}), motions
 
 
+def with_curtain_discharge(
+    u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
+) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
+    """The case with effects.curtain_discharge 'reynolds' (docs/physics.md 12.3.1) and each circuit's
+    seat land drawn across its bounds, with the bleeds and orifices constant or Reynolds, their laminar
+    coefficients then drawn across theirs (12.3); drawn after the case, as the seat leak's."""
+    data, chosen, effects, motions = case
+    discharge = u.choice(["constant", "reynolds"])
+    for direction in ("compression", "rebound"):
+        data["valves"][direction]["seat_land_length_m"] = u.log(1e-4, 0.02)
+        if discharge == "reynolds":
+            for field in ("bleed_laminar_flow_coefficient", "orifice_laminar_flow_coefficient"):
+                data["valves"][direction][field] = u.log(1e-3, 1e6)
+    return data, chosen, effects.model_copy(update={"curtain_discharge": "reynolds", "discharge": discharge}), motions
+
+
 def with_compressibility(
     u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
 ) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
@@ -344,6 +360,21 @@ def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(se
 def test_every_damper_of_the_valid_box_with_a_preload_spread_converges_or_is_refused_naming_a_field(data):
     u = HypothesisDraw(data.draw)
     case = with_preload_spread(u, sample_case(u))
+    try:
+        refusal = run_case(*case)
+    except ConvergenceError as error:
+        raise AssertionError(f"a valid damper did not converge: {error}") from error
+    if refusal is not None:
+        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+
+
+# 100 dampers with the curtain's laminar law (the bleeds and orifices constant or Reynolds): its series
+# stop solves the shared drop by Newton inside the circuit function, which must hold over the box too.
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(data=st.data())
+def test_every_damper_of_the_valid_box_with_the_curtain_law_converges_or_is_refused_naming_a_field(data):
+    u = HypothesisDraw(data.draw)
+    case = with_curtain_discharge(u, sample_case(u))
     try:
         refusal = run_case(*case)
     except ConvergenceError as error:
