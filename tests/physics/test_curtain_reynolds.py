@@ -271,6 +271,22 @@ def test_the_series_stop_solves_its_shared_drop(effects):
         assert r_b * q_b + q_b * q_b / c_b**2 == pytest.approx(s, rel=1e-12)
 
 
+@pytest.mark.parametrize("y_max", [1e-5, 1e-3, 1e-2])
+@pytest.mark.parametrize("k_v", [1e-4, 0.1, 10.0])
+@pytest.mark.parametrize("c_b", [1e-9, 1e-7, 1e-5])
+@pytest.mark.parametrize("r_b", [0.0, 1e8, 1e13])
+def test_the_series_stop_s_newton_holds_across_decades(y_max, k_v, c_b, r_b):
+    """From a curtain far more laminar than the bleed to the reverse, and flows over eight decades."""
+    c_v = 1e-2
+    for th in (1e-9, 1e-6, 1e-3, 1e-1):
+        s, ds, q_v = kernel.stop_drop_series(th, c_v * y_max, c_v, y_max, k_v, c_b, r_b)
+        q_b, g_b = kernel.orifice_flow(s, c_b, r_b)
+        q_v_law, g_v, _ = kernel.curtain_flow(s, y_max, c_v, k_v)
+        assert q_v == q_v_law
+        assert q_v + q_b == pytest.approx(th, rel=1e-12)
+        assert ds == pytest.approx(1.0 / (g_v + g_b), rel=1e-15)
+
+
 # ---------------------------------------------------------------- limits and trends of a run
 
 
