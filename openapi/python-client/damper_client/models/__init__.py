@@ -101,6 +101,7 @@ from .dyno_interpretation_summary import DynoInterpretationSummary
 from .dyno_interpretation_summary_kind import DynoInterpretationSummaryKind
 from .effects import Effects
 from .effects_cavitation import EffectsCavitation
+from .effects_curtain_discharge import EffectsCurtainDischarge
 from .effects_discharge import EffectsDischarge
 from .effects_friction import EffectsFriction
 from .error_metrics import ErrorMetrics
@@ -352,6 +353,7 @@ __all__ = (
     "DynoInterpretationSummaryKind",
     "Effects",
     "EffectsCavitation",
+    "EffectsCurtainDischarge",
     "EffectsDischarge",
     "EffectsFriction",
     "ErrorMetrics",

@@ -64,7 +64,8 @@ class BaseValve:
             refill_check_valve (CheckValve | None | Unset): Twin tube only: the check valve that refills the chamber held at
                 gas pressure during this circuit's stroke (compression: the rebound chamber's; rebound: the compression
                 chamber's), with a cracking pressure; None = ideal (the thesis).
-            seat_land_length_m (float | Unset): Radial length L of the seat land the leak crosses [m]. Default: 0.001.
+            seat_land_length_m (float | Unset): Radial length L of the seat land the leak crosses [m]; also the length of
+                the open valve's laminar curtain gap (effects.curtain_discharge 'reynolds'). Default: 0.001.
             seat_leakage_gap_m (float | Unset): Mean height h of the gap between the closed valve and its seat [m] (a flat
                 or imperfect seat; laminar leak G = pi D_v h^3 / (12 mu L)). Default: 0.000155.
             shim_stack (None | ShimStack | Unset): The shim stack of a 'shim_stack' valve.

@@ -6,6 +6,7 @@ from typing import Any, TypeVar, cast
 from attrs import define as _attrs_define
 
 from ..models.effects_cavitation import EffectsCavitation
+from ..models.effects_curtain_discharge import EffectsCurtainDischarge
 from ..models.effects_discharge import EffectsDischarge
 from ..models.effects_friction import EffectsFriction
 from ..types import UNSET, Unset
@@ -28,6 +29,10 @@ class Effects:
                 chamber_compliance_m3_pa and chamber lengths. A twin tube's two chambers both become states, each draining
                 through its circuit and the passage (with its fluid inertia) and refilling through its check valve. Not yet for
                 a twin_tube_base_valve damper. Default: False.
+            curtain_discharge (EffectsCurtainDischarge | Unset): Discharge law of the valve curtains: 'constant' C_Dv (the
+                thesis, eq 4.17) or 'reynolds' (the laminar gap law over the seat land in series with eq 4.17, s = 12 mu L Q /
+                (pi D_v y^3) + Q^2 / (C_v y)^2, the circuits' seat_land_length_m; docs/physics.md 12.3.1); the bleeds and
+                orifices follow discharge. Not yet with seat_leakage. Default: EffectsCurtainDischarge.CONSTANT.
             discharge (EffectsDischarge | Unset): Discharge law of the bleeds and valve orifices: 'constant' C_d (the
                 thesis, eq 4.12) or 'reynolds' (laminar plus turbulent drop, C_d = (1/C_d^2 + 1/(delta^2 Re))^-1/2, the
                 circuits' bleed_laminar_flow_coefficient and orifice_laminar_flow_coefficient; docs/physics.md 12.3). Default:
@@ -42,7 +47,7 @@ class Effects:
                 bends over a range of velocity instead of breaking at one crack. Default: False.
             seat_leakage (bool | Unset): A laminar leak across each valve's seat, beside the valve, G = pi D_v h^3 / (12 mu
                 L) (the circuits' seat_leakage_gap_m and seat_land_length_m; docs/physics.md 12.4): the knee bends instead of
-                breaking. Not yet with discharge 'reynolds'. Default: False.
+                breaking. Not yet with discharge or curtain_discharge 'reynolds'. Default: False.
             temperature (bool | Unset): Take the oil's viscosity and density and the gas charge to temperature_k
                 (docs/physics.md 12.5); needs the fluid's oil data. Default: False.
             temperature_k (float | list[float] | None | Unset): Oil and gas temperature of the run [K]: one value, or one
@@ -57,6 +62,7 @@ class Effects:
 
     cavitation: EffectsCavitation | Unset = EffectsCavitation.FLAG
     compressibility: bool | Unset = False
+    curtain_discharge: EffectsCurtainDischarge | Unset = EffectsCurtainDischarge.CONSTANT
     discharge: EffectsDischarge | Unset = EffectsDischarge.CONSTANT
     friction: EffectsFriction | Unset = EffectsFriction.COULOMB
     inertia: bool | Unset = True
@@ -73,6 +79,10 @@ class Effects:
             cavitation = self.cavitation.value
 
         compressibility = self.compressibility
+
+        curtain_discharge: str | Unset = UNSET
+        if not isinstance(self.curtain_discharge, Unset):
+            curtain_discharge = self.curtain_discharge.value
 
         discharge: str | Unset = UNSET
         if not isinstance(self.discharge, Unset):
@@ -110,6 +120,8 @@ class Effects:
             field_dict["cavitation"] = cavitation
         if compressibility is not UNSET:
             field_dict["compressibility"] = compressibility
+        if curtain_discharge is not UNSET:
+            field_dict["curtain_discharge"] = curtain_discharge
         if discharge is not UNSET:
             field_dict["discharge"] = discharge
         if friction is not UNSET:
@@ -142,6 +154,13 @@ class Effects:
             cavitation = EffectsCavitation(_cavitation)
 
         compressibility = d.pop("compressibility", UNSET)
+
+        _curtain_discharge = d.pop("curtain_discharge", UNSET)
+        curtain_discharge: EffectsCurtainDischarge | Unset
+        if isinstance(_curtain_discharge, Unset):
+            curtain_discharge = UNSET
+        else:
+            curtain_discharge = EffectsCurtainDischarge(_curtain_discharge)
 
         _discharge = d.pop("discharge", UNSET)
         discharge: EffectsDischarge | Unset
@@ -189,6 +208,7 @@ class Effects:
         effects = cls(
             cavitation=cavitation,
             compressibility=compressibility,
+            curtain_discharge=curtain_discharge,
             discharge=discharge,
             friction=friction,
             inertia=inertia,
