@@ -264,6 +264,22 @@ def run_case(
     return None
 
 
+def assert_converges_or_is_refused_by_name(
+    case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]], named_failure: str = ""
+) -> None:
+    """The case converges at every step, or validation refuses it naming a field of the box; with
+    ``named_failure``, a compressible twin tube may instead fail with that reason
+    (ConvergenceError.reason, docs/physics.md 12.8)."""
+    try:
+        refusal = run_case(*case)
+    except ConvergenceError as error:
+        if named_failure and case[0]["architecture"] == "twin_tube" and named_failure in error.reason:
+            return
+        raise AssertionError(f"a valid damper did not converge: {error}") from error
+    if refusal is not None:
+        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+
+
 def with_seat_leakage(
     u: Draw, case: tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]
 ) -> tuple[dict[str, Any], AdjusterSettings, Effects, list[SineMotion]]:
@@ -345,12 +361,7 @@ def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(se
     case = sample_case(u)
     if seat_leakage:
         case = with_seat_leakage(u, case)
-    try:
-        refusal = run_case(*case)
-    except ConvergenceError as error:
-        raise AssertionError(f"a valid damper did not converge: {error}") from error
-    if refusal is not None:
-        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+    assert_converges_or_is_refused_by_name(case)
 
 
 # 100 dampers with the preload spread (and valve dynamics on for about half): the spread's slope is
@@ -360,12 +371,7 @@ def test_every_damper_of_the_valid_box_converges_or_is_refused_naming_a_field(se
 def test_every_damper_of_the_valid_box_with_a_preload_spread_converges_or_is_refused_naming_a_field(data):
     u = HypothesisDraw(data.draw)
     case = with_preload_spread(u, sample_case(u))
-    try:
-        refusal = run_case(*case)
-    except ConvergenceError as error:
-        raise AssertionError(f"a valid damper did not converge: {error}") from error
-    if refusal is not None:
-        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+    assert_converges_or_is_refused_by_name(case)
 
 
 # 100 dampers with the curtain's laminar law (the bleeds and orifices constant or Reynolds): its series
@@ -375,12 +381,7 @@ def test_every_damper_of_the_valid_box_with_a_preload_spread_converges_or_is_ref
 def test_every_damper_of_the_valid_box_with_the_curtain_law_converges_or_is_refused_naming_a_field(data):
     u = HypothesisDraw(data.draw)
     case = with_curtain_discharge(u, sample_case(u))
-    try:
-        refusal = run_case(*case)
-    except ConvergenceError as error:
-        raise AssertionError(f"a valid damper did not converge: {error}") from error
-    if refusal is not None:
-        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+    assert_converges_or_is_refused_by_name(case)
 
 
 def test_the_bench_sampler_draws_the_same_box():
@@ -401,11 +402,4 @@ def test_every_compressible_damper_of_the_valid_box_converges_or_is_refused_nami
     failure is a bug."""
     u = HypothesisDraw(data.draw)
     case = with_compressibility(u, sample_case(u))
-    try:
-        refusal = run_case(*case)
-    except ConvergenceError as error:
-        if case[0]["architecture"] == "twin_tube" and "no coupled state" in error.reason:
-            return
-        raise AssertionError(f"a valid damper did not converge: {error}") from error
-    if refusal is not None:
-        assert refusal_is_named(refusal.field), f"refused by an unexpected field: {refusal}"
+    assert_converges_or_is_refused_by_name(case, named_failure="no coupled state")
