@@ -349,7 +349,4 @@ def _fit_slope(v: FloatArray, f: FloatArray) -> float | None:
     # slope, only the noise of the filtered velocity: none below 1 % of their mean speed.
     if v.size < 3 or np.ptp(v) <= 0.01 * float(np.mean(np.abs(v))):
         return None
-    # The least-squares line's slope in closed form: np.polyfit's general solve cost a third of a
-    # simulate() call's Python time (four fits a run).
-    dv = v - np.mean(v)
-    return float(np.dot(dv, f - np.mean(f)) / np.dot(dv, dv))
+    return float(np.polyfit(v, f, 1)[0])
