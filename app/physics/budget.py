@@ -337,10 +337,11 @@ def step_budget(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Ste
     q_seat = direction * seat[circuit] * gap if np.any(seat > 0.0) else np.zeros_like(v)
     circuit_flow = q_v + q_b + q_seat
     compliant_twin = twin and coefficients[COMPLIANT] > 0.5
+    reservoir = reservoir_pa(arrays, coefficients) if compliant_twin else np.zeros_like(v)
     if compliant_twin:
         # Both chambers are states (docs/physics.md 12.8): the one refilling sits below the reservoir
         # by what its check valve takes, at the flow its own balance asks for.
-        check = reservoir_pa(arrays, coefficients) - p_down
+        check = reservoir - p_down
     else:
         check = check_valve_drop_pa(coefficients, direction, np.abs(v))
     viscous, inertia = _passage_parts(coefficients, passage, direction * circuit_flow)
@@ -367,9 +368,8 @@ def step_budget(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Ste
         # each chamber draining through its own, or a passage column coasting out through the old
         # one; or neither, both chambers shut between their cracking check valves and the
         # reservoir. The budget follows one flowing path, so such a step has none.
-        reservoir = reservoir_pa(arrays, coefficients)
         shut = (q_v + q_b == 0.0) & (np.abs(p_up - reservoir) > 1e-9 * np.abs(p_up))
-        two_paths = _both_circuits_flowing(arrays, coefficients) | shut
+        two_paths = _both_circuits_flowing(arrays, reservoir) | shut
     if two_paths is not None and np.any(two_paths):
         for table in (drops, flows):
             for name in table:
@@ -387,7 +387,7 @@ def reservoir_pa(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> Fl
     return reservoir
 
 
-def _both_circuits_flowing(arrays: Mapping[str, AnyArray], coefficients: FloatArray) -> FloatArray:
+def _both_circuits_flowing(arrays: Mapping[str, AnyArray], reservoir: FloatArray) -> FloatArray:
     """Steps at which both circuits of a compressible twin tube carry flow (docs/physics.md 12.8):
     the other circuit's flow output is not zero, or, for outputs without it, both chambers sit above
     the reservoir (by more than 1e-9 of the pressure, the outputs' round-off)."""
@@ -397,7 +397,6 @@ def _both_circuits_flowing(arrays: Mapping[str, AnyArray], coefficients: FloatAr
         return flowing
     p_c = np.asarray(arrays["p_compression_pa"], dtype=float)
     p_r = np.asarray(arrays["p_rebound_pa"], dtype=float)
-    reservoir = reservoir_pa(arrays, coefficients)
     margin = 1e-9 * np.maximum(np.abs(p_c), np.abs(p_r))
     both: FloatArray = (p_c > reservoir + margin) & (p_r > reservoir + margin)
     return both

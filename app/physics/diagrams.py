@@ -15,9 +15,9 @@ from . import kernel
 from .arrays import AnyArray, FloatArray
 from .budget import budget_point, step_budget
 from .motion import MotionArrays, PeakVelocitySeries
-from .packing import BASE_VALVE, pack
+from .packing import pack
 from .parameters import AdjusterSettings, DamperParameters, Effects, SolverOptions
-from .results import BASE_VALVE_COLUMNS, MOTION_COLUMNS, STEP_COLUMNS, SimulationResult
+from .results import MOTION_COLUMNS, STEP_COLUMNS, SimulationResult, layout_columns
 from .solver import Monitor, check_travel, solve_rows
 
 
@@ -138,8 +138,8 @@ def peak_velocity_diagram_with_budget(
         picked = [peak_c, peak_r]
         arrays: dict[str, AnyArray] = {name: getattr(motion, name)[i, picked] for name in MOTION_COLUMNS}
         arrays.update({name: steps[i, picked, column] for name, column in STEP_COLUMNS.items()})
-        if row[BASE_VALVE] > 0.5:  # the base's outputs, which its budget reads (docs/physics.md 17)
-            arrays.update({name: steps[i, picked, column] for name, column in BASE_VALVE_COLUMNS.items()})
+        # A base valve's outputs and a compressible twin tube's other circuit, which the budget reads.
+        arrays.update({name: steps[i, picked, column] for name, column in layout_columns(row).items()})
         budget = step_budget(arrays, row)
         test = {"amplitude_m": float(series.amplitudes_m[i]), "frequency_hz": float(series.frequencies_hz[i])}
         points["compression"].append({**test, **budget_point(budget, arrays, 0, peak_c)})

@@ -245,14 +245,15 @@ FAIL_UNKNOWN, FAIL_COUPLING_JUMP = 0, 1
 """FAIL_COUPLING_JUMP: a compressible twin tube's two chambers have no coupled state at this step: the
 leak mismatch h jumps across zero (docs/physics.md 12.8), as where a circuit's flow jumps with its
 pressure because its valve's drop falls as it opens (the flow force of eq 4.21 outgrowing the spring;
-8 of the 11 such failures over 1,600 drawn compressible twin tubes)."""
+9 of the 12 such failures over 1,600 drawn compressible twin tubes)."""
 
 COLLAPSE_SLACK = 1e3
 """How far above its limit the leak mismatch of a compressible twin tube's coupling may end when
 the bracket has closed to adjacent floats [-] (docs/physics.md 12.8). With h continuous it then
 holds the two chamber solves' own rounding, whose unknowns stop at float resolution: at most 610
 times the limit (6e-9 of the displaced flow) over 1,600 compressible twin tubes of the valid box,
-against at least 8.7e5 where h jumps (FAIL_COUPLING_JUMP)."""
+against at least 8.7e5 for 8 of the 12 that fail (FAIL_COUPLING_JUMP, h jumping); the other 4 end
+at 1.0e3-1.4e4 times, which may be rounding the slack is too tight for rather than a jump."""
 
 # State a block carries from one window of steps to the next: previous passage flow [m^3/s], regime
 # (-1 = none yet), regime unknown, direction (+1 compression, -1 rebound, 0 none yet); with the
@@ -1436,7 +1437,6 @@ def solve_refilling(
     opens: float,
     check: float,
     p_high: float,
-    p_guess: float,
     tol_r: float,
     eps: float,
     max_it: int,
@@ -1450,7 +1450,7 @@ def solve_refilling(
     rest = r_high + (check * math.sqrt(opens - p_high) if p_high < opens else 0.0)
     lo = min(opens, p_high) - ((max(rest, 0.0) + tol_r) / check) ** 2
     hi = p_high
-    x = p_guess if lo < p_guess < hi else min(max(opens, lo), hi)
+    x = min(max(opens, lo), hi)
     r = 0.0
     it = 0
     width_before = width_last = math.inf
@@ -1481,21 +1481,17 @@ def coasting_flow(
     b: int,
     q_prev: float,
     dt: float,
-    inertia_on: bool,
     guess_regime: int,
     guess: float,
     eps: float,
     delta: float,
     max_it: int,
 ) -> tuple[int, float, int, bool]:
-    """The flow of zero drop along a chamber's path whose column moved at ``q_prev`` [m^3/s] the
+    """The flow of zero drop along a chamber's path whose column moved at ``q_prev`` > 0 [m^3/s] the
     step before, decelerating against the circuit and the passage's viscous loss (docs/physics.md
-    12.8): (regime, unknown, iterations, converged); regime -1 without inertia or a moving column.
-    It does not depend on the chamber's balance, so a step computes it once for all its coupling
-    evaluations, from the chamber's last state (a coasting column's flow falls by a like ratio each
-    step, so the last one is a near guess)."""
-    if not (inertia_on and q_prev > 0.0 and p[PASS_INERTANCE] > 0.0):
-        return -1, 0.0, 0, True
+    12.8): (regime, unknown, iterations, converged). It does not depend on the chamber's balance, so
+    a step computes it once for all its coupling evaluations, from the chamber's last state (a
+    coasting column's flow falls by a like ratio each step, so the last one is a near guess)."""
     path: ChamberPath = (1.0, 1.0, q_prev, dt, 0.0, 0.0)
     regime, th, iters, _, _, ok = solve_compliant(
         p,
@@ -1534,7 +1530,6 @@ def solve_chamber(
     dt: float,
     inertia_on: bool,
     coast: FloatArray,
-    p_guess: float,
     guess_regime: int,
     guess: float,
     eps: float,
@@ -1554,8 +1549,7 @@ def solve_chamber(
       the chamber refills). That flow (:func:`coasting_flow`) depends on the step alone: ``coast``
       (regime, unknown; regime -2 = not yet solved this step) keeps it for the step's
       other coupling evaluations;
-    - shut from its circuit behind a cracking check valve: q = 0, P from :func:`solve_refilling`,
-      started from ``p_guess`` [Pa gauge] when that lies in its bracket.
+    - shut from its circuit behind a cracking check valve: q = 0, P from :func:`solve_refilling`.
     """
     opens, check = p_res - p[check_at + P_CRACK], p[check_at + C_CHECK]
     inertia = inertia_on and p[PASS_INERTANCE] > 0.0
@@ -1568,13 +1562,16 @@ def solve_chamber(
     coasting = column > 0.0
     path: ChamberPath = (1.0, 1.0 if inertia else 0.0, column, dt, opens, check)
     upper = max(-r_res, column)  # r >= q + r_res once drop(q) >= 0, which q >= column ensures
+    # The chamber's balance with no circuit flow at the path's P(0+), below P_res by a moving
+    # column's deceleration (with an ideal check valve, C = 0, no refill term); r_res without one.
+    p_zero, r_zero = p_res, r_res
+    if coasting or check > 0.0:
+        p_zero = p_res - p[PASS_INERTANCE] * column / dt
+        r_zero, _ = refilling_residual(p, p_zero, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
     if check <= 0.0:
         if coasting:
             # The draining root, unless none lies above zero flow; below P_res the column pulls the
             # chamber onto its check valve, and the circuit carries the coasting flow.
-            p_zero = p_res - p[PASS_INERTANCE] * column / dt
-            v_comp_zero, _ = compressed_volume(p, volume, p_zero)
-            r_zero = p[LEAK_P] * (p_zero - p_res) + (v_comp_zero - v_comp_prev) * inv_dt - target_flow
             iters = 0
             if r_zero < 0.0:
                 solution = drain_chamber(
@@ -1598,7 +1595,7 @@ def solve_chamber(
                 iters = solution[4]
             if coast[0] < -1.5:
                 coast[0], coast[1], it_s, ok_s = coasting_flow(
-                    p, b, column, dt, True, guess_regime, guess, eps, delta, max_it
+                    p, b, column, dt, guess_regime, guess, eps, delta, max_it
                 )
                 iters += it_s
                 if not ok_s:
@@ -1607,15 +1604,11 @@ def solve_chamber(
             return p_res, int(coast[0]), coast[1], q_s, iters, 0.0, tol, True
         if r_res >= 0.0:
             return p_res, -1, 0.0, 0.0, 0, 0.0, 0.0, True  # regime -1: on the check valve, no circuit flow
-    else:
-        # A cracking check valve: the balance with no circuit flow, at the path's P(0+).
-        p_zero = p_res - (p[PASS_INERTANCE] * column / dt if coasting else 0.0)
-        r_zero, _ = refilling_residual(p, p_zero, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check)
-        if r_zero >= 0.0:
-            pressure, iters, res, ok = solve_refilling(
-                p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, p_guess, tol, eps, max_it
-            )
-            return pressure, -1, 0.0, 0.0, iters, res, tol, ok
+    elif r_zero >= 0.0:  # behind a cracking check valve, shut or refilling
+        pressure, iters, res, ok = solve_refilling(
+            p, p_res, volume, v_comp_prev, inv_dt, target_flow, opens, check, p_zero, tol, eps, max_it
+        )
+        return pressure, -1, 0.0, 0.0, iters, res, tol, ok
     return drain_chamber(
         p, b, p_res, volume, v_comp_prev, inv_dt, target_flow, path, upper, tol, guess_regime, guess, eps, max_it
     )
@@ -1743,7 +1736,7 @@ def march_twin_compliant(
         res = tol = mismatch = 0.0
         limit = 0.0
         side = 0
-        p_c, p_r = p_c_prev, p_r_prev  # the refilling solves' first guesses
+        p_c = p_r = p_res
         for _evaluation in range(GAUSS_SEIDEL_SWEEPS):
             target_c = (a_c - leak_c) * vk - leak_p * (p_res - x_try)
             p_c, reg_c, th_c, q_c, it_c, res_c, tol_c, ok_c = solve_chamber(
@@ -1760,7 +1753,6 @@ def march_twin_compliant(
                 dt,
                 inertia_on,
                 coast_c,
-                p_c,
                 reg_c,
                 th_c,
                 eps,
@@ -1782,7 +1774,6 @@ def march_twin_compliant(
                 dt,
                 inertia_on,
                 coast_r,
-                p_r,
                 reg_r,
                 th_r,
                 eps,
@@ -1818,8 +1809,8 @@ def march_twin_compliant(
                 x_next = p_res
             elif h_lo < 0.0:  # overshot, and no known end below: step down, at least doubling
                 down = max(2.0 * abs(h) + 1.0, 2.0 * down)
-                if h_last < h and x_last > x_try:
-                    down = max(down, 1.5 * h * (x_try - x_last) / (h_last - h))
+                if h_last < h and x_last > x_try:  # past the root the last two points point to
+                    down = max(down, 1.5 * h * (x_try - x_last) / (h - h_last))
                 x_next = hi - down
             else:
                 x_next = hi - h_hi * (hi - lo) / (h_hi - h_lo)

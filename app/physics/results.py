@@ -74,6 +74,18 @@ OTHER_CIRCUIT_COLUMN = "q_other_circuit_m3_s"
 """The per-step array of a compressible twin tube (docs/physics.md 12.8): the flow through the circuit
 that is not the active one [m^3/s, + = compression], nonzero for a few steps after a reversal, when
 both chambers drain at once; after the kernel's columns, absent for every other layout."""
+
+
+def layout_columns(row: FloatArray) -> dict[str, int]:
+    """The per-step outputs a configuration of packed row ``row`` has beyond :data:`STEP_COLUMNS`,
+    by name and kernel column: a base valve's (:data:`BASE_VALVE_COLUMNS`), a compressible twin
+    tube's other circuit (:data:`OTHER_CIRCUIT_COLUMN`); none for every other layout."""
+    columns: dict[str, int] = dict(BASE_VALVE_COLUMNS) if row[BASE_VALVE] > 0.5 else {}
+    if row[COMPLIANT] > 0.5 and row[TWIN] > 0.5:
+        columns[OTHER_CIRCUIT_COLUMN] = kernel.O_Q_OTHER
+    return columns
+
+
 TEMPERATURE_COLUMN = "temperature_k"
 """The per-step array of a run with effects.temperature: the temperature each step was solved at [K]
 (a series' window mean, docs/physics.md 12.5); after the kernel's columns, absent with the law off."""
@@ -247,12 +259,9 @@ class SimulationResult:
             elif name in INT_COLUMNS:
                 values = values.astype(np.int64)
             arrays[name] = values
-        if row[BASE_VALVE] > 0.5:
-            for name, column in BASE_VALVE_COLUMNS.items():
-                base_values: AnyArray = steps[:, column]
-                arrays[name] = base_values.astype(np.int64) if name == "base_iterations" else base_values
-        if row[COMPLIANT] > 0.5 and row[TWIN] > 0.5:
-            arrays[OTHER_CIRCUIT_COLUMN] = steps[:, kernel.O_Q_OTHER]
+        for name, column in layout_columns(row).items():
+            layout_values: AnyArray = steps[:, column]
+            arrays[name] = layout_values.astype(np.int64) if name == "base_iterations" else layout_values
         if temperature_k is not None:
             arrays[TEMPERATURE_COLUMN] = temperature_k
         summary = summary_from_row(solution.summary[0], row, motion, solution.solve_time_s)
